@@ -1,0 +1,54 @@
+//! Boundaries: walls and bases that discs hit. Selected in a scene file by `[[boundary]] type = "…"`.
+//!
+//! Periodic sides are not a boundary object: they are a property of the domain (`[domain] periodic`), because the
+//! neighbour search must know them to form minimum images.
+
+mod wall;
+
+pub use wall::Wall;
+
+use crate::config::ConfigError;
+use crate::engine::SimRng;
+
+/// Kinematic state of one disc at the current time, as a boundary sees it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiscState {
+    pub pos: [f64; 2],
+    pub vel: [f64; 2],
+    pub radius: f64,
+    pub mass: f64,
+}
+
+/// Geometry of the domain, for boundaries that check where they sit.
+#[derive(Clone, Copy, Debug)]
+pub struct DomainInfo {
+    pub origin: [f64; 2],
+    pub length: [f64; 2],
+    pub periodic: [bool; 2],
+    pub gravity: [f64; 2],
+}
+
+/// A wall or base. Hooks are called once per prediction of a disc and once per hit, never per neighbour test.
+#[typetag::serde(tag = "type")]
+pub trait Boundary: std::fmt::Debug + Send + Sync {
+    /// Delay from `now` until the disc (in free flight under `gravity`) hits this boundary, or ∞.
+    fn predict(&self, disc: &DiscState, gravity: [f64; 2], now: f64) -> f64;
+
+    /// Change the disc's velocity at impact (the engine books the energy and impulse it gives).
+    fn collide(&mut self, disc: &mut DiscState, now: f64, rng: &mut SimRng);
+
+    /// Signed clearance of a disc at `pos`: ≥ 0 on the allowed side, the penetration depth (< 0) otherwise.
+    fn clearance(&self, pos: [f64; 2], radius: f64, now: f64) -> f64;
+
+    /// Reject bad parameters, naming the key; `key` is this boundary's path (`boundary[2]`).
+    fn validate(&self, key: &str, domain: &DomainInfo) -> Result<(), ConfigError>;
+
+    /// Called before the run starts, with the domain (normalise vectors, precompute).
+    fn prepare(&mut self, _domain: &DomainInfo) {}
+
+    /// The clock moved back by `dt` (time re-basing): shift any stored phase.
+    fn rebase(&mut self, _dt: f64) {}
+
+    /// Short name for reports.
+    fn label(&self) -> String;
+}

@@ -1,0 +1,146 @@
+use super::{Boundary, DiscState, DomainInfo};
+use crate::config::{ConfigError, check_finite_vector, check_range};
+use crate::engine::{SimRng, outward_crossing};
+use serde::{Deserialize, Serialize};
+
+/// Static flat wall through `point` with unit normal `normal` pointing into the domain; restitution e_w.
+///
+/// Contact when the disc's clearance f(t) = (r(t) − p)·n̂ − R reaches 0; under gravity f is quadratic in t.
+/// Impact: v_n' = −e_w v_n.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wall {
+    /// A point on the wall line.
+    pub point: [f64; 2],
+    /// Normal pointing into the domain (normalised at build; must be non-zero).
+    pub normal: [f64; 2],
+    /// Wall restitution e_w in [0, 1].
+    #[serde(default = "one")]
+    pub restitution: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl Wall {
+    fn unit_normal(&self) -> [f64; 2] {
+        let l = self.normal[0].hypot(self.normal[1]);
+        [self.normal[0] / l, self.normal[1] / l]
+    }
+}
+
+#[typetag::serde(name = "wall")]
+impl Boundary for Wall {
+    fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64) -> f64 {
+        let n = self.normal;
+        let f0 = (disc.pos[0] - self.point[0]) * n[0] + (disc.pos[1] - self.point[1]) * n[1]
+            - disc.radius;
+        outward_crossing(
+            f0,
+            disc.vel[0] * n[0] + disc.vel[1] * n[1],
+            gravity[0] * n[0] + gravity[1] * n[1],
+        )
+    }
+
+    fn collide(&mut self, disc: &mut DiscState, _now: f64, _rng: &mut SimRng) {
+        let n = self.normal;
+        let vn = disc.vel[0] * n[0] + disc.vel[1] * n[1];
+        if vn < 0.0 {
+            let dv = -(1.0 + self.restitution) * vn;
+            disc.vel[0] += dv * n[0];
+            disc.vel[1] += dv * n[1];
+        }
+    }
+
+    fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {
+        let n = self.unit_normal();
+        (pos[0] - self.point[0]) * n[0] + (pos[1] - self.point[1]) * n[1] - radius
+    }
+
+    fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
+        check_finite_vector(&format!("{key}.point"), self.point)?;
+        check_finite_vector(&format!("{key}.normal"), self.normal)?;
+        if self.normal[0] == 0.0 && self.normal[1] == 0.0 {
+            return Err(ConfigError::invalid(
+                format!("{key}.normal"),
+                "[0, 0]",
+                "a non-zero vector pointing into the domain",
+            ));
+        }
+        check_range(&format!("{key}.restitution"), self.restitution, 0.0, 1.0)
+    }
+
+    fn prepare(&mut self, _domain: &DomainInfo) {
+        self.normal = self.unit_normal();
+    }
+
+    fn label(&self) -> String {
+        format!("wall n=({:.3},{:.3})", self.normal[0], self.normal[1])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    fn floor() -> Wall {
+        let mut w = Wall {
+            point: [0.0, 0.0],
+            normal: [0.0, 2.0],
+            restitution: 0.5,
+        };
+        w.prepare(&DomainInfo {
+            origin: [0.0; 2],
+            length: [1.0; 2],
+            periodic: [false; 2],
+            gravity: [0.0; 2],
+        });
+        w
+    }
+
+    #[test]
+    fn dropped_disc_lands_when_its_rim_reaches_the_floor() {
+        let w = floor();
+        let d = DiscState {
+            pos: [0.3, 2.5],
+            vel: [1.0, 0.0],
+            radius: 0.5,
+            mass: 1.0,
+        };
+        // Rim 2 above the floor, g = −1: t = 2.
+        assert!((w.predict(&d, [0.0, -1.0], 0.0) - 2.0).abs() < 1e-15);
+        assert_eq!(w.predict(&d, [0.0, 0.0], 0.0), f64::INFINITY);
+    }
+
+    #[test]
+    fn impact_reverses_and_scales_the_normal_velocity_only() {
+        let mut w = floor();
+        let mut d = DiscState {
+            pos: [0.3, 0.5],
+            vel: [1.0, -2.0],
+            radius: 0.5,
+            mass: 1.0,
+        };
+        w.collide(&mut d, 0.0, &mut SimRng::seed_from_u64(0));
+        assert_eq!(d.vel, [1.0, 1.0]);
+    }
+
+    #[test]
+    fn zero_normal_is_rejected() {
+        let w = Wall {
+            point: [0.0, 0.0],
+            normal: [0.0, 0.0],
+            restitution: 1.0,
+        };
+        let d = DomainInfo {
+            origin: [0.0; 2],
+            length: [1.0; 2],
+            periodic: [false; 2],
+            gravity: [0.0; 2],
+        };
+        let err = w.validate("boundary[0]", &d).unwrap_err().to_string();
+        assert!(err.contains("boundary[0].normal"), "{err}");
+    }
+}

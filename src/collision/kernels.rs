@@ -1,0 +1,194 @@
+//! Pair kernels: contact prediction and impulse resolution for two discs in relative linear motion.
+//!
+//! Under uniform gravity both discs accelerate alike, so relative motion is linear and the contact time is the
+//! root of a quadratic (Bannerman, Strobl, Formella & Pöschel 2014 for the stable form).
+
+/// Time until two discs at relative position `r` = rᵢ − rⱼ with relative velocity `v` = vᵢ − vⱼ come to the
+/// contact distance `s` = Rᵢ + Rⱼ, or ∞ if they never do.
+///
+/// Receding pairs (r·v ≥ 0) never collide; overlapping approaching pairs collide now (t = 0), overlapping
+/// receding ones not at all, so roundoff overlaps never stop a run. t = c / (−b + √D), c = r² − s², and
+/// D = b² − v²c evaluated as v²s² − (r × v)² (Lagrange's identity), which does not cancel for fast distant pairs.
+#[inline(always)]
+pub fn pair_contact_time(r: [f64; 2], v: [f64; 2], s: f64) -> f64 {
+    let b = r[0] * v[0] + r[1] * v[1];
+    if b >= 0.0 {
+        return f64::INFINITY;
+    }
+    let c = r[0] * r[0] + r[1] * r[1] - s * s;
+    if c <= 0.0 {
+        return 0.0;
+    }
+    let v2 = v[0] * v[0] + v[1] * v[1];
+    let cross = r[0] * v[1] - r[1] * v[0];
+    let disc = v2 * s * s - cross * cross;
+    if disc < 0.0 {
+        return f64::INFINITY;
+    }
+    c / (disc.sqrt() - b)
+}
+
+/// Outcome of a resolved pair collision.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PairImpulse {
+    /// Impulse on disc i along n̂ = r/|r| (≥ 0 for an approaching pair); disc j receives the opposite.
+    pub impulse: f64,
+    /// Normal impact speed −v·n̂ (≥ 0 when approaching).
+    pub normal_speed: f64,
+    /// Collision virial rᵢⱼ·Δpᵢ = |r| × impulse.
+    pub virial: f64,
+    /// Kinetic energy lost, ½ μ (1 − e²) v_n².
+    pub dissipated: f64,
+}
+
+/// Normal unit vector, normal impact speed and reduced mass of a touching pair.
+#[inline(always)]
+pub fn impact_geometry(r: [f64; 2], v: [f64; 2]) -> ([f64; 2], f64, f64) {
+    let d = (r[0] * r[0] + r[1] * r[1]).sqrt();
+    let n = [r[0] / d, r[1] / d];
+    (n, -(v[0] * n[0] + v[1] * n[1]), d)
+}
+
+/// Resolve a collision with normal restitution `e`: Δvᵢ = −(1 + e) μ v_n n̂ / mᵢ, Δvⱼ = +(1 + e) μ v_n n̂ / mⱼ.
+///
+/// Uses the actual separation |r| (not Rᵢ + Rⱼ) for n̂, so roundoff overlaps stay harmless. A pair found
+/// receding (v_n ≤ 0) is left unchanged.
+#[inline(always)]
+pub fn resolve_pair(
+    r: [f64; 2],
+    vi: &mut [f64; 2],
+    vj: &mut [f64; 2],
+    mi: f64,
+    mj: f64,
+    e: f64,
+) -> PairImpulse {
+    let v = [vi[0] - vj[0], vi[1] - vj[1]];
+    let (n, vn, d) = impact_geometry(r, v);
+    if vn <= 0.0 {
+        return PairImpulse {
+            impulse: 0.0,
+            normal_speed: vn,
+            virial: 0.0,
+            dissipated: 0.0,
+        };
+    }
+    let mu = mi * mj / (mi + mj);
+    let j = (1.0 + e) * mu * vn;
+    vi[0] += j / mi * n[0];
+    vi[1] += j / mi * n[1];
+    vj[0] -= j / mj * n[0];
+    vj[1] -= j / mj * n[1];
+    PairImpulse {
+        impulse: j,
+        normal_speed: vn,
+        virial: d * j,
+        dissipated: 0.5 * mu * (1.0 - e * e) * vn * vn,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn head_on_pair_meets_at_the_contact_distance() {
+        // Centres 3 apart closing at 2: contact distance 1 reached after 1.
+        let t = pair_contact_time([3.0, 0.0], [-2.0, 0.0], 1.0);
+        assert!((t - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn oblique_pair_matches_the_geometric_solution() {
+        // Offset b = 0.6 perpendicular, closing at 1 from 5 apart: contact when x² + 0.36 = 1 → x = 0.8.
+        let t = pair_contact_time([5.0, 0.6], [-1.0, 0.0], 1.0);
+        assert!((t - 4.2).abs() < 1e-14);
+    }
+
+    #[test]
+    fn grazing_pair_misses_and_touching_pair_meets() {
+        // Impact parameter just over 1: miss. Just under: hit near the closest approach.
+        assert_eq!(
+            pair_contact_time([5.0, 1.0 + 1e-12], [-1.0, 0.0], 1.0),
+            f64::INFINITY
+        );
+        let t = pair_contact_time([5.0, 1.0 - 1e-12], [-1.0, 0.0], 1.0);
+        assert!((t - 5.0).abs() < 1e-5, "{t}");
+    }
+
+    #[test]
+    fn touching_pairs() {
+        // Touching and approaching: now. Touching and receding or sliding: never.
+        assert_eq!(pair_contact_time([1.0, 0.0], [-1.0, 0.0], 1.0), 0.0);
+        assert_eq!(
+            pair_contact_time([1.0, 0.0], [1.0, 0.0], 1.0),
+            f64::INFINITY
+        );
+        assert_eq!(
+            pair_contact_time([1.0, 0.0], [0.0, 1.0], 1.0),
+            f64::INFINITY
+        );
+    }
+
+    #[test]
+    fn overlapping_pairs_collide_now_only_when_approaching() {
+        assert_eq!(pair_contact_time([0.999, 0.0], [-1.0, 0.1], 1.0), 0.0);
+        assert_eq!(
+            pair_contact_time([0.999, 0.0], [1.0, 0.1], 1.0),
+            f64::INFINITY
+        );
+    }
+
+    #[test]
+    fn no_cancellation_for_fast_distant_pairs() {
+        // Far apart and fast: t ≈ (d − s)/v with full relative precision.
+        let t = pair_contact_time([1e6 + 1.0, 0.0], [-1e6, 0.0], 1.0);
+        assert!((t - 1.0).abs() < 1e-15, "{t}");
+    }
+
+    #[test]
+    fn elastic_resolution_conserves_momentum_and_energy() {
+        let (mi, mj) = (1.0, 3.0);
+        let mut vi = [1.3, -0.4];
+        let mut vj = [-0.2, 0.7];
+        let r = [-0.6, 0.8];
+        let p0 = [mi * vi[0] + mj * vj[0], mi * vi[1] + mj * vj[1]];
+        let e0 =
+            0.5 * mi * (vi[0] * vi[0] + vi[1] * vi[1]) + 0.5 * mj * (vj[0] * vj[0] + vj[1] * vj[1]);
+        let out = resolve_pair(r, &mut vi, &mut vj, mi, mj, 1.0);
+        let p1 = [mi * vi[0] + mj * vj[0], mi * vi[1] + mj * vj[1]];
+        let e1 =
+            0.5 * mi * (vi[0] * vi[0] + vi[1] * vi[1]) + 0.5 * mj * (vj[0] * vj[0] + vj[1] * vj[1]);
+        assert!((p0[0] - p1[0]).abs() < 1e-15 && (p0[1] - p1[1]).abs() < 1e-15);
+        assert!((e0 - e1).abs() < 1e-14);
+        assert!(out.normal_speed > 0.0);
+        assert_eq!(out.dissipated, 0.0);
+        // Normal relative velocity reversed.
+        let vn_after = (vi[0] - vj[0]) * -0.6 + (vi[1] - vj[1]) * 0.8;
+        assert!((vn_after - out.normal_speed).abs() < 1e-14);
+    }
+
+    #[test]
+    fn inelastic_resolution_loses_the_predicted_energy() {
+        let e = 0.57;
+        let mut vi = [1.0, 0.5];
+        let mut vj = [-1.0, 0.2];
+        let e0 = 0.5 * (vi[0] * vi[0] + vi[1] * vi[1] + vj[0] * vj[0] + vj[1] * vj[1]);
+        let out = resolve_pair([-1.0, 0.0], &mut vi, &mut vj, 1.0, 1.0, e);
+        let e1 = 0.5 * (vi[0] * vi[0] + vi[1] * vi[1] + vj[0] * vj[0] + vj[1] * vj[1]);
+        // v_n = 2, μ = ½: ΔE = ¼ (1 − e²) 4.
+        assert!((out.dissipated - (1.0 - e * e)).abs() < 1e-14);
+        assert!((e0 - e1 - out.dissipated).abs() < 1e-14);
+        assert!((vi[0] - vj[0] + e * 2.0).abs() < 1e-15);
+        // Tangential components untouched.
+        assert_eq!((vi[1], vj[1]), (0.5, 0.2));
+    }
+
+    #[test]
+    fn receding_pair_is_left_alone() {
+        let mut vi = [1.0, 0.0];
+        let mut vj = [-1.0, 0.0];
+        let out = resolve_pair([1.0, 0.0], &mut vi, &mut vj, 1.0, 1.0, 1.0);
+        assert_eq!(out.impulse, 0.0);
+        assert_eq!((vi, vj), ([1.0, 0.0], [-1.0, 0.0]));
+    }
+}

@@ -1,0 +1,483 @@
+//! Scene files: TOML → [`Scene`] (plain data), with `--set` overrides and validation.
+//!
+//! A resolved scene serialises back to TOML that is itself a valid input (`granular config show`).
+
+use crate::boundary::Boundary;
+use crate::collision::{CollisionRule, Elastic};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// Largest disc count a scene may ask for; larger sizes are refused before anything is allocated.
+pub const MAX_DISCS: u64 = 100_000_000;
+
+/// A configuration error: what is wrong, where, and what would be valid.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    #[error("cannot read {path}: {source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{path}: {message}")]
+    Parse { path: String, message: String },
+    #[error("`{key}` = {value} is not allowed: expected {allowed}")]
+    Invalid {
+        key: String,
+        value: String,
+        allowed: String,
+    },
+    #[error("the initial state is not valid: {0}")]
+    InitialState(#[from] crate::engine::BuildError),
+    #[error("--set {item}: {reason}")]
+    Override { item: String, reason: String },
+}
+
+impl ConfigError {
+    /// A value out of its allowed set.
+    pub fn invalid(
+        key: impl Into<String>,
+        value: impl ToString,
+        allowed: impl Into<String>,
+    ) -> Self {
+        ConfigError::Invalid {
+            key: key.into(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
+    }
+}
+
+/// `lo ≤ value ≤ hi`, finite.
+pub fn check_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(())
+    } else {
+        Err(ConfigError::invalid(
+            key,
+            value,
+            format!("a number in [{lo}, {hi}]"),
+        ))
+    }
+}
+
+/// `value > 0`, finite.
+pub fn check_positive(key: &str, value: f64) -> Result<(), ConfigError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ConfigError::invalid(key, value, "a finite number > 0"))
+    }
+}
+
+/// Both components finite.
+pub fn check_finite_vector(key: &str, v: [f64; 2]) -> Result<(), ConfigError> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(ConfigError::invalid(
+            key,
+            format!("[{}, {}]", v[0], v[1]),
+            "two finite numbers",
+        ))
+    }
+}
+
+/// A coordinate axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Axis {
+    X,
+    Y,
+}
+
+/// The simulation box.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Domain {
+    /// Width and height [L_x, L_y]. Along a non-periodic axis this is the extent of the cell grid; discs beyond
+    /// it are still simulated (an open top).
+    pub size: [f64; 2],
+    /// Lower-left corner.
+    #[serde(default)]
+    pub origin: [f64; 2],
+    /// Periodic axes, e.g. `["x", "y"]`.
+    #[serde(default)]
+    pub periodic: Vec<Axis>,
+    /// Uniform acceleration; `[0, 0]` (the default) compiles to gravity-free flight.
+    #[serde(default)]
+    pub gravity: [f64; 2],
+}
+
+impl Domain {
+    /// Periodicity per axis.
+    pub fn periodic_axes(&self) -> [bool; 2] {
+        [
+            self.periodic.contains(&Axis::X),
+            self.periodic.contains(&Axis::Y),
+        ]
+    }
+}
+
+/// How a group's initial positions are chosen.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Placement {
+    /// A square lattice filling the region.
+    Lattice,
+    /// Uniformly random, non-overlapping (random sequential addition).
+    Random,
+    /// Positions (and velocities and radii, when present) from an extended-XYZ file.
+    Xyz(PathBuf),
+}
+
+/// A group of identical discs.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Particles {
+    /// Number of discs (for `xyz`, must equal the file's count).
+    pub count: u64,
+    /// Disc radius (σ = 1 is a diameter of 1, radius 0.5).
+    #[serde(default = "half")]
+    pub radius: f64,
+    #[serde(default = "one")]
+    pub mass: f64,
+    #[serde(default = "random")]
+    pub placement: Placement,
+    /// Initial temperature T = ⟨v_x²⟩ = ⟨v_y²⟩ (per component, m = 1): velocities are Gaussian, then the group's
+    /// mean velocity is removed and the spread rescaled so T is exact (groups of two or more discs).
+    #[serde(default = "one")]
+    pub temperature: f64,
+    /// Rectangle [[x0, y0], [x1, y1]] to place the discs in; the whole domain if absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub region: Option<[[f64; 2]; 2]>,
+}
+
+fn half() -> f64 {
+    0.5
+}
+fn one() -> f64 {
+    1.0
+}
+fn random() -> Placement {
+    Placement::Random
+}
+
+/// When the run ends and what it records.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Run {
+    /// Simulated time to run for.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time: Option<f64>,
+    /// Events (pair + boundary + cell) to run for.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub events: Option<u64>,
+    /// Interval of simulated time between observable samples.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sample_every: Option<f64>,
+    /// Interval of simulated time between snapshots.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub snapshot_every: Option<f64>,
+    /// Simulated time discarded from averages at the start.
+    #[serde(default)]
+    pub equilibrate: f64,
+}
+
+/// A whole scene: everything a run needs.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// Master seed of the run's random generator.
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+    pub domain: Domain,
+    pub particles: Vec<Particles>,
+    #[serde(default = "default_rule")]
+    pub collision: Box<dyn CollisionRule>,
+    #[serde(default)]
+    pub boundary: Vec<Box<dyn Boundary>>,
+    #[serde(default)]
+    pub run: Run,
+    /// Folder that relative file paths in this scene are resolved against (not a key of the file).
+    #[serde(skip)]
+    pub base_dir: PathBuf,
+}
+
+fn default_seed() -> u64 {
+    1
+}
+fn default_rule() -> Box<dyn CollisionRule> {
+    Box::new(Elastic {})
+}
+
+impl Scene {
+    /// Read a scene file, apply `--set key.path=value` overrides, parse and validate.
+    pub fn load(path: &Path, overrides: &[String]) -> Result<Scene, ConfigError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let mut scene = Scene::parse(&text, &path.display().to_string(), overrides)?;
+        scene.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Ok(scene)
+    }
+
+    /// Parse scene text (`origin` names it in errors) with overrides, and validate.
+    pub fn parse(text: &str, origin: &str, overrides: &[String]) -> Result<Scene, ConfigError> {
+        let mut table: toml::Table = toml::from_str(text).map_err(|e| ConfigError::Parse {
+            path: origin.into(),
+            message: e.to_string(),
+        })?;
+        for item in overrides {
+            apply_override(&mut table, item)?;
+        }
+        let scene: Scene =
+            Scene::deserialize(toml::Value::Table(table)).map_err(|e| ConfigError::Parse {
+                path: origin.into(),
+                message: e.to_string(),
+            })?;
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    /// The resolved scene as TOML (a valid input).
+    pub fn to_toml(&self) -> String {
+        toml::to_string_pretty(self).expect("a scene always serialises")
+    }
+
+    /// Check every value against what the engine allows, naming the key.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let d = &self.domain;
+        check_positive("domain.size[0]", d.size[0])?;
+        check_positive("domain.size[1]", d.size[1])?;
+        check_finite_vector("domain.origin", d.origin)?;
+        check_finite_vector("domain.gravity", d.gravity)?;
+        if self.particles.is_empty() {
+            return Err(ConfigError::invalid(
+                "particles",
+                "[]",
+                "at least one [[particles]] group",
+            ));
+        }
+        let mut total = 0u64;
+        for (k, p) in self.particles.iter().enumerate() {
+            let key = |f: &str| format!("particles[{k}].{f}");
+            if p.count == 0 || p.count > MAX_DISCS {
+                return Err(ConfigError::invalid(
+                    key("count"),
+                    p.count,
+                    format!("an integer in [1, {MAX_DISCS}]"),
+                ));
+            }
+            total = total.saturating_add(p.count);
+            check_positive(&key("radius"), p.radius)?;
+            check_positive(&key("mass"), p.mass)?;
+            check_range(&key("temperature"), p.temperature, 0.0, f64::MAX)?;
+            if let Some([lo, hi]) = p.region {
+                check_finite_vector(&key("region[0]"), lo)?;
+                check_finite_vector(&key("region[1]"), hi)?;
+                if !(hi[0] > lo[0] && hi[1] > lo[1]) {
+                    return Err(ConfigError::invalid(
+                        key("region"),
+                        format!("[[{}, {}], [{}, {}]]", lo[0], lo[1], hi[0], hi[1]),
+                        "[[x0, y0], [x1, y1]] with x1 > x0 and y1 > y0",
+                    ));
+                }
+            }
+        }
+        if total > MAX_DISCS {
+            return Err(ConfigError::invalid(
+                "particles[*].count (sum)",
+                total,
+                format!("at most {MAX_DISCS}"),
+            ));
+        }
+        self.collision.validate()?;
+        let info = self.domain_info();
+        for (k, b) in self.boundary.iter().enumerate() {
+            b.validate(&format!("boundary[{k}]"), &info)?;
+        }
+        let r = &self.run;
+        if r.time.is_none() && r.events.is_none() {
+            return Err(ConfigError::invalid(
+                "run",
+                "{}",
+                "`run.time` and/or `run.events` to say when the run ends",
+            ));
+        }
+        if let Some(t) = r.time {
+            check_positive("run.time", t)?;
+        }
+        if r.events == Some(0) {
+            return Err(ConfigError::invalid("run.events", 0, "an integer ≥ 1"));
+        }
+        if let Some(s) = r.sample_every {
+            check_positive("run.sample_every", s)?;
+        }
+        if let Some(s) = r.snapshot_every {
+            check_positive("run.snapshot_every", s)?;
+        }
+        check_range("run.equilibrate", r.equilibrate, 0.0, f64::MAX)?;
+        Ok(())
+    }
+
+    /// Geometry of the domain as the engine sees it.
+    pub fn domain_info(&self) -> crate::boundary::DomainInfo {
+        crate::boundary::DomainInfo {
+            origin: self.domain.origin,
+            length: self.domain.size,
+            periodic: self.domain.periodic_axes(),
+            gravity: self.domain.gravity,
+        }
+    }
+
+    /// Total number of discs.
+    pub fn disc_count(&self) -> u64 {
+        self.particles.iter().map(|p| p.count).sum()
+    }
+}
+
+/// Apply one `key.path=value` override. Path parts are table keys or array indices (`particles.0.count`); the
+/// value is read as TOML (`1.5`, `true`, `[1, 2]`, `"text"`) and as a bare string if that fails.
+pub fn apply_override(table: &mut toml::Table, item: &str) -> Result<(), ConfigError> {
+    let fail = |reason: String| ConfigError::Override {
+        item: item.to_string(),
+        reason,
+    };
+    let (path, raw) = item
+        .split_once('=')
+        .ok_or_else(|| fail("expected key.path=value".into()))?;
+    let parts: Vec<&str> = path.trim().split('.').collect();
+    if parts.iter().any(|p| p.is_empty()) {
+        return Err(fail(format!("`{}` is not a dotted key path", path.trim())));
+    }
+    let mut root = toml::Value::Table(std::mem::take(table));
+    let result = set_path(&mut root, &parts, parse_value(raw.trim()));
+    if let toml::Value::Table(t) = root {
+        *table = t;
+    }
+    result.map_err(fail)
+}
+
+fn set_path(node: &mut toml::Value, parts: &[&str], value: toml::Value) -> Result<(), String> {
+    let (head, rest) = (parts[0], &parts[1..]);
+    let child = match node {
+        toml::Value::Table(t) if rest.is_empty() => {
+            t.insert(head.to_string(), value);
+            return Ok(());
+        }
+        toml::Value::Table(t) => t
+            .entry(head)
+            .or_insert_with(|| toml::Value::Table(toml::Table::new())),
+        toml::Value::Array(a) => {
+            let len = a.len();
+            let idx: usize = head
+                .parse()
+                .map_err(|_| format!("`{head}` is not an index into an array"))?;
+            a.get_mut(idx).ok_or_else(|| {
+                format!("index {idx} is out of range (the array has {len} entries)")
+            })?
+        }
+        _ => {
+            return Err(format!(
+                "cannot descend into `{head}`: its parent is a plain value"
+            ));
+        }
+    };
+    if rest.is_empty() {
+        *child = value;
+        Ok(())
+    } else {
+        set_path(child, rest, value)
+    }
+}
+
+fn parse_value(raw: &str) -> toml::Value {
+    match toml::from_str::<toml::Table>(&format!("v = {raw}")) {
+        Ok(mut t) => t
+            .remove("v")
+            .unwrap_or_else(|| toml::Value::String(raw.into())),
+        Err(_) => toml::Value::String(raw.into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENE: &str = r#"
+        [domain]
+        size = [10.0, 10.0]
+        periodic = ["x", "y"]
+        [[particles]]
+        count = 20
+        placement = "lattice"
+        [run]
+        time = 1.0
+    "#;
+
+    #[test]
+    fn overrides_reach_tables_and_array_entries() {
+        let s = Scene::parse(
+            SCENE,
+            "t",
+            &[
+                "particles.0.count=30".into(),
+                "collision.type=constant".into(),
+                "collision.restitution=0.8".into(),
+                "run.sample_every=0.5".into(),
+            ],
+        )
+        .unwrap();
+        assert_eq!(s.particles[0].count, 30);
+        assert_eq!(s.run.sample_every, Some(0.5));
+        assert!(!s.collision.is_elastic());
+        let err = Scene::parse(SCENE, "t", &["particles.3.count=1".into()])
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("out of range"), "{err}");
+    }
+
+    #[test]
+    fn resolved_scene_round_trips() {
+        let s = Scene::parse(SCENE, "t", &[]).unwrap();
+        let shown = s.to_toml();
+        let again = Scene::parse(&shown, "shown", &[]).unwrap();
+        assert_eq!(again.to_toml(), shown);
+        assert!(
+            shown.contains("radius = 0.5") && shown.contains("type = \"elastic\""),
+            "{shown}"
+        );
+    }
+
+    #[test]
+    fn bad_values_name_their_key() {
+        let cases = [
+            ("particles.0.radius=-1", "particles[0].radius"),
+            ("collision.type=constant", "restitution"),
+            ("collision.type=bogus", "bogus"),
+            ("domain.colour=1", "colour"),
+            ("particles.0.placement=\"hexagon\"", "hexagon"),
+        ];
+        for (set, needle) in cases {
+            let err = Scene::parse(SCENE, "t", &[set.to_string()])
+                .unwrap_err()
+                .to_string();
+            assert!(err.contains(needle), "{set}: {err}");
+        }
+        let err = Scene::parse(
+            SCENE,
+            "t",
+            &[
+                "collision.type=constant".into(),
+                "collision.restitution=1.5".into(),
+            ],
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains("collision.restitution") && err.contains("[0, 1]"),
+            "{err}"
+        );
+    }
+}

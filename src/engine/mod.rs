@@ -1,0 +1,823 @@
+//! The event-driven engine: lazily updated discs, one scheduled event per disc, a tournament-tree queue, a cell
+//! grid with crossing events, and clock re-basing for long runs.
+//!
+//! Each disc keeps only its earliest predicted event; a pair event stores the partner's collision counter at
+//! prediction time and is re-predicted if the partner has collided since (Smallenburg 2022).
+
+mod cells;
+mod flight;
+mod queue;
+
+pub use cells::{CellGrid, Neighbour};
+pub use flight::{Ballistic, FreeFlight, Gravity, outward_crossing};
+pub use queue::EventTree;
+
+use crate::boundary::{Boundary, DiscState, DomainInfo};
+use crate::collision::kernels::{pair_contact_time, resolve_pair};
+use crate::collision::{CollisionRule, Impact};
+use rand::SeedableRng;
+
+/// The engine's random generator: xoshiro256++, the same stream on every platform for a given seed.
+pub type SimRng = rand_xoshiro::Xoshiro256PlusPlus;
+
+/// Initial state of one disc.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiscInit {
+    pub pos: [f64; 2],
+    pub vel: [f64; 2],
+    pub radius: f64,
+    pub mass: f64,
+}
+
+/// Disc storage, structure of arrays: position, velocity and time stamp at the disc's last update.
+#[derive(Clone, Debug, Default)]
+struct Discs {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    vx: Vec<f64>,
+    vy: Vec<f64>,
+    t: Vec<f64>,
+    radius: Vec<f64>,
+    mass: Vec<f64>,
+    /// Collisions (pair and boundary) so far: invalidates pair events predicted before the last one.
+    collisions: Vec<u32>,
+}
+
+/// What a disc's scheduled event is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Next {
+    None,
+    Pair { partner: u32, stamp: u32 },
+    Boundary(u32),
+    Cell { axis: u8, up: bool },
+}
+
+/// Kind of a processed event.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EventKind {
+    Pair,
+    Boundary,
+    Cell,
+    /// A pair event whose partner had collided since prediction; only re-predicted, not counted.
+    Stale,
+}
+
+/// Why a run segment stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Halt {
+    /// Reached the requested time.
+    Time,
+    /// Processed the requested number of events.
+    Events,
+    /// No disc has any future event.
+    Exhausted,
+}
+
+/// Running totals of the dynamics.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Counters {
+    pub pair: u64,
+    pub boundary: u64,
+    pub cell: u64,
+    pub stale: u64,
+    /// Σ rᵢⱼ·Δpᵢ over pair collisions (collision virial).
+    pub virial: f64,
+    /// Kinetic energy lost in pair collisions.
+    pub dissipated: f64,
+    /// Kinetic energy given by each boundary (negative for a dissipative wall).
+    pub boundary_energy: Vec<f64>,
+    /// Impulse given by each boundary.
+    pub boundary_impulse: Vec<[f64; 2]>,
+}
+
+impl Counters {
+    /// Pair + boundary + cell events.
+    pub fn events(&self) -> u64 {
+        self.pair + self.boundary + self.cell
+    }
+}
+
+/// Errors found while building a simulation from an initial state.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum BuildError {
+    #[error(
+        "discs {i} and {j} overlap by {overlap:.3e} σ at the start (centres {distance:.6} apart, need {contact:.6})"
+    )]
+    Overlap {
+        i: usize,
+        j: usize,
+        overlap: f64,
+        distance: f64,
+        contact: f64,
+    },
+    #[error("disc {i} at ({x:.6}, {y:.6}) lies beyond {boundary} by {depth:.3e} σ")]
+    OutsideWall {
+        i: usize,
+        x: f64,
+        y: f64,
+        boundary: String,
+        depth: f64,
+    },
+    #[error("disc {i} has a non-finite or non-positive value ({what})")]
+    BadDisc { i: usize, what: &'static str },
+    #[error(
+        "the domain is too small along {axis}: a periodic axis needs at least 3 largest diameters ({need}), got {got}"
+    )]
+    PeriodicTooSmall { axis: char, need: f64, got: f64 },
+}
+
+/// Result of a geometric audit of the current state.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Audit {
+    /// Largest pair overlap (Rᵢ + Rⱼ − |rᵢⱼ|), 0 if none.
+    pub max_overlap: f64,
+    /// Largest penetration of a disc into a boundary, 0 if none.
+    pub max_penetration: f64,
+    /// Whether every position and velocity is finite.
+    pub finite: bool,
+}
+
+/// Relative overlap at the start that still counts as touching (roundoff of lattice placement).
+const TOUCH_TOLERANCE: f64 = 1e-10;
+
+/// Events between clock re-basings: per disc, plus a floor for tiny systems.
+const REBASE_EVENTS_PER_DISC: u64 = 16;
+const REBASE_EVENTS_MIN: u64 = 1024;
+
+/// An event-driven simulation of discs under the free flight `F`.
+#[derive(Debug)]
+pub struct Simulation<F: FreeFlight> {
+    flight: F,
+    domain: DomainInfo,
+    discs: Discs,
+    grid: CellGrid,
+    tree: EventTree,
+    next: Vec<Next>,
+    rule: Box<dyn CollisionRule>,
+    boundaries: Vec<Box<dyn Boundary>>,
+    rng: SimRng,
+    /// Absolute time of the local clock's zero.
+    epoch: f64,
+    /// Local time of the last processed event (or of the last stop).
+    now: f64,
+    since_rebase: u64,
+    counters: Counters,
+}
+
+impl<F: FreeFlight> Simulation<F> {
+    /// Build a simulation; the initial state must be free of overlaps and inside every boundary.
+    pub fn new(
+        flight: F,
+        domain: DomainInfo,
+        discs: &[DiscInit],
+        rule: Box<dyn CollisionRule>,
+        mut boundaries: Vec<Box<dyn Boundary>>,
+        seed: u64,
+    ) -> Result<Self, BuildError> {
+        let n = discs.len();
+        let mut d = Discs::default();
+        let mut max_diameter: f64 = 0.0;
+        for (i, disc) in discs.iter().enumerate() {
+            let finite = disc.pos.iter().chain(&disc.vel).all(|v| v.is_finite());
+            if !finite {
+                return Err(BuildError::BadDisc {
+                    i,
+                    what: "position or velocity",
+                });
+            }
+            if !(disc.radius > 0.0 && disc.radius.is_finite()) {
+                return Err(BuildError::BadDisc { i, what: "radius" });
+            }
+            if !(disc.mass > 0.0 && disc.mass.is_finite()) {
+                return Err(BuildError::BadDisc { i, what: "mass" });
+            }
+            max_diameter = max_diameter.max(2.0 * disc.radius);
+            d.x.push(disc.pos[0]);
+            d.y.push(disc.pos[1]);
+            d.vx.push(disc.vel[0]);
+            d.vy.push(disc.vel[1]);
+            d.t.push(0.0);
+            d.radius.push(disc.radius);
+            d.mass.push(disc.mass);
+            d.collisions.push(0);
+        }
+        for (a, axis) in ['x', 'y'].into_iter().enumerate() {
+            if domain.periodic[a] && domain.length[a] < 3.0 * max_diameter {
+                return Err(BuildError::PeriodicTooSmall {
+                    axis,
+                    need: 3.0 * max_diameter,
+                    got: domain.length[a],
+                });
+            }
+        }
+        for b in &mut boundaries {
+            b.prepare(&domain);
+        }
+        let mut grid = CellGrid::new(
+            domain.origin,
+            domain.length,
+            domain.periodic,
+            max_diameter.max(1e-300),
+            n,
+        );
+        for i in 0..n {
+            // Periodic axes: bring every disc into the primary box.
+            for a in 0..2 {
+                if domain.periodic[a] {
+                    let p = if a == 0 { &mut d.x[i] } else { &mut d.y[i] };
+                    *p = domain.origin[a] + (*p - domain.origin[a]).rem_euclid(domain.length[a]);
+                }
+            }
+            grid.insert(i, grid.locate([d.x[i], d.y[i]]));
+        }
+        let boundary_count = boundaries.len();
+        let mut sim = Simulation {
+            flight,
+            domain,
+            discs: d,
+            grid,
+            tree: EventTree::new(n),
+            next: vec![Next::None; n],
+            rule,
+            boundaries,
+            rng: SimRng::seed_from_u64(seed),
+            epoch: 0.0,
+            now: 0.0,
+            since_rebase: 0,
+            counters: Counters {
+                boundary_energy: vec![0.0; boundary_count],
+                boundary_impulse: vec![[0.0; 2]; boundary_count],
+                ..Counters::default()
+            },
+        };
+        sim.check_initial_state()?;
+        for i in 0..n {
+            sim.predict(i);
+        }
+        Ok(sim)
+    }
+
+    fn check_initial_state(&self) -> Result<(), BuildError> {
+        let mut err = None;
+        self.for_each_close_pair(|i, j, distance, contact| {
+            // Touching within roundoff is contact, which the engine handles; anything deeper is an overlap.
+            if err.is_none() && distance < contact * (1.0 - TOUCH_TOLERANCE) {
+                err = Some(BuildError::Overlap {
+                    i,
+                    j,
+                    overlap: contact - distance,
+                    distance,
+                    contact,
+                });
+            }
+        });
+        if let Some(e) = err {
+            return Err(e);
+        }
+        for i in 0..self.len() {
+            let pos = [self.discs.x[i], self.discs.y[i]];
+            for b in &self.boundaries {
+                let c = b.clearance(pos, self.discs.radius[i], 0.0);
+                if c < 0.0 {
+                    return Err(BuildError::OutsideWall {
+                        i,
+                        x: pos[0],
+                        y: pos[1],
+                        boundary: b.label(),
+                        depth: -c,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Number of discs.
+    pub fn len(&self) -> usize {
+        self.discs.x.len()
+    }
+
+    /// Whether there are no discs.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Absolute simulated time.
+    pub fn time(&self) -> f64 {
+        self.epoch + self.now
+    }
+
+    /// Running totals.
+    pub fn counters(&self) -> &Counters {
+        &self.counters
+    }
+
+    /// The domain this simulation runs in.
+    pub fn domain(&self) -> &DomainInfo {
+        &self.domain
+    }
+
+    /// The boundaries, in scene order.
+    pub fn boundaries(&self) -> &[Box<dyn Boundary>] {
+        &self.boundaries
+    }
+
+    /// The collision rule.
+    pub fn rule(&self) -> &dyn CollisionRule {
+        self.rule.as_ref()
+    }
+
+    /// Collisions of disc `i` so far.
+    pub fn collisions_of(&self, i: usize) -> u32 {
+        self.discs.collisions[i]
+    }
+
+    /// Radius and mass of disc `i`.
+    pub fn radius_mass(&self, i: usize) -> (f64, f64) {
+        (self.discs.radius[i], self.discs.mass[i])
+    }
+
+    /// Position and velocity of disc `i` at the current time (computed, the stored state is not touched).
+    #[inline]
+    pub fn state_of(&self, i: usize) -> ([f64; 2], [f64; 2]) {
+        let d = &self.discs;
+        self.flight
+            .advance([d.x[i], d.y[i]], [d.vx[i], d.vy[i]], self.now - d.t[i])
+    }
+
+    /// Total kinetic energy Σ ½ m v².
+    pub fn kinetic_energy(&self) -> f64 {
+        (0..self.len())
+            .map(|i| {
+                let (_, v) = self.state_of(i);
+                0.5 * self.discs.mass[i] * (v[0] * v[0] + v[1] * v[1])
+            })
+            .sum()
+    }
+
+    /// Total potential energy −Σ m g·r.
+    pub fn potential_energy(&self) -> f64 {
+        let g = self.flight.gravity();
+        if g == [0.0, 0.0] {
+            return 0.0;
+        }
+        (0..self.len())
+            .map(|i| {
+                let (p, _) = self.state_of(i);
+                -self.discs.mass[i] * (g[0] * p[0] + g[1] * p[1])
+            })
+            .sum()
+    }
+
+    /// Bytes of heap memory held per disc by the engine's data.
+    pub fn bytes_per_disc(&self) -> f64 {
+        let n = self.len().max(1);
+        let d = &self.discs;
+        let soa = (d.x.capacity()
+            + d.y.capacity()
+            + d.vx.capacity()
+            + d.vy.capacity()
+            + d.t.capacity()
+            + d.radius.capacity()
+            + d.mass.capacity())
+            * 8
+            + d.collisions.capacity() * 4;
+        let total = soa
+            + self.next.capacity() * std::mem::size_of::<Next>()
+            + self.tree.bytes()
+            + self.grid.bytes();
+        total as f64 / n as f64
+    }
+
+    #[inline(always)]
+    fn disc_state(&self, i: usize) -> DiscState {
+        let d = &self.discs;
+        DiscState {
+            pos: [d.x[i], d.y[i]],
+            vel: [d.vx[i], d.vy[i]],
+            radius: d.radius[i],
+            mass: d.mass[i],
+        }
+    }
+
+    /// Bring disc `i`'s stored state to the current time.
+    #[inline(always)]
+    fn touch(&mut self, i: usize) {
+        let d = &mut self.discs;
+        let dt = self.now - d.t[i];
+        if dt != 0.0 {
+            let (p, v) = self
+                .flight
+                .advance([d.x[i], d.y[i]], [d.vx[i], d.vy[i]], dt);
+            d.x[i] = p[0];
+            d.y[i] = p[1];
+            d.vx[i] = v[0];
+            d.vy[i] = v[1];
+            d.t[i] = self.now;
+        }
+    }
+
+    /// Predict disc `i`'s earliest event; its stored state must be at the current time.
+    fn predict(&mut self, i: usize) {
+        let g = self.flight.gravity();
+        let d = &self.discs;
+        let (pi, vi) = ([d.x[i], d.y[i]], [d.vx[i], d.vy[i]]);
+        let cell = self.grid.cell_of(i);
+        let mut best = f64::INFINITY;
+        let mut next = Next::None;
+        for axis in 0..2 {
+            let (lo, hi) = self.grid.faces(cell, axis);
+            if lo > f64::NEG_INFINITY {
+                let t = outward_crossing(pi[axis] - lo, vi[axis], g[axis]);
+                if t < best {
+                    best = t;
+                    next = Next::Cell {
+                        axis: axis as u8,
+                        up: false,
+                    };
+                }
+            }
+            if hi < f64::INFINITY {
+                let t = outward_crossing(hi - pi[axis], -vi[axis], -g[axis]);
+                if t < best {
+                    best = t;
+                    next = Next::Cell {
+                        axis: axis as u8,
+                        up: true,
+                    };
+                }
+            }
+        }
+        if !self.boundaries.is_empty() {
+            let state = self.disc_state(i);
+            for (b, wall) in self.boundaries.iter().enumerate() {
+                let t = wall.predict(&state, g, self.now);
+                if t < best {
+                    best = t;
+                    next = Next::Boundary(b as u32);
+                }
+            }
+        }
+        let ri = d.radius[i];
+        let (stencil, len) = self.grid.neighbours(cell);
+        for nb in &stencil[..len] {
+            for &j in self.grid.members(nb.cell) {
+                let j = j as usize;
+                if j == i {
+                    continue;
+                }
+                let (pj, vj) =
+                    self.flight
+                        .advance([d.x[j], d.y[j]], [d.vx[j], d.vy[j]], self.now - d.t[j]);
+                let r = [pi[0] - pj[0] - nb.shift[0], pi[1] - pj[1] - nb.shift[1]];
+                let v = [vi[0] - vj[0], vi[1] - vj[1]];
+                let t = pair_contact_time(r, v, ri + d.radius[j]);
+                if t < best {
+                    best = t;
+                    next = Next::Pair {
+                        partner: j as u32,
+                        stamp: d.collisions[j],
+                    };
+                }
+            }
+        }
+        self.next[i] = next;
+        self.tree.update(i, self.now + best);
+    }
+
+    /// Process the earliest event, whatever its time. Returns `None` if no disc has a future event.
+    pub fn step(&mut self) -> Option<EventKind> {
+        let i = self.tree.min();
+        let t = self.tree.time(i);
+        if !t.is_finite() {
+            return None;
+        }
+        self.now = t;
+        let kind = match self.next[i] {
+            Next::Pair { partner, stamp } => {
+                let j = partner as usize;
+                if self.discs.collisions[j] != stamp {
+                    self.touch(i);
+                    self.predict(i);
+                    self.counters.stale += 1;
+                    return Some(EventKind::Stale);
+                }
+                self.collide_pair(i, j);
+                self.predict(i);
+                self.predict(j);
+                self.counters.pair += 1;
+                EventKind::Pair
+            }
+            Next::Boundary(b) => {
+                self.collide_boundary(i, b as usize);
+                self.predict(i);
+                self.counters.boundary += 1;
+                EventKind::Boundary
+            }
+            Next::Cell { axis, up } => {
+                self.touch(i);
+                let shift = self.grid.cross(i, axis as usize, up);
+                if shift != 0.0 {
+                    let p = if axis == 0 {
+                        &mut self.discs.x[i]
+                    } else {
+                        &mut self.discs.y[i]
+                    };
+                    *p += shift;
+                }
+                self.predict(i);
+                self.counters.cell += 1;
+                EventKind::Cell
+            }
+            Next::None => unreachable!("a finite event time always has an event"),
+        };
+        self.since_rebase += 1;
+        if self.since_rebase >= REBASE_EVENTS_PER_DISC * self.len() as u64 + REBASE_EVENTS_MIN {
+            self.rebase();
+        }
+        Some(kind)
+    }
+
+    fn collide_pair(&mut self, i: usize, j: usize) {
+        self.touch(i);
+        self.touch(j);
+        let d = &mut self.discs;
+        let r = [
+            self.grid.minimum_image(0, d.x[i] - d.x[j]),
+            self.grid.minimum_image(1, d.y[i] - d.y[j]),
+        ];
+        let mut vi = [d.vx[i], d.vy[i]];
+        let mut vj = [d.vx[j], d.vy[j]];
+        let vn = -((vi[0] - vj[0]) * r[0] + (vi[1] - vj[1]) * r[1]) / r[0].hypot(r[1]);
+        let e = self.rule.restitution(&Impact { normal_speed: vn });
+        let out = resolve_pair(r, &mut vi, &mut vj, d.mass[i], d.mass[j], e);
+        d.vx[i] = vi[0];
+        d.vy[i] = vi[1];
+        d.vx[j] = vj[0];
+        d.vy[j] = vj[1];
+        d.collisions[i] = d.collisions[i].wrapping_add(1);
+        d.collisions[j] = d.collisions[j].wrapping_add(1);
+        self.counters.virial += out.virial;
+        self.counters.dissipated += out.dissipated;
+    }
+
+    fn collide_boundary(&mut self, i: usize, b: usize) {
+        self.touch(i);
+        let mut state = self.disc_state(i);
+        let before = state.vel;
+        self.boundaries[b].collide(&mut state, self.now, &mut self.rng);
+        let d = &mut self.discs;
+        d.vx[i] = state.vel[0];
+        d.vy[i] = state.vel[1];
+        d.collisions[i] = d.collisions[i].wrapping_add(1);
+        let m = state.mass;
+        let de = 0.5
+            * m
+            * ((state.vel[0] * state.vel[0] + state.vel[1] * state.vel[1])
+                - (before[0] * before[0] + before[1] * before[1]));
+        self.counters.boundary_energy[b] += de;
+        let imp = &mut self.counters.boundary_impulse[b];
+        imp[0] += m * (state.vel[0] - before[0]);
+        imp[1] += m * (state.vel[1] - before[1]);
+    }
+
+    /// Move the clock's zero to the current time so local times stay small (full resolution at any t).
+    fn rebase(&mut self) {
+        let dt = self.now;
+        for t in &mut self.discs.t {
+            *t -= dt;
+        }
+        self.tree.shift(dt);
+        for b in &mut self.boundaries {
+            b.rebase(dt);
+        }
+        self.epoch += dt;
+        self.now = 0.0;
+        self.since_rebase = 0;
+    }
+
+    /// Run until absolute time `until` or until `max_events` more events (pair + boundary + cell) have been
+    /// processed, whichever comes first. On `Halt::Time` the current time is exactly `until`.
+    pub fn run(&mut self, until: f64, max_events: u64) -> Halt {
+        let start = self.counters.events();
+        loop {
+            if self.counters.events() - start >= max_events {
+                return Halt::Events;
+            }
+            let next = self.tree.time(self.tree.min());
+            if self.epoch + next > until {
+                if until.is_finite() {
+                    self.now = until - self.epoch;
+                    return Halt::Time;
+                }
+                return Halt::Exhausted;
+            }
+            if self.step().is_none() {
+                return Halt::Exhausted;
+            }
+        }
+    }
+
+    /// Visit every pair of discs closer than one cell stencil, once, with their distance and contact distance.
+    fn for_each_close_pair(&self, mut visit: impl FnMut(usize, usize, f64, f64)) {
+        for i in 0..self.len() {
+            let (pi, _) = self.state_of(i);
+            let (stencil, len) = self.grid.neighbours(self.grid.cell_of(i));
+            for nb in &stencil[..len] {
+                for &j in self.grid.members(nb.cell) {
+                    let j = j as usize;
+                    if j <= i {
+                        continue;
+                    }
+                    let (pj, _) = self.state_of(j);
+                    let r = [
+                        self.grid.minimum_image(0, pi[0] - pj[0]),
+                        self.grid.minimum_image(1, pi[1] - pj[1]),
+                    ];
+                    visit(
+                        i,
+                        j,
+                        r[0].hypot(r[1]),
+                        self.discs.radius[i] + self.discs.radius[j],
+                    );
+                }
+            }
+        }
+    }
+
+    /// Overlaps, penetrations and finiteness of the current state.
+    pub fn audit(&self) -> Audit {
+        let mut audit = Audit {
+            finite: true,
+            ..Audit::default()
+        };
+        self.for_each_close_pair(|_, _, distance, contact| {
+            audit.max_overlap = audit.max_overlap.max(contact - distance);
+        });
+        for i in 0..self.len() {
+            let (p, v) = self.state_of(i);
+            audit.finite &= p.iter().chain(&v).all(|x| x.is_finite());
+            for b in &self.boundaries {
+                audit.max_penetration =
+                    audit
+                        .max_penetration
+                        .max(-b.clearance(p, self.discs.radius[i], self.now));
+            }
+        }
+        audit
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::boundary::Wall;
+    use crate::collision::Elastic;
+
+    fn periodic(l: f64) -> DomainInfo {
+        DomainInfo {
+            origin: [0.0; 2],
+            length: [l, l],
+            periodic: [true, true],
+            gravity: [0.0; 2],
+        }
+    }
+
+    fn disc(pos: [f64; 2], vel: [f64; 2]) -> DiscInit {
+        DiscInit {
+            pos,
+            vel,
+            radius: 0.5,
+            mass: 1.0,
+        }
+    }
+
+    #[test]
+    fn head_on_pair_collides_at_the_predicted_time_and_swaps_velocities() {
+        let discs = [disc([2.0, 5.0], [1.0, 0.0]), disc([6.0, 5.0], [-1.0, 0.0])];
+        let mut sim = Simulation::new(
+            Ballistic,
+            periodic(10.0),
+            &discs,
+            Box::new(Elastic {}),
+            vec![],
+            1,
+        )
+        .unwrap();
+        let mut kinds = vec![];
+        while sim.counters().pair == 0 {
+            kinds.push(sim.step().unwrap());
+        }
+        // Gap of 3 closed at relative speed 2.
+        assert!((sim.time() - 1.5).abs() < 1e-14);
+        assert_eq!(sim.state_of(0).1, [-1.0, 0.0]);
+        assert_eq!(sim.state_of(1).1, [1.0, 0.0]);
+        assert!(kinds.contains(&EventKind::Cell));
+    }
+
+    #[test]
+    fn pair_across_the_periodic_edge_collides() {
+        let discs = [disc([0.6, 5.0], [-1.0, 0.0]), disc([9.4, 5.0], [1.0, 0.0])];
+        let mut sim = Simulation::new(
+            Ballistic,
+            periodic(10.0),
+            &discs,
+            Box::new(Elastic {}),
+            vec![],
+            1,
+        )
+        .unwrap();
+        while sim.counters().pair == 0 {
+            sim.step().unwrap();
+        }
+        // Image gap 0.2 closed at relative speed 2.
+        assert!((sim.time() - 0.1).abs() < 1e-14, "{}", sim.time());
+        assert_eq!(sim.state_of(0).1, [1.0, 0.0]);
+    }
+
+    #[test]
+    fn disc_bounces_on_a_floor_under_gravity_with_exact_period() {
+        let dom = DomainInfo {
+            origin: [0.0; 2],
+            length: [10.0, 10.0],
+            periodic: [true, false],
+            gravity: [0.0, -1.0],
+        };
+        let floor: Box<dyn Boundary> = Box::new(Wall {
+            point: [0.0, 0.0],
+            normal: [0.0, 1.0],
+            restitution: 1.0,
+        });
+        let discs = [disc([5.0, 2.5], [0.0, 0.0])];
+        let mut sim = Simulation::new(
+            Gravity { g: [0.0, -1.0] },
+            dom,
+            &discs,
+            Box::new(Elastic {}),
+            vec![floor],
+            1,
+        )
+        .unwrap();
+        // Falls 2 (t = 2), then bounces with period 4.
+        sim.run(2.0 + 4.0 * 1000.0 + 1.0, u64::MAX);
+        assert_eq!(sim.counters().boundary, 1001);
+        let e = sim.kinetic_energy() + sim.potential_energy();
+        assert!((e - 2.5).abs() < 1e-12, "{e}");
+        // Flies arbitrarily high without loss: launch at 1e4.
+        let discs = [disc([5.0, 2.5], [0.0, 1e4])];
+        let floor: Box<dyn Boundary> = Box::new(Wall {
+            point: [0.0, 0.0],
+            normal: [0.0, 1.0],
+            restitution: 1.0,
+        });
+        let mut sim = Simulation::new(
+            Gravity { g: [0.0, -1.0] },
+            dom,
+            &discs,
+            Box::new(Elastic {}),
+            vec![floor],
+            1,
+        )
+        .unwrap();
+        sim.run(1e4, u64::MAX);
+        let (p, _) = sim.state_of(0);
+        assert!((p[1] - (2.5 + 1e8 - 0.5e8)).abs() < 1e-6, "{p:?}");
+    }
+
+    #[test]
+    fn overlapping_start_is_an_error() {
+        let discs = [disc([2.0, 5.0], [0.0, 0.0]), disc([2.9, 5.0], [0.0, 0.0])];
+        let err = Simulation::new(
+            Ballistic,
+            periodic(10.0),
+            &discs,
+            Box::new(Elastic {}),
+            vec![],
+            1,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(err, BuildError::Overlap { i: 0, j: 1, .. }),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn rebasing_keeps_absolute_time() {
+        let discs: Vec<_> = (0..4)
+            .map(|k| disc([1.0 + 2.0 * k as f64, 1.0], [0.3 * k as f64, 1.0]))
+            .collect();
+        let mut sim = Simulation::new(
+            Ballistic,
+            periodic(8.0),
+            &discs,
+            Box::new(Elastic {}),
+            vec![],
+            1,
+        )
+        .unwrap();
+        assert_eq!(sim.run(5000.0, u64::MAX), Halt::Time);
+        assert!(sim.epoch > 0.0);
+        assert_eq!(sim.time(), 5000.0);
+    }
+}

@@ -1,0 +1,128 @@
+//! Observables with error bars, recorded at sampling times (a scene without sampling pays nothing).
+
+pub mod stats;
+
+use crate::engine::{FreeFlight, Simulation};
+pub use stats::{Estimate, block_average, independent};
+
+/// One sample of the whole-system state.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct Sample {
+    pub time: f64,
+    /// Σ m v² / (2N): mean square velocity per component (kinetic energy per disc).
+    pub temperature: f64,
+    pub kinetic_energy: f64,
+    pub potential_energy: f64,
+    /// Sonine coefficient a₂ = ⟨v⁴⟩ / (2⟨v²⟩²) − 1 (2D).
+    pub sonine_a2: f64,
+    pub pair_collisions: u64,
+    /// Cumulative collision virial Σ rᵢⱼ·Δpᵢ.
+    pub virial: f64,
+    pub dissipated: f64,
+    pub boundary_energy: f64,
+}
+
+/// Measure the current state.
+pub fn sample<F: FreeFlight>(sim: &Simulation<F>) -> Sample {
+    let n = sim.len().max(1) as f64;
+    let (mut twice_ke, mut v2, mut v4) = (0.0, 0.0, 0.0);
+    for i in 0..sim.len() {
+        let (_, v) = sim.state_of(i);
+        let (_, m) = sim.radius_mass(i);
+        let s = v[0] * v[0] + v[1] * v[1];
+        twice_ke += m * s;
+        v2 += s;
+        v4 += s * s;
+    }
+    let c = sim.counters();
+    let (v2, v4) = (v2 / n, v4 / n);
+    Sample {
+        time: sim.time(),
+        temperature: twice_ke / (2.0 * n),
+        kinetic_energy: 0.5 * twice_ke,
+        potential_energy: sim.potential_energy(),
+        sonine_a2: if v2 > 0.0 {
+            v4 / (2.0 * v2 * v2) - 1.0
+        } else {
+            f64::NAN
+        },
+        pair_collisions: c.pair,
+        virial: c.virial,
+        dissipated: c.dissipated,
+        boundary_energy: c.boundary_energy.iter().fold(0.0, |a, b| a + b),
+    }
+}
+
+/// Compressibility factor Z = PA/(NT) from the collision virial between consecutive samples,
+/// Z = 1 + Σ rᵢⱼ·Δpᵢ / (2 N T Δt) (2D), one value per interval.
+pub fn compressibility_series(samples: &[Sample], n: usize) -> Vec<f64> {
+    samples
+        .windows(2)
+        .filter(|w| w[1].time > w[0].time)
+        .map(|w| {
+            let t = 0.5 * (w[0].temperature + w[1].temperature);
+            1.0 + (w[1].virial - w[0].virial) / (2.0 * n as f64 * t * (w[1].time - w[0].time))
+        })
+        .collect()
+}
+
+/// Cooling rate per collision ζ/ω = −d ln T / dτ, τ = collisions per disc, one value per sampling interval.
+pub fn cooling_rate_series(samples: &[Sample], n: usize) -> Vec<f64> {
+    samples
+        .windows(2)
+        .filter(|w| {
+            w[1].pair_collisions > w[0].pair_collisions
+                && w[0].temperature > 0.0
+                && w[1].temperature > 0.0
+        })
+        .map(|w| {
+            let dtau = 2.0 * (w[1].pair_collisions - w[0].pair_collisions) as f64 / n as f64;
+            -(w[1].temperature / w[0].temperature).ln() / dtau
+        })
+        .collect()
+}
+
+/// Least-squares slope of y against x.
+pub fn slope(x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
+    sxy / sxx
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn compressibility_of_a_known_virial_rate() {
+        // Virial growing at 2 N T (Z − 1) per unit time with Z = 3.
+        let n = 10;
+        let s: Vec<Sample> = (0..5)
+            .map(|k| Sample {
+                time: k as f64,
+                temperature: 2.0,
+                virial: 2.0 * 10.0 * 2.0 * 2.0 * k as f64,
+                ..Sample::default()
+            })
+            .collect();
+        assert_eq!(compressibility_series(&s, n), vec![3.0; 4]);
+    }
+
+    #[test]
+    fn cooling_rate_of_an_exact_exponential() {
+        let s: Vec<Sample> = (0..5)
+            .map(|k| Sample {
+                temperature: (-0.1 * k as f64).exp(),
+                pair_collisions: 50 * k,
+                ..Sample::default()
+            })
+            .collect();
+        // τ advances by 2·50/100 = 1 per sample.
+        for r in cooling_rate_series(&s, 100) {
+            assert!((r - 0.1).abs() < 1e-12);
+        }
+        assert!((slope(&[0.0, 1.0, 2.0], &[1.0, 3.0, 5.0]) - 2.0).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,195 @@
+//! Extended XYZ snapshots (OVITO, ASE): a count line, a key=value comment line, one row per disc.
+//!
+//! Written with `Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1` (z = 0: both readers expect 3-vectors),
+//! the cell as `Lattice`, and `Time=` and `PairCollisions=` (cumulative) in the comment line.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// One frame's metadata.
+#[derive(Clone, Copy, Debug)]
+pub struct FrameInfo {
+    pub time: f64,
+    pub pair_collisions: u64,
+    pub origin: [f64; 2],
+    pub length: [f64; 2],
+    pub periodic: [bool; 2],
+}
+
+/// Format one frame; `disc(i)` gives position, velocity, radius and mass of disc i.
+pub fn format_frame(
+    n: usize,
+    info: &FrameInfo,
+    mut disc: impl FnMut(usize) -> ([f64; 2], [f64; 2], f64, f64),
+) -> String {
+    let mut s = String::with_capacity(64 + n * 120);
+    let tf = |b: bool| if b { "T" } else { "F" };
+    let _ = writeln!(s, "{n}");
+    let _ = writeln!(
+        s,
+        "Lattice=\"{} 0.0 0.0 0.0 {} 0.0 0.0 0.0 1.0\" Origin=\"{} {} -0.5\" \
+         Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1 Time={:.17e} PairCollisions={} pbc=\"{} {} F\"",
+        info.length[0],
+        info.length[1],
+        info.origin[0],
+        info.origin[1],
+        info.time,
+        info.pair_collisions,
+        tf(info.periodic[0]),
+        tf(info.periodic[1])
+    );
+    for i in 0..n {
+        let (p, v, r, m) = disc(i);
+        let _ = writeln!(
+            s,
+            "{i} {:.17e} {:.17e} 0 {:.17e} {:.17e} 0 {r:.17e} {m:.17e}",
+            p[0], p[1], v[0], v[1]
+        );
+    }
+    s
+}
+
+/// Discs read from an extended-XYZ file.
+#[derive(Clone, Debug, Default)]
+pub struct Frame {
+    pub pos: Vec<[f64; 2]>,
+    pub vel: Option<Vec<[f64; 2]>>,
+    pub radius: Option<Vec<f64>>,
+}
+
+/// Errors reading an extended-XYZ file, with the line they were found on.
+#[derive(Debug, thiserror::Error)]
+pub enum XyzError {
+    #[error("cannot read: {0}")]
+    Io(#[from] std::io::Error),
+    #[error("line {line}: {message}")]
+    Format { line: usize, message: String },
+}
+
+fn bad(line: usize, message: impl Into<String>) -> XyzError {
+    XyzError::Format {
+        line,
+        message: message.into(),
+    }
+}
+
+/// Read the first frame of an extended-XYZ file: `pos` is required, `velo` and `radius` are used when present.
+pub fn read(path: &Path) -> Result<Frame, XyzError> {
+    parse(&std::fs::read_to_string(path)?)
+}
+
+/// Parse the first frame of extended-XYZ text.
+pub fn parse(text: &str) -> Result<Frame, XyzError> {
+    let mut lines = text.lines();
+    let count_line = lines
+        .next()
+        .ok_or_else(|| bad(1, "empty file; expected the number of discs"))?;
+    let n: usize = count_line
+        .trim()
+        .parse()
+        .map_err(|_| bad(1, format!("`{}` is not a disc count", count_line.trim())))?;
+    let comment = lines.next().ok_or_else(|| bad(2, "missing comment line"))?;
+    let props = comment
+        .split_whitespace()
+        .find_map(|w| w.strip_prefix("Properties="))
+        .unwrap_or("species:S:1:pos:R:3");
+    let fields: Vec<&str> = props.split(':').collect();
+    if fields.len() % 3 != 0 {
+        return Err(bad(
+            2,
+            format!("Properties=`{props}` is not a list of name:type:columns triples"),
+        ));
+    }
+    let mut col = 0usize;
+    let (mut pos, mut velo, mut radius) = (None, None, None);
+    for t in fields.chunks(3) {
+        let width: usize = t[2]
+            .parse()
+            .map_err(|_| bad(2, format!("column count `{}` of `{}`", t[2], t[0])))?;
+        match t[0] {
+            "pos" if width >= 2 => pos = Some(col),
+            "velo" if width >= 2 => velo = Some(col),
+            "radius" if width == 1 => radius = Some(col),
+            _ => {}
+        }
+        col += width;
+    }
+    let pos_col = pos.ok_or_else(|| bad(2, "no `pos` property with 2 or 3 columns"))?;
+    let mut frame = Frame {
+        pos: Vec::with_capacity(n.min(1 << 24)),
+        vel: velo.map(|_| Vec::new()),
+        radius: radius.map(|_| Vec::new()),
+    };
+    for k in 0..n {
+        let line_no = k + 3;
+        let line = lines
+            .next()
+            .ok_or_else(|| bad(line_no, format!("file ends after {k} of {n} discs")))?;
+        let words: Vec<&str> = line.split_whitespace().collect();
+        if words.len() < col {
+            return Err(bad(
+                line_no,
+                format!("{} columns, Properties needs {col}", words.len()),
+            ));
+        }
+        let num = |c: usize| -> Result<f64, XyzError> {
+            let v: f64 = words[c]
+                .parse()
+                .map_err(|_| bad(line_no, format!("`{}` is not a number", words[c])))?;
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(bad(line_no, format!("`{}` is not finite", words[c])))
+            }
+        };
+        frame.pos.push([num(pos_col)?, num(pos_col + 1)?]);
+        if let (Some(c), Some(v)) = (velo, frame.vel.as_mut()) {
+            v.push([num(c)?, num(c + 1)?]);
+        }
+        if let (Some(c), Some(r)) = (radius, frame.radius.as_mut()) {
+            r.push(num(c)?);
+        }
+    }
+    Ok(frame)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn written_frame_reads_back_exactly() {
+        let info = FrameInfo {
+            time: 1.25,
+            pair_collisions: 7,
+            origin: [0.0; 2],
+            length: [4.0, 5.0],
+            periodic: [true, false],
+        };
+        let text = format_frame(2, &info, |i| {
+            ([0.1 + i as f64, 1.0 / 3.0], [-0.7, 1e-300], 0.5, 1.0)
+        });
+        assert!(
+            text.lines().nth(1).unwrap().contains("Time=1.25") && text.contains("PairCollisions=7")
+        );
+        let f = parse(&text).unwrap();
+        assert_eq!(f.pos, vec![[0.1, 1.0 / 3.0], [1.1, 1.0 / 3.0]]);
+        assert_eq!(f.vel.unwrap()[1], [-0.7, 1e-300]);
+        assert_eq!(f.radius.unwrap(), vec![0.5, 0.5]);
+    }
+
+    #[test]
+    fn malformed_files_name_the_line() {
+        for (text, needle) in [
+            ("", "line 1"),
+            ("x\n", "not a disc count"),
+            ("2\nProperties=pos:R:2\n0 0\n", "line 4"),
+            ("1\nProperties=pos:R:2\n0 abc\n", "`abc` is not a number"),
+            ("1\nProperties=id:I:1\n0\n", "no `pos`"),
+            ("1\nProperties=pos:R:2\n0 nan\n", "not finite"),
+        ] {
+            let e = parse(text).unwrap_err().to_string();
+            assert!(e.contains(needle), "{text:?}: {e}");
+        }
+    }
+}

@@ -1,0 +1,314 @@
+//! Build: a validated [`Scene`] becomes a running [`Simulation`] — placement, velocities, free-flight choice.
+
+use crate::config::{ConfigError, Placement, Scene};
+use crate::engine::{Ballistic, DiscInit, FreeFlight, Gravity, SimRng, Simulation};
+use crate::output::xyz;
+use rand::{RngExt, SeedableRng};
+use rand_distr::{Distribution, StandardNormal};
+use std::collections::HashMap;
+
+/// Attempts per disc before random placement gives up.
+const RANDOM_TRIES: usize = 10_000;
+
+/// Something to do with a built simulation, whatever its free flight (static dispatch inside).
+pub trait WithSimulation {
+    type Output;
+    fn run<F: FreeFlight>(self, sim: Simulation<F>) -> Self::Output;
+}
+
+/// Build the scene and hand the simulation to `job`: gravity-free scenes get [`Ballistic`] flight.
+pub fn build_and<J: WithSimulation>(scene: &Scene, job: J) -> Result<J::Output, ConfigError> {
+    let g = scene.domain.gravity;
+    Ok(if g == [0.0, 0.0] {
+        job.run(build(scene, Ballistic)?)
+    } else {
+        job.run(build(scene, Gravity { g })?)
+    })
+}
+
+/// Build the scene with the given free flight (which must match the scene's gravity).
+pub fn build<F: FreeFlight>(scene: &Scene, flight: F) -> Result<Simulation<F>, ConfigError> {
+    if flight.gravity() != scene.domain.gravity {
+        return Err(ConfigError::invalid(
+            "domain.gravity",
+            format!("{:?}", scene.domain.gravity),
+            format!(
+                "the gravity of the requested free flight, {:?}",
+                flight.gravity()
+            ),
+        ));
+    }
+    let discs = initial_discs(scene)?;
+    let rule = copy_plugin("collision", &scene.collision)?;
+    let boundaries = copy_plugin("boundary", &scene.boundary)?;
+    Ok(Simulation::new(
+        flight,
+        scene.domain_info(),
+        &discs,
+        rule,
+        boundaries,
+        scene.seed,
+    )?)
+}
+
+/// The scene's plug-ins are configuration data; the engine gets its own copies (a round trip through serde, which
+/// every registered plug-in supports).
+fn copy_plugin<T: serde::Serialize + serde::de::DeserializeOwned>(
+    key: &str,
+    value: &T,
+) -> Result<T, ConfigError> {
+    let fail = |e: String| {
+        ConfigError::invalid(key, "(plug-in)", format!("a plug-in that round-trips: {e}"))
+    };
+    let v = toml::Value::try_from(value).map_err(|e| fail(e.to_string()))?;
+    T::deserialize(v).map_err(|e| fail(e.to_string()))
+}
+
+/// Positions and velocities of every disc, group by group.
+pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
+    let mut rng = SimRng::seed_from_u64(scene.seed ^ 0x5DEE_CE66_D1CE_5EED);
+    let mut placed: Vec<DiscInit> = Vec::with_capacity(scene.disc_count() as usize);
+    let r_max = scene.particles.iter().map(|p| p.radius).fold(0.0, f64::max);
+    let mut hash = SpatialHash {
+        cell: 2.0 * r_max,
+        cells: HashMap::new(),
+    };
+    let periodic = scene.domain.periodic_axes();
+    for (k, group) in scene.particles.iter().enumerate() {
+        let key = |f: &str| format!("particles[{k}].{f}");
+        let explicit_region = group.region.is_some();
+        let [lo, hi] = group.region.unwrap_or([
+            scene.domain.origin,
+            [
+                scene.domain.origin[0] + scene.domain.size[0],
+                scene.domain.origin[1] + scene.domain.size[1],
+            ],
+        ]);
+        let start = placed.len();
+        let n = group.count as usize;
+        let mut from_file_velocities = false;
+        match &group.placement {
+            Placement::Lattice => {
+                let r = group.radius;
+                let w = [hi[0] - lo[0], hi[1] - lo[1]];
+                let most = [(w[0] / (2.0 * r)).floor(), (w[1] / (2.0 * r)).floor()];
+                if most[0] * most[1] < n as f64 {
+                    return Err(ConfigError::invalid(
+                        key("count"),
+                        n,
+                        format!(
+                            "at most {} discs of radius {r} on a lattice in a {} × {} region",
+                            most[0] * most[1],
+                            w[0],
+                            w[1]
+                        ),
+                    ));
+                }
+                let (mx, my) = (most[0] as usize, most[1] as usize);
+                let mut nx = ((n as f64 * w[0] / w[1]).sqrt().ceil() as usize).clamp(1, mx);
+                let mut ny = n.div_ceil(nx);
+                if ny > my {
+                    ny = my;
+                    nx = n.div_ceil(ny);
+                }
+                let a = [w[0] / nx as f64, w[1] / ny as f64];
+                for s in 0..n {
+                    let (ix, iy) = (s % nx, s / nx);
+                    let pos = [
+                        lo[0] + (ix as f64 + 0.5) * a[0],
+                        lo[1] + (iy as f64 + 0.5) * a[1],
+                    ];
+                    placed.push(DiscInit {
+                        pos,
+                        vel: [0.0; 2],
+                        radius: r,
+                        mass: group.mass,
+                    });
+                }
+            }
+            Placement::Random => {
+                let r = group.radius;
+                let margin = |a: usize| {
+                    if periodic[a] && !explicit_region {
+                        0.0
+                    } else {
+                        r
+                    }
+                };
+                let span = [
+                    (lo[0] + margin(0), hi[0] - margin(0)),
+                    (lo[1] + margin(1), hi[1] - margin(1)),
+                ];
+                if span[0].1 < span[0].0 || span[1].1 < span[1].0 {
+                    return Err(ConfigError::invalid(
+                        key("radius"),
+                        r,
+                        "a radius that fits inside the region",
+                    ));
+                }
+                for _ in 0..n {
+                    let mut ok = false;
+                    for _ in 0..RANDOM_TRIES {
+                        let pos = [
+                            span[0].0 + rng.random::<f64>() * (span[0].1 - span[0].0),
+                            span[1].0 + rng.random::<f64>() * (span[1].1 - span[1].0),
+                        ];
+                        if hash.is_free(&placed, pos, r, scene) {
+                            hash.add(placed.len(), pos);
+                            placed.push(DiscInit {
+                                pos,
+                                vel: [0.0; 2],
+                                radius: r,
+                                mass: group.mass,
+                            });
+                            ok = true;
+                            break;
+                        }
+                    }
+                    if !ok {
+                        let area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+                        let phi = n as f64 * std::f64::consts::PI * r * r / area;
+                        return Err(ConfigError::invalid(
+                            key("count"),
+                            n,
+                            format!(
+                                "fewer discs: random placement failed after {RANDOM_TRIES} tries at area fraction \
+                                 {phi:.3} (random addition jams near 0.547); use placement = \"lattice\""
+                            ),
+                        ));
+                    }
+                }
+            }
+            Placement::Xyz(path) => {
+                let full = scene.base_dir.join(path);
+                let frame = xyz::read(&full).map_err(|e| {
+                    ConfigError::invalid(key("placement.xyz"), full.display(), e.to_string())
+                })?;
+                if frame.pos.len() != n {
+                    return Err(ConfigError::invalid(
+                        key("count"),
+                        n,
+                        format!(
+                            "the number of discs in {} ({})",
+                            full.display(),
+                            frame.pos.len()
+                        ),
+                    ));
+                }
+                from_file_velocities = frame.vel.is_some();
+                for s in 0..n {
+                    placed.push(DiscInit {
+                        pos: frame.pos[s],
+                        vel: frame.vel.as_ref().map_or([0.0; 2], |v| v[s]),
+                        radius: frame.radius.as_ref().map_or(group.radius, |r| r[s]),
+                        mass: group.mass,
+                    });
+                }
+            }
+        }
+        if !from_file_velocities {
+            thermalise(&mut placed[start..], group.temperature, &mut rng);
+        }
+    }
+    Ok(placed)
+}
+
+/// Gaussian velocities of variance T/m per component; for two or more discs the mean is removed and the spread
+/// rescaled so that Σ m v² / (2n) = T exactly.
+fn thermalise(discs: &mut [DiscInit], temperature: f64, rng: &mut SimRng) {
+    for d in discs.iter_mut() {
+        let s = (temperature / d.mass).sqrt();
+        let gx: f64 = StandardNormal.sample(rng);
+        let gy: f64 = StandardNormal.sample(rng);
+        d.vel = [s * gx, s * gy];
+    }
+    if discs.len() < 2 {
+        return;
+    }
+    let mass: f64 = discs.iter().map(|d| d.mass).sum();
+    let mut p = [0.0; 2];
+    for d in discs.iter() {
+        p[0] += d.mass * d.vel[0];
+        p[1] += d.mass * d.vel[1];
+    }
+    let mut twice_ke = 0.0;
+    for d in discs.iter_mut() {
+        d.vel[0] -= p[0] / mass;
+        d.vel[1] -= p[1] / mass;
+        twice_ke += d.mass * (d.vel[0] * d.vel[0] + d.vel[1] * d.vel[1]);
+    }
+    let measured = twice_ke / (2.0 * discs.len() as f64);
+    if measured > 0.0 {
+        let scale = (temperature / measured).sqrt();
+        for d in discs.iter_mut() {
+            d.vel[0] *= scale;
+            d.vel[1] *= scale;
+        }
+    }
+}
+
+/// Coarse hash of placed discs for overlap checks during random placement.
+struct SpatialHash {
+    cell: f64,
+    cells: HashMap<(i64, i64), Vec<usize>>,
+}
+
+impl SpatialHash {
+    fn key(&self, pos: [f64; 2]) -> (i64, i64) {
+        (
+            (pos[0] / self.cell).floor() as i64,
+            (pos[1] / self.cell).floor() as i64,
+        )
+    }
+
+    fn add(&mut self, i: usize, pos: [f64; 2]) {
+        let k = self.key(pos);
+        self.cells.entry(k).or_default().push(i);
+    }
+
+    fn is_free(&self, placed: &[DiscInit], pos: [f64; 2], r: f64, scene: &Scene) -> bool {
+        let periodic = scene.domain.periodic_axes();
+        let size = scene.domain.size;
+        let image = |a: usize, d: f64| {
+            if periodic[a] {
+                d - size[a] * (d / size[a]).round()
+            } else {
+                d
+            }
+        };
+        let check = |p: [f64; 2]| {
+            let (kx, ky) = self.key(p);
+            for dx in -1..=1 {
+                for dy in -1..=1 {
+                    for &j in self
+                        .cells
+                        .get(&(kx + dx, ky + dy))
+                        .map_or(&[][..], |v| v.as_slice())
+                    {
+                        let q = placed[j];
+                        let d = [image(0, pos[0] - q.pos[0]), image(1, pos[1] - q.pos[1])];
+                        if d[0].hypot(d[1]) < r + q.radius {
+                            return false;
+                        }
+                    }
+                }
+            }
+            true
+        };
+        // Near a periodic edge, also look around the wrapped images of the trial position.
+        let mut images = vec![pos];
+        for a in 0..2 {
+            if periodic[a] {
+                for img in images.clone() {
+                    let mut up = img;
+                    up[a] += size[a];
+                    let mut down = img;
+                    down[a] -= size[a];
+                    images.push(up);
+                    images.push(down);
+                }
+            }
+        }
+        images.into_iter().all(check)
+    }
+}

@@ -1,0 +1,137 @@
+//! The command line end to end: `run` writes the promised files and fields, `config show` round-trips, `--set`
+//! overrides reach the run.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn granular(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_granular"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn example(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("granular-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+#[test]
+fn run_writes_summary_and_ovito_readable_snapshots() {
+    let out = scratch("run");
+    let o = granular(&[
+        "run",
+        &example("equilibrium.toml"),
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "run.time=20",
+        "--set",
+        "run.snapshot_every=10",
+        "--set",
+        "run.equilibrate=5",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for key in [
+        "particles",
+        "sim_time",
+        "wall_seconds",
+        "events_per_second",
+        "kinetic_energy",
+        "temperature",
+        "compressibility",
+        "max_overlap",
+        "observables",
+    ] {
+        assert!(s.get(key).is_some(), "summary lacks {key}");
+    }
+    for key in ["total", "pair", "boundary", "cell"] {
+        assert!(s["events"][key].as_u64().is_some(), "events.{key}");
+    }
+    assert_eq!(s["particles"], 1024);
+    assert!((s["sim_time"].as_f64().unwrap() - 20.0).abs() < 1e-9);
+    // Elastic: the temperature stays at its initial value 1 (kinetic energy exactly conserved).
+    assert!((s["temperature"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+    assert!(s["max_overlap"].as_f64().unwrap() < 1e-10);
+    assert!(
+        s["observables"]["compressibility"]["stderr"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+    let snaps: Vec<_> = std::fs::read_dir(out.join("snapshots")).unwrap().collect();
+    assert_eq!(snaps.len(), 3, "snapshots at t = 0, 10, 20");
+    let frame = std::fs::read_to_string(out.join("snapshots/snap_000001.xyz")).unwrap();
+    let header = frame.lines().nth(1).unwrap();
+    for field in [
+        "Time=1.0",
+        "PairCollisions=",
+        "Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1",
+        "Lattice=",
+    ] {
+        assert!(header.contains(field), "header lacks {field}: {header}");
+    }
+    assert_eq!(frame.lines().count(), 2 + 1024);
+    // The resolved config written beside the results is itself a valid scene.
+    let again = granular(&["config", "show", out.join("config.toml").to_str().unwrap()]);
+    assert!(again.status.success());
+}
+
+#[test]
+fn config_show_is_a_valid_input_and_a_fixed_point() {
+    let first = granular(&[
+        "config",
+        "show",
+        &example("cooling.toml"),
+        "--set",
+        "particles.0.count=100",
+    ]);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let text = String::from_utf8(first.stdout).unwrap();
+    assert!(
+        text.contains("count = 100") && text.contains("restitution = 0.9"),
+        "{text}"
+    );
+    let dir = scratch("show");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("shown.toml");
+    std::fs::write(&path, &text).unwrap();
+    let second = granular(&["config", "show", path.to_str().unwrap()]);
+    assert_eq!(String::from_utf8(second.stdout).unwrap(), text);
+}
+
+#[test]
+fn same_seed_same_trajectory() {
+    let run = |name: &str| {
+        let out = scratch(name);
+        let o = granular(&[
+            "run",
+            &example("cooling.toml"),
+            "--out",
+            out.to_str().unwrap(),
+            "--set",
+            "run.time=50",
+            "--set",
+            "particles.0.placement=\"random\"",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        std::fs::read(out.join("snapshots/snap_000001.xyz")).unwrap()
+    };
+    let (a, b) = (run("seed-a"), run("seed-b"));
+    assert!(a == b, "same seed gave different snapshots");
+}
