@@ -43,11 +43,7 @@ fn kernels(c: &mut Criterion) {
         b.iter(|| {
             let mut best = f64::INFINITY;
             for &(r, v) in &data {
-                best = best.min(outward_crossing(
-                    black_box(r[0].abs()),
-                    black_box(v[0]),
-                    -1.0,
-                ));
+                best = best.min(outward_crossing(black_box(r[0].abs()), black_box(v[0]), -1.0));
             }
             best
         })

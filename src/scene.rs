@@ -32,10 +32,7 @@ pub fn build<F: FreeFlight>(scene: &Scene, flight: F) -> Result<Simulation<F>, C
         return Err(ConfigError::invalid(
             "domain.gravity",
             format!("{:?}", scene.domain.gravity),
-            format!(
-                "the gravity of the requested free flight, {:?}",
-                flight.gravity()
-            ),
+            format!("the gravity of the requested free flight, {:?}", flight.gravity()),
         ));
     }
     let discs = initial_discs(scene)?;
@@ -53,13 +50,8 @@ pub fn build<F: FreeFlight>(scene: &Scene, flight: F) -> Result<Simulation<F>, C
 
 /// The scene's plug-ins are configuration data; the engine gets its own copies (a round trip through serde, which
 /// every registered plug-in supports).
-fn copy_plugin<T: serde::Serialize + serde::de::DeserializeOwned>(
-    key: &str,
-    value: &T,
-) -> Result<T, ConfigError> {
-    let fail = |e: String| {
-        ConfigError::invalid(key, "(plug-in)", format!("a plug-in that round-trips: {e}"))
-    };
+fn copy_plugin<T: serde::Serialize + serde::de::DeserializeOwned>(key: &str, value: &T) -> Result<T, ConfigError> {
+    let fail = |e: String| ConfigError::invalid(key, "(plug-in)", format!("a plug-in that round-trips: {e}"));
     let v = toml::Value::try_from(value).map_err(|e| fail(e.to_string()))?;
     T::deserialize(v).map_err(|e| fail(e.to_string()))
 }
@@ -114,10 +106,7 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
                 let a = [w[0] / nx as f64, w[1] / ny as f64];
                 for s in 0..n {
                     let (ix, iy) = (s % nx, s / nx);
-                    let pos = [
-                        lo[0] + (ix as f64 + 0.5) * a[0],
-                        lo[1] + (iy as f64 + 0.5) * a[1],
-                    ];
+                    let pos = [lo[0] + (ix as f64 + 0.5) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
                     placed.push(DiscInit {
                         pos,
                         vel: [0.0; 2],
@@ -129,11 +118,7 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
             Placement::Random => {
                 let r = group.radius;
                 let margin = |a: usize| {
-                    if periodic[a] && !explicit_region {
-                        0.0
-                    } else {
-                        r
-                    }
+                    if periodic[a] && !explicit_region { 0.0 } else { r }
                 };
                 let span = [
                     (lo[0] + margin(0), hi[0] - margin(0)),
@@ -181,18 +166,13 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
             }
             Placement::Xyz(path) => {
                 let full = scene.base_dir.join(path);
-                let frame = xyz::read(&full).map_err(|e| {
-                    ConfigError::invalid(key("placement.xyz"), full.display(), e.to_string())
-                })?;
+                let frame = xyz::read(&full)
+                    .map_err(|e| ConfigError::invalid(key("placement.xyz"), full.display(), e.to_string()))?;
                 if frame.pos.len() != n {
                     return Err(ConfigError::invalid(
                         key("count"),
                         n,
-                        format!(
-                            "the number of discs in {} ({})",
-                            full.display(),
-                            frame.pos.len()
-                        ),
+                        format!("the number of discs in {} ({})", full.display(), frame.pos.len()),
                     ));
                 }
                 from_file_velocities = frame.vel.is_some();
@@ -255,10 +235,7 @@ struct SpatialHash {
 
 impl SpatialHash {
     fn key(&self, pos: [f64; 2]) -> (i64, i64) {
-        (
-            (pos[0] / self.cell).floor() as i64,
-            (pos[1] / self.cell).floor() as i64,
-        )
+        ((pos[0] / self.cell).floor() as i64, (pos[1] / self.cell).floor() as i64)
     }
 
     fn add(&mut self, i: usize, pos: [f64; 2]) {
@@ -280,11 +257,7 @@ impl SpatialHash {
             let (kx, ky) = self.key(p);
             for dx in -1..=1 {
                 for dy in -1..=1 {
-                    for &j in self
-                        .cells
-                        .get(&(kx + dx, ky + dy))
-                        .map_or(&[][..], |v| v.as_slice())
-                    {
+                    for &j in self.cells.get(&(kx + dx, ky + dy)).map_or(&[][..], |v| v.as_slice()) {
                         let q = placed[j];
                         let d = [image(0, pos[0] - q.pos[0]), image(1, pos[1] - q.pos[1])];
                         if d[0].hypot(d[1]) < r + q.radius {

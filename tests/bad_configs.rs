@@ -8,10 +8,7 @@ use std::process::Command;
 fn every_bad_scene_is_refused_with_its_stated_error() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/configs/bad");
     let mut checked = 0;
-    let mut entries: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
+    let mut entries: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
     entries.sort();
     for path in entries
         .into_iter()
@@ -36,11 +33,7 @@ fn every_bad_scene_is_refused_with_its_stated_error() {
             path.display(),
             out.status
         );
-        assert!(
-            !stderr.contains("panicked"),
-            "{}: panicked: {stderr}",
-            path.display()
-        );
+        assert!(!stderr.contains("panicked"), "{}: panicked: {stderr}", path.display());
         assert!(
             stderr.contains(expected),
             "{}: expected `{expected}` in:\n{stderr}",

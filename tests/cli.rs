@@ -64,12 +64,7 @@ fn run_writes_summary_and_ovito_readable_snapshots() {
     // Elastic: the temperature stays at its initial value 1 (kinetic energy exactly conserved).
     assert!((s["temperature"].as_f64().unwrap() - 1.0).abs() < 1e-9);
     assert!(s["max_overlap"].as_f64().unwrap() < 1e-10);
-    assert!(
-        s["observables"]["compressibility"]["stderr"]
-            .as_f64()
-            .unwrap()
-            > 0.0
-    );
+    assert!(s["observables"]["compressibility"]["stderr"].as_f64().unwrap() > 0.0);
     let snaps: Vec<_> = std::fs::read_dir(out.join("snapshots")).unwrap().collect();
     assert_eq!(snaps.len(), 3, "snapshots at t = 0, 10, 20");
     let frame = std::fs::read_to_string(out.join("snapshots/snap_000001.xyz")).unwrap();
@@ -97,11 +92,7 @@ fn config_show_is_a_valid_input_and_a_fixed_point() {
         "--set",
         "particles.0.count=100",
     ]);
-    assert!(
-        first.status.success(),
-        "{}",
-        String::from_utf8_lossy(&first.stderr)
-    );
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
     let text = String::from_utf8(first.stdout).unwrap();
     assert!(
         text.contains("count = 100") && text.contains("restitution = 0.9"),

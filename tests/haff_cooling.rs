@@ -58,10 +58,7 @@ fn haff_decay_rate_and_sonine_coefficient() {
         "ζ/ω = {:.5} ± {:.5} (theory {rate_ref:.5}); a₂ = {:.4} ± {:.4} (theory {a2_ref:.4})",
         rate.mean, rate.stderr, a2.mean, a2.stderr
     );
-    assert!(
-        rate.stderr < 0.01 * rate_ref,
-        "error bar too large to decide"
-    );
+    assert!(rate.stderr < 0.01 * rate_ref, "error bar too large to decide");
     assert!(
         (rate.mean - rate_ref).abs() < 0.03 * rate_ref,
         "ζ/ω off by more than 3 %"

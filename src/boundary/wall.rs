@@ -34,8 +34,7 @@ impl Wall {
 impl Boundary for Wall {
     fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64) -> f64 {
         let n = self.normal;
-        let f0 = (disc.pos[0] - self.point[0]) * n[0] + (disc.pos[1] - self.point[1]) * n[1]
-            - disc.radius;
+        let f0 = (disc.pos[0] - self.point[0]) * n[0] + (disc.pos[1] - self.point[1]) * n[1] - disc.radius;
         outward_crossing(
             f0,
             disc.vel[0] * n[0] + disc.vel[1] * n[1],

@@ -16,10 +16,7 @@ pub enum RunError {
     #[error(transparent)]
     Config(#[from] ConfigError),
     #[error("cannot write {path}: {source}")]
-    Write {
-        path: PathBuf,
-        source: std::io::Error,
-    },
+    Write { path: PathBuf, source: std::io::Error },
 }
 
 /// Samples per run when `run.sample_every` is not given.
@@ -68,9 +65,7 @@ impl WithSimulation for Driver<'_> {
         let t_end = run.time.unwrap_or(f64::INFINITY);
         let max_events = run.events.unwrap_or(u64::MAX);
         // Sampling by time, or by event chunks when only an event budget is known.
-        let sample_dt = run
-            .sample_every
-            .or(run.time.map(|t| t / DEFAULT_SAMPLES as f64));
+        let sample_dt = run.sample_every.or(run.time.map(|t| t / DEFAULT_SAMPLES as f64));
         let chunk = if sample_dt.is_none() {
             (max_events / DEFAULT_SAMPLES).max(1)
         } else {
@@ -90,13 +85,8 @@ impl WithSimulation for Driver<'_> {
             let target = sample_at(next_sample).min(snap_at(next_snap)).min(t_end);
             let budget = (max_events - sim.counters().events()).min(chunk);
             let halt = sim.run(target, budget);
-            let done = sim.time() >= t_end
-                || sim.counters().events() >= max_events
-                || halt == Halt::Exhausted;
-            if sample_at(next_sample) <= sim.time()
-                || (halt == Halt::Events && chunk != u64::MAX)
-                || done
-            {
+            let done = sim.time() >= t_end || sim.counters().events() >= max_events || halt == Halt::Exhausted;
+            if sample_at(next_sample) <= sim.time() || (halt == Halt::Events && chunk != u64::MAX) || done {
                 samples.push(observe::sample(&sim));
                 while sample_at(next_sample) <= sim.time() {
                     next_sample += 1;
@@ -111,14 +101,7 @@ impl WithSimulation for Driver<'_> {
             self.snapshot(&sim, next_snap)?;
         }
         self.write_samples(&samples)?;
-        let summary = summarise(
-            &sim,
-            self.scene,
-            self.scene_path,
-            &samples,
-            initial_energy,
-            wall,
-        );
+        let summary = summarise(&sim, self.scene, self.scene_path, &samples, initial_energy, wall);
         let text = serde_json::to_string_pretty(&summary).expect("summary serialises");
         write(&self.out.join("summary.json"), text.as_bytes())?;
         Ok(format!(
@@ -197,11 +180,10 @@ fn summarise<F: FreeFlight>(
     let a2 = series(|s| s.sonine_a2);
     let d = sim.domain();
     let free = d.gravity == [0.0, 0.0] && sim.boundaries().is_empty();
-    let compressibility: Option<Estimate> =
-        (free && d.periodic == [true, true] && sim.rule().is_elastic())
-            .then(|| block_average(&observe::compressibility_series(&kept, n)));
-    let cooling: Option<Estimate> = (free && !sim.rule().is_elastic())
-        .then(|| block_average(&observe::cooling_rate_series(&kept, n)));
+    let compressibility: Option<Estimate> = (free && d.periodic == [true, true] && sim.rule().is_elastic())
+        .then(|| block_average(&observe::compressibility_series(&kept, n)));
+    let cooling: Option<Estimate> =
+        (free && !sim.rule().is_elastic()).then(|| block_average(&observe::cooling_rate_series(&kept, n)));
     let audit = sim.audit();
     let final_energy = sim.kinetic_energy() + sim.potential_energy();
     let injected: f64 = c.boundary_energy.iter().fold(0.0, |a, b| a + b);
@@ -211,10 +193,7 @@ fn summarise<F: FreeFlight>(
         .max(final_energy.abs())
         .max(c.dissipated)
         .max(f64::MIN_POSITIVE);
-    let span = kept
-        .last()
-        .zip(kept.first())
-        .map_or(0.0, |(l, f)| l.time - f.time);
+    let span = kept.last().zip(kept.first()).map_or(0.0, |(l, f)| l.time - f.time);
     let collision_rate = kept.last().zip(kept.first()).map_or(f64::NAN, |(l, f)| {
         2.0 * (l.pair_collisions - f.pair_collisions) as f64 / (n as f64 * span)
     });

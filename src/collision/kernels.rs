@@ -54,14 +54,7 @@ pub fn impact_geometry(r: [f64; 2], v: [f64; 2]) -> ([f64; 2], f64, f64) {
 /// Uses the actual separation |r| (not Rᵢ + Rⱼ) for n̂, so roundoff overlaps stay harmless. A pair found
 /// receding (v_n ≤ 0) is left unchanged.
 #[inline(always)]
-pub fn resolve_pair(
-    r: [f64; 2],
-    vi: &mut [f64; 2],
-    vj: &mut [f64; 2],
-    mi: f64,
-    mj: f64,
-    e: f64,
-) -> PairImpulse {
+pub fn resolve_pair(r: [f64; 2], vi: &mut [f64; 2], vj: &mut [f64; 2], mi: f64, mj: f64, e: f64) -> PairImpulse {
     let v = [vi[0] - vj[0], vi[1] - vj[1]];
     let (n, vn, d) = impact_geometry(r, v);
     if vn <= 0.0 {
@@ -107,10 +100,7 @@ mod tests {
     #[test]
     fn grazing_pair_misses_and_touching_pair_meets() {
         // Impact parameter just over 1: miss. Just under: hit near the closest approach.
-        assert_eq!(
-            pair_contact_time([5.0, 1.0 + 1e-12], [-1.0, 0.0], 1.0),
-            f64::INFINITY
-        );
+        assert_eq!(pair_contact_time([5.0, 1.0 + 1e-12], [-1.0, 0.0], 1.0), f64::INFINITY);
         let t = pair_contact_time([5.0, 1.0 - 1e-12], [-1.0, 0.0], 1.0);
         assert!((t - 5.0).abs() < 1e-5, "{t}");
     }
@@ -119,23 +109,14 @@ mod tests {
     fn touching_pairs() {
         // Touching and approaching: now. Touching and receding or sliding: never.
         assert_eq!(pair_contact_time([1.0, 0.0], [-1.0, 0.0], 1.0), 0.0);
-        assert_eq!(
-            pair_contact_time([1.0, 0.0], [1.0, 0.0], 1.0),
-            f64::INFINITY
-        );
-        assert_eq!(
-            pair_contact_time([1.0, 0.0], [0.0, 1.0], 1.0),
-            f64::INFINITY
-        );
+        assert_eq!(pair_contact_time([1.0, 0.0], [1.0, 0.0], 1.0), f64::INFINITY);
+        assert_eq!(pair_contact_time([1.0, 0.0], [0.0, 1.0], 1.0), f64::INFINITY);
     }
 
     #[test]
     fn overlapping_pairs_collide_now_only_when_approaching() {
         assert_eq!(pair_contact_time([0.999, 0.0], [-1.0, 0.1], 1.0), 0.0);
-        assert_eq!(
-            pair_contact_time([0.999, 0.0], [1.0, 0.1], 1.0),
-            f64::INFINITY
-        );
+        assert_eq!(pair_contact_time([0.999, 0.0], [1.0, 0.1], 1.0), f64::INFINITY);
     }
 
     #[test]
@@ -152,12 +133,10 @@ mod tests {
         let mut vj = [-0.2, 0.7];
         let r = [-0.6, 0.8];
         let p0 = [mi * vi[0] + mj * vj[0], mi * vi[1] + mj * vj[1]];
-        let e0 =
-            0.5 * mi * (vi[0] * vi[0] + vi[1] * vi[1]) + 0.5 * mj * (vj[0] * vj[0] + vj[1] * vj[1]);
+        let e0 = 0.5 * mi * (vi[0] * vi[0] + vi[1] * vi[1]) + 0.5 * mj * (vj[0] * vj[0] + vj[1] * vj[1]);
         let out = resolve_pair(r, &mut vi, &mut vj, mi, mj, 1.0);
         let p1 = [mi * vi[0] + mj * vj[0], mi * vi[1] + mj * vj[1]];
-        let e1 =
-            0.5 * mi * (vi[0] * vi[0] + vi[1] * vi[1]) + 0.5 * mj * (vj[0] * vj[0] + vj[1] * vj[1]);
+        let e1 = 0.5 * mi * (vi[0] * vi[0] + vi[1] * vi[1]) + 0.5 * mj * (vj[0] * vj[0] + vj[1] * vj[1]);
         assert!((p0[0] - p1[0]).abs() < 1e-15 && (p0[1] - p1[1]).abs() < 1e-15);
         assert!((e0 - e1).abs() < 1e-14);
         assert!(out.normal_speed > 0.0);

@@ -14,10 +14,7 @@ pub const MAX_DISCS: u64 = 100_000_000;
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
     #[error("cannot read {path}: {source}")]
-    Io {
-        path: PathBuf,
-        source: std::io::Error,
-    },
+    Io { path: PathBuf, source: std::io::Error },
     #[error("{path}: {message}")]
     Parse { path: String, message: String },
     #[error("`{key}` = {value} is not allowed: expected {allowed}")]
@@ -34,11 +31,7 @@ pub enum ConfigError {
 
 impl ConfigError {
     /// A value out of its allowed set.
-    pub fn invalid(
-        key: impl Into<String>,
-        value: impl ToString,
-        allowed: impl Into<String>,
-    ) -> Self {
+    pub fn invalid(key: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
         ConfigError::Invalid {
             key: key.into(),
             value: value.to_string(),
@@ -52,11 +45,7 @@ pub fn check_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), Config
     if value.is_finite() && value >= lo && value <= hi {
         Ok(())
     } else {
-        Err(ConfigError::invalid(
-            key,
-            value,
-            format!("a number in [{lo}, {hi}]"),
-        ))
+        Err(ConfigError::invalid(key, value, format!("a number in [{lo}, {hi}]")))
     }
 }
 
@@ -111,10 +100,7 @@ pub struct Domain {
 impl Domain {
     /// Periodicity per axis.
     pub fn periodic_axes(&self) -> [bool; 2] {
-        [
-            self.periodic.contains(&Axis::X),
-            self.periodic.contains(&Axis::Y),
-        ]
+        [self.periodic.contains(&Axis::X), self.periodic.contains(&Axis::Y)]
     }
 }
 
@@ -231,11 +217,10 @@ impl Scene {
         for item in overrides {
             apply_override(&mut table, item)?;
         }
-        let scene: Scene =
-            Scene::deserialize(toml::Value::Table(table)).map_err(|e| ConfigError::Parse {
-                path: origin.into(),
-                message: e.to_string(),
-            })?;
+        let scene: Scene = Scene::deserialize(toml::Value::Table(table)).map_err(|e| ConfigError::Parse {
+            path: origin.into(),
+            message: e.to_string(),
+        })?;
         scene.validate()?;
         Ok(scene)
     }
@@ -366,22 +351,17 @@ fn set_path(node: &mut toml::Value, parts: &[&str], value: toml::Value) -> Resul
             t.insert(head.to_string(), value);
             return Ok(());
         }
-        toml::Value::Table(t) => t
-            .entry(head)
-            .or_insert_with(|| toml::Value::Table(toml::Table::new())),
+        toml::Value::Table(t) => t.entry(head).or_insert_with(|| toml::Value::Table(toml::Table::new())),
         toml::Value::Array(a) => {
             let len = a.len();
             let idx: usize = head
                 .parse()
                 .map_err(|_| format!("`{head}` is not an index into an array"))?;
-            a.get_mut(idx).ok_or_else(|| {
-                format!("index {idx} is out of range (the array has {len} entries)")
-            })?
+            a.get_mut(idx)
+                .ok_or_else(|| format!("index {idx} is out of range (the array has {len} entries)"))?
         }
         _ => {
-            return Err(format!(
-                "cannot descend into `{head}`: its parent is a plain value"
-            ));
+            return Err(format!("cannot descend into `{head}`: its parent is a plain value"));
         }
     };
     if rest.is_empty() {
@@ -394,9 +374,7 @@ fn set_path(node: &mut toml::Value, parts: &[&str], value: toml::Value) -> Resul
 
 fn parse_value(raw: &str) -> toml::Value {
     match toml::from_str::<toml::Table>(&format!("v = {raw}")) {
-        Ok(mut t) => t
-            .remove("v")
-            .unwrap_or_else(|| toml::Value::String(raw.into())),
+        Ok(mut t) => t.remove("v").unwrap_or_else(|| toml::Value::String(raw.into())),
         Err(_) => toml::Value::String(raw.into()),
     }
 }
@@ -460,24 +438,16 @@ mod tests {
             ("particles.0.placement=\"hexagon\"", "hexagon"),
         ];
         for (set, needle) in cases {
-            let err = Scene::parse(SCENE, "t", &[set.to_string()])
-                .unwrap_err()
-                .to_string();
+            let err = Scene::parse(SCENE, "t", &[set.to_string()]).unwrap_err().to_string();
             assert!(err.contains(needle), "{set}: {err}");
         }
         let err = Scene::parse(
             SCENE,
             "t",
-            &[
-                "collision.type=constant".into(),
-                "collision.restitution=1.5".into(),
-            ],
+            &["collision.type=constant".into(), "collision.restitution=1.5".into()],
         )
         .unwrap_err()
         .to_string();
-        assert!(
-            err.contains("collision.restitution") && err.contains("[0, 1]"),
-            "{err}"
-        );
+        assert!(err.contains("collision.restitution") && err.contains("[0, 1]"), "{err}");
     }
 }

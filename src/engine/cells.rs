@@ -17,24 +17,34 @@ pub struct CellGrid {
     slot_of: Vec<u32>,
 }
 
-/// A neighbour cell and the shift to add to its members' positions (periodic images).
+/// The cells around one cell: flat index = row offset + column, each with the image shift of its members.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Neighbour {
-    pub cell: u32,
-    pub shift: [f64; 2],
+pub struct Stencil {
+    /// Column index and x shift.
+    pub columns: [(usize, f64); 3],
+    /// Row offset (row × columns per row) and y shift.
+    pub rows: [(usize, f64); 3],
+    pub ncol: u8,
+    pub nrow: u8,
+}
+
+impl Stencil {
+    /// Visit each stencil cell with its image shift.
+    #[inline(always)]
+    pub fn for_each(&self, mut visit: impl FnMut(u32, [f64; 2])) {
+        for &(row, sy) in &self.rows[..self.nrow as usize] {
+            for &(col, sx) in &self.columns[..self.ncol as usize] {
+                visit((row + col) as u32, [sx, sy]);
+            }
+        }
+    }
 }
 
 impl CellGrid {
     /// Grid over [origin, origin + length) with cells no narrower than `min_width`, for `discs` discs.
     ///
     /// A periodic axis needs at least three cells so that the 3 × 3 stencil holds no cell twice.
-    pub fn new(
-        origin: [f64; 2],
-        length: [f64; 2],
-        periodic: [bool; 2],
-        min_width: f64,
-        discs: usize,
-    ) -> Self {
+    pub fn new(origin: [f64; 2], length: [f64; 2], periodic: [bool; 2], min_width: f64, discs: usize) -> Self {
         let mut count = [1usize; 2];
         let mut width = [0.0; 2];
         for a in 0..2 {
@@ -118,11 +128,7 @@ impl CellGrid {
         } else {
             (
                 if k == 0 { f64::NEG_INFINITY } else { lo },
-                if k + 1 == self.count[axis] {
-                    f64::INFINITY
-                } else {
-                    hi
-                },
+                if k + 1 == self.count[axis] { f64::INFINITY } else { hi },
             )
         }
     }
@@ -161,30 +167,23 @@ impl CellGrid {
         shift
     }
 
-    /// The up-to-nine cells of the 3 × 3 stencil around `cell`, with periodic image shifts.
-    #[inline]
-    pub fn neighbours(&self, cell: u32) -> ([Neighbour; 9], usize) {
+    /// The 3 × 3 stencil around `cell` as its (up to) three columns and three rows, with periodic image shifts.
+    #[inline(always)]
+    pub fn stencil(&self, cell: u32) -> Stencil {
         let cx = cell as usize % self.count[0];
         let cy = cell as usize / self.count[0];
-        let mut out = [Neighbour {
-            cell: 0,
-            shift: [0.0; 2],
-        }; 9];
-        let mut len = 0;
-        let mut xs = [(0usize, 0.0f64); 3];
-        let nx = self.axis_stencil(0, cx, &mut xs);
-        let mut ys = [(0usize, 0.0f64); 3];
-        let ny = self.axis_stencil(1, cy, &mut ys);
-        for &(y, sy) in &ys[..ny] {
-            for &(x, sx) in &xs[..nx] {
-                out[len] = Neighbour {
-                    cell: (y * self.count[0] + x) as u32,
-                    shift: [sx, sy],
-                };
-                len += 1;
-            }
+        let mut st = Stencil {
+            columns: [(0, 0.0); 3],
+            rows: [(0, 0.0); 3],
+            ncol: 0,
+            nrow: 0,
+        };
+        st.ncol = self.axis_stencil(0, cx, &mut st.columns) as u8;
+        st.nrow = self.axis_stencil(1, cy, &mut st.rows) as u8;
+        for r in &mut st.rows[..st.nrow as usize] {
+            r.0 *= self.count[0];
         }
-        (out, len)
+        st
     }
 
     fn axis_stencil(&self, axis: usize, k: usize, out: &mut [(usize, f64); 3]) -> usize {
@@ -221,11 +220,7 @@ impl CellGrid {
 
     /// Heap bytes held (for memory accounting).
     pub fn bytes(&self) -> usize {
-        self.members
-            .iter()
-            .map(|m| m.capacity() * 4 + 24)
-            .sum::<usize>()
-            + self.cell_of.len() * 8
+        self.members.iter().map(|m| m.capacity() * 4 + 24).sum::<usize>() + self.cell_of.len() * 8
     }
 }
 
@@ -237,16 +232,11 @@ mod tests {
     fn stencil_wraps_with_image_shifts() {
         let g = CellGrid::new([0.0, 0.0], [10.0, 10.0], [true, true], 1.0, 0);
         assert_eq!(g.count(), [10, 10]);
-        let (nb, len) = g.neighbours(0);
-        assert_eq!(len, 9);
-        assert!(nb.contains(&Neighbour {
-            cell: 99,
-            shift: [-10.0, -10.0]
-        }));
-        assert!(nb.contains(&Neighbour {
-            cell: 1,
-            shift: [0.0, 0.0]
-        }));
+        let mut cells = vec![];
+        g.stencil(0).for_each(|c, s| cells.push((c, s)));
+        assert_eq!(cells.len(), 9);
+        assert!(cells.contains(&(99, [-10.0, -10.0])));
+        assert!(cells.contains(&(1, [0.0, 0.0])));
     }
 
     #[test]
@@ -256,7 +246,8 @@ mod tests {
         assert_eq!(top as usize / 10, 3);
         assert_eq!(g.faces(top, 1), (3.0, f64::INFINITY));
         assert_eq!(g.faces(g.locate([0.5, -7.0]), 1), (f64::NEG_INFINITY, 1.0));
-        let (_, len) = g.neighbours(top);
+        let mut len = 0;
+        g.stencil(top).for_each(|_, _| len += 1);
         assert_eq!(len, 6);
     }
 

@@ -184,10 +184,7 @@ mod tests {
                 );
             } else if t.is_finite() && t < horizon - 1e-3 {
                 // A tangent touch between samples is the only allowed miss.
-                assert!(
-                    f(f0, f1, f2, t).abs() < 1e-9,
-                    "{f0} {f1} {f2}: spurious root {t}"
-                );
+                assert!(f(f0, f1, f2, t).abs() < 1e-9, "{f0} {f1} {f2}: spurious root {t}");
             }
         }
     }

@@ -8,7 +8,7 @@ mod cells;
 mod flight;
 mod queue;
 
-pub use cells::{CellGrid, Neighbour};
+pub use cells::{CellGrid, Stencil};
 pub use flight::{Ballistic, FreeFlight, Gravity, outward_crossing};
 pub use queue::EventTree;
 
@@ -29,18 +29,15 @@ pub struct DiscInit {
     pub mass: f64,
 }
 
-/// Disc storage, structure of arrays: position, velocity and time stamp at the disc's last update.
-#[derive(Clone, Debug, Default)]
-struct Discs {
-    x: Vec<f64>,
-    y: Vec<f64>,
-    vx: Vec<f64>,
-    vy: Vec<f64>,
-    t: Vec<f64>,
-    radius: Vec<f64>,
-    mass: Vec<f64>,
-    /// Collisions (pair and boundary) so far: invalidates pair events predicted before the last one.
-    collisions: Vec<u32>,
+/// Hot state of one disc, read together on every neighbour test: position, velocity and time stamp at the disc's
+/// last update, radius, and its collision count (which invalidates pair events predicted before the last one).
+#[derive(Clone, Copy, Debug, Default)]
+struct Disc {
+    pos: [f64; 2],
+    vel: [f64; 2],
+    t: f64,
+    radius: f64,
+    collisions: u32,
 }
 
 /// What a disc's scheduled event is.
@@ -149,7 +146,9 @@ const REBASE_EVENTS_MIN: u64 = 1024;
 pub struct Simulation<F: FreeFlight> {
     flight: F,
     domain: DomainInfo,
-    discs: Discs,
+    discs: Vec<Disc>,
+    /// Masses (cold: read only at collisions).
+    mass: Vec<f64>,
     grid: CellGrid,
     tree: EventTree,
     next: Vec<Next>,
@@ -175,7 +174,8 @@ impl<F: FreeFlight> Simulation<F> {
         seed: u64,
     ) -> Result<Self, BuildError> {
         let n = discs.len();
-        let mut d = Discs::default();
+        let mut d: Vec<Disc> = Vec::with_capacity(n);
+        let mut mass = Vec::with_capacity(n);
         let mut max_diameter: f64 = 0.0;
         for (i, disc) in discs.iter().enumerate() {
             let finite = disc.pos.iter().chain(&disc.vel).all(|v| v.is_finite());
@@ -192,14 +192,14 @@ impl<F: FreeFlight> Simulation<F> {
                 return Err(BuildError::BadDisc { i, what: "mass" });
             }
             max_diameter = max_diameter.max(2.0 * disc.radius);
-            d.x.push(disc.pos[0]);
-            d.y.push(disc.pos[1]);
-            d.vx.push(disc.vel[0]);
-            d.vy.push(disc.vel[1]);
-            d.t.push(0.0);
-            d.radius.push(disc.radius);
-            d.mass.push(disc.mass);
-            d.collisions.push(0);
+            d.push(Disc {
+                pos: disc.pos,
+                vel: disc.vel,
+                t: 0.0,
+                radius: disc.radius,
+                collisions: 0,
+            });
+            mass.push(disc.mass);
         }
         for (a, axis) in ['x', 'y'].into_iter().enumerate() {
             if domain.periodic[a] && domain.length[a] < 3.0 * max_diameter {
@@ -224,17 +224,18 @@ impl<F: FreeFlight> Simulation<F> {
             // Periodic axes: bring every disc into the primary box.
             for a in 0..2 {
                 if domain.periodic[a] {
-                    let p = if a == 0 { &mut d.x[i] } else { &mut d.y[i] };
+                    let p = if a == 0 { &mut d[i].pos[0] } else { &mut d[i].pos[1] };
                     *p = domain.origin[a] + (*p - domain.origin[a]).rem_euclid(domain.length[a]);
                 }
             }
-            grid.insert(i, grid.locate([d.x[i], d.y[i]]));
+            grid.insert(i, grid.locate([d[i].pos[0], d[i].pos[1]]));
         }
         let boundary_count = boundaries.len();
         let mut sim = Simulation {
             flight,
             domain,
             discs: d,
+            mass,
             grid,
             tree: EventTree::new(n),
             next: vec![Next::None; n],
@@ -275,9 +276,9 @@ impl<F: FreeFlight> Simulation<F> {
             return Err(e);
         }
         for i in 0..self.len() {
-            let pos = [self.discs.x[i], self.discs.y[i]];
+            let pos = [self.discs[i].pos[0], self.discs[i].pos[1]];
             for b in &self.boundaries {
-                let c = b.clearance(pos, self.discs.radius[i], 0.0);
+                let c = b.clearance(pos, self.discs[i].radius, 0.0);
                 if c < 0.0 {
                     return Err(BuildError::OutsideWall {
                         i,
@@ -294,7 +295,7 @@ impl<F: FreeFlight> Simulation<F> {
 
     /// Number of discs.
     pub fn len(&self) -> usize {
-        self.discs.x.len()
+        self.discs.len()
     }
 
     /// Whether there are no discs.
@@ -329,20 +330,19 @@ impl<F: FreeFlight> Simulation<F> {
 
     /// Collisions of disc `i` so far.
     pub fn collisions_of(&self, i: usize) -> u32 {
-        self.discs.collisions[i]
+        self.discs[i].collisions
     }
 
     /// Radius and mass of disc `i`.
     pub fn radius_mass(&self, i: usize) -> (f64, f64) {
-        (self.discs.radius[i], self.discs.mass[i])
+        (self.discs[i].radius, self.mass[i])
     }
 
     /// Position and velocity of disc `i` at the current time (computed, the stored state is not touched).
     #[inline]
     pub fn state_of(&self, i: usize) -> ([f64; 2], [f64; 2]) {
-        let d = &self.discs;
-        self.flight
-            .advance([d.x[i], d.y[i]], [d.vx[i], d.vy[i]], self.now - d.t[i])
+        let d = &self.discs[i];
+        self.flight.advance(d.pos, d.vel, self.now - d.t)
     }
 
     /// Total kinetic energy Σ ½ m v².
@@ -350,7 +350,7 @@ impl<F: FreeFlight> Simulation<F> {
         (0..self.len())
             .map(|i| {
                 let (_, v) = self.state_of(i);
-                0.5 * self.discs.mass[i] * (v[0] * v[0] + v[1] * v[1])
+                0.5 * self.mass[i] * (v[0] * v[0] + v[1] * v[1])
             })
             .sum()
     }
@@ -364,7 +364,7 @@ impl<F: FreeFlight> Simulation<F> {
         (0..self.len())
             .map(|i| {
                 let (p, _) = self.state_of(i);
-                -self.discs.mass[i] * (g[0] * p[0] + g[1] * p[1])
+                -self.mass[i] * (g[0] * p[0] + g[1] * p[1])
             })
             .sum()
     }
@@ -372,20 +372,8 @@ impl<F: FreeFlight> Simulation<F> {
     /// Bytes of heap memory held per disc by the engine's data.
     pub fn bytes_per_disc(&self) -> f64 {
         let n = self.len().max(1);
-        let d = &self.discs;
-        let soa = (d.x.capacity()
-            + d.y.capacity()
-            + d.vx.capacity()
-            + d.vy.capacity()
-            + d.t.capacity()
-            + d.radius.capacity()
-            + d.mass.capacity())
-            * 8
-            + d.collisions.capacity() * 4;
-        let total = soa
-            + self.next.capacity() * std::mem::size_of::<Next>()
-            + self.tree.bytes()
-            + self.grid.bytes();
+        let soa = self.discs.capacity() * std::mem::size_of::<Disc>() + self.mass.capacity() * 8;
+        let total = soa + self.next.capacity() * std::mem::size_of::<Next>() + self.tree.bytes() + self.grid.bytes();
         total as f64 / n as f64
     }
 
@@ -393,10 +381,10 @@ impl<F: FreeFlight> Simulation<F> {
     fn disc_state(&self, i: usize) -> DiscState {
         let d = &self.discs;
         DiscState {
-            pos: [d.x[i], d.y[i]],
-            vel: [d.vx[i], d.vy[i]],
-            radius: d.radius[i],
-            mass: d.mass[i],
+            pos: d[i].pos,
+            vel: d[i].vel,
+            radius: d[i].radius,
+            mass: self.mass[i],
         }
     }
 
@@ -404,16 +392,15 @@ impl<F: FreeFlight> Simulation<F> {
     #[inline(always)]
     fn touch(&mut self, i: usize) {
         let d = &mut self.discs;
-        let dt = self.now - d.t[i];
+        let dt = self.now - d[i].t;
         if dt != 0.0 {
-            let (p, v) = self
-                .flight
-                .advance([d.x[i], d.y[i]], [d.vx[i], d.vy[i]], dt);
-            d.x[i] = p[0];
-            d.y[i] = p[1];
-            d.vx[i] = v[0];
-            d.vy[i] = v[1];
-            d.t[i] = self.now;
+            let (p, v) = self.flight.advance(d[i].pos, d[i].vel, dt);
+            d[i] = Disc {
+                pos: p,
+                vel: v,
+                t: self.now,
+                ..d[i]
+            };
         }
     }
 
@@ -421,7 +408,7 @@ impl<F: FreeFlight> Simulation<F> {
     fn predict(&mut self, i: usize) {
         let g = self.flight.gravity();
         let d = &self.discs;
-        let (pi, vi) = ([d.x[i], d.y[i]], [d.vx[i], d.vy[i]]);
+        let (pi, vi) = (d[i].pos, d[i].vel);
         let cell = self.grid.cell_of(i);
         let mut best = f64::INFINITY;
         let mut next = Next::None;
@@ -458,29 +445,28 @@ impl<F: FreeFlight> Simulation<F> {
                 }
             }
         }
-        let ri = d.radius[i];
-        let (stencil, len) = self.grid.neighbours(cell);
-        for nb in &stencil[..len] {
-            for &j in self.grid.members(nb.cell) {
+        let ri = d[i].radius;
+        let (grid, flight, now) = (&self.grid, self.flight, self.now);
+        grid.stencil(cell).for_each(|c, shift| {
+            for &j in grid.members(c) {
                 let j = j as usize;
                 if j == i {
                     continue;
                 }
-                let (pj, vj) =
-                    self.flight
-                        .advance([d.x[j], d.y[j]], [d.vx[j], d.vy[j]], self.now - d.t[j]);
-                let r = [pi[0] - pj[0] - nb.shift[0], pi[1] - pj[1] - nb.shift[1]];
+                let dj = &d[j];
+                let (pj, vj) = flight.advance(dj.pos, dj.vel, now - dj.t);
+                let r = [pi[0] - pj[0] - shift[0], pi[1] - pj[1] - shift[1]];
                 let v = [vi[0] - vj[0], vi[1] - vj[1]];
-                let t = pair_contact_time(r, v, ri + d.radius[j]);
+                let t = pair_contact_time(r, v, ri + dj.radius);
                 if t < best {
                     best = t;
                     next = Next::Pair {
                         partner: j as u32,
-                        stamp: d.collisions[j],
+                        stamp: dj.collisions,
                     };
                 }
             }
-        }
+        });
         self.next[i] = next;
         self.tree.update(i, self.now + best);
     }
@@ -496,7 +482,7 @@ impl<F: FreeFlight> Simulation<F> {
         let kind = match self.next[i] {
             Next::Pair { partner, stamp } => {
                 let j = partner as usize;
-                if self.discs.collisions[j] != stamp {
+                if self.discs[j].collisions != stamp {
                     self.touch(i);
                     self.predict(i);
                     self.counters.stale += 1;
@@ -519,9 +505,9 @@ impl<F: FreeFlight> Simulation<F> {
                 let shift = self.grid.cross(i, axis as usize, up);
                 if shift != 0.0 {
                     let p = if axis == 0 {
-                        &mut self.discs.x[i]
+                        &mut self.discs[i].pos[0]
                     } else {
-                        &mut self.discs.y[i]
+                        &mut self.discs[i].pos[1]
                     };
                     *p += shift;
                 }
@@ -543,20 +529,17 @@ impl<F: FreeFlight> Simulation<F> {
         self.touch(j);
         let d = &mut self.discs;
         let r = [
-            self.grid.minimum_image(0, d.x[i] - d.x[j]),
-            self.grid.minimum_image(1, d.y[i] - d.y[j]),
+            self.grid.minimum_image(0, d[i].pos[0] - d[j].pos[0]),
+            self.grid.minimum_image(1, d[i].pos[1] - d[j].pos[1]),
         ];
-        let mut vi = [d.vx[i], d.vy[i]];
-        let mut vj = [d.vx[j], d.vy[j]];
+        let (mut vi, mut vj) = (d[i].vel, d[j].vel);
         let vn = -((vi[0] - vj[0]) * r[0] + (vi[1] - vj[1]) * r[1]) / r[0].hypot(r[1]);
         let e = self.rule.restitution(&Impact { normal_speed: vn });
-        let out = resolve_pair(r, &mut vi, &mut vj, d.mass[i], d.mass[j], e);
-        d.vx[i] = vi[0];
-        d.vy[i] = vi[1];
-        d.vx[j] = vj[0];
-        d.vy[j] = vj[1];
-        d.collisions[i] = d.collisions[i].wrapping_add(1);
-        d.collisions[j] = d.collisions[j].wrapping_add(1);
+        let out = resolve_pair(r, &mut vi, &mut vj, self.mass[i], self.mass[j], e);
+        d[i].vel = vi;
+        d[j].vel = vj;
+        d[i].collisions = d[i].collisions.wrapping_add(1);
+        d[j].collisions = d[j].collisions.wrapping_add(1);
         self.counters.virial += out.virial;
         self.counters.dissipated += out.dissipated;
     }
@@ -567,9 +550,8 @@ impl<F: FreeFlight> Simulation<F> {
         let before = state.vel;
         self.boundaries[b].collide(&mut state, self.now, &mut self.rng);
         let d = &mut self.discs;
-        d.vx[i] = state.vel[0];
-        d.vy[i] = state.vel[1];
-        d.collisions[i] = d.collisions[i].wrapping_add(1);
+        d[i].vel = state.vel;
+        d[i].collisions = d[i].collisions.wrapping_add(1);
         let m = state.mass;
         let de = 0.5
             * m
@@ -584,8 +566,8 @@ impl<F: FreeFlight> Simulation<F> {
     /// Move the clock's zero to the current time so local times stay small (full resolution at any t).
     fn rebase(&mut self) {
         let dt = self.now;
-        for t in &mut self.discs.t {
-            *t -= dt;
+        for d in &mut self.discs {
+            d.t -= dt;
         }
         self.tree.shift(dt);
         for b in &mut self.boundaries {
@@ -622,9 +604,8 @@ impl<F: FreeFlight> Simulation<F> {
     fn for_each_close_pair(&self, mut visit: impl FnMut(usize, usize, f64, f64)) {
         for i in 0..self.len() {
             let (pi, _) = self.state_of(i);
-            let (stencil, len) = self.grid.neighbours(self.grid.cell_of(i));
-            for nb in &stencil[..len] {
-                for &j in self.grid.members(nb.cell) {
+            self.grid.stencil(self.grid.cell_of(i)).for_each(|c, _| {
+                for &j in self.grid.members(c) {
                     let j = j as usize;
                     if j <= i {
                         continue;
@@ -634,14 +615,9 @@ impl<F: FreeFlight> Simulation<F> {
                         self.grid.minimum_image(0, pi[0] - pj[0]),
                         self.grid.minimum_image(1, pi[1] - pj[1]),
                     ];
-                    visit(
-                        i,
-                        j,
-                        r[0].hypot(r[1]),
-                        self.discs.radius[i] + self.discs.radius[j],
-                    );
+                    visit(i, j, r[0].hypot(r[1]), self.discs[i].radius + self.discs[j].radius);
                 }
-            }
+            });
         }
     }
 
@@ -658,10 +634,9 @@ impl<F: FreeFlight> Simulation<F> {
             let (p, v) = self.state_of(i);
             audit.finite &= p.iter().chain(&v).all(|x| x.is_finite());
             for b in &self.boundaries {
-                audit.max_penetration =
-                    audit
-                        .max_penetration
-                        .max(-b.clearance(p, self.discs.radius[i], self.now));
+                audit.max_penetration = audit
+                    .max_penetration
+                    .max(-b.clearance(p, self.discs[i].radius, self.now));
             }
         }
         audit
@@ -695,15 +670,7 @@ mod tests {
     #[test]
     fn head_on_pair_collides_at_the_predicted_time_and_swaps_velocities() {
         let discs = [disc([2.0, 5.0], [1.0, 0.0]), disc([6.0, 5.0], [-1.0, 0.0])];
-        let mut sim = Simulation::new(
-            Ballistic,
-            periodic(10.0),
-            &discs,
-            Box::new(Elastic {}),
-            vec![],
-            1,
-        )
-        .unwrap();
+        let mut sim = Simulation::new(Ballistic, periodic(10.0), &discs, Box::new(Elastic {}), vec![], 1).unwrap();
         let mut kinds = vec![];
         while sim.counters().pair == 0 {
             kinds.push(sim.step().unwrap());
@@ -718,15 +685,7 @@ mod tests {
     #[test]
     fn pair_across_the_periodic_edge_collides() {
         let discs = [disc([0.6, 5.0], [-1.0, 0.0]), disc([9.4, 5.0], [1.0, 0.0])];
-        let mut sim = Simulation::new(
-            Ballistic,
-            periodic(10.0),
-            &discs,
-            Box::new(Elastic {}),
-            vec![],
-            1,
-        )
-        .unwrap();
+        let mut sim = Simulation::new(Ballistic, periodic(10.0), &discs, Box::new(Elastic {}), vec![], 1).unwrap();
         while sim.counters().pair == 0 {
             sim.step().unwrap();
         }
@@ -787,19 +746,8 @@ mod tests {
     #[test]
     fn overlapping_start_is_an_error() {
         let discs = [disc([2.0, 5.0], [0.0, 0.0]), disc([2.9, 5.0], [0.0, 0.0])];
-        let err = Simulation::new(
-            Ballistic,
-            periodic(10.0),
-            &discs,
-            Box::new(Elastic {}),
-            vec![],
-            1,
-        )
-        .unwrap_err();
-        assert!(
-            matches!(err, BuildError::Overlap { i: 0, j: 1, .. }),
-            "{err}"
-        );
+        let err = Simulation::new(Ballistic, periodic(10.0), &discs, Box::new(Elastic {}), vec![], 1).unwrap_err();
+        assert!(matches!(err, BuildError::Overlap { i: 0, j: 1, .. }), "{err}");
     }
 
     #[test]
@@ -807,15 +755,7 @@ mod tests {
         let discs: Vec<_> = (0..4)
             .map(|k| disc([1.0 + 2.0 * k as f64, 1.0], [0.3 * k as f64, 1.0]))
             .collect();
-        let mut sim = Simulation::new(
-            Ballistic,
-            periodic(8.0),
-            &discs,
-            Box::new(Elastic {}),
-            vec![],
-            1,
-        )
-        .unwrap();
+        let mut sim = Simulation::new(Ballistic, periodic(8.0), &discs, Box::new(Elastic {}), vec![], 1).unwrap();
         assert_eq!(sim.run(5000.0, u64::MAX), Halt::Time);
         assert!(sim.epoch > 0.0);
         assert_eq!(sim.time(), 5000.0);

@@ -2,89 +2,92 @@
 //! earliest leaf below it (Marín & Cordero 1995). Update and minimum are O(log N) and O(1), with no tuning.
 
 /// Complete binary tree of winners over `len` leaves.
+///
+/// Node k (1 ≤ k < 2P, P leaves rounded up to a power of two) caches its winner's time and index, so a replay
+/// compares siblings without following indices; leaves sit at P + i, padding leaves at +∞.
 #[derive(Clone, Debug)]
 pub struct EventTree {
-    /// Leaf count rounded up to a power of two.
     leaves: usize,
-    /// `nodes[k]` for 1 ≤ k < leaves is the winning leaf of the subtree at k.
-    nodes: Vec<u32>,
-    /// Event time of each leaf; padding leaves stay at +∞.
-    times: Vec<f64>,
+    nodes: Vec<Entry>,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Entry {
+    time: f64,
+    index: u32,
 }
 
 impl EventTree {
     /// A tree with `len` leaves, all at +∞.
     pub fn new(len: usize) -> Self {
         let leaves = len.max(1).next_power_of_two();
-        let mut tree = EventTree {
-            leaves,
-            nodes: vec![0; leaves.max(2)],
-            times: vec![f64::INFINITY; leaves],
-        };
+        let mut nodes = vec![
+            Entry {
+                time: f64::INFINITY,
+                index: 0
+            };
+            2 * leaves
+        ];
+        for (i, leaf) in nodes[leaves..].iter_mut().enumerate() {
+            leaf.index = i as u32;
+        }
         for k in (1..leaves).rev() {
-            tree.nodes[k] = tree.winner_below(k);
+            nodes[k] = nodes[2 * k];
         }
-        tree
-    }
-
-    #[inline(always)]
-    fn child_winner(&self, c: usize) -> u32 {
-        if c >= self.leaves {
-            (c - self.leaves) as u32
-        } else {
-            self.nodes[c]
-        }
-    }
-
-    #[inline(always)]
-    fn winner_below(&self, k: usize) -> u32 {
-        let a = self.child_winner(2 * k);
-        let b = self.child_winner(2 * k + 1);
-        // Ties go to the lower index, so the order of simultaneous events is fixed.
-        if self.times[b as usize] < self.times[a as usize] {
-            b
-        } else {
-            a
-        }
+        EventTree { leaves, nodes }
     }
 
     /// Set leaf `i` to time `t` and replay its matches up to the root.
     #[inline]
     pub fn update(&mut self, i: usize, t: f64) {
-        self.times[i] = t;
-        let mut k = (i + self.leaves) >> 1;
-        while k >= 1 {
-            self.nodes[k] = self.winner_below(k);
+        let nodes = &mut self.nodes[..];
+        let mut k = self.leaves + i;
+        nodes[k].time = t;
+        let mut winner = nodes[k];
+        while k > 1 {
+            let sibling = nodes[k ^ 1];
+            // Ties go to the left (lower-index) subtree, so the order of simultaneous events is fixed.
+            let left_is_k = k & 1 == 0;
+            let sibling_wins = if left_is_k {
+                sibling.time < winner.time
+            } else {
+                sibling.time <= winner.time
+            };
+            if sibling_wins {
+                winner = sibling;
+            }
             k >>= 1;
+            let old = nodes[k];
+            if old.index == winner.index && old.time == winner.time {
+                // Nothing above this node can change.
+                return;
+            }
+            nodes[k] = winner;
         }
     }
 
     /// Leaf with the earliest time (lowest index among ties).
     #[inline(always)]
     pub fn min(&self) -> usize {
-        if self.leaves == 1 {
-            0
-        } else {
-            self.nodes[1] as usize
-        }
+        self.nodes[1].index as usize
     }
 
     /// Time of leaf `i`.
     #[inline(always)]
     pub fn time(&self, i: usize) -> f64 {
-        self.times[i]
+        self.nodes[self.leaves + i].time
     }
 
-    /// Subtract `dt` from every finite time (clock re-basing); the order is unchanged.
+    /// Subtract `dt` from every time (clock re-basing); the order is unchanged.
     pub fn shift(&mut self, dt: f64) {
-        for t in &mut self.times {
-            *t -= dt;
+        for e in &mut self.nodes {
+            e.time -= dt;
         }
     }
 
-    /// Bytes held per leaf slot (for memory accounting).
+    /// Bytes held (for memory accounting).
     pub fn bytes(&self) -> usize {
-        self.nodes.len() * 4 + self.times.len() * 8
+        self.nodes.len() * std::mem::size_of::<Entry>()
     }
 }
 
@@ -109,9 +112,7 @@ mod tests {
             let mut times = vec![f64::INFINITY; n];
             let mut s = 12345u64 + n as u64;
             for step in 0..5000 {
-                s = s
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
+                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
                 let i = (s >> 33) as usize % n;
                 // Coarse values make ties frequent.
                 let t = if step % 17 == 0 {

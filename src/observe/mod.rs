@@ -41,11 +41,7 @@ pub fn sample<F: FreeFlight>(sim: &Simulation<F>) -> Sample {
         temperature: twice_ke / (2.0 * n),
         kinetic_energy: 0.5 * twice_ke,
         potential_energy: sim.potential_energy(),
-        sonine_a2: if v2 > 0.0 {
-            v4 / (2.0 * v2 * v2) - 1.0
-        } else {
-            f64::NAN
-        },
+        sonine_a2: if v2 > 0.0 { v4 / (2.0 * v2 * v2) - 1.0 } else { f64::NAN },
         pair_collisions: c.pair,
         virial: c.virial,
         dissipated: c.dissipated,
@@ -70,11 +66,7 @@ pub fn compressibility_series(samples: &[Sample], n: usize) -> Vec<f64> {
 pub fn cooling_rate_series(samples: &[Sample], n: usize) -> Vec<f64> {
     samples
         .windows(2)
-        .filter(|w| {
-            w[1].pair_collisions > w[0].pair_collisions
-                && w[0].temperature > 0.0
-                && w[1].temperature > 0.0
-        })
+        .filter(|w| w[1].pair_collisions > w[0].pair_collisions && w[0].temperature > 0.0 && w[1].temperature > 0.0)
         .map(|w| {
             let dtau = 2.0 * (w[1].pair_collisions - w[0].pair_collisions) as f64 / n as f64;
             -(w[1].temperature / w[0].temperature).ln() / dtau

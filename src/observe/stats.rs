@@ -38,10 +38,7 @@ pub fn block_average(x: &[f64]) -> Estimate {
     let mut errors = vec![naive];
     while level.len() >= 32 {
         level = level.chunks_exact(2).map(|p| 0.5 * (p[0] + p[1])).collect();
-        errors.push(stderr_of(
-            &level,
-            level.iter().sum::<f64>() / level.len() as f64,
-        ));
+        errors.push(stderr_of(&level, level.iter().sum::<f64>() / level.len() as f64));
     }
     // First level whose successor agrees within the successor's own relative error 1/√(2(m − 1)).
     let mut chosen = *errors.last().expect("non-empty");
@@ -117,8 +114,7 @@ pub fn erfc(x: f64) -> f64 {
                 + t * (0.09678418
                     + t * (-0.18628806
                         + t * (0.27886807
-                            + t * (-1.13520398
-                                + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277))))))));
+                            + t * (-1.13520398 + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277))))))));
     let r = t * poly.exp();
     if x >= 0.0 { r } else { 2.0 - r }
 }
@@ -128,9 +124,7 @@ mod tests {
     use super::*;
 
     fn lcg(seed: &mut u64) -> f64 {
-        *seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
+        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         (*seed >> 11) as f64 / (1u64 << 53) as f64
     }
 
@@ -149,11 +143,7 @@ mod tests {
         }
         let est = block_average(&x);
         let exact = ((1.0 / (1.0 - rho * rho)) * (1.0 + rho) / (1.0 - rho) / n as f64).sqrt();
-        assert!(
-            (est.stderr / exact - 1.0).abs() < 0.2,
-            "{} vs {exact}",
-            est.stderr
-        );
+        assert!((est.stderr / exact - 1.0).abs() < 0.2, "{} vs {exact}", est.stderr);
         assert!((est.tau_int - 9.5).abs() < 3.0, "tau {}", est.tau_int);
     }
 

@@ -127,10 +127,7 @@ pub fn parse(text: &str) -> Result<Frame, XyzError> {
             .ok_or_else(|| bad(line_no, format!("file ends after {k} of {n} discs")))?;
         let words: Vec<&str> = line.split_whitespace().collect();
         if words.len() < col {
-            return Err(bad(
-                line_no,
-                format!("{} columns, Properties needs {col}", words.len()),
-            ));
+            return Err(bad(line_no, format!("{} columns, Properties needs {col}", words.len())));
         }
         let num = |c: usize| -> Result<f64, XyzError> {
             let v: f64 = words[c]
@@ -166,12 +163,8 @@ mod tests {
             length: [4.0, 5.0],
             periodic: [true, false],
         };
-        let text = format_frame(2, &info, |i| {
-            ([0.1 + i as f64, 1.0 / 3.0], [-0.7, 1e-300], 0.5, 1.0)
-        });
-        assert!(
-            text.lines().nth(1).unwrap().contains("Time=1.25") && text.contains("PairCollisions=7")
-        );
+        let text = format_frame(2, &info, |i| ([0.1 + i as f64, 1.0 / 3.0], [-0.7, 1e-300], 0.5, 1.0));
+        assert!(text.lines().nth(1).unwrap().contains("Time=1.25") && text.contains("PairCollisions=7"));
         let f = parse(&text).unwrap();
         assert_eq!(f.pos, vec![[0.1, 1.0 / 3.0], [1.1, 1.0 / 3.0]]);
         assert_eq!(f.vel.unwrap()[1], [-0.7, 1e-300]);
