@@ -13,9 +13,7 @@ fn pairs(n: usize) -> Vec<([f64; 2], [f64; 2])> {
         s ^= s << 17;
         (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
     };
-    (0..n)
-        .map(|_| ([3.0 * u(), 3.0 * u()], [2.0 * u(), 2.0 * u()]))
-        .collect()
+    (0..n).map(|_| ([3.0 * u(), 3.0 * u()], [2.0 * u(), 2.0 * u()])).collect()
 }
 
 fn kernels(c: &mut Criterion) {

@@ -19,11 +19,7 @@ pub trait WithSimulation {
 /// Build the scene and hand the simulation to `job`: gravity-free scenes get [`Ballistic`] flight.
 pub fn build_and<J: WithSimulation>(scene: &Scene, job: J) -> Result<J::Output, ConfigError> {
     let g = scene.domain.gravity;
-    Ok(if g == [0.0, 0.0] {
-        job.run(build(scene, Ballistic)?)
-    } else {
-        job.run(build(scene, Gravity { g })?)
-    })
+    Ok(if g == [0.0, 0.0] { job.run(build(scene, Ballistic)?) } else { job.run(build(scene, Gravity { g })?) })
 }
 
 /// Build the scene with the given free flight (which must match the scene's gravity).
@@ -38,14 +34,7 @@ pub fn build<F: FreeFlight>(scene: &Scene, flight: F) -> Result<Simulation<F>, C
     let discs = initial_discs(scene)?;
     let rule = copy_plugin("collision", &scene.collision)?;
     let boundaries = copy_plugin("boundary", &scene.boundary)?;
-    Ok(Simulation::new(
-        flight,
-        scene.domain_info(),
-        &discs,
-        rule,
-        boundaries,
-        scene.seed,
-    )?)
+    Ok(Simulation::new(flight, scene.domain_info(), &discs, rule, boundaries, scene.seed)?)
 }
 
 /// The scene's plug-ins are configuration data; the engine gets its own copies (a round trip through serde, which
@@ -61,20 +50,14 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
     let mut rng = SimRng::seed_from_u64(scene.seed ^ 0x5DEE_CE66_D1CE_5EED);
     let mut placed: Vec<DiscInit> = Vec::with_capacity(scene.disc_count() as usize);
     let r_max = scene.particles.iter().map(|p| p.radius).fold(0.0, f64::max);
-    let mut hash = SpatialHash {
-        cell: 2.0 * r_max,
-        cells: HashMap::new(),
-    };
+    let mut hash = SpatialHash { cell: 2.0 * r_max, cells: HashMap::new() };
     let periodic = scene.domain.periodic_axes();
     for (k, group) in scene.particles.iter().enumerate() {
         let key = |f: &str| format!("particles[{k}].{f}");
         let explicit_region = group.region.is_some();
         let [lo, hi] = group.region.unwrap_or([
             scene.domain.origin,
-            [
-                scene.domain.origin[0] + scene.domain.size[0],
-                scene.domain.origin[1] + scene.domain.size[1],
-            ],
+            [scene.domain.origin[0] + scene.domain.size[0], scene.domain.origin[1] + scene.domain.size[1]],
         ]);
         let start = placed.len();
         let n = group.count as usize;
@@ -107,12 +90,7 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
                 for s in 0..n {
                     let (ix, iy) = (s % nx, s / nx);
                     let pos = [lo[0] + (ix as f64 + 0.5) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
-                    placed.push(DiscInit {
-                        pos,
-                        vel: [0.0; 2],
-                        radius: r,
-                        mass: group.mass,
-                    });
+                    placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
                 }
             }
             Placement::Random => {
@@ -120,16 +98,9 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
                 let margin = |a: usize| {
                     if periodic[a] && !explicit_region { 0.0 } else { r }
                 };
-                let span = [
-                    (lo[0] + margin(0), hi[0] - margin(0)),
-                    (lo[1] + margin(1), hi[1] - margin(1)),
-                ];
+                let span = [(lo[0] + margin(0), hi[0] - margin(0)), (lo[1] + margin(1), hi[1] - margin(1))];
                 if span[0].1 < span[0].0 || span[1].1 < span[1].0 {
-                    return Err(ConfigError::invalid(
-                        key("radius"),
-                        r,
-                        "a radius that fits inside the region",
-                    ));
+                    return Err(ConfigError::invalid(key("radius"), r, "a radius that fits inside the region"));
                 }
                 for _ in 0..n {
                     let mut ok = false;
@@ -140,12 +111,7 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
                         ];
                         if hash.is_free(&placed, pos, r, scene) {
                             hash.add(placed.len(), pos);
-                            placed.push(DiscInit {
-                                pos,
-                                vel: [0.0; 2],
-                                radius: r,
-                                mass: group.mass,
-                            });
+                            placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
                             ok = true;
                             break;
                         }
@@ -247,11 +213,7 @@ impl SpatialHash {
         let periodic = scene.domain.periodic_axes();
         let size = scene.domain.size;
         let image = |a: usize, d: f64| {
-            if periodic[a] {
-                d - size[a] * (d / size[a]).round()
-            } else {
-                d
-            }
+            if periodic[a] { d - size[a] * (d / size[a]).round() } else { d }
         };
         let check = |p: [f64; 2]| {
             let (kx, ky) = self.key(p);

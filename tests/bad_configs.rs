@@ -10,10 +10,7 @@ fn every_bad_scene_is_refused_with_its_stated_error() {
     let mut checked = 0;
     let mut entries: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
     entries.sort();
-    for path in entries
-        .into_iter()
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-    {
+    for path in entries.into_iter().filter(|p| p.extension().is_some_and(|e| e == "toml")) {
         let text = std::fs::read_to_string(&path).unwrap();
         let expected = text
             .lines()
@@ -26,19 +23,9 @@ fn every_bad_scene_is_refused_with_its_stated_error() {
             .output()
             .unwrap();
         let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(
-            out.status.code(),
-            Some(2),
-            "{}: exit {:?}, stderr {stderr}",
-            path.display(),
-            out.status
-        );
+        assert_eq!(out.status.code(), Some(2), "{}: exit {:?}, stderr {stderr}", path.display(), out.status);
         assert!(!stderr.contains("panicked"), "{}: panicked: {stderr}", path.display());
-        assert!(
-            stderr.contains(expected),
-            "{}: expected `{expected}` in:\n{stderr}",
-            path.display()
-        );
+        assert!(stderr.contains(expected), "{}: expected `{expected}` in:\n{stderr}", path.display());
         checked += 1;
     }
     assert!(checked >= 19, "only {checked} bad scenes found");

@@ -5,18 +5,11 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn granular(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_granular"))
-        .args(args)
-        .output()
-        .unwrap()
+    Command::new(env!("CARGO_BIN_EXE_granular")).args(args).output().unwrap()
 }
 
 fn example(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("examples")
-        .join(name)
-        .display()
-        .to_string()
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples").join(name).display().to_string()
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -69,12 +62,7 @@ fn run_writes_summary_and_ovito_readable_snapshots() {
     assert_eq!(snaps.len(), 3, "snapshots at t = 0, 10, 20");
     let frame = std::fs::read_to_string(out.join("snapshots/snap_000001.xyz")).unwrap();
     let header = frame.lines().nth(1).unwrap();
-    for field in [
-        "Time=1.0",
-        "PairCollisions=",
-        "Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1",
-        "Lattice=",
-    ] {
+    for field in ["Time=1.0", "PairCollisions=", "Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1", "Lattice="] {
         assert!(header.contains(field), "header lacks {field}: {header}");
     }
     assert_eq!(frame.lines().count(), 2 + 1024);
@@ -85,19 +73,10 @@ fn run_writes_summary_and_ovito_readable_snapshots() {
 
 #[test]
 fn config_show_is_a_valid_input_and_a_fixed_point() {
-    let first = granular(&[
-        "config",
-        "show",
-        &example("cooling.toml"),
-        "--set",
-        "particles.0.count=100",
-    ]);
+    let first = granular(&["config", "show", &example("cooling.toml"), "--set", "particles.0.count=100"]);
     assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
     let text = String::from_utf8(first.stdout).unwrap();
-    assert!(
-        text.contains("count = 100") && text.contains("restitution = 0.9"),
-        "{text}"
-    );
+    assert!(text.contains("count = 100") && text.contains("restitution = 0.9"), "{text}");
     let dir = scratch("show");
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("shown.toml");

@@ -66,10 +66,7 @@ fn compressibility_matches_kolafa_rottner() {
         eprintln!("φ = {phi}: Z = {z:.5} ± {err:.5} (Kolafa–Rottner {reference:.5})");
         // Decisive: the error bar is well under the 1 % tolerance.
         assert!(err < 0.003 * reference, "error bar {err} too large to decide");
-        assert!(
-            (z - reference).abs() < 3.0 * err,
-            "φ = {phi}: Z = {z} ± {err}, reference {reference}"
-        );
+        assert!((z - reference).abs() < 3.0 * err, "φ = {phi}: Z = {z} ± {err}, reference {reference}");
         assert!((z - reference).abs() < 0.01 * reference);
     }
 }

@@ -59,14 +59,8 @@ fn haff_decay_rate_and_sonine_coefficient() {
         rate.mean, rate.stderr, a2.mean, a2.stderr
     );
     assert!(rate.stderr < 0.01 * rate_ref, "error bar too large to decide");
-    assert!(
-        (rate.mean - rate_ref).abs() < 0.03 * rate_ref,
-        "ζ/ω off by more than 3 %"
-    );
+    assert!((rate.mean - rate_ref).abs() < 0.03 * rate_ref, "ζ/ω off by more than 3 %");
     // a₂: negative beyond 3σ; within 3σ plus the first-Sonine approximation's own ~15 % of the prediction.
     assert!(a2.mean + 3.0 * a2.stderr < 0.0, "a₂ not negative");
-    assert!(
-        (a2.mean - a2_ref).abs() < 3.0 * a2.stderr + 0.15 * a2_ref.abs(),
-        "a₂ size"
-    );
+    assert!((a2.mean - a2_ref).abs() < 3.0 * a2.stderr + 0.15 * a2_ref.abs(), "a₂ size");
 }

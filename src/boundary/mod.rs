@@ -3,8 +3,14 @@
 //! Periodic sides are not a boundary object: they are a property of the domain (`[domain] periodic`), because the
 //! neighbour search must know them to form minimum images.
 
+mod bases;
+mod roots;
+mod shapes;
 mod wall;
 
+pub use bases::{SawtoothBase, StochasticBase, ThermalBase, VibratingBase, VibratingBaseSmallAmplitude, Weighting};
+pub use roots::{Hit, SinusoidContact, earliest_descending_root, eval, roots_in};
+pub use shapes::{BallWall, CompoundWall, CuboidWall, Part, PolylineWall, SegmentWall, Side};
 pub use wall::Wall;
 
 use crate::config::ConfigError;
@@ -31,8 +37,9 @@ pub struct DomainInfo {
 /// A wall or base. Hooks are called once per prediction of a disc and once per hit, never per neighbour test.
 #[typetag::serde(tag = "type")]
 pub trait Boundary: std::fmt::Debug + Send + Sync {
-    /// Delay from `now` until the disc (in free flight under `gravity`) hits this boundary, or ∞.
-    fn predict(&self, disc: &DiscState, gravity: [f64; 2], now: f64) -> f64;
+    /// When the disc (in free flight under `gravity`, at local time `now`) next hits this boundary. Nothing beyond
+    /// `horizon` (the disc's earliest other event) is needed: the disc is re-predicted by then.
+    fn predict(&self, disc: &DiscState, gravity: [f64; 2], now: f64, horizon: f64) -> Hit;
 
     /// Change the disc's velocity at impact (the engine books the energy and impulse it gives).
     fn collide(&mut self, disc: &mut DiscState, now: f64, rng: &mut SimRng);

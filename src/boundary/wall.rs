@@ -1,4 +1,4 @@
-use super::{Boundary, DiscState, DomainInfo};
+use super::{Boundary, DiscState, DomainInfo, Hit};
 use crate::config::{ConfigError, check_finite_vector, check_range};
 use crate::engine::{SimRng, outward_crossing};
 use serde::{Deserialize, Serialize};
@@ -23,28 +23,53 @@ fn one() -> f64 {
     1.0
 }
 
-impl Wall {
-    fn unit_normal(&self) -> [f64; 2] {
-        let l = self.normal[0].hypot(self.normal[1]);
-        [self.normal[0] / l, self.normal[1] / l]
+/// Contact of a disc with the flat face through `point` with unit normal `normal`: the clearance
+/// f(t) = (r(t) − p)·n̂ − R is quadratic in t.
+pub(super) fn plane_hit(point: [f64; 2], normal: [f64; 2], disc: &DiscState, gravity: [f64; 2]) -> Hit {
+    let f0 = plane_clearance(point, normal, disc.pos, disc.radius);
+    let t = outward_crossing(f0, dot(disc.vel, normal), dot(gravity, normal));
+    if t.is_finite() { Hit::At(t) } else { Hit::Never }
+}
+
+/// Signed clearance (r − p)·n̂ − R of a disc from a flat face.
+pub(super) fn plane_clearance(point: [f64; 2], normal: [f64; 2], pos: [f64; 2], radius: f64) -> f64 {
+    (pos[0] - point[0]) * normal[0] + (pos[1] - point[1]) * normal[1] - radius
+}
+
+#[inline(always)]
+pub(super) fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}
+
+/// Unit vector along `v` (which validation has checked to be non-zero).
+pub(super) fn unit(v: [f64; 2]) -> [f64; 2] {
+    let l = v[0].hypot(v[1]);
+    [v[0] / l, v[1] / l]
+}
+
+/// Validate a base or wall placement: a finite point and a finite, non-zero normal.
+pub(super) fn validate_plane(key: &str, point: [f64; 2], normal: [f64; 2]) -> Result<(), ConfigError> {
+    check_finite_vector(&format!("{key}.point"), point)?;
+    check_finite_vector(&format!("{key}.normal"), normal)?;
+    if normal == [0.0, 0.0] {
+        return Err(ConfigError::invalid(
+            format!("{key}.normal"),
+            "[0, 0]",
+            "a non-zero vector pointing into the domain",
+        ));
     }
+    Ok(())
 }
 
 #[typetag::serde(name = "wall")]
 impl Boundary for Wall {
-    fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64) -> f64 {
-        let n = self.normal;
-        let f0 = (disc.pos[0] - self.point[0]) * n[0] + (disc.pos[1] - self.point[1]) * n[1] - disc.radius;
-        outward_crossing(
-            f0,
-            disc.vel[0] * n[0] + disc.vel[1] * n[1],
-            gravity[0] * n[0] + gravity[1] * n[1],
-        )
+    fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64, _horizon: f64) -> Hit {
+        plane_hit(self.point, self.normal, disc, gravity)
     }
 
     fn collide(&mut self, disc: &mut DiscState, _now: f64, _rng: &mut SimRng) {
         let n = self.normal;
-        let vn = disc.vel[0] * n[0] + disc.vel[1] * n[1];
+        let vn = dot(disc.vel, n);
         if vn < 0.0 {
             let dv = -(1.0 + self.restitution) * vn;
             disc.vel[0] += dv * n[0];
@@ -53,25 +78,16 @@ impl Boundary for Wall {
     }
 
     fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {
-        let n = self.unit_normal();
-        (pos[0] - self.point[0]) * n[0] + (pos[1] - self.point[1]) * n[1] - radius
+        plane_clearance(self.point, unit(self.normal), pos, radius)
     }
 
     fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
-        check_finite_vector(&format!("{key}.point"), self.point)?;
-        check_finite_vector(&format!("{key}.normal"), self.normal)?;
-        if self.normal[0] == 0.0 && self.normal[1] == 0.0 {
-            return Err(ConfigError::invalid(
-                format!("{key}.normal"),
-                "[0, 0]",
-                "a non-zero vector pointing into the domain",
-            ));
-        }
+        validate_plane(key, self.point, self.normal)?;
         check_range(&format!("{key}.restitution"), self.restitution, 0.0, 1.0)
     }
 
     fn prepare(&mut self, _domain: &DomainInfo) {
-        self.normal = self.unit_normal();
+        self.normal = unit(self.normal);
     }
 
     fn label(&self) -> String {
@@ -85,60 +101,32 @@ mod tests {
     use rand::SeedableRng;
 
     fn floor() -> Wall {
-        let mut w = Wall {
-            point: [0.0, 0.0],
-            normal: [0.0, 2.0],
-            restitution: 0.5,
-        };
-        w.prepare(&DomainInfo {
-            origin: [0.0; 2],
-            length: [1.0; 2],
-            periodic: [false; 2],
-            gravity: [0.0; 2],
-        });
+        let mut w = Wall { point: [0.0, 0.0], normal: [0.0, 2.0], restitution: 0.5 };
+        w.prepare(&DomainInfo { origin: [0.0; 2], length: [1.0; 2], periodic: [false; 2], gravity: [0.0; 2] });
         w
     }
 
     #[test]
     fn dropped_disc_lands_when_its_rim_reaches_the_floor() {
         let w = floor();
-        let d = DiscState {
-            pos: [0.3, 2.5],
-            vel: [1.0, 0.0],
-            radius: 0.5,
-            mass: 1.0,
-        };
+        let d = DiscState { pos: [0.3, 2.5], vel: [1.0, 0.0], radius: 0.5, mass: 1.0 };
         // Rim 2 above the floor, g = −1: t = 2.
-        assert!((w.predict(&d, [0.0, -1.0], 0.0) - 2.0).abs() < 1e-15);
-        assert_eq!(w.predict(&d, [0.0, 0.0], 0.0), f64::INFINITY);
+        assert!((w.predict(&d, [0.0, -1.0], 0.0, f64::INFINITY).delay() - 2.0).abs() < 1e-15);
+        assert_eq!(w.predict(&d, [0.0, 0.0], 0.0, f64::INFINITY), Hit::Never);
     }
 
     #[test]
     fn impact_reverses_and_scales_the_normal_velocity_only() {
         let mut w = floor();
-        let mut d = DiscState {
-            pos: [0.3, 0.5],
-            vel: [1.0, -2.0],
-            radius: 0.5,
-            mass: 1.0,
-        };
+        let mut d = DiscState { pos: [0.3, 0.5], vel: [1.0, -2.0], radius: 0.5, mass: 1.0 };
         w.collide(&mut d, 0.0, &mut SimRng::seed_from_u64(0));
         assert_eq!(d.vel, [1.0, 1.0]);
     }
 
     #[test]
     fn zero_normal_is_rejected() {
-        let w = Wall {
-            point: [0.0, 0.0],
-            normal: [0.0, 0.0],
-            restitution: 1.0,
-        };
-        let d = DomainInfo {
-            origin: [0.0; 2],
-            length: [1.0; 2],
-            periodic: [false; 2],
-            gravity: [0.0; 2],
-        };
+        let w = Wall { point: [0.0, 0.0], normal: [0.0, 0.0], restitution: 1.0 };
+        let d = DomainInfo { origin: [0.0; 2], length: [1.0; 2], periodic: [false; 2], gravity: [0.0; 2] };
         let err = w.validate("boundary[0]", &d).unwrap_err().to_string();
         assert!(err.contains("boundary[0].normal"), "{err}");
     }

@@ -7,11 +7,7 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
 #[derive(Parser, Debug)]
-#[command(
-    name = "granular",
-    version,
-    about = "Event-driven granular dynamics of inelastic hard discs"
-)]
+#[command(name = "granular", version, about = "Event-driven granular dynamics of inelastic hard discs")]
 pub struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -51,11 +47,9 @@ pub fn main() -> i32 {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { scene, out, set } => run::run_scene(&scene, out, &set),
-        Command::Config {
-            action: ConfigAction::Show { scene, set },
-        } => Scene::load(&scene, &set)
-            .map(|s| print!("{}", s.to_toml()))
-            .map_err(|e| e.into()),
+        Command::Config { action: ConfigAction::Show { scene, set } } => {
+            Scene::load(&scene, &set).map(|s| print!("{}", s.to_toml())).map_err(|e| e.into())
+        }
     };
     match result {
         Ok(()) => 0,

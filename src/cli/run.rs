@@ -25,30 +25,16 @@ const DEFAULT_SAMPLES: u64 = 200;
 pub fn run_scene(path: &Path, out: Option<PathBuf>, set: &[String]) -> Result<(), RunError> {
     let scene = Scene::load(path, set)?;
     let out = out.unwrap_or_else(|| {
-        PathBuf::from("out").join(
-            path.file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or("run".into()),
-        )
+        PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("run".into()))
     });
     write(&out.join("config.toml"), scene.to_toml().as_bytes())?;
-    let summary = build_and(
-        &scene,
-        Driver {
-            scene: &scene,
-            out: &out,
-            scene_path: path,
-        },
-    )??;
+    let summary = build_and(&scene, Driver { scene: &scene, out: &out, scene_path: path })??;
     eprintln!("{summary}");
     Ok(())
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
-    write_atomic(path, bytes).map_err(|source| RunError::Write {
-        path: path.to_path_buf(),
-        source,
-    })
+    write_atomic(path, bytes).map_err(|source| RunError::Write { path: path.to_path_buf(), source })
 }
 
 struct Driver<'a> {
@@ -66,11 +52,7 @@ impl WithSimulation for Driver<'_> {
         let max_events = run.events.unwrap_or(u64::MAX);
         // Sampling by time, or by event chunks when only an event budget is known.
         let sample_dt = run.sample_every.or(run.time.map(|t| t / DEFAULT_SAMPLES as f64));
-        let chunk = if sample_dt.is_none() {
-            (max_events / DEFAULT_SAMPLES).max(1)
-        } else {
-            u64::MAX
-        };
+        let chunk = if sample_dt.is_none() { (max_events / DEFAULT_SAMPLES).max(1) } else { u64::MAX };
         let initial_energy = sim.kinetic_energy() + sim.potential_energy();
         let mut samples = vec![observe::sample(&sim)];
         let (mut next_sample, mut next_snap) = (1u64, 0u64);
@@ -131,10 +113,7 @@ impl Driver<'_> {
             let (r, m) = sim.radius_mass(i);
             (p, v, r, m)
         });
-        write(
-            &self.out.join("snapshots").join(format!("snap_{k:06}.xyz")),
-            text.as_bytes(),
-        )
+        write(&self.out.join("snapshots").join(format!("snap_{k:06}.xyz")), text.as_bytes())
     }
 
     fn write_samples(&self, samples: &[Sample]) -> Result<(), RunError> {
@@ -170,11 +149,7 @@ fn summarise<F: FreeFlight>(
 ) -> serde_json::Value {
     let n = sim.len();
     let c = sim.counters();
-    let kept: Vec<Sample> = samples
-        .iter()
-        .copied()
-        .filter(|s| s.time >= scene.run.equilibrate)
-        .collect();
+    let kept: Vec<Sample> = samples.iter().copied().filter(|s| s.time >= scene.run.equilibrate).collect();
     let series = |f: fn(&Sample) -> f64| block_average(&kept.iter().map(f).collect::<Vec<_>>());
     let temperature = series(|s| s.temperature);
     let a2 = series(|s| s.sonine_a2);
@@ -188,15 +163,12 @@ fn summarise<F: FreeFlight>(
     let final_energy = sim.kinetic_energy() + sim.potential_energy();
     let injected: f64 = c.boundary_energy.iter().fold(0.0, |a, b| a + b);
     let residual = (final_energy - initial_energy) - (injected - c.dissipated);
-    let scale = initial_energy
-        .abs()
-        .max(final_energy.abs())
-        .max(c.dissipated)
-        .max(f64::MIN_POSITIVE);
+    let scale = initial_energy.abs().max(final_energy.abs()).max(c.dissipated).max(f64::MIN_POSITIVE);
     let span = kept.last().zip(kept.first()).map_or(0.0, |(l, f)| l.time - f.time);
-    let collision_rate = kept.last().zip(kept.first()).map_or(f64::NAN, |(l, f)| {
-        2.0 * (l.pair_collisions - f.pair_collisions) as f64 / (n as f64 * span)
-    });
+    let collision_rate = kept
+        .last()
+        .zip(kept.first())
+        .map_or(f64::NAN, |(l, f)| 2.0 * (l.pair_collisions - f.pair_collisions) as f64 / (n as f64 * span));
     let total = c.events();
     json!({
         "scene": scene_path.display().to_string(),

@@ -58,12 +58,7 @@ pub fn resolve_pair(r: [f64; 2], vi: &mut [f64; 2], vj: &mut [f64; 2], mi: f64, 
     let v = [vi[0] - vj[0], vi[1] - vj[1]];
     let (n, vn, d) = impact_geometry(r, v);
     if vn <= 0.0 {
-        return PairImpulse {
-            impulse: 0.0,
-            normal_speed: vn,
-            virial: 0.0,
-            dissipated: 0.0,
-        };
+        return PairImpulse { impulse: 0.0, normal_speed: vn, virial: 0.0, dissipated: 0.0 };
     }
     let mu = mi * mj / (mi + mj);
     let j = (1.0 + e) * mu * vn;
@@ -71,12 +66,7 @@ pub fn resolve_pair(r: [f64; 2], vi: &mut [f64; 2], vj: &mut [f64; 2], mi: f64, 
     vi[1] += j / mi * n[1];
     vj[0] -= j / mj * n[0];
     vj[1] -= j / mj * n[1];
-    PairImpulse {
-        impulse: j,
-        normal_speed: vn,
-        virial: d * j,
-        dissipated: 0.5 * mu * (1.0 - e * e) * vn * vn,
-    }
+    PairImpulse { impulse: j, normal_speed: vn, virial: d * j, dissipated: 0.5 * mu * (1.0 - e * e) * vn * vn }
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 
 pub mod kernels;
 
-use crate::config::ConfigError;
+use crate::config::{ConfigError, check_range};
 use serde::{Deserialize, Serialize};
 
 /// What a rule may look at when a pair collides.
@@ -10,6 +10,8 @@ use serde::{Deserialize, Serialize};
 pub struct Impact {
     /// Normal impact speed (≥ 0).
     pub normal_speed: f64,
+    /// Time since each disc's previous collision (pair or boundary); ∞ before its first.
+    pub since_last: [f64; 2],
 }
 
 /// Normal restitution of a pair collision, registered by name with typetag.
@@ -61,6 +63,194 @@ impl CollisionRule for Constant {
         self.restitution == 1.0
     }
     fn validate(&self) -> Result<(), ConfigError> {
-        crate::config::check_range("collision.restitution", self.restitution, 0.0, 1.0)
+        check_range("collision.restitution", self.restitution, 0.0, 1.0)
+    }
+}
+
+/// Which velocity dependence a [`VelocityDependent`] rule follows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Dependence {
+    /// e(v) = 1 − B v^{3/4} below v₀, e₀ above, B = (1 − e₀) v₀^{−3/4} (Bizon et al. 1998; McNamara & Falcon 2005).
+    PowerLaw,
+    /// e(v) = 1 − C₁ A κ^{2/5} v^{1/5} + C₂ A² κ^{4/5} v^{2/5} (Schwager & Pöschel 1998; Ramírez et al. 1999),
+    /// truncated at second order and clamped to [0, 1].
+    Viscoelastic,
+}
+
+/// C₁ and C₂ of the viscoelastic series (Ramírez, Pöschel, Brilliantov & Schwager, PRE 60, 4465, 1999).
+const VISCOELASTIC_C1: f64 = 1.15344;
+const VISCOELASTIC_C2: f64 = 0.79826;
+
+/// Restitution that depends on the normal impact speed.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VelocityDependent {
+    pub model: Dependence,
+    /// power_law: restitution e₀ at and above v₀.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub e0: Option<f64>,
+    /// power_law: crossover impact speed v₀ > 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub v0: Option<f64>,
+    /// viscoelastic: dissipative constant A ≥ 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dissipation: Option<f64>,
+    /// viscoelastic: elastic constant κ > 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kappa: Option<f64>,
+}
+
+#[typetag::serde(name = "velocity_dependent")]
+impl CollisionRule for VelocityDependent {
+    fn restitution(&self, impact: &Impact) -> f64 {
+        let v = impact.normal_speed.max(0.0);
+        match self.model {
+            Dependence::PowerLaw => {
+                let (e0, v0) = (self.e0.unwrap_or(1.0), self.v0.unwrap_or(1.0));
+                if v >= v0 { e0 } else { 1.0 - (1.0 - e0) * (v / v0).powf(0.75) }
+            }
+            Dependence::Viscoelastic => {
+                let (a, k) = (self.dissipation.unwrap_or(0.0), self.kappa.unwrap_or(1.0));
+                let g1 = VISCOELASTIC_C1 * a * k.powf(0.4);
+                let g2 = VISCOELASTIC_C2 * a * a * k.powf(0.8);
+                (1.0 - g1 * v.powf(0.2) + g2 * v.powf(0.4)).clamp(0.0, 1.0)
+            }
+        }
+    }
+
+    fn validate(&self) -> Result<(), ConfigError> {
+        let need = |key: &str, v: Option<f64>| {
+            v.ok_or_else(|| {
+                ConfigError::invalid(
+                    format!("collision.{key}"),
+                    "(missing)",
+                    format!("a value: `{key}` is required by model = \"{}\"", self.model_name()),
+                )
+            })
+        };
+        let forbid = |key: &str, v: Option<f64>| match v {
+            Some(x) => Err(ConfigError::invalid(
+                format!("collision.{key}"),
+                x,
+                format!("no `{key}`: it does not belong to model = \"{}\"", self.model_name()),
+            )),
+            None => Ok(()),
+        };
+        match self.model {
+            Dependence::PowerLaw => {
+                check_range("collision.e0", need("e0", self.e0)?, 0.0, 1.0)?;
+                crate::config::check_positive("collision.v0", need("v0", self.v0)?)?;
+                forbid("dissipation", self.dissipation)?;
+                forbid("kappa", self.kappa)
+            }
+            Dependence::Viscoelastic => {
+                check_range("collision.dissipation", need("dissipation", self.dissipation)?, 0.0, f64::MAX)?;
+                crate::config::check_positive("collision.kappa", need("kappa", self.kappa)?)?;
+                forbid("e0", self.e0)?;
+                forbid("v0", self.v0)
+            }
+        }
+    }
+}
+
+impl VelocityDependent {
+    fn model_name(&self) -> &'static str {
+        match self.model {
+            Dependence::PowerLaw => "power_law",
+            Dependence::Viscoelastic => "viscoelastic",
+        }
+    }
+}
+
+/// The TC model (Luding & McNamara 1998): collisions are elastic when either disc collided less than t_c ago,
+/// otherwise the wrapped rule applies. Guards against inelastic collapse.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tc {
+    /// Contact duration t_c ≥ 0.
+    pub t_c: f64,
+    /// The rule used for collisions not within t_c of a previous one.
+    pub inner: Box<dyn CollisionRule>,
+}
+
+#[typetag::serde(name = "tc")]
+impl CollisionRule for Tc {
+    fn restitution(&self, impact: &Impact) -> f64 {
+        if impact.since_last[0] < self.t_c || impact.since_last[1] < self.t_c {
+            1.0
+        } else {
+            self.inner.restitution(impact)
+        }
+    }
+
+    fn is_elastic(&self) -> bool {
+        self.inner.is_elastic()
+    }
+
+    fn validate(&self) -> Result<(), ConfigError> {
+        check_range("collision.t_c", self.t_c, 0.0, f64::MAX)?;
+        self.inner.validate().map_err(|e| match e {
+            ConfigError::Invalid { key, value, allowed } => {
+                ConfigError::Invalid { key: key.replacen("collision.", "collision.inner.", 1), value, allowed }
+            }
+            other => other,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn impact(v: f64, since: f64) -> Impact {
+        Impact { normal_speed: v, since_last: [since, f64::INFINITY] }
+    }
+
+    #[test]
+    fn power_law_is_continuous_and_saturates() {
+        let r = VelocityDependent {
+            model: Dependence::PowerLaw,
+            e0: Some(0.7),
+            v0: Some(2.0),
+            dissipation: None,
+            kappa: None,
+        };
+        r.validate().unwrap();
+        assert_eq!(r.restitution(&impact(0.0, 1.0)), 1.0);
+        assert!((r.restitution(&impact(2.0 - 1e-12, 1.0)) - 0.7).abs() < 1e-11);
+        assert_eq!(r.restitution(&impact(5.0, 1.0)), 0.7);
+        // Halfway in v^{3/4}: e = 1 − 0.3 × 2^{−3/4}.
+        assert!((r.restitution(&impact(1.0, 1.0)) - (1.0 - 0.3 * 0.5f64.powf(0.75))).abs() < 1e-15);
+    }
+
+    #[test]
+    fn viscoelastic_series_and_its_keys() {
+        let r = VelocityDependent {
+            model: Dependence::Viscoelastic,
+            e0: None,
+            v0: None,
+            dissipation: Some(0.1),
+            kappa: Some(1.0),
+        };
+        r.validate().unwrap();
+        let v: f64 = 1.0;
+        let expect = 1.0 - 1.15344 * 0.1 + 0.79826 * 0.01;
+        assert!((r.restitution(&impact(v, 1.0)) - expect).abs() < 1e-12);
+        assert_eq!(r.restitution(&impact(0.0, 1.0)), 1.0);
+        let wrong = VelocityDependent { e0: Some(0.5), ..r };
+        let err = wrong.validate().unwrap_err().to_string();
+        assert!(err.contains("collision.e0") && err.contains("viscoelastic"), "{err}");
+        let missing = VelocityDependent { kappa: None, ..r };
+        assert!(missing.validate().unwrap_err().to_string().contains("collision.kappa"));
+    }
+
+    #[test]
+    fn tc_model_is_elastic_within_t_c() {
+        let r = Tc { t_c: 1e-3, inner: Box::new(Constant { restitution: 0.3 }) };
+        assert_eq!(r.restitution(&impact(1.0, 5e-4)), 1.0);
+        assert_eq!(r.restitution(&impact(1.0, 2e-3)), 0.3);
+        let bad = Tc { t_c: 1e-3, inner: Box::new(Constant { restitution: 3.0 }) };
+        assert!(bad.validate().unwrap_err().to_string().contains("collision.inner.restitution"));
     }
 }

@@ -18,11 +18,7 @@ pub enum ConfigError {
     #[error("{path}: {message}")]
     Parse { path: String, message: String },
     #[error("`{key}` = {value} is not allowed: expected {allowed}")]
-    Invalid {
-        key: String,
-        value: String,
-        allowed: String,
-    },
+    Invalid { key: String, value: String, allowed: String },
     #[error("the initial state is not valid: {0}")]
     InitialState(#[from] crate::engine::BuildError),
     #[error("--set {item}: {reason}")]
@@ -32,11 +28,7 @@ pub enum ConfigError {
 impl ConfigError {
     /// A value out of its allowed set.
     pub fn invalid(key: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
-        ConfigError::Invalid {
-            key: key.into(),
-            value: value.to_string(),
-            allowed: allowed.into(),
-        }
+        ConfigError::Invalid { key: key.into(), value: value.to_string(), allowed: allowed.into() }
     }
 }
 
@@ -51,11 +43,7 @@ pub fn check_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), Config
 
 /// `value > 0`, finite.
 pub fn check_positive(key: &str, value: f64) -> Result<(), ConfigError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(ConfigError::invalid(key, value, "a finite number > 0"))
-    }
+    if value.is_finite() && value > 0.0 { Ok(()) } else { Err(ConfigError::invalid(key, value, "a finite number > 0")) }
 }
 
 /// Both components finite.
@@ -63,11 +51,7 @@ pub fn check_finite_vector(key: &str, v: [f64; 2]) -> Result<(), ConfigError> {
     if v.iter().all(|x| x.is_finite()) {
         Ok(())
     } else {
-        Err(ConfigError::invalid(
-            key,
-            format!("[{}, {}]", v[0], v[1]),
-            "two finite numbers",
-        ))
+        Err(ConfigError::invalid(key, format!("[{}, {}]", v[0], v[1]), "two finite numbers"))
     }
 }
 
@@ -199,10 +183,8 @@ fn default_rule() -> Box<dyn CollisionRule> {
 impl Scene {
     /// Read a scene file, apply `--set key.path=value` overrides, parse and validate.
     pub fn load(path: &Path, overrides: &[String]) -> Result<Scene, ConfigError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
         let mut scene = Scene::parse(&text, &path.display().to_string(), overrides)?;
         scene.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Ok(scene)
@@ -210,17 +192,13 @@ impl Scene {
 
     /// Parse scene text (`origin` names it in errors) with overrides, and validate.
     pub fn parse(text: &str, origin: &str, overrides: &[String]) -> Result<Scene, ConfigError> {
-        let mut table: toml::Table = toml::from_str(text).map_err(|e| ConfigError::Parse {
-            path: origin.into(),
-            message: e.to_string(),
-        })?;
+        let mut table: toml::Table =
+            toml::from_str(text).map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;
         for item in overrides {
             apply_override(&mut table, item)?;
         }
-        let scene: Scene = Scene::deserialize(toml::Value::Table(table)).map_err(|e| ConfigError::Parse {
-            path: origin.into(),
-            message: e.to_string(),
-        })?;
+        let scene: Scene = Scene::deserialize(toml::Value::Table(table))
+            .map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;
         scene.validate()?;
         Ok(scene)
     }
@@ -238,21 +216,13 @@ impl Scene {
         check_finite_vector("domain.origin", d.origin)?;
         check_finite_vector("domain.gravity", d.gravity)?;
         if self.particles.is_empty() {
-            return Err(ConfigError::invalid(
-                "particles",
-                "[]",
-                "at least one [[particles]] group",
-            ));
+            return Err(ConfigError::invalid("particles", "[]", "at least one [[particles]] group"));
         }
         let mut total = 0u64;
         for (k, p) in self.particles.iter().enumerate() {
             let key = |f: &str| format!("particles[{k}].{f}");
             if p.count == 0 || p.count > MAX_DISCS {
-                return Err(ConfigError::invalid(
-                    key("count"),
-                    p.count,
-                    format!("an integer in [1, {MAX_DISCS}]"),
-                ));
+                return Err(ConfigError::invalid(key("count"), p.count, format!("an integer in [1, {MAX_DISCS}]")));
             }
             total = total.saturating_add(p.count);
             check_positive(&key("radius"), p.radius)?;
@@ -271,11 +241,7 @@ impl Scene {
             }
         }
         if total > MAX_DISCS {
-            return Err(ConfigError::invalid(
-                "particles[*].count (sum)",
-                total,
-                format!("at most {MAX_DISCS}"),
-            ));
+            return Err(ConfigError::invalid("particles[*].count (sum)", total, format!("at most {MAX_DISCS}")));
         }
         self.collision.validate()?;
         let info = self.domain_info();
@@ -284,11 +250,7 @@ impl Scene {
         }
         let r = &self.run;
         if r.time.is_none() && r.events.is_none() {
-            return Err(ConfigError::invalid(
-                "run",
-                "{}",
-                "`run.time` and/or `run.events` to say when the run ends",
-            ));
+            return Err(ConfigError::invalid("run", "{}", "`run.time` and/or `run.events` to say when the run ends"));
         }
         if let Some(t) = r.time {
             check_positive("run.time", t)?;
@@ -325,13 +287,8 @@ impl Scene {
 /// Apply one `key.path=value` override. Path parts are table keys or array indices (`particles.0.count`); the
 /// value is read as TOML (`1.5`, `true`, `[1, 2]`, `"text"`) and as a bare string if that fails.
 pub fn apply_override(table: &mut toml::Table, item: &str) -> Result<(), ConfigError> {
-    let fail = |reason: String| ConfigError::Override {
-        item: item.to_string(),
-        reason,
-    };
-    let (path, raw) = item
-        .split_once('=')
-        .ok_or_else(|| fail("expected key.path=value".into()))?;
+    let fail = |reason: String| ConfigError::Override { item: item.to_string(), reason };
+    let (path, raw) = item.split_once('=').ok_or_else(|| fail("expected key.path=value".into()))?;
     let parts: Vec<&str> = path.trim().split('.').collect();
     if parts.iter().any(|p| p.is_empty()) {
         return Err(fail(format!("`{}` is not a dotted key path", path.trim())));
@@ -354,11 +311,8 @@ fn set_path(node: &mut toml::Value, parts: &[&str], value: toml::Value) -> Resul
         toml::Value::Table(t) => t.entry(head).or_insert_with(|| toml::Value::Table(toml::Table::new())),
         toml::Value::Array(a) => {
             let len = a.len();
-            let idx: usize = head
-                .parse()
-                .map_err(|_| format!("`{head}` is not an index into an array"))?;
-            a.get_mut(idx)
-                .ok_or_else(|| format!("index {idx} is out of range (the array has {len} entries)"))?
+            let idx: usize = head.parse().map_err(|_| format!("`{head}` is not an index into an array"))?;
+            a.get_mut(idx).ok_or_else(|| format!("index {idx} is out of range (the array has {len} entries)"))?
         }
         _ => {
             return Err(format!("cannot descend into `{head}`: its parent is a plain value"));
@@ -410,9 +364,7 @@ mod tests {
         assert_eq!(s.particles[0].count, 30);
         assert_eq!(s.run.sample_every, Some(0.5));
         assert!(!s.collision.is_elastic());
-        let err = Scene::parse(SCENE, "t", &["particles.3.count=1".into()])
-            .unwrap_err()
-            .to_string();
+        let err = Scene::parse(SCENE, "t", &["particles.3.count=1".into()]).unwrap_err().to_string();
         assert!(err.contains("out of range"), "{err}");
     }
 
@@ -422,10 +374,7 @@ mod tests {
         let shown = s.to_toml();
         let again = Scene::parse(&shown, "shown", &[]).unwrap();
         assert_eq!(again.to_toml(), shown);
-        assert!(
-            shown.contains("radius = 0.5") && shown.contains("type = \"elastic\""),
-            "{shown}"
-        );
+        assert!(shown.contains("radius = 0.5") && shown.contains("type = \"elastic\""), "{shown}");
     }
 
     #[test]
@@ -441,13 +390,9 @@ mod tests {
             let err = Scene::parse(SCENE, "t", &[set.to_string()]).unwrap_err().to_string();
             assert!(err.contains(needle), "{set}: {err}");
         }
-        let err = Scene::parse(
-            SCENE,
-            "t",
-            &["collision.type=constant".into(), "collision.restitution=1.5".into()],
-        )
-        .unwrap_err()
-        .to_string();
+        let err = Scene::parse(SCENE, "t", &["collision.type=constant".into(), "collision.restitution=1.5".into()])
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("collision.restitution") && err.contains("[0, 1]"), "{err}");
     }
 }

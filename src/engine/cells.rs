@@ -71,11 +71,7 @@ impl CellGrid {
     /// Cell coordinate holding `p` along `axis` (clamped to the grid).
     fn coordinate(&self, axis: usize, p: f64) -> usize {
         let k = ((p - self.origin[axis]) / self.width[axis]).floor();
-        if k < 0.0 {
-            0
-        } else {
-            (k as usize).min(self.count[axis] - 1)
-        }
+        if k < 0.0 { 0 } else { (k as usize).min(self.count[axis] - 1) }
     }
 
     /// Flat index of the cell that holds position `pos`.
@@ -116,20 +112,13 @@ impl CellGrid {
     /// Lower and upper face of `cell` along `axis`; ±∞ for the outer faces of a non-periodic axis.
     #[inline(always)]
     pub fn faces(&self, cell: u32, axis: usize) -> (f64, f64) {
-        let k = if axis == 0 {
-            cell as usize % self.count[0]
-        } else {
-            cell as usize / self.count[0]
-        };
+        let k = if axis == 0 { cell as usize % self.count[0] } else { cell as usize / self.count[0] };
         let lo = self.origin[axis] + k as f64 * self.width[axis];
         let hi = self.origin[axis] + (k + 1) as f64 * self.width[axis];
         if self.periodic[axis] {
             (lo, hi)
         } else {
-            (
-                if k == 0 { f64::NEG_INFINITY } else { lo },
-                if k + 1 == self.count[axis] { f64::INFINITY } else { hi },
-            )
+            (if k == 0 { f64::NEG_INFINITY } else { lo }, if k + 1 == self.count[axis] { f64::INFINITY } else { hi })
         }
     }
 
@@ -157,11 +146,7 @@ impl CellGrid {
         } else {
             k -= 1;
         }
-        let target = if axis == 0 {
-            other * self.count[0] + k
-        } else {
-            k * self.count[0] + other
-        };
+        let target = if axis == 0 { other * self.count[0] + k } else { k * self.count[0] + other };
         self.remove(i);
         self.insert(i, target as u32);
         shift
@@ -172,12 +157,7 @@ impl CellGrid {
     pub fn stencil(&self, cell: u32) -> Stencil {
         let cx = cell as usize % self.count[0];
         let cy = cell as usize / self.count[0];
-        let mut st = Stencil {
-            columns: [(0, 0.0); 3],
-            rows: [(0, 0.0); 3],
-            ncol: 0,
-            nrow: 0,
-        };
+        let mut st = Stencil { columns: [(0, 0.0); 3], rows: [(0, 0.0); 3], ncol: 0, nrow: 0 };
         st.ncol = self.axis_stencil(0, cx, &mut st.columns) as u8;
         st.nrow = self.axis_stencil(1, cy, &mut st.rows) as u8;
         for r in &mut st.rows[..st.nrow as usize] {
@@ -211,11 +191,7 @@ impl CellGrid {
     /// Minimum-image separation along `axis`.
     #[inline(always)]
     pub fn minimum_image(&self, axis: usize, d: f64) -> f64 {
-        if self.periodic[axis] {
-            d - self.length[axis] * (d / self.length[axis]).round()
-        } else {
-            d
-        }
+        if self.periodic[axis] { d - self.length[axis] * (d / self.length[axis]).round() } else { d }
     }
 
     /// Heap bytes held (for memory accounting).

@@ -15,10 +15,7 @@ pub trait FreeFlight: Copy + Send + Sync + std::fmt::Debug + 'static {
     fn advance(&self, pos: [f64; 2], vel: [f64; 2], dt: f64) -> ([f64; 2], [f64; 2]) {
         let g = self.gravity();
         (
-            [
-                pos[0] + dt * (vel[0] + 0.5 * g[0] * dt),
-                pos[1] + dt * (vel[1] + 0.5 * g[1] * dt),
-            ],
+            [pos[0] + dt * (vel[0] + 0.5 * g[0] * dt), pos[1] + dt * (vel[1] + 0.5 * g[1] * dt)],
             [vel[0] + g[0] * dt, vel[1] + g[1] * dt],
         )
     }
@@ -178,10 +175,7 @@ mod tests {
             }
             if first.is_finite() {
                 let dt = horizon / steps as f64;
-                assert!(
-                    t <= first + 1e-12 && t >= first - dt - 1e-12,
-                    "{f0} {f1} {f2}: {t} vs {first}"
-                );
+                assert!(t <= first + 1e-12 && t >= first - dt - 1e-12, "{f0} {f1} {f2}: {t} vs {first}");
             } else if t.is_finite() && t < horizon - 1e-3 {
                 // A tangent touch between samples is the only allowed miss.
                 assert!(f(f0, f1, f2, t).abs() < 1e-9, "{f0} {f1} {f2}: spurious root {t}");

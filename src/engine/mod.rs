@@ -12,7 +12,7 @@ pub use cells::{CellGrid, Stencil};
 pub use flight::{Ballistic, FreeFlight, Gravity, outward_crossing};
 pub use queue::EventTree;
 
-use crate::boundary::{Boundary, DiscState, DomainInfo};
+use crate::boundary::{Boundary, DiscState, DomainInfo, Hit};
 use crate::collision::kernels::{pair_contact_time, resolve_pair};
 use crate::collision::{CollisionRule, Impact};
 use rand::SeedableRng;
@@ -37,6 +37,8 @@ struct Disc {
     vel: [f64; 2],
     t: f64,
     radius: f64,
+    /// Time of the disc's last collision (pair or boundary), −∞ before the first.
+    last_collision: f64,
     collisions: u32,
 }
 
@@ -44,9 +46,19 @@ struct Disc {
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Next {
     None,
-    Pair { partner: u32, stamp: u32 },
-    Boundary(u32),
-    Cell { axis: u8, up: bool },
+    Pair {
+        partner: u32,
+        stamp: u32,
+    },
+    /// A boundary contact, or (`recheck`) a time up to which the boundary guarantees no contact.
+    Boundary {
+        index: u32,
+        recheck: bool,
+    },
+    Cell {
+        axis: u8,
+        up: bool,
+    },
 }
 
 /// Kind of a processed event.
@@ -55,7 +67,8 @@ pub enum EventKind {
     Pair,
     Boundary,
     Cell,
-    /// A pair event whose partner had collided since prediction; only re-predicted, not counted.
+    /// A pair event whose partner had collided since prediction, or a boundary recheck: only re-predicted,
+    /// not counted as an event.
     Stale,
 }
 
@@ -77,6 +90,8 @@ pub struct Counters {
     pub boundary: u64,
     pub cell: u64,
     pub stale: u64,
+    /// Boundary searches cut short and resumed (not counted as events).
+    pub recheck: u64,
     /// Σ rᵢⱼ·Δpᵢ over pair collisions (collision virial).
     pub virial: f64,
     /// Kinetic energy lost in pair collisions.
@@ -100,21 +115,9 @@ pub enum BuildError {
     #[error(
         "discs {i} and {j} overlap by {overlap:.3e} σ at the start (centres {distance:.6} apart, need {contact:.6})"
     )]
-    Overlap {
-        i: usize,
-        j: usize,
-        overlap: f64,
-        distance: f64,
-        contact: f64,
-    },
+    Overlap { i: usize, j: usize, overlap: f64, distance: f64, contact: f64 },
     #[error("disc {i} at ({x:.6}, {y:.6}) lies beyond {boundary} by {depth:.3e} σ")]
-    OutsideWall {
-        i: usize,
-        x: f64,
-        y: f64,
-        boundary: String,
-        depth: f64,
-    },
+    OutsideWall { i: usize, x: f64, y: f64, boundary: String, depth: f64 },
     #[error("disc {i} has a non-finite or non-positive value ({what})")]
     BadDisc { i: usize, what: &'static str },
     #[error(
@@ -180,10 +183,7 @@ impl<F: FreeFlight> Simulation<F> {
         for (i, disc) in discs.iter().enumerate() {
             let finite = disc.pos.iter().chain(&disc.vel).all(|v| v.is_finite());
             if !finite {
-                return Err(BuildError::BadDisc {
-                    i,
-                    what: "position or velocity",
-                });
+                return Err(BuildError::BadDisc { i, what: "position or velocity" });
             }
             if !(disc.radius > 0.0 && disc.radius.is_finite()) {
                 return Err(BuildError::BadDisc { i, what: "radius" });
@@ -197,29 +197,20 @@ impl<F: FreeFlight> Simulation<F> {
                 vel: disc.vel,
                 t: 0.0,
                 radius: disc.radius,
+                last_collision: f64::NEG_INFINITY,
                 collisions: 0,
             });
             mass.push(disc.mass);
         }
         for (a, axis) in ['x', 'y'].into_iter().enumerate() {
             if domain.periodic[a] && domain.length[a] < 3.0 * max_diameter {
-                return Err(BuildError::PeriodicTooSmall {
-                    axis,
-                    need: 3.0 * max_diameter,
-                    got: domain.length[a],
-                });
+                return Err(BuildError::PeriodicTooSmall { axis, need: 3.0 * max_diameter, got: domain.length[a] });
             }
         }
         for b in &mut boundaries {
             b.prepare(&domain);
         }
-        let mut grid = CellGrid::new(
-            domain.origin,
-            domain.length,
-            domain.periodic,
-            max_diameter.max(1e-300),
-            n,
-        );
+        let mut grid = CellGrid::new(domain.origin, domain.length, domain.periodic, max_diameter.max(1e-300), n);
         for i in 0..n {
             // Periodic axes: bring every disc into the primary box.
             for a in 0..2 {
@@ -263,13 +254,7 @@ impl<F: FreeFlight> Simulation<F> {
         self.for_each_close_pair(|i, j, distance, contact| {
             // Touching within roundoff is contact, which the engine handles; anything deeper is an overlap.
             if err.is_none() && distance < contact * (1.0 - TOUCH_TOLERANCE) {
-                err = Some(BuildError::Overlap {
-                    i,
-                    j,
-                    overlap: contact - distance,
-                    distance,
-                    contact,
-                });
+                err = Some(BuildError::Overlap { i, j, overlap: contact - distance, distance, contact });
             }
         });
         if let Some(e) = err {
@@ -280,13 +265,7 @@ impl<F: FreeFlight> Simulation<F> {
             for b in &self.boundaries {
                 let c = b.clearance(pos, self.discs[i].radius, 0.0);
                 if c < 0.0 {
-                    return Err(BuildError::OutsideWall {
-                        i,
-                        x: pos[0],
-                        y: pos[1],
-                        boundary: b.label(),
-                        depth: -c,
-                    });
+                    return Err(BuildError::OutsideWall { i, x: pos[0], y: pos[1], boundary: b.label(), depth: -c });
                 }
             }
         }
@@ -380,12 +359,7 @@ impl<F: FreeFlight> Simulation<F> {
     #[inline(always)]
     fn disc_state(&self, i: usize) -> DiscState {
         let d = &self.discs;
-        DiscState {
-            pos: d[i].pos,
-            vel: d[i].vel,
-            radius: d[i].radius,
-            mass: self.mass[i],
-        }
+        DiscState { pos: d[i].pos, vel: d[i].vel, radius: d[i].radius, mass: self.mass[i] }
     }
 
     /// Bring disc `i`'s stored state to the current time.
@@ -395,12 +369,7 @@ impl<F: FreeFlight> Simulation<F> {
         let dt = self.now - d[i].t;
         if dt != 0.0 {
             let (p, v) = self.flight.advance(d[i].pos, d[i].vel, dt);
-            d[i] = Disc {
-                pos: p,
-                vel: v,
-                t: self.now,
-                ..d[i]
-            };
+            d[i] = Disc { pos: p, vel: v, t: self.now, ..d[i] };
         }
     }
 
@@ -418,30 +387,28 @@ impl<F: FreeFlight> Simulation<F> {
                 let t = outward_crossing(pi[axis] - lo, vi[axis], g[axis]);
                 if t < best {
                     best = t;
-                    next = Next::Cell {
-                        axis: axis as u8,
-                        up: false,
-                    };
+                    next = Next::Cell { axis: axis as u8, up: false };
                 }
             }
             if hi < f64::INFINITY {
                 let t = outward_crossing(hi - pi[axis], -vi[axis], -g[axis]);
                 if t < best {
                     best = t;
-                    next = Next::Cell {
-                        axis: axis as u8,
-                        up: true,
-                    };
+                    next = Next::Cell { axis: axis as u8, up: true };
                 }
             }
         }
         if !self.boundaries.is_empty() {
             let state = self.disc_state(i);
             for (b, wall) in self.boundaries.iter().enumerate() {
-                let t = wall.predict(&state, g, self.now);
+                let (t, recheck) = match wall.predict(&state, g, self.now, best) {
+                    Hit::At(t) => (t, false),
+                    Hit::Recheck(t) => (t, true),
+                    Hit::Never => continue,
+                };
                 if t < best {
                     best = t;
-                    next = Next::Boundary(b as u32);
+                    next = Next::Boundary { index: b as u32, recheck };
                 }
             }
         }
@@ -460,10 +427,7 @@ impl<F: FreeFlight> Simulation<F> {
                 let t = pair_contact_time(r, v, ri + dj.radius);
                 if t < best {
                     best = t;
-                    next = Next::Pair {
-                        partner: j as u32,
-                        stamp: dj.collisions,
-                    };
+                    next = Next::Pair { partner: j as u32, stamp: dj.collisions };
                 }
             }
         });
@@ -494,8 +458,14 @@ impl<F: FreeFlight> Simulation<F> {
                 self.counters.pair += 1;
                 EventKind::Pair
             }
-            Next::Boundary(b) => {
-                self.collide_boundary(i, b as usize);
+            Next::Boundary { recheck: true, .. } => {
+                self.touch(i);
+                self.predict(i);
+                self.counters.recheck += 1;
+                return Some(EventKind::Stale);
+            }
+            Next::Boundary { index, recheck: false } => {
+                self.collide_boundary(i, index as usize);
                 self.predict(i);
                 self.counters.boundary += 1;
                 EventKind::Boundary
@@ -504,11 +474,7 @@ impl<F: FreeFlight> Simulation<F> {
                 self.touch(i);
                 let shift = self.grid.cross(i, axis as usize, up);
                 if shift != 0.0 {
-                    let p = if axis == 0 {
-                        &mut self.discs[i].pos[0]
-                    } else {
-                        &mut self.discs[i].pos[1]
-                    };
+                    let p = if axis == 0 { &mut self.discs[i].pos[0] } else { &mut self.discs[i].pos[1] };
                     *p += shift;
                 }
                 self.predict(i);
@@ -534,12 +500,15 @@ impl<F: FreeFlight> Simulation<F> {
         ];
         let (mut vi, mut vj) = (d[i].vel, d[j].vel);
         let vn = -((vi[0] - vj[0]) * r[0] + (vi[1] - vj[1]) * r[1]) / r[0].hypot(r[1]);
-        let e = self.rule.restitution(&Impact { normal_speed: vn });
+        let since_last = [self.now - d[i].last_collision, self.now - d[j].last_collision];
+        let e = self.rule.restitution(&Impact { normal_speed: vn, since_last });
         let out = resolve_pair(r, &mut vi, &mut vj, self.mass[i], self.mass[j], e);
         d[i].vel = vi;
         d[j].vel = vj;
         d[i].collisions = d[i].collisions.wrapping_add(1);
         d[j].collisions = d[j].collisions.wrapping_add(1);
+        d[i].last_collision = self.now;
+        d[j].last_collision = self.now;
         self.counters.virial += out.virial;
         self.counters.dissipated += out.dissipated;
     }
@@ -552,6 +521,7 @@ impl<F: FreeFlight> Simulation<F> {
         let d = &mut self.discs;
         d[i].vel = state.vel;
         d[i].collisions = d[i].collisions.wrapping_add(1);
+        d[i].last_collision = self.now;
         let m = state.mass;
         let de = 0.5
             * m
@@ -568,6 +538,7 @@ impl<F: FreeFlight> Simulation<F> {
         let dt = self.now;
         for d in &mut self.discs {
             d.t -= dt;
+            d.last_collision -= dt;
         }
         self.tree.shift(dt);
         for b in &mut self.boundaries {
@@ -611,10 +582,7 @@ impl<F: FreeFlight> Simulation<F> {
                         continue;
                     }
                     let (pj, _) = self.state_of(j);
-                    let r = [
-                        self.grid.minimum_image(0, pi[0] - pj[0]),
-                        self.grid.minimum_image(1, pi[1] - pj[1]),
-                    ];
+                    let r = [self.grid.minimum_image(0, pi[0] - pj[0]), self.grid.minimum_image(1, pi[1] - pj[1])];
                     visit(i, j, r[0].hypot(r[1]), self.discs[i].radius + self.discs[j].radius);
                 }
             });
@@ -623,10 +591,7 @@ impl<F: FreeFlight> Simulation<F> {
 
     /// Overlaps, penetrations and finiteness of the current state.
     pub fn audit(&self) -> Audit {
-        let mut audit = Audit {
-            finite: true,
-            ..Audit::default()
-        };
+        let mut audit = Audit { finite: true, ..Audit::default() };
         self.for_each_close_pair(|_, _, distance, contact| {
             audit.max_overlap = audit.max_overlap.max(contact - distance);
         });
@@ -634,9 +599,7 @@ impl<F: FreeFlight> Simulation<F> {
             let (p, v) = self.state_of(i);
             audit.finite &= p.iter().chain(&v).all(|x| x.is_finite());
             for b in &self.boundaries {
-                audit.max_penetration = audit
-                    .max_penetration
-                    .max(-b.clearance(p, self.discs[i].radius, self.now));
+                audit.max_penetration = audit.max_penetration.max(-b.clearance(p, self.discs[i].radius, self.now));
             }
         }
         audit
@@ -650,21 +613,11 @@ mod tests {
     use crate::collision::Elastic;
 
     fn periodic(l: f64) -> DomainInfo {
-        DomainInfo {
-            origin: [0.0; 2],
-            length: [l, l],
-            periodic: [true, true],
-            gravity: [0.0; 2],
-        }
+        DomainInfo { origin: [0.0; 2], length: [l, l], periodic: [true, true], gravity: [0.0; 2] }
     }
 
     fn disc(pos: [f64; 2], vel: [f64; 2]) -> DiscInit {
-        DiscInit {
-            pos,
-            vel,
-            radius: 0.5,
-            mass: 1.0,
-        }
+        DiscInit { pos, vel, radius: 0.5, mass: 1.0 }
     }
 
     #[test]
@@ -696,27 +649,11 @@ mod tests {
 
     #[test]
     fn disc_bounces_on_a_floor_under_gravity_with_exact_period() {
-        let dom = DomainInfo {
-            origin: [0.0; 2],
-            length: [10.0, 10.0],
-            periodic: [true, false],
-            gravity: [0.0, -1.0],
-        };
-        let floor: Box<dyn Boundary> = Box::new(Wall {
-            point: [0.0, 0.0],
-            normal: [0.0, 1.0],
-            restitution: 1.0,
-        });
+        let dom = DomainInfo { origin: [0.0; 2], length: [10.0, 10.0], periodic: [true, false], gravity: [0.0, -1.0] };
+        let floor: Box<dyn Boundary> = Box::new(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0 });
         let discs = [disc([5.0, 2.5], [0.0, 0.0])];
-        let mut sim = Simulation::new(
-            Gravity { g: [0.0, -1.0] },
-            dom,
-            &discs,
-            Box::new(Elastic {}),
-            vec![floor],
-            1,
-        )
-        .unwrap();
+        let mut sim =
+            Simulation::new(Gravity { g: [0.0, -1.0] }, dom, &discs, Box::new(Elastic {}), vec![floor], 1).unwrap();
         // Falls 2 (t = 2), then bounces with period 4.
         sim.run(2.0 + 4.0 * 1000.0 + 1.0, u64::MAX);
         assert_eq!(sim.counters().boundary, 1001);
@@ -724,20 +661,9 @@ mod tests {
         assert!((e - 2.5).abs() < 1e-12, "{e}");
         // Flies arbitrarily high without loss: launch at 1e4.
         let discs = [disc([5.0, 2.5], [0.0, 1e4])];
-        let floor: Box<dyn Boundary> = Box::new(Wall {
-            point: [0.0, 0.0],
-            normal: [0.0, 1.0],
-            restitution: 1.0,
-        });
-        let mut sim = Simulation::new(
-            Gravity { g: [0.0, -1.0] },
-            dom,
-            &discs,
-            Box::new(Elastic {}),
-            vec![floor],
-            1,
-        )
-        .unwrap();
+        let floor: Box<dyn Boundary> = Box::new(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0 });
+        let mut sim =
+            Simulation::new(Gravity { g: [0.0, -1.0] }, dom, &discs, Box::new(Elastic {}), vec![floor], 1).unwrap();
         sim.run(1e4, u64::MAX);
         let (p, _) = sim.state_of(0);
         assert!((p[1] - (2.5 + 1e8 - 0.5e8)).abs() < 1e-6, "{p:?}");
@@ -752,9 +678,7 @@ mod tests {
 
     #[test]
     fn rebasing_keeps_absolute_time() {
-        let discs: Vec<_> = (0..4)
-            .map(|k| disc([1.0 + 2.0 * k as f64, 1.0], [0.3 * k as f64, 1.0]))
-            .collect();
+        let discs: Vec<_> = (0..4).map(|k| disc([1.0 + 2.0 * k as f64, 1.0], [0.3 * k as f64, 1.0])).collect();
         let mut sim = Simulation::new(Ballistic, periodic(8.0), &discs, Box::new(Elastic {}), vec![], 1).unwrap();
         assert_eq!(sim.run(5000.0, u64::MAX), Halt::Time);
         assert!(sim.epoch > 0.0);

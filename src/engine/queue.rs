@@ -21,13 +21,7 @@ impl EventTree {
     /// A tree with `len` leaves, all at +∞.
     pub fn new(len: usize) -> Self {
         let leaves = len.max(1).next_power_of_two();
-        let mut nodes = vec![
-            Entry {
-                time: f64::INFINITY,
-                index: 0
-            };
-            2 * leaves
-        ];
+        let mut nodes = vec![Entry { time: f64::INFINITY, index: 0 }; 2 * leaves];
         for (i, leaf) in nodes[leaves..].iter_mut().enumerate() {
             leaf.index = i as u32;
         }
@@ -48,11 +42,7 @@ impl EventTree {
             let sibling = nodes[k ^ 1];
             // Ties go to the left (lower-index) subtree, so the order of simultaneous events is fixed.
             let left_is_k = k & 1 == 0;
-            let sibling_wins = if left_is_k {
-                sibling.time < winner.time
-            } else {
-                sibling.time <= winner.time
-            };
+            let sibling_wins = if left_is_k { sibling.time < winner.time } else { sibling.time <= winner.time };
             if sibling_wins {
                 winner = sibling;
             }
@@ -115,11 +105,7 @@ mod tests {
                 s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
                 let i = (s >> 33) as usize % n;
                 // Coarse values make ties frequent.
-                let t = if step % 17 == 0 {
-                    f64::INFINITY
-                } else {
-                    ((s >> 40) % 50) as f64
-                };
+                let t = if step % 17 == 0 { f64::INFINITY } else { ((s >> 40) % 50) as f64 };
                 tree.update(i, t);
                 times[i] = t;
                 let m = tree.min();

@@ -105,11 +105,7 @@ mod tests {
     #[test]
     fn cooling_rate_of_an_exact_exponential() {
         let s: Vec<Sample> = (0..5)
-            .map(|k| Sample {
-                temperature: (-0.1 * k as f64).exp(),
-                pair_collisions: 50 * k,
-                ..Sample::default()
-            })
+            .map(|k| Sample { temperature: (-0.1 * k as f64).exp(), pair_collisions: 50 * k, ..Sample::default() })
             .collect();
         // τ advances by 2·50/100 = 1 per sample.
         for r in cooling_rate_series(&s, 100) {

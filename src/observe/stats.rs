@@ -17,21 +17,11 @@ pub struct Estimate {
 pub fn block_average(x: &[f64]) -> Estimate {
     let n = x.len();
     if n == 0 {
-        return Estimate {
-            mean: f64::NAN,
-            stderr: f64::NAN,
-            tau_int: f64::NAN,
-            samples: 0,
-        };
+        return Estimate { mean: f64::NAN, stderr: f64::NAN, tau_int: f64::NAN, samples: 0 };
     }
     let mean = x.iter().sum::<f64>() / n as f64;
     if n < 2 {
-        return Estimate {
-            mean,
-            stderr: f64::NAN,
-            tau_int: f64::NAN,
-            samples: n,
-        };
+        return Estimate { mean, stderr: f64::NAN, tau_int: f64::NAN, samples: n };
     }
     let naive = stderr_of(x, mean);
     let mut level: Vec<f64> = x.to_vec();
@@ -49,17 +39,8 @@ pub fn block_average(x: &[f64]) -> Estimate {
             break;
         }
     }
-    let tau = if naive > 0.0 {
-        0.5 * (chosen / naive).powi(2)
-    } else {
-        0.5
-    };
-    Estimate {
-        mean,
-        stderr: chosen,
-        tau_int: tau,
-        samples: n,
-    }
+    let tau = if naive > 0.0 { 0.5 * (chosen / naive).powi(2) } else { 0.5 };
+    Estimate { mean, stderr: chosen, tau_int: tau, samples: n }
 }
 
 fn stderr_of(x: &[f64], mean: f64) -> f64 {
@@ -73,12 +54,7 @@ pub fn independent(x: &[f64]) -> Estimate {
     let n = x.len();
     let mean = x.iter().sum::<f64>() / n as f64;
     let stderr = if n > 1 { stderr_of(x, mean) } else { f64::NAN };
-    Estimate {
-        mean,
-        stderr,
-        tau_int: 0.5,
-        samples: n,
-    }
+    Estimate { mean, stderr, tau_int: 0.5, samples: n }
 }
 
 /// Kolmogorov–Smirnov statistic D and asymptotic p-value of `samples` against the CDF `cdf`.

@@ -40,11 +40,7 @@ pub fn format_frame(
     );
     for i in 0..n {
         let (p, v, r, m) = disc(i);
-        let _ = writeln!(
-            s,
-            "{i} {:.17e} {:.17e} 0 {:.17e} {:.17e} 0 {r:.17e} {m:.17e}",
-            p[0], p[1], v[0], v[1]
-        );
+        let _ = writeln!(s, "{i} {:.17e} {:.17e} 0 {:.17e} {:.17e} 0 {r:.17e} {m:.17e}", p[0], p[1], v[0], v[1]);
     }
     s
 }
@@ -67,10 +63,7 @@ pub enum XyzError {
 }
 
 fn bad(line: usize, message: impl Into<String>) -> XyzError {
-    XyzError::Format {
-        line,
-        message: message.into(),
-    }
+    XyzError::Format { line, message: message.into() }
 }
 
 /// Read the first frame of an extended-XYZ file: `pos` is required, `velo` and `radius` are used when present.
@@ -81,31 +74,19 @@ pub fn read(path: &Path) -> Result<Frame, XyzError> {
 /// Parse the first frame of extended-XYZ text.
 pub fn parse(text: &str) -> Result<Frame, XyzError> {
     let mut lines = text.lines();
-    let count_line = lines
-        .next()
-        .ok_or_else(|| bad(1, "empty file; expected the number of discs"))?;
-    let n: usize = count_line
-        .trim()
-        .parse()
-        .map_err(|_| bad(1, format!("`{}` is not a disc count", count_line.trim())))?;
+    let count_line = lines.next().ok_or_else(|| bad(1, "empty file; expected the number of discs"))?;
+    let n: usize =
+        count_line.trim().parse().map_err(|_| bad(1, format!("`{}` is not a disc count", count_line.trim())))?;
     let comment = lines.next().ok_or_else(|| bad(2, "missing comment line"))?;
-    let props = comment
-        .split_whitespace()
-        .find_map(|w| w.strip_prefix("Properties="))
-        .unwrap_or("species:S:1:pos:R:3");
+    let props = comment.split_whitespace().find_map(|w| w.strip_prefix("Properties=")).unwrap_or("species:S:1:pos:R:3");
     let fields: Vec<&str> = props.split(':').collect();
     if fields.len() % 3 != 0 {
-        return Err(bad(
-            2,
-            format!("Properties=`{props}` is not a list of name:type:columns triples"),
-        ));
+        return Err(bad(2, format!("Properties=`{props}` is not a list of name:type:columns triples")));
     }
     let mut col = 0usize;
     let (mut pos, mut velo, mut radius) = (None, None, None);
     for t in fields.chunks(3) {
-        let width: usize = t[2]
-            .parse()
-            .map_err(|_| bad(2, format!("column count `{}` of `{}`", t[2], t[0])))?;
+        let width: usize = t[2].parse().map_err(|_| bad(2, format!("column count `{}` of `{}`", t[2], t[0])))?;
         match t[0] {
             "pos" if width >= 2 => pos = Some(col),
             "velo" if width >= 2 => velo = Some(col),
@@ -122,22 +103,14 @@ pub fn parse(text: &str) -> Result<Frame, XyzError> {
     };
     for k in 0..n {
         let line_no = k + 3;
-        let line = lines
-            .next()
-            .ok_or_else(|| bad(line_no, format!("file ends after {k} of {n} discs")))?;
+        let line = lines.next().ok_or_else(|| bad(line_no, format!("file ends after {k} of {n} discs")))?;
         let words: Vec<&str> = line.split_whitespace().collect();
         if words.len() < col {
             return Err(bad(line_no, format!("{} columns, Properties needs {col}", words.len())));
         }
         let num = |c: usize| -> Result<f64, XyzError> {
-            let v: f64 = words[c]
-                .parse()
-                .map_err(|_| bad(line_no, format!("`{}` is not a number", words[c])))?;
-            if v.is_finite() {
-                Ok(v)
-            } else {
-                Err(bad(line_no, format!("`{}` is not finite", words[c])))
-            }
+            let v: f64 = words[c].parse().map_err(|_| bad(line_no, format!("`{}` is not a number", words[c])))?;
+            if v.is_finite() { Ok(v) } else { Err(bad(line_no, format!("`{}` is not finite", words[c]))) }
         };
         frame.pos.push([num(pos_col)?, num(pos_col + 1)?]);
         if let (Some(c), Some(v)) = (velo, frame.vel.as_mut()) {
@@ -156,13 +129,8 @@ mod tests {
 
     #[test]
     fn written_frame_reads_back_exactly() {
-        let info = FrameInfo {
-            time: 1.25,
-            pair_collisions: 7,
-            origin: [0.0; 2],
-            length: [4.0, 5.0],
-            periodic: [true, false],
-        };
+        let info =
+            FrameInfo { time: 1.25, pair_collisions: 7, origin: [0.0; 2], length: [4.0, 5.0], periodic: [true, false] };
         let text = format_frame(2, &info, |i| ([0.1 + i as f64, 1.0 / 3.0], [-0.7, 1e-300], 0.5, 1.0));
         assert!(text.lines().nth(1).unwrap().contains("Time=1.25") && text.contains("PairCollisions=7"));
         let f = parse(&text).unwrap();

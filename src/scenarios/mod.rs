@@ -8,12 +8,7 @@ fn periodic_box(n: u64, phi: f64, rule: Box<dyn CollisionRule>, seed: u64) -> Sc
     let side = (n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt();
     Scene {
         seed,
-        domain: Domain {
-            size: [side, side],
-            origin: [0.0; 2],
-            periodic: vec![Axis::X, Axis::Y],
-            gravity: [0.0; 2],
-        },
+        domain: Domain { size: [side, side], origin: [0.0; 2], periodic: vec![Axis::X, Axis::Y], gravity: [0.0; 2] },
         particles: vec![Particles {
             count: n,
             radius: 0.5,
@@ -24,10 +19,7 @@ fn periodic_box(n: u64, phi: f64, rule: Box<dyn CollisionRule>, seed: u64) -> Sc
         }],
         collision: rule,
         boundary: vec![],
-        run: Run {
-            time: Some(1.0),
-            ..Run::default()
-        },
+        run: Run { time: Some(1.0), ..Run::default() },
         base_dir: Default::default(),
     }
 }

@@ -1,0 +1,455 @@
+//! Driven bases (PHYSICS.md §2): a flat base through `point` with inward normal `normal` (default: the floor
+//! y = 0), which gives energy to the discs that hit it. Every base takes the same placement keys, and the vibrating
+//! and stochastic ones the same `amplitude` and `omega`, so a scene swaps bases by changing `type` alone.
+
+use super::wall::{dot, plane_clearance, plane_hit, unit, validate_plane};
+use super::{Boundary, DiscState, DomainInfo, Hit, SinusoidContact};
+use crate::config::{ConfigError, check_positive, check_range};
+use crate::engine::SimRng;
+use rand::RngExt;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+fn up() -> [f64; 2] {
+    [0.0, 1.0]
+}
+fn one() -> f64 {
+    1.0
+}
+
+/// Set the disc's normal velocity to `vn`, keeping its tangential velocity.
+fn set_normal_velocity(disc: &mut DiscState, normal: [f64; 2], vn: f64) {
+    let dv = vn - dot(disc.vel, normal);
+    disc.vel[0] += dv * normal[0];
+    disc.vel[1] += dv * normal[1];
+}
+
+/// Impact on a wall moving at `wall` along the normal: v_n' = V_w − e_w (v_n − V_w) if approaching.
+fn moving_wall_impact(vn: f64, wall: f64, e: f64) -> f64 {
+    if vn < wall { wall - e * (vn - wall) } else { vn }
+}
+
+/// Roundoff scale of a contact search near this base.
+fn tolerance(point: [f64; 2], normal: [f64; 2], disc: &DiscState, amplitude: f64) -> f64 {
+    16.0 * f64::EPSILON * (1.0 + dot(disc.pos, normal).abs() + dot(point, normal).abs() + amplitude + disc.radius)
+}
+
+fn validate_drive(key: &str, amplitude: f64, omega: f64, restitution: f64) -> Result<(), ConfigError> {
+    check_range(&format!("{key}.amplitude"), amplitude, 0.0, f64::MAX)?;
+    check_positive(&format!("{key}.omega"), omega)?;
+    check_range(&format!("{key}.restitution"), restitution, 0.0, 1.0)
+}
+
+/// The exact sinusoidal base: surface at a sin(ωt + φ) along the normal; impacts in the wall frame,
+/// v_n' = V_w − e_w (v_n − V_w) with V_w = aω cos(ωt + φ). Contacts are found by [`SinusoidContact::earliest`],
+/// the earliest root for any amplitude and frequency, repeated hits within one wall period included.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VibratingBase {
+    #[serde(default)]
+    pub point: [f64; 2],
+    #[serde(default = "up")]
+    pub normal: [f64; 2],
+    /// Amplitude a ≥ 0.
+    pub amplitude: f64,
+    /// Radian frequency ω > 0.
+    pub omega: f64,
+    /// Phase φ at t = 0.
+    #[serde(default)]
+    pub phase: f64,
+    /// Restitution of disc–base impacts, e_w.
+    #[serde(default = "one")]
+    pub restitution: f64,
+    /// ωt + φ at local time 0 (moves with clock re-basing, kept in [0, 2π)).
+    #[serde(skip)]
+    clock_phase: f64,
+}
+
+impl VibratingBase {
+    fn theta(&self, now: f64) -> f64 {
+        self.omega * now + self.clock_phase
+    }
+}
+
+#[typetag::serde(name = "vibrating_base")]
+impl Boundary for VibratingBase {
+    fn predict(&self, disc: &DiscState, gravity: [f64; 2], now: f64, horizon: f64) -> Hit {
+        if self.amplitude == 0.0 {
+            return plane_hit(self.point, self.normal, disc, gravity);
+        }
+        let contact = SinusoidContact {
+            c0: plane_clearance(self.point, self.normal, disc.pos, disc.radius),
+            c1: dot(disc.vel, self.normal),
+            c2: dot(gravity, self.normal),
+            amplitude: self.amplitude,
+            omega: self.omega,
+            phase: self.theta(now),
+        };
+        contact.earliest(horizon, tolerance(self.point, self.normal, disc, self.amplitude))
+    }
+
+    fn collide(&mut self, disc: &mut DiscState, now: f64, _rng: &mut SimRng) {
+        let wall = self.amplitude * self.omega * self.theta(now).cos();
+        let vn = moving_wall_impact(dot(disc.vel, self.normal), wall, self.restitution);
+        set_normal_velocity(disc, self.normal, vn);
+    }
+
+    fn clearance(&self, pos: [f64; 2], radius: f64, now: f64) -> f64 {
+        plane_clearance(self.point, unit(self.normal), pos, radius) - self.amplitude * self.theta(now).sin()
+    }
+
+    fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
+        validate_plane(key, self.point, self.normal)?;
+        validate_drive(key, self.amplitude, self.omega, self.restitution)
+    }
+
+    fn prepare(&mut self, _domain: &DomainInfo) {
+        self.normal = unit(self.normal);
+        self.clock_phase = self.phase.rem_euclid(TAU);
+    }
+
+    fn rebase(&mut self, dt: f64) {
+        self.clock_phase = (self.clock_phase + self.omega * dt).rem_euclid(TAU);
+    }
+
+    fn label(&self) -> String {
+        format!("vibrating_base a={} ω={}", self.amplitude, self.omega)
+    }
+}
+
+/// The vibrating base in its small-amplitude limit (a → 0 at fixed aω): the base stays at its mean plane and
+/// discs hit it there, but the wall's velocity at each contact is that of the sinusoid, with the contacts inside
+/// one wall period (first contact from the band's top, repeated hits) resolved in the scaled geometry where
+/// gravity and the disc's displacement are negligible over a period.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VibratingBaseSmallAmplitude {
+    #[serde(default)]
+    pub point: [f64; 2],
+    #[serde(default = "up")]
+    pub normal: [f64; 2],
+    pub amplitude: f64,
+    pub omega: f64,
+    #[serde(default)]
+    pub phase: f64,
+    #[serde(default = "one")]
+    pub restitution: f64,
+    #[serde(skip)]
+    clock_phase: f64,
+}
+
+/// Contacts resolved per impact on the small-amplitude base before the disc is let go.
+const MAX_REPEATED_HITS: usize = 64;
+
+#[typetag::serde(name = "vibrating_base_small_amplitude")]
+impl Boundary for VibratingBaseSmallAmplitude {
+    fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64, _horizon: f64) -> Hit {
+        plane_hit(self.point, self.normal, disc, gravity)
+    }
+
+    fn collide(&mut self, disc: &mut DiscState, now: f64, _rng: &mut SimRng) {
+        let (a, w) = (self.amplitude, self.omega);
+        let mut vn = dot(disc.vel, self.normal);
+        if a == 0.0 || vn >= 0.0 {
+            set_normal_velocity(disc, self.normal, moving_wall_impact(vn, 0.0, self.restitution));
+            return;
+        }
+        // Scaled geometry: the disc, at phase θ₀ on the mean plane, entered the band's top a/|v_n| earlier.
+        let theta0 = w * now + self.clock_phase;
+        let mut contact =
+            SinusoidContact { c0: a, c1: vn, c2: 0.0, amplitude: a, omega: w, phase: theta0 - w * a / -vn };
+        for _ in 0..MAX_REPEATED_HITS {
+            let horizon = 2.0 * TAU / w + 2.0 * a / vn.abs().max(f64::MIN_POSITIVE);
+            let Hit::At(x) = contact.earliest(horizon, 16.0 * f64::EPSILON * a) else { break };
+            let theta = w * x + contact.phase;
+            vn = moving_wall_impact(vn, a * w * theta.cos(), self.restitution);
+            contact = SinusoidContact { c0: a * theta.sin(), c1: vn, c2: 0.0, amplitude: a, omega: w, phase: theta };
+        }
+        set_normal_velocity(disc, self.normal, vn.abs());
+    }
+
+    fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {
+        plane_clearance(self.point, unit(self.normal), pos, radius)
+    }
+
+    fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
+        validate_plane(key, self.point, self.normal)?;
+        validate_drive(key, self.amplitude, self.omega, self.restitution)
+    }
+
+    fn prepare(&mut self, _domain: &DomainInfo) {
+        self.normal = unit(self.normal);
+        self.clock_phase = self.phase.rem_euclid(TAU);
+    }
+
+    fn rebase(&mut self, dt: f64) {
+        self.clock_phase = (self.clock_phase + self.omega * dt).rem_euclid(TAU);
+    }
+
+    fn label(&self) -> String {
+        format!("vibrating_base_small_amplitude a={} ω={}", self.amplitude, self.omega)
+    }
+}
+
+/// How a stochastic base draws its wall velocity.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Weighting {
+    /// The distribution a vibrating wall has at collision: arcsine weighted by the relative speed |v_n| + U.
+    #[default]
+    Flux,
+    /// The plain arcsine distribution of a sinusoid's velocity (among approaching walls).
+    None,
+}
+
+/// A fixed base whose velocity U at each impact is random: U = aω cos(2πu₁), accepted (flux weighting) if
+/// u₂ (|v_n| + aω) < |v_n| + U. Impacts repeat while the disc would still move into the base.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StochasticBase {
+    #[serde(default)]
+    pub point: [f64; 2],
+    #[serde(default = "up")]
+    pub normal: [f64; 2],
+    pub amplitude: f64,
+    pub omega: f64,
+    #[serde(default)]
+    pub weighting: Weighting,
+    #[serde(default = "one")]
+    pub restitution: f64,
+}
+
+impl StochasticBase {
+    fn draw(&self, vn: f64, rng: &mut SimRng) -> f64 {
+        let peak = self.amplitude * self.omega;
+        loop {
+            let u = peak * (TAU * rng.random::<f64>()).cos();
+            let accept = match self.weighting {
+                Weighting::Flux => rng.random::<f64>() * (peak - vn) < u - vn,
+                Weighting::None => u > vn,
+            };
+            if accept {
+                return u;
+            }
+        }
+    }
+}
+
+#[typetag::serde(name = "stochastic_base")]
+impl Boundary for StochasticBase {
+    fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64, _horizon: f64) -> Hit {
+        plane_hit(self.point, self.normal, disc, gravity)
+    }
+
+    fn collide(&mut self, disc: &mut DiscState, _now: f64, rng: &mut SimRng) {
+        let mut vn = dot(disc.vel, self.normal);
+        for _ in 0..MAX_REPEATED_HITS {
+            if vn > 0.0 || self.amplitude == 0.0 {
+                break;
+            }
+            let u = self.draw(vn, rng);
+            vn = moving_wall_impact(vn, u, self.restitution);
+        }
+        set_normal_velocity(disc, self.normal, vn.abs());
+    }
+
+    fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {
+        plane_clearance(self.point, unit(self.normal), pos, radius)
+    }
+
+    fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
+        validate_plane(key, self.point, self.normal)?;
+        validate_drive(key, self.amplitude, self.omega, self.restitution)
+    }
+
+    fn prepare(&mut self, _domain: &DomainInfo) {
+        self.normal = unit(self.normal);
+    }
+
+    fn label(&self) -> String {
+        format!("stochastic_base aω={} weighting={:?}", self.amplitude * self.omega, self.weighting)
+    }
+}
+
+/// A wall at temperature T_w: every disc leaves with a wall Maxwellian, normal speed √(−2 (T_w/m) ln u)
+/// (flux-weighted, Rayleigh) and tangential velocity Gaussian of variance T_w/m.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThermalBase {
+    #[serde(default)]
+    pub point: [f64; 2],
+    #[serde(default = "up")]
+    pub normal: [f64; 2],
+    /// Wall temperature T_w ≥ 0.
+    pub temperature: f64,
+}
+
+#[typetag::serde(name = "thermal_base")]
+impl Boundary for ThermalBase {
+    fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64, _horizon: f64) -> Hit {
+        plane_hit(self.point, self.normal, disc, gravity)
+    }
+
+    fn collide(&mut self, disc: &mut DiscState, _now: f64, rng: &mut SimRng) {
+        let t = self.temperature / disc.mass;
+        let vn = (-2.0 * t * (1.0 - rng.random::<f64>()).ln()).sqrt();
+        let g: f64 = StandardNormal.sample(rng);
+        let vt = t.sqrt() * g;
+        let n = self.normal;
+        disc.vel = [vn * n[0] - vt * n[1], vn * n[1] + vt * n[0]];
+    }
+
+    fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {
+        plane_clearance(self.point, unit(self.normal), pos, radius)
+    }
+
+    fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
+        validate_plane(key, self.point, self.normal)?;
+        check_range(&format!("{key}.temperature"), self.temperature, 0.0, f64::MAX)
+    }
+
+    fn prepare(&mut self, _domain: &DomainInfo) {
+        self.normal = unit(self.normal);
+    }
+
+    fn label(&self) -> String {
+        format!("thermal_base T={}", self.temperature)
+    }
+}
+
+/// A base always moving towards the discs at speed V at impact (zero amplitude): v_n' = V − e_w (v_n − V).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SawtoothBase {
+    #[serde(default)]
+    pub point: [f64; 2],
+    #[serde(default = "up")]
+    pub normal: [f64; 2],
+    /// Wall speed V > 0 at impact.
+    pub speed: f64,
+    #[serde(default = "one")]
+    pub restitution: f64,
+}
+
+#[typetag::serde(name = "sawtooth_base")]
+impl Boundary for SawtoothBase {
+    fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64, _horizon: f64) -> Hit {
+        plane_hit(self.point, self.normal, disc, gravity)
+    }
+
+    fn collide(&mut self, disc: &mut DiscState, _now: f64, _rng: &mut SimRng) {
+        let vn = moving_wall_impact(dot(disc.vel, self.normal), self.speed, self.restitution);
+        set_normal_velocity(disc, self.normal, vn);
+    }
+
+    fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {
+        plane_clearance(self.point, unit(self.normal), pos, radius)
+    }
+
+    fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
+        validate_plane(key, self.point, self.normal)?;
+        check_positive(&format!("{key}.speed"), self.speed)?;
+        check_range(&format!("{key}.restitution"), self.restitution, 0.0, 1.0)
+    }
+
+    fn prepare(&mut self, _domain: &DomainInfo) {
+        self.normal = unit(self.normal);
+    }
+
+    fn label(&self) -> String {
+        format!("sawtooth_base V={}", self.speed)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    fn falling(vn: f64) -> DiscState {
+        DiscState { pos: [0.0, 0.5], vel: [0.3, vn], radius: 0.5, mass: 1.0 }
+    }
+
+    #[test]
+    fn flux_weighted_draw_has_the_weighted_arcsine_mean() {
+        // For incoming speed w, ⟨U⟩ = ∫U(w+U)P(U)dU / ∫(w+U)P(U)dU = (aω)²/(2w) for w ≥ aω.
+        let base = StochasticBase {
+            point: [0.0; 2],
+            normal: up(),
+            amplitude: 1.0,
+            omega: 1.0,
+            weighting: Weighting::Flux,
+            restitution: 1.0,
+        };
+        let mut rng = SimRng::seed_from_u64(1);
+        let n = 400_000;
+        let mean = (0..n).map(|_| base.draw(-2.0, &mut rng)).sum::<f64>() / n as f64;
+        // Standard error of the mean ≈ 0.7/√n ≈ 1.1e-3.
+        assert!((mean - 0.25).abs() < 5e-3, "{mean}");
+        let plain = StochasticBase { weighting: Weighting::None, ..base };
+        let mean = (0..n).map(|_| plain.draw(-2.0, &mut rng)).sum::<f64>() / n as f64;
+        assert!(mean.abs() < 5e-3, "{mean}");
+    }
+
+    #[test]
+    fn thermal_base_emits_the_flux_weighted_maxwellian() {
+        // ⟨v_n⟩ = √(π T / 2), ⟨v_n²⟩ = 2T, ⟨v_t²⟩ = T for the Rayleigh law.
+        let mut base = ThermalBase { point: [0.0; 2], normal: up(), temperature: 2.0 };
+        let mut rng = SimRng::seed_from_u64(2);
+        let n = 200_000;
+        let (mut m1, mut m2, mut t2) = (0.0, 0.0, 0.0);
+        for _ in 0..n {
+            let mut d = falling(-1.0);
+            base.collide(&mut d, 0.0, &mut rng);
+            m1 += d.vel[1];
+            m2 += d.vel[1] * d.vel[1];
+            t2 += d.vel[0] * d.vel[0];
+        }
+        let (m1, m2, t2) = (m1 / n as f64, m2 / n as f64, t2 / n as f64);
+        assert!((m1 - (std::f64::consts::PI).sqrt()).abs() < 0.01, "{m1}");
+        assert!((m2 - 4.0).abs() < 0.04 && (t2 - 2.0).abs() < 0.03, "{m2} {t2}");
+    }
+
+    #[test]
+    fn sawtooth_and_vibrating_impacts_in_the_wall_frame() {
+        let mut saw = SawtoothBase { point: [0.0; 2], normal: up(), speed: 1.0, restitution: 0.5 };
+        let mut d = falling(-2.0);
+        saw.collide(&mut d, 0.0, &mut SimRng::seed_from_u64(0));
+        // v' = V − e (v − V) = 1 + 0.5 × 3.
+        assert_eq!(d.vel, [0.3, 2.5]);
+        let mut vib = VibratingBase {
+            point: [0.0; 2],
+            normal: up(),
+            amplitude: 0.1,
+            omega: 10.0,
+            phase: 0.0,
+            restitution: 1.0,
+            clock_phase: 0.0,
+        };
+        vib.prepare(&DomainInfo { origin: [0.0; 2], length: [1.0; 2], periodic: [false; 2], gravity: [0.0; 2] });
+        let mut d = falling(-1.0);
+        vib.collide(&mut d, 0.0, &mut SimRng::seed_from_u64(0));
+        // Wall at V = aω = 1: v' = 1 + (1 + 1).
+        assert!((d.vel[1] - 3.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn small_amplitude_base_always_returns_the_disc() {
+        let mut base = VibratingBaseSmallAmplitude {
+            point: [0.0; 2],
+            normal: up(),
+            amplitude: 1e-3,
+            omega: 1e3,
+            phase: 0.0,
+            restitution: 0.3,
+            clock_phase: 0.0,
+        };
+        let mut rng = SimRng::seed_from_u64(0);
+        for k in 0..1000 {
+            let mut d = falling(-0.01 - 3.0 * (k as f64 / 1000.0));
+            base.collide(&mut d, k as f64 * 0.0137, &mut rng);
+            assert!(d.vel[1] > 0.0, "{k}: {:?}", d.vel);
+        }
+    }
+}
