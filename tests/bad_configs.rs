@@ -28,5 +28,5 @@ fn every_bad_scene_is_refused_with_its_stated_error() {
         assert!(stderr.contains(expected), "{}: expected `{expected}` in:\n{stderr}", path.display());
         checked += 1;
     }
-    assert!(checked >= 19, "only {checked} bad scenes found");
+    assert!(checked >= 31, "only {checked} bad scenes found");
 }

@@ -25,103 +25,161 @@ impl Hit {
     }
 }
 
+/// Coefficients from t⁰ up, at most a quartic.
+type Poly = [f64; 5];
+
 /// p(t) = Σ cᵢ tⁱ by Horner's rule.
 #[inline]
 pub fn eval(c: &[f64], t: f64) -> f64 {
     c.iter().rev().fold(0.0, |acc, &ci| acc * t + ci)
 }
 
-fn derivative(c: &[f64]) -> Vec<f64> {
-    c.iter().enumerate().skip(1).map(|(i, &ci)| i as f64 * ci).collect()
+fn degree(c: &Poly) -> usize {
+    (0..5).rev().find(|&k| c[k] != 0.0).unwrap_or(0)
 }
 
-/// Real roots of the polynomial `c` (coefficients from t⁰ up) in the open interval (lo, hi), sorted: roots of
-/// the derivative split the interval into monotone pieces, each bisected to full precision where it changes sign.
-pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
-    let mut n = c.len();
-    while n > 0 && c[n - 1] == 0.0 {
-        n -= 1;
-    }
-    let c = &c[..n];
-    if n <= 1 {
-        return vec![];
-    }
-    let mut points = vec![lo];
-    points.extend(roots_in(&derivative(c), lo, hi));
-    points.push(hi);
-    let mut roots = vec![];
-    for w in points.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        let (fa, fb) = (eval(c, a), eval(c, b));
-        if fa == 0.0 && a > lo {
-            if roots.last() != Some(&a) {
-                roots.push(a);
-            }
-        } else if fa.signum() != fb.signum() && fb != 0.0 {
-            roots.push(bisect(c, a, b, fa).1);
+fn derivative(c: &Poly) -> Poly {
+    [c[1], 2.0 * c[2], 3.0 * c[3], 4.0 * c[4], 0.0]
+}
+
+/// Up to four sorted values.
+#[derive(Clone, Copy, Default)]
+struct Roots {
+    len: usize,
+    v: [f64; 4],
+}
+
+impl Roots {
+    fn push(&mut self, x: f64) {
+        if self.len < 4 && (self.len == 0 || self.v[self.len - 1] < x) {
+            self.v[self.len] = x;
+            self.len += 1;
         }
     }
-    roots
+    fn as_slice(&self) -> &[f64] {
+        &self.v[..self.len]
+    }
 }
 
-/// Bisect a sign change of `c` on [a, b] (f(a) = fa): returns (last point with the sign of fa, first with the other).
-fn bisect(c: &[f64], mut a: f64, mut b: f64, fa: f64) -> (f64, f64) {
-    let sa = fa > 0.0;
+/// Real roots of `c` (a polynomial of degree ≤ 4) in the open interval (lo, hi), sorted. Degree ≤ 2 is solved in
+/// closed form (cancellation-free); higher degrees split (lo, hi) at the derivative's roots into monotone pieces
+/// and refine each sign change by safeguarded Newton–bisection.
+fn roots_between(c: &Poly, lo: f64, hi: f64) -> Roots {
+    let mut out = Roots::default();
+    match degree(c) {
+        0 => {}
+        1 => {
+            let x = -c[0] / c[1];
+            if x > lo && x < hi {
+                out.push(x);
+            }
+        }
+        2 => {
+            let (a, b, k) = (c[2], c[1], c[0]);
+            let disc = b * b - 4.0 * a * k;
+            if disc >= 0.0 {
+                let q = -0.5 * (b + b.signum() * disc.sqrt());
+                let (mut x1, mut x2) = (q / a, if q != 0.0 { k / q } else { q / a });
+                if x1 > x2 {
+                    std::mem::swap(&mut x1, &mut x2);
+                }
+                for x in [x1, x2] {
+                    if x > lo && x < hi {
+                        out.push(x);
+                    }
+                }
+            }
+        }
+        _ => {
+            let crit = roots_between(&derivative(c), lo, hi);
+            let mut a = lo;
+            for &b in crit.as_slice().iter().chain(std::iter::once(&hi)) {
+                let (fa, fb) = (eval(c, a), eval(c, b));
+                if fa == 0.0 && a > lo {
+                    out.push(a);
+                } else if (fa < 0.0) != (fb < 0.0) && fb != 0.0 {
+                    out.push(refine(c, a, b, fa).1);
+                }
+                a = b;
+            }
+        }
+    }
+    out
+}
+
+/// Real roots of the polynomial `c` (coefficients from t⁰ up, degree ≤ 4) in (lo, hi), sorted.
+pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    let mut p = [0.0; 5];
+    p[..c.len().min(5)].copy_from_slice(&c[..c.len().min(5)]);
+    roots_between(&p, lo, hi).as_slice().to_vec()
+}
+
+/// Shrink a bracket [a, b] of a sign change (f(a) = fa) to adjacent floats: Newton steps while they stay inside
+/// the bracket, bisection otherwise. Returns (last point with the sign of fa, first with the other sign).
+fn refine(c: &Poly, mut a: f64, mut b: f64, fa: f64) -> (f64, f64) {
+    let positive_at_a = fa > 0.0;
+    let d = derivative(c);
+    let mut x = 0.5 * (a + b);
     for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if m <= a || m >= b {
+        let fx = eval(c, x);
+        if fx == 0.0 {
+            return (x, x);
+        }
+        if (fx > 0.0) == positive_at_a {
+            a = x;
+        } else {
+            b = x;
+        }
+        let newton = x - fx / eval(&d, x);
+        let mid = 0.5 * (a + b);
+        if mid <= a || mid >= b {
             break;
         }
-        if (eval(c, m) > 0.0) == sa {
-            a = m;
-        } else {
-            b = m;
+        x = if newton > a && newton < b { newton } else { mid };
+        // Converged: the Newton step landed next to a bracket end; finish by bisection.
+        if (x - a).abs() <= f64::EPSILON * a.abs() || (b - x).abs() <= f64::EPSILON * b.abs() {
+            x = mid;
         }
     }
     (a, b)
 }
 
-/// Earliest t in [0, horizon] at which the polynomial clearance h (coefficients from t⁰ up) goes from ≥ 0 to < 0.
+/// Earliest t in [0, horizon] at which the polynomial clearance h (coefficients from t⁰ up, degree ≤ 4) goes from
+/// ≥ 0 to < 0.
 ///
 /// h(0) ≤ 0 and h'(0) < 0 (roundoff overlap, approaching) gives 0. Where h is negative and turns further
 /// negative (a disc grazing inside by roundoff), the turning point is returned, as for flat faces. The search
 /// interval is closed by the Cauchy bound on the roots.
 pub fn earliest_descending_root(h: &[f64], horizon: f64) -> Hit {
-    let mut n = h.len();
-    while n > 0 && h[n - 1] == 0.0 {
-        n -= 1;
-    }
-    let h = &h[..n];
-    if n <= 1 {
+    let mut p = [0.0; 5];
+    p[..h.len().min(5)].copy_from_slice(&h[..h.len().min(5)]);
+    let n = degree(&p);
+    if n == 0 {
         return Hit::Never;
     }
-    let slope0 = h[1];
-    if h[0] <= 0.0 && slope0 < 0.0 {
+    if p[0] <= 0.0 && p[1] < 0.0 {
         return Hit::At(0.0);
     }
-    let lead = h[n - 1].abs();
-    let cauchy = 1.0 + h[..n - 1].iter().map(|c| (c / lead).abs()).fold(0.0, f64::max);
+    let lead = p[n].abs();
+    let cauchy = 1.0 + p[..n].iter().map(|c| (c / lead).abs()).fold(0.0, f64::max);
     let hi = cauchy.min(horizon);
-    if !(hi > 0.0) {
+    if hi.is_nan() || hi <= 0.0 {
         return Hit::Never;
     }
-    let dh = derivative(h);
-    let mut points = vec![0.0];
-    points.extend(roots_in(&dh, 0.0, hi));
-    points.push(hi);
-    for w in points.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        let (fa, fb) = (eval(h, a), eval(h, b));
-        let decreasing = eval(&dh, 0.5 * (a + b)) < 0.0;
-        if !decreasing {
-            continue;
+    let dp = derivative(&p);
+    let crit = roots_between(&dp, 0.0, hi);
+    let mut a = 0.0;
+    for &b in crit.as_slice().iter().chain(std::iter::once(&hi)) {
+        if eval(&dp, 0.5 * (a + b)) < 0.0 {
+            let (fa, fb) = (eval(&p, a), eval(&p, b));
+            if fa <= 0.0 {
+                return Hit::At(a);
+            }
+            if fb < 0.0 {
+                return Hit::At(refine(&p, a, b, fa).0);
+            }
         }
-        if fa <= 0.0 {
-            return Hit::At(a);
-        }
-        if fb < 0.0 {
-            return Hit::At(bisect(h, a, b, fa).0);
-        }
+        a = b;
     }
     Hit::Never
 }
@@ -171,7 +229,7 @@ impl SinusoidContact {
             t = outward_crossing(self.c0 - a, self.c1, self.c2);
         }
         for _ in 0..MAX_STEPS {
-            if !(t <= horizon) {
+            if t.is_nan() || t > horizon {
                 return Hit::Never;
             }
             let (f, d) = self.f(t);

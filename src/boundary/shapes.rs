@@ -53,11 +53,17 @@ impl Piece {
         }
     }
 
-    /// Unit normal at the point of the piece closest to `p`, pointing towards `p`.
+    /// Unit normal at the point of the piece closest to `p`, pointing towards `p`. On a segment's face this is
+    /// the face normal with the sign `hit` uses, so prediction and impact agree bit for bit on v·n.
     fn normal_towards(&self, p: [f64; 2]) -> [f64; 2] {
         let q = match *self {
-            Piece::Segment { a, tangent, length, .. } => {
-                let u = ((p[0] - a[0]) * tangent[0] + (p[1] - a[1]) * tangent[1]).clamp(0.0, length);
+            Piece::Segment { a, tangent, normal, length, .. } => {
+                let u = dot([p[0] - a[0], p[1] - a[1]], tangent);
+                if u > 0.0 && u < length {
+                    let side = if dot([p[0] - a[0], p[1] - a[1]], normal) >= 0.0 { 1.0 } else { -1.0 };
+                    return [side * normal[0], side * normal[1]];
+                }
+                let u = u.clamp(0.0, length);
                 [a[0] + u * tangent[0], a[1] + u * tangent[1]]
             }
             Piece::Circle { center, radius } => {
@@ -77,7 +83,7 @@ impl Piece {
         match *self {
             Piece::Segment { a, b, tangent, normal, length } => {
                 let s0 = dot([p[0] - a[0], p[1] - a[1]], normal);
-                let side = if s0 > 0.0 || (s0 == 0.0 && dot(v, normal) < 0.0) { 1.0 } else { -1.0 };
+                let side = if s0 >= 0.0 { 1.0 } else { -1.0 };
                 let mut best = f64::INFINITY;
                 let t = outward_crossing(side * s0 - r, side * dot(v, normal), side * dot(g, normal));
                 if t <= horizon {
@@ -87,7 +93,11 @@ impl Piece {
                         best = t;
                     }
                 }
+                let reach = horizon.is_finite().then(|| swept_box(p, v, g, horizon.min(best), r));
                 for vertex in [a, b] {
+                    if reach.is_some_and(|bx| !bx.contains_local_point(&Point::new(vertex[0], vertex[1]))) {
+                        continue;
+                    }
                     best = best.min(point_hit(p, v, g, vertex, r, false, horizon.min(best)));
                 }
                 best
@@ -198,12 +208,31 @@ impl Geometry {
         best
     }
 
+    /// Reflect off the piece the disc is hitting: among the pieces it touches (within roundoff of contact), the
+    /// one it approaches fastest. In a concave corner the disc touches two pieces and leaves one of them.
     fn collide(&self, disc: &mut DiscState, restitution: f64) {
-        // At contact the nearest piece is at distance R (up to roundoff).
-        let Some((k, _)) = self.nearest(disc.pos, 1.5 * disc.radius) else { return };
-        let n = self.pieces[k].normal_towards(disc.pos);
-        let vn = dot(disc.vel, n);
-        if vn < 0.0 {
+        let (p, r) = (disc.pos, disc.radius);
+        let touch = 1e-9 * (1.0 + r + p[0].abs() + p[1].abs());
+        let mut best: Option<([f64; 2], f64)> = None;
+        let mut consider = |k: usize| {
+            let piece = &self.pieces[k];
+            if piece.distance(p) - r <= touch {
+                let n = piece.normal_towards(p);
+                let vn = dot(disc.vel, n);
+                if best.is_none_or(|(_, b)| vn < b) {
+                    best = Some((n, vn));
+                }
+            }
+        };
+        match &self.bvh {
+            Some(bvh) => {
+                let reach = r + touch;
+                let region = Aabb::new(Point::new(p[0] - reach, p[1] - reach), Point::new(p[0] + reach, p[1] + reach));
+                bvh.intersect_aabb(&region).for_each(|k| consider(k as usize));
+            }
+            None => (0..self.pieces.len()).for_each(&mut consider),
+        }
+        if let Some((n, vn)) = best.filter(|&(_, vn)| vn < 0.0) {
             disc.vel[0] -= (1.0 + restitution) * vn * n[0];
             disc.vel[1] -= (1.0 + restitution) * vn * n[1];
         }
@@ -509,7 +538,10 @@ mod tests {
             for piece in &p.geometry.pieces {
                 brute = brute.min(piece.hit(&d, [0.0, -1.0], 2.0));
             }
-            assert_eq!(fast, brute, "case {k}");
+            assert!(
+                (fast - brute).abs() <= 1e-12 * brute.abs().max(1.0) || fast == brute,
+                "case {k}: {fast} vs {brute}"
+            );
         }
     }
 

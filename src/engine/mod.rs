@@ -211,15 +211,14 @@ impl<F: FreeFlight> Simulation<F> {
             b.prepare(&domain);
         }
         let mut grid = CellGrid::new(domain.origin, domain.length, domain.periodic, max_diameter.max(1e-300), n);
-        for i in 0..n {
+        for (i, disc) in d.iter_mut().enumerate() {
             // Periodic axes: bring every disc into the primary box.
             for a in 0..2 {
                 if domain.periodic[a] {
-                    let p = if a == 0 { &mut d[i].pos[0] } else { &mut d[i].pos[1] };
-                    *p = domain.origin[a] + (*p - domain.origin[a]).rem_euclid(domain.length[a]);
+                    disc.pos[a] = domain.origin[a] + (disc.pos[a] - domain.origin[a]).rem_euclid(domain.length[a]);
                 }
             }
-            grid.insert(i, grid.locate([d[i].pos[0], d[i].pos[1]]));
+            grid.insert(i, grid.locate(disc.pos));
         }
         let boundary_count = boundaries.len();
         let mut sim = Simulation {
