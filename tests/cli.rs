@@ -105,3 +105,36 @@ fn same_seed_same_trajectory() {
     let (a, b) = (run("seed-a"), run("seed-b"));
     assert!(a == b, "same seed gave different snapshots");
 }
+
+#[test]
+fn config_show_prints_the_vibrated_box_derivation() {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/paper.toml");
+    let o = granular(&["config", "show", scene.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    for needle in ["discs = 624", "e = 0.569880", "T_ref = 10.199976", "aω = 3.911517", "ω = 31.311251", "a = 0.124924"]
+    {
+        assert!(text.contains(needle), "missing {needle} in:\n{text}");
+    }
+    assert!(text.contains("type = \"vibrating_base\"") && text.contains("restitution = 0.5698"));
+}
+
+#[test]
+fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
+    let out = scratch("reproduce");
+    let o = granular(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    for claim in 1..=8 {
+        assert!(report.contains(&format!("\n| {claim} |")), "no row for claim {claim}:\n{report}");
+    }
+    for plot in
+        ["scaled_density.svg", "pair_distribution.svg", "velocity_distribution.svg", "spacetime.svg", "spectrum.svg"]
+    {
+        let svg = std::fs::read_to_string(out.join(plot)).unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{plot}");
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("above/summary.json")).unwrap()).unwrap();
+    assert!(summary["observables"]["box"]["order_parameter"]["stderr"].as_f64().unwrap() > 0.0);
+}

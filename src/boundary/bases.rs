@@ -427,7 +427,13 @@ mod tests {
             restitution: 1.0,
             clock_phase: 0.0,
         };
-        vib.prepare(&DomainInfo { origin: [0.0; 2], length: [1.0; 2], periodic: [false; 2], gravity: [0.0; 2] });
+        vib.prepare(&DomainInfo {
+            origin: [0.0; 2],
+            length: [1.0; 2],
+            periodic: [false; 2],
+            gravity: [0.0; 2],
+            cell_size: 0.0,
+        });
         let mut d = falling(-1.0);
         vib.collide(&mut d, 0.0, &mut SimRng::seed_from_u64(0));
         // Wall at V = aω = 1: v' = 1 + (1 + 1).

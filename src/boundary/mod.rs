@@ -32,6 +32,8 @@ pub struct DomainInfo {
     pub length: [f64; 2],
     pub periodic: [bool; 2],
     pub gravity: [f64; 2],
+    /// Requested smallest cell width (0: the largest disc diameter).
+    pub cell_size: f64,
 }
 
 /// A wall or base. Hooks are called once per prediction of a disc and once per hit, never per neighbour test.
@@ -58,4 +60,9 @@ pub trait Boundary: std::fmt::Debug + Send + Sync {
 
     /// Short name for reports.
     fn label(&self) -> String;
+
+    /// The inward normal of a static flat wall (`None` for anything else): lets observers find side walls.
+    fn wall_normal(&self) -> Option<[f64; 2]> {
+        None
+    }
 }

@@ -90,6 +90,10 @@ impl Boundary for Wall {
         self.normal = unit(self.normal);
     }
 
+    fn wall_normal(&self) -> Option<[f64; 2]> {
+        Some(unit(self.normal))
+    }
+
     fn label(&self) -> String {
         format!("wall n=({:.3},{:.3})", self.normal[0], self.normal[1])
     }
@@ -102,7 +106,13 @@ mod tests {
 
     fn floor() -> Wall {
         let mut w = Wall { point: [0.0, 0.0], normal: [0.0, 2.0], restitution: 0.5 };
-        w.prepare(&DomainInfo { origin: [0.0; 2], length: [1.0; 2], periodic: [false; 2], gravity: [0.0; 2] });
+        w.prepare(&DomainInfo {
+            origin: [0.0; 2],
+            length: [1.0; 2],
+            periodic: [false; 2],
+            gravity: [0.0; 2],
+            cell_size: 0.0,
+        });
         w
     }
 
@@ -126,7 +136,8 @@ mod tests {
     #[test]
     fn zero_normal_is_rejected() {
         let w = Wall { point: [0.0, 0.0], normal: [0.0, 0.0], restitution: 1.0 };
-        let d = DomainInfo { origin: [0.0; 2], length: [1.0; 2], periodic: [false; 2], gravity: [0.0; 2] };
+        let d =
+            DomainInfo { origin: [0.0; 2], length: [1.0; 2], periodic: [false; 2], gravity: [0.0; 2], cell_size: 0.0 };
         let err = w.validate("boundary[0]", &d).unwrap_err().to_string();
         assert!(err.contains("boundary[0].normal"), "{err}");
     }

@@ -1,5 +1,7 @@
 //! The `granular` command line.
 
+mod compare;
+mod reproduce;
 mod run;
 
 use crate::config::Scene;
@@ -25,6 +27,34 @@ enum Command {
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
     },
+    /// Run the paper's cases (ε below and above 0.3, thermal and stochastic bases, two widths, flux against N)
+    /// and write report.md with one row per claim, and its plots.
+    Reproduce {
+        /// Short runs that finish in under 3 minutes on 2 cores (not conclusive).
+        #[arg(long)]
+        quick: bool,
+        /// Output folder.
+        #[arg(long, default_value = "out/reproduce")]
+        out: PathBuf,
+    },
+    /// Run one scene with each base model (independent replicas in parallel) and tabulate temperature, order
+    /// parameter, energy injected per boundary impact, events/s and wall time, with error bars.
+    CompareBases {
+        scene: PathBuf,
+        /// Comma-separated base models (default: all of vibrating_base, vibrating_base_small_amplitude,
+        /// stochastic_base, stochastic_base_unweighted, thermal_base, sawtooth_base).
+        #[arg(long, value_delimiter = ',')]
+        bases: Vec<String>,
+        /// Independent replicas per base.
+        #[arg(long, default_value_t = 4)]
+        replicas: usize,
+        /// Output folder.
+        #[arg(long, default_value = "out/compare")]
+        out: PathBuf,
+        /// Override a config value by dotted path, as for `run` (repeatable).
+        #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
+        set: Vec<String>,
+    },
     /// Scene-file utilities.
     Config {
         #[command(subcommand)]
@@ -47,6 +77,10 @@ pub fn main() -> i32 {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { scene, out, set } => run::run_scene(&scene, out, &set),
+        Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
+        Command::CompareBases { scene, bases, replicas, out, set } => {
+            compare::compare_bases(&scene, &bases, replicas, &out, &set)
+        }
         Command::Config { action: ConfigAction::Show { scene, set } } => {
             Scene::load(&scene, &set).map(|s| print!("{}", s.to_toml())).map_err(|e| e.into())
         }

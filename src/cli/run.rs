@@ -2,11 +2,13 @@
 
 use crate::config::{ConfigError, Scene};
 use crate::engine::{FreeFlight, Halt, Simulation};
+use crate::observe::columns::{BoxObserver, BoxReport};
 use crate::observe::{self, Estimate, Sample, block_average};
 use crate::output::{write_atomic, xyz};
 use crate::scene::{WithSimulation, build_and};
 use serde_json::json;
 use std::fmt::Write as _;
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -28,9 +30,26 @@ pub fn run_scene(path: &Path, out: Option<PathBuf>, set: &[String]) -> Result<()
         PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("run".into()))
     });
     write(&out.join("config.toml"), scene.to_toml().as_bytes())?;
-    let summary = build_and(&scene, Driver { scene: &scene, out: &out, scene_path: path })??;
-    eprintln!("{summary}");
+    let bar = std::io::stderr().is_terminal();
+    let outcome = build_and(&scene, Driver { scene: &scene, out: &out, scene_path: path, bar })??;
+    eprintln!("{}", outcome.line);
     Ok(())
+}
+
+/// What a finished run hands back to its caller.
+pub struct Outcome {
+    /// One line for the log.
+    pub line: String,
+    /// summary.json's contents.
+    pub summary: serde_json::Value,
+    /// The box observer's results, when it ran.
+    pub columns: Option<(BoxObserver, BoxReport)>,
+}
+
+/// Run a loaded scene, writing its files to `out`, with plain progress lines (for runs side by side).
+pub fn run_loaded(scene: &Scene, out: &Path, scene_path: &Path) -> Result<Outcome, RunError> {
+    write(&out.join("config.toml"), scene.to_toml().as_bytes())?;
+    build_and(scene, Driver { scene, out, scene_path, bar: false })?
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
@@ -41,10 +60,12 @@ struct Driver<'a> {
     scene: &'a Scene,
     out: &'a Path,
     scene_path: &'a Path,
+    /// Draw a progress bar (stderr is a terminal) instead of a log line every 10 %.
+    bar: bool,
 }
 
 impl WithSimulation for Driver<'_> {
-    type Output = Result<String, RunError>;
+    type Output = Result<Outcome, RunError>;
 
     fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> Self::Output {
         let run = &self.scene.run;
@@ -55,6 +76,22 @@ impl WithSimulation for Driver<'_> {
         let chunk = if sample_dt.is_none() { (max_events / DEFAULT_SAMPLES).max(1) } else { u64::MAX };
         let initial_energy = sim.kinetic_energy() + sim.potential_energy();
         let mut samples = vec![observe::sample(&sim)];
+        let mut columns = run.observables.iter().any(|o| o == "box").then(|| {
+            let side: Vec<usize> = (0..sim.boundaries().len())
+                .filter(|&b| sim.boundaries()[b].wall_normal().is_some_and(|n| n[0].abs() > 0.999))
+                .collect();
+            BoxObserver::new(sim.domain().length[0], sim.len(), 0.0, side)
+        });
+        let progress_every = t_end.is_finite().then(|| t_end / 10.0);
+        let mut next_progress = 1u64;
+        let bar = (self.bar && t_end.is_finite()).then(|| {
+            let b = indicatif::ProgressBar::new(1000);
+            b.set_style(
+                indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}% t = {msg} [{elapsed} < {eta}]")
+                    .expect("valid template"),
+            );
+            b
+        });
         let (mut next_sample, mut next_snap) = (1u64, 0u64);
         let snap_at = |k: u64| run.snapshot_every.map_or(f64::INFINITY, |s| k as f64 * s);
         let sample_at = |k: u64| sample_dt.map_or(f64::INFINITY, |s| k as f64 * s);
@@ -70,23 +107,52 @@ impl WithSimulation for Driver<'_> {
             let done = sim.time() >= t_end || sim.counters().events() >= max_events || halt == Halt::Exhausted;
             if sample_at(next_sample) <= sim.time() || (halt == Halt::Events && chunk != u64::MAX) || done {
                 samples.push(observe::sample(&sim));
+                if let Some(c) = columns.as_mut() {
+                    c.sample(&sim);
+                }
                 while sample_at(next_sample) <= sim.time() {
                     next_sample += 1;
                 }
             }
+            if let Some(b) = &bar {
+                b.set_position((1000.0 * sim.time() / t_end) as u64);
+                b.set_message(format!("{:.4e}", sim.time()));
+            } else if let Some(p) = progress_every.filter(|&p| sim.time() >= next_progress as f64 * p && !done) {
+                next_progress = (sim.time() / p) as u64 + 1;
+                eprintln!(
+                    "[{}] t = {:.4e} ({:.0} %), {} events, {:.1} s",
+                    self.out.display(),
+                    sim.time(),
+                    100.0 * sim.time() / t_end,
+                    sim.counters().events(),
+                    started.elapsed().as_secs_f64()
+                );
+            }
             if done {
                 break;
             }
+        }
+        if let Some(b) = &bar {
+            b.finish_and_clear();
         }
         let wall = started.elapsed().as_secs_f64();
         if run.snapshot_every.is_some() {
             self.snapshot(&sim, next_snap)?;
         }
         self.write_samples(&samples)?;
-        let summary = summarise(&sim, self.scene, self.scene_path, &samples, initial_energy, wall);
+        let mut summary = summarise(&sim, self.scene, self.scene_path, &samples, initial_energy, wall);
+        let columns = match columns {
+            Some(c) => {
+                let report = c.report(run.equilibrate);
+                write_box_files(self.out, &c, &report)?;
+                summary["observables"]["box"] = box_summary(&report);
+                Some((c, report))
+            }
+            None => None,
+        };
         let text = serde_json::to_string_pretty(&summary).expect("summary serialises");
         write(&self.out.join("summary.json"), text.as_bytes())?;
-        Ok(format!(
+        let line = format!(
             "{} discs, t = {:.6}, {} events in {:.3} s ({:.3e} events/s); summary in {}",
             sim.len(),
             sim.time(),
@@ -94,7 +160,8 @@ impl WithSimulation for Driver<'_> {
             wall,
             sim.counters().events() as f64 / wall.max(1e-12),
             self.out.join("summary.json").display()
-        ))
+        );
+        Ok(Outcome { line, summary, columns })
     }
 }
 
@@ -196,6 +263,7 @@ fn summarise<F: FreeFlight>(
             "relative_residual": residual / scale,
         },
         "impulse_by_boundaries": c.boundary_impulse,
+        "hits_by_boundaries": c.boundary_hits,
         "observables": {
             "averaged_from_time": scene.run.equilibrate,
             "temperature": temperature,
@@ -205,4 +273,48 @@ fn summarise<F: FreeFlight>(
             "collision_rate_per_disc": collision_rate,
         },
     })
+}
+
+/// The scalar results of the box observer, for summary.json.
+pub fn box_summary(r: &BoxReport) -> serde_json::Value {
+    json!({
+        "samples": r.samples,
+        "order_parameter": r.order_parameter,
+        "order_parameter_uniform": r.order_parameter_uniform,
+        "dense_level": r.dense_level,
+        "dilute_level": r.dilute_level,
+        "dense_fraction": r.dense_fraction,
+        "kurtosis_dense": r.kurtosis_dense,
+        "kurtosis_dilute": r.kurtosis_dilute,
+        "g_contact_dense": r.g_contact_dense,
+        "g_contact_dilute": r.g_contact_dilute,
+        "side_wall_flux": r.side_wall_flux,
+        "dominant_frequency": r.dominant_frequency,
+        "dominant_x": r.dominant_x,
+    })
+}
+
+/// Profiles, distributions and spectra of the box observer as CSV files beside summary.json.
+pub fn write_box_files(out: &Path, c: &BoxObserver, r: &BoxReport) -> Result<(), RunError> {
+    let table = |header: &str, cols: &[&[f64]]| {
+        let mut s = format!("{header}\n");
+        for k in 0..cols[0].len() {
+            let row: Vec<String> = cols.iter().map(|c| c[k].to_string()).collect();
+            s.push_str(&row.join(","));
+            s.push('\n');
+        }
+        s
+    };
+    let files = [
+        ("columns.csv", table("x,scaled_density,stderr", &[&r.x, &r.scaled_density, &r.scaled_density_stderr])),
+        ("pair_distribution.csv", table("r,g_dense,g_dilute", &[&r.r, &r.g_dense, &r.g_dilute])),
+        ("velocity_distribution.csv", table("u,f_dense,f_dilute", &[&r.u, &r.f_dense, &r.f_dilute])),
+        ("profiles.csv", table("height,density,temperature", &[&r.height, &r.density_profile, &r.temperature_profile])),
+        ("spectrum.csv", table("omega,power", &[&r.frequencies, &r.power])),
+        ("spacetime.csv", c.spacetime_csv(2000)),
+    ];
+    for (name, text) in files {
+        write(&out.join(name), text.as_bytes())?;
+    }
+    Ok(())
 }

@@ -79,6 +79,10 @@ pub struct Domain {
     /// Uniform acceleration; `[0, 0]` (the default) compiles to gravity-free flight.
     #[serde(default)]
     pub gravity: [f64; 2],
+    /// Smallest cell width of the neighbour grid; default (and minimum) the largest disc diameter. Wider cells
+    /// trade cell crossings for neighbour tests, which pays in dilute, fast beds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cell_size: Option<f64>,
 }
 
 impl Domain {
@@ -151,6 +155,9 @@ pub struct Run {
     /// Simulated time discarded from averages at the start.
     #[serde(default)]
     pub equilibrate: f64,
+    /// Extra observers: `"box"` (column density, phase separation, g(r), f(u_x), spectra, wall flux, profiles).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub observables: Vec<String>,
 }
 
 /// A whole scene: everything a run needs.
@@ -171,6 +178,9 @@ pub struct Scene {
     /// Folder that relative file paths in this scene are resolved against (not a key of the file).
     #[serde(skip)]
     pub base_dir: PathBuf,
+    /// What a `[scenario]` derived, as TOML comments (not a key of the file).
+    #[serde(skip)]
+    pub header: String,
 }
 
 fn default_seed() -> u64 {
@@ -194,18 +204,45 @@ impl Scene {
     pub fn parse(text: &str, origin: &str, overrides: &[String]) -> Result<Scene, ConfigError> {
         let mut table: toml::Table =
             toml::from_str(text).map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;
-        for item in overrides {
+        // `scenario.*` overrides change the scenario's parameters; all others apply to the expanded scene.
+        let (early, late): (Vec<&String>, Vec<&String>) =
+            overrides.iter().partition(|o| o.trim_start().starts_with("scenario."));
+        for item in early {
             apply_override(&mut table, item)?;
         }
-        let scene: Scene = Scene::deserialize(toml::Value::Table(table))
+        let mut header = String::new();
+        if let Some(spec) = table.remove("scenario") {
+            let spec = crate::scenarios::Scenario::deserialize(spec)
+                .map_err(|e| ConfigError::Parse { path: origin.into(), message: format!("{e}\nin `scenario`") })?;
+            for key in ["domain", "particles", "collision", "boundary"] {
+                if table.contains_key(key) {
+                    return Err(ConfigError::invalid(key, "(a table)", "no such table: the [scenario] generates it"));
+                }
+            }
+            for (k, v) in spec.tables()? {
+                table.insert(k, v);
+            }
+            let run = table.entry("run").or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            if let toml::Value::Table(run) = run {
+                run.entry("observables").or_insert_with(|| {
+                    toml::Value::Array(spec.observables().into_iter().map(toml::Value::String).collect())
+                });
+            }
+            header = spec.describe()?;
+        }
+        for item in late {
+            apply_override(&mut table, item)?;
+        }
+        let mut scene: Scene = Scene::deserialize(toml::Value::Table(table))
             .map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;
+        scene.header = header;
         scene.validate()?;
         Ok(scene)
     }
 
-    /// The resolved scene as TOML (a valid input).
+    /// The resolved scene as TOML (a valid input), after the scenario's derived values as comments.
     pub fn to_toml(&self) -> String {
-        toml::to_string_pretty(self).expect("a scene always serialises")
+        format!("{}{}", self.header, toml::to_string(self).expect("a scene always serialises"))
     }
 
     /// Check every value against what the engine allows, naming the key.
@@ -215,6 +252,9 @@ impl Scene {
         check_positive("domain.size[1]", d.size[1])?;
         check_finite_vector("domain.origin", d.origin)?;
         check_finite_vector("domain.gravity", d.gravity)?;
+        if let Some(c) = d.cell_size {
+            check_positive("domain.cell_size", c)?;
+        }
         if self.particles.is_empty() {
             return Err(ConfigError::invalid("particles", "[]", "at least one [[particles]] group"));
         }
@@ -265,6 +305,11 @@ impl Scene {
             check_positive("run.snapshot_every", s)?;
         }
         check_range("run.equilibrate", r.equilibrate, 0.0, f64::MAX)?;
+        for (k, o) in r.observables.iter().enumerate() {
+            if o != "box" {
+                return Err(ConfigError::invalid(format!("run.observables[{k}]"), format!("\"{o}\""), "\"box\""));
+            }
+        }
         Ok(())
     }
 
@@ -275,6 +320,7 @@ impl Scene {
             length: self.domain.size,
             periodic: self.domain.periodic_axes(),
             gravity: self.domain.gravity,
+            cell_size: self.domain.cell_size.unwrap_or(0.0),
         }
     }
 

@@ -100,6 +100,8 @@ pub struct Counters {
     pub boundary_energy: Vec<f64>,
     /// Impulse given by each boundary.
     pub boundary_impulse: Vec<[f64; 2]>,
+    /// Impacts on each boundary.
+    pub boundary_hits: Vec<u64>,
 }
 
 impl Counters {
@@ -203,14 +205,19 @@ impl<F: FreeFlight> Simulation<F> {
             mass.push(disc.mass);
         }
         for (a, axis) in ['x', 'y'].into_iter().enumerate() {
-            if domain.periodic[a] && domain.length[a] < 3.0 * max_diameter {
-                return Err(BuildError::PeriodicTooSmall { axis, need: 3.0 * max_diameter, got: domain.length[a] });
+            if domain.periodic[a] && domain.length[a] < 3.0 * max_diameter.max(domain.cell_size) {
+                return Err(BuildError::PeriodicTooSmall {
+                    axis,
+                    need: 3.0 * max_diameter.max(domain.cell_size),
+                    got: domain.length[a],
+                });
             }
         }
         for b in &mut boundaries {
             b.prepare(&domain);
         }
-        let mut grid = CellGrid::new(domain.origin, domain.length, domain.periodic, max_diameter.max(1e-300), n);
+        let width = max_diameter.max(domain.cell_size).max(1e-300);
+        let mut grid = CellGrid::new(domain.origin, domain.length, domain.periodic, width, n);
         for (i, disc) in d.iter_mut().enumerate() {
             // Periodic axes: bring every disc into the primary box.
             for a in 0..2 {
@@ -238,6 +245,7 @@ impl<F: FreeFlight> Simulation<F> {
             counters: Counters {
                 boundary_energy: vec![0.0; boundary_count],
                 boundary_impulse: vec![[0.0; 2]; boundary_count],
+                boundary_hits: vec![0; boundary_count],
                 ..Counters::default()
             },
         };
@@ -527,6 +535,7 @@ impl<F: FreeFlight> Simulation<F> {
             * ((state.vel[0] * state.vel[0] + state.vel[1] * state.vel[1])
                 - (before[0] * before[0] + before[1] * before[1]));
         self.counters.boundary_energy[b] += de;
+        self.counters.boundary_hits[b] += 1;
         let imp = &mut self.counters.boundary_impulse[b];
         imp[0] += m * (state.vel[0] - before[0]);
         imp[1] += m * (state.vel[1] - before[1]);
@@ -612,7 +621,7 @@ mod tests {
     use crate::collision::Elastic;
 
     fn periodic(l: f64) -> DomainInfo {
-        DomainInfo { origin: [0.0; 2], length: [l, l], periodic: [true, true], gravity: [0.0; 2] }
+        DomainInfo { origin: [0.0; 2], length: [l, l], periodic: [true, true], gravity: [0.0; 2], cell_size: 0.0 }
     }
 
     fn disc(pos: [f64; 2], vel: [f64; 2]) -> DiscInit {
@@ -648,7 +657,13 @@ mod tests {
 
     #[test]
     fn disc_bounces_on_a_floor_under_gravity_with_exact_period() {
-        let dom = DomainInfo { origin: [0.0; 2], length: [10.0, 10.0], periodic: [true, false], gravity: [0.0, -1.0] };
+        let dom = DomainInfo {
+            origin: [0.0; 2],
+            length: [10.0, 10.0],
+            periodic: [true, false],
+            gravity: [0.0, -1.0],
+            cell_size: 0.0,
+        };
         let floor: Box<dyn Boundary> = Box::new(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0 });
         let discs = [disc([5.0, 2.5], [0.0, 0.0])];
         let mut sim =

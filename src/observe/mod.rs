@@ -1,5 +1,6 @@
 //! Observables with error bars, recorded at sampling times (a scene without sampling pays nothing).
 
+pub mod columns;
 pub mod stats;
 
 use crate::engine::{FreeFlight, Simulation};

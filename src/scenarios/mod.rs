@@ -1,4 +1,42 @@
-//! Presets: physical parameters in, a ready [`Scene`] out.
+//! Presets: physical parameters in, a ready [`Scene`] out. A scene file selects one with a `[scenario]` table
+//! (`type = "vibrated_box"`, …), which expands into the scene's domain, particles, collision and boundaries.
+
+mod vibrated_box;
+
+pub use vibrated_box::{Derived, VibratedBox};
+
+use crate::config::ConfigError;
+use serde::{Deserialize, Serialize};
+
+/// A scenario selectable from a scene file.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum Scenario {
+    VibratedBox(VibratedBox),
+}
+
+impl Scenario {
+    /// The generated tables; the file's own `seed` and `[run]` are kept.
+    pub fn tables(&self) -> Result<toml::Table, ConfigError> {
+        match self {
+            Scenario::VibratedBox(b) => b.tables(),
+        }
+    }
+
+    /// What the scenario derived, as TOML comments.
+    pub fn describe(&self) -> Result<String, ConfigError> {
+        match self {
+            Scenario::VibratedBox(b) => b.describe(),
+        }
+    }
+
+    /// Observers the scenario's runs need by default.
+    pub fn observables(&self) -> Vec<String> {
+        match self {
+            Scenario::VibratedBox(_) => vec!["box".into()],
+        }
+    }
+}
 
 use crate::collision::{CollisionRule, Constant, Elastic};
 use crate::config::{Axis, Domain, Particles, Placement, Run, Scene};
@@ -8,7 +46,13 @@ fn periodic_box(n: u64, phi: f64, rule: Box<dyn CollisionRule>, seed: u64) -> Sc
     let side = (n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt();
     Scene {
         seed,
-        domain: Domain { size: [side, side], origin: [0.0; 2], periodic: vec![Axis::X, Axis::Y], gravity: [0.0; 2] },
+        domain: Domain {
+            size: [side, side],
+            origin: [0.0; 2],
+            periodic: vec![Axis::X, Axis::Y],
+            gravity: [0.0; 2],
+            cell_size: None,
+        },
         particles: vec![Particles {
             count: n,
             radius: 0.5,
@@ -21,6 +65,7 @@ fn periodic_box(n: u64, phi: f64, rule: Box<dyn CollisionRule>, seed: u64) -> Sc
         boundary: vec![],
         run: Run { time: Some(1.0), ..Run::default() },
         base_dir: Default::default(),
+        header: String::new(),
     }
 }
 

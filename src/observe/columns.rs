@@ -1,0 +1,484 @@
+//! Observables of a vibrated bed in a box (Sunthar & Kumaran): column density and its scaled fluctuation
+//! Ñ(x) = N_x/N − 1, a phase-separation order parameter, dense and dilute regions with their pair distribution
+//! and horizontal velocity distribution, height profiles, the temporal spectrum of Ñ(x, t), and the side-wall flux.
+
+use super::stats::{Estimate, block_average};
+use crate::engine::{FreeFlight, Simulation};
+use rustfft::{FftPlanner, num_complex::Complex};
+use serde::Serialize;
+use std::fmt::Write as _;
+
+/// Width of a column bin (σ).
+pub const COLUMN_BIN: f64 = 2.0;
+/// Half-width, in bins, of the boxcar that smooths Ñ before regions are assigned (±10σ).
+const SMOOTH_BINS: usize = 5;
+/// Smoothed Ñ above this is dense, below its negative dilute.
+pub const REGION_THRESHOLD: f64 = 0.25;
+/// Cosine modes in the order parameter.
+const MODES: usize = 3;
+/// Strip above the base in which g(r) is measured (σ), and its range.
+const GR_STRIP: f64 = 4.0;
+const GR_MAX: f64 = 5.0;
+const GR_BINS: usize = 25;
+const VEL_BINS: usize = 60;
+const VEL_RANGE: f64 = 6.0;
+const HEIGHT_BIN: f64 = 0.5;
+const HEIGHT_BINS: usize = 160;
+
+/// Region of a column.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Region {
+    Dense = 0,
+    Dilute = 1,
+    Neither = 2,
+}
+
+/// Records the bed at every sample.
+#[derive(Clone, Debug)]
+pub struct BoxObserver {
+    width: f64,
+    /// Discs per unit width N.
+    per_width: f64,
+    floor: f64,
+    bins: usize,
+    side_walls: Vec<usize>,
+    times: Vec<f64>,
+    spacetime: Vec<Vec<f32>>,
+    order: Vec<f64>,
+    dense_level: Vec<f64>,
+    dilute_level: Vec<f64>,
+    dense_fraction: Vec<f64>,
+    kurtosis: [Vec<f64>; 2],
+    velocity_hist: [Vec<f64>; 2],
+    gr_counts: [Vec<f64>; 2],
+    gr_norm: [Vec<f64>; 2],
+    /// The strip at the previous g(r) sample, sorted by x: the uncorrelated reference.
+    gr_previous: Vec<[f64; 2]>,
+    height_count: Vec<f64>,
+    height_v2: Vec<f64>,
+    wall_hits: Vec<(f64, u64)>,
+}
+
+/// What the observer found, with error bars.
+#[derive(Clone, Debug, Serialize)]
+pub struct BoxReport {
+    pub samples: usize,
+    /// Column bin width and the x of each bin centre.
+    pub bin: f64,
+    pub x: Vec<f64>,
+    /// Time-averaged Ñ(x) and its standard error per bin.
+    pub scaled_density: Vec<f64>,
+    pub scaled_density_stderr: Vec<f64>,
+    /// Order parameter √(Σ_{k≤3} c_k²) of the cosine modes c_k of Ñ(x), and its value for uniformly random columns.
+    pub order_parameter: Estimate,
+    pub order_parameter_uniform: f64,
+    /// Mean Ñ in dense and dilute columns (when present), and the fraction of columns that are dense.
+    pub dense_level: Option<Estimate>,
+    pub dilute_level: Option<Estimate>,
+    pub dense_fraction: Estimate,
+    /// Kurtosis ⟨u⁴⟩/⟨u²⟩² of the horizontal velocity in each region (Gaussian: 3).
+    pub kurtosis_dense: Option<Estimate>,
+    pub kurtosis_dilute: Option<Estimate>,
+    /// g(r) in the strip y < 4σ above the base, per region (reference: the same strip at the previous g(r)
+    /// sample); peak value near contact.
+    pub r: Vec<f64>,
+    pub g_dense: Vec<f64>,
+    pub g_dilute: Vec<f64>,
+    pub g_contact_dense: f64,
+    pub g_contact_dilute: f64,
+    /// f(u) of u = u_x/√⟨u_x²⟩ per region.
+    pub u: Vec<f64>,
+    pub f_dense: Vec<f64>,
+    pub f_dilute: Vec<f64>,
+    /// Number density and temperature against height.
+    pub height: Vec<f64>,
+    pub density_profile: Vec<f64>,
+    pub temperature_profile: Vec<f64>,
+    /// Collisions per unit time with each side wall, averaged over the side walls.
+    pub side_wall_flux: Option<Estimate>,
+    /// Temporal spectrum of Ñ(x, t): radian frequencies, power summed over x, the dominant frequency and where
+    /// (the column) its power is largest.
+    pub frequencies: Vec<f64>,
+    pub power: Vec<f64>,
+    pub dominant_frequency: f64,
+    pub dominant_x: f64,
+}
+
+impl BoxObserver {
+    /// An observer for a bed of `discs` over `width`, base mean plane at `floor`; `side_walls` are the indices of
+    /// the side-wall boundaries (for the flux).
+    pub fn new(width: f64, discs: usize, floor: f64, side_walls: Vec<usize>) -> Self {
+        let bins = ((width / COLUMN_BIN).round() as usize).max(1);
+        BoxObserver {
+            width,
+            per_width: discs as f64 / width,
+            floor,
+            bins,
+            side_walls,
+            times: vec![],
+            spacetime: vec![],
+            order: vec![],
+            dense_level: vec![],
+            dilute_level: vec![],
+            dense_fraction: vec![],
+            kurtosis: [vec![], vec![]],
+            velocity_hist: [vec![0.0; VEL_BINS], vec![0.0; VEL_BINS]],
+            gr_counts: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
+            gr_norm: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
+            gr_previous: vec![],
+            height_count: vec![0.0; HEIGHT_BINS],
+            height_v2: vec![0.0; HEIGHT_BINS],
+            wall_hits: vec![],
+        }
+    }
+
+    fn bin_of(&self, x: f64) -> usize {
+        ((x / self.width * self.bins as f64).floor().max(0.0) as usize).min(self.bins - 1)
+    }
+
+    /// Ñ per bin from disc x positions.
+    pub fn scaled_columns(&self, xs: impl Iterator<Item = f64>) -> Vec<f64> {
+        let mut counts = vec![0.0; self.bins];
+        for x in xs {
+            counts[self.bin_of(x)] += 1.0;
+        }
+        let bw = self.width / self.bins as f64;
+        counts.into_iter().map(|c| c / (bw * self.per_width) - 1.0).collect()
+    }
+
+    /// Order parameter √(Σ c_k²), c_k = (2/n) Σ_j Ñ_j cos(πk(j + ½)/n): cosine modes fit walls at both ends.
+    pub fn order_of(n_tilde: &[f64]) -> f64 {
+        let n = n_tilde.len() as f64;
+        (1..=MODES)
+            .map(|k| {
+                let c: f64 = n_tilde
+                    .iter()
+                    .enumerate()
+                    .map(|(j, v)| v * (std::f64::consts::PI * k as f64 * (j as f64 + 0.5) / n).cos())
+                    .sum::<f64>()
+                    * 2.0
+                    / n;
+                c * c
+            })
+            .sum::<f64>()
+            .sqrt()
+    }
+
+    fn regions(&self, n_tilde: &[f64]) -> Vec<Region> {
+        let n = n_tilde.len();
+        (0..n)
+            .map(|j| {
+                let (lo, hi) = (j.saturating_sub(SMOOTH_BINS), (j + SMOOTH_BINS).min(n - 1));
+                let s = n_tilde[lo..=hi].iter().sum::<f64>() / (hi - lo + 1) as f64;
+                if s > REGION_THRESHOLD {
+                    Region::Dense
+                } else if s < -REGION_THRESHOLD {
+                    Region::Dilute
+                } else {
+                    Region::Neither
+                }
+            })
+            .collect()
+    }
+
+    /// Record the current state.
+    pub fn sample<F: FreeFlight>(&mut self, sim: &Simulation<F>) {
+        let states: Vec<([f64; 2], [f64; 2])> = (0..sim.len()).map(|i| sim.state_of(i)).collect();
+        let n_tilde = self.scaled_columns(states.iter().map(|s| s.0[0]));
+        let regions = self.regions(&n_tilde);
+        self.times.push(sim.time());
+        self.order.push(Self::order_of(&n_tilde));
+        let level = |r: Region| {
+            let v: Vec<f64> = n_tilde.iter().zip(&regions).filter(|(_, g)| **g == r).map(|(x, _)| *x).collect();
+            if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 }
+        };
+        self.dense_level.push(level(Region::Dense));
+        self.dilute_level.push(level(Region::Dilute));
+        self.dense_fraction.push(regions.iter().filter(|r| **r == Region::Dense).count() as f64 / self.bins as f64);
+        // Horizontal velocity per region.
+        for (k, region) in [Region::Dense, Region::Dilute].into_iter().enumerate() {
+            let u: Vec<f64> =
+                states.iter().filter(|s| regions[self.bin_of(s.0[0])] == region).map(|s| s.1[0]).collect();
+            if u.len() < 10 {
+                continue;
+            }
+            let m2 = u.iter().map(|x| x * x).sum::<f64>() / u.len() as f64;
+            let m4 = u.iter().map(|x| x.powi(4)).sum::<f64>() / u.len() as f64;
+            if m2 > 0.0 {
+                self.kurtosis[k].push(m4 / (m2 * m2));
+                for x in &u {
+                    let b = ((x / m2.sqrt() + VEL_RANGE) / (2.0 * VEL_RANGE) * VEL_BINS as f64).floor();
+                    if b >= 0.0 && (b as usize) < VEL_BINS {
+                        self.velocity_hist[k][b as usize] += 1.0;
+                    }
+                }
+            }
+        }
+        // Height profiles.
+        for (p, v) in &states {
+            let b = ((p[1] - self.floor) / HEIGHT_BIN).floor();
+            if b >= 0.0 && (b as usize) < HEIGHT_BINS {
+                self.height_count[b as usize] += 1.0;
+                self.height_v2[b as usize] += 0.5 * (v[0] * v[0] + v[1] * v[1]);
+            }
+        }
+        // Samples are far enough apart that the previous strip is an uncorrelated reference.
+        self.accumulate_gr(&states, &regions);
+        let hits: u64 = self.side_walls.iter().map(|&b| sim.counters().boundary_hits[b]).sum();
+        self.wall_hits.push((sim.time(), hits));
+        self.spacetime.push(n_tilde.iter().map(|&v| v as f32).collect());
+    }
+
+    /// Pair distances in the strip near the base, per region, against a reference with the same (strongly
+    /// height-dependent) density but no correlations: pairs between this sample's strip and the previous one's.
+    /// g(r) = [pairs(r) / (n(n−1)/2)] / [cross pairs(r) / (n n′)].
+    fn accumulate_gr(&mut self, states: &[([f64; 2], [f64; 2])], regions: &[Region]) {
+        let dr = GR_MAX / GR_BINS as f64;
+        let mut strip: Vec<[f64; 2]> = states.iter().map(|s| s.0).filter(|p| p[1] - self.floor < GR_STRIP).collect();
+        strip.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let before = std::mem::replace(&mut self.gr_previous, strip.clone());
+        for (k, region) in [Region::Dense, Region::Dilute].into_iter().enumerate() {
+            // Both sets selected with the current region map.
+            let members: Vec<[f64; 2]> =
+                strip.iter().copied().filter(|p| regions[self.bin_of(p[0])] == region).collect();
+            let previous: Vec<[f64; 2]> =
+                before.iter().copied().filter(|p| regions[self.bin_of(p[0])] == region).collect();
+            let n = members.len() as f64;
+            if members.len() >= 2 && !previous.is_empty() {
+                let pairs = 0.5 * n * (n - 1.0);
+                for (a, p) in members.iter().enumerate() {
+                    for q in &members[a + 1..] {
+                        if q[0] - p[0] >= GR_MAX {
+                            break;
+                        }
+                        let r = (q[0] - p[0]).hypot(q[1] - p[1]);
+                        if r < GR_MAX {
+                            self.gr_counts[k][(r / dr) as usize] += 1.0 / pairs;
+                        }
+                    }
+                }
+                let cross = n * previous.len() as f64;
+                let start = |x: f64| previous.partition_point(|q| q[0] <= x - GR_MAX);
+                for p in &members {
+                    for q in &previous[start(p[0])..] {
+                        if q[0] - p[0] >= GR_MAX {
+                            break;
+                        }
+                        let r = (q[0] - p[0]).hypot(q[1] - p[1]);
+                        if r < GR_MAX {
+                            self.gr_norm[k][(r / dr) as usize] += 1.0 / cross;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Averages from samples at or after `from` (time).
+    pub fn report(&self, from: f64) -> BoxReport {
+        let keep: Vec<usize> = (0..self.times.len()).filter(|&k| self.times[k] >= from).collect();
+        let pick = |v: &[f64]| keep.iter().map(|&k| v[k]).collect::<Vec<f64>>();
+        let finite = |v: Vec<f64>| {
+            let f: Vec<f64> = v.into_iter().filter(|x| x.is_finite()).collect();
+            (f.len() >= 2).then(|| block_average(&f))
+        };
+        let bw = self.width / self.bins as f64;
+        let mut mean = vec![0.0; self.bins];
+        let mut err = vec![0.0; self.bins];
+        for j in 0..self.bins {
+            let series: Vec<f64> = keep.iter().map(|&k| self.spacetime[k][j] as f64).collect();
+            let e = block_average(&series);
+            mean[j] = e.mean;
+            err[j] = e.stderr;
+        }
+        let dr = GR_MAX / GR_BINS as f64;
+        let g = |k: usize| -> Vec<f64> {
+            self.gr_counts[k]
+                .iter()
+                .zip(&self.gr_norm[k])
+                .map(|(c, n)| if *n > 0.0 { c / n } else { f64::NAN })
+                .collect()
+        };
+        let (g_dense, g_dilute) = (g(0), g(1));
+        // First bin at or beyond contact, r ∈ [1, 1.2).
+        let contact = |g: &[f64]| g.get((1.0 / dr).round() as usize).copied().unwrap_or(f64::NAN);
+        let du = 2.0 * VEL_RANGE / VEL_BINS as f64;
+        let density = |k: usize| {
+            let total: f64 = self.velocity_hist[k].iter().sum();
+            self.velocity_hist[k]
+                .iter()
+                .map(|c| if total > 0.0 { c / (total * du) } else { f64::NAN })
+                .collect::<Vec<_>>()
+        };
+        let samples = self.times.len() as f64;
+        let flux = {
+            let rates: Vec<f64> = keep
+                .windows(2)
+                .map(|w| {
+                    let (a, b) = (self.wall_hits[w[0]], self.wall_hits[w[1]]);
+                    (b.1 - a.1) as f64 / ((b.0 - a.0) * self.side_walls.len().max(1) as f64)
+                })
+                .collect();
+            (!self.side_walls.is_empty() && rates.len() >= 2).then(|| block_average(&rates))
+        };
+        let (frequencies, power, dominant_frequency, dominant_x) = self.spectrum(&keep);
+        BoxReport {
+            samples: keep.len(),
+            bin: bw,
+            x: (0..self.bins).map(|j| (j as f64 + 0.5) * bw).collect(),
+            scaled_density: mean,
+            scaled_density_stderr: err,
+            order_parameter: block_average(&pick(&self.order)),
+            order_parameter_uniform: (2.0 * MODES as f64 / (self.per_width * self.width)).sqrt(),
+            dense_level: finite(pick(&self.dense_level)),
+            dilute_level: finite(pick(&self.dilute_level)),
+            dense_fraction: block_average(&pick(&self.dense_fraction)),
+            kurtosis_dense: (self.kurtosis[0].len() >= 2).then(|| block_average(&self.kurtosis[0])),
+            kurtosis_dilute: (self.kurtosis[1].len() >= 2).then(|| block_average(&self.kurtosis[1])),
+            r: (0..GR_BINS).map(|b| (b as f64 + 0.5) * dr).collect(),
+            g_contact_dense: contact(&g_dense),
+            g_contact_dilute: contact(&g_dilute),
+            g_dense,
+            g_dilute,
+            u: (0..VEL_BINS).map(|b| -VEL_RANGE + (b as f64 + 0.5) * du).collect(),
+            f_dense: density(0),
+            f_dilute: density(1),
+            height: (0..HEIGHT_BINS).map(|b| (b as f64 + 0.5) * HEIGHT_BIN).collect(),
+            density_profile: self.height_count.iter().map(|c| c / (samples * self.width * HEIGHT_BIN)).collect(),
+            temperature_profile: self
+                .height_count
+                .iter()
+                .zip(&self.height_v2)
+                .map(|(c, e)| if *c > 0.0 { e / c } else { f64::NAN })
+                .collect(),
+            side_wall_flux: flux,
+            frequencies,
+            power,
+            dominant_frequency,
+            dominant_x,
+        }
+    }
+
+    /// Power spectrum in time of Ñ at each column (mean removed), summed over columns; the dominant non-zero
+    /// radian frequency, and the column where its power peaks.
+    fn spectrum(&self, keep: &[usize]) -> (Vec<f64>, Vec<f64>, f64, f64) {
+        let n = keep.len();
+        if n < 8 {
+            return (vec![], vec![], f64::NAN, f64::NAN);
+        }
+        let dt = (self.times[keep[n - 1]] - self.times[keep[0]]) / (n - 1) as f64;
+        let fft = FftPlanner::<f64>::new().plan_fft_forward(n);
+        let half = n / 2;
+        let mut total = vec![0.0; half];
+        let mut per_column = vec![vec![0.0; half]; self.bins];
+        for (j, column) in per_column.iter_mut().enumerate() {
+            let series: Vec<f64> = keep.iter().map(|&k| self.spacetime[k][j] as f64).collect();
+            let m = series.iter().sum::<f64>() / n as f64;
+            let mut buf: Vec<Complex<f64>> = series.iter().map(|v| Complex::new(v - m, 0.0)).collect();
+            fft.process(&mut buf);
+            for f in 1..half {
+                let p = buf[f].norm_sqr() / n as f64;
+                total[f] += p;
+                column[f] = p;
+            }
+        }
+        let best = (1..half).max_by(|&a, &b| total[a].total_cmp(&total[b])).unwrap_or(1);
+        let column = (0..self.bins).max_by(|&a, &b| per_column[a][best].total_cmp(&per_column[b][best])).unwrap_or(0);
+        let omega = |f: usize| std::f64::consts::TAU * f as f64 / (n as f64 * dt);
+        ((0..half).map(omega).collect(), total, omega(best), (column as f64 + 0.5) * self.width / self.bins as f64)
+    }
+
+    /// The space–time record Ñ(x, t) as CSV, at most `rows` rows (evenly thinned).
+    pub fn spacetime_csv(&self, rows: usize) -> String {
+        let step = self.times.len().div_ceil(rows.max(1)).max(1);
+        let mut s = String::from("time");
+        for j in 0..self.bins {
+            let _ = write!(s, ",x{:.1}", (j as f64 + 0.5) * self.width / self.bins as f64);
+        }
+        s.push('\n');
+        for k in (0..self.times.len()).step_by(step) {
+            let _ = write!(s, "{}", self.times[k]);
+            for v in &self.spacetime[k] {
+                let _ = write!(s, ",{v:.4}");
+            }
+            s.push('\n');
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn uniform_columns_have_zero_fluctuation_and_order() {
+        let obs = BoxObserver::new(100.0, 200, 0.0, vec![]);
+        // Two discs per unit width, evenly spread: 4 per 2σ bin.
+        let xs = (0..200).map(|i| (i as f64 + 0.5) * 0.5);
+        let n = obs.scaled_columns(xs);
+        assert!(n.iter().all(|v| v.abs() < 1e-12), "{n:?}");
+        assert!(BoxObserver::order_of(&n) < 1e-12);
+    }
+
+    #[test]
+    fn a_step_profile_has_the_first_mode_amplitude() {
+        // Ñ = +½ on the left half, −½ on the right: c₁ = (2/n) Σ ½ sign · cos(π(j+½)/n) → 2/π.
+        let n = 1000;
+        let step: Vec<f64> = (0..n).map(|j| if j < n / 2 { 0.5 } else { -0.5 }).collect();
+        let order = BoxObserver::order_of(&step);
+        // Even modes vanish, c₃ = −2/(3π): order = (2/π)√(1 + 1/9).
+        let expect = 2.0 / std::f64::consts::PI * (1.0f64 + 1.0 / 9.0).sqrt();
+        assert!((order - expect).abs() < 1e-5, "{order} vs {expect}");
+    }
+
+    #[test]
+    fn random_columns_match_the_uniform_baseline() {
+        // Uniformly random x: E[order²] = 2·MODES/N.
+        let (w, n) = (600.0, 600);
+        let obs = BoxObserver::new(w, n, 0.0, vec![]);
+        let mut s = 12345u64;
+        let mut sum = 0.0;
+        let trials = 2000;
+        for _ in 0..trials {
+            let xs: Vec<f64> = (0..n)
+                .map(|_| {
+                    s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    (s >> 11) as f64 / (1u64 << 53) as f64 * w
+                })
+                .collect();
+            sum += BoxObserver::order_of(&obs.scaled_columns(xs.into_iter())).powi(2);
+        }
+        let mean = sum / trials as f64;
+        let expect = 2.0 * MODES as f64 / n as f64;
+        // Each c_k² is ~χ²₁-distributed: relative error of the mean ≈ √(2/(3·2000)) ≈ 2 %.
+        assert!((mean / expect - 1.0).abs() < 0.08, "{mean} vs {expect}");
+    }
+}
+
+#[cfg(test)]
+mod pair_tests {
+    use super::*;
+
+    #[test]
+    fn ideal_gas_with_a_height_gradient_has_g_equal_to_one() {
+        // Uncorrelated points with a barometric-like density in the strip, all in one "dense" region: g(r) = 1.
+        let mut obs = BoxObserver::new(200.0, 400, 0.0, vec![]);
+        let regions = vec![Region::Dense; obs.bins];
+        let mut s = 99u64;
+        let mut u = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..200 {
+            let states: Vec<([f64; 2], [f64; 2])> =
+                (0..400).map(|_| ([200.0 * u(), -(1.0 - u()).ln().min(3.99)], [0.0, 0.0])).collect();
+            obs.accumulate_gr(&states, &regions);
+        }
+        let g: Vec<f64> = obs.gr_counts[0].iter().zip(&obs.gr_norm[0]).map(|(c, n)| c / n).collect();
+        // Bins between r = 1 and 4: each holds thousands of pairs; within 5 %.
+        for (b, v) in g.iter().enumerate().skip(5).take(15) {
+            assert!((v - 1.0).abs() < 0.05, "bin {b}: g = {v}");
+        }
+    }
+}
