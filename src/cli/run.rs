@@ -307,9 +307,33 @@ pub fn write_box_files(out: &Path, c: &BoxObserver, r: &BoxReport) -> Result<(),
     };
     let files = [
         ("columns.csv", table("x,scaled_density,stderr", &[&r.x, &r.scaled_density, &r.scaled_density_stderr])),
-        ("pair_distribution.csv", table("r,g_dense,g_dilute", &[&r.r, &r.g_dense, &r.g_dilute])),
-        ("velocity_distribution.csv", table("u,f_dense,f_dilute", &[&r.u, &r.f_dense, &r.f_dilute])),
-        ("profiles.csv", table("height,density,temperature", &[&r.height, &r.density_profile, &r.temperature_profile])),
+        (
+            "pair_distribution.csv",
+            table(
+                "r,g_dense,g_dense_stderr,g_dilute,g_dilute_stderr",
+                &[&r.r, &r.g_dense, &r.g_dense_stderr, &r.g_dilute, &r.g_dilute_stderr],
+            ),
+        ),
+        (
+            "velocity_distribution.csv",
+            table(
+                "u,f_dense,f_dense_stderr,f_dilute,f_dilute_stderr",
+                &[&r.u, &r.f_dense, &r.f_dense_stderr, &r.f_dilute, &r.f_dilute_stderr],
+            ),
+        ),
+        (
+            "profiles.csv",
+            table(
+                "height,density,density_stderr,temperature,temperature_stderr",
+                &[
+                    &r.height,
+                    &r.density_profile,
+                    &r.density_profile_stderr,
+                    &r.temperature_profile,
+                    &r.temperature_profile_stderr,
+                ],
+            ),
+        ),
         ("spectrum.csv", table("omega,power", &[&r.frequencies, &r.power])),
         ("spacetime.csv", c.spacetime_csv(2000)),
     ];

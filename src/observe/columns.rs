@@ -49,14 +49,73 @@ pub struct BoxObserver {
     dilute_level: Vec<f64>,
     dense_fraction: Vec<f64>,
     kurtosis: [Vec<f64>; 2],
-    velocity_hist: [Vec<f64>; 2],
-    gr_counts: [Vec<f64>; 2],
-    gr_norm: [Vec<f64>; 2],
+    /// Histograms, one set per block of [`BLOCK`] samples: their spread gives the error bars.
+    blocks: Vec<Histograms>,
     /// The strip at the previous g(r) sample, sorted by x: the uncorrelated reference.
     gr_previous: Vec<[f64; 2]>,
+    wall_hits: Vec<(f64, u64)>,
+}
+
+/// Samples per block of histograms.
+const BLOCK: usize = 200;
+
+/// Histograms of one block of samples.
+#[derive(Clone, Debug)]
+struct Histograms {
+    start: f64,
+    samples: usize,
+    velocity: [Vec<f64>; 2],
+    gr_counts: [Vec<f64>; 2],
+    gr_norm: [Vec<f64>; 2],
     height_count: Vec<f64>,
     height_v2: Vec<f64>,
-    wall_hits: Vec<(f64, u64)>,
+}
+
+impl Histograms {
+    fn new(start: f64) -> Self {
+        Histograms {
+            start,
+            samples: 0,
+            velocity: [vec![0.0; VEL_BINS], vec![0.0; VEL_BINS]],
+            gr_counts: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
+            gr_norm: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
+            height_count: vec![0.0; HEIGHT_BINS],
+            height_v2: vec![0.0; HEIGHT_BINS],
+        }
+    }
+
+    /// Add horizontal velocities of one region (k = 0 dense, 1 dilute), scaled by their r.m.s.; returns the
+    /// kurtosis ⟨u⁴⟩/⟨u²⟩² of the sample.
+    fn add_velocities(&mut self, k: usize, u: &[f64]) -> Option<f64> {
+        let m2 = u.iter().map(|x| x * x).sum::<f64>() / u.len() as f64;
+        let m4 = u.iter().map(|x| x.powi(4)).sum::<f64>() / u.len() as f64;
+        if u.is_empty() || m2 <= 0.0 {
+            return None;
+        }
+        for x in u {
+            let b = ((x / m2.sqrt() + VEL_RANGE) / (2.0 * VEL_RANGE) * VEL_BINS as f64).floor();
+            if b >= 0.0 && (b as usize) < VEL_BINS {
+                self.velocity[k][b as usize] += 1.0;
+            }
+        }
+        Some(m4 / (m2 * m2))
+    }
+}
+
+/// Per-bin mean and standard error over blocks of a per-block curve (NaN entries skipped).
+fn over_blocks(curves: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
+    let bins = curves.first().map_or(0, Vec::len);
+    (0..bins)
+        .map(|b| {
+            let v: Vec<f64> = curves.iter().map(|c| c[b]).filter(|x| x.is_finite()).collect();
+            if v.is_empty() {
+                (f64::NAN, f64::NAN)
+            } else {
+                let e = super::stats::independent(&v);
+                (e.mean, e.stderr)
+            }
+        })
+        .unzip()
 }
 
 /// What the observer found, with error bars.
@@ -83,17 +142,24 @@ pub struct BoxReport {
     /// sample); peak value near contact.
     pub r: Vec<f64>,
     pub g_dense: Vec<f64>,
+    pub g_dense_stderr: Vec<f64>,
     pub g_dilute: Vec<f64>,
+    pub g_dilute_stderr: Vec<f64>,
     pub g_contact_dense: f64,
     pub g_contact_dilute: f64,
     /// f(u) of u = u_x/√⟨u_x²⟩ per region.
     pub u: Vec<f64>,
     pub f_dense: Vec<f64>,
+    pub f_dense_stderr: Vec<f64>,
     pub f_dilute: Vec<f64>,
-    /// Number density and temperature against height.
+    pub f_dilute_stderr: Vec<f64>,
+    /// Number density and temperature against height. Every curve's error bar is the standard error over
+    /// blocks of 200 samples.
     pub height: Vec<f64>,
     pub density_profile: Vec<f64>,
+    pub density_profile_stderr: Vec<f64>,
     pub temperature_profile: Vec<f64>,
+    pub temperature_profile_stderr: Vec<f64>,
     /// Collisions per unit time with each side wall, averaged over the side walls.
     pub side_wall_flux: Option<Estimate>,
     /// Temporal spectrum of Ñ(x, t): radian frequencies, power summed over x, the dominant frequency and where
@@ -122,12 +188,8 @@ impl BoxObserver {
             dilute_level: vec![],
             dense_fraction: vec![],
             kurtosis: [vec![], vec![]],
-            velocity_hist: [vec![0.0; VEL_BINS], vec![0.0; VEL_BINS]],
-            gr_counts: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
-            gr_norm: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
+            blocks: vec![],
             gr_previous: vec![],
-            height_count: vec![0.0; HEIGHT_BINS],
-            height_v2: vec![0.0; HEIGHT_BINS],
             wall_hits: vec![],
         }
     }
@@ -195,31 +257,27 @@ impl BoxObserver {
         self.dense_level.push(level(Region::Dense));
         self.dilute_level.push(level(Region::Dilute));
         self.dense_fraction.push(regions.iter().filter(|r| **r == Region::Dense).count() as f64 / self.bins as f64);
+        if self.blocks.last().is_none_or(|b| b.samples == BLOCK) {
+            self.blocks.push(Histograms::new(sim.time()));
+        }
+        self.blocks.last_mut().expect("a block exists").samples += 1;
         // Horizontal velocity per region.
         for (k, region) in [Region::Dense, Region::Dilute].into_iter().enumerate() {
             let u: Vec<f64> =
                 states.iter().filter(|s| regions[self.bin_of(s.0[0])] == region).map(|s| s.1[0]).collect();
-            if u.len() < 10 {
-                continue;
-            }
-            let m2 = u.iter().map(|x| x * x).sum::<f64>() / u.len() as f64;
-            let m4 = u.iter().map(|x| x.powi(4)).sum::<f64>() / u.len() as f64;
-            if m2 > 0.0 {
-                self.kurtosis[k].push(m4 / (m2 * m2));
-                for x in &u {
-                    let b = ((x / m2.sqrt() + VEL_RANGE) / (2.0 * VEL_RANGE) * VEL_BINS as f64).floor();
-                    if b >= 0.0 && (b as usize) < VEL_BINS {
-                        self.velocity_hist[k][b as usize] += 1.0;
-                    }
+            if u.len() >= 10 {
+                if let Some(kurt) = self.blocks.last_mut().expect("a block exists").add_velocities(k, &u) {
+                    self.kurtosis[k].push(kurt);
                 }
             }
         }
         // Height profiles.
+        let block = self.blocks.last_mut().expect("a block exists");
         for (p, v) in &states {
             let b = ((p[1] - self.floor) / HEIGHT_BIN).floor();
             if b >= 0.0 && (b as usize) < HEIGHT_BINS {
-                self.height_count[b as usize] += 1.0;
-                self.height_v2[b as usize] += 0.5 * (v[0] * v[0] + v[1] * v[1]);
+                block.height_count[b as usize] += 1.0;
+                block.height_v2[b as usize] += 0.5 * (v[0] * v[0] + v[1] * v[1]);
             }
         }
         // Samples are far enough apart that the previous strip is an uncorrelated reference.
@@ -237,6 +295,10 @@ impl BoxObserver {
         let mut strip: Vec<[f64; 2]> = states.iter().map(|s| s.0).filter(|p| p[1] - self.floor < GR_STRIP).collect();
         strip.sort_by(|a, b| a[0].total_cmp(&b[0]));
         let before = std::mem::replace(&mut self.gr_previous, strip.clone());
+        if self.blocks.is_empty() {
+            self.blocks.push(Histograms::new(0.0));
+        }
+        let block_index = self.blocks.len() - 1;
         for (k, region) in [Region::Dense, Region::Dilute].into_iter().enumerate() {
             // Both sets selected with the current region map.
             let members: Vec<[f64; 2]> =
@@ -253,7 +315,7 @@ impl BoxObserver {
                         }
                         let r = (q[0] - p[0]).hypot(q[1] - p[1]);
                         if r < GR_MAX {
-                            self.gr_counts[k][(r / dr) as usize] += 1.0 / pairs;
+                            self.blocks[block_index].gr_counts[k][(r / dr) as usize] += 1.0 / pairs;
                         }
                     }
                 }
@@ -266,7 +328,7 @@ impl BoxObserver {
                         }
                         let r = (q[0] - p[0]).hypot(q[1] - p[1]);
                         if r < GR_MAX {
-                            self.gr_norm[k][(r / dr) as usize] += 1.0 / cross;
+                            self.blocks[block_index].gr_norm[k][(r / dr) as usize] += 1.0 / cross;
                         }
                     }
                 }
@@ -292,25 +354,32 @@ impl BoxObserver {
             err[j] = e.stderr;
         }
         let dr = GR_MAX / GR_BINS as f64;
-        let g = |k: usize| -> Vec<f64> {
-            self.gr_counts[k]
-                .iter()
-                .zip(&self.gr_norm[k])
-                .map(|(c, n)| if *n > 0.0 { c / n } else { f64::NAN })
-                .collect()
+        let du = 2.0 * VEL_RANGE / VEL_BINS as f64;
+        let blocks: Vec<&Histograms> = self.blocks.iter().filter(|b| b.start >= from && b.samples > 0).collect();
+        let curves =
+            |f: &dyn Fn(&Histograms) -> Vec<f64>| over_blocks(&blocks.iter().map(|b| f(b)).collect::<Vec<_>>());
+        let g = |k: usize| {
+            curves(&|b: &Histograms| {
+                b.gr_counts[k].iter().zip(&b.gr_norm[k]).map(|(c, n)| if *n > 0.0 { c / n } else { f64::NAN }).collect()
+            })
         };
-        let (g_dense, g_dilute) = (g(0), g(1));
+        let ((g_dense, g_dense_stderr), (g_dilute, g_dilute_stderr)) = (g(0), g(1));
         // First bin at or beyond contact, r ∈ [1, 1.2).
         let contact = |g: &[f64]| g.get((1.0 / dr).round() as usize).copied().unwrap_or(f64::NAN);
-        let du = 2.0 * VEL_RANGE / VEL_BINS as f64;
-        let density = |k: usize| {
-            let total: f64 = self.velocity_hist[k].iter().sum();
-            self.velocity_hist[k]
-                .iter()
-                .map(|c| if total > 0.0 { c / (total * du) } else { f64::NAN })
-                .collect::<Vec<_>>()
+        let f = |k: usize| {
+            curves(&|b: &Histograms| {
+                let total: f64 = b.velocity[k].iter().sum();
+                b.velocity[k].iter().map(|c| if total > 0.0 { c / (total * du) } else { f64::NAN }).collect()
+            })
         };
-        let samples = self.times.len() as f64;
+        let ((f_dense, f_dense_stderr), (f_dilute, f_dilute_stderr)) = (f(0), f(1));
+        let width = self.width;
+        let (density_profile, density_profile_stderr) = curves(&|b: &Histograms| {
+            b.height_count.iter().map(|c| c / (b.samples as f64 * width * HEIGHT_BIN)).collect()
+        });
+        let (temperature_profile, temperature_profile_stderr) = curves(&|b: &Histograms| {
+            b.height_count.iter().zip(&b.height_v2).map(|(c, e)| if *c > 0.0 { e / c } else { f64::NAN }).collect()
+        });
         let flux = {
             let rates: Vec<f64> = keep
                 .windows(2)
@@ -339,18 +408,19 @@ impl BoxObserver {
             g_contact_dense: contact(&g_dense),
             g_contact_dilute: contact(&g_dilute),
             g_dense,
+            g_dense_stderr,
             g_dilute,
+            g_dilute_stderr,
             u: (0..VEL_BINS).map(|b| -VEL_RANGE + (b as f64 + 0.5) * du).collect(),
-            f_dense: density(0),
-            f_dilute: density(1),
+            f_dense,
+            f_dense_stderr,
+            f_dilute,
+            f_dilute_stderr,
             height: (0..HEIGHT_BINS).map(|b| (b as f64 + 0.5) * HEIGHT_BIN).collect(),
-            density_profile: self.height_count.iter().map(|c| c / (samples * self.width * HEIGHT_BIN)).collect(),
-            temperature_profile: self
-                .height_count
-                .iter()
-                .zip(&self.height_v2)
-                .map(|(c, e)| if *c > 0.0 { e / c } else { f64::NAN })
-                .collect(),
+            density_profile,
+            density_profile_stderr,
+            temperature_profile,
+            temperature_profile_stderr,
             side_wall_flux: flux,
             frequencies,
             power,
@@ -475,10 +545,43 @@ mod pair_tests {
                 (0..400).map(|_| ([200.0 * u(), -(1.0 - u()).ln().min(3.99)], [0.0, 0.0])).collect();
             obs.accumulate_gr(&states, &regions);
         }
-        let g: Vec<f64> = obs.gr_counts[0].iter().zip(&obs.gr_norm[0]).map(|(c, n)| c / n).collect();
+        let b = &obs.blocks[0];
+        let g: Vec<f64> = b.gr_counts[0].iter().zip(&b.gr_norm[0]).map(|(c, n)| c / n).collect();
         // Bins between r = 1 and 4: each holds thousands of pairs; within 5 %.
         for (b, v) in g.iter().enumerate().skip(5).take(15) {
             assert!((v - 1.0).abs() < 0.05, "bin {b}: g = {v}");
+        }
+    }
+}
+
+#[cfg(test)]
+mod velocity_tests {
+    use super::*;
+
+    #[test]
+    fn gaussian_velocities_have_kurtosis_three_and_the_normal_density() {
+        let mut h = Histograms::new(0.0);
+        let mut s = 2024u64;
+        let mut u = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((s >> 11) as f64 / (1u64 << 53) as f64).max(1e-300)
+        };
+        let mut kurt = vec![];
+        for _ in 0..100 {
+            let v: Vec<f64> =
+                (0..2000).map(|_| 3.0 * (-2.0 * u().ln()).sqrt() * (std::f64::consts::TAU * u()).cos()).collect();
+            kurt.push(h.add_velocities(1, &v).unwrap());
+        }
+        let k = crate::observe::independent(&kurt);
+        // Sampling error of the kurtosis of 2000 normals ≈ √(24/2000) ≈ 0.11 per sample, 0.011 for 100.
+        assert!((k.mean - 3.0).abs() < 4.0 * k.stderr && k.stderr < 0.02, "kurtosis {} ± {}", k.mean, k.stderr);
+        let du = 2.0 * VEL_RANGE / VEL_BINS as f64;
+        let total: f64 = h.velocity[1].iter().sum();
+        for b in 25..35 {
+            let x = -VEL_RANGE + (b as f64 + 0.5) * du;
+            let f = h.velocity[1][b] / (total * du);
+            let normal = (-0.5 * x * x).exp() / (2.0 * std::f64::consts::PI).sqrt();
+            assert!((f - normal).abs() < 0.02, "bin {b}: {f} vs {normal}");
         }
     }
 }
