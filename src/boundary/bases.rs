@@ -121,23 +121,10 @@ impl Boundary for VibratingBase {
 /// The vibrating base in its small-amplitude limit (a → 0 at fixed aω): the base stays at its mean plane and
 /// discs hit it there, but the wall's velocity at each contact is that of the sinusoid, with the contacts inside
 /// one wall period (first contact from the band's top, repeated hits) resolved in the scaled geometry where
-/// gravity and the disc's displacement are negligible over a period.
+/// gravity and the disc's displacement are negligible over a period. Same keys as [`VibratingBase`].
 #[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct VibratingBaseSmallAmplitude {
-    #[serde(default)]
-    pub point: [f64; 2],
-    #[serde(default = "up")]
-    pub normal: [f64; 2],
-    pub amplitude: f64,
-    pub omega: f64,
-    #[serde(default)]
-    pub phase: f64,
-    #[serde(default = "one")]
-    pub restitution: f64,
-    #[serde(skip)]
-    clock_phase: f64,
-}
+#[serde(transparent)]
+pub struct VibratingBaseSmallAmplitude(pub VibratingBase);
 
 /// Contacts resolved per impact on the small-amplitude base before the disc is let go.
 const MAX_REPEATED_HITS: usize = 64;
@@ -145,50 +132,49 @@ const MAX_REPEATED_HITS: usize = 64;
 #[typetag::serde(name = "vibrating_base_small_amplitude")]
 impl Boundary for VibratingBaseSmallAmplitude {
     fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64, _horizon: f64) -> Hit {
-        plane_hit(self.point, self.normal, disc, gravity)
+        plane_hit(self.0.point, self.0.normal, disc, gravity)
     }
 
     fn collide(&mut self, disc: &mut DiscState, now: f64, _rng: &mut SimRng) {
-        let (a, w) = (self.amplitude, self.omega);
-        let mut vn = dot(disc.vel, self.normal);
+        let base = &self.0;
+        let (a, w) = (base.amplitude, base.omega);
+        let mut vn = dot(disc.vel, base.normal);
         if a == 0.0 || vn >= 0.0 {
-            set_normal_velocity(disc, self.normal, moving_wall_impact(vn, 0.0, self.restitution));
+            set_normal_velocity(disc, base.normal, moving_wall_impact(vn, 0.0, base.restitution));
             return;
         }
         // Scaled geometry: the disc, at phase θ₀ on the mean plane, entered the band's top a/|v_n| earlier.
-        let theta0 = w * now + self.clock_phase;
+        let theta0 = base.theta(now);
         let mut contact =
             SinusoidContact { c0: a, c1: vn, c2: 0.0, amplitude: a, omega: w, phase: theta0 - w * a / -vn };
         for _ in 0..MAX_REPEATED_HITS {
             let horizon = 2.0 * TAU / w + 2.0 * a / vn.abs().max(f64::MIN_POSITIVE);
             let Hit::At(x) = contact.earliest(horizon, 16.0 * f64::EPSILON * a) else { break };
             let theta = w * x + contact.phase;
-            vn = moving_wall_impact(vn, a * w * theta.cos(), self.restitution);
+            vn = moving_wall_impact(vn, a * w * theta.cos(), base.restitution);
             contact = SinusoidContact { c0: a * theta.sin(), c1: vn, c2: 0.0, amplitude: a, omega: w, phase: theta };
         }
-        set_normal_velocity(disc, self.normal, vn.abs());
+        set_normal_velocity(disc, base.normal, vn.abs());
     }
 
     fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {
-        plane_clearance(self.point, unit(self.normal), pos, radius)
+        plane_clearance(self.0.point, unit(self.0.normal), pos, radius)
     }
 
-    fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
-        validate_plane(key, self.point, self.normal)?;
-        validate_drive(key, self.amplitude, self.omega, self.restitution)
+    fn validate(&self, key: &str, domain: &DomainInfo) -> Result<(), ConfigError> {
+        self.0.validate(key, domain)
     }
 
-    fn prepare(&mut self, _domain: &DomainInfo) {
-        self.normal = unit(self.normal);
-        self.clock_phase = self.phase.rem_euclid(TAU);
+    fn prepare(&mut self, domain: &DomainInfo) {
+        self.0.prepare(domain)
     }
 
     fn rebase(&mut self, dt: f64) {
-        self.clock_phase = (self.clock_phase + self.omega * dt).rem_euclid(TAU);
+        self.0.rebase(dt)
     }
 
     fn label(&self) -> String {
-        format!("vibrating_base_small_amplitude a={} ω={}", self.amplitude, self.omega)
+        format!("vibrating_base_small_amplitude a={} ω={}", self.0.amplitude, self.0.omega)
     }
 }
 
@@ -442,7 +428,7 @@ mod tests {
 
     #[test]
     fn small_amplitude_base_always_returns_the_disc() {
-        let mut base = VibratingBaseSmallAmplitude {
+        let mut base = VibratingBaseSmallAmplitude(VibratingBase {
             point: [0.0; 2],
             normal: up(),
             amplitude: 1e-3,
@@ -450,7 +436,7 @@ mod tests {
             phase: 0.0,
             restitution: 0.3,
             clock_phase: 0.0,
-        };
+        });
         let mut rng = SimRng::seed_from_u64(0);
         for k in 0..1000 {
             let mut d = falling(-0.01 - 3.0 * (k as f64 / 1000.0));
