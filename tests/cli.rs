@@ -138,3 +138,27 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
         serde_json::from_str(&std::fs::read_to_string(out.join("above/summary.json")).unwrap()).unwrap();
     assert!(summary["observables"]["box"]["order_parameter"]["stderr"].as_f64().unwrap() > 0.0);
 }
+
+#[test]
+fn bench_quick_writes_the_promised_json_fields() {
+    let dir = scratch("bench");
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join("bench.json");
+    let o = granular(&["bench", "--quick", "--json", json.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows: Vec<serde_json::Value> = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(rows.len() >= 11, "{} workloads", rows.len());
+    for row in &rows {
+        for key in [
+            "workload",
+            "particles",
+            "collisions_per_second",
+            "events_per_second",
+            "sim_time_per_second",
+            "bytes_per_particle",
+        ] {
+            assert!(row.get(key).is_some(), "{key} missing in {row}");
+        }
+        assert!(row["events_per_second"].as_f64().unwrap() > 0.0);
+    }
+}

@@ -1,5 +1,6 @@
 //! The `granular` command line.
 
+mod bench;
 mod compare;
 mod reproduce;
 mod run;
@@ -55,6 +56,16 @@ enum Command {
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
     },
+    /// Time fixed workloads on one thread (elastic discs at φ = 0.3 and 0.5 for N = 10³…10⁶, homogeneous cooling,
+    /// the paper's box at Nσ = 1 and 5 with the vibrating, stochastic and thermal bases) and print a table.
+    Bench {
+        /// Also write the measurements as JSON.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// N ≤ 10⁴ and shorter timing.
+        #[arg(long)]
+        quick: bool,
+    },
     /// Scene-file utilities.
     Config {
         #[command(subcommand)]
@@ -78,6 +89,7 @@ pub fn main() -> i32 {
     let result = match cli.command {
         Command::Run { scene, out, set } => run::run_scene(&scene, out, &set),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
+        Command::Bench { json, quick } => bench::bench(json.as_deref(), quick),
         Command::CompareBases { scene, bases, replicas, out, set } => {
             compare::compare_bases(&scene, &bases, replicas, &out, &set)
         }
