@@ -2,7 +2,9 @@
 //! y = 0), which gives energy to the discs that hit it. Every base takes the same placement keys, and the vibrating
 //! and stochastic ones the same `amplitude` and `omega`, so a scene swaps bases by changing `type` alone.
 
-use super::wall::{dot, plane_clearance, plane_hit, unit, validate_plane};
+use super::wall::{
+    dot, moving_wall_impact, plane_clearance, plane_hit, reflect, set_normal_velocity, unit, validate_plane,
+};
 use super::{Boundary, DiscState, DomainInfo, Hit, SinusoidContact};
 use crate::config::{ConfigError, check_positive, check_range};
 use crate::engine::SimRng;
@@ -16,18 +18,6 @@ fn up() -> [f64; 2] {
 }
 fn one() -> f64 {
     1.0
-}
-
-/// Set the disc's normal velocity to `vn`, keeping its tangential velocity.
-fn set_normal_velocity(disc: &mut DiscState, normal: [f64; 2], vn: f64) {
-    let dv = vn - dot(disc.vel, normal);
-    disc.vel[0] += dv * normal[0];
-    disc.vel[1] += dv * normal[1];
-}
-
-/// Impact on a wall moving at `wall` along the normal: v_n' = V_w − e_w (v_n − V_w) if approaching.
-fn moving_wall_impact(vn: f64, wall: f64, e: f64) -> f64 {
-    if vn < wall { wall - e * (vn - wall) } else { vn }
 }
 
 /// Roundoff scale of a contact search near this base.
@@ -91,8 +81,7 @@ impl Boundary for VibratingBase {
 
     fn collide(&mut self, disc: &mut DiscState, now: f64, _rng: &mut SimRng) {
         let wall = self.amplitude * self.omega * self.theta(now).cos();
-        let vn = moving_wall_impact(dot(disc.vel, self.normal), wall, self.restitution);
-        set_normal_velocity(disc, self.normal, vn);
+        reflect(disc, self.normal, wall, self.restitution);
     }
 
     fn clearance(&self, pos: [f64; 2], radius: f64, now: f64) -> f64 {
@@ -140,7 +129,7 @@ impl Boundary for VibratingBaseSmallAmplitude {
         let (a, w) = (base.amplitude, base.omega);
         let mut vn = dot(disc.vel, base.normal);
         if a == 0.0 || vn >= 0.0 {
-            set_normal_velocity(disc, base.normal, moving_wall_impact(vn, 0.0, base.restitution));
+            reflect(disc, base.normal, 0.0, base.restitution);
             return;
         }
         // Scaled geometry: the disc, at phase θ₀ on the mean plane, entered the band's top a/|v_n| earlier.
@@ -325,8 +314,7 @@ impl Boundary for SawtoothBase {
     }
 
     fn collide(&mut self, disc: &mut DiscState, _now: f64, _rng: &mut SimRng) {
-        let vn = moving_wall_impact(dot(disc.vel, self.normal), self.speed, self.restitution);
-        set_normal_velocity(disc, self.normal, vn);
+        reflect(disc, self.normal, self.speed, self.restitution);
     }
 
     fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {

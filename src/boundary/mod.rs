@@ -9,7 +9,7 @@ mod shapes;
 mod wall;
 
 pub use bases::{SawtoothBase, StochasticBase, ThermalBase, VibratingBase, VibratingBaseSmallAmplitude, Weighting};
-pub use roots::{Hit, SinusoidContact, earliest_descending_root, eval, roots_in};
+pub use roots::{Hit, SinusoidContact, earliest_descending_root, eval};
 pub use shapes::{BallWall, CompoundWall, CuboidWall, Part, PolylineWall, SegmentWall, Side};
 pub use wall::Wall;
 

@@ -107,13 +107,6 @@ fn roots_between(c: &Poly, lo: f64, hi: f64) -> Roots {
     out
 }
 
-/// Real roots of the polynomial `c` (coefficients from t⁰ up, degree ≤ 4) in (lo, hi), sorted.
-pub fn roots_in(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
-    let mut p = [0.0; 5];
-    p[..c.len().min(5)].copy_from_slice(&c[..c.len().min(5)]);
-    roots_between(&p, lo, hi).as_slice().to_vec()
-}
-
 /// Shrink a bracket [a, b] of a sign change (f(a) = fa) to adjacent floats: Newton steps while they stay inside
 /// the bracket, bisection otherwise. Returns (last point with the sign of fa, first with the other sign).
 fn refine(c: &Poly, mut a: f64, mut b: f64, fa: f64) -> (f64, f64) {
@@ -271,7 +264,8 @@ mod tests {
     #[test]
     fn quadratic_and_quartic_roots() {
         // (t − 1)(t − 2)(t − 3)(t − 4) = t⁴ − 10t³ + 35t² − 50t + 24.
-        let r = roots_in(&[24.0, -50.0, 35.0, -10.0, 1.0], 0.0, 10.0);
+        let found = roots_between(&[24.0, -50.0, 35.0, -10.0, 1.0], 0.0, 10.0);
+        let r = found.as_slice();
         assert_eq!(r.len(), 4);
         for (k, x) in r.iter().enumerate() {
             assert!((x - (k + 1) as f64).abs() < 1e-12, "{r:?}");

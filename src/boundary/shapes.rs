@@ -6,7 +6,7 @@
 //! can reach before its next other event, so a polyline of 10⁴ segments costs little more than one segment.
 
 use super::roots::earliest_descending_root;
-use super::wall::dot;
+use super::wall::{dot, reflect};
 use super::{Boundary, DiscState, DomainInfo, Hit};
 use crate::config::{ConfigError, check_finite_vector, check_positive, check_range};
 use crate::engine::{SimRng, outward_crossing};
@@ -171,40 +171,30 @@ impl Geometry {
         Geometry { pieces, bvh }
     }
 
-    fn for_candidates(&self, disc: &DiscState, g: [f64; 2], horizon: f64, mut visit: impl FnMut(usize)) {
-        match &self.bvh {
-            Some(bvh) if horizon.is_finite() => {
-                let region = swept_box(disc.pos, disc.vel, g, horizon, disc.radius);
-                for k in bvh.intersect_aabb(&region) {
-                    visit(k as usize);
-                }
-            }
+    /// Visit the pieces whose boxes meet `region` (every piece without a hierarchy, or for an unbounded region).
+    fn pieces_in(&self, region: Option<Aabb>, mut visit: impl FnMut(usize)) {
+        match (&self.bvh, region) {
+            (Some(bvh), Some(region)) => bvh.intersect_aabb(&region).for_each(|k| visit(k as usize)),
             _ => (0..self.pieces.len()).for_each(visit),
         }
     }
 
     fn predict(&self, disc: &DiscState, g: [f64; 2], horizon: f64) -> Hit {
         let mut best = f64::INFINITY;
-        self.for_candidates(disc, g, horizon, |k| best = best.min(self.pieces[k].hit(disc, g, horizon.min(best))));
+        let region = horizon.is_finite().then(|| swept_box(disc.pos, disc.vel, g, horizon, disc.radius));
+        self.pieces_in(region, |k| best = best.min(self.pieces[k].hit(disc, g, horizon.min(best))));
         if best.is_finite() { Hit::At(best) } else { Hit::Never }
     }
 
     /// The piece nearest to `p` among those within `reach` of it (all pieces without a hierarchy).
     fn nearest(&self, p: [f64; 2], reach: f64) -> Option<(usize, f64)> {
         let mut best: Option<(usize, f64)> = None;
-        let mut consider = |k: usize| {
+        self.pieces_in(Some(swept_box(p, [0.0; 2], [0.0; 2], 0.0, reach)), |k| {
             let d = self.pieces[k].distance(p);
             if best.is_none_or(|(_, b)| d < b) {
                 best = Some((k, d));
             }
-        };
-        match &self.bvh {
-            Some(bvh) => {
-                let region = Aabb::new(Point::new(p[0] - reach, p[1] - reach), Point::new(p[0] + reach, p[1] + reach));
-                bvh.intersect_aabb(&region).for_each(|k| consider(k as usize));
-            }
-            None => (0..self.pieces.len()).for_each(consider),
-        }
+        });
         best
     }
 
@@ -214,7 +204,7 @@ impl Geometry {
         let (p, r) = (disc.pos, disc.radius);
         let touch = 1e-9 * (1.0 + r + p[0].abs() + p[1].abs());
         let mut best: Option<([f64; 2], f64)> = None;
-        let mut consider = |k: usize| {
+        self.pieces_in(Some(swept_box(p, [0.0; 2], [0.0; 2], 0.0, r + touch)), |k| {
             let piece = &self.pieces[k];
             if piece.distance(p) - r <= touch {
                 let n = piece.normal_towards(p);
@@ -223,18 +213,9 @@ impl Geometry {
                     best = Some((n, vn));
                 }
             }
-        };
-        match &self.bvh {
-            Some(bvh) => {
-                let reach = r + touch;
-                let region = Aabb::new(Point::new(p[0] - reach, p[1] - reach), Point::new(p[0] + reach, p[1] + reach));
-                bvh.intersect_aabb(&region).for_each(|k| consider(k as usize));
-            }
-            None => (0..self.pieces.len()).for_each(&mut consider),
-        }
-        if let Some((n, vn)) = best.filter(|&(_, vn)| vn < 0.0) {
-            disc.vel[0] -= (1.0 + restitution) * vn * n[0];
-            disc.vel[1] -= (1.0 + restitution) * vn * n[1];
+        });
+        if let Some((n, _)) = best {
+            reflect(disc, n, 0.0, restitution);
         }
     }
 

@@ -41,6 +41,24 @@ pub(super) fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
     a[0] * b[0] + a[1] * b[1]
 }
 
+/// Impact on a wall moving at `wall` along the normal: v_n' = V_w − e_w (v_n − V_w) if the disc approaches it.
+pub(super) fn moving_wall_impact(vn: f64, wall: f64, e: f64) -> f64 {
+    if vn < wall { wall - e * (vn - wall) } else { vn }
+}
+
+/// Set the disc's velocity along the unit `normal` to `vn`, keeping its tangential velocity.
+pub(super) fn set_normal_velocity(disc: &mut DiscState, normal: [f64; 2], vn: f64) {
+    let dv = vn - dot(disc.vel, normal);
+    disc.vel[0] += dv * normal[0];
+    disc.vel[1] += dv * normal[1];
+}
+
+/// One impact on a wall moving at `wall` along the unit `normal` ([`moving_wall_impact`]).
+pub(super) fn reflect(disc: &mut DiscState, normal: [f64; 2], wall: f64, restitution: f64) {
+    let vn = moving_wall_impact(dot(disc.vel, normal), wall, restitution);
+    set_normal_velocity(disc, normal, vn);
+}
+
 /// Unit vector along `v` (which validation has checked to be non-zero).
 pub(super) fn unit(v: [f64; 2]) -> [f64; 2] {
     let l = v[0].hypot(v[1]);
@@ -68,13 +86,7 @@ impl Boundary for Wall {
     }
 
     fn collide(&mut self, disc: &mut DiscState, _now: f64, _rng: &mut SimRng) {
-        let n = self.normal;
-        let vn = dot(disc.vel, n);
-        if vn < 0.0 {
-            let dv = -(1.0 + self.restitution) * vn;
-            disc.vel[0] += dv * n[0];
-            disc.vel[1] += dv * n[1];
-        }
+        reflect(disc, self.normal, 0.0, self.restitution);
     }
 
     fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {

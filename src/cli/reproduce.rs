@@ -85,20 +85,8 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
         })
         .collect();
     let done: Vec<Done> = done.into_iter().collect::<Result<_, _>>()?;
-    let by = |name: &str| done.iter().find(|d| d.case.name == name).expect("every case ran");
-    let text = report_text(
-        by("above"),
-        by("below"),
-        by("thermal"),
-        by("stochastic"),
-        by("second_width"),
-        by("narrow"),
-        &done,
-        quick,
-        (time, equilibrate),
-        started.elapsed().as_secs_f64(),
-    );
-    plots(out, by("above").report(), by("second_width").report(), by("above"))?;
+    let text = report_text(&done, quick, (time, equilibrate), started.elapsed().as_secs_f64());
+    plots(out, by(&done, "above").report(), by(&done, "second_width").report(), by(&done, "above"))?;
     write_atomic(&out.join("report.md"), text.as_bytes())
         .map_err(|source| RunError::Write { path: out.join("report.md"), source })?;
     eprintln!("report in {}", out.join("report.md").display());
@@ -129,19 +117,14 @@ fn verdict(ok: bool) -> &'static str {
     if ok { "reproduced" } else { "**not reproduced**" }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn report_text(
-    above: &Done,
-    below: &Done,
-    thermal: &Done,
-    stochastic: &Done,
-    second: &Done,
-    narrow: &Done,
-    all: &[Done],
-    quick: bool,
-    (time, equilibrate): (f64, f64),
-    wall: f64,
-) -> String {
+/// The finished case called `name` (every case in [`cases`] runs).
+fn by<'a>(done: &'a [Done], name: &str) -> &'a Done {
+    done.iter().find(|d| d.case.name == name).expect("every case ran")
+}
+
+fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall: f64) -> String {
+    let (above, below, thermal) = (by(all, "above"), by(all, "below"), by(all, "thermal"));
+    let (stochastic, second, narrow) = (by(all, "stochastic"), by(all, "second_width"), by(all, "narrow"));
     let (a, b) = (above.report(), below.report());
     let mut s = String::new();
     let _ = writeln!(
