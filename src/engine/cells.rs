@@ -3,8 +3,24 @@
 //! Cells are at least one largest diameter wide, so touching discs always sit in the same or adjacent cells.
 //! Along a non-periodic axis the first and last cells extend to ±∞: a disc that flies arbitrarily high (an open
 //! top) stays in the top row, so nothing is lost and memory never depends on how high discs go.
+//!
+//! Membership is an intrusive singly linked list: the grid holds one head per cell and each disc record holds the
+//! index of the next disc in its cell ([`Member`]), so walking a cell reads only the records the neighbour test
+//! needs anyway, and the grid costs 4 bytes per cell plus 8 per disc.
 
-/// Cell grid over a rectangular domain, with per-cell member lists.
+/// End of a cell's member list.
+pub const NIL: u32 = u32::MAX;
+
+/// A record that carries the link to the next member of its cell.
+pub trait Member {
+    fn link(&self) -> u32;
+    fn set_link(&mut self, next: u32);
+}
+
+/// Cell coordinates (column, row).
+pub type Cell = [u32; 2];
+
+/// Cell grid over a rectangular domain, with intrusive per-cell member lists.
 #[derive(Clone, Debug)]
 pub struct CellGrid {
     origin: [f64; 2],
@@ -12,12 +28,11 @@ pub struct CellGrid {
     count: [usize; 2],
     width: [f64; 2],
     periodic: [bool; 2],
-    members: Vec<Vec<u32>>,
-    cell_of: Vec<u32>,
-    slot_of: Vec<u32>,
+    head: Vec<u32>,
+    cell_of: Vec<Cell>,
 }
 
-/// The cells around one cell: flat index = row offset + column, each with the image shift of its members.
+/// Cells around one cell: flat index = row offset + column, each with the image shift of its members.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stencil {
     /// Column index and x shift.
@@ -29,6 +44,8 @@ pub struct Stencil {
 }
 
 impl Stencil {
+    const EMPTY: Stencil = Stencil { columns: [(0, 0.0); 3], rows: [(0, 0.0); 3], ncol: 0, nrow: 0 };
+
     /// Visit each stencil cell with its image shift.
     #[inline(always)]
     pub fn for_each(&self, mut visit: impl FnMut(u32, [f64; 2])) {
@@ -57,9 +74,8 @@ impl CellGrid {
             count,
             width,
             periodic,
-            members: vec![Vec::new(); count[0] * count[1]],
-            cell_of: vec![u32::MAX; discs],
-            slot_of: vec![0; discs],
+            head: vec![NIL; count[0] * count[1]],
+            cell_of: vec![[u32::MAX; 2]; discs],
         }
     }
 
@@ -69,50 +85,75 @@ impl CellGrid {
     }
 
     /// Cell coordinate holding `p` along `axis` (clamped to the grid).
-    fn coordinate(&self, axis: usize, p: f64) -> usize {
+    fn coordinate(&self, axis: usize, p: f64) -> u32 {
         let k = ((p - self.origin[axis]) / self.width[axis]).floor();
-        if k < 0.0 { 0 } else { (k as usize).min(self.count[axis] - 1) }
+        if k < 0.0 { 0 } else { (k as usize).min(self.count[axis] - 1) as u32 }
     }
 
-    /// Flat index of the cell that holds position `pos`.
-    pub fn locate(&self, pos: [f64; 2]) -> u32 {
-        (self.coordinate(1, pos[1]) * self.count[0] + self.coordinate(0, pos[0])) as u32
+    /// The cell that holds position `pos`.
+    pub fn locate(&self, pos: [f64; 2]) -> Cell {
+        [self.coordinate(0, pos[0]), self.coordinate(1, pos[1])]
+    }
+
+    #[inline(always)]
+    fn flat(&self, cell: Cell) -> usize {
+        cell[1] as usize * self.count[0] + cell[0] as usize
     }
 
     /// Cell of disc `i`.
     #[inline(always)]
-    pub fn cell_of(&self, i: usize) -> u32 {
+    pub fn cell_of(&self, i: usize) -> Cell {
         self.cell_of[i]
     }
 
-    /// Members of `cell`.
+    /// First member of the cell with flat index `flat` ([`NIL`] if empty); follow [`Member::link`] for the rest.
     #[inline(always)]
-    pub fn members(&self, cell: u32) -> &[u32] {
-        &self.members[cell as usize]
+    pub fn head(&self, flat: u32) -> u32 {
+        self.head[flat as usize]
     }
 
-    /// Put disc `i` into `cell`.
-    pub fn insert(&mut self, i: usize, cell: u32) {
-        let list = &mut self.members[cell as usize];
-        self.slot_of[i] = list.len() as u32;
-        list.push(i as u32);
+    /// Visit the members of the cell with flat index `flat`.
+    #[inline(always)]
+    pub fn for_each_member<M: Member>(&self, flat: u32, discs: &[M], mut visit: impl FnMut(usize, &M)) {
+        let mut j = self.head[flat as usize];
+        while j != NIL {
+            let d = &discs[j as usize];
+            visit(j as usize, d);
+            j = d.link();
+        }
+    }
+
+    /// Put disc `i` into `cell` (at the head of its list).
+    pub fn insert<M: Member>(&mut self, discs: &mut [M], i: usize, cell: Cell) {
+        let f = self.flat(cell);
+        discs[i].set_link(self.head[f]);
+        self.head[f] = i as u32;
         self.cell_of[i] = cell;
     }
 
-    fn remove(&mut self, i: usize) {
-        let cell = self.cell_of[i] as usize;
-        let slot = self.slot_of[i] as usize;
-        let list = &mut self.members[cell];
-        list.swap_remove(slot);
-        if let Some(&moved) = list.get(slot) {
-            self.slot_of[moved as usize] = slot as u32;
+    fn remove<M: Member>(&mut self, discs: &mut [M], i: usize) {
+        let f = self.flat(self.cell_of[i]);
+        let after = discs[i].link();
+        if self.head[f] == i as u32 {
+            self.head[f] = after;
+            return;
         }
+        let mut j = self.head[f];
+        while j != NIL {
+            let next = discs[j as usize].link();
+            if next == i as u32 {
+                discs[j as usize].set_link(after);
+                return;
+            }
+            j = next;
+        }
+        unreachable!("disc {i} is a member of its cell");
     }
 
     /// Lower and upper face of `cell` along `axis`; ±∞ for the outer faces of a non-periodic axis.
     #[inline(always)]
-    pub fn faces(&self, cell: u32, axis: usize) -> (f64, f64) {
-        let k = if axis == 0 { cell as usize % self.count[0] } else { cell as usize / self.count[0] };
+    pub fn faces(&self, cell: Cell, axis: usize) -> (f64, f64) {
+        let k = cell[axis] as usize;
         let lo = self.origin[axis] + k as f64 * self.width[axis];
         let hi = self.origin[axis] + (k + 1) as f64 * self.width[axis];
         if self.periodic[axis] {
@@ -124,13 +165,9 @@ impl CellGrid {
 
     /// Move disc `i` one cell along `axis` (upwards if `up`). Returns the shift to apply to its position when it
     /// wraps around a periodic axis (zero otherwise).
-    pub fn cross(&mut self, i: usize, axis: usize, up: bool) -> f64 {
-        let cell = self.cell_of[i] as usize;
-        let (mut k, other) = if axis == 0 {
-            (cell % self.count[0], cell / self.count[0])
-        } else {
-            (cell / self.count[0], cell % self.count[0])
-        };
+    pub fn cross<M: Member>(&mut self, discs: &mut [M], i: usize, axis: usize, up: bool) -> f64 {
+        let mut cell = self.cell_of[i];
+        let mut k = cell[axis] as usize;
         let n = self.count[axis];
         let mut shift = 0.0;
         if up {
@@ -146,20 +183,57 @@ impl CellGrid {
         } else {
             k -= 1;
         }
-        let target = if axis == 0 { other * self.count[0] + k } else { k * self.count[0] + other };
-        self.remove(i);
-        self.insert(i, target as u32);
+        cell[axis] = k as u32;
+        self.remove(discs, i);
+        self.insert(discs, i, cell);
         shift
     }
 
     /// The 3 × 3 stencil around `cell` as its (up to) three columns and three rows, with periodic image shifts.
     #[inline(always)]
-    pub fn stencil(&self, cell: u32) -> Stencil {
-        let cx = cell as usize % self.count[0];
-        let cy = cell as usize / self.count[0];
-        let mut st = Stencil { columns: [(0, 0.0); 3], rows: [(0, 0.0); 3], ncol: 0, nrow: 0 };
-        st.ncol = self.axis_stencil(0, cx, &mut st.columns) as u8;
-        st.nrow = self.axis_stencil(1, cy, &mut st.rows) as u8;
+    pub fn stencil(&self, cell: Cell) -> Stencil {
+        let mut st = Stencil::EMPTY;
+        st.ncol = self.axis_stencil(0, cell[0] as usize, &mut st.columns) as u8;
+        st.nrow = self.axis_stencil(1, cell[1] as usize, &mut st.rows) as u8;
+        for r in &mut st.rows[..st.nrow as usize] {
+            r.0 *= self.count[0];
+        }
+        st
+    }
+
+    /// The cells that entered the stencil of a disc that has just crossed along `axis` (upwards if `up`) into
+    /// `cell`: the row or column beyond it, empty at the end of a non-periodic axis.
+    #[inline(always)]
+    pub fn entering(&self, cell: Cell, axis: usize, up: bool) -> Stencil {
+        let mut st = Stencil::EMPTY;
+        let k = cell[axis] as usize;
+        let n = self.count[axis];
+        let beyond = if up {
+            if k + 1 < n {
+                Some((k + 1, 0.0))
+            } else if self.periodic[axis] {
+                Some((0, self.length[axis]))
+            } else {
+                None
+            }
+        } else if k > 0 {
+            Some((k - 1, 0.0))
+        } else if self.periodic[axis] {
+            Some((n - 1, -self.length[axis]))
+        } else {
+            None
+        };
+        let Some(line) = beyond else { return st };
+        let other = 1 - axis;
+        if axis == 0 {
+            st.columns[0] = line;
+            st.ncol = 1;
+            st.nrow = self.axis_stencil(other, cell[other] as usize, &mut st.rows) as u8;
+        } else {
+            st.rows[0] = line;
+            st.nrow = 1;
+            st.ncol = self.axis_stencil(other, cell[other] as usize, &mut st.columns) as u8;
+        }
         for r in &mut st.rows[..st.nrow as usize] {
             r.0 *= self.count[0];
         }
@@ -194,9 +268,9 @@ impl CellGrid {
         if self.periodic[axis] { d - self.length[axis] * (d / self.length[axis]).round() } else { d }
     }
 
-    /// Heap bytes held (for memory accounting).
+    /// Heap bytes held (for memory accounting; the links live in the disc records).
     pub fn bytes(&self) -> usize {
-        self.members.iter().map(|m| m.capacity() * 4 + 24).sum::<usize>() + self.cell_of.len() * 8
+        self.head.capacity() * 4 + self.cell_of.capacity() * std::mem::size_of::<Cell>()
     }
 }
 
@@ -204,12 +278,30 @@ impl CellGrid {
 mod tests {
     use super::*;
 
+    #[derive(Clone, Copy)]
+    struct Rec(u32);
+    impl Member for Rec {
+        fn link(&self) -> u32 {
+            self.0
+        }
+        fn set_link(&mut self, next: u32) {
+            self.0 = next;
+        }
+    }
+
+    fn members(g: &CellGrid, recs: &[Rec], cell: Cell) -> Vec<usize> {
+        let mut out = vec![];
+        g.for_each_member(g.flat(cell) as u32, recs, |j, _| out.push(j));
+        out.sort();
+        out
+    }
+
     #[test]
     fn stencil_wraps_with_image_shifts() {
         let g = CellGrid::new([0.0, 0.0], [10.0, 10.0], [true, true], 1.0, 0);
         assert_eq!(g.count(), [10, 10]);
         let mut cells = vec![];
-        g.stencil(0).for_each(|c, s| cells.push((c, s)));
+        g.stencil([0, 0]).for_each(|c, s| cells.push((c, s)));
         assert_eq!(cells.len(), 9);
         assert!(cells.contains(&(99, [-10.0, -10.0])));
         assert!(cells.contains(&(1, [0.0, 0.0])));
@@ -219,25 +311,69 @@ mod tests {
     fn open_axis_has_unbounded_end_cells_and_no_wrap() {
         let g = CellGrid::new([0.0, 0.0], [10.0, 4.0], [true, false], 1.0, 0);
         let top = g.locate([5.5, 1e300]);
-        assert_eq!(top as usize / 10, 3);
+        assert_eq!(top, [5, 3]);
         assert_eq!(g.faces(top, 1), (3.0, f64::INFINITY));
         assert_eq!(g.faces(g.locate([0.5, -7.0]), 1), (f64::NEG_INFINITY, 1.0));
         let mut len = 0;
         g.stencil(top).for_each(|_, _| len += 1);
         assert_eq!(len, 6);
+        let mut len = 0;
+        g.entering(top, 1, true).for_each(|_, _| len += 1);
+        assert_eq!(len, 0, "nothing enters beyond the open top");
+    }
+
+    #[test]
+    fn entering_cells_are_the_new_part_of_the_stencil_with_their_new_shifts() {
+        let g = CellGrid::new([0.0, 0.0], [4.0, 3.0], [true, true], 1.0, 0);
+        for cell in [[0u32, 0u32], [3, 2], [1, 1], [2, 0]] {
+            for axis in 0..2 {
+                for up in [false, true] {
+                    let mut old = cell;
+                    let n = g.count()[axis] as u32;
+                    old[axis] = if up { (cell[axis] + n - 1) % n } else { (cell[axis] + 1) % n };
+                    // A wrap moves the disc by ∓L, which moves every old image shift by the same amount.
+                    let wrapped = if up { cell[axis] == 0 } else { cell[axis] == n - 1 };
+                    let mut moved = [0.0; 2];
+                    if wrapped {
+                        moved[axis] = if up { -g.length[axis] } else { g.length[axis] };
+                    }
+                    let mut before = vec![];
+                    g.stencil(old).for_each(|c, s| before.push((c, [s[0] + moved[0], s[1] + moved[1]])));
+                    let mut after = vec![];
+                    g.stencil(cell).for_each(|c, s| after.push((c, s)));
+                    let mut entered = vec![];
+                    g.entering(cell, axis, up).for_each(|c, s| entered.push((c, s)));
+                    // The new stencil is exactly the old one's surviving cells plus the entering ones.
+                    let mut expected: Vec<_> =
+                        after.iter().copied().filter(|x| !before.iter().any(|b| b == x)).collect();
+                    expected.sort_by(|a, b| a.partial_cmp(b).unwrap());
+                    entered.sort_by(|a, b| a.partial_cmp(b).unwrap());
+                    // On a 3-cell periodic axis the entering line was there before under another image.
+                    assert_eq!(entered, expected, "cell {cell:?} axis {axis} up {up}");
+                }
+            }
+        }
     }
 
     #[test]
     fn crossing_moves_membership_and_wraps() {
-        let mut g = CellGrid::new([0.0, 0.0], [3.0, 3.0], [true, true], 1.0, 2);
-        g.insert(0, g.locate([2.5, 0.5]));
-        g.insert(1, g.locate([2.5, 0.5]));
-        let shift = g.cross(0, 0, true);
+        let mut g = CellGrid::new([0.0, 0.0], [3.0, 3.0], [true, true], 1.0, 3);
+        let mut recs = vec![Rec(NIL); 3];
+        for i in 0..3 {
+            let c = g.locate([2.5, 0.5]);
+            g.insert(&mut recs, i, c);
+        }
+        let shift = g.cross(&mut recs, 1, 0, true);
         assert_eq!(shift, -3.0);
-        assert_eq!(g.cell_of(0), g.locate([0.5, 0.5]));
-        assert_eq!(g.members(g.locate([2.5, 0.5])), &[1]);
-        assert_eq!(g.cross(1, 1, false), 3.0);
-        assert_eq!(g.cell_of(1), g.locate([2.5, 2.5]));
+        assert_eq!(g.cell_of(1), g.locate([0.5, 0.5]));
+        assert_eq!(members(&g, &recs, g.locate([2.5, 0.5])), vec![0, 2]);
+        assert_eq!(members(&g, &recs, [0, 0]), vec![1]);
+        assert_eq!(g.cross(&mut recs, 2, 1, false), 3.0);
+        assert_eq!(g.cell_of(2), g.locate([2.5, 2.5]));
+        assert_eq!(members(&g, &recs, [2, 0]), vec![0]);
+        assert_eq!(g.cross(&mut recs, 0, 1, false), 3.0);
+        assert_eq!(members(&g, &recs, [2, 0]), Vec::<usize>::new());
+        assert_eq!(members(&g, &recs, [2, 2]), vec![0, 2]);
         assert_eq!(g.minimum_image(0, 2.9), 2.9 - 3.0);
     }
 }

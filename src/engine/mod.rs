@@ -1,4 +1,4 @@
-//! The event-driven engine: lazily updated discs, one scheduled event per disc, a tournament-tree queue, a cell
+//! The event-driven engine: lazily updated discs, one scheduled event per disc, a calendar event queue, a cell
 //! grid with crossing events, and clock re-basing for long runs.
 //!
 //! Each disc keeps only its earliest predicted event; a pair event stores the partner's collision counter at
@@ -8,9 +8,9 @@ mod cells;
 mod flight;
 mod queue;
 
-pub use cells::{CellGrid, Stencil};
+pub use cells::{Cell, CellGrid, Member, NIL, Stencil};
 pub use flight::{Ballistic, FreeFlight, Gravity, outward_crossing};
-pub use queue::EventTree;
+pub use queue::EventQueue;
 
 use crate::boundary::{Boundary, DiscState, DomainInfo, Hit};
 use crate::collision::kernels::{pair_contact_time, resolve_pair};
@@ -30,7 +30,8 @@ pub struct DiscInit {
 }
 
 /// Hot state of one disc, read together on every neighbour test: position, velocity and time stamp at the disc's
-/// last update, radius, and its collision count (which invalidates pair events predicted before the last one).
+/// last update, radius, its collision count (which invalidates pair events predicted before the last one) and the
+/// link to the next disc in its cell. 64 bytes: one cache line.
 #[derive(Clone, Copy, Debug, Default)]
 struct Disc {
     pos: [f64; 2],
@@ -40,9 +41,24 @@ struct Disc {
     /// Time of the disc's last collision (pair or boundary), −∞ before the first.
     last_collision: f64,
     collisions: u32,
+    link: u32,
 }
 
-/// What a disc's scheduled event is.
+impl Member for Disc {
+    #[inline(always)]
+    fn link(&self) -> u32 {
+        self.link
+    }
+    #[inline(always)]
+    fn set_link(&mut self, next: u32) {
+        self.link = next;
+    }
+}
+
+/// No cell crossing ahead (both faces along both axes at infinity).
+const NO_CROSSING: u8 = u8::MAX;
+
+/// A disc's earliest pair or boundary event (its cell crossing is kept beside it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Next {
     None,
@@ -54,10 +70,6 @@ enum Next {
     Boundary {
         index: u32,
         recheck: bool,
-    },
-    Cell {
-        axis: u8,
-        up: bool,
     },
 }
 
@@ -155,8 +167,13 @@ pub struct Simulation<F: FreeFlight> {
     /// Masses (cold: read only at collisions).
     mass: Vec<f64>,
     grid: CellGrid,
-    tree: EventTree,
+    queue: EventQueue,
+    /// Each disc's earliest pair or boundary event and its local time (∞ for none).
     next: Vec<Next>,
+    event_time: Vec<f64>,
+    /// Each disc's next cell crossing: axis × 2 + (1 if upwards), or `NO_CROSSING`; its time is the queue's when
+    /// earlier than `event_time`.
+    crossing: Vec<u8>,
     rule: Box<dyn CollisionRule>,
     boundaries: Vec<Box<dyn Boundary>>,
     rng: SimRng,
@@ -201,6 +218,7 @@ impl<F: FreeFlight> Simulation<F> {
                 radius: disc.radius,
                 last_collision: f64::NEG_INFINITY,
                 collisions: 0,
+                link: NIL,
             });
             mass.push(disc.mass);
         }
@@ -218,14 +236,15 @@ impl<F: FreeFlight> Simulation<F> {
         }
         let width = max_diameter.max(domain.cell_size).max(1e-300);
         let mut grid = CellGrid::new(domain.origin, domain.length, domain.periodic, width, n);
-        for (i, disc) in d.iter_mut().enumerate() {
+        for i in 0..n {
             // Periodic axes: bring every disc into the primary box.
             for a in 0..2 {
                 if domain.periodic[a] {
-                    disc.pos[a] = domain.origin[a] + (disc.pos[a] - domain.origin[a]).rem_euclid(domain.length[a]);
+                    d[i].pos[a] = domain.origin[a] + (d[i].pos[a] - domain.origin[a]).rem_euclid(domain.length[a]);
                 }
             }
-            grid.insert(i, grid.locate(disc.pos));
+            let cell = grid.locate(d[i].pos);
+            grid.insert(&mut d, i, cell);
         }
         let boundary_count = boundaries.len();
         let mut sim = Simulation {
@@ -234,8 +253,10 @@ impl<F: FreeFlight> Simulation<F> {
             discs: d,
             mass,
             grid,
-            tree: EventTree::new(n),
+            queue: EventQueue::new(n),
             next: vec![Next::None; n],
+            event_time: vec![f64::INFINITY; n],
+            crossing: vec![NO_CROSSING; n],
             rule,
             boundaries,
             rng: SimRng::seed_from_u64(seed),
@@ -253,6 +274,8 @@ impl<F: FreeFlight> Simulation<F> {
         for i in 0..n {
             sim.predict(i);
         }
+        let width = sim.queue.width_from_spread();
+        sim.queue.rebuild(width);
         Ok(sim)
     }
 
@@ -358,8 +381,11 @@ impl<F: FreeFlight> Simulation<F> {
     /// Bytes of heap memory held per disc by the engine's data.
     pub fn bytes_per_disc(&self) -> f64 {
         let n = self.len().max(1);
-        let soa = self.discs.capacity() * std::mem::size_of::<Disc>() + self.mass.capacity() * 8;
-        let total = soa + self.next.capacity() * std::mem::size_of::<Next>() + self.tree.bytes() + self.grid.bytes();
+        let records = self.discs.capacity() * std::mem::size_of::<Disc>() + self.mass.capacity() * 8;
+        let events = self.next.capacity() * std::mem::size_of::<Next>()
+            + self.event_time.capacity() * 8
+            + self.crossing.capacity();
+        let total = records + events + self.queue.bytes() + self.grid.bytes();
         total as f64 / n as f64
     }
 
@@ -380,76 +406,135 @@ impl<F: FreeFlight> Simulation<F> {
         }
     }
 
-    /// Predict disc `i`'s earliest event; its stored state must be at the current time.
-    fn predict(&mut self, i: usize) {
+    /// Disc `i`'s next cell crossing: time from now and encoded direction.
+    #[inline(always)]
+    fn next_crossing(&self, i: usize) -> (f64, u8) {
         let g = self.flight.gravity();
-        let d = &self.discs;
-        let (pi, vi) = (d[i].pos, d[i].vel);
+        let d = &self.discs[i];
         let cell = self.grid.cell_of(i);
         let mut best = f64::INFINITY;
-        let mut next = Next::None;
+        let mut dir = NO_CROSSING;
         for axis in 0..2 {
             let (lo, hi) = self.grid.faces(cell, axis);
             if lo > f64::NEG_INFINITY {
-                let t = outward_crossing(pi[axis] - lo, vi[axis], g[axis]);
+                let t = outward_crossing(d.pos[axis] - lo, d.vel[axis], g[axis]);
                 if t < best {
                     best = t;
-                    next = Next::Cell { axis: axis as u8, up: false };
+                    dir = 2 * axis as u8;
                 }
             }
             if hi < f64::INFINITY {
-                let t = outward_crossing(hi - pi[axis], -vi[axis], -g[axis]);
+                let t = outward_crossing(hi - d.pos[axis], -d.vel[axis], -g[axis]);
                 if t < best {
                     best = t;
-                    next = Next::Cell { axis: axis as u8, up: true };
+                    dir = 2 * axis as u8 + 1;
                 }
             }
         }
-        if !self.boundaries.is_empty() {
-            let state = self.disc_state(i);
-            for (b, wall) in self.boundaries.iter().enumerate() {
-                let (t, recheck) = match wall.predict(&state, g, self.now, best) {
-                    Hit::At(t) => (t, false),
-                    Hit::Recheck(t) => (t, true),
-                    Hit::Never => continue,
-                };
-                if t < best {
-                    best = t;
-                    next = Next::Boundary { index: b as u32, recheck };
-                }
+        (best, dir)
+    }
+
+    /// Earliest boundary contact of disc `i` before `best` (time from now), looking no further than `horizon`.
+    #[inline(always)]
+    fn scan_boundaries(&self, i: usize, horizon: f64, best: &mut f64, next: &mut Next) {
+        if self.boundaries.is_empty() {
+            return;
+        }
+        let g = self.flight.gravity();
+        let state = self.disc_state(i);
+        for (b, wall) in self.boundaries.iter().enumerate() {
+            let (t, recheck) = match wall.predict(&state, g, self.now, horizon.min(*best)) {
+                Hit::At(t) => (t, false),
+                Hit::Recheck(t) => (t, true),
+                Hit::Never => continue,
+            };
+            if t < *best {
+                *best = t;
+                *next = Next::Boundary { index: b as u32, recheck };
             }
         }
-        let ri = d[i].radius;
+    }
+
+    /// Earliest contact of disc `i` before `best` (time from now) with the members of the stencil cells.
+    #[inline(always)]
+    fn scan_pairs(&self, i: usize, stencil: Stencil, best: &mut f64, next: &mut Next) {
+        let d = &self.discs;
+        let (pi, vi, ri) = (d[i].pos, d[i].vel, d[i].radius);
         let (grid, flight, now) = (&self.grid, self.flight, self.now);
-        grid.stencil(cell).for_each(|c, shift| {
-            for &j in grid.members(c) {
-                let j = j as usize;
+        stencil.for_each(|c, shift| {
+            grid.for_each_member(c, d, |j, dj| {
                 if j == i {
-                    continue;
+                    return;
                 }
-                let dj = &d[j];
                 let (pj, vj) = flight.advance(dj.pos, dj.vel, now - dj.t);
                 let r = [pi[0] - pj[0] - shift[0], pi[1] - pj[1] - shift[1]];
                 let v = [vi[0] - vj[0], vi[1] - vj[1]];
                 let t = pair_contact_time(r, v, ri + dj.radius);
-                if t < best {
-                    best = t;
-                    next = Next::Pair { partner: j as u32, stamp: dj.collisions };
+                if t < *best {
+                    *best = t;
+                    *next = Next::Pair { partner: j as u32, stamp: dj.collisions };
                 }
-            }
+            });
         });
+    }
+
+    /// Put disc `i`'s earliest event into the queue.
+    #[inline(always)]
+    fn schedule(&mut self, i: usize, crossing: f64, dir: u8) {
+        self.crossing[i] = dir;
+        self.queue.update(i, self.event_time[i].min(self.now + crossing));
+    }
+
+    /// Predict disc `i`'s earliest events from scratch; its stored state must be at the current time.
+    fn predict(&mut self, i: usize) {
+        let (crossing, dir) = self.next_crossing(i);
+        let mut best = f64::INFINITY;
+        let mut next = Next::None;
+        self.scan_boundaries(i, crossing, &mut best, &mut next);
+        self.scan_pairs(i, self.grid.stencil(self.grid.cell_of(i)), &mut best, &mut next);
         self.next[i] = next;
-        self.tree.update(i, self.now + best);
+        self.event_time[i] = self.now + best;
+        self.schedule(i, crossing, dir);
+    }
+
+    /// Re-predict disc `i` after it crossed into a new cell along `axis`: its pair event stays valid, so only the
+    /// cells that entered its stencil and the boundaries (whose search was cut at the crossing) are examined.
+    fn predict_after_crossing(&mut self, i: usize, axis: usize, up: bool) {
+        if matches!(self.next[i], Next::Boundary { .. }) {
+            return self.predict(i);
+        }
+        let (crossing, dir) = self.next_crossing(i);
+        let mut best = self.event_time[i] - self.now;
+        let mut next = Next::None;
+        self.scan_boundaries(i, crossing, &mut best, &mut next);
+        self.scan_pairs(i, self.grid.entering(self.grid.cell_of(i), axis, up), &mut best, &mut next);
+        if next != Next::None {
+            self.next[i] = next;
+            self.event_time[i] = self.now + best;
+        }
+        self.schedule(i, crossing, dir);
     }
 
     /// Process the earliest event, whatever its time. Returns `None` if no disc has a future event.
     pub fn step(&mut self) -> Option<EventKind> {
-        let i = self.tree.min();
-        let t = self.tree.time(i);
+        let i = self.queue.min();
+        let t = self.queue.time(i);
         if !t.is_finite() {
             return None;
         }
         self.now = t;
+        if self.event_time[i] > t {
+            let dir = self.crossing[i];
+            let (axis, up) = ((dir >> 1) as usize, dir & 1 == 1);
+            self.touch(i);
+            let shift = self.grid.cross(&mut self.discs, i, axis, up);
+            if shift != 0.0 {
+                self.discs[i].pos[axis] += shift;
+            }
+            self.predict_after_crossing(i, axis, up);
+            self.counters.cell += 1;
+            return Some(self.after_event(EventKind::Cell));
+        }
         let kind = match self.next[i] {
             Next::Pair { partner, stamp } => {
                 let j = partner as usize;
@@ -477,24 +562,18 @@ impl<F: FreeFlight> Simulation<F> {
                 self.counters.boundary += 1;
                 EventKind::Boundary
             }
-            Next::Cell { axis, up } => {
-                self.touch(i);
-                let shift = self.grid.cross(i, axis as usize, up);
-                if shift != 0.0 {
-                    let p = if axis == 0 { &mut self.discs[i].pos[0] } else { &mut self.discs[i].pos[1] };
-                    *p += shift;
-                }
-                self.predict(i);
-                self.counters.cell += 1;
-                EventKind::Cell
-            }
             Next::None => unreachable!("a finite event time always has an event"),
         };
+        Some(self.after_event(kind))
+    }
+
+    #[inline(always)]
+    fn after_event(&mut self, kind: EventKind) -> EventKind {
         self.since_rebase += 1;
         if self.since_rebase >= REBASE_EVENTS_PER_DISC * self.len() as u64 + REBASE_EVENTS_MIN {
             self.rebase();
         }
-        Some(kind)
+        kind
     }
 
     fn collide_pair(&mut self, i: usize, j: usize) {
@@ -548,7 +627,10 @@ impl<F: FreeFlight> Simulation<F> {
             d.t -= dt;
             d.last_collision -= dt;
         }
-        self.tree.shift(dt);
+        for t in &mut self.event_time {
+            *t -= dt;
+        }
+        self.queue.shift(dt, EventQueue::width_from_rate(dt, self.since_rebase));
         for b in &mut self.boundaries {
             b.rebase(dt);
         }
@@ -565,7 +647,8 @@ impl<F: FreeFlight> Simulation<F> {
             if self.counters.events() - start >= max_events {
                 return Halt::Events;
             }
-            let next = self.tree.time(self.tree.min());
+            let first = self.queue.min();
+            let next = self.queue.time(first);
             if self.epoch + next > until {
                 if until.is_finite() {
                     self.now = until - self.epoch;
@@ -584,15 +667,14 @@ impl<F: FreeFlight> Simulation<F> {
         for i in 0..self.len() {
             let (pi, _) = self.state_of(i);
             self.grid.stencil(self.grid.cell_of(i)).for_each(|c, _| {
-                for &j in self.grid.members(c) {
-                    let j = j as usize;
+                self.grid.for_each_member(c, &self.discs, |j, dj| {
                     if j <= i {
-                        continue;
+                        return;
                     }
                     let (pj, _) = self.state_of(j);
                     let r = [self.grid.minimum_image(0, pi[0] - pj[0]), self.grid.minimum_image(1, pi[1] - pj[1])];
-                    visit(i, j, r[0].hypot(r[1]), self.discs[i].radius + self.discs[j].radius);
-                }
+                    visit(i, j, r[0].hypot(r[1]), self.discs[i].radius + dj.radius);
+                });
             });
         }
     }

@@ -1,83 +1,331 @@
-//! Tournament tree over discs: each leaf holds one disc's next event time, each internal node the index of the
-//! earliest leaf below it (Marín & Cordero 1995). Update and minimum are O(log N) and O(1), with no tuning.
+//! Event queue: a calendar of time buckets with a small binary heap for the current bucket and an overflow list
+//! for the far future (Paul 2007, as DynamO's bounded priority queue).
+//!
+//! Each disc has exactly one entry, its earliest event time. Inserting into a future bucket or the overflow is O(1)
+//! (doubly linked lists in flat arrays); only the bucket being processed is ordered, in a heap that holds a few
+//! entries. The bucket width follows the measured event rate, so the cost per event does not depend on N or on how
+//! broad the spread of event times is (a gravity-driven bed has discs at rest on the base and discs in long flights).
 
-/// Complete binary tree of winners over `len` leaves.
-///
-/// Node k (1 ≤ k < 2P, P leaves rounded up to a power of two) caches its winner's time and index, so a replay
-/// compares siblings without following indices; leaves sit at P + i, padding leaves at +∞.
+/// No list neighbour.
+const NIL: u32 = u32::MAX;
+/// Where an entry sits, besides a bucket index.
+const IDLE: u32 = u32::MAX;
+const IN_HEAP: u32 = u32::MAX - 1;
+const IN_OVERFLOW: u32 = u32::MAX - 2;
+
+/// Events per bucket the width aims at.
+const EVENTS_PER_BUCKET: f64 = 2.0;
+
+/// Calendar queue over `len` entries; an entry at +∞ is idle (in no list).
 #[derive(Clone, Debug)]
-pub struct EventTree {
-    leaves: usize,
-    nodes: Vec<Entry>,
+pub struct EventQueue {
+    time: Vec<f64>,
+    /// List neighbours; for an entry in the heap, `prev` holds its heap position.
+    next: Vec<u32>,
+    prev: Vec<u32>,
+    /// Bucket index (relative to `base`), or `IDLE`, `IN_HEAP`, `IN_OVERFLOW`.
+    place: Vec<u32>,
+    heads: Vec<u32>,
+    overflow: u32,
+    heap: Vec<u32>,
+    /// Time of absolute bucket 0 and the bucket width.
+    origin: f64,
+    width: f64,
+    inv_width: f64,
+    /// Absolute bucket number of `heads[0]`, and of the bucket whose entries are in the heap.
+    base: u64,
+    current: u64,
 }
 
-#[derive(Clone, Copy, Debug)]
-struct Entry {
-    time: f64,
-    index: u32,
-}
-
-impl EventTree {
-    /// A tree with `len` leaves, all at +∞.
+impl EventQueue {
+    /// A queue with `len` entries, all at +∞.
     pub fn new(len: usize) -> Self {
-        let leaves = len.max(1).next_power_of_two();
-        let mut nodes = vec![Entry { time: f64::INFINITY, index: 0 }; 2 * leaves];
-        for (i, leaf) in nodes[leaves..].iter_mut().enumerate() {
-            leaf.index = i as u32;
-        }
-        for k in (1..leaves).rev() {
-            nodes[k] = nodes[2 * k];
-        }
-        EventTree { leaves, nodes }
-    }
-
-    /// Set leaf `i` to time `t` and replay its matches up to the root.
-    #[inline]
-    pub fn update(&mut self, i: usize, t: f64) {
-        let nodes = &mut self.nodes[..];
-        let mut k = self.leaves + i;
-        nodes[k].time = t;
-        let mut winner = nodes[k];
-        while k > 1 {
-            let sibling = nodes[k ^ 1];
-            // Ties go to the left (lower-index) subtree, so the order of simultaneous events is fixed.
-            let left_is_k = k & 1 == 0;
-            let sibling_wins = if left_is_k { sibling.time < winner.time } else { sibling.time <= winner.time };
-            if sibling_wins {
-                winner = sibling;
-            }
-            k >>= 1;
-            let old = nodes[k];
-            if old.index == winner.index && old.time == winner.time {
-                // Nothing above this node can change.
-                return;
-            }
-            nodes[k] = winner;
+        let n = len.max(1);
+        EventQueue {
+            time: vec![f64::INFINITY; n],
+            next: vec![NIL; n],
+            prev: vec![NIL; n],
+            place: vec![IDLE; n],
+            heads: vec![NIL; n.max(16)],
+            overflow: NIL,
+            heap: Vec::with_capacity(16),
+            origin: 0.0,
+            width: 1.0,
+            inv_width: 1.0,
+            base: 0,
+            current: 0,
         }
     }
 
-    /// Leaf with the earliest time (lowest index among ties).
-    #[inline(always)]
-    pub fn min(&self) -> usize {
-        self.nodes[1].index as usize
-    }
-
-    /// Time of leaf `i`.
+    /// Time of entry `i`.
     #[inline(always)]
     pub fn time(&self, i: usize) -> f64 {
-        self.nodes[self.leaves + i].time
+        self.time[i]
     }
 
-    /// Subtract `dt` from every time (clock re-basing); the order is unchanged.
-    pub fn shift(&mut self, dt: f64) {
-        for e in &mut self.nodes {
-            e.time -= dt;
+    /// Absolute bucket number of time `t`: monotonic in `t`, so earlier times never sit in later buckets.
+    #[inline(always)]
+    fn bucket(&self, t: f64) -> u64 {
+        // The cast saturates (0 below, u64::MAX above), which keeps the order.
+        ((t - self.origin) * self.inv_width) as u64
+    }
+
+    /// Whether entry a comes before b: earlier, or as early with the lower index (a fixed order for ties).
+    #[inline(always)]
+    fn before(&self, a: u32, b: u32) -> bool {
+        let (ta, tb) = (self.time[a as usize], self.time[b as usize]);
+        ta < tb || (ta == tb && a < b)
+    }
+
+    /// Set entry `i` to time `t`.
+    #[inline]
+    pub fn update(&mut self, i: usize, t: f64) {
+        let place = self.place[i];
+        if place == IN_HEAP && t < f64::INFINITY && self.bucket(t) <= self.current {
+            // Stays in the heap: re-key in place.
+            let old = self.time[i];
+            self.time[i] = t;
+            let pos = self.prev[i] as usize;
+            if t < old { self.sift_up(pos) } else { self.sift_down(pos) }
+            return;
         }
+        self.remove(i);
+        self.time[i] = t;
+        self.insert(i);
+    }
+
+    fn insert(&mut self, i: usize) {
+        let t = self.time[i];
+        if t == f64::INFINITY {
+            self.place[i] = IDLE;
+            return;
+        }
+        let b = self.bucket(t);
+        if b <= self.current {
+            self.place[i] = IN_HEAP;
+            self.prev[i] = self.heap.len() as u32;
+            self.heap.push(i as u32);
+            self.sift_up(self.heap.len() - 1);
+        } else if b - self.base < self.heads.len() as u64 {
+            let k = (b - self.base) as usize;
+            self.place[i] = k as u32;
+            self.push_front(i, k);
+        } else {
+            self.place[i] = IN_OVERFLOW;
+            let head = self.overflow;
+            self.link_before(i, head);
+            self.overflow = i as u32;
+        }
+    }
+
+    #[inline(always)]
+    fn push_front(&mut self, i: usize, k: usize) {
+        let head = self.heads[k];
+        self.link_before(i, head);
+        self.heads[k] = i as u32;
+    }
+
+    #[inline(always)]
+    fn link_before(&mut self, i: usize, head: u32) {
+        self.next[i] = head;
+        self.prev[i] = NIL;
+        if head != NIL {
+            self.prev[head as usize] = i as u32;
+        }
+    }
+
+    fn remove(&mut self, i: usize) {
+        match self.place[i] {
+            IDLE => {}
+            IN_HEAP => {
+                let pos = self.prev[i] as usize;
+                let last = self.heap.pop().expect("entry is in the heap");
+                if pos < self.heap.len() {
+                    self.heap[pos] = last;
+                    self.prev[last as usize] = pos as u32;
+                    self.sift_up(pos);
+                    let pos = self.prev[last as usize] as usize;
+                    self.sift_down(pos);
+                }
+            }
+            place => {
+                let (p, n) = (self.prev[i], self.next[i]);
+                if n != NIL {
+                    self.prev[n as usize] = p;
+                }
+                if p != NIL {
+                    self.next[p as usize] = n;
+                } else if place == IN_OVERFLOW {
+                    self.overflow = n;
+                } else {
+                    self.heads[place as usize] = n;
+                }
+            }
+        }
+        self.place[i] = IDLE;
+    }
+
+    fn sift_up(&mut self, mut pos: usize) {
+        let item = self.heap[pos];
+        while pos > 0 {
+            let parent = (pos - 1) / 2;
+            let p = self.heap[parent];
+            if !self.before(item, p) {
+                break;
+            }
+            self.heap[pos] = p;
+            self.prev[p as usize] = pos as u32;
+            pos = parent;
+        }
+        self.heap[pos] = item;
+        self.prev[item as usize] = pos as u32;
+    }
+
+    fn sift_down(&mut self, mut pos: usize) {
+        let item = self.heap[pos];
+        let len = self.heap.len();
+        loop {
+            let left = 2 * pos + 1;
+            if left >= len {
+                break;
+            }
+            let right = left + 1;
+            let child = if right < len && self.before(self.heap[right], self.heap[left]) { right } else { left };
+            let c = self.heap[child];
+            if !self.before(c, item) {
+                break;
+            }
+            self.heap[pos] = c;
+            self.prev[c as usize] = pos as u32;
+            pos = child;
+        }
+        self.heap[pos] = item;
+        self.prev[item as usize] = pos as u32;
+    }
+
+    /// Entry with the earliest time (lowest index among ties); any entry, at +∞, if all are idle.
+    #[inline]
+    pub fn min(&mut self) -> usize {
+        loop {
+            if let Some(&top) = self.heap.first() {
+                return top as usize;
+            }
+            if !self.advance() {
+                return 0;
+            }
+        }
+    }
+
+    /// Move on to the next non-empty bucket and heap its entries; false if every entry is idle.
+    fn advance(&mut self) -> bool {
+        let m = self.heads.len() as u64;
+        loop {
+            if self.current == u64::MAX {
+                // Every remaining entry would be in the heap.
+                return false;
+            }
+            self.current += 1;
+            if self.current - self.base >= m {
+                // A new year: every bucket is empty, so the calendar restarts at the overflow's earliest bucket.
+                if self.overflow == NIL {
+                    return false;
+                }
+                let mut earliest = u64::MAX;
+                let mut j = self.overflow;
+                while j != NIL {
+                    earliest = earliest.min(self.bucket(self.time[j as usize]));
+                    j = self.next[j as usize];
+                }
+                self.base = earliest.max(self.current);
+                self.current = self.base;
+                let mut j = self.overflow;
+                self.overflow = NIL;
+                while j != NIL {
+                    let after = self.next[j as usize];
+                    self.place[j as usize] = IDLE;
+                    self.insert(j as usize);
+                    j = after;
+                }
+                if !self.heap.is_empty() {
+                    return true;
+                }
+                continue;
+            }
+            let k = (self.current - self.base) as usize;
+            let mut j = self.heads[k];
+            if j == NIL {
+                continue;
+            }
+            self.heads[k] = NIL;
+            while j != NIL {
+                let after = self.next[j as usize];
+                self.place[j as usize] = IN_HEAP;
+                self.prev[j as usize] = self.heap.len() as u32;
+                self.heap.push(j);
+                self.sift_up(self.heap.len() - 1);
+                j = after;
+            }
+            return true;
+        }
+    }
+
+    /// Subtract `dt` from every time (clock re-basing) and re-tune the bucket width to `width` (mean time between
+    /// events × a few; ignored unless finite and positive). The order is unchanged.
+    pub fn shift(&mut self, dt: f64, width: f64) {
+        for t in &mut self.time {
+            *t -= dt;
+        }
+        self.rebuild(width);
+    }
+
+    /// Re-bucket every entry from the earliest time, with bucket width `width` (kept if not finite and positive).
+    pub fn rebuild(&mut self, width: f64) {
+        if width.is_finite() && width > 0.0 {
+            self.width = width;
+            self.inv_width = 1.0 / width;
+        }
+        self.origin = self.time.iter().copied().fold(f64::INFINITY, f64::min);
+        if !self.origin.is_finite() {
+            self.origin = 0.0;
+        }
+        self.heads.fill(NIL);
+        self.heap.clear();
+        self.overflow = NIL;
+        self.base = 0;
+        self.current = 0;
+        for i in 0..self.time.len() {
+            self.place[i] = IDLE;
+            self.insert(i);
+        }
+    }
+
+    /// A bucket width for entries that are all fresh predictions: their mean spread over `EVENTS_PER_BUCKET`
+    /// entries per bucket.
+    pub fn width_from_spread(&self) -> f64 {
+        let (mut lo, mut sum, mut n) = (f64::INFINITY, 0.0, 0usize);
+        for &t in &self.time {
+            if t.is_finite() {
+                lo = lo.min(t);
+                sum += t;
+                n += 1;
+            }
+        }
+        if n == 0 {
+            return f64::NAN;
+        }
+        EVENTS_PER_BUCKET * (sum / n as f64 - lo) / n as f64
+    }
+
+    /// A bucket width for `events` events seen over a time `span`.
+    pub fn width_from_rate(span: f64, events: u64) -> f64 {
+        EVENTS_PER_BUCKET * span / events.max(1) as f64
     }
 
     /// Bytes held (for memory accounting).
     pub fn bytes(&self) -> usize {
-        self.nodes.len() * std::mem::size_of::<Entry>()
+        self.time.capacity() * 8
+            + (self.next.capacity() + self.prev.capacity() + self.place.capacity() + self.heads.capacity()) * 4
+            + self.heap.capacity() * 4
     }
 }
 
@@ -95,34 +343,70 @@ mod tests {
         best
     }
 
+    /// Times move forward as in a simulation: the minimum is popped and re-scheduled later, others are re-keyed
+    /// anywhere at or after the current minimum, some to +∞ and back, with frequent ties and a broad spread.
     #[test]
-    fn tree_tracks_the_minimum_under_random_updates() {
-        for n in [1usize, 2, 3, 5, 8, 13, 64, 100] {
-            let mut tree = EventTree::new(n);
-            let mut times = vec![f64::INFINITY; n];
-            let mut s = 12345u64 + n as u64;
-            for step in 0..5000 {
-                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                let i = (s >> 33) as usize % n;
-                // Coarse values make ties frequent.
-                let t = if step % 17 == 0 { f64::INFINITY } else { ((s >> 40) % 50) as f64 };
-                tree.update(i, t);
-                times[i] = t;
-                let m = tree.min();
-                assert_eq!(tree.time(m), times[brute_min(&times)], "n={n} step={step}");
-                assert_eq!(m, brute_min(&times), "tie order n={n} step={step}");
+    fn queue_tracks_the_minimum_under_random_updates() {
+        for n in [1usize, 2, 3, 5, 8, 13, 64, 100, 1000] {
+            for width in [1e-3, 0.37, 1.0, 50.0] {
+                let mut q = EventQueue::new(n);
+                let mut times = vec![f64::INFINITY; n];
+                let mut s = 12345u64 + n as u64;
+                let mut rand = move || {
+                    s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    s >> 11
+                };
+                for (i, t) in times.iter_mut().enumerate() {
+                    *t = (rand() % 50) as f64;
+                    q.update(i, *t);
+                }
+                q.rebuild(width);
+                for step in 0..20_000 {
+                    let m = q.min();
+                    assert_eq!(q.time(m), times[brute_min(&times)], "n={n} width={width} step={step}");
+                    if times[m].is_finite() {
+                        assert_eq!(m, brute_min(&times), "tie order n={n} width={width} step={step}");
+                    }
+                    let now = if times[m].is_finite() { times[m] } else { 0.0 };
+                    let r = rand();
+                    let i = if r % 3 == 0 { m } else { (r >> 8) as usize % n };
+                    let t = match (r >> 20) % 23 {
+                        0 => f64::INFINITY,
+                        1 => now,
+                        2 => now + 1e6 * ((r >> 30) % 7) as f64,
+                        _ => now + ((r >> 30) % 40) as f64 * 0.25,
+                    };
+                    q.update(i, t);
+                    times[i] = t;
+                    if step % 5000 == 4999 {
+                        let dt = now * 0.5;
+                        q.shift(dt, width * 2.0);
+                        for x in &mut times {
+                            *x -= dt;
+                        }
+                    }
+                }
             }
         }
     }
 
     #[test]
     fn shift_keeps_the_order() {
-        let mut tree = EventTree::new(4);
+        let mut q = EventQueue::new(4);
         for (i, t) in [5.0, 3.0, 9.0, 4.0].into_iter().enumerate() {
-            tree.update(i, t);
+            q.update(i, t);
         }
-        tree.shift(2.5);
-        assert_eq!(tree.min(), 1);
-        assert_eq!(tree.time(1), 0.5);
+        q.shift(2.5, 1.0);
+        assert_eq!(q.min(), 1);
+        assert_eq!(q.time(1), 0.5);
+    }
+
+    #[test]
+    fn all_idle_reports_infinity() {
+        let mut q = EventQueue::new(3);
+        q.update(1, 2.0);
+        q.update(1, f64::INFINITY);
+        let m = q.min();
+        assert_eq!(q.time(m), f64::INFINITY);
     }
 }
