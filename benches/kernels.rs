@@ -1,8 +1,11 @@
-//! Pair kernels: contact prediction and impulse resolution.
+//! Kernels one by one: pair prediction and resolution, each base model's prediction, cell crossing, and the
+//! event queue's operations.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use granular::boundary::{DiscState, DomainInfo, Hit};
 use granular::collision::kernels::{pair_contact_time, resolve_pair};
-use granular::engine::outward_crossing;
+use granular::config::Scene;
+use granular::engine::{CellGrid, EventQueue, Member, NIL, outward_crossing};
 use std::hint::black_box;
 
 fn pairs(n: usize) -> Vec<([f64; 2], [f64; 2])> {
@@ -37,7 +40,94 @@ fn kernels(c: &mut Criterion) {
             acc
         })
     });
-    c.bench_function("outward_crossing under gravity (1024 faces)", |b| {
+}
+
+/// Discs above a base at y = 0: heights 0.6 to 3.6, velocities in (−2, 2)².
+fn discs_above_base(n: usize) -> Vec<DiscState> {
+    pairs(n)
+        .into_iter()
+        .map(|(r, v)| DiscState { pos: [r[0] + 10.0, r[1].abs() * 2.0 + 0.6], vel: v, radius: 0.5, mass: 1.0 })
+        .collect()
+}
+
+const BASES: [(&str, &str); 6] = [
+    ("vibrating_base", "type = \"vibrating_base\"\namplitude = 0.05\nomega = 40.0"),
+    ("vibrating_base_small_amplitude", "type = \"vibrating_base_small_amplitude\"\namplitude = 0.05\nomega = 40.0"),
+    ("stochastic_base", "type = \"stochastic_base\"\namplitude = 0.05\nomega = 40.0"),
+    ("thermal_base", "type = \"thermal_base\"\ntemperature = 2.0"),
+    ("sawtooth_base", "type = \"sawtooth_base\"\nspeed = 1.5"),
+    ("wall", "type = \"wall\"\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]"),
+];
+
+fn base_predictions(c: &mut Criterion) {
+    let discs = discs_above_base(1024);
+    let domain = DomainInfo {
+        origin: [0.0, 0.0],
+        length: [20.0, 30.0],
+        periodic: [true, false],
+        gravity: [0.0, -1.0],
+        cell_size: 0.0,
+    };
+    let mut group = c.benchmark_group("base prediction (1024 discs, horizon 2)");
+    group.throughput(Throughput::Elements(discs.len() as u64));
+    for (name, table) in BASES {
+        let text = format!(
+            "[domain]\nsize = [20.0, 30.0]\nperiodic = [\"x\"]\ngravity = [0.0, -1.0]\n[[particles]]\ncount = 1\n[run]\ntime = 1.0\n[[boundary]]\n{table}\n"
+        );
+        let mut scene = Scene::parse(&text, "bench", &[]).expect("bench scene parses");
+        let mut base = scene.boundary.remove(0);
+        base.prepare(&domain);
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let mut best = f64::INFINITY;
+                for (k, d) in discs.iter().enumerate() {
+                    if let Hit::At(t) = base.predict(black_box(d), [0.0, -1.0], 0.01 * k as f64, 2.0) {
+                        best = best.min(t);
+                    }
+                }
+                best
+            })
+        });
+    }
+    group.finish();
+}
+
+#[derive(Clone, Copy)]
+struct Rec(u32);
+impl Member for Rec {
+    fn link(&self) -> u32 {
+        self.0
+    }
+    fn set_link(&mut self, next: u32) {
+        self.0 = next;
+    }
+}
+
+fn cell_crossing(c: &mut Criterion) {
+    // 10⁴ discs on a 100 × 100 periodic grid; each crossing moves one disc to the next cell and lists the cells
+    // that entered its stencil, as the engine does.
+    let n = 10_000;
+    let mut grid = CellGrid::new([0.0, 0.0], [100.0, 100.0], [true, true], 1.0, n);
+    let mut recs = vec![Rec(NIL); n];
+    for i in 0..n {
+        let cell = grid.locate([(i % 100) as f64 + 0.5, (i / 100) as f64 + 0.5]);
+        grid.insert(&mut recs, i, cell);
+    }
+    let mut k = 0usize;
+    let mut group = c.benchmark_group("cell crossing");
+    group.throughput(Throughput::Elements(1));
+    group.bench_function("cross + entering stencil", |b| {
+        b.iter(|| {
+            k = (k + 7919) % n;
+            let (axis, up) = (k % 2, k % 3 == 0);
+            let shift = grid.cross(&mut recs, k, axis, up);
+            let mut cells = 0;
+            grid.entering(grid.cell_of(k), axis, up).for_each(|c, _| cells += grid.head(c) as usize);
+            shift + cells as f64
+        })
+    });
+    group.bench_function("outward_crossing under gravity (1024 faces)", |b| {
+        let data = pairs(1024);
         b.iter(|| {
             let mut best = f64::INFINITY;
             for &(r, v) in &data {
@@ -46,7 +136,39 @@ fn kernels(c: &mut Criterion) {
             best
         })
     });
+    group.finish();
 }
 
-criterion_group!(benches, kernels);
+fn queue_operations(c: &mut Criterion) {
+    // A simulation's pattern: the earliest entry is taken and re-scheduled later, and so is a random partner.
+    let mut group = c.benchmark_group("event queue");
+    group.throughput(Throughput::Elements(1));
+    for n in [1_000usize, 10_000, 1_000_000] {
+        let mut q = EventQueue::new(n);
+        let mut s = 0x2545F4914F6CDD1Du64;
+        let mut u = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for i in 0..n {
+            q.update(i, u());
+        }
+        q.rebuild(2.0 / n as f64);
+        group.bench_function(format!("pop + 2 re-schedules, N={n}"), |b| {
+            b.iter(|| {
+                let i = q.min();
+                let now = q.time(i);
+                q.update(i, now - u().ln());
+                let j = (u() * n as f64) as usize % n;
+                q.update(j, now - u().ln());
+                now
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, kernels, base_predictions, cell_crossing, queue_operations);
 criterion_main!(benches);

@@ -7,6 +7,7 @@ use crate::output::write_atomic;
 use crate::scenarios::{cooling, equilibrium};
 use crate::scene::{WithSimulation, build_and};
 use serde::Serialize;
+use rayon::prelude::*;
 use std::path::Path;
 use std::time::Instant;
 
@@ -24,6 +25,8 @@ pub struct Measurement {
     pub bytes_per_particle: f64,
     pub events_timed: u64,
     pub wall_seconds: f64,
+    /// Threads the workload ran on (replicas run side by side for more than one).
+    pub threads: usize,
 }
 
 /// Warm up for `warmup` events, then time `events` events.
@@ -55,22 +58,83 @@ impl WithSimulation for Timed {
             bytes_per_particle: sim.bytes_per_disc(),
             events_timed: events as u64,
             wall_seconds: wall,
+            threads: 1,
         }
     }
 }
 
 fn vibrated(n_sigma: f64, base: &str) -> Result<Scene, ConfigError> {
+    vibrated_seed(n_sigma, base, 1)
+}
+
+fn vibrated_seed(n_sigma: f64, base: &str, seed: u64) -> Result<Scene, ConfigError> {
     Scene::parse(
         &format!(
-            "seed = 1\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = {n_sigma:?}\nbase = {base}\n[run]\ntime = 1.0\n"
+            "seed = {seed}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = {n_sigma:?}\nbase = {base}\n[run]\ntime = 1.0\n"
         ),
         "bench",
         &[],
     )
 }
 
-/// Run every workload (`quick`: N ≤ 10⁴ and shorter timing) and print the table; write JSON to `json`.
-pub fn bench(json: Option<&Path>, quick: bool) -> Result<(), RunError> {
+/// `replicas` independent copies of `scene` (seeds 1, 2, …), each warmed up and timed, side by side on
+/// `threads` threads: throughput of the whole ensemble.
+fn ensemble(
+    name: &str,
+    scene: impl Fn(u64) -> Result<Scene, ConfigError>,
+    replicas: usize,
+    threads: usize,
+    warmup: u64,
+    events: u64,
+) -> Result<Measurement, RunError> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool starts");
+    let scenes = (0..replicas as u64).map(|r| scene(r + 1)).collect::<Result<Vec<Scene>, _>>()?;
+    let start = Instant::now();
+    let parts: Vec<Result<Measurement, ConfigError>> = pool.install(|| {
+        scenes
+            .par_iter()
+            .map(|s| build_and(s, Timed { name: name.to_string(), warmup, events }))
+            .collect()
+    });
+    let wall = start.elapsed().as_secs_f64().max(1e-9);
+    let parts = parts.into_iter().collect::<Result<Vec<_>, _>>()?;
+    // Throughput over the timed parts (warm-up excluded): on one thread the parts ran one after the other, so
+    // their counts add over their summed wall time; on several they ran side by side, so their rates add.
+    let busy: f64 = parts.iter().map(|m| m.wall_seconds).sum();
+    let sum = |f: fn(&Measurement) -> f64| {
+        let rates = parts.iter().map(f);
+        if threads == 1 { parts.iter().map(|m| f(m) * m.wall_seconds).sum::<f64>() / busy } else { rates.sum() }
+    };
+    Ok(Measurement {
+        workload: format!("{name} x{replicas} on {threads} thread(s)"),
+        particles: parts[0].particles,
+        collisions_per_second: sum(|m| m.collisions_per_second),
+        events_per_second: sum(|m| m.events_per_second),
+        pair_and_boundary_per_second: sum(|m| m.pair_and_boundary_per_second),
+        sim_time_per_second: sum(|m| m.sim_time_per_second),
+        bytes_per_particle: parts[0].bytes_per_particle,
+        events_timed: parts.iter().map(|m| m.events_timed).sum(),
+        wall_seconds: wall,
+        threads,
+    })
+}
+
+fn print_row(m: &Measurement) {
+    println!(
+        "{:<52} {:>9} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3e} {:>8.0}",
+        m.workload,
+        m.particles,
+        m.collisions_per_second,
+        m.events_per_second,
+        m.pair_and_boundary_per_second,
+        m.sim_time_per_second,
+        m.bytes_per_particle
+    );
+}
+
+/// Run every workload whose name contains `filter` (`quick`: N ≤ 10⁴ and shorter timing), print the table and
+/// write JSON to `json`.
+pub fn bench(json: Option<&Path>, quick: bool, filter: Option<&str>) -> Result<(), RunError> {
     let sizes: &[u64] = if quick { &[1_000, 10_000] } else { &[1_000, 10_000, 100_000, 1_000_000] };
     let timed = |n: u64| if quick { 500_000u64.max(n) } else { 3_000_000u64.max(4 * n) };
     let mut jobs: Vec<(String, Scene, u64, u64)> = vec![];
@@ -91,24 +155,37 @@ pub fn bench(json: Option<&Path>, quick: bool) -> Result<(), RunError> {
             jobs.push((format!("vibrated box n_sigma={label} {name} base"), scene, warm, timed(10_000)));
         }
     }
+    let keep = |name: &str| filter.is_none_or(|f| name.contains(f));
     let mut results = vec![];
     println!(
-        "{:<44} {:>9} {:>12} {:>12} {:>12} {:>12} {:>8}",
+        "{:<52} {:>9} {:>12} {:>12} {:>12} {:>12} {:>8}",
         "workload", "N", "coll/s", "events/s", "pair+bnd/s", "simtime/s", "B/disc"
     );
     for (name, scene, warmup, events) in jobs {
+        if !keep(&name) {
+            continue;
+        }
         let m = build_and(&scene, Timed { name, warmup, events })?;
-        println!(
-            "{:<44} {:>9} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3e} {:>8.0}",
-            m.workload,
-            m.particles,
-            m.collisions_per_second,
-            m.events_per_second,
-            m.pair_and_boundary_per_second,
-            m.sim_time_per_second,
-            m.bytes_per_particle
-        );
+        print_row(&m);
         results.push(m);
+    }
+    // Independent replicas of the paper's box: one thread against two.
+    let name = "ensemble vibrated box n_sigma=1 vibrating base";
+    if keep(name) {
+        let scene = |seed| vibrated_seed(1.0, "{ type = \"vibrating_base\" }", seed);
+        let warm = 50 * scene(1)?.disc_count();
+        let events = if quick { 1_000_000 } else { 5_000_000 };
+        let one = ensemble(name, scene, 2, 1, warm, events)?;
+        print_row(&one);
+        let two = ensemble(name, scene, 2, 2, warm, events)?;
+        print_row(&two);
+        println!(
+            "ensemble speedup on 2 threads: {:.2}x events/s ({:.2}x in wall time, warm-up and set-up included)",
+            two.events_per_second / one.events_per_second,
+            one.wall_seconds / two.wall_seconds
+        );
+        results.push(one);
+        results.push(two);
     }
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&results).expect("measurements serialise");

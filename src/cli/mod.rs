@@ -65,6 +65,9 @@ enum Command {
         /// N ≤ 10⁴ and shorter timing.
         #[arg(long)]
         quick: bool,
+        /// Only the workloads whose name contains this text.
+        #[arg(long)]
+        filter: Option<String>,
     },
     /// Scene-file utilities.
     Config {
@@ -89,7 +92,7 @@ pub fn main() -> i32 {
     let result = match cli.command {
         Command::Run { scene, out, set } => run::run_scene(&scene, out, &set),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
-        Command::Bench { json, quick } => bench::bench(json.as_deref(), quick),
+        Command::Bench { json, quick, filter } => bench::bench(json.as_deref(), quick, filter.as_deref()),
         Command::CompareBases { scene, bases, replicas, out, set } => {
             compare::compare_bases(&scene, &bases, replicas, &out, &set)
         }
