@@ -46,7 +46,13 @@ fn kernels(c: &mut Criterion) {
 fn discs_above_base(n: usize) -> Vec<DiscState> {
     pairs(n)
         .into_iter()
-        .map(|(r, v)| DiscState { pos: [r[0] + 10.0, r[1].abs() * 2.0 + 0.6], vel: v, radius: 0.5, mass: 1.0 })
+        .map(|(r, v)| DiscState {
+            pos: [r[0] + 10.0, r[1].abs() * 2.0 + 0.6],
+            vel: v,
+            radius: 0.5,
+            mass: 1.0,
+            guarded: false,
+        })
         .collect()
 }
 

@@ -8,6 +8,7 @@ pub mod cli;
 pub mod collision;
 pub mod config;
 pub mod engine;
+pub mod extreme;
 pub mod observe;
 pub mod output;
 pub mod scenarios;

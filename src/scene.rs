@@ -31,10 +31,14 @@ pub fn build<F: FreeFlight>(scene: &Scene, flight: F) -> Result<Simulation<F>, C
             format!("the gravity of the requested free flight, {:?}", flight.gravity()),
         ));
     }
-    let discs = initial_discs(scene)?;
+    build_with(scene, flight, &initial_discs(scene)?)
+}
+
+/// Build the scene's domain, rule and boundaries around the given initial discs (in place of its placement).
+pub fn build_with<F: FreeFlight>(scene: &Scene, flight: F, discs: &[DiscInit]) -> Result<Simulation<F>, ConfigError> {
     let rule = copy_plugin("collision", &scene.collision)?;
     let boundaries = copy_plugin("boundary", &scene.boundary)?;
-    Ok(Simulation::new(flight, scene.domain_info(), &discs, rule, boundaries, scene.seed)?)
+    Ok(Simulation::new(flight, scene.domain_info(), discs, rule, boundaries, scene.seed)?)
 }
 
 /// The scene's plug-ins are configuration data; the engine gets its own copies (a round trip through serde, which
@@ -90,6 +94,34 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
                 for s in 0..n {
                     let (ix, iy) = (s % nx, s / nx);
                     let pos = [lo[0] + (ix as f64 + 0.5) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
+                    placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
+                }
+            }
+            Placement::Hexagonal => {
+                let r = group.radius;
+                let w = [hi[0] - lo[0], hi[1] - lo[1]];
+                // Rows of nx sites, alternate rows shifted by half a spacing; nx from the ideal aspect ratio.
+                let ideal = (n as f64 * w[0] * (3f64.sqrt() / 2.0) / w[1]).sqrt();
+                let nx = (ideal.round() as usize).max(1);
+                let ny = n.div_ceil(nx).next_multiple_of(2);
+                let a = [w[0] / nx as f64, w[1] / ny as f64];
+                let closest = a[0].min((0.25 * a[0] * a[0] + a[1] * a[1]).sqrt());
+                if closest < 2.0 * r * (1.0 - 1e-12) {
+                    return Err(ConfigError::invalid(
+                        key("count"),
+                        n,
+                        format!(
+                            "fewer discs: a hexagonal lattice of {n} discs of radius {r} in a {} × {} region has                              sites {closest:.6} apart (needs {})",
+                            w[0],
+                            w[1],
+                            2.0 * r
+                        ),
+                    ));
+                }
+                for s in 0..n {
+                    let (ix, iy) = (s % nx, s / nx);
+                    let shift = if iy % 2 == 1 { 0.5 } else { 0.0 };
+                    let pos = [lo[0] + (ix as f64 + 0.25 + shift) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
                     placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
                 }
             }

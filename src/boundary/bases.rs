@@ -140,7 +140,7 @@ impl Boundary for VibratingBaseSmallAmplitude {
             let horizon = 2.0 * TAU / w + 2.0 * a / vn.abs().max(f64::MIN_POSITIVE);
             let Hit::At(x) = contact.earliest(horizon, 16.0 * f64::EPSILON * a) else { break };
             let theta = w * x + contact.phase;
-            vn = moving_wall_impact(vn, a * w * theta.cos(), base.restitution);
+            vn = moving_wall_impact(vn, a * w * theta.cos(), disc.restitution(base.restitution));
             contact = SinusoidContact { c0: a * theta.sin(), c1: vn, c2: 0.0, amplitude: a, omega: w, phase: theta };
         }
         set_normal_velocity(disc, base.normal, vn.abs());
@@ -224,7 +224,7 @@ impl Boundary for StochasticBase {
                 break;
             }
             let u = self.draw(vn, rng);
-            vn = moving_wall_impact(vn, u, self.restitution);
+            vn = moving_wall_impact(vn, u, disc.restitution(self.restitution));
         }
         set_normal_velocity(disc, self.normal, vn.abs());
     }
@@ -342,7 +342,7 @@ mod tests {
     use rand::SeedableRng;
 
     fn falling(vn: f64) -> DiscState {
-        DiscState { pos: [0.0, 0.5], vel: [0.3, vn], radius: 0.5, mass: 1.0 }
+        DiscState { pos: [0.0, 0.5], vel: [0.3, vn], radius: 0.5, mass: 1.0, guarded: false }
     }
 
     #[test]

@@ -23,6 +23,17 @@ pub struct DiscState {
     pub vel: [f64; 2],
     pub radius: f64,
     pub mass: f64,
+    /// At an impact: the collision rule's guard applies (the TC model: the disc collided less than t_c ago), so a
+    /// dissipative boundary must reflect elastically. Always false in predictions.
+    pub guarded: bool,
+}
+
+impl DiscState {
+    /// The restitution a boundary with restitution `e` applies to this impact: 1 when guarded.
+    #[inline]
+    pub fn restitution(&self, e: f64) -> f64 {
+        if self.guarded { 1.0 } else { e }
+    }
 }
 
 /// Geometry of the domain, for boundaries that check where they sit.

@@ -446,7 +446,7 @@ mod tests {
     }
 
     fn disc(pos: [f64; 2], vel: [f64; 2]) -> DiscState {
-        DiscState { pos, vel, radius: 0.5, mass: 1.0 }
+        DiscState { pos, vel, radius: 0.5, mass: 1.0, guarded: false }
     }
 
     #[test]

@@ -55,7 +55,7 @@ pub(super) fn set_normal_velocity(disc: &mut DiscState, normal: [f64; 2], vn: f6
 
 /// One impact on a wall moving at `wall` along the unit `normal` ([`moving_wall_impact`]).
 pub(super) fn reflect(disc: &mut DiscState, normal: [f64; 2], wall: f64, restitution: f64) {
-    let vn = moving_wall_impact(dot(disc.vel, normal), wall, restitution);
+    let vn = moving_wall_impact(dot(disc.vel, normal), wall, disc.restitution(restitution));
     set_normal_velocity(disc, normal, vn);
 }
 
@@ -131,7 +131,7 @@ mod tests {
     #[test]
     fn dropped_disc_lands_when_its_rim_reaches_the_floor() {
         let w = floor();
-        let d = DiscState { pos: [0.3, 2.5], vel: [1.0, 0.0], radius: 0.5, mass: 1.0 };
+        let d = DiscState { pos: [0.3, 2.5], vel: [1.0, 0.0], radius: 0.5, mass: 1.0, guarded: false };
         // Rim 2 above the floor, g = −1: t = 2.
         assert!((w.predict(&d, [0.0, -1.0], 0.0, f64::INFINITY).delay() - 2.0).abs() < 1e-15);
         assert_eq!(w.predict(&d, [0.0, 0.0], 0.0, f64::INFINITY), Hit::Never);
@@ -140,7 +140,7 @@ mod tests {
     #[test]
     fn impact_reverses_and_scales_the_normal_velocity_only() {
         let mut w = floor();
-        let mut d = DiscState { pos: [0.3, 0.5], vel: [1.0, -2.0], radius: 0.5, mass: 1.0 };
+        let mut d = DiscState { pos: [0.3, 0.5], vel: [1.0, -2.0], radius: 0.5, mass: 1.0, guarded: false };
         w.collide(&mut d, 0.0, &mut SimRng::seed_from_u64(0));
         assert_eq!(d.vel, [1.0, 1.0]);
     }

@@ -6,8 +6,8 @@ use crate::engine::{FreeFlight, Simulation};
 use crate::output::write_atomic;
 use crate::scenarios::{cooling, equilibrium};
 use crate::scene::{WithSimulation, build_and};
-use serde::Serialize;
 use rayon::prelude::*;
+use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
 
@@ -91,10 +91,7 @@ fn ensemble(
     let scenes = (0..replicas as u64).map(|r| scene(r + 1)).collect::<Result<Vec<Scene>, _>>()?;
     let start = Instant::now();
     let parts: Vec<Result<Measurement, ConfigError>> = pool.install(|| {
-        scenes
-            .par_iter()
-            .map(|s| build_and(s, Timed { name: name.to_string(), warmup, events }))
-            .collect()
+        scenes.par_iter().map(|s| build_and(s, Timed { name: name.to_string(), warmup, events })).collect()
     });
     let wall = start.elapsed().as_secs_f64().max(1e-9);
     let parts = parts.into_iter().collect::<Result<Vec<_>, _>>()?;

@@ -4,6 +4,7 @@ mod bench;
 mod compare;
 mod reproduce;
 mod run;
+mod stress;
 
 use crate::config::Scene;
 use clap::{Parser, Subcommand};
@@ -56,6 +57,19 @@ enum Command {
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
     },
+    /// The stiff and extreme cases (inelastic collapse, a bed at rest, extreme bases, dense packings, long clocks)
+    /// at full length: each must run to its end with every invariant holding, or stop with a clear error.
+    Stress {
+        /// The CI sizes (what `tests/extreme.rs` runs).
+        #[arg(long)]
+        quick: bool,
+        /// Only the cases whose name contains this text.
+        #[arg(long)]
+        filter: Option<String>,
+        /// Also write the outcomes as JSON.
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
     /// Time fixed workloads on one thread (elastic discs at φ = 0.3 and 0.5 for N = 10³…10⁶, homogeneous cooling,
     /// the paper's box at Nσ = 1 and 5 with the vibrating, stochastic and thermal bases) and print a table.
     Bench {
@@ -92,6 +106,7 @@ pub fn main() -> i32 {
     let result = match cli.command {
         Command::Run { scene, out, set } => run::run_scene(&scene, out, &set),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
+        Command::Stress { quick, filter, json } => stress::stress(quick, filter.as_deref(), json.as_deref()),
         Command::Bench { json, quick, filter } => bench::bench(json.as_deref(), quick, filter.as_deref()),
         Command::CompareBases { scene, bases, replicas, out, set } => {
             compare::compare_bases(&scene, &bases, replicas, &out, &set)

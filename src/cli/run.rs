@@ -19,6 +19,9 @@ pub enum RunError {
     Config(#[from] ConfigError),
     #[error("cannot write {path}: {source}")]
     Write { path: PathBuf, source: std::io::Error },
+    /// The run stopped because time stalled; what was sampled so far is written.
+    #[error("{0}")]
+    Stalled(String),
 }
 
 /// Samples per run when `run.sample_every` is not given.
@@ -104,6 +107,18 @@ impl WithSimulation for Driver<'_> {
             let target = sample_at(next_sample).min(snap_at(next_snap)).min(t_end);
             let budget = (max_events - sim.counters().events()).min(chunk);
             let halt = sim.run(target, budget);
+            if halt == Halt::Stalled {
+                if let Some(b) = &bar {
+                    b.finish_and_clear();
+                }
+                samples.push(observe::sample(&sim));
+                self.write_samples(&samples)?;
+                let collapse = sim.collapse().expect("a stalled run has a collapse record");
+                return Err(RunError::Stalled(format!(
+                    "{collapse} (samples up to the collapse are in {})",
+                    self.out.join("samples.csv").display()
+                )));
+            }
             let done = sim.time() >= t_end || sim.counters().events() >= max_events || halt == Halt::Exhausted;
             if sample_at(next_sample) <= sim.time() || (halt == Halt::Events && chunk != u64::MAX) || done {
                 samples.push(observe::sample(&sim));

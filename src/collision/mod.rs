@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 pub struct Impact {
     /// Normal impact speed (≥ 0).
     pub normal_speed: f64,
-    /// Time since each disc's previous collision (pair or boundary); ∞ before its first.
+    /// Time since each disc's previous pair collision; ∞ before its first.
     pub since_last: [f64; 2],
 }
 
@@ -23,6 +23,12 @@ pub trait CollisionRule: std::fmt::Debug + Send + Sync {
     /// Whether every collision conserves energy (enables the elastic-only observables).
     fn is_elastic(&self) -> bool {
         false
+    }
+
+    /// Time window of a collapse guard (the TC model's t_c): a boundary impact of a disc that collided less than
+    /// this long ago is elastic. 0 for rules without a guard.
+    fn guard_window(&self) -> f64 {
+        0.0
     }
 
     /// Reject out-of-range parameters, naming the key (`collision.…`).
@@ -186,6 +192,10 @@ impl CollisionRule for Tc {
 
     fn is_elastic(&self) -> bool {
         self.inner.is_elastic()
+    }
+
+    fn guard_window(&self) -> f64 {
+        self.t_c
     }
 
     fn validate(&self) -> Result<(), ConfigError> {

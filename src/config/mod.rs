@@ -98,6 +98,9 @@ impl Domain {
 pub enum Placement {
     /// A square lattice filling the region.
     Lattice,
+    /// A triangular (hexagonal close-packed) lattice filling the region, an even number of rows so that it tiles
+    /// a periodic box; reaches area fractions up to π/(2√3) ≈ 0.9069.
+    Hexagonal,
     /// Uniformly random, non-overlapping (random sequential addition).
     Random,
     /// Positions (and velocities and radii, when present) from an extended-XYZ file.

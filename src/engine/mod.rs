@@ -38,7 +38,7 @@ struct Disc {
     vel: [f64; 2],
     t: f64,
     radius: f64,
-    /// Time of the disc's last collision (pair or boundary), −∞ before the first.
+    /// Time of the disc's last pair collision, −∞ before the first (boundary impacts are in `last_boundary`).
     last_collision: f64,
     collisions: u32,
     link: u32,
@@ -93,6 +93,42 @@ pub enum Halt {
     Events,
     /// No disc has any future event.
     Exhausted,
+    /// Time stalled: an inelastic collapse ([`Simulation::collapse`] says where).
+    Stalled,
+}
+
+/// An inelastic collapse: a window of events in which time all but stopped.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Collapse {
+    /// Absolute time at detection.
+    pub time: f64,
+    /// Events in the window and the simulated time they spanned.
+    pub events: u64,
+    pub span: f64,
+    /// The time the same number of events took before (the reference rate).
+    pub expected: f64,
+    /// Discs that collided within the window (up to 8), and how many did.
+    pub discs: Vec<usize>,
+    pub involved: usize,
+}
+
+impl std::fmt::Display for Collapse {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "inelastic collapse at t = {:.9e}: {} events took {:.3e} time units, against {:.3e} at the earlier rate; \
+             {} disc(s) keep colliding ({:?}{}). Guard the collision rule with the TC model \
+             ([collision] type = \"tc\", t_c = a small time such as 1e-4, inner = {{ your rule }}) or use a \
+             velocity-dependent restitution, so that e → 1 for frequent or gentle impacts",
+            self.time,
+            self.events,
+            self.span,
+            self.expected,
+            self.involved,
+            self.discs,
+            if self.involved > self.discs.len() { ", …" } else { "" }
+        )
+    }
 }
 
 /// Running totals of the dynamics.
@@ -158,6 +194,14 @@ const TOUCH_TOLERANCE: f64 = 1e-10;
 const REBASE_EVENTS_PER_DISC: u64 = 16;
 const REBASE_EVENTS_MIN: u64 = 1024;
 
+/// Collapse watch: a window of `STALL_EVENTS_PER_DISC` N + `STALL_EVENTS_MIN` events that spans less than
+/// `STALL_RATIO` of the time the same number took at the reference rate is a stall. The reference rate may fall
+/// by at most `STALL_REFERENCE_DRIFT` per window, so a collapse cannot become the reference.
+const STALL_EVENTS_PER_DISC: u64 = 10;
+const STALL_EVENTS_MIN: u64 = 10_000;
+const STALL_RATIO: f64 = 1e-6;
+const STALL_REFERENCE_DRIFT: f64 = 1e-2;
+
 /// An event-driven simulation of discs under the free flight `F`.
 #[derive(Debug)]
 pub struct Simulation<F: FreeFlight> {
@@ -166,6 +210,8 @@ pub struct Simulation<F: FreeFlight> {
     discs: Vec<Disc>,
     /// Masses (cold: read only at collisions).
     mass: Vec<f64>,
+    /// Time of each disc's last boundary impact (cold: read only at boundary impacts).
+    last_boundary: Vec<f64>,
     grid: CellGrid,
     queue: EventQueue,
     /// Each disc's earliest pair or boundary event and its local time (∞ for none).
@@ -183,6 +229,11 @@ pub struct Simulation<F: FreeFlight> {
     now: f64,
     since_rebase: u64,
     counters: Counters,
+    /// Collapse watch: local start time and events of the current window, reference time per event.
+    window_start: f64,
+    window_events: u64,
+    time_per_event: f64,
+    collapse: Option<Collapse>,
 }
 
 impl<F: FreeFlight> Simulation<F> {
@@ -252,6 +303,7 @@ impl<F: FreeFlight> Simulation<F> {
             domain,
             discs: d,
             mass,
+            last_boundary: vec![f64::NEG_INFINITY; n],
             grid,
             queue: EventQueue::new(n),
             next: vec![Next::None; n],
@@ -269,6 +321,10 @@ impl<F: FreeFlight> Simulation<F> {
                 boundary_hits: vec![0; boundary_count],
                 ..Counters::default()
             },
+            window_start: 0.0,
+            window_events: 0,
+            time_per_event: f64::NAN,
+            collapse: None,
         };
         sim.check_initial_state()?;
         for i in 0..n {
@@ -276,6 +332,8 @@ impl<F: FreeFlight> Simulation<F> {
         }
         let width = sim.queue.width_from_spread();
         sim.queue.rebuild(width);
+        // Mean time between the first events, from the spread of the first predictions.
+        sim.time_per_event = width / queue::EVENTS_PER_BUCKET;
         Ok(sim)
     }
 
@@ -381,7 +439,8 @@ impl<F: FreeFlight> Simulation<F> {
     /// Bytes of heap memory held per disc by the engine's data.
     pub fn bytes_per_disc(&self) -> f64 {
         let n = self.len().max(1);
-        let records = self.discs.capacity() * std::mem::size_of::<Disc>() + self.mass.capacity() * 8;
+        let records = self.discs.capacity() * std::mem::size_of::<Disc>()
+            + (self.mass.capacity() + self.last_boundary.capacity()) * 8;
         let events = self.next.capacity() * std::mem::size_of::<Next>()
             + self.event_time.capacity() * 8
             + self.crossing.capacity();
@@ -392,7 +451,7 @@ impl<F: FreeFlight> Simulation<F> {
     #[inline(always)]
     fn disc_state(&self, i: usize) -> DiscState {
         let d = &self.discs;
-        DiscState { pos: d[i].pos, vel: d[i].vel, radius: d[i].radius, mass: self.mass[i] }
+        DiscState { pos: d[i].pos, vel: d[i].vel, radius: d[i].radius, mass: self.mass[i], guarded: false }
     }
 
     /// Bring disc `i`'s stored state to the current time.
@@ -414,17 +473,17 @@ impl<F: FreeFlight> Simulation<F> {
         let cell = self.grid.cell_of(i);
         let mut best = f64::INFINITY;
         let mut dir = NO_CROSSING;
-        for axis in 0..2 {
+        for (axis, &ga) in g.iter().enumerate() {
             let (lo, hi) = self.grid.faces(cell, axis);
             if lo > f64::NEG_INFINITY {
-                let t = outward_crossing(d.pos[axis] - lo, d.vel[axis], g[axis]);
+                let t = outward_crossing(d.pos[axis] - lo, d.vel[axis], ga);
                 if t < best {
                     best = t;
                     dir = 2 * axis as u8;
                 }
             }
             if hi < f64::INFINITY {
-                let t = outward_crossing(hi - d.pos[axis], -d.vel[axis], -g[axis]);
+                let t = outward_crossing(hi - d.pos[axis], -d.vel[axis], -ga);
                 if t < best {
                     best = t;
                     dir = 2 * axis as u8 + 1;
@@ -569,6 +628,10 @@ impl<F: FreeFlight> Simulation<F> {
 
     #[inline(always)]
     fn after_event(&mut self, kind: EventKind) -> EventKind {
+        self.window_events += 1;
+        if self.window_events >= STALL_EVENTS_PER_DISC * self.len() as u64 + STALL_EVENTS_MIN {
+            self.watch_for_collapse();
+        }
         self.since_rebase += 1;
         if self.since_rebase >= REBASE_EVENTS_PER_DISC * self.len() as u64 + REBASE_EVENTS_MIN {
             self.rebase();
@@ -585,7 +648,7 @@ impl<F: FreeFlight> Simulation<F> {
             self.grid.minimum_image(1, d[i].pos[1] - d[j].pos[1]),
         ];
         let (mut vi, mut vj) = (d[i].vel, d[j].vel);
-        let vn = -((vi[0] - vj[0]) * r[0] + (vi[1] - vj[1]) * r[1]) / r[0].hypot(r[1]);
+        let vn = -((vi[0] - vj[0]) * r[0] + (vi[1] - vj[1]) * r[1]) / (r[0] * r[0] + r[1] * r[1]).sqrt();
         let since_last = [self.now - d[i].last_collision, self.now - d[j].last_collision];
         let e = self.rule.restitution(&Impact { normal_speed: vn, since_last });
         let out = resolve_pair(r, &mut vi, &mut vj, self.mass[i], self.mass[j], e);
@@ -602,12 +665,16 @@ impl<F: FreeFlight> Simulation<F> {
     fn collide_boundary(&mut self, i: usize, b: usize) {
         self.touch(i);
         let mut state = self.disc_state(i);
+        // The guard looks at any earlier impact (pair or boundary); a pair's guard looks at pair collisions only,
+        // so discs resting on a floor still lose their sideways motion in gentle pair collisions.
+        let last = self.discs[i].last_collision.max(self.last_boundary[i]);
+        state.guarded = self.now - last < self.rule.guard_window();
         let before = state.vel;
         self.boundaries[b].collide(&mut state, self.now, &mut self.rng);
         let d = &mut self.discs;
         d[i].vel = state.vel;
         d[i].collisions = d[i].collisions.wrapping_add(1);
-        d[i].last_collision = self.now;
+        self.last_boundary[i] = self.now;
         let m = state.mass;
         let de = 0.5
             * m
@@ -620,6 +687,39 @@ impl<F: FreeFlight> Simulation<F> {
         imp[1] += m * (state.vel[1] - before[1]);
     }
 
+    /// End of a collapse-watch window: compare its span with the reference rate.
+    fn watch_for_collapse(&mut self) {
+        let events = self.window_events;
+        let span = self.now - self.window_start;
+        let expected = self.time_per_event * events as f64;
+        if expected.is_finite() && expected > 0.0 && span < STALL_RATIO * expected {
+            let start = self.window_start;
+            let colliding: Vec<usize> =
+                (0..self.len()).filter(|&i| self.discs[i].last_collision.max(self.last_boundary[i]) >= start).collect();
+            self.collapse = Some(Collapse {
+                time: self.time(),
+                events,
+                span,
+                expected,
+                discs: colliding.iter().copied().take(8).collect(),
+                involved: colliding.len(),
+            });
+        }
+        let measured = span / events as f64;
+        self.time_per_event = if self.time_per_event.is_finite() && self.time_per_event > 0.0 {
+            measured.max(self.time_per_event * STALL_REFERENCE_DRIFT)
+        } else {
+            measured
+        };
+        self.window_start = self.now;
+        self.window_events = 0;
+    }
+
+    /// The inelastic collapse that stopped the run, if one did.
+    pub fn collapse(&self) -> Option<&Collapse> {
+        self.collapse.as_ref()
+    }
+
     /// Move the clock's zero to the current time so local times stay small (full resolution at any t).
     fn rebase(&mut self) {
         let dt = self.now;
@@ -627,9 +727,13 @@ impl<F: FreeFlight> Simulation<F> {
             d.t -= dt;
             d.last_collision -= dt;
         }
+        for t in &mut self.last_boundary {
+            *t -= dt;
+        }
         for t in &mut self.event_time {
             *t -= dt;
         }
+        self.window_start -= dt;
         self.queue.shift(dt, EventQueue::width_from_rate(dt, self.since_rebase));
         for b in &mut self.boundaries {
             b.rebase(dt);
@@ -644,6 +748,9 @@ impl<F: FreeFlight> Simulation<F> {
     pub fn run(&mut self, until: f64, max_events: u64) -> Halt {
         let start = self.counters.events();
         loop {
+            if self.collapse.is_some() {
+                return Halt::Stalled;
+            }
             if self.counters.events() - start >= max_events {
                 return Halt::Events;
             }

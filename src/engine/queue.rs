@@ -14,7 +14,7 @@ const IN_HEAP: u32 = u32::MAX - 1;
 const IN_OVERFLOW: u32 = u32::MAX - 2;
 
 /// Events per bucket the width aims at.
-const EVENTS_PER_BUCKET: f64 = 2.0;
+pub(crate) const EVENTS_PER_BUCKET: f64 = 2.0;
 
 /// Calendar queue over `len` entries; an entry at +∞ is idle (in no list).
 #[derive(Clone, Debug)]
@@ -86,7 +86,11 @@ impl EventQueue {
             let old = self.time[i];
             self.time[i] = t;
             let pos = self.prev[i] as usize;
-            if t < old { self.sift_up(pos) } else { self.sift_down(pos) }
+            if t < old {
+                self.sift_up(pos)
+            } else {
+                self.sift_down(pos)
+            }
             return;
         }
         self.remove(i);
