@@ -356,7 +356,7 @@ pub fn run_case(case: &Case) -> Outcome {
             if tally.max_penetration > OVERLAP_TOLERANCE {
                 failure.push(format!("wall penetration {:.3e} σ", tally.max_penetration));
             }
-            if !(tally.energy_residual.abs() <= ENERGY_TOLERANCE) {
+            if tally.energy_residual.is_nan() || tally.energy_residual.abs() > ENERGY_TOLERANCE {
                 failure.push(format!("energy identity residual {:.3e}", tally.energy_residual));
             }
         }
