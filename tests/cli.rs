@@ -162,3 +162,63 @@ fn bench_quick_writes_the_promised_json_fields() {
         assert!(row["events_per_second"].as_f64().unwrap() > 0.0);
     }
 }
+
+#[test]
+fn convergence_reports_error_against_run_time() {
+    let dir = scratch("convergence");
+    let o = granular(&[
+        "convergence",
+        &example("vibrated_bed.toml"),
+        "--out",
+        dir.to_str().unwrap(),
+        "--set",
+        "run.time=600",
+        "--set",
+        "run.equilibrate=50",
+        "--set",
+        "run.sample_every=0.25",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("convergence.csv")).unwrap();
+    assert!(csv.starts_with("observable,samples,sim_time,wall_seconds,mean,stderr,relative_stderr,tau_int_samples"));
+    let temperature: Vec<Vec<f64>> = csv
+        .lines()
+        .filter(|l| l.starts_with("temperature,"))
+        .map(|l| l.split(',').skip(1).map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert!(temperature.len() >= 4, "{csv}");
+    // Longer prefixes cover more simulated and wall time, and every error bar and τ_int is finite.
+    for w in temperature.windows(2) {
+        assert!(w[1][1] > w[0][1] && w[1][2] >= w[0][2]);
+    }
+    assert!(temperature.iter().all(|r| r[4].is_finite() && r[4] > 0.0 && r[6].is_finite()));
+    assert!(std::fs::read_to_string(dir.join("convergence.svg")).unwrap().contains("<svg"));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("1% needs"));
+}
+
+#[test]
+fn work_precision_quick_compares_every_approximation_with_its_reference() {
+    let dir = scratch("work_precision");
+    let o = granular(&["work-precision", "--quick", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("work_precision.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 14, "{csv}");
+    for row in rows {
+        let f: Vec<&str> = row.split(',').collect();
+        let t: f64 = f[3].parse().unwrap();
+        assert!(t > 5.0 && t < 50.0, "bed temperature {t} in {row}");
+        assert!(f[11].parse::<f64>().unwrap() > 0.0, "cost in {row}");
+    }
+}
+
+#[test]
+fn stress_reports_each_case_and_fails_on_a_failed_one() {
+    let o = granular(&["stress", "--quick", "--filter", "single disc"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("a single disc, periodic"));
+    // A filter that selects the unguarded collapse: it must stop with the collapse error, which is its expectation.
+    let o = granular(&["stress", "--quick", "--filter", "no guard"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("inelastic collapse at t ="));
+}

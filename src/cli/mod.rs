@@ -2,9 +2,11 @@
 
 mod bench;
 mod compare;
+mod convergence;
 mod reproduce;
 mod run;
 mod stress;
+mod work_precision;
 
 use crate::config::Scene;
 use clap::{Parser, Subcommand};
@@ -57,6 +59,27 @@ enum Command {
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
     },
+    /// Run a scene and report the standard error of its key observables against simulated and wall time (table,
+    /// convergence.csv, convergence.svg), with the wall time a target error needs.
+    Convergence {
+        scene: PathBuf,
+        /// Output folder (default: out/convergence).
+        #[arg(long, default_value = "out/convergence")]
+        out: PathBuf,
+        /// Override a config value by dotted path (repeatable).
+        #[arg(long)]
+        set: Vec<String>,
+    },
+    /// The approximations (small-amplitude and stochastic bases across wall frequencies, the TC guard across
+    /// t_c) against the exact reference on one bed: error of T and of the order parameter against wall time.
+    WorkPrecision {
+        /// Shorter runs and fewer replicas.
+        #[arg(long)]
+        quick: bool,
+        /// Output folder.
+        #[arg(long, default_value = "out/work_precision")]
+        out: PathBuf,
+    },
     /// The stiff and extreme cases (inelastic collapse, a bed at rest, extreme bases, dense packings, long clocks)
     /// at full length: each must run to its end with every invariant holding, or stop with a clear error.
     Stress {
@@ -106,6 +129,8 @@ pub fn main() -> i32 {
     let result = match cli.command {
         Command::Run { scene, out, set } => run::run_scene(&scene, out, &set),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
+        Command::Convergence { scene, out, set } => convergence::convergence(&scene, &out, &set),
+        Command::WorkPrecision { quick, out } => work_precision::work_precision(&out, quick),
         Command::Stress { quick, filter, json } => stress::stress(quick, filter.as_deref(), json.as_deref()),
         Command::Bench { json, quick, filter } => bench::bench(json.as_deref(), quick, filter.as_deref()),
         Command::CompareBases { scene, bases, replicas, out, set } => {

@@ -196,9 +196,9 @@ fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall:
         "g(r): dilute region gas-like, dense region liquid-like",
         format!(
             "g at contact: dense {:.2}, dilute {:.2} (y < 4σ); plot `pair_distribution.svg`",
-            a.g_contact_dense, a.g_contact_dilute
+            a.g_contact_dense.mean, a.g_contact_dilute.mean
         ),
-        verdict(a.g_contact_dense > 1.5 && a.g_contact_dense > a.g_contact_dilute + 0.5),
+        verdict(a.g_contact_dense.mean > 1.5 && a.g_contact_dense.mean > a.g_contact_dilute.mean + 0.5),
     );
     let gauss = a.kurtosis_dilute.is_some_and(|k| (k.mean - 3.0).abs() < 0.1 * 3.0);
     let tails = a.kurtosis_dense.is_some_and(|k| k.mean - 3.0 > 3.0 * k.stderr);

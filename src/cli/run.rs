@@ -246,11 +246,13 @@ fn summarise<F: FreeFlight>(
     let injected: f64 = c.boundary_energy.iter().fold(0.0, |a, b| a + b);
     let residual = (final_energy - initial_energy) - (injected - c.dissipated);
     let scale = initial_energy.abs().max(final_energy.abs()).max(c.dissipated).max(f64::MIN_POSITIVE);
-    let span = kept.last().zip(kept.first()).map_or(0.0, |(l, f)| l.time - f.time);
-    let collision_rate = kept
-        .last()
-        .zip(kept.first())
-        .map_or(f64::NAN, |(l, f)| 2.0 * (l.pair_collisions - f.pair_collisions) as f64 / (n as f64 * span));
+    let collision_rate = block_average(
+        &kept
+            .windows(2)
+            .filter(|w| w[1].time > w[0].time)
+            .map(|w| 2.0 * (w[1].pair_collisions - w[0].pair_collisions) as f64 / (n as f64 * (w[1].time - w[0].time)))
+            .collect::<Vec<_>>(),
+    );
     let total = c.events();
     json!({
         "scene": scene_path.display().to_string(),
@@ -264,6 +266,8 @@ fn summarise<F: FreeFlight>(
         "kinetic_energy": sim.kinetic_energy(),
         "potential_energy": sim.potential_energy(),
         "temperature": temperature.mean,
+        "temperature_stderr": temperature.stderr,
+        "temperature_tau_int": temperature.tau_int,
         "compressibility": compressibility.map(|z| z.mean),
         "max_overlap": audit.max_overlap.max(0.0),
         "max_penetration": audit.max_penetration.max(0.0),

@@ -145,8 +145,10 @@ pub struct BoxReport {
     pub g_dense_stderr: Vec<f64>,
     pub g_dilute: Vec<f64>,
     pub g_dilute_stderr: Vec<f64>,
-    pub g_contact_dense: f64,
-    pub g_contact_dilute: f64,
+    /// g at contact per region; the error is over blocks of [`BLOCK`] samples taken as independent, so the τ_int
+    /// it assumes is at most half a block (reported as `tau_int`).
+    pub g_contact_dense: Estimate,
+    pub g_contact_dilute: Estimate,
     /// f(u) of u = u_x/√⟨u_x²⟩ per region.
     pub u: Vec<f64>,
     pub f_dense: Vec<f64>,
@@ -365,7 +367,13 @@ impl BoxObserver {
         };
         let ((g_dense, g_dense_stderr), (g_dilute, g_dilute_stderr)) = (g(0), g(1));
         // First bin at or beyond contact, r ∈ [1, 1.2).
-        let contact = |g: &[f64]| g.get((1.0 / dr).round() as usize).copied().unwrap_or(f64::NAN);
+        let contact_bin = (1.0 / dr).round() as usize;
+        let contact = |g: &[f64], e: &[f64]| Estimate {
+            mean: g.get(contact_bin).copied().unwrap_or(f64::NAN),
+            stderr: e.get(contact_bin).copied().unwrap_or(f64::NAN),
+            tau_int: 0.5 * BLOCK as f64,
+            samples: self.blocks.len(),
+        };
         let f = |k: usize| {
             curves(&|b: &Histograms| {
                 let total: f64 = b.velocity[k].iter().sum();
@@ -405,8 +413,8 @@ impl BoxObserver {
             kurtosis_dense: (self.kurtosis[0].len() >= 2).then(|| block_average(&self.kurtosis[0])),
             kurtosis_dilute: (self.kurtosis[1].len() >= 2).then(|| block_average(&self.kurtosis[1])),
             r: (0..GR_BINS).map(|b| (b as f64 + 0.5) * dr).collect(),
-            g_contact_dense: contact(&g_dense),
-            g_contact_dilute: contact(&g_dilute),
+            g_contact_dense: contact(&g_dense, &g_dense_stderr),
+            g_contact_dilute: contact(&g_dilute, &g_dilute_stderr),
             g_dense,
             g_dense_stderr,
             g_dilute,

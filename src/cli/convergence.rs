@@ -1,0 +1,179 @@
+//! `granular convergence SCENE.toml`: the standard error of the key observables against simulated time and wall
+//! time, from one run, so a user can tell how long to run for a target error.
+//!
+//! The run is sampled on the scene's schedule with the wall clock read at every sample. For prefixes of the
+//! production part (after `run.equilibrate`) of length T/2^k, each observable's standard error and τ_int come from
+//! block averaging ([`block_average`]); the table, `convergence.csv` and `convergence.svg` (log–log) show them
+//! against the prefix's simulated and wall time, and a fit of the last points extrapolates the wall time a target
+//! relative error needs (error ∝ 1/√time once the blocks are decorrelated).
+
+use super::run::RunError;
+use crate::config::Scene;
+use crate::engine::{FreeFlight, Halt, Simulation};
+use crate::observe::{self, Estimate, Sample, block_average};
+use crate::output::svg::{Scale, Series, line_plot};
+use crate::output::write_atomic;
+use crate::scene::{WithSimulation, build_and};
+use std::fmt::Write as _;
+use std::path::Path;
+use std::time::Instant;
+
+/// Samples when the scene gives no `run.sample_every`.
+const DEFAULT_SAMPLES: f64 = 2000.0;
+/// Fewest samples in the shortest prefix.
+const MIN_SAMPLES: usize = 64;
+
+struct Sampled {
+    samples: Vec<Sample>,
+    /// Wall seconds since the start of the run, at each sample.
+    wall: Vec<f64>,
+    n: usize,
+    stalled: Option<String>,
+}
+
+struct Record<'a> {
+    scene: &'a Scene,
+}
+
+impl WithSimulation for Record<'_> {
+    type Output = Sampled;
+    fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> Sampled {
+        let run = &self.scene.run;
+        let t_end = run.time.unwrap_or(f64::INFINITY);
+        let dt = run.sample_every.unwrap_or(t_end / DEFAULT_SAMPLES);
+        let started = Instant::now();
+        let mut out = Sampled { samples: vec![observe::sample(&sim)], wall: vec![0.0], n: sim.len(), stalled: None };
+        let mut k = 1u64;
+        while sim.time() < t_end {
+            let halt = sim.run((k as f64 * dt).min(t_end), u64::MAX);
+            if halt == Halt::Stalled {
+                out.stalled = sim.collapse().map(|c| c.to_string());
+                break;
+            }
+            out.samples.push(observe::sample(&sim));
+            out.wall.push(started.elapsed().as_secs_f64());
+            if halt == Halt::Exhausted {
+                break;
+            }
+            k += 1;
+        }
+        out
+    }
+}
+
+/// One observable: its name and its per-sample (or per-interval) series.
+type Observable = (&'static str, Vec<f64>);
+
+fn observables(samples: &[Sample], n: usize, pressure: bool) -> Vec<Observable> {
+    let n_f = n.max(1) as f64;
+    let mut out = vec![
+        ("temperature", samples.iter().map(|s| s.temperature).collect()),
+        ("potential_energy_per_disc", samples.iter().map(|s| s.potential_energy / n_f).collect()),
+        ("sonine_a2", samples.iter().map(|s| s.sonine_a2).collect()),
+    ];
+    if pressure {
+        let mut z = observe::compressibility_series(samples, n);
+        z.insert(0, f64::NAN);
+        out.push(("compressibility", z));
+    }
+    out.retain(|(_, v)| v.iter().any(|x| x.is_finite() && *x != 0.0));
+    out
+}
+
+pub fn convergence(path: &Path, out: &Path, set: &[String]) -> Result<(), RunError> {
+    let scene = Scene::load(path, set)?;
+    if scene.run.time.is_none() {
+        return Err(crate::config::ConfigError::invalid(
+            "run.time",
+            "(none)",
+            "a finite run time for `granular convergence` (it samples on a time schedule)",
+        )
+        .into());
+    }
+    let rec = build_and(&scene, Record { scene: &scene })?;
+    if let Some(msg) = &rec.stalled {
+        return Err(RunError::Stalled(msg.clone()));
+    }
+    let first = rec.samples.iter().position(|s| s.time >= scene.run.equilibrate).unwrap_or(rec.samples.len());
+    let samples = &rec.samples[first..];
+    let wall0 = rec.wall.get(first).copied().unwrap_or(0.0);
+    if samples.len() < 2 * MIN_SAMPLES {
+        return Err(crate::config::ConfigError::invalid(
+            "run.sample_every",
+            format!("{} production samples", samples.len()),
+            format!("at least {} samples after run.equilibrate (sample more often or run longer)", 2 * MIN_SAMPLES),
+        )
+        .into());
+    }
+    let free = scene.domain.gravity == [0.0, 0.0] && scene.boundary.is_empty();
+    let obs = observables(samples, rec.n, free && scene.domain.periodic_axes() == [true, true]);
+    // Prefix lengths: the whole production run, halved until MIN_SAMPLES remain.
+    let mut lengths = vec![samples.len()];
+    while lengths.last().expect("non-empty") / 2 >= MIN_SAMPLES {
+        lengths.push(lengths.last().expect("non-empty") / 2);
+    }
+    lengths.reverse();
+    let mut csv =
+        String::from("observable,samples,sim_time,wall_seconds,mean,stderr,relative_stderr,tau_int_samples\n");
+    let mut table = String::new();
+    let _ = writeln!(
+        table,
+        "{:<28} {:>8} {:>12} {:>10} {:>14} {:>11} {:>9} {:>8}",
+        "observable", "samples", "sim time", "wall s", "mean", "stderr", "rel.", "τ_int"
+    );
+    let mut plots: Vec<(String, Vec<f64>, Vec<f64>)> = vec![];
+    let mut advice = String::new();
+    for (name, series) in &obs {
+        let mut xs = vec![];
+        let mut ys = vec![];
+        let mut last: Option<(f64, Estimate)> = None;
+        for &len in &lengths {
+            let part: Vec<f64> = series[..len].iter().copied().filter(|x| x.is_finite()).collect();
+            let e = block_average(&part);
+            let span = samples[len - 1].time - samples[0].time;
+            let wall = rec.wall[first + len - 1] - wall0;
+            let rel = e.stderr / e.mean.abs();
+            let _ = writeln!(csv, "{name},{len},{span},{wall},{},{},{rel},{}", e.mean, e.stderr, e.tau_int);
+            let _ = writeln!(
+                table,
+                "{:<28} {:>8} {:>12.4e} {:>10.3} {:>14.6e} {:>11.3e} {:>9.2e} {:>8.2}",
+                name, len, span, wall, e.mean, e.stderr, rel, e.tau_int
+            );
+            if e.stderr.is_finite() && e.stderr > 0.0 && wall > 0.0 {
+                xs.push(wall);
+                ys.push(rel);
+            }
+            last = Some((wall, e));
+        }
+        if let Some((wall, e)) = last.filter(|(w, e)| *w > 0.0 && e.stderr > 0.0 && e.mean != 0.0) {
+            let rel = e.stderr / e.mean.abs();
+            let need = |target: f64| wall * (rel / target).powi(2);
+            let _ = writeln!(
+                advice,
+                "{name}: relative error {rel:.2e} after {wall:.2} s of production; 1% needs ≈ {:.3} s, 0.1% ≈ {:.1} s \
+                 (error ∝ wall^-1/2)",
+                need(1e-2),
+                need(1e-3)
+            );
+        }
+        plots.push((name.to_string(), xs, ys));
+    }
+    print!("{table}");
+    print!("{advice}");
+    let write = |p: &Path, bytes: &[u8]| {
+        write_atomic(p, bytes).map_err(|source| RunError::Write { path: p.to_path_buf(), source })
+    };
+    write(&out.join("convergence.csv"), csv.as_bytes())?;
+    let series: Vec<Series> = plots.iter().map(|(n, x, y)| Series { name: n, x, y }).collect();
+    let svg = line_plot(
+        "standard error against run time",
+        "wall time of the production run (s)",
+        "relative standard error",
+        &series,
+        Scale::Log,
+        Scale::Log,
+    );
+    write(&out.join("convergence.svg"), svg.as_bytes())?;
+    eprintln!("wrote {} and {}", out.join("convergence.csv").display(), out.join("convergence.svg").display());
+    Ok(())
+}

@@ -1,0 +1,169 @@
+//! `granular work-precision`: the approximations against the exact reference, on one bed, in one report.
+//!
+//! The bed is the paper's box (`vibrated_box` scenario, Nσ = 1, ε = 0.75) at width 104, with replicas in parallel.
+//! Across wall frequencies (frequency ratio (g/√T)/ω from 0.04 to 0.0025 at fixed aω) the small-amplitude and the
+//! flux-weighted stochastic bases are compared with the exact vibrating base; across t_c the TC guard is compared
+//! with the smallest t_c. Each row gives the bed temperature and the order parameter with their standard errors
+//! (over replicas), their deviation from the reference in units of the combined error, and the wall time per unit
+//! of simulated time. The contact-time root finders have no tolerance to trade: they are exact to roundoff.
+
+use super::run::{RunError, run_loaded};
+use crate::config::Scene;
+use crate::observe::{Estimate, independent};
+use crate::output::write_atomic;
+use rayon::prelude::*;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+struct Config {
+    group: &'static str,
+    label: String,
+    ratio: f64,
+    base: &'static str,
+    t_c: f64,
+}
+
+struct Measured {
+    temperature: Estimate,
+    order: Estimate,
+    /// Wall seconds per unit of simulated time, mean over replicas.
+    cost: f64,
+}
+
+fn configs() -> Vec<Config> {
+    let mut v = vec![];
+    for ratio in [0.04, 0.01, 0.0025] {
+        for (base, name) in [
+            ("{ type = \"vibrating_base\" }", "exact"),
+            ("{ type = \"vibrating_base_small_amplitude\" }", "small-amplitude"),
+            ("{ type = \"stochastic_base\" }", "stochastic (flux)"),
+        ] {
+            v.push(Config { group: "base", label: format!("{name} at ratio {ratio}"), ratio, base, t_c: 1e-4 });
+        }
+    }
+    for t_c in [1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
+        v.push(Config {
+            group: "tc",
+            label: format!("t_c = {t_c:e}"),
+            ratio: 0.01,
+            base: "{ type = \"vibrating_base\" }",
+            t_c,
+        });
+    }
+    v
+}
+
+pub fn work_precision(out: &Path, quick: bool) -> Result<(), RunError> {
+    let (time, equilibrate, replicas) = if quick { (1500.0, 300.0, 2) } else { (20_000.0, 2000.0, 8) };
+    let configs = configs();
+    let jobs: Vec<(usize, usize)> = (0..configs.len()).flat_map(|c| (0..replicas).map(move |r| (c, r))).collect();
+    let results: Vec<Result<(usize, f64, f64, f64), RunError>> = jobs
+        .par_iter()
+        .map(|&(c, r)| {
+            let cfg = &configs[c];
+            let text = format!(
+                "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = 1.0\nepsilon = 0.75\nwidth = 104.0\n\
+                 frequency_ratio = {:?}\nt_c = {:?}\nbase = {}\n[run]\ntime = {time:?}\nequilibrate = {equilibrate:?}\n\
+                 sample_every = 2.0\n",
+                1000 + r,
+                cfg.ratio,
+                cfg.t_c,
+                cfg.base
+            );
+            let scene = Scene::parse(&text, &cfg.label, &[])?;
+            let dir = out.join(format!("case{c:02}_replica{r}"));
+            let o = run_loaded(&scene, &dir, &PathBuf::from(&cfg.label))?;
+            let t = o.summary["temperature"].as_f64().unwrap_or(f64::NAN);
+            let order = o.columns.as_ref().map_or(f64::NAN, |(_, rep)| rep.order_parameter.mean);
+            let wall = o.summary["wall_seconds"].as_f64().unwrap_or(f64::NAN);
+            Ok((c, t, order, wall / time))
+        })
+        .collect();
+    let mut per: Vec<Vec<(f64, f64, f64)>> = vec![vec![]; configs.len()];
+    for r in results {
+        let (c, t, o, w) = r?;
+        per[c].push((t, o, w));
+    }
+    let measured: Vec<Measured> = per
+        .iter()
+        .map(|rows| Measured {
+            temperature: independent(&rows.iter().map(|r| r.0).collect::<Vec<_>>()),
+            order: independent(&rows.iter().map(|r| r.1).collect::<Vec<_>>()),
+            cost: rows.iter().map(|r| r.2).sum::<f64>() / rows.len() as f64,
+        })
+        .collect();
+    let mut md = format!(
+        "# Work–precision of the approximations\n\nBed: the paper's box (Nσ = 1, ε = 0.75, W = 104), {replicas} \
+         replicas per row, t = {time} (averages after {equilibrate}). Errors are standard errors over replicas; Δ is \
+         the deviation from the row's reference in units of the combined standard error. Cost is wall seconds per \
+         unit of simulated time on one core.\n\n"
+    );
+    let mut csv = String::from(
+        "group,configuration,reference,temperature,temperature_stderr,order,order_stderr,\
+         temperature_error,temperature_sigma,order_error,order_sigma,wall_per_time\n",
+    );
+    let _ = writeln!(
+        md,
+        "| configuration | reference | T | T − T_ref (σ) | order parameter | order − ref (σ) | cost (s per unit time) |\n\
+         |---|---|---|---|---|---|---|"
+    );
+    for (k, cfg) in configs.iter().enumerate() {
+        // Reference: the exact base at the same ratio, or the smallest t_c.
+        let reference = configs
+            .iter()
+            .position(|c| {
+                c.group == cfg.group
+                    && if cfg.group == "base" { c.ratio == cfg.ratio && c.label.starts_with("exact") } else { true }
+            })
+            .expect("each group has its reference first");
+        let (m, r) = (&measured[k], &measured[reference]);
+        let dev = |a: &Estimate, b: &Estimate| {
+            let d = a.mean - b.mean;
+            (d, d / a.stderr.hypot(b.stderr))
+        };
+        let (dt, st) = dev(&m.temperature, &r.temperature);
+        let (dor, so) = dev(&m.order, &r.order);
+        let same = k == reference;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {:.3} ± {:.3} | {} | {:.3} ± {:.3} | {} | {:.2e} |",
+            cfg.label,
+            if same { "(reference)".to_string() } else { configs[reference].label.clone() },
+            m.temperature.mean,
+            m.temperature.stderr,
+            if same { "—".into() } else { format!("{dt:+.3} ({st:+.1})") },
+            m.order.mean,
+            m.order.stderr,
+            if same { "—".into() } else { format!("{dor:+.3} ({so:+.1})") },
+            m.cost
+        );
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{},{},{},{},{},{},{},{}",
+            cfg.group,
+            cfg.label,
+            configs[reference].label,
+            m.temperature.mean,
+            m.temperature.stderr,
+            m.order.mean,
+            m.order.stderr,
+            dt,
+            st,
+            dor,
+            so,
+            m.cost
+        );
+    }
+    md.push_str(
+        "\nRoot finding: the pair, wall and shape contact times are closed forms or safeguarded Newton–bisection \
+         to roundoff, and the exact base's search stops at roundoff of the clearance; none has a tolerance a user \
+         could loosen for speed, so there is no work–precision trade-off to report for them.\n",
+    );
+    let write = |p: PathBuf, bytes: &[u8]| {
+        write_atomic(&p, bytes).map_err(|source| RunError::Write { path: p.clone(), source })
+    };
+    write(out.join("work_precision.md"), md.as_bytes())?;
+    write(out.join("work_precision.csv"), csv.as_bytes())?;
+    print!("{md}");
+    Ok(())
+}
