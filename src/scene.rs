@@ -36,9 +36,16 @@ pub fn build<F: FreeFlight>(scene: &Scene, flight: F) -> Result<Simulation<F>, C
 
 /// Build the scene's domain, rule and boundaries around the given initial discs (in place of its placement).
 pub fn build_with<F: FreeFlight>(scene: &Scene, flight: F, discs: &[DiscInit]) -> Result<Simulation<F>, ConfigError> {
-    let rule = copy_plugin("collision", &scene.collision)?;
-    let boundaries = copy_plugin("boundary", &scene.boundary)?;
+    let (rule, boundaries) = plugins(scene)?;
     Ok(Simulation::new(flight, scene.domain_info(), discs, rule, boundaries, scene.seed)?)
+}
+
+/// Fresh copies of the scene's collision rule and boundaries, for the engine.
+#[allow(clippy::type_complexity)]
+pub fn plugins(
+    scene: &Scene,
+) -> Result<(Box<dyn crate::collision::CollisionRule>, Vec<Box<dyn crate::boundary::Boundary>>), ConfigError> {
+    Ok((copy_plugin("collision", &scene.collision)?, copy_plugin("boundary", &scene.boundary)?))
 }
 
 /// The scene's plug-ins are configuration data; the engine gets its own copies (a round trip through serde, which

@@ -222,3 +222,46 @@ fn stress_reports_each_case_and_fails_on_a_failed_one() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stdout).contains("inelastic collapse at t ="));
 }
+
+/// The paper's box (vibrating base with its clock phase, TC rule, box observer) stopped half-way and resumed
+/// gives the same files, bit for bit, as the uninterrupted run.
+#[test]
+fn stop_and_resume_is_bit_identical_to_an_uninterrupted_run() {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/paper.toml");
+    let common = [
+        "--set",
+        "scenario.width=104",
+        "--set",
+        "run.time=400",
+        "--set",
+        "run.equilibrate=50",
+        "--set",
+        "run.snapshot_every=100",
+        "--set",
+        "run.sample_every=1",
+    ];
+    let (a, b) = (scratch("resume_a"), scratch("resume_b"));
+    let run = |dir: &Path, extra: &[&str]| {
+        let mut args = vec!["run", scene.to_str().unwrap(), "--out", dir.to_str().unwrap()];
+        args.extend_from_slice(&common);
+        args.extend_from_slice(extra);
+        let o = granular(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    run(&a, &["--checkpoint-every", "60"]);
+    run(&b, &["--stop-at", "173.5"]);
+    assert!(!b.join("summary.json").exists(), "a stopped run has no summary yet");
+    assert!(b.join("checkpoint.bin").exists());
+    let o = granular(&["resume", b.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["samples.csv", "columns.csv", "spacetime.csv", "snapshots/snap_000002.xyz", "snapshots/snap_000004.xyz"] {
+        assert_eq!(std::fs::read(a.join(f)).unwrap(), std::fs::read(b.join(f)).unwrap(), "{f} differs");
+    }
+    let load = |d: &Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap()
+    };
+    let (sa, sb) = (load(&a), load(&b));
+    for key in ["events", "sim_time", "kinetic_energy", "potential_energy", "energy_balance", "observables"] {
+        assert_eq!(sa[key], sb[key], "{key}");
+    }
+}

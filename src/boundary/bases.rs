@@ -102,6 +102,16 @@ impl Boundary for VibratingBase {
         self.clock_phase = (self.clock_phase + self.omega * dt).rem_euclid(TAU);
     }
 
+    fn save_state(&self) -> Vec<f64> {
+        vec![self.clock_phase]
+    }
+
+    fn load_state(&mut self, state: &[f64]) {
+        if let Some(&phase) = state.first() {
+            self.clock_phase = phase;
+        }
+    }
+
     fn label(&self) -> String {
         format!("vibrating_base a={} ω={}", self.amplitude, self.omega)
     }
@@ -160,6 +170,16 @@ impl Boundary for VibratingBaseSmallAmplitude {
 
     fn rebase(&mut self, dt: f64) {
         self.0.rebase(dt)
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        vec![self.0.clock_phase]
+    }
+
+    fn load_state(&mut self, state: &[f64]) {
+        if let Some(&phase) = state.first() {
+            self.0.clock_phase = phase;
+        }
     }
 
     fn label(&self) -> String {

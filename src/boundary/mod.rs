@@ -37,7 +37,7 @@ impl DiscState {
 }
 
 /// Geometry of the domain, for boundaries that check where they sit.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 pub struct DomainInfo {
     pub origin: [f64; 2],
     pub length: [f64; 2],
@@ -68,6 +68,14 @@ pub trait Boundary: std::fmt::Debug + Send + Sync {
 
     /// The clock moved back by `dt` (time re-basing): shift any stored phase.
     fn rebase(&mut self, _dt: f64) {}
+
+    /// Run-time state that is not configuration (a clock phase, say), for checkpoints; empty for most.
+    fn save_state(&self) -> Vec<f64> {
+        vec![]
+    }
+
+    /// Restore what [`Boundary::save_state`] returned (after [`Boundary::prepare`]).
+    fn load_state(&mut self, _state: &[f64]) {}
 
     /// Short name for reports.
     fn label(&self) -> String;

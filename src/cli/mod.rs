@@ -30,7 +30,15 @@ enum Command {
         /// Override a config value by dotted path, e.g. --set particles.0.count=500 (repeatable).
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
+        /// Write OUT/checkpoint.bin (postcard, atomically) every T units of simulated time.
+        #[arg(long, value_name = "T")]
+        checkpoint_every: Option<f64>,
+        /// Write a checkpoint at simulated time T and exit (continue with `granular resume OUT`).
+        #[arg(long, value_name = "T")]
+        stop_at: Option<f64>,
     },
+    /// Continue a run from OUT/checkpoint.bin; the trajectory is bit-identical to the uninterrupted run.
+    Resume { dir: PathBuf },
     /// Run the paper's cases (ε below and above 0.3, thermal and stochastic bases, two widths, flux against N)
     /// and write report.md with one row per claim, and its plots.
     Reproduce {
@@ -127,7 +135,10 @@ enum ConfigAction {
 pub fn main() -> i32 {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { scene, out, set } => run::run_scene(&scene, out, &set),
+        Command::Run { scene, out, set, checkpoint_every, stop_at } => {
+            run::run_scene(&scene, out, &set, run::Checkpointing { every: checkpoint_every, stop_at })
+        }
+        Command::Resume { dir } => run::resume(&dir),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
         Command::Convergence { scene, out, set } => convergence::convergence(&scene, &out, &set),
         Command::WorkPrecision { quick, out } => work_precision::work_precision(&out, quick),

@@ -1,11 +1,12 @@
 //! `granular run`: drive a scene to its end, sampling and snapshotting on schedule, then write the summary.
 
 use crate::config::{ConfigError, Scene};
-use crate::engine::{FreeFlight, Halt, Simulation};
+use crate::engine::{Ballistic, EngineState, FreeFlight, Gravity, Halt, Simulation};
 use crate::observe::columns::{BoxObserver, BoxReport};
 use crate::observe::{self, Estimate, Sample, block_average};
 use crate::output::{write_atomic, xyz};
 use crate::scene::{WithSimulation, build_and};
+use serde::{Deserialize, Serialize};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::io::IsTerminal;
@@ -27,14 +28,92 @@ pub enum RunError {
 /// Samples per run when `run.sample_every` is not given.
 const DEFAULT_SAMPLES: u64 = 200;
 
-pub fn run_scene(path: &Path, out: Option<PathBuf>, set: &[String]) -> Result<(), RunError> {
+/// How a `run` checkpoints: every `every` units of simulated time, and/or once at `stop_at` (then it exits).
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
+pub struct Checkpointing {
+    pub every: Option<f64>,
+    pub stop_at: Option<f64>,
+}
+
+pub fn run_scene(
+    path: &Path,
+    out: Option<PathBuf>,
+    set: &[String],
+    checkpointing: Checkpointing,
+) -> Result<(), RunError> {
     let scene = Scene::load(path, set)?;
+    for (key, v) in [("--checkpoint-every", checkpointing.every), ("--stop-at", checkpointing.stop_at)] {
+        if let Some(v) = v.filter(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(ConfigError::invalid(key, v, "a finite simulated time > 0").into());
+        }
+    }
     let out = out.unwrap_or_else(|| {
         PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("run".into()))
     });
     write(&out.join("config.toml"), scene.to_toml().as_bytes())?;
     let bar = std::io::stderr().is_terminal();
-    let outcome = build_and(&scene, Driver { scene: &scene, out: &out, scene_path: path, bar })??;
+    let driver = Driver { scene: &scene, out: &out, scene_path: path, bar, checkpointing, resume: None };
+    let outcome = build_and(&scene, driver)??;
+    eprintln!("{}", outcome.line);
+    Ok(())
+}
+
+/// Bumped whenever the checkpoint layout changes.
+const CHECKPOINT_VERSION: u32 = 1;
+const CHECKPOINT_FILE: &str = "checkpoint.bin";
+
+/// What `checkpoint.bin` holds: the resolved scene, the engine and the driver.
+#[derive(Serialize, Deserialize)]
+struct Checkpoint {
+    version: u32,
+    scene_toml: String,
+    scene_path: PathBuf,
+    base_dir: PathBuf,
+    checkpointing: Checkpointing,
+    engine: EngineState,
+    driver: DriverState,
+}
+
+/// The run loop's own state.
+#[derive(Clone, Serialize, Deserialize)]
+struct DriverState {
+    samples: Vec<Sample>,
+    columns: Option<BoxObserver>,
+    next_sample: u64,
+    next_snap: u64,
+    next_progress: u64,
+    next_checkpoint: u64,
+    initial_energy: f64,
+    /// Wall seconds spent before this process (earlier segments of a resumed run).
+    wall_before: f64,
+}
+
+/// `granular resume DIR`: continue the run whose checkpoint is in DIR, writing to DIR.
+pub fn resume(dir: &Path) -> Result<(), RunError> {
+    let path = dir.join(CHECKPOINT_FILE);
+    let bad = |what: String| ConfigError::invalid("checkpoint", path.display(), what);
+    let bytes = std::fs::read(&path).map_err(|e| bad(format!("a readable checkpoint file ({e})")))?;
+    let cp: Checkpoint =
+        postcard::from_bytes(&bytes).map_err(|e| bad(format!("a checkpoint written by this version ({e})")))?;
+    if cp.version != CHECKPOINT_VERSION {
+        return Err(bad(format!("checkpoint format {CHECKPOINT_VERSION}, found {}", cp.version)).into());
+    }
+    let mut scene = Scene::parse(&cp.scene_toml, &cp.scene_path.display().to_string(), &[])?;
+    scene.base_dir = cp.base_dir.clone();
+    let (rule, boundaries) = crate::scene::plugins(&scene)?;
+    let bar = std::io::stderr().is_terminal();
+    // A resumed run goes on to the end unless a later --stop-at was given (none here).
+    let checkpointing = Checkpointing { every: cp.checkpointing.every, stop_at: None };
+    let driver =
+        Driver { scene: &scene, out: dir, scene_path: &cp.scene_path, bar, checkpointing, resume: Some(cp.driver) };
+    let g = scene.domain.gravity;
+    let outcome = if g == [0.0, 0.0] {
+        let sim = Simulation::restore(Ballistic, cp.engine, rule, boundaries).map_err(bad)?;
+        driver.run(sim)
+    } else {
+        let sim = Simulation::restore(Gravity { g }, cp.engine, rule, boundaries).map_err(bad)?;
+        driver.run(sim)
+    }?;
     eprintln!("{}", outcome.line);
     Ok(())
 }
@@ -52,7 +131,7 @@ pub struct Outcome {
 /// Run a loaded scene, writing its files to `out`, with plain progress lines (for runs side by side).
 pub fn run_loaded(scene: &Scene, out: &Path, scene_path: &Path) -> Result<Outcome, RunError> {
     write(&out.join("config.toml"), scene.to_toml().as_bytes())?;
-    build_and(scene, Driver { scene, out, scene_path, bar: false })?
+    build_and(scene, Driver { scene, out, scene_path, bar: false, checkpointing: Checkpointing::default(), resume: None })?
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
@@ -65,6 +144,9 @@ struct Driver<'a> {
     scene_path: &'a Path,
     /// Draw a progress bar (stderr is a terminal) instead of a log line every 10 %.
     bar: bool,
+    checkpointing: Checkpointing,
+    /// The loop's state from a checkpoint.
+    resume: Option<DriverState>,
 }
 
 impl WithSimulation for Driver<'_> {
@@ -77,16 +159,37 @@ impl WithSimulation for Driver<'_> {
         // Sampling by time, or by event chunks when only an event budget is known.
         let sample_dt = run.sample_every.or(run.time.map(|t| t / DEFAULT_SAMPLES as f64));
         let chunk = if sample_dt.is_none() { (max_events / DEFAULT_SAMPLES).max(1) } else { u64::MAX };
-        let initial_energy = sim.kinetic_energy() + sim.potential_energy();
-        let mut samples = vec![observe::sample(&sim)];
-        let mut columns = run.observables.iter().any(|o| o == "box").then(|| {
-            let side: Vec<usize> = (0..sim.boundaries().len())
-                .filter(|&b| sim.boundaries()[b].wall_normal().is_some_and(|n| n[0].abs() > 0.999))
-                .collect();
-            BoxObserver::new(sim.domain().length[0], sim.len(), 0.0, side)
-        });
+        let state = match self.resume.clone() {
+            Some(s) => s,
+            None => DriverState {
+                samples: vec![observe::sample(&sim)],
+                columns: run.observables.iter().any(|o| o == "box").then(|| {
+                    let side: Vec<usize> = (0..sim.boundaries().len())
+                        .filter(|&b| sim.boundaries()[b].wall_normal().is_some_and(|n| n[0].abs() > 0.999))
+                        .collect();
+                    BoxObserver::new(sim.domain().length[0], sim.len(), 0.0, side)
+                }),
+                next_sample: 1,
+                next_snap: 0,
+                next_progress: 1,
+                next_checkpoint: 1,
+                initial_energy: sim.kinetic_energy() + sim.potential_energy(),
+                wall_before: 0.0,
+            },
+        };
+        let DriverState {
+            mut samples,
+            mut columns,
+            mut next_sample,
+            mut next_snap,
+            mut next_progress,
+            mut next_checkpoint,
+            initial_energy,
+            wall_before,
+        } = state;
         let progress_every = t_end.is_finite().then(|| t_end / 10.0);
-        let mut next_progress = 1u64;
+        let checkpoint_at = |k: u64| self.checkpointing.every.map_or(f64::INFINITY, |c| k as f64 * c);
+        let stop_at = self.checkpointing.stop_at.unwrap_or(f64::INFINITY);
         let bar = (self.bar && t_end.is_finite()).then(|| {
             let b = indicatif::ProgressBar::new(1000);
             b.set_style(
@@ -95,7 +198,6 @@ impl WithSimulation for Driver<'_> {
             );
             b
         });
-        let (mut next_sample, mut next_snap) = (1u64, 0u64);
         let snap_at = |k: u64| run.snapshot_every.map_or(f64::INFINITY, |s| k as f64 * s);
         let sample_at = |k: u64| sample_dt.map_or(f64::INFINITY, |s| k as f64 * s);
         let started = Instant::now();
@@ -104,7 +206,11 @@ impl WithSimulation for Driver<'_> {
                 self.snapshot(&sim, next_snap)?;
                 next_snap += 1;
             }
-            let target = sample_at(next_sample).min(snap_at(next_snap)).min(t_end);
+            let target = sample_at(next_sample)
+                .min(snap_at(next_snap))
+                .min(checkpoint_at(next_checkpoint))
+                .min(stop_at)
+                .min(t_end);
             let budget = (max_events - sim.counters().events()).min(chunk);
             let halt = sim.run(target, budget);
             if halt == Halt::Stalled {
@@ -146,11 +252,43 @@ impl WithSimulation for Driver<'_> {
             if done {
                 break;
             }
+            let stopping = sim.time() >= stop_at;
+            if checkpoint_at(next_checkpoint) <= sim.time() || stopping {
+                while checkpoint_at(next_checkpoint) <= sim.time() {
+                    next_checkpoint += 1;
+                }
+                // Samples so far are on disk at every checkpoint, so an interruption loses none of them.
+                self.write_samples(&samples)?;
+                let driver = DriverState {
+                    samples: samples.clone(),
+                    columns: columns.clone(),
+                    next_sample,
+                    next_snap,
+                    next_progress,
+                    next_checkpoint,
+                    initial_energy,
+                    wall_before: wall_before + started.elapsed().as_secs_f64(),
+                };
+                self.checkpoint(&sim, driver)?;
+                if stopping {
+                    if let Some(b) = &bar {
+                        b.finish_and_clear();
+                    }
+                    let line = format!(
+                        "stopped at t = {:.6} after {} events; checkpoint in {} (continue with `granular resume {}`)",
+                        sim.time(),
+                        sim.counters().events(),
+                        self.out.join(CHECKPOINT_FILE).display(),
+                        self.out.display()
+                    );
+                    return Ok(Outcome { line, summary: json!(null), columns: None });
+                }
+            }
         }
         if let Some(b) = &bar {
             b.finish_and_clear();
         }
-        let wall = started.elapsed().as_secs_f64();
+        let wall = wall_before + started.elapsed().as_secs_f64();
         if run.snapshot_every.is_some() {
             self.snapshot(&sim, next_snap)?;
         }
@@ -181,6 +319,20 @@ impl WithSimulation for Driver<'_> {
 }
 
 impl Driver<'_> {
+    fn checkpoint<F: FreeFlight>(&self, sim: &Simulation<F>, driver: DriverState) -> Result<(), RunError> {
+        let cp = Checkpoint {
+            version: CHECKPOINT_VERSION,
+            scene_toml: self.scene.to_toml(),
+            scene_path: self.scene_path.to_path_buf(),
+            base_dir: self.scene.base_dir.clone(),
+            checkpointing: self.checkpointing,
+            engine: sim.save(),
+            driver,
+        };
+        let bytes = postcard::to_stdvec(&cp).expect("checkpoints serialise");
+        write(&self.out.join(CHECKPOINT_FILE), &bytes)
+    }
+
     fn snapshot<F: FreeFlight>(&self, sim: &Simulation<F>, k: u64) -> Result<(), RunError> {
         let d = sim.domain();
         let info = xyz::FrameInfo {

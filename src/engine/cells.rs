@@ -21,7 +21,7 @@ pub trait Member {
 pub type Cell = [u32; 2];
 
 /// Cell grid over a rectangular domain, with intrusive per-cell member lists.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct CellGrid {
     origin: [f64; 2],
     length: [f64; 2],

@@ -16,6 +16,7 @@ use crate::boundary::{Boundary, DiscState, DomainInfo, Hit};
 use crate::collision::kernels::{pair_contact_time, resolve_pair};
 use crate::collision::{CollisionRule, Impact};
 use rand::SeedableRng;
+use serde::{Deserialize, Serialize};
 
 /// The engine's random generator: xoshiro256++, the same stream on every platform for a given seed.
 pub type SimRng = rand_xoshiro::Xoshiro256PlusPlus;
@@ -32,7 +33,7 @@ pub struct DiscInit {
 /// Hot state of one disc, read together on every neighbour test: position, velocity and time stamp at the disc's
 /// last update, radius, its collision count (which invalidates pair events predicted before the last one) and the
 /// link to the next disc in its cell. 64 bytes: one cache line.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 struct Disc {
     pos: [f64; 2],
     vel: [f64; 2],
@@ -59,7 +60,7 @@ impl Member for Disc {
 const NO_CROSSING: u8 = u8::MAX;
 
 /// A disc's earliest pair or boundary event (its cell crossing is kept beside it).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 enum Next {
     None,
     Pair {
@@ -98,7 +99,7 @@ pub enum Halt {
 }
 
 /// An inelastic collapse: a window of events in which time all but stopped.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Collapse {
     /// Absolute time at detection.
     pub time: f64,
@@ -132,7 +133,7 @@ impl std::fmt::Display for Collapse {
 }
 
 /// Running totals of the dynamics.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Counters {
     pub pair: u64,
     pub boundary: u64,
@@ -185,6 +186,30 @@ pub struct Audit {
     pub max_penetration: f64,
     /// Whether every position and velocity is finite.
     pub finite: bool,
+}
+
+/// The engine's state without its plug-ins (see [`Simulation::save`]).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct EngineState {
+    domain: DomainInfo,
+    discs: Vec<Disc>,
+    mass: Vec<f64>,
+    last_boundary: Vec<f64>,
+    grid: CellGrid,
+    queue: EventQueue,
+    next: Vec<Next>,
+    event_time: Vec<f64>,
+    crossing: Vec<u8>,
+    boundary_states: Vec<Vec<f64>>,
+    rng: SimRng,
+    epoch: f64,
+    now: f64,
+    since_rebase: u64,
+    counters: Counters,
+    window_start: f64,
+    window_events: u64,
+    time_per_event: f64,
+    collapse: Option<Collapse>,
 }
 
 /// Relative overlap at the start that still counts as touching (roundoff of lattice placement).
@@ -713,6 +738,87 @@ impl<F: FreeFlight> Simulation<F> {
         };
         self.window_start = self.now;
         self.window_events = 0;
+    }
+
+    /// Everything the engine holds except its plug-ins' configuration, for a checkpoint: restored with
+    /// [`Simulation::restore`], the run continues bit for bit as if never stopped.
+    pub fn save(&self) -> EngineState {
+        EngineState {
+            domain: self.domain,
+            discs: self.discs.clone(),
+            mass: self.mass.clone(),
+            last_boundary: self.last_boundary.clone(),
+            grid: self.grid.clone(),
+            queue: self.queue.clone(),
+            next: self.next.clone(),
+            event_time: self.event_time.clone(),
+            crossing: self.crossing.clone(),
+            boundary_states: self.boundaries.iter().map(|b| b.save_state()).collect(),
+            rng: self.rng.clone(),
+            epoch: self.epoch,
+            now: self.now,
+            since_rebase: self.since_rebase,
+            counters: self.counters.clone(),
+            window_start: self.window_start,
+            window_events: self.window_events,
+            time_per_event: self.time_per_event,
+            collapse: self.collapse.clone(),
+        }
+    }
+
+    /// Rebuild a simulation from a saved state and fresh copies of its rule and boundaries (from the same scene).
+    pub fn restore(
+        flight: F,
+        state: EngineState,
+        rule: Box<dyn CollisionRule>,
+        mut boundaries: Vec<Box<dyn Boundary>>,
+    ) -> Result<Self, String> {
+        let n = state.discs.len();
+        let same = |len: usize| len == n;
+        if boundaries.len() != state.boundary_states.len()
+            || !(same(state.mass.len())
+                && same(state.last_boundary.len())
+                && same(state.next.len())
+                && same(state.event_time.len())
+                && same(state.crossing.len()))
+        {
+            return Err(format!(
+                "the checkpoint holds {n} discs and {} boundaries; the scene has {} boundaries, or the checkpoint \
+                 is damaged",
+                state.boundary_states.len(),
+                boundaries.len()
+            ));
+        }
+        if flight.gravity() != state.domain.gravity {
+            return Err("the checkpoint's gravity differs from the scene's".into());
+        }
+        for (b, s) in boundaries.iter_mut().zip(&state.boundary_states) {
+            b.prepare(&state.domain);
+            b.load_state(s);
+        }
+        Ok(Simulation {
+            flight,
+            domain: state.domain,
+            discs: state.discs,
+            mass: state.mass,
+            last_boundary: state.last_boundary,
+            grid: state.grid,
+            queue: state.queue,
+            next: state.next,
+            event_time: state.event_time,
+            crossing: state.crossing,
+            rule,
+            boundaries,
+            rng: state.rng,
+            epoch: state.epoch,
+            now: state.now,
+            since_rebase: state.since_rebase,
+            counters: state.counters,
+            window_start: state.window_start,
+            window_events: state.window_events,
+            time_per_event: state.time_per_event,
+            collapse: state.collapse,
+        })
     }
 
     /// The inelastic collapse that stopped the run, if one did.

@@ -17,7 +17,7 @@ const IN_OVERFLOW: u32 = u32::MAX - 2;
 pub(crate) const EVENTS_PER_BUCKET: f64 = 2.0;
 
 /// Calendar queue over `len` entries; an entry at +∞ is idle (in no list).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct EventQueue {
     time: Vec<f64>,
     /// List neighbours; for an entry in the heap, `prev` holds its heap position.

@@ -34,7 +34,7 @@ enum Region {
 }
 
 /// Records the bed at every sample.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct BoxObserver {
     width: f64,
     /// Discs per unit width N.
@@ -60,7 +60,7 @@ pub struct BoxObserver {
 const BLOCK: usize = 200;
 
 /// Histograms of one block of samples.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 struct Histograms {
     start: f64,
     samples: usize,

@@ -7,7 +7,7 @@ use crate::engine::{FreeFlight, Simulation};
 pub use stats::{Estimate, block_average, independent};
 
 /// One sample of the whole-system state.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Sample {
     pub time: f64,
     /// Σ m v² / (2N): mean square velocity per component (kinetic energy per disc).
