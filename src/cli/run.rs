@@ -4,7 +4,7 @@ use crate::config::{ConfigError, Scene};
 use crate::engine::{Ballistic, EngineState, FreeFlight, Gravity, Halt, Simulation};
 use crate::observe::columns::{BoxObserver, BoxReport};
 use crate::observe::{self, Estimate, Sample, block_average};
-use crate::output::{write_atomic, xyz};
+use crate::output::{vtk, write_atomic, xyz};
 use crate::scene::{WithSimulation, build_and};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
@@ -131,7 +131,10 @@ pub struct Outcome {
 /// Run a loaded scene, writing its files to `out`, with plain progress lines (for runs side by side).
 pub fn run_loaded(scene: &Scene, out: &Path, scene_path: &Path) -> Result<Outcome, RunError> {
     write(&out.join("config.toml"), scene.to_toml().as_bytes())?;
-    build_and(scene, Driver { scene, out, scene_path, bar: false, checkpointing: Checkpointing::default(), resume: None })?
+    build_and(
+        scene,
+        Driver { scene, out, scene_path, bar: false, checkpointing: Checkpointing::default(), resume: None },
+    )?
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
@@ -342,12 +345,23 @@ impl Driver<'_> {
             length: d.length,
             periodic: d.periodic,
         };
-        let text = xyz::format_frame(sim.len(), &info, |i| {
-            let (p, v) = sim.state_of(i);
-            let (r, m) = sim.radius_mass(i);
-            (p, v, r, m)
-        });
-        write(&self.out.join("snapshots").join(format!("snap_{k:06}.xyz")), text.as_bytes())
+        let rows: Vec<vtk::DiscRow> = (0..sim.len())
+            .map(|i| {
+                let (p, v) = sim.state_of(i);
+                let (r, m) = sim.radius_mass(i);
+                (p, v, r, m)
+            })
+            .collect();
+        let text = xyz::format_frame(sim.len(), &info, |i| rows[i]);
+        let dir = self.out.join("snapshots");
+        write(&dir.join(format!("snap_{k:06}.xyz")), text.as_bytes())?;
+        write(&dir.join(format!("snap_{k:06}.vtp")), vtk::polydata(sim.time(), &rows).as_bytes())?;
+        write(&dir.join(format!("snap_{k:06}.vtu")), vtk::unstructured(sim.time(), &rows).as_bytes())?;
+        // The collection lists every snapshot so far (snapshot k is at k × snapshot_every).
+        let every = self.scene.run.snapshot_every.unwrap_or(0.0);
+        let entries: Vec<(f64, String)> =
+            (0..=k).map(|j| (if j == k { sim.time() } else { j as f64 * every }, format!("snap_{j:06}.vtp"))).collect();
+        write(&dir.join("snapshots.pvd"), vtk::collection(&entries).as_bytes())
     }
 
     fn write_samples(&self, samples: &[Sample]) -> Result<(), RunError> {

@@ -2,6 +2,7 @@
 //! a truncated output behind.
 
 pub mod svg;
+pub mod vtk;
 pub mod xyz;
 
 use std::io::Write;
