@@ -195,8 +195,9 @@ fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall:
         4,
         "g(r): dilute region gas-like, dense region liquid-like",
         format!(
-            "g at contact: dense {:.2}, dilute {:.2} (y < 4σ); plot `pair_distribution.svg`",
-            a.g_contact_dense.mean, a.g_contact_dilute.mean
+            "g at contact: dense {}, dilute {} (y < 4σ); plot `pair_distribution.svg`",
+            fmt(&a.g_contact_dense),
+            fmt(&a.g_contact_dilute)
         ),
         verdict(a.g_contact_dense.mean > 1.5 && a.g_contact_dense.mean > a.g_contact_dilute.mean + 0.5),
     );
