@@ -70,6 +70,34 @@ pub struct Outcome {
     pub detail: String,
 }
 
+impl Outcome {
+    /// Header of the table [`Outcome::row`] fills.
+    pub fn header() -> String {
+        format!(
+            "{:<62} {:<7} {:>11} {:>12} {:>8} {:>9} {:>9} {:>10}  detail",
+            "case", "result", "events", "sim time", "wall s", "overlap", "penetr.", "energy"
+        )
+    }
+
+    /// One table row: result, events, time, invariants, detail, and the error that stopped the case if any.
+    pub fn row(&self) -> String {
+        format!(
+            "{:<62} {:<7} {:>11} {:>12.4e} {:>8.2} {:>9.1e} {:>9.1e} {:>+10.1e}  {}{}{}",
+            self.name,
+            if self.passed { "ok" } else { "FAILED" },
+            self.events,
+            self.sim_time,
+            self.wall_seconds,
+            self.max_overlap,
+            self.max_penetration,
+            self.energy_residual,
+            self.detail,
+            if self.status == "completed" { String::new() } else { format!(" [stopped: {}]", self.status) },
+            if self.passed { String::new() } else { format!("\n    failure: {}", self.failure) }
+        )
+    }
+}
+
 fn elastic_gas(n: u64, phi: f64, events: u64) -> String {
     let l = (n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt();
     format!(

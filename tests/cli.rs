@@ -58,8 +58,20 @@ fn run_writes_summary_and_ovito_readable_snapshots() {
     assert!((s["temperature"].as_f64().unwrap() - 1.0).abs() < 1e-9);
     assert!(s["max_overlap"].as_f64().unwrap() < 1e-10);
     assert!(s["observables"]["compressibility"]["stderr"].as_f64().unwrap() > 0.0);
-    let snaps: Vec<_> = std::fs::read_dir(out.join("snapshots")).unwrap().collect();
-    assert_eq!(snaps.len(), 3, "snapshots at t = 0, 10, 20");
+    let mut snaps: Vec<String> = std::fs::read_dir(out.join("snapshots"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    snaps.sort();
+    // Snapshots at t = 0, 10, 20: extended XYZ, VTK PolyData and UnstructuredGrid, and the ParaView collection.
+    let mut expected: Vec<String> = (0..3)
+        .flat_map(|k| ["vtp", "vtu", "xyz"].map(|ext| format!("snap_{k:06}.{ext}")))
+        .chain(["snapshots.pvd".to_string()])
+        .collect();
+    expected.sort();
+    assert_eq!(snaps, expected);
+    let pvd = std::fs::read_to_string(out.join("snapshots/snapshots.pvd")).unwrap();
+    assert_eq!(pvd.matches("<DataSet ").count(), 3, "{pvd}");
     let frame = std::fs::read_to_string(out.join("snapshots/snap_000001.xyz")).unwrap();
     let header = frame.lines().nth(1).unwrap();
     for field in ["Time=1.0", "PairCollisions=", "Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1", "Lattice="] {

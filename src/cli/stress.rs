@@ -19,27 +19,9 @@ pub fn stress(quick: bool, filter: Option<&str>, json: Option<&Path>) -> Result<
             o
         })
         .collect();
-    println!(
-        "{:<62} {:<7} {:>11} {:>12} {:>8} {:>9} {:>9} {:>10}  detail",
-        "case", "result", "events", "sim time", "wall s", "overlap", "penetr.", "energy"
-    );
+    println!("{}", Outcome::header());
     for o in &outcomes {
-        println!(
-            "{:<62} {:<7} {:>11} {:>12.4e} {:>8.2} {:>9.1e} {:>9.1e} {:>+10.1e}  {}{}",
-            o.name,
-            if o.passed { "ok" } else { "FAILED" },
-            o.events,
-            o.sim_time,
-            o.wall_seconds,
-            o.max_overlap,
-            o.max_penetration,
-            o.energy_residual,
-            o.detail,
-            if o.status == "completed" { String::new() } else { format!(" [stopped: {}]", o.status) }
-        );
-        if !o.passed {
-            println!("    failure: {}", o.failure);
-        }
+        println!("{}", o.row());
     }
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&outcomes).expect("outcomes serialise");
