@@ -277,3 +277,57 @@ fn stop_and_resume_is_bit_identical_to_an_uninterrupted_run() {
         assert_eq!(sa[key], sb[key], "{key}");
     }
 }
+
+#[test]
+fn sweep_shards_cover_every_run_once_and_results_do_not_depend_on_threads() {
+    let sweep = example("sweep.toml");
+    let list = |extra: &[&str]| -> Vec<String> {
+        let mut args = vec!["sweep", sweep.as_str(), "--list"];
+        args.extend_from_slice(extra);
+        let o = granular(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout).lines().map(|l| l.to_string()).collect()
+    };
+    let all = list(&[]);
+    assert_eq!(all.len(), 8, "2 ε × 2 bases × 2 replicas");
+    let mut union: Vec<String> = (0..3).flat_map(|i| list(&["--shard", &format!("{i}/3")])).collect();
+    union.sort();
+    let mut expected = all.clone();
+    expected.sort();
+    assert_eq!(union, expected, "the shards partition the sweep");
+    // Slurm's array variables pick the shard when no flag is given.
+    let o = Command::new(env!("CARGO_BIN_EXE_granular"))
+        .args(["sweep", sweep.as_str(), "--list"])
+        .env("SLURM_ARRAY_TASK_ID", "2")
+        .env("SLURM_ARRAY_TASK_COUNT", "3")
+        .output()
+        .unwrap();
+    assert_eq!(String::from_utf8_lossy(&o.stdout).lines().collect::<Vec<_>>(), list(&["--shard", "2/3"]));
+
+    let (one, two) = (scratch("sweep_1thread"), scratch("sweep_2threads"));
+    for (dir, threads) in [(&one, "1"), (&two, "2")] {
+        let o = granular(&["sweep", sweep.as_str(), "--out", dir.to_str().unwrap(), "--threads", threads]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let o = granular(&["collect", dir.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    for k in 0..8 {
+        let f = format!("run_{k:05}/samples.csv");
+        assert_eq!(std::fs::read(one.join(&f)).unwrap(), std::fs::read(two.join(&f)).unwrap(), "{f}");
+        assert!(one.join(format!("run_{k:05}/done.json")).exists());
+    }
+    // The collected tables agree in every column but the wall time.
+    let table = |d: &PathBuf| -> Vec<serde_json::Value> {
+        let mut t: Vec<serde_json::Value> =
+            serde_json::from_str(&std::fs::read_to_string(d.join("collected.json")).unwrap()).unwrap();
+        for row in &mut t {
+            row.as_object_mut().unwrap().remove("wall_seconds");
+        }
+        t
+    };
+    assert_eq!(table(&one), table(&two));
+    assert_eq!(table(&one).len(), 8);
+    // A re-launch finds every run done.
+    let o = granular(&["sweep", sweep.as_str(), "--out", one.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("8 already done, 0 to run"));
+}

@@ -6,6 +6,7 @@ mod convergence;
 mod reproduce;
 mod run;
 mod stress;
+mod sweep;
 mod work_precision;
 
 use crate::config::Scene;
@@ -88,6 +89,25 @@ enum Command {
         #[arg(long, default_value = "out/work_precision")]
         out: PathBuf,
     },
+    /// Expand SWEEP.toml (a grid or list of --set overrides × replicas) into one directory per run and run them
+    /// in parallel; completed runs are skipped on re-launch.
+    Sweep {
+        sweep: PathBuf,
+        /// Output folder (default: out/<sweep file stem>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Run only shard i of n (runs with index mod n = i); defaults to the Slurm array variables when set.
+        #[arg(long, value_name = "i/n")]
+        shard: Option<String>,
+        /// Threads (0: all cores).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+        /// Print this shard's runs (id, point, replica, seed, overrides) without running them.
+        #[arg(long)]
+        list: bool,
+    },
+    /// Merge the summaries of a sweep's completed runs into DIR/collected.csv and DIR/collected.json.
+    Collect { dir: PathBuf },
     /// The stiff and extreme cases (inelastic collapse, a bed at rest, extreme bases, dense packings, long clocks)
     /// at full length: each must run to its end with every invariant holding, or stop with a clear error.
     Stress {
@@ -142,6 +162,10 @@ pub fn main() -> i32 {
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
         Command::Convergence { scene, out, set } => convergence::convergence(&scene, &out, &set),
         Command::WorkPrecision { quick, out } => work_precision::work_precision(&out, quick),
+        Command::Sweep { sweep, out, shard, threads, list } => {
+            sweep::sweep(&sweep, out, shard.as_deref(), threads, list)
+        }
+        Command::Collect { dir } => sweep::collect(&dir),
         Command::Stress { quick, filter, json } => stress::stress(quick, filter.as_deref(), json.as_deref()),
         Command::Bench { json, quick, filter } => bench::bench(json.as_deref(), quick, filter.as_deref()),
         Command::CompareBases { scene, bases, replicas, out, set } => {

@@ -1,0 +1,316 @@
+//! `granular sweep SWEEP.toml` and `granular collect DIR`: a grid or list of `--set` overrides × replicas, one
+//! directory per run, in parallel, resumable, and shardable across a cluster's job array.
+//!
+//! ```toml
+//! scene = "../scenes/paper.toml"   # relative to the sweep file
+//! seed = 7                         # master seed: each run's seed derives from it, the point and the replica
+//! replicas = 4
+//! set = ["run.time=2000.0"]        # overrides for every run
+//! [grid]                           # the Cartesian product of these values (keys in sorted order) ...
+//! "scenario.epsilon" = [0.2, 0.75]
+//! "scenario.base" = [{ type = "vibrating_base" }, { type = "thermal_base" }]   # any TOML values
+//! # ... or instead an explicit list of points:
+//! # points = [["scenario.epsilon=0.2"], ["scenario.epsilon=0.75", "run.time=4000.0"]]
+//! ```
+//!
+//! Run k (points in order, replicas innermost) writes `DIR/run_NNNNN/` with the usual run files and `done.json`
+//! last; a re-launch skips runs whose `done.json` exists. `--shard i/n` runs the runs with k mod n = i; without it,
+//! the Slurm array variables pick the shard when set.
+
+use super::run::{RunError, run_loaded};
+use crate::config::{ConfigError, Scene};
+use crate::output::write_atomic;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SweepFile {
+    scene: PathBuf,
+    #[serde(default = "one")]
+    seed: u64,
+    #[serde(default = "one_replica")]
+    replicas: u64,
+    #[serde(default)]
+    set: Vec<String>,
+    #[serde(default)]
+    grid: BTreeMap<String, Vec<toml::Value>>,
+    #[serde(default)]
+    points: Vec<Vec<String>>,
+}
+
+fn one() -> u64 {
+    1
+}
+fn one_replica() -> u64 {
+    1
+}
+
+/// One run of a sweep.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct PlannedRun {
+    pub run: usize,
+    pub point: usize,
+    pub replica: u64,
+    pub seed: u64,
+    /// The point's overrides (the sweep-wide ones come first when the run is loaded).
+    pub overrides: Vec<String>,
+}
+
+/// A run's seed: SplitMix64 of the master seed, the point and the replica (independent streams per run, and the
+/// same seed for the same run whatever the shard or thread count), kept to 63 bits so that it is a TOML integer.
+pub fn derive_seed(master: u64, point: usize, replica: u64) -> u64 {
+    let mut z =
+        master ^ (point as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ replica.wrapping_mul(0xD1B5_4A32_D192_ED03);
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    // 63 bits: a TOML integer is signed.
+    (z ^ (z >> 31)) >> 1
+}
+
+fn invalid(key: &str, value: impl std::fmt::Display, allowed: &str) -> RunError {
+    ConfigError::invalid(key, value, allowed).into()
+}
+
+fn load(path: &Path) -> Result<(SweepFile, PathBuf), RunError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
+    let sweep: SweepFile = toml::from_str(&text)
+        .map_err(|e| ConfigError::Parse { path: path.display().to_string(), message: e.to_string() })?;
+    if sweep.replicas == 0 || sweep.replicas > 1_000_000 {
+        return Err(invalid("replicas", sweep.replicas, "1 to 10⁶ replicas"));
+    }
+    if !sweep.grid.is_empty() && !sweep.points.is_empty() {
+        return Err(invalid("grid", "(with points)", "either [grid] or points, not both"));
+    }
+    if let Some((k, _)) = sweep.grid.iter().find(|(_, v)| v.is_empty()) {
+        return Err(invalid(&format!("grid.\"{k}\""), "[]", "at least one value"));
+    }
+    let scene = path.parent().unwrap_or(Path::new(".")).join(&sweep.scene);
+    Ok((sweep, scene))
+}
+
+/// Expand the sweep into its runs, in order.
+fn plan(sweep: &SweepFile) -> Vec<PlannedRun> {
+    let points: Vec<Vec<String>> = if !sweep.points.is_empty() {
+        sweep.points.clone()
+    } else {
+        let mut acc: Vec<Vec<String>> = vec![vec![]];
+        for (key, values) in &sweep.grid {
+            acc = acc
+                .into_iter()
+                .flat_map(|p| {
+                    values.iter().map(move |v| {
+                        let mut q = p.clone();
+                        q.push(format!("{key}={v}"));
+                        q
+                    })
+                })
+                .collect();
+        }
+        acc
+    };
+    let mut runs = vec![];
+    for (point, overrides) in points.into_iter().enumerate() {
+        for replica in 0..sweep.replicas {
+            runs.push(PlannedRun {
+                run: runs.len(),
+                point,
+                replica,
+                seed: derive_seed(sweep.seed, point, replica),
+                overrides: overrides.clone(),
+            });
+        }
+    }
+    runs
+}
+
+/// Shard `i/n` from the flag, else from Slurm's array variables, else the whole sweep (0/1).
+fn shard(flag: Option<&str>) -> Result<(usize, usize), RunError> {
+    let parse = |text: &str, key: &str| -> Result<(usize, usize), RunError> {
+        let bad = || invalid(key, text, "i/n with 0 ≤ i < n");
+        let (i, n) = text.split_once('/').ok_or_else(bad)?;
+        let (i, n): (usize, usize) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        if n == 0 || i >= n {
+            return Err(bad());
+        }
+        Ok((i, n))
+    };
+    if let Some(f) = flag {
+        return parse(f, "--shard");
+    }
+    let var = |k: &str| std::env::var(k).ok().and_then(|v| v.trim().parse::<usize>().ok());
+    match (var("SLURM_ARRAY_TASK_ID"), var("SLURM_ARRAY_TASK_COUNT")) {
+        (Some(id), Some(count)) => {
+            let min = var("SLURM_ARRAY_TASK_MIN").unwrap_or(0);
+            parse(&format!("{}/{count}", id.saturating_sub(min)), "SLURM_ARRAY_TASK_ID")
+        }
+        _ => Ok((0, 1)),
+    }
+}
+
+fn run_dir(out: &Path, run: usize) -> PathBuf {
+    out.join(format!("run_{run:05}"))
+}
+
+/// Run (or, with `list`, print) this shard's runs of the sweep into `out`, on `threads` threads (0: all cores).
+pub fn sweep(
+    path: &Path,
+    out: Option<PathBuf>,
+    shard_flag: Option<&str>,
+    threads: usize,
+    list: bool,
+) -> Result<(), RunError> {
+    let (sweep, scene_path) = load(path)?;
+    let out = out.unwrap_or_else(|| {
+        PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("sweep".into()))
+    });
+    let (i, n) = shard(shard_flag)?;
+    let runs: Vec<PlannedRun> = plan(&sweep).into_iter().filter(|r| r.run % n == i).collect();
+    // Every run's scene must load before any starts.
+    let mut scenes = vec![];
+    for r in &runs {
+        let mut set = sweep.set.clone();
+        set.extend(r.overrides.iter().cloned());
+        set.push(format!("seed={}", r.seed));
+        scenes.push(Scene::load(&scene_path, &set)?);
+    }
+    if list {
+        for r in &runs {
+            println!(
+                "run_{:05} point {} replica {} seed {} {}",
+                r.run,
+                r.point,
+                r.replica,
+                r.seed,
+                r.overrides.join(" ")
+            );
+        }
+        return Ok(());
+    }
+    let todo: Vec<usize> =
+        (0..runs.len()).filter(|&k| !run_dir(&out, runs[k].run).join("done.json").exists()).collect();
+    eprintln!(
+        "sweep {}: shard {i}/{n}, {} run(s), {} already done, {} to run",
+        path.display(),
+        runs.len(),
+        runs.len() - todo.len(),
+        todo.len()
+    );
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool starts");
+    let results: Vec<Result<(), RunError>> = pool.install(|| {
+        todo.par_iter()
+            .map(|&k| {
+                let r = &runs[k];
+                let dir = run_dir(&out, r.run);
+                let outcome = run_loaded(&scenes[k], &dir, &scene_path)?;
+                eprintln!("run_{:05}: {}", r.run, outcome.line);
+                // Written last: its presence means every other file of the run is complete.
+                let marker = serde_json::to_string_pretty(r).expect("marker serialises");
+                write_atomic(&dir.join("done.json"), marker.as_bytes())
+                    .map_err(|source| RunError::Write { path: dir.join("done.json"), source })
+            })
+            .collect()
+    });
+    results.into_iter().collect::<Result<Vec<()>, _>>()?;
+    Ok(())
+}
+
+/// Scalars taken from each run's summary.json into the collected table.
+const COLUMNS: [(&str, &[&str]); 9] = [
+    ("temperature", &["observables", "temperature", "mean"]),
+    ("temperature_stderr", &["observables", "temperature", "stderr"]),
+    ("temperature_tau_int", &["observables", "temperature", "tau_int"]),
+    ("order_parameter", &["observables", "box", "order_parameter", "mean"]),
+    ("order_parameter_stderr", &["observables", "box", "order_parameter", "stderr"]),
+    ("compressibility", &["observables", "compressibility", "mean"]),
+    ("compressibility_stderr", &["observables", "compressibility", "stderr"]),
+    ("events", &["events", "total"]),
+    ("sim_time", &["sim_time"]),
+];
+
+/// `granular collect DIR`: every completed run's marker and summary in one CSV and one JSON table.
+pub fn collect(dir: &Path) -> Result<(), RunError> {
+    let mut rows: Vec<(PlannedRun, serde_json::Value)> = vec![];
+    let entries = std::fs::read_dir(dir).map_err(|source| ConfigError::Io { path: dir.to_path_buf(), source })?;
+    for e in entries.flatten() {
+        let run = e.path();
+        let (Ok(marker), Ok(summary)) =
+            (std::fs::read_to_string(run.join("done.json")), std::fs::read_to_string(run.join("summary.json")))
+        else {
+            continue;
+        };
+        let bad = |what: &str, e: serde_json::Error| invalid(what, run.display(), &format!("valid JSON ({e})"));
+        let marker: PlannedRun = serde_json::from_str(&marker).map_err(|e| bad("done.json", e))?;
+        let summary: serde_json::Value = serde_json::from_str(&summary).map_err(|e| bad("summary.json", e))?;
+        rows.push((marker, summary));
+    }
+    rows.sort_by_key(|(m, _)| m.run);
+    let mut csv = String::from("run,point,replica,seed,overrides,wall_seconds");
+    for (name, _) in COLUMNS {
+        let _ = write!(csv, ",{name}");
+    }
+    csv.push('\n');
+    let mut table = vec![];
+    for (m, s) in &rows {
+        let pick = |keys: &[&str]| keys.iter().try_fold(s, |v, k| v.get(k)).and_then(|v| v.as_f64());
+        let _ = write!(
+            csv,
+            "{},{},{},{},\"{}\",{}",
+            m.run,
+            m.point,
+            m.replica,
+            m.seed,
+            m.overrides.join(" ").replace('"', "\"\""),
+            s["wall_seconds"].as_f64().unwrap_or(f64::NAN)
+        );
+        let mut obj = serde_json::json!({ "run": m.run, "point": m.point, "replica": m.replica, "seed": m.seed,
+            "overrides": m.overrides, "wall_seconds": s["wall_seconds"] });
+        for (name, keys) in COLUMNS {
+            let v = pick(keys);
+            let _ = write!(csv, ",{}", v.map_or(String::new(), |x| x.to_string()));
+            obj[name] = v.map_or(serde_json::Value::Null, |x| serde_json::json!(x));
+        }
+        csv.push('\n');
+        table.push(obj);
+    }
+    let write = |p: PathBuf, bytes: &[u8]| {
+        write_atomic(&p, bytes).map_err(|source| RunError::Write { path: p.clone(), source })
+    };
+    write(dir.join("collected.csv"), csv.as_bytes())?;
+    write(dir.join("collected.json"), serde_json::to_string_pretty(&table).expect("table serialises").as_bytes())?;
+    eprintln!("{} completed run(s) collected into {}", rows.len(), dir.join("collected.csv").display());
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sweep(text: &str) -> SweepFile {
+        toml::from_str(text).unwrap()
+    }
+
+    #[test]
+    fn grid_expands_to_the_product_times_replicas_with_distinct_seeds() {
+        let s = sweep("scene = \"x.toml\"\nreplicas = 3\n[grid]\n\"a.b\" = [1, 2]\n\"c\" = [\"p\", \"q\", \"r\"]\n");
+        let runs = plan(&s);
+        assert_eq!(runs.len(), 2 * 3 * 3);
+        assert_eq!(runs[0].overrides, vec!["a.b=1".to_string(), "c=\"p\"".to_string()]);
+        let mut seeds: Vec<u64> = runs.iter().map(|r| r.seed).collect();
+        seeds.sort();
+        seeds.dedup();
+        assert_eq!(seeds.len(), runs.len());
+        assert!(runs.iter().enumerate().all(|(k, r)| r.run == k));
+    }
+
+    #[test]
+    fn shard_flag_is_checked() {
+        assert_eq!(shard(Some("1/4")).unwrap(), (1, 4));
+        assert!(shard(Some("4/4")).is_err());
+        assert!(shard(Some("x")).is_err());
+    }
+}
