@@ -1,0 +1,48 @@
+//! `examples/custom_plugin/` is a separate crate that depends on granular and adds a base model and a collision
+//! rule: it builds, its binary runs its scene with both plug-ins, and granular's own binary does not know them.
+
+use std::path::Path;
+use std::process::Command;
+
+#[test]
+fn a_crate_outside_granular_adds_plugins_and_runs_them_from_a_scene() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let krate = root.join("examples/custom_plugin");
+    // Its own target directory: the outer cargo holds the lock on ours while tests run.
+    let target = root.join("target/custom_plugin");
+    let built = Command::new(env!("CARGO"))
+        .args(["build", "--release", "--quiet", "--manifest-path"])
+        .arg(krate.join("Cargo.toml"))
+        .env("CARGO_TARGET_DIR", &target)
+        .status()
+        .unwrap();
+    assert!(built.success(), "examples/custom_plugin does not build");
+    let out = std::env::temp_dir().join(format!("granular-plugin-{}", std::process::id()));
+    let o = Command::new(target.join("release/granular-custom-plugin"))
+        .args(["run"])
+        .arg(krate.join("scene.toml"))
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        s["hits_by_boundaries"][0].as_u64().unwrap() > 100,
+        "the kicking base was hit: {}",
+        s["hits_by_boundaries"]
+    );
+    assert!(s["events"]["pair"].as_u64().unwrap() > 100);
+    assert!(s["energy_balance"]["relative_residual"].as_f64().unwrap().abs() < 1e-9);
+    // A base that returns every disc at speed 4 holds the bed near T ~ 4² / 2 per vertical component.
+    let t = s["temperature"].as_f64().unwrap();
+    assert!(t > 0.5 && t < 20.0, "bed temperature {t}");
+    let config = std::fs::read_to_string(out.join("config.toml")).unwrap();
+    assert!(config.contains("kicking_base") && config.contains("speed_capped"), "{config}");
+    // granular itself does not know these plug-ins: the same scene is refused, naming the unknown type.
+    let o = Command::new(env!("CARGO_BIN_EXE_granular")).args(["run"]).arg(krate.join("scene.toml")).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("speed_capped") || err.contains("kicking_base"), "{err}");
+}
