@@ -7,6 +7,8 @@ use crate::collision::{CollisionRule, Elastic};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
+/// Most cells a domain's grid may have (4 bytes each).
+const MAX_CELLS: f64 = 1e9;
 /// Largest disc count a scene may ask for; larger sizes are refused before anything is allocated.
 pub const MAX_DISCS: u64 = 100_000_000;
 
@@ -36,6 +38,8 @@ impl ConfigError {
 pub fn check_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
     if value.is_finite() && value >= lo && value <= hi {
         Ok(())
+    } else if hi == f64::MAX {
+        Err(ConfigError::invalid(key, value, format!("a finite number ≥ {lo}")))
     } else {
         Err(ConfigError::invalid(key, value, format!("a number in [{lo}, {hi}]")))
     }
@@ -285,6 +289,37 @@ impl Scene {
         }
         if total > MAX_DISCS {
             return Err(ConfigError::invalid("particles[*].count (sum)", total, format!("at most {MAX_DISCS}")));
+        }
+        // The cell grid is allocated from the domain: refuse absurd sizes before any allocation.
+        let width = self.particles.iter().map(|p| 2.0 * p.radius).fold(d.cell_size.unwrap_or(0.0), f64::max);
+        let cells = (d.size[0] / width).floor().max(1.0) * (d.size[1] / width).floor().max(1.0);
+        if cells > MAX_CELLS {
+            return Err(ConfigError::invalid(
+                "domain.size",
+                format!("[{:?}, {:?}]", d.size[0], d.size[1]),
+                format!(
+                    "a domain of at most {MAX_CELLS:e} cells of width {width} (this one needs {cells:.3e}); \
+                     shrink it or set a larger domain.cell_size"
+                ),
+            ));
+        }
+        for (k, p) in self.particles.iter().enumerate() {
+            if let Some([lo, hi]) = p.region {
+                let inside = (0..2).all(|a| lo[a] >= d.origin[a] - 1e-9 && hi[a] <= d.origin[a] + d.size[a] + 1e-9);
+                if !inside {
+                    return Err(ConfigError::invalid(
+                        format!("particles[{k}].region"),
+                        format!("[[{}, {}], [{}, {}]]", lo[0], lo[1], hi[0], hi[1]),
+                        format!(
+                            "a rectangle inside the domain [[{}, {}], [{}, {}]]",
+                            d.origin[0],
+                            d.origin[1],
+                            d.origin[0] + d.size[0],
+                            d.origin[1] + d.size[1]
+                        ),
+                    ));
+                }
+            }
         }
         self.collision.validate()?;
         let info = self.domain_info();
