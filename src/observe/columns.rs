@@ -145,7 +145,7 @@ pub struct BoxReport {
     pub g_dense_stderr: Vec<f64>,
     pub g_dilute: Vec<f64>,
     pub g_dilute_stderr: Vec<f64>,
-    /// g at contact per region; the error is over blocks of [`BLOCK`] samples taken as independent, so the τ_int
+    /// g at contact per region; the error is over blocks of 200 samples taken as independent, so the τ_int
     /// it assumes is at most half a block (reported as `tau_int`).
     pub g_contact_dense: Estimate,
     pub g_contact_dilute: Estimate,
