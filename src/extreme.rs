@@ -329,8 +329,8 @@ fn drive_to<F: FreeFlight>(sim: &mut Simulation<F>, audits: u32, check: Check, u
         let audit = sim.audit();
         t.max_overlap = t.max_overlap.max(audit.max_overlap);
         t.max_penetration = t.max_penetration.max(audit.max_penetration);
-        if halt == Halt::Stalled {
-            t.status = Err(sim.collapse().map(|c| c.to_string()).unwrap_or_default());
+        if matches!(halt, Halt::Stalled | Halt::Fault) {
+            t.status = Err(sim.stop_reason().unwrap_or_default());
             break;
         }
         if !audit.finite {

@@ -331,3 +331,44 @@ fn sweep_shards_cover_every_run_once_and_results_do_not_depend_on_threads() {
     let o = granular(&["sweep", sweep.as_str(), "--out", one.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&o.stderr).contains("8 already done, 0 to run"));
 }
+
+#[test]
+fn audit_finds_overlaps_and_discs_outside_walls_and_passes_clean_runs() {
+    let dir = scratch("audit");
+    // A clean run audited live every 500 events, then its snapshot audited against its scene.
+    let o = granular(&[
+        "run",
+        &example("vibrated_bed.toml"),
+        "--out",
+        dir.to_str().unwrap(),
+        "--set",
+        "run.time=100",
+        "--set",
+        "run.snapshot_every=50",
+        "--audit-every",
+        "500",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let snap = dir.join("snapshots/snap_000001.xyz");
+    let o = granular(&["audit", snap.to_str().unwrap(), "--scene", &example("vibrated_bed.toml")]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("overlapping pairs beyond 1e-9 σ: 0"));
+    // Move disc 0 onto disc 1 and below the base: both findings, exit code 2.
+    let text = std::fs::read_to_string(&snap).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let second: Vec<String> = lines[3].split_whitespace().map(String::from).collect();
+    let mut first: Vec<String> = lines[2].split_whitespace().map(String::from).collect();
+    first[1] = second[1].clone();
+    first[2] = second[2].clone();
+    lines[2] = first.join(" ");
+    let mut third: Vec<String> = lines[4].split_whitespace().map(String::from).collect();
+    third[2] = "-3.0".into();
+    lines[4] = third.join(" ");
+    let bad = dir.join("bad.xyz");
+    std::fs::write(&bad, lines.join("\n") + "\n").unwrap();
+    let o = granular(&["audit", bad.to_str().unwrap(), "--scene", &example("vibrated_bed.toml")]);
+    assert_eq!(o.status.code(), Some(2));
+    let report = String::from_utf8_lossy(&o.stdout);
+    assert!(report.contains("discs 0 and 1 overlap by 1.000e0 σ"), "{report}");
+    assert!(report.contains("disc 2 is") && report.contains("beyond vibrating_base"), "{report}");
+}

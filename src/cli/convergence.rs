@@ -46,8 +46,8 @@ impl WithSimulation for Record<'_> {
         let mut k = 1u64;
         while sim.time() < t_end {
             let halt = sim.run((k as f64 * dt).min(t_end), u64::MAX);
-            if halt == Halt::Stalled {
-                out.stalled = sim.collapse().map(|c| c.to_string());
+            if matches!(halt, Halt::Stalled | Halt::Fault) {
+                out.stalled = sim.stop_reason();
                 break;
             }
             out.samples.push(observe::sample(&sim));

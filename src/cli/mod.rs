@@ -1,5 +1,6 @@
 //! The `granular` command line.
 
+mod audit;
 mod bench;
 mod compare;
 mod convergence;
@@ -37,6 +38,17 @@ enum Command {
         /// Write a checkpoint at simulated time T and exit (continue with `granular resume OUT`).
         #[arg(long, value_name = "T")]
         stop_at: Option<f64>,
+        /// Audit the live state every N events (overlaps, discs outside walls, non-finite values); a failed audit
+        /// stops the run with the event count and time.
+        #[arg(long, value_name = "N")]
+        audit_every: Option<u64>,
+    },
+    /// Check a snapshot for overlapping discs and (with --scene) discs outside the scene's walls.
+    Audit {
+        file: PathBuf,
+        /// The scene the snapshot belongs to: periodic images and boundaries.
+        #[arg(long)]
+        scene: Option<PathBuf>,
     },
     /// Continue a run from OUT/checkpoint.bin; the trajectory is bit-identical to the uninterrupted run.
     Resume { dir: PathBuf },
@@ -155,10 +167,11 @@ enum ConfigAction {
 pub fn main() -> i32 {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { scene, out, set, checkpoint_every, stop_at } => {
-            run::run_scene(&scene, out, &set, run::Checkpointing { every: checkpoint_every, stop_at })
+        Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every } => {
+            run::run_scene(&scene, out, &set, run::Checkpointing { every: checkpoint_every, stop_at, audit_every })
         }
         Command::Resume { dir } => run::resume(&dir),
+        Command::Audit { file, scene } => audit::audit(&file, scene.as_deref()),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
         Command::Convergence { scene, out, set } => convergence::convergence(&scene, &out, &set),
         Command::WorkPrecision { quick, out } => work_precision::work_precision(&out, quick),

@@ -33,6 +33,8 @@ const DEFAULT_SAMPLES: u64 = 200;
 pub struct Checkpointing {
     pub every: Option<f64>,
     pub stop_at: Option<f64>,
+    /// Audit the live state (overlaps, walls, finiteness) every this many events.
+    pub audit_every: Option<u64>,
 }
 
 pub fn run_scene(
@@ -46,6 +48,9 @@ pub fn run_scene(
         if let Some(v) = v.filter(|v| !(v.is_finite() && *v > 0.0)) {
             return Err(ConfigError::invalid(key, v, "a finite simulated time > 0").into());
         }
+    }
+    if checkpointing.audit_every == Some(0) {
+        return Err(ConfigError::invalid("--audit-every", 0, "a number of events ≥ 1").into());
     }
     let out = out.unwrap_or_else(|| {
         PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("run".into()))
@@ -103,7 +108,7 @@ pub fn resume(dir: &Path) -> Result<(), RunError> {
     let (rule, boundaries) = crate::scene::plugins(&scene)?;
     let bar = std::io::stderr().is_terminal();
     // A resumed run goes on to the end unless a later --stop-at was given (none here).
-    let checkpointing = Checkpointing { every: cp.checkpointing.every, stop_at: None };
+    let checkpointing = Checkpointing { stop_at: None, ..cp.checkpointing };
     let driver =
         Driver { scene: &scene, out: dir, scene_path: &cp.scene_path, bar, checkpointing, resume: Some(cp.driver) };
     let g = scene.domain.gravity;
@@ -214,17 +219,37 @@ impl WithSimulation for Driver<'_> {
                 .min(checkpoint_at(next_checkpoint))
                 .min(stop_at)
                 .min(t_end);
-            let budget = (max_events - sim.counters().events()).min(chunk);
+            let audit_due = self.checkpointing.audit_every.map_or(u64::MAX, |a| {
+                let e = sim.counters().events();
+                a - e % a
+            });
+            let budget = (max_events - sim.counters().events()).min(chunk).min(audit_due);
             let halt = sim.run(target, budget);
-            if halt == Halt::Stalled {
+            if let Some(a) = self.checkpointing.audit_every.filter(|a| sim.counters().events() % a == 0) {
+                let _ = a;
+                let audit = sim.audit();
+                if !audit.finite || audit.max_overlap > 1e-9 || audit.max_penetration > 1e-9 {
+                    self.write_samples(&samples)?;
+                    return Err(RunError::Stalled(format!(
+                        "audit after event {} (t = {:.9e}) failed: largest overlap {:.3e} σ, largest wall \
+                         penetration {:.3e} σ, {}",
+                        sim.counters().events(),
+                        sim.time(),
+                        audit.max_overlap,
+                        audit.max_penetration,
+                        if audit.finite { "all values finite" } else { "non-finite values" }
+                    )));
+                }
+            }
+            if matches!(halt, Halt::Stalled | Halt::Fault) {
                 if let Some(b) = &bar {
                     b.finish_and_clear();
                 }
                 samples.push(observe::sample(&sim));
                 self.write_samples(&samples)?;
-                let collapse = sim.collapse().expect("a stalled run has a collapse record");
+                let why = sim.stop_reason().unwrap_or_default();
                 return Err(RunError::Stalled(format!(
-                    "{collapse} (samples up to the collapse are in {})",
+                    "{why} (samples up to this point are in {})",
                     self.out.join("samples.csv").display()
                 )));
             }

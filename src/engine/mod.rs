@@ -96,6 +96,8 @@ pub enum Halt {
     Exhausted,
     /// Time stalled: an inelastic collapse ([`Simulation::collapse`] says where).
     Stalled,
+    /// An event produced a non-finite value ([`Simulation::fault`] names the event).
+    Fault,
 }
 
 /// An inelastic collapse: a window of events in which time all but stopped.
@@ -259,6 +261,8 @@ pub struct Simulation<F: FreeFlight> {
     window_events: u64,
     time_per_event: f64,
     collapse: Option<Collapse>,
+    /// The event that produced a non-finite value, if one did.
+    fault: Option<String>,
 }
 
 impl<F: FreeFlight> Simulation<F> {
@@ -350,6 +354,7 @@ impl<F: FreeFlight> Simulation<F> {
             window_events: 0,
             time_per_event: f64::NAN,
             collapse: None,
+            fault: None,
         };
         sim.check_initial_state()?;
         for i in 0..n {
@@ -565,6 +570,13 @@ impl<F: FreeFlight> Simulation<F> {
     /// Put disc `i`'s earliest event into the queue.
     #[inline(always)]
     fn schedule(&mut self, i: usize, crossing: f64, dir: u8) {
+        if self.event_time[i].is_nan() && self.fault.is_none() {
+            self.fault = Some(format!(
+                "the prediction for disc {i} at t = {:.9e} gave a NaN event time ({:?})",
+                self.time(),
+                self.next[i]
+            ));
+        }
         self.crossing[i] = dir;
         self.queue.update(i, self.event_time[i].min(self.now + crossing));
     }
@@ -677,6 +689,13 @@ impl<F: FreeFlight> Simulation<F> {
         let since_last = [self.now - d[i].last_collision, self.now - d[j].last_collision];
         let e = self.rule.restitution(&Impact { normal_speed: vn, since_last });
         let out = resolve_pair(r, &mut vi, &mut vj, self.mass[i], self.mass[j], e);
+        if !(vi.iter().chain(&vj).all(|v| v.is_finite())) && self.fault.is_none() {
+            self.fault = Some(format!(
+                "the pair collision of discs {i} and {j} at t = {:.9e} gave non-finite velocities {vi:?}, {vj:?} \
+                 (restitution {e} from the collision rule)",
+                self.epoch + self.now
+            ));
+        }
         d[i].vel = vi;
         d[j].vel = vj;
         d[i].collisions = d[i].collisions.wrapping_add(1);
@@ -696,6 +715,14 @@ impl<F: FreeFlight> Simulation<F> {
         state.guarded = self.now - last < self.rule.guard_window();
         let before = state.vel;
         self.boundaries[b].collide(&mut state, self.now, &mut self.rng);
+        if !state.vel.iter().all(|v| v.is_finite()) && self.fault.is_none() {
+            self.fault = Some(format!(
+                "the impact of disc {i} on boundary[{b}] ({}) at t = {:.9e} gave a non-finite velocity {:?}",
+                self.boundaries[b].label(),
+                self.time(),
+                state.vel
+            ));
+        }
         let d = &mut self.discs;
         d[i].vel = state.vel;
         d[i].collisions = d[i].collisions.wrapping_add(1);
@@ -818,7 +845,18 @@ impl<F: FreeFlight> Simulation<F> {
             window_events: state.window_events,
             time_per_event: state.time_per_event,
             collapse: state.collapse,
+            fault: None,
         })
+    }
+
+    /// The event that produced a non-finite value and stopped the run, if one did.
+    pub fn fault(&self) -> Option<&str> {
+        self.fault.as_deref()
+    }
+
+    /// Why the run stopped early, for an error message: a fault or a collapse.
+    pub fn stop_reason(&self) -> Option<String> {
+        self.fault.clone().or_else(|| self.collapse.as_ref().map(|c| c.to_string()))
     }
 
     /// The inelastic collapse that stopped the run, if one did.
@@ -854,6 +892,9 @@ impl<F: FreeFlight> Simulation<F> {
     pub fn run(&mut self, until: f64, max_events: u64) -> Halt {
         let start = self.counters.events();
         loop {
+            if self.fault.is_some() {
+                return Halt::Fault;
+            }
             if self.collapse.is_some() {
                 return Halt::Stalled;
             }
@@ -976,6 +1017,50 @@ mod tests {
         sim.run(1e4, u64::MAX);
         let (p, _) = sim.state_of(0);
         assert!((p[1] - (2.5 + 1e8 - 0.5e8)).abs() < 1e-6, "{p:?}");
+    }
+
+    /// A plug-in that breaks: its impacts return NaN velocities.
+    #[derive(Debug, serde::Serialize, serde::Deserialize)]
+    struct NanWall(Wall);
+
+    #[typetag::serde(name = "test_nan_wall")]
+    impl Boundary for NanWall {
+        fn predict(&self, disc: &DiscState, gravity: [f64; 2], now: f64, horizon: f64) -> Hit {
+            self.0.predict(disc, gravity, now, horizon)
+        }
+        fn collide(&mut self, disc: &mut DiscState, _now: f64, _rng: &mut SimRng) {
+            disc.vel = [f64::NAN, 0.0];
+        }
+        fn clearance(&self, pos: [f64; 2], radius: f64, now: f64) -> f64 {
+            self.0.clearance(pos, radius, now)
+        }
+        fn validate(&self, _key: &str, _domain: &DomainInfo) -> Result<(), crate::config::ConfigError> {
+            Ok(())
+        }
+        fn label(&self) -> String {
+            "nan wall".into()
+        }
+    }
+
+    #[test]
+    fn a_non_finite_velocity_stops_the_run_naming_the_event() {
+        let dom = DomainInfo {
+            origin: [0.0; 2],
+            length: [10.0, 10.0],
+            periodic: [true, false],
+            gravity: [0.0, -1.0],
+            cell_size: 0.0,
+        };
+        let floor: Box<dyn Boundary> =
+            Box::new(NanWall(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0 }));
+        let discs = [disc([5.0, 2.5], [0.0, 0.0])];
+        let mut sim =
+            Simulation::new(Gravity { g: [0.0, -1.0] }, dom, &discs, Box::new(Elastic {}), vec![floor], 1).unwrap();
+        assert_eq!(sim.run(100.0, u64::MAX), Halt::Fault);
+        let why = sim.fault().unwrap();
+        assert!(why.contains("disc 0 on boundary[0] (nan wall)") && why.contains("t = 2.0"), "{why}");
+        // It stays stopped.
+        assert_eq!(sim.run(200.0, u64::MAX), Halt::Fault);
     }
 
     #[test]

@@ -1,0 +1,54 @@
+//! Same seed ⇒ same trajectory, bit for bit: a golden hash of the paper's box (vibrating base, TC rule, gravity,
+//! side walls) after 10⁵ events. The golden value changes only when the physics or the event order changes on
+//! purpose; update it then, and say why in the commit.
+
+use granular::config::Scene;
+use granular::engine::{FreeFlight, Simulation};
+use granular::scene::{WithSimulation, build_and};
+
+/// FNV-1a over the bits of every position and velocity, the time and the event counts.
+struct Hash;
+impl WithSimulation for Hash {
+    type Output = u64;
+    fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> u64 {
+        sim.run(f64::INFINITY, 100_000);
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let mut eat = |x: u64| {
+            for b in x.to_le_bytes() {
+                h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+            }
+        };
+        for i in 0..sim.len() {
+            let (p, v) = sim.state_of(i);
+            for x in p.into_iter().chain(v) {
+                eat(x.to_bits());
+            }
+        }
+        eat(sim.time().to_bits());
+        let c = sim.counters();
+        for x in [c.pair, c.boundary, c.cell] {
+            eat(x);
+        }
+        h
+    }
+}
+
+fn paper_box(seed: u64) -> Scene {
+    let text = format!(
+        "seed = {seed}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = 1.0\nepsilon = 0.75\nwidth = 104.0\n\
+         [run]\ntime = 1000.0\n"
+    );
+    Scene::parse(&text, "determinism", &[]).unwrap()
+}
+
+const GOLDEN: u64 = 0x807552fc27b0637d;
+
+#[test]
+fn same_seed_gives_the_golden_trajectory_hash() {
+    let a = build_and(&paper_box(42), Hash).unwrap();
+    let b = build_and(&paper_box(42), Hash).unwrap();
+    assert_eq!(a, b, "two runs of the same scene differ");
+    let other = build_and(&paper_box(43), Hash).unwrap();
+    assert_ne!(a, other, "the seed does not reach the trajectory");
+    assert_eq!(a, GOLDEN, "trajectory hash {a:#018x} differs from the golden value");
+}
