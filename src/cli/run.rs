@@ -508,8 +508,9 @@ pub fn box_summary(r: &BoxReport) -> serde_json::Value {
 pub fn write_box_files(out: &Path, c: &BoxObserver, r: &BoxReport) -> Result<(), RunError> {
     let table = |header: &str, cols: &[&[f64]]| {
         let mut s = format!("{header}\n");
-        for k in 0..cols[0].len() {
-            let row: Vec<String> = cols.iter().map(|c| c[k].to_string()).collect();
+        // Columns without data (no samples after `run.equilibrate`) are NaN, not missing.
+        for k in 0..cols.iter().map(|c| c.len()).max().unwrap_or(0) {
+            let row: Vec<String> = cols.iter().map(|c| c.get(k).copied().unwrap_or(f64::NAN).to_string()).collect();
             s.push_str(&row.join(","));
             s.push('\n');
         }
