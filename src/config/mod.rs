@@ -7,6 +7,10 @@ use crate::collision::{CollisionRule, Elastic};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
+/// Most samples and snapshots a run may ask for, and the finest interval between them.
+const MAX_SAMPLES: f64 = 1e7;
+const MAX_SNAPSHOTS: f64 = 1e5;
+const MIN_INTERVAL: f64 = 1e-9;
 /// Most cells a domain's grid may have (4 bytes each).
 const MAX_CELLS: f64 = 1e9;
 /// Largest disc count a scene may ask for; larger sizes are refused before anything is allocated.
@@ -336,11 +340,20 @@ impl Scene {
         if r.events == Some(0) {
             return Err(ConfigError::invalid("run.events", 0, "an integer ≥ 1"));
         }
-        if let Some(s) = r.sample_every {
-            check_positive("run.sample_every", s)?;
-        }
-        if let Some(s) = r.snapshot_every {
-            check_positive("run.snapshot_every", s)?;
+        // Intervals so fine that the run would be all sampling (or never end) are refused.
+        for (key, every, most) in
+            [("run.sample_every", r.sample_every, MAX_SAMPLES), ("run.snapshot_every", r.snapshot_every, MAX_SNAPSHOTS)]
+        {
+            let Some(every) = every else { continue };
+            check_positive(key, every)?;
+            let count = r.time.map_or(0.0, |t| t / every);
+            if every < MIN_INTERVAL || count > most {
+                return Err(ConfigError::invalid(
+                    key,
+                    format!("{every:?}"),
+                    format!("an interval ≥ {MIN_INTERVAL:e} giving at most {most:e} per run (run.time / {key})"),
+                ));
+            }
         }
         check_range("run.equilibrate", r.equilibrate, 0.0, f64::MAX)?;
         for (k, o) in r.observables.iter().enumerate() {
