@@ -41,6 +41,8 @@ enum Kind {
     Compression { n: usize, fractions: Vec<f64>, events_per_stage: u64 },
     /// One disc bouncing on an elastic floor until `until`: bounce times against the exact period.
     LongClock { until: f64 },
+    /// A scene whose disc 0 is launched upwards at 10⁶ × the thermal speed of the second group.
+    Launched { toml: String, audits: u32 },
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -230,19 +232,21 @@ pub fn cases(long: bool) -> Vec<Case> {
                 .into(),
             Check::None,
         ),
-        scene(
-            "a disc launched at 10⁶ × the thermal speed under gravity",
-            Expect::Complete,
-            format!(
-                "seed = 8\n[domain]\nsize = [30.0, 30.0]\nperiodic = [\"x\"]\ngravity = [0.0, -1.0]\n\
+        Case {
+            name: "a disc launched at 10⁶ × the thermal speed under gravity",
+            expect: Expect::Complete,
+            kind: Kind::Launched {
+                audits: if long { 100 } else { 20 },
+                toml: format!(
+                    "seed = 8\n[domain]\nsize = [30.0, 30.0]\nperiodic = [\"x\"]\ngravity = [0.0, -1.0]\n\
                  cell_size = 4.0\n[[particles]]\ncount = 1\nregion = [[10.0, 1.0], [20.0, 3.0]]\n[[particles]]\ncount = 20\n\
                  temperature = {}\nregion = [[0.0, 4.0], [10.0, 8.0]]\n[collision]\ntype = \"elastic\"\n[[boundary]]\n\
                  type = \"wall\"\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n[run]\ntime = {}\n",
-                if long { "0.01" } else { "1e-4" },
-                if long { 2.1e5 } else { 2.1e4 }
-            ),
-            Check::None,
-        ),
+                    if long { "0.01" } else { "1e-4" },
+                    if long { 2.1e5 } else { 2.1e4 }
+                ),
+            },
+        },
         Case {
             name: "a long clock: t up to 10⁸",
             expect: Expect::Complete,
@@ -281,6 +285,10 @@ impl Tally {
             energy_residual: 0.0,
             detail: String::new(),
         }
+    }
+
+    fn failed(why: String) -> Self {
+        Tally { status: Err(why), ..Tally::new() }
     }
 
     fn absorb(&mut self, other: Tally) {
@@ -369,6 +377,7 @@ pub fn run_case(case: &Case) -> Outcome {
         Kind::Scene { toml, audits, check } => run_scene(case.name, toml, *audits, *check),
         Kind::Compression { n, fractions, events_per_stage } => compression(*n, fractions, *events_per_stage),
         Kind::LongClock { until } => long_clock(*until),
+        Kind::Launched { toml, audits } => launched(case.name, toml, *audits),
     };
     let wall = started.elapsed().as_secs_f64();
     let mut failure = tally.failure.clone();
@@ -416,33 +425,26 @@ pub fn run_case(case: &Case) -> Outcome {
 }
 
 fn run_scene(name: &str, toml: &str, audits: u32, check: Check) -> Tally {
-    let fail = |e: String| {
-        let mut t = Tally::new();
-        t.status = Err(e);
-        t
-    };
     let scene = match Scene::parse(toml, name, &[]) {
         Ok(s) => s,
-        Err(e) => return fail(e.to_string()),
+        Err(e) => return Tally::failed(e.to_string()),
     };
     let until = scene.run.time.unwrap_or(f64::INFINITY);
     let events = scene.run.events.unwrap_or(u64::MAX);
-    if name.contains("launched") {
-        return launched(&scene, audits);
-    }
-    build_and(&scene, Drive { audits, check, until, events }).unwrap_or_else(|e| fail(e.to_string()))
+    build_and(&scene, Drive { audits, check, until, events }).unwrap_or_else(|e| Tally::failed(e.to_string()))
 }
 
 /// Disc 0 leaves the floor at 10⁶ × the others' thermal speed √T (10⁵ for T = 0.01 in the long version, 10⁴ for
 /// T = 10⁻⁴ in CI); it lands after 2 × 10⁵ (2 × 10⁴) and the run goes on a tenth of that.
-fn launched(scene: &Scene, audits: u32) -> Tally {
+fn launched(name: &str, toml: &str, audits: u32) -> Tally {
+    let scene = match Scene::parse(toml, name, &[]) {
+        Ok(s) => s,
+        Err(e) => return Tally::failed(e.to_string()),
+    };
+    let scene = &scene;
     let mut discs = match crate::scene::initial_discs(scene) {
         Ok(d) => d,
-        Err(e) => {
-            let mut t = Tally::new();
-            t.status = Err(e.to_string());
-            return t;
-        }
+        Err(e) => return Tally::failed(e.to_string()),
     };
     discs[0].pos = [20.0, 2.0];
     let thermal = scene.particles[1].temperature.sqrt();
@@ -465,11 +467,7 @@ fn launched(scene: &Scene, audits: u32) -> Tally {
             );
             t
         }
-        Err(e) => {
-            let mut t = Tally::new();
-            t.status = Err(e.to_string());
-            t
-        }
+        Err(e) => Tally::failed(e.to_string()),
     }
 }
 
@@ -486,15 +484,14 @@ fn crystal(n: u64, phi: f64, events: u64) -> String {
     )
 }
 
-struct Pressure(Tally);
+struct Pressure {
+    events: u64,
+}
 
 impl WithSimulation for Pressure {
     type Output = (Tally, f64);
     fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> (Tally, f64) {
-        let events = match self.0.events {
-            0 => u64::MAX,
-            e => e,
-        };
+        let events = self.events;
         // Equilibrate a quarter, measure the rest: Z = 1 + Σ r·Δp / (2 N T t) in 2D, T = KE / N.
         sim.run(f64::INFINITY, events / 4);
         let (v0, t0) = (sim.counters().virial, sim.time());
@@ -520,9 +517,7 @@ fn compression(n: usize, fractions: &[f64], events: u64) -> Tally {
                 return total;
             }
         };
-        let mut seed = Tally::new();
-        seed.events = events;
-        match build_and(&scene, Pressure(seed)) {
+        match build_and(&scene, Pressure { events }) {
             Ok((stage, z)) => {
                 total.absorb(stage);
                 zs.push((phi, z));

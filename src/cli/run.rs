@@ -225,8 +225,7 @@ impl WithSimulation for Driver<'_> {
             });
             let budget = (max_events - sim.counters().events()).min(chunk).min(audit_due);
             let halt = sim.run(target, budget);
-            if let Some(a) = self.checkpointing.audit_every.filter(|a| sim.counters().events() % a == 0) {
-                let _ = a;
+            if self.checkpointing.audit_every.is_some_and(|a| sim.counters().events() % a == 0) {
                 let audit = sim.audit();
                 if !audit.finite || audit.max_overlap > 1e-9 || audit.max_penetration > 1e-9 {
                     self.write_samples(&samples)?;
