@@ -26,7 +26,9 @@ pub enum Expect {
 /// One extreme case.
 #[derive(Clone, Debug)]
 pub struct Case {
+    /// Name, unique within [`cases`].
     pub name: &'static str,
+    /// What counts as success.
     pub expect: Expect,
     kind: Kind,
 }
@@ -55,18 +57,27 @@ enum Check {
 /// How a case ended.
 #[derive(Clone, Debug, Serialize)]
 pub struct Outcome {
+    /// The case's name.
     pub name: String,
+    /// What counted as success.
     pub expect: Expect,
+    /// Whether the case met its expectation.
     pub passed: bool,
     /// "completed", or the error that stopped the run.
     pub status: String,
     /// Why the case failed its expectation (empty if it passed).
     pub failure: String,
+    /// Events processed.
     pub events: u64,
+    /// Simulated time reached.
     pub sim_time: f64,
+    /// Wall-clock seconds.
     pub wall_seconds: f64,
+    /// Largest overlap found by the audits, in σ.
     pub max_overlap: f64,
+    /// Largest wall penetration found by the audits, in σ.
     pub max_penetration: f64,
+    /// |E_end − E_start − injected + dissipated| / E_start (exact energy identity).
     pub energy_residual: f64,
     /// Case-specific measurement.
     pub detail: String,

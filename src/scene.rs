@@ -12,7 +12,9 @@ const RANDOM_TRIES: usize = 10_000;
 
 /// Something to do with a built simulation, whatever its free flight (static dispatch inside).
 pub trait WithSimulation {
+    /// What the action returns.
     type Output;
+    /// Do it with `sim`, whose free flight is ballistic or under gravity.
     fn run<F: FreeFlight>(self, sim: Simulation<F>) -> Self::Output;
 }
 

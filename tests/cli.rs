@@ -140,11 +140,20 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
     for claim in 1..=8 {
         assert!(report.contains(&format!("\n| {claim} |")), "no row for claim {claim}:\n{report}");
     }
-    for plot in
-        ["scaled_density.svg", "pair_distribution.svg", "velocity_distribution.svg", "spacetime.svg", "spectrum.svg"]
-    {
-        let svg = std::fs::read_to_string(out.join(plot)).unwrap();
+    // Every plot comes with its data: a CSV of the same name with a header and a row per plotted value.
+    for plot in ["scaled_density", "pair_distribution", "velocity_distribution", "spacetime", "spectrum"] {
+        let svg = std::fs::read_to_string(out.join(format!("{plot}.svg"))).unwrap();
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{plot}");
+        let csv = std::fs::read_to_string(out.join(format!("{plot}.csv"))).unwrap();
+        let mut lines = csv.lines();
+        let columns = lines.next().unwrap().split(',').count();
+        assert_eq!(columns, 3, "{plot}.csv header");
+        let rows: Vec<&str> = lines.collect();
+        assert!(rows.len() > 10, "{plot}.csv has {} rows", rows.len());
+        for row in rows {
+            let value = row.rsplit(',').next().unwrap();
+            assert!(value.parse::<f64>().is_ok(), "{plot}.csv: {row}");
+        }
     }
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("above/summary.json")).unwrap()).unwrap();

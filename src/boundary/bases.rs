@@ -37,8 +37,10 @@ fn validate_drive(key: &str, amplitude: f64, omega: f64, restitution: f64) -> Re
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VibratingBase {
+    /// A point on the base's mean plane (default the origin).
     #[serde(default)]
     pub point: [f64; 2],
+    /// Unit normal pointing into the discs' side (default up, `[0, 1]`).
     #[serde(default = "up")]
     pub normal: [f64; 2],
     /// Amplitude a ≥ 0.
@@ -203,14 +205,20 @@ pub enum Weighting {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StochasticBase {
+    /// A point on the base's mean plane (default the origin).
     #[serde(default)]
     pub point: [f64; 2],
+    /// Unit normal pointing into the discs' side (default up, `[0, 1]`).
     #[serde(default = "up")]
     pub normal: [f64; 2],
+    /// Amplitude a > 0 of the base motion whose velocities are drawn.
     pub amplitude: f64,
+    /// Angular frequency ω > 0 of that motion.
     pub omega: f64,
+    /// How U is drawn: `flux` (weighted by the relative impact speed, the default) or `unweighted`.
     #[serde(default)]
     pub weighting: Weighting,
+    /// Restitution e_w of the impact in the base's frame (default 1).
     #[serde(default = "one")]
     pub restitution: f64,
 }
@@ -272,8 +280,10 @@ impl Boundary for StochasticBase {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ThermalBase {
+    /// A point on the base's mean plane (default the origin).
     #[serde(default)]
     pub point: [f64; 2],
+    /// Unit normal pointing into the discs' side (default up, `[0, 1]`).
     #[serde(default = "up")]
     pub normal: [f64; 2],
     /// Wall temperature T_w ≥ 0.
@@ -317,12 +327,15 @@ impl Boundary for ThermalBase {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SawtoothBase {
+    /// A point on the base's mean plane (default the origin).
     #[serde(default)]
     pub point: [f64; 2],
+    /// Unit normal pointing into the discs' side (default up, `[0, 1]`).
     #[serde(default = "up")]
     pub normal: [f64; 2],
     /// Wall speed V > 0 at impact.
     pub speed: f64,
+    /// Restitution e_w of the impact in the base's frame (default 1).
     #[serde(default = "one")]
     pub restitution: f64,
 }

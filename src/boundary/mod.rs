@@ -19,9 +19,13 @@ use crate::engine::SimRng;
 /// Kinematic state of one disc at the current time, as a boundary sees it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DiscState {
+    /// Position at the current time.
     pub pos: [f64; 2],
+    /// Velocity at the current time.
     pub vel: [f64; 2],
+    /// Radius.
     pub radius: f64,
+    /// Mass.
     pub mass: f64,
     /// At an impact: the collision rule's guard applies (the TC model: the disc collided less than t_c ago), so a
     /// dissipative boundary must reflect elastically. Always false in predictions.
@@ -39,15 +43,87 @@ impl DiscState {
 /// Geometry of the domain, for boundaries that check where they sit.
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 pub struct DomainInfo {
+    /// Lower-left corner of the domain.
     pub origin: [f64; 2],
+    /// Width and height of the domain.
     pub length: [f64; 2],
+    /// Whether x and y are periodic.
     pub periodic: [bool; 2],
+    /// Uniform acceleration.
     pub gravity: [f64; 2],
     /// Requested smallest cell width (0: the largest disc diameter).
     pub cell_size: f64,
 }
 
 /// A wall or base. Hooks are called once per prediction of a disc and once per hit, never per neighbour test.
+///
+/// A floor of one's own at y = 0 that sends every disc back up at a fixed speed, selectable from a scene file as
+/// `[[boundary]] type = "kick_floor"`; a disc dropped on it bounces to the same height forever:
+///
+/// ```
+/// use granular::boundary::{Boundary, DiscState, DomainInfo, Hit, earliest_descending_root};
+/// use granular::config::{ConfigError, Scene, check_positive};
+/// use granular::engine::{FreeFlight, SimRng, Simulation};
+/// use granular::scene::{WithSimulation, build_and};
+/// use serde::{Deserialize, Serialize};
+///
+/// #[derive(Debug, Serialize, Deserialize)]
+/// struct KickFloor {
+///     speed: f64,
+/// }
+///
+/// #[typetag::serde(name = "kick_floor")]
+/// impl Boundary for KickFloor {
+///     fn predict(&self, d: &DiscState, g: [f64; 2], _now: f64, horizon: f64) -> Hit {
+///         // Clearance h(t) = y − r + v_y t + ½ g_y t², a quadratic.
+///         earliest_descending_root(&[d.pos[1] - d.radius, d.vel[1], 0.5 * g[1]], horizon)
+///     }
+///     fn collide(&mut self, d: &mut DiscState, _now: f64, _rng: &mut SimRng) {
+///         d.vel[1] = self.speed;
+///     }
+///     fn clearance(&self, pos: [f64; 2], radius: f64, _now: f64) -> f64 {
+///         pos[1] - radius
+///     }
+///     fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
+///         check_positive(&format!("{key}.speed"), self.speed)
+///     }
+///     fn label(&self) -> String {
+///         format!("kick floor (v = {})", self.speed)
+///     }
+/// }
+///
+/// let scene = Scene::parse(
+///     r#"
+///     [domain]
+///     size = [4.0, 4.0]
+///     periodic = ["x"]
+///     gravity = [0.0, -1.0]
+///     [[particles]]
+///     count = 1
+///     temperature = 0.0
+///     region = [[1.0, 0.5], [3.0, 1.5]]
+///     [[boundary]]
+///     type = "kick_floor"
+///     speed = 2.0
+///     [run]
+///     time = 100.0
+///     "#,
+///     "inline",
+///     &[],
+/// )?;
+/// struct Bounces;
+/// impl WithSimulation for Bounces {
+///     type Output = u64;
+///     fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> u64 {
+///         sim.run(100.0, u64::MAX);
+///         sim.counters().boundary
+///     }
+/// }
+/// let hits = build_and(&scene, Bounces)?;
+/// // Flights of 2v/g = 4 time units after the first fall: about 25 hits in 100.
+/// assert!((24..=26).contains(&hits), "{hits}");
+/// # Ok::<(), ConfigError>(())
+/// ```
 #[typetag::serde(tag = "type")]
 pub trait Boundary: std::fmt::Debug + Send + Sync {
     /// When the disc (in free flight under `gravity`, at local time `now`) next hits this boundary. Nothing beyond

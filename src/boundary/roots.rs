@@ -12,6 +12,7 @@ pub enum Hit {
     At(f64),
     /// No contact before this delay is guaranteed; look again then (a search that was cut short).
     Recheck(f64),
+    /// No contact ever (moving away for good).
     Never,
 }
 
@@ -183,10 +184,15 @@ pub fn earliest_descending_root(h: &[f64], horizon: f64) -> Hit {
 /// a sin(ω (t₀ + t) + φ) along the normal, so the contact function is f(t) = c(t) − a sin(ω(t₀ + t) + φ).
 #[derive(Clone, Copy, Debug)]
 pub struct SinusoidContact {
+    /// Clearance at t = 0.
     pub c0: f64,
+    /// Normal velocity at t = 0.
     pub c1: f64,
+    /// Normal acceleration (gravity along the normal).
     pub c2: f64,
+    /// Base amplitude a.
     pub amplitude: f64,
+    /// Base angular frequency ω.
     pub omega: f64,
     /// Phase ω t₀ + φ at t = 0.
     pub phase: f64,

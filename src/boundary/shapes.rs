@@ -346,7 +346,9 @@ fn inside_convex(v: &[[f64; 2]], p: [f64; 2]) -> bool {
 }
 
 shape_wall!(SegmentWall, "segment", "A straight wall from `a` to `b` (two-sided).", {
+    /// First end.
     pub a: [f64; 2],
+    /// Second end.
     pub b: [f64; 2],
 }, |s| vec![Piece::segment(s.a, s.b)], |_, _| false, |s, key| {
     check_point(&format!("{key}.a"), s.a)?;
@@ -358,16 +360,22 @@ shape_wall!(SegmentWall, "segment", "A straight wall from `a` to `b` (two-sided)
 });
 
 shape_wall!(PolylineWall, "polyline", "A chain of straight walls through `points` (two-sided), closed if `closed`.", {
+    /// Vertices in order (at least two).
     pub points: Vec<[f64; 2]>,
+    /// Join the last vertex back to the first (default false).
     #[serde(default)]
     pub closed: bool,
 }, |s| polyline_pieces(&s.points, s.closed), |_, _| false, |s, key| check_polyline(key, &s.points, s.closed));
 
 shape_wall!(CuboidWall, "cuboid", "A rectangle of half extents `half_extents` about `center`, rotated by `rotation` (rad); discs live `inside` it (a box) or `outside` (an obstacle).", {
+    /// Centre of the rectangle.
     pub center: [f64; 2],
+    /// Half width and half height (both > 0).
     pub half_extents: [f64; 2],
+    /// Rotation about the centre in radians (default 0).
     #[serde(default)]
     pub rotation: f64,
+    /// Which side the discs live on: `inside` (default, a box) or `outside` (an obstacle).
     #[serde(default)]
     pub side: Side,
 }, |c| {
@@ -381,8 +389,11 @@ shape_wall!(CuboidWall, "cuboid", "A rectangle of half extents `half_extents` ab
 });
 
 shape_wall!(BallWall, "ball", "A circle of `radius` about `center`: a round container (`inside`) or obstacle (`outside`).", {
+    /// Centre of the circle.
     pub center: [f64; 2],
+    /// Radius (> 0).
     pub radius: f64,
+    /// Which side the discs live on: `inside` (default, a container) or `outside` (an obstacle).
     #[serde(default)]
     pub side: Side,
 }, |b| vec![Piece::Circle { center: b.center, radius: b.radius }], |b, p| {
@@ -396,22 +407,32 @@ shape_wall!(BallWall, "ball", "A circle of `radius` about `center`: a round cont
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(tag = "shape", rename_all = "lowercase", deny_unknown_fields)]
 pub enum Part {
+    /// A straight wall from `a` to `b`.
     Segment {
+        /// First end.
         a: [f64; 2],
+        /// Second end.
         b: [f64; 2],
     },
+    /// A chain of straight walls through `points`.
     Polyline {
+        /// Vertices in order (at least two).
         points: Vec<[f64; 2]>,
+        /// Join the last vertex back to the first.
         #[serde(default)]
         closed: bool,
     },
+    /// A circle; both sides reflect.
     Ball {
+        /// Centre.
         center: [f64; 2],
+        /// Radius (> 0).
         radius: f64,
     },
 }
 
 shape_wall!(CompoundWall, "compound", "Several shapes acting as one wall (one restitution, one hierarchy).", {
+    /// The shapes, each a table with `shape` = `segment`, `polyline` or `ball` and that shape's keys.
     pub parts: Vec<Part>,
 }, |c| {
     c.parts.iter().flat_map(|p| match p {

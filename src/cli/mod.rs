@@ -4,6 +4,7 @@ mod audit;
 mod bench;
 mod compare;
 mod convergence;
+mod interrupt;
 mod reproduce;
 mod run;
 mod stress;
@@ -14,6 +15,7 @@ use crate::config::Scene;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
+/// The parsed command line (`granular --help` lists the commands).
 #[derive(Parser, Debug)]
 #[command(name = "granular", version, about = "Event-driven granular dynamics of inelastic hard discs")]
 pub struct Cli {
@@ -24,6 +26,7 @@ pub struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Run a scene file and write summary.json, samples.csv, config.toml and snapshots/ to the output folder.
+    /// SIGINT or SIGTERM writes a checkpoint and exits (code 130 or 143); `granular resume` continues.
     Run {
         scene: PathBuf,
         /// Output folder (default: out/<scene file stem>).
@@ -166,6 +169,12 @@ enum ConfigAction {
 /// Run the command line; returns the process exit code.
 pub fn main() -> i32 {
     let cli = Cli::parse();
+    if matches!(cli.command, Command::Run { .. } | Command::Resume { .. } | Command::Sweep { list: false, .. })
+        && let Err(e) = interrupt::install()
+    {
+        eprintln!("error: cannot install the SIGINT/SIGTERM handlers: {e}");
+        return 2;
+    }
     let result = match cli.command {
         Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every } => {
             run::run_scene(&scene, out, &set, run::Checkpointing { every: checkpoint_every, stop_at, audit_every })
@@ -190,6 +199,10 @@ pub fn main() -> i32 {
     };
     match result {
         Ok(()) => 0,
+        Err(run::RunError::Interrupted { signal, line }) => {
+            eprintln!("{line}");
+            128 + signal
+        }
         Err(e) => {
             eprintln!("error: {e}");
             2

@@ -4,7 +4,7 @@ use super::run::{Outcome, RunError, run_loaded};
 use crate::config::Scene;
 use crate::observe::columns::BoxReport;
 use crate::observe::{Estimate, slope};
-use crate::output::svg::{Scale, Series, heat_map, line_plot};
+use crate::output::svg::{Scale, Series, heat_map, heat_map_csv, line_plot, series_csv};
 use crate::output::write_atomic;
 use rayon::prelude::*;
 use std::fmt::Write as _;
@@ -268,7 +268,7 @@ fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall:
     );
     let _ = writeln!(
         s,
-        "\nEach case's folder holds summary.json, columns.csv, pair_distribution.csv, velocity_distribution.csv, profiles.csv, spectrum.csv and spacetime.csv."
+        "\nEach case's folder holds summary.json, columns.csv, pair_distribution.csv, velocity_distribution.csv, profiles.csv, spectrum.csv and spacetime.csv; each plot's data is in the CSV of the same name beside it."
     );
     s
 }
@@ -286,10 +286,16 @@ fn plots(out: &Path, a: &BoxReport, second: &BoxReport, above: &Done) -> Result<
             .collect()
     };
     let t_range = (0.0, above.outcome.summary["sim_time"].as_f64().unwrap_or(1.0));
+    let line = |title: &str, xl: &str, yl: &str, series: &[Series], xs: Scale, ys: Scale| {
+        (line_plot(title, xl, yl, series, xs, ys), series_csv(xl, yl, series))
+    };
+    let map = |title: &str, xl: &str, yl: &str, xr: (f64, f64), yr: (f64, f64), rows: &[Vec<f64>]| {
+        (heat_map(title, xl, yl, xr, yr, rows), heat_map_csv(xl, yl, xr, yr, rows))
+    };
     let files = [
         (
-            "scaled_density.svg",
-            line_plot(
+            "scaled_density",
+            line(
                 "Scaled column density Ñ(x), ε = 0.75",
                 "x / W",
                 "Ñ",
@@ -310,8 +316,8 @@ fn plots(out: &Path, a: &BoxReport, second: &BoxReport, above: &Done) -> Result<
             ),
         ),
         (
-            "pair_distribution.svg",
-            line_plot(
+            "pair_distribution",
+            line(
                 "g(r) within 4σ of the base",
                 "r / σ",
                 "g(r)",
@@ -321,8 +327,8 @@ fn plots(out: &Path, a: &BoxReport, second: &BoxReport, above: &Done) -> Result<
             ),
         ),
         (
-            "velocity_distribution.svg",
-            line_plot(
+            "velocity_distribution",
+            line(
                 "f(u), u = u_x / √⟨u_x²⟩",
                 "u",
                 "f(u)",
@@ -336,8 +342,8 @@ fn plots(out: &Path, a: &BoxReport, second: &BoxReport, above: &Done) -> Result<
             ),
         ),
         (
-            "spectrum.svg",
-            line_plot(
+            "spectrum",
+            line(
                 "Power of Ñ(x, t) in time, summed over x",
                 "radian frequency",
                 "power",
@@ -347,8 +353,8 @@ fn plots(out: &Path, a: &BoxReport, second: &BoxReport, above: &Done) -> Result<
             ),
         ),
         (
-            "spacetime.svg",
-            heat_map(
+            "spacetime",
+            map(
                 "Ñ(x, t), ε = 0.75 (red dense, blue dilute)",
                 "x",
                 "t",
@@ -358,9 +364,11 @@ fn plots(out: &Path, a: &BoxReport, second: &BoxReport, above: &Done) -> Result<
             ),
         ),
     ];
-    for (name, svg) in files {
-        let path = out.join(name);
-        write_atomic(&path, svg.as_bytes()).map_err(|source| RunError::Write { path, source })?;
+    // Every plot is written with its data beside it.
+    for (name, (svg, csv)) in files {
+        for (path, text) in [(out.join(format!("{name}.svg")), svg), (out.join(format!("{name}.csv")), csv)] {
+            write_atomic(&path, text.as_bytes()).map_err(|source| RunError::Write { path, source })?;
+        }
     }
     Ok(())
 }

@@ -1,5 +1,6 @@
 //! `granular run`: drive a scene to its end, sampling and snapshotting on schedule, then write the summary.
 
+use super::interrupt;
 use crate::config::{ConfigError, Scene};
 use crate::engine::{Ballistic, EngineState, FreeFlight, Gravity, Halt, Simulation};
 use crate::observe::columns::{BoxObserver, BoxReport};
@@ -23,6 +24,9 @@ pub enum RunError {
     /// The run stopped because time stalled; what was sampled so far is written.
     #[error("{0}")]
     Stalled(String),
+    /// SIGINT or SIGTERM arrived: samples and a checkpoint are written, and `granular resume` continues the run.
+    #[error("{line}")]
+    Interrupted { signal: i32, line: String },
 }
 
 /// Samples per run when `run.sample_every` is not given.
@@ -95,6 +99,27 @@ struct DriverState {
 
 /// `granular resume DIR`: continue the run whose checkpoint is in DIR, writing to DIR.
 pub fn resume(dir: &Path) -> Result<(), RunError> {
+    let (cp, scene) = load_checkpoint(dir)?;
+    let outcome = continue_from(dir, cp, &scene, std::io::stderr().is_terminal())?;
+    eprintln!("{}", outcome.line);
+    Ok(())
+}
+
+/// Run a sweep's scene into `out`, continuing from `out`'s checkpoint when one of this very scene is there (an
+/// interrupted earlier launch); a checkpoint of another scene is replaced by a fresh run.
+pub fn run_or_resume(scene: &Scene, out: &Path, scene_path: &Path) -> Result<Outcome, RunError> {
+    if out.join(CHECKPOINT_FILE).exists() {
+        let (cp, saved) = load_checkpoint(out)?;
+        if cp.scene_toml == scene.to_toml() {
+            eprintln!("[{}] continuing from its checkpoint at t = {:.6}", out.display(), cp.engine.time());
+            return continue_from(out, cp, &saved, false);
+        }
+        eprintln!("[{}] the checkpoint there is of another scene: starting afresh", out.display());
+    }
+    run_loaded(scene, out, scene_path)
+}
+
+fn load_checkpoint(dir: &Path) -> Result<(Checkpoint, Scene), RunError> {
     let path = dir.join(CHECKPOINT_FILE);
     let bad = |what: String| ConfigError::invalid("checkpoint", path.display(), what);
     let bytes = std::fs::read(&path).map_err(|e| bad(format!("a readable checkpoint file ({e})")))?;
@@ -105,22 +130,27 @@ pub fn resume(dir: &Path) -> Result<(), RunError> {
     }
     let mut scene = Scene::parse(&cp.scene_toml, &cp.scene_path.display().to_string(), &[])?;
     scene.base_dir = cp.base_dir.clone();
-    let (rule, boundaries) = crate::scene::plugins(&scene)?;
-    let bar = std::io::stderr().is_terminal();
-    // A resumed run goes on to the end unless a later --stop-at was given (none here).
+    Ok((cp, scene))
+}
+
+fn continue_from(dir: &Path, cp: Checkpoint, scene: &Scene, bar: bool) -> Result<Outcome, RunError> {
+    let bad = |what: String| ConfigError::invalid("checkpoint", dir.join(CHECKPOINT_FILE).display(), what);
+    let (rule, boundaries) = crate::scene::plugins(scene)?;
+    // A killed process may have left half-written temporaries; the files they were for are intact.
+    for d in [dir.to_path_buf(), dir.join("snapshots")] {
+        crate::output::remove_stale_temporaries(&d).map_err(|source| RunError::Write { path: d.clone(), source })?;
+    }
+    // A resumed run goes on to the end: its own --stop-at is spent.
     let checkpointing = Checkpointing { stop_at: None, ..cp.checkpointing };
-    let driver =
-        Driver { scene: &scene, out: dir, scene_path: &cp.scene_path, bar, checkpointing, resume: Some(cp.driver) };
+    let driver = Driver { scene, out: dir, scene_path: &cp.scene_path, bar, checkpointing, resume: Some(cp.driver) };
     let g = scene.domain.gravity;
-    let outcome = if g == [0.0, 0.0] {
+    if g == [0.0, 0.0] {
         let sim = Simulation::restore(Ballistic, cp.engine, rule, boundaries).map_err(bad)?;
         driver.run(sim)
     } else {
         let sim = Simulation::restore(Gravity { g }, cp.engine, rule, boundaries).map_err(bad)?;
         driver.run(sim)
-    }?;
-    eprintln!("{}", outcome.line);
-    Ok(())
+    }
 }
 
 /// What a finished run hands back to its caller.
@@ -167,6 +197,8 @@ impl WithSimulation for Driver<'_> {
         // Sampling by time, or by event chunks when only an event budget is known.
         let sample_dt = run.sample_every.or(run.time.map(|t| t / DEFAULT_SAMPLES as f64));
         let chunk = if sample_dt.is_none() { (max_events / DEFAULT_SAMPLES).max(1) } else { u64::MAX };
+        // In event-chunk mode, sample k is due after k chunks.
+        let chunk_due = |k: u64| if chunk == u64::MAX { u64::MAX } else { k.saturating_mul(chunk) };
         let state = match self.resume.clone() {
             Some(s) => s,
             None => DriverState {
@@ -223,7 +255,9 @@ impl WithSimulation for Driver<'_> {
                 let e = sim.counters().events();
                 a - e % a
             });
-            let budget = (max_events - sim.counters().events()).min(chunk).min(audit_due);
+            let budget = (max_events.min(chunk_due(next_sample)) - sim.counters().events())
+                .min(audit_due)
+                .min(interrupt::POLL_EVENTS);
             let halt = sim.run(target, budget);
             if self.checkpointing.audit_every.is_some_and(|a| sim.counters().events() % a == 0) {
                 let audit = sim.audit();
@@ -253,12 +287,13 @@ impl WithSimulation for Driver<'_> {
                 )));
             }
             let done = sim.time() >= t_end || sim.counters().events() >= max_events || halt == Halt::Exhausted;
-            if sample_at(next_sample) <= sim.time() || (halt == Halt::Events && chunk != u64::MAX) || done {
+            let events = sim.counters().events();
+            if sample_at(next_sample) <= sim.time() || chunk_due(next_sample) <= events || done {
                 samples.push(observe::sample(&sim));
                 if let Some(c) = columns.as_mut() {
                     c.sample(&sim);
                 }
-                while sample_at(next_sample) <= sim.time() {
+                while sample_at(next_sample) <= sim.time() || chunk_due(next_sample) <= events {
                     next_sample += 1;
                 }
             }
@@ -279,7 +314,8 @@ impl WithSimulation for Driver<'_> {
             if done {
                 break;
             }
-            let stopping = sim.time() >= stop_at;
+            let signal = interrupt::requested();
+            let stopping = sim.time() >= stop_at || signal.is_some();
             if checkpoint_at(next_checkpoint) <= sim.time() || stopping {
                 while checkpoint_at(next_checkpoint) <= sim.time() {
                     next_checkpoint += 1;
@@ -302,13 +338,17 @@ impl WithSimulation for Driver<'_> {
                         b.finish_and_clear();
                     }
                     let line = format!(
-                        "stopped at t = {:.6} after {} events; checkpoint in {} (continue with `granular resume {}`)",
+                        "{} at t = {:.6} after {} events; checkpoint in {} (continue with `granular resume {}`)",
+                        signal.map_or("stopped".into(), |s| format!("interrupted by {}", interrupt::name(s))),
                         sim.time(),
                         sim.counters().events(),
                         self.out.join(CHECKPOINT_FILE).display(),
                         self.out.display()
                     );
-                    return Ok(Outcome { line, summary: json!(null), columns: None });
+                    return match signal {
+                        Some(signal) => Err(RunError::Interrupted { signal, line }),
+                        None => Ok(Outcome { line, summary: json!(null), columns: None }),
+                    };
                 }
             }
         }

@@ -17,7 +17,8 @@
 //! last; a re-launch skips runs whose `done.json` exists. `--shard i/n` runs the runs with k mod n = i; without it,
 //! the Slurm array variables pick the shard when set.
 
-use super::run::{RunError, run_loaded};
+use super::interrupt;
+use super::run::{RunError, run_or_resume};
 use crate::config::{ConfigError, Scene};
 use crate::output::write_atomic;
 use rayon::prelude::*;
@@ -206,7 +207,11 @@ pub fn sweep(
             .map(|&k| {
                 let r = &runs[k];
                 let dir = run_dir(&out, r.run);
-                let outcome = run_loaded(&scenes[k], &dir, &scene_path)?;
+                // After a signal, runs not yet started wait for the re-launch.
+                if let Some(signal) = interrupt::requested() {
+                    return Err(RunError::Interrupted { signal, line: format!("run_{:05}: not started", r.run) });
+                }
+                let outcome = run_or_resume(&scenes[k], &dir, &scene_path)?;
                 eprintln!("run_{:05}: {}", r.run, outcome.line);
                 // Written last: its presence means every other file of the run is complete.
                 let marker = serde_json::to_string_pretty(r).expect("marker serialises");
@@ -215,8 +220,26 @@ pub fn sweep(
             })
             .collect()
     });
-    results.into_iter().collect::<Result<Vec<()>, _>>()?;
-    Ok(())
+    let mut signal = None;
+    for result in results {
+        match result {
+            Err(RunError::Interrupted { signal: s, line }) => {
+                eprintln!("{line}");
+                signal = Some(s);
+            }
+            other => other?,
+        }
+    }
+    match signal {
+        Some(signal) => Err(RunError::Interrupted {
+            signal,
+            line: format!(
+                "sweep interrupted by {}: runs in progress are checkpointed; the same command continues them",
+                interrupt::name(signal)
+            ),
+        }),
+        None => Ok(()),
+    }
 }
 
 /// Scalars taken from each run's summary.json into the collected table.

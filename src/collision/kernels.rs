@@ -9,6 +9,15 @@
 /// Receding pairs (r·v ≥ 0) never collide; overlapping approaching pairs collide now (t = 0), overlapping
 /// receding ones not at all, so roundoff overlaps never stop a run. t = c / (−b + √D), c = r² − s², and
 /// D = b² − v²c evaluated as v²s² − (r × v)² (Lagrange's identity), which does not cancel for fast distant pairs.
+///
+/// ```
+/// use granular::collision::kernels::pair_contact_time;
+///
+/// // Centres 3 apart, closing at speed 2, contact at distance 1: t = 1.
+/// assert_eq!(pair_contact_time([-3.0, 0.0], [2.0, 0.0], 1.0), 1.0);
+/// // Receding: never.
+/// assert_eq!(pair_contact_time([3.0, 0.0], [2.0, 0.0], 1.0), f64::INFINITY);
+/// ```
 #[inline(always)]
 pub fn pair_contact_time(r: [f64; 2], v: [f64; 2], s: f64) -> f64 {
     let b = r[0] * v[0] + r[1] * v[1];

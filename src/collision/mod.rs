@@ -15,6 +15,39 @@ pub struct Impact {
 }
 
 /// Normal restitution of a pair collision, registered by name with typetag.
+///
+/// A rule of one's own, selectable from a scene file as `[collision] type = "capped"`:
+///
+/// ```
+/// use granular::collision::{CollisionRule, Impact};
+/// use granular::config::{ConfigError, Scene, check_range};
+/// use serde::{Deserialize, Serialize};
+///
+/// /// Restitution `e` for impacts slower than `v_max`, elastic above.
+/// #[derive(Debug, Serialize, Deserialize)]
+/// struct Capped {
+///     e: f64,
+///     v_max: f64,
+/// }
+///
+/// #[typetag::serde(name = "capped")]
+/// impl CollisionRule for Capped {
+///     fn restitution(&self, impact: &Impact) -> f64 {
+///         if impact.normal_speed < self.v_max { self.e } else { 1.0 }
+///     }
+///     fn validate(&self) -> Result<(), ConfigError> {
+///         check_range("collision.e", self.e, 0.0, 1.0)
+///     }
+/// }
+///
+/// let base = "[domain]\nsize = [10.0, 10.0]\n[run]\ntime = 1.0\n[[particles]]\ncount = 4\n\
+///             [collision]\ntype = \"capped\"\n";
+/// let scene = Scene::parse(&format!("{base}e = 0.8\nv_max = 2.0\n"), "inline", &[])?;
+/// let slow = Impact { normal_speed: 1.0, since_last: [f64::INFINITY; 2] };
+/// assert_eq!(scene.collision.restitution(&slow), 0.8);
+/// assert!(Scene::parse(&format!("{base}e = 1.8\nv_max = 2.0\n"), "inline", &[]).is_err());
+/// # Ok::<(), ConfigError>(())
+/// ```
 #[typetag::serde(tag = "type")]
 pub trait CollisionRule: std::fmt::Debug + Send + Sync {
     /// Coefficient of normal restitution for this impact, in [0, 1].
@@ -92,6 +125,7 @@ const VISCOELASTIC_C2: f64 = 0.79826;
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VelocityDependent {
+    /// `power_law` or `viscoelastic`, with its parameters below.
     pub model: Dependence,
     /// power_law: restitution e₀ at and above v₀.
     #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -19,16 +19,43 @@ pub const MAX_DISCS: u64 = 100_000_000;
 /// A configuration error: what is wrong, where, and what would be valid.
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
+    /// A file could not be read.
     #[error("cannot read {path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// Not valid TOML, or a key of the wrong type or unknown (serde's message names it).
     #[error("{path}: {message}")]
-    Parse { path: String, message: String },
+    Parse {
+        /// The file (or `--set`).
+        path: String,
+        /// The parser's message, with the line and key.
+        message: String,
+    },
+    /// A value outside what the key allows.
     #[error("`{key}` = {value} is not allowed: expected {allowed}")]
-    Invalid { key: String, value: String, allowed: String },
+    Invalid {
+        /// Dotted path of the key, e.g. `particles[0].radius`.
+        key: String,
+        /// The value found.
+        value: String,
+        /// What would be valid.
+        allowed: String,
+    },
+    /// The discs as placed overlap, lie outside a wall, or do not fit.
     #[error("the initial state is not valid: {0}")]
     InitialState(#[from] crate::engine::BuildError),
+    /// A `--set KEY.PATH=VALUE` that cannot be applied.
     #[error("--set {item}: {reason}")]
-    Override { item: String, reason: String },
+    Override {
+        /// The override as given.
+        item: String,
+        /// Why it cannot be applied.
+        reason: String,
+    },
 }
 
 impl ConfigError {
@@ -39,6 +66,14 @@ impl ConfigError {
 }
 
 /// `lo ≤ value ≤ hi`, finite.
+///
+/// ```
+/// use granular::config::check_range;
+///
+/// assert!(check_range("collision.restitution", 0.9, 0.0, 1.0).is_ok());
+/// let err = check_range("collision.restitution", 1.5, 0.0, 1.0).unwrap_err();
+/// assert_eq!(err.to_string(), "`collision.restitution` = 1.5 is not allowed: expected a number in [0, 1]");
+/// ```
 pub fn check_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
     if value.is_finite() && value >= lo && value <= hi {
         Ok(())
@@ -67,7 +102,9 @@ pub fn check_finite_vector(key: &str, v: [f64; 2]) -> Result<(), ConfigError> {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Axis {
+    /// The horizontal axis.
     X,
+    /// The vertical axis (gravity usually points along −y).
     Y,
 }
 
@@ -124,8 +161,10 @@ pub struct Particles {
     /// Disc radius (σ = 1 is a diameter of 1, radius 0.5).
     #[serde(default = "half")]
     pub radius: f64,
+    /// Disc mass (default 1).
     #[serde(default = "one")]
     pub mass: f64,
+    /// `random` (default), `lattice`, `hexagonal`, or `{ xyz = "file.xyz" }`.
     #[serde(default = "random")]
     pub placement: Placement,
     /// Initial temperature T = ⟨v_x²⟩ = ⟨v_y²⟩ (per component, m = 1): velocities are Gaussian, then the group's
@@ -178,12 +217,17 @@ pub struct Scene {
     /// Master seed of the run's random generator.
     #[serde(default = "default_seed")]
     pub seed: u64,
+    /// The simulation box: size, periodic axes, gravity.
     pub domain: Domain,
+    /// Groups of identical discs (`[[particles]]`, at least one).
     pub particles: Vec<Particles>,
+    /// The pair collision rule (default `elastic`).
     #[serde(default = "default_rule")]
     pub collision: Box<dyn CollisionRule>,
+    /// Walls and bases (`[[boundary]]`, any number).
     #[serde(default)]
     pub boundary: Vec<Box<dyn Boundary>>,
+    /// Duration, sampling, snapshots and observers.
     #[serde(default)]
     pub run: Run,
     /// Folder that relative file paths in this scene are resolved against (not a key of the file).
@@ -212,6 +256,21 @@ impl Scene {
     }
 
     /// Parse scene text (`origin` names it in errors) with overrides, and validate.
+    ///
+    /// ```
+    /// use granular::config::{ConfigError, Scene};
+    ///
+    /// let text = "[domain]\nsize = [10.0, 10.0]\n[[particles]]\ncount = 4\n[run]\ntime = 1.0\n";
+    /// let scene = Scene::parse(text, "inline", &["particles.0.radius=0.25".into()])?;
+    /// assert_eq!(scene.particles[0].radius, 0.25);
+    /// // The resolved scene is itself a valid input.
+    /// assert_eq!(Scene::parse(&scene.to_toml(), "again", &[])?.to_toml(), scene.to_toml());
+    ///
+    /// // A bad value names its key and what is allowed.
+    /// let err = Scene::parse(text, "inline", &["particles.0.radius=-1".into()]).unwrap_err();
+    /// assert!(matches!(&err, ConfigError::Invalid { key, .. } if key.contains("radius")), "{err}");
+    /// # Ok::<(), ConfigError>(())
+    /// ```
     pub fn parse(text: &str, origin: &str, overrides: &[String]) -> Result<Scene, ConfigError> {
         let mut table: toml::Table =
             toml::from_str(text).map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;

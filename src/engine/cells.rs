@@ -13,7 +13,9 @@ pub const NIL: u32 = u32::MAX;
 
 /// A record that carries the link to the next member of its cell.
 pub trait Member {
+    /// Index of the next member of the same cell, or [`NIL`].
     fn link(&self) -> u32;
+    /// Set the index of the next member of the same cell.
     fn set_link(&mut self, next: u32);
 }
 
@@ -39,7 +41,9 @@ pub struct Stencil {
     pub columns: [(usize, f64); 3],
     /// Row offset (row × columns per row) and y shift.
     pub rows: [(usize, f64); 3],
+    /// Columns in use (1 when a narrow periodic axis has a single cell, else up to 3).
     pub ncol: u8,
+    /// Rows in use (as `ncol`).
     pub nrow: u8,
 }
 

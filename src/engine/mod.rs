@@ -24,9 +24,13 @@ pub type SimRng = rand_xoshiro::Xoshiro256PlusPlus;
 /// Initial state of one disc.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DiscInit {
+    /// Position.
     pub pos: [f64; 2],
+    /// Velocity.
     pub vel: [f64; 2],
+    /// Radius (> 0).
     pub radius: f64,
+    /// Mass (> 0).
     pub mass: f64,
 }
 
@@ -77,8 +81,11 @@ enum Next {
 /// Kind of a processed event.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum EventKind {
+    /// Two discs collided.
     Pair,
+    /// A disc hit a boundary.
     Boundary,
+    /// A disc crossed into another cell.
     Cell,
     /// A pair event whose partner had collided since prediction, or a boundary recheck: only re-predicted,
     /// not counted as an event.
@@ -107,11 +114,13 @@ pub struct Collapse {
     pub time: f64,
     /// Events in the window and the simulated time they spanned.
     pub events: u64,
+    /// The simulated time the window's events spanned.
     pub span: f64,
     /// The time the same number of events took before (the reference rate).
     pub expected: f64,
     /// Discs that collided within the window (up to 8), and how many did.
     pub discs: Vec<usize>,
+    /// How many distinct discs collided within the window.
     pub involved: usize,
 }
 
@@ -137,9 +146,13 @@ impl std::fmt::Display for Collapse {
 /// Running totals of the dynamics.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Counters {
+    /// Pair collisions.
     pub pair: u64,
+    /// Boundary impacts.
     pub boundary: u64,
+    /// Cell crossings.
     pub cell: u64,
+    /// Predictions found stale when popped (not counted in [`Counters::events`]).
     pub stale: u64,
     /// Boundary searches cut short and resumed (not counted as events).
     pub recheck: u64,
@@ -168,15 +181,53 @@ pub enum BuildError {
     #[error(
         "discs {i} and {j} overlap by {overlap:.3e} σ at the start (centres {distance:.6} apart, need {contact:.6})"
     )]
-    Overlap { i: usize, j: usize, overlap: f64, distance: f64, contact: f64 },
+    /// Two discs overlap.
+    Overlap {
+        /// First disc.
+        i: usize,
+        /// Second disc.
+        j: usize,
+        /// Contact distance minus centre distance.
+        overlap: f64,
+        /// Centre distance.
+        distance: f64,
+        /// Sum of the radii.
+        contact: f64,
+    },
     #[error("disc {i} at ({x:.6}, {y:.6}) lies beyond {boundary} by {depth:.3e} σ")]
-    OutsideWall { i: usize, x: f64, y: f64, boundary: String, depth: f64 },
+    /// A disc lies beyond a boundary.
+    OutsideWall {
+        /// The disc.
+        i: usize,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+        /// The boundary's description.
+        boundary: String,
+        /// How far beyond.
+        depth: f64,
+    },
     #[error("disc {i} has a non-finite or non-positive value ({what})")]
-    BadDisc { i: usize, what: &'static str },
+    /// A disc with a non-finite position or velocity, or a non-positive radius or mass.
+    BadDisc {
+        /// The disc.
+        i: usize,
+        /// Which value.
+        what: &'static str,
+    },
     #[error(
         "the domain is too small along {axis}: a periodic axis needs at least 3 largest diameters ({need}), got {got}"
     )]
-    PeriodicTooSmall { axis: char, need: f64, got: f64 },
+    /// A periodic axis shorter than three largest diameters (the cell stencil would see a disc twice).
+    PeriodicTooSmall {
+        /// `x` or `y`.
+        axis: char,
+        /// The shortest length allowed.
+        need: f64,
+        /// The length given.
+        got: f64,
+    },
 }
 
 /// Result of a geometric audit of the current state.
@@ -212,6 +263,13 @@ pub struct EngineState {
     window_events: u64,
     time_per_event: f64,
     collapse: Option<Collapse>,
+}
+
+impl EngineState {
+    /// The simulated time of the saved state.
+    pub fn time(&self) -> f64 {
+        self.epoch + self.now
+    }
 }
 
 /// Relative overlap at the start that still counts as touching (roundoff of lattice placement).
@@ -267,6 +325,25 @@ pub struct Simulation<F: FreeFlight> {
 
 impl<F: FreeFlight> Simulation<F> {
     /// Build a simulation; the initial state must be free of overlaps and inside every boundary.
+    ///
+    /// Two equal discs head on: they meet at t = (d − σ)/(2v) and, being elastic, swap velocities.
+    ///
+    /// ```
+    /// use granular::boundary::DomainInfo;
+    /// use granular::collision::Elastic;
+    /// use granular::engine::{Ballistic, DiscInit, Simulation};
+    ///
+    /// let domain =
+    ///     DomainInfo { origin: [0.0; 2], length: [10.0; 2], periodic: [false; 2], gravity: [0.0; 2], cell_size: 0.0 };
+    /// let disc = |x: f64, vx: f64| DiscInit { pos: [x, 5.0], vel: [vx, 0.0], radius: 0.5, mass: 1.0 };
+    /// let discs = [disc(3.0, 1.0), disc(7.0, -1.0)];
+    /// let mut sim = Simulation::new(Ballistic, domain, &discs, Box::new(Elastic {}), vec![], 1)?;
+    /// sim.run(2.0, u64::MAX);
+    /// assert_eq!(sim.counters().pair, 1);
+    /// assert_eq!(sim.state_of(0).1, [-1.0, 0.0]);
+    /// assert!((sim.state_of(0).0[0] - 4.0).abs() < 1e-12); // met at t = 1.5 at x = 4.5, then 0.5 back
+    /// # Ok::<(), granular::engine::BuildError>(())
+    /// ```
     pub fn new(
         flight: F,
         domain: DomainInfo,

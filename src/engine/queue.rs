@@ -39,6 +39,18 @@ pub struct EventQueue {
 
 impl EventQueue {
     /// A queue with `len` entries, all at +∞.
+    ///
+    /// ```
+    /// use granular::engine::EventQueue;
+    ///
+    /// let mut q = EventQueue::new(3);
+    /// for (i, t) in [(0, 2.5), (1, 0.5), (2, 1.5)] {
+    ///     q.update(i, t);
+    /// }
+    /// assert_eq!(q.min(), 1);
+    /// q.update(1, f64::INFINITY); // disc 1 has nothing ahead
+    /// assert_eq!((q.min(), q.time(2)), (2, 1.5));
+    /// ```
     pub fn new(len: usize) -> Self {
         let n = len.max(1);
         EventQueue {

@@ -121,54 +121,77 @@ fn over_blocks(curves: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
 /// What the observer found, with error bars.
 #[derive(Clone, Debug, Serialize)]
 pub struct BoxReport {
+    /// Samples after equilibration that the averages use.
     pub samples: usize,
     /// Column bin width and the x of each bin centre.
     pub bin: f64,
+    /// Bin centres.
     pub x: Vec<f64>,
     /// Time-averaged Ñ(x) and its standard error per bin.
     pub scaled_density: Vec<f64>,
+    /// Standard error of `scaled_density` per bin (block averages).
     pub scaled_density_stderr: Vec<f64>,
     /// Order parameter √(Σ_{k≤3} c_k²) of the cosine modes c_k of Ñ(x), and its value for uniformly random columns.
     pub order_parameter: Estimate,
+    /// √(6/N): the order parameter of uniformly random columns.
     pub order_parameter_uniform: f64,
     /// Mean Ñ in dense and dilute columns (when present), and the fraction of columns that are dense.
     pub dense_level: Option<Estimate>,
+    /// Mean Ñ of the dilute columns.
     pub dilute_level: Option<Estimate>,
+    /// Fraction of columns that are dense.
     pub dense_fraction: Estimate,
     /// Kurtosis ⟨u⁴⟩/⟨u²⟩² of the horizontal velocity in each region (Gaussian: 3).
     pub kurtosis_dense: Option<Estimate>,
+    /// Kurtosis in the dilute columns.
     pub kurtosis_dilute: Option<Estimate>,
     /// g(r) in the strip y < 4σ above the base, per region (reference: the same strip at the previous g(r)
     /// sample); peak value near contact.
     pub r: Vec<f64>,
+    /// g(r) in the dense columns.
     pub g_dense: Vec<f64>,
+    /// Its standard error.
     pub g_dense_stderr: Vec<f64>,
+    /// g(r) in the dilute columns.
     pub g_dilute: Vec<f64>,
+    /// Its standard error.
     pub g_dilute_stderr: Vec<f64>,
     /// g at contact per region; the error is over blocks of 200 samples taken as independent, so the τ_int
     /// it assumes is at most half a block (reported as `tau_int`).
     pub g_contact_dense: Estimate,
+    /// g at contact in the dilute columns.
     pub g_contact_dilute: Estimate,
     /// f(u) of u = u_x/√⟨u_x²⟩ per region.
     pub u: Vec<f64>,
+    /// f(u) in the dense columns.
     pub f_dense: Vec<f64>,
+    /// Its standard error.
     pub f_dense_stderr: Vec<f64>,
+    /// f(u) in the dilute columns.
     pub f_dilute: Vec<f64>,
+    /// Its standard error.
     pub f_dilute_stderr: Vec<f64>,
     /// Number density and temperature against height. Every curve's error bar is the standard error over
     /// blocks of 200 samples.
     pub height: Vec<f64>,
+    /// Number density per height bin.
     pub density_profile: Vec<f64>,
+    /// Its standard error.
     pub density_profile_stderr: Vec<f64>,
+    /// Temperature per height bin.
     pub temperature_profile: Vec<f64>,
+    /// Its standard error.
     pub temperature_profile_stderr: Vec<f64>,
     /// Collisions per unit time with each side wall, averaged over the side walls.
     pub side_wall_flux: Option<Estimate>,
     /// Temporal spectrum of Ñ(x, t): radian frequencies, power summed over x, the dominant frequency and where
     /// (the column) its power is largest.
     pub frequencies: Vec<f64>,
+    /// Power at each frequency, summed over x.
     pub power: Vec<f64>,
+    /// Radian frequency of the largest power (zero frequency excluded).
     pub dominant_frequency: f64,
+    /// Column centre where that frequency's power is largest.
     pub dominant_x: f64,
 }
 

@@ -9,17 +9,23 @@ pub use stats::{Estimate, block_average, independent};
 /// One sample of the whole-system state.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Sample {
+    /// Simulated time.
     pub time: f64,
     /// Σ m v² / (2N): mean square velocity per component (kinetic energy per disc).
     pub temperature: f64,
+    /// Σ ½ m v².
     pub kinetic_energy: f64,
+    /// Σ m g·(−y) relative to y = 0 (zero without gravity).
     pub potential_energy: f64,
     /// Sonine coefficient a₂ = ⟨v⁴⟩ / (2⟨v²⟩²) − 1 (2D).
     pub sonine_a2: f64,
+    /// Cumulative pair collisions.
     pub pair_collisions: u64,
     /// Cumulative collision virial Σ rᵢⱼ·Δpᵢ.
     pub virial: f64,
+    /// Cumulative kinetic energy lost in pair collisions.
     pub dissipated: f64,
+    /// Cumulative kinetic energy given by all boundaries.
     pub boundary_energy: f64,
 }
 

@@ -5,15 +5,28 @@ use serde::Serialize;
 /// A mean with its standard error and the integrated autocorrelation time the error implies.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct Estimate {
+    /// The mean.
     pub mean: f64,
+    /// Its standard error.
     pub stderr: f64,
     /// τ_int in samples: stderr² = (2 τ_int) σ² / n.
     pub tau_int: f64,
+    /// Samples the mean is over.
     pub samples: usize,
 }
 
 /// Block-average a correlated series: pairwise blocking until the standard error stops growing (within its own
 /// statistical error), with at least 16 blocks left.
+///
+/// ```
+/// use granular::observe::block_average;
+///
+/// // A series correlated over runs of 8: the naive error would be √8 too small.
+/// let x: Vec<f64> = (0..4096).map(|k| if (k / 8) % 2 == 0 { 1.0 } else { -1.0 }).collect();
+/// let e = block_average(&x);
+/// assert_eq!(e.mean, 0.0);
+/// assert!(e.tau_int > 2.0, "τ_int = {}", e.tau_int);
+/// ```
 pub fn block_average(x: &[f64]) -> Estimate {
     let n = x.len();
     if n == 0 {

@@ -9,6 +9,14 @@ use std::io::Write;
 use std::path::Path;
 
 /// Write `bytes` to `path` atomically (temporary file in the same folder, flushed, then renamed).
+///
+/// ```
+/// let path = std::env::temp_dir().join(format!("granular-doc-{}", std::process::id())).join("a.csv");
+/// granular::output::write_atomic(&path, b"x,y\n1,2\n")?;
+/// assert_eq!(std::fs::read_to_string(&path)?, "x,y\n1,2\n");
+/// # std::fs::remove_dir_all(path.parent().unwrap())?;
+/// # Ok::<(), std::io::Error>(())
+/// ```
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
@@ -20,6 +28,27 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         f.sync_all()?;
     }
     std::fs::rename(&tmp, path)
+}
+
+/// Remove the temporaries of [`write_atomic`] (`.NAME.tmpPID`) that a killed process left in `dir`; returns how
+/// many. A missing folder has none.
+pub fn remove_stale_temporaries(dir: &Path) -> std::io::Result<usize> {
+    let Ok(entries) = std::fs::read_dir(dir) else { return Ok(0) };
+    let own = std::process::id().to_string();
+    let mut removed = 0;
+    for entry in entries {
+        let entry = entry?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let stale = name.starts_with('.')
+            && name
+                .rsplit_once(".tmp")
+                .is_some_and(|(_, pid)| !pid.is_empty() && pid.bytes().all(|b| b.is_ascii_digit()) && pid != own);
+        if stale && entry.file_type()?.is_file() {
+            std::fs::remove_file(entry.path())?;
+            removed += 1;
+        }
+    }
+    Ok(removed)
 }
 
 #[cfg(test)]
@@ -34,6 +63,21 @@ mod tests {
         write_atomic(&path, b"two").unwrap();
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "two");
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn only_other_processes_temporaries_are_stale() {
+        let dir = std::env::temp_dir().join(format!("granular-stale-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let own = format!(".b.txt.tmp{}", std::process::id());
+        for name in [".a.txt.tmp1", own.as_str(), ".hidden", "c.tmp2", ".d.tmpx"] {
+            std::fs::write(dir.join(name), b"").unwrap();
+        }
+        assert_eq!(remove_stale_temporaries(&dir).unwrap(), 1);
+        assert!(!dir.join(".a.txt.tmp1").exists());
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 4);
+        assert_eq!(remove_stale_temporaries(&dir.join("missing")).unwrap(), 0);
         std::fs::remove_dir_all(dir).unwrap();
     }
 }

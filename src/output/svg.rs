@@ -13,15 +13,20 @@ const COLOURS: [&str; 6] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e
 
 /// One curve.
 pub struct Series<'a> {
+    /// Legend text.
     pub name: &'a str,
+    /// Abscissae.
     pub x: &'a [f64],
+    /// Ordinates (same length as `x`).
     pub y: &'a [f64],
 }
 
 /// Axis scaling.
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub enum Scale {
+    /// Linear axis.
     Linear,
+    /// Logarithmic axis (positive values only).
     Log,
 }
 
@@ -166,9 +171,49 @@ pub fn heat_map(
     s
 }
 
+/// The data of a line plot as CSV, one row per point (`series,x,y`), so that every plot is also data.
+pub fn series_csv(xlabel: &str, ylabel: &str, series: &[Series]) -> String {
+    let mut s = format!("series,{},{}\n", csv_field(xlabel), csv_field(ylabel));
+    for ser in series {
+        for (x, y) in ser.x.iter().zip(ser.y) {
+            let _ = writeln!(s, "{},{x},{y}", csv_field(ser.name));
+        }
+    }
+    s
+}
+
+/// The data of a [`heat_map`] as CSV, one row per cell (`x,y,value` at the cell centres).
+pub fn heat_map_csv(xlabel: &str, ylabel: &str, x_range: (f64, f64), y_range: (f64, f64), rows: &[Vec<f64>]) -> String {
+    let mut s = format!("{},{},value\n", csv_field(xlabel), csv_field(ylabel));
+    let nr = rows.len().max(1) as f64;
+    for (r, row) in rows.iter().enumerate() {
+        let y = y_range.0 + (r as f64 + 0.5) / nr * (y_range.1 - y_range.0);
+        let nc = row.len().max(1) as f64;
+        for (c, v) in row.iter().enumerate() {
+            let x = x_range.0 + (c as f64 + 0.5) / nc * (x_range.1 - x_range.0);
+            let _ = writeln!(s, "{x},{y},{v}");
+        }
+    }
+    s
+}
+
+/// A CSV field, quoted when it holds a comma or a quote.
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n']) { format!("\"{}\"", text.replace('"', "\"\"")) } else { text.to_string() }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn plot_data_has_a_row_per_point_and_quotes_awkward_names() {
+        let (x, y) = ([1.0, 2.0], [3.0, 4.0]);
+        let csv = series_csv("r / σ", "g(r)", &[Series { name: "W = 1, 2", x: &x, y: &y }]);
+        assert_eq!(csv, "series,r / σ,g(r)\n\"W = 1, 2\",1,3\n\"W = 1, 2\",2,4\n");
+        let grid = heat_map_csv("x", "t", (0.0, 2.0), (0.0, 10.0), &[vec![1.0, 2.0]]);
+        assert_eq!(grid, "x,t,value\n0.5,5,1\n1.5,5,2\n");
+    }
 
     #[test]
     fn plots_are_well_formed_svg() {

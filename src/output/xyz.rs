@@ -9,14 +9,30 @@ use std::path::Path;
 /// One frame's metadata.
 #[derive(Clone, Copy, Debug)]
 pub struct FrameInfo {
+    /// Simulated time.
     pub time: f64,
+    /// Cumulative pair collisions.
     pub pair_collisions: u64,
+    /// Lower-left corner of the box.
     pub origin: [f64; 2],
+    /// Width and height of the box.
     pub length: [f64; 2],
+    /// Periodicity of x and y.
     pub periodic: [bool; 2],
 }
 
 /// Format one frame; `disc(i)` gives position, velocity, radius and mass of disc i.
+///
+/// ```
+/// use granular::output::xyz::{FrameInfo, format_frame, parse};
+///
+/// let info = FrameInfo { time: 1.5, pair_collisions: 3, origin: [0.0; 2], length: [4.0, 4.0], periodic: [true; 2] };
+/// let text = format_frame(2, &info, |i| ([1.0 + i as f64, 2.0], [0.1, -0.2], 0.5, 1.0));
+/// let frame = parse(&text)?;
+/// assert_eq!(frame.pos, vec![[1.0, 2.0], [2.0, 2.0]]);
+/// assert_eq!(frame.vel.unwrap()[1], [0.1, -0.2]);
+/// # Ok::<(), granular::output::xyz::XyzError>(())
+/// ```
 pub fn format_frame(
     n: usize,
     info: &FrameInfo,
@@ -48,18 +64,28 @@ pub fn format_frame(
 /// Discs read from an extended-XYZ file.
 #[derive(Clone, Debug, Default)]
 pub struct Frame {
+    /// Positions (x, y).
     pub pos: Vec<[f64; 2]>,
+    /// Velocities, when the file has a `velo` column.
     pub vel: Option<Vec<[f64; 2]>>,
+    /// Radii, when the file has a `radius` column.
     pub radius: Option<Vec<f64>>,
 }
 
 /// Errors reading an extended-XYZ file, with the line they were found on.
 #[derive(Debug, thiserror::Error)]
 pub enum XyzError {
+    /// The file could not be read.
     #[error("cannot read: {0}")]
     Io(#[from] std::io::Error),
     #[error("line {line}: {message}")]
-    Format { line: usize, message: String },
+    /// The file is not extended XYZ as expected.
+    Format {
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong there.
+        message: String,
+    },
 }
 
 fn bad(line: usize, message: impl Into<String>) -> XyzError {

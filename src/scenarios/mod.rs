@@ -14,10 +14,15 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum Scenario {
+    /// The paper's vibrated box (Sunthar & Kumaran).
     VibratedBox(VibratedBox),
+    /// Elastic hard discs in a periodic square box.
     Equilibrium(Equilibrium),
+    /// Homogeneous cooling at constant restitution.
     Cooling(Cooling),
+    /// A strip between a thermal wall and an elastic wall.
     ThermalStrip(ThermalStrip),
+    /// Eggers' two vibrated compartments.
     Compartments(Compartments),
 }
 

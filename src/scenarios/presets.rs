@@ -30,13 +30,17 @@ fn periodic_box(n: u64, phi: f64, temperature: f64, rule: &str) -> Result<toml::
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Equilibrium {
+    /// Number of discs (σ = 1).
     pub count: u64,
+    /// Area fraction φ of the discs in the box.
     pub area_fraction: f64,
+    /// Initial temperature (default 1).
     #[serde(default = "unit")]
     pub temperature: f64,
 }
 
 impl Equilibrium {
+    /// The scene tables this scenario expands to.
     pub fn tables(&self) -> Result<toml::Table, ConfigError> {
         periodic_box(self.count, self.area_fraction, self.temperature, "type = \"elastic\"")
     }
@@ -46,14 +50,19 @@ impl Equilibrium {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Cooling {
+    /// Number of discs (σ = 1).
     pub count: u64,
+    /// Area fraction φ of the discs in the box.
     pub area_fraction: f64,
+    /// Constant restitution e in [0, 1].
     pub restitution: f64,
+    /// Initial temperature (default 1).
     #[serde(default = "unit")]
     pub temperature: f64,
 }
 
 impl Cooling {
+    /// The scene tables this scenario expands to.
     pub fn tables(&self) -> Result<toml::Table, ConfigError> {
         check_range("scenario.restitution", self.restitution, 0.0, 1.0)?;
         let rule = format!("type = \"constant\"\nrestitution = {:?}", self.restitution);
@@ -69,9 +78,13 @@ fn unit() -> f64 {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ThermalStrip {
+    /// Number of discs (σ = 1).
     pub count: u64,
+    /// Width of the strip (periodic along x).
     pub width: f64,
+    /// Height: the elastic wall's y.
     pub height: f64,
+    /// Temperature T_w of the thermal wall at y = 0.
     pub wall_temperature: f64,
     /// Restitution of disc–disc collisions.
     #[serde(default = "unit")]
@@ -79,6 +92,7 @@ pub struct ThermalStrip {
 }
 
 impl ThermalStrip {
+    /// The scene tables this scenario expands to.
     pub fn tables(&self) -> Result<toml::Table, ConfigError> {
         check_positive("scenario.width", self.width)?;
         check_positive("scenario.height", self.height)?;
@@ -100,18 +114,24 @@ impl ThermalStrip {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Compartments {
+    /// Number of discs (σ = 1).
     pub count: u64,
+    /// Width of each chamber.
     pub chamber_width: f64,
+    /// Height of the slit's lower edge above the base.
     pub slit_height: f64,
+    /// Height of the slit.
     pub slit_width: f64,
     /// Top of the dividing wall.
     pub divider_height: f64,
+    /// Restitution of disc–disc collisions.
     pub restitution: f64,
     /// The base: `type` and its keys (`amplitude`, `omega`, … as the base model needs).
     pub base: toml::Table,
 }
 
 impl Compartments {
+    /// The scene tables this scenario expands to.
     pub fn tables(&self) -> Result<toml::Table, ConfigError> {
         check_positive("scenario.chamber_width", self.chamber_width)?;
         check_positive("scenario.slit_width", self.slit_width)?;

@@ -84,11 +84,17 @@ impl Default for VibratedBox {
 /// Engine parameters derived from the paper's.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Derived {
+    /// Number of discs, N = Nσ W.
     pub discs: u64,
+    /// Restitution e = √(1 − 2√2 ε / (π Nσ)).
     pub restitution: f64,
+    /// Reference temperature T_ref = π Nσ / (4 ν°).
     pub t_ref: f64,
+    /// U₀ = √(ε T_ref): the base's rms velocity.
     pub u0: f64,
+    /// Base angular frequency ω = 1 / (√T_ref × frequency_ratio).
     pub omega: f64,
+    /// Base amplitude a = aω / ω.
     pub amplitude: f64,
     /// aω = √2 U₀.
     pub wall_speed: f64,
@@ -96,6 +102,17 @@ pub struct Derived {
 
 impl VibratedBox {
     /// PHYSICS.md §1 mapping.
+    ///
+    /// ```
+    /// use granular::config::Scene;
+    /// use granular::scenarios::VibratedBox;
+    ///
+    /// // The paper's reference point, Nσ = 1 and ε = 0.75 (`granular config show scenes/paper.toml`).
+    /// let d = VibratedBox { epsilon: 0.75, ..VibratedBox::default() }.derive()?;
+    /// assert!((d.restitution - 0.569880).abs() < 1e-6);
+    /// assert!((d.t_ref - 10.199976).abs() < 1e-6);
+    /// # Ok::<(), granular::config::ConfigError>(())
+    /// ```
     pub fn derive(&self) -> Result<Derived, ConfigError> {
         check_positive("scenario.n_sigma", self.n_sigma)?;
         check_positive("scenario.nu0", self.nu0)?;

@@ -1,0 +1,230 @@
+//! Interruption: a run stopped by SIGTERM, SIGINT or SIGKILL at a random moment and resumed writes exactly the files
+//! of the uninterrupted run, and at every stop what is on disk is a complete prefix of them (issue 8).
+#![cfg(unix)]
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("granular-interrupt-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn granular() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_granular"));
+    c.stdout(Stdio::null()).stderr(Stdio::piped());
+    c
+}
+
+/// The paper's box, small and long enough (a few seconds) for kills to land mid-run, with every kind of output.
+fn run_args(out: &Path) -> Vec<String> {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/paper.toml");
+    let mut args: Vec<String> =
+        vec!["run".into(), scene.display().to_string(), "--out".into(), out.display().to_string()];
+    for set in
+        ["scenario.width=104", "run.time=12000", "run.equilibrate=50", "run.snapshot_every=200", "run.sample_every=1"]
+    {
+        args.extend(["--set".into(), set.into()]);
+    }
+    args.extend(["--checkpoint-every".into(), "200".into()]);
+    args
+}
+
+/// Every file under `dir` (relative path → bytes).
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    let mut all = BTreeMap::new();
+    for sub in ["", "snapshots"] {
+        let Ok(entries) = std::fs::read_dir(dir.join(sub)) else { continue };
+        for e in entries.map(Result::unwrap).filter(|e| e.file_type().unwrap().is_file()) {
+            let rel = Path::new(sub).join(e.file_name()).display().to_string();
+            all.insert(rel, std::fs::read(e.path()).unwrap());
+        }
+    }
+    all
+}
+
+/// A small portable generator for the kill moments (SplitMix64).
+struct Moments(u64);
+impl Moments {
+    fn next_fraction(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Wait until `dir` holds a checkpoint (or the child ends), then a random part of `window`; then signal the child.
+fn kill_later(child: &mut Child, dir: &Path, window: Duration, moments: &mut Moments, signal: &str) -> bool {
+    let start = Instant::now();
+    while !dir.join("checkpoint.bin").exists() {
+        if child.try_wait().unwrap().is_some() || start.elapsed() > Duration::from_secs(60) {
+            return false;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    std::thread::sleep(window.mul_f64(moments.next_fraction()));
+    if child.try_wait().unwrap().is_some() {
+        return false;
+    }
+    let ok = Command::new("kill").args([signal, &child.id().to_string()]).status().unwrap().success();
+    assert!(ok, "kill {signal} failed");
+    true
+}
+
+/// What must hold whenever the run has stopped: every file on disk is complete and agrees with the reference.
+fn check_prefix(dir: &Path, reference: &BTreeMap<String, Vec<u8>>, stopped_at: Option<f64>) {
+    let now = files(dir);
+    let text = |bytes: &[u8]| String::from_utf8(bytes.to_vec()).unwrap();
+    let samples = text(&now["samples.csv"]);
+    let full = text(&reference["samples.csv"]);
+    assert!(samples.ends_with('\n'), "samples.csv ends mid-line");
+    assert!(full.starts_with(&samples), "samples.csv is not a prefix of the uninterrupted run's");
+    if let Some(t) = stopped_at {
+        // Nothing sampled before the stop is lost: the rows are exactly those with time ≤ t.
+        let expected =
+            full.lines().skip(1).filter(|l| l.split(',').next().unwrap().parse::<f64>().unwrap() <= t).count();
+        assert_eq!(samples.lines().count() - 1, expected, "samples.csv rows at a stop at t = {t}");
+    }
+    for (name, bytes) in &now {
+        if name.starts_with("snapshots/snap_") {
+            assert_eq!(Some(bytes), reference.get(name), "{name} differs from the uninterrupted run's");
+        }
+    }
+    if let Some(pvd) = now.get("snapshots/snapshots.pvd") {
+        for listed in text(pvd).split("file=\"").skip(1).map(|s| s.split('"').next().unwrap()) {
+            assert!(now.contains_key(&format!("snapshots/{listed}")), "snapshots.pvd lists missing {listed}");
+        }
+    }
+}
+
+#[test]
+fn a_run_killed_at_random_moments_and_resumed_writes_the_uninterrupted_files() {
+    let seed = std::env::var("GRANULAR_KILL_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| SystemTime::now().duration_since(UNIX_EPOCH).unwrap().as_nanos() as u64);
+    eprintln!("kill moments from GRANULAR_KILL_SEED={seed}");
+    let mut moments = Moments(seed);
+
+    let (a, b) = (scratch("reference"), scratch("killed"));
+    let started = Instant::now();
+    let o = granular().args(run_args(&a)).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let window = started.elapsed() / 4;
+    let reference = files(&a);
+
+    // SIGTERM and SIGINT checkpoint and exit with 128 + signal; SIGKILL leaves the last periodic checkpoint.
+    let mut child = Some(granular().args(run_args(&b)).spawn().unwrap());
+    let mut landed = 0;
+    for (signal, code) in [("-TERM", Some(143)), ("-INT", Some(130)), ("-KILL", None)] {
+        let mut c = child.take().unwrap();
+        if !kill_later(&mut c, &b, window, &mut moments, signal) {
+            child = Some(c);
+            break;
+        }
+        let o = c.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr).into_owned();
+        let stopped_at = match code {
+            Some(_) if o.status.success() => {
+                // The signal arrived as the run finished: nothing left to interrupt.
+                assert!(b.join("summary.json").exists(), "{signal}: {stderr}");
+                break;
+            }
+            Some(code) => {
+                assert_eq!(o.status.code(), Some(code), "{signal}: {stderr}");
+                let line = stderr.lines().find(|l| l.contains("interrupted by SIG")).expect(&stderr);
+                let t = line.split("t = ").nth(1).unwrap().split(' ').next().unwrap();
+                Some(t.parse::<f64>().unwrap())
+            }
+            None => None,
+        };
+        assert!(!b.join("summary.json").exists(), "{signal}: an interrupted run has no summary");
+        check_prefix(&b, &reference, stopped_at);
+        landed += 1;
+        child = Some(granular().args(["resume", b.to_str().unwrap()]).spawn().unwrap());
+    }
+    if let Some(c) = child {
+        let o = c.wait_with_output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    eprintln!("{landed} of 3 signals landed mid-run");
+    assert!(landed >= 1, "no signal landed mid-run (window {window:?})");
+
+    let resumed = files(&b);
+    let names = |m: &BTreeMap<String, Vec<u8>>| m.keys().cloned().collect::<Vec<_>>();
+    assert_eq!(names(&resumed), names(&reference), "the file sets differ (temporaries left behind?)");
+    for (name, bytes) in &reference {
+        // The checkpoint and summary record wall time, which differs.
+        if name != "checkpoint.bin" && name != "summary.json" {
+            assert!(resumed[name] == *bytes, "{name} differs from the uninterrupted run's");
+        }
+    }
+    let summary =
+        |m: &BTreeMap<String, Vec<u8>>| -> serde_json::Value { serde_json::from_slice(&m["summary.json"]).unwrap() };
+    let (sa, sb) = (summary(&reference), summary(&resumed));
+    for key in ["events", "sim_time", "kinetic_energy", "potential_energy", "energy_balance", "observables"] {
+        assert_eq!(sa[key], sb[key], "summary.json {key}");
+    }
+    std::fs::remove_dir_all(a).unwrap();
+    std::fs::remove_dir_all(b).unwrap();
+}
+
+#[test]
+fn an_interrupted_sweep_continues_its_runs_from_their_checkpoints() {
+    // Two replicas of the paper's box, each a few seconds long, so that the signal lands mid-run.
+    let (a, b) = (scratch("sweep_reference"), scratch("sweep_killed"));
+    let file = scratch("sweep_file").with_extension("toml");
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/paper.toml");
+    let text = format!(
+        "scene = {:?}\nseed = 7\nreplicas = 2\nset = [\"scenario.width=104\", \"run.time=8000\", \
+         \"run.equilibrate=100\", \"run.snapshot_every=2000\"]\n",
+        scene.display().to_string()
+    );
+    std::fs::write(&file, text).unwrap();
+    let sweep_cmd = |out: &Path| {
+        let mut c = granular();
+        c.args(["sweep", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--threads", "2"]);
+        c
+    };
+    let o = sweep_cmd(&a).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+
+    let child = sweep_cmd(&b).spawn().unwrap();
+    let start = Instant::now();
+    while !b.join("run_00000/config.toml").exists() && start.elapsed() < Duration::from_secs(60) {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    std::thread::sleep(Duration::from_millis(300));
+    Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap();
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr).into_owned();
+    if o.status.code() == Some(143) {
+        assert!(stderr.contains("sweep interrupted by SIGTERM"), "{stderr}");
+        // A run the signal caught has its checkpoint and no completion marker.
+        for k in 0..2 {
+            let run = b.join(format!("run_{k:05}"));
+            assert!(run.join("done.json").exists() || run.join("checkpoint.bin").exists(), "run {k}: {stderr}");
+        }
+        let o = sweep_cmd(&b).output().unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert!(o.status.success(), "{stderr}");
+        assert!(stderr.contains("continuing from its checkpoint"), "{stderr}");
+    } else {
+        assert!(o.status.success(), "{:?}: {stderr}", o.status);
+        eprintln!("the sweep finished before SIGTERM; only the completed results are compared");
+    }
+    for k in 0..2 {
+        for f in ["samples.csv", "columns.csv", "spacetime.csv", "done.json"] {
+            let path = format!("run_{k:05}/{f}");
+            assert!(std::fs::read(a.join(&path)).unwrap() == std::fs::read(b.join(&path)).unwrap(), "{path} differs");
+        }
+    }
+    std::fs::remove_dir_all(a).unwrap();
+    std::fs::remove_dir_all(b).unwrap();
+    std::fs::remove_file(file).unwrap();
+}
