@@ -149,6 +149,15 @@ fn vibrated(n: u64, a: f64, omega: f64, temperature: f64, time: f64) -> String {
 }
 
 /// The cases; `long` gives the versions of `granular stress` (longer runs, larger systems).
+///
+/// ```
+/// use granular::extreme::{cases, run_case};
+///
+/// let all = cases(false);
+/// let single = all.iter().find(|c| c.name.contains("single")).expect("a single-disc case");
+/// let outcome = run_case(single);
+/// assert!(outcome.passed, "{}", outcome.failure);
+/// ```
 pub fn cases(long: bool) -> Vec<Case> {
     let scale = |ci: u64, stress: u64| if long { stress } else { ci };
     let scene = |name, expect, toml: String, check| Case {

@@ -228,3 +228,24 @@ fn an_interrupted_sweep_continues_its_runs_from_their_checkpoints() {
     std::fs::remove_dir_all(b).unwrap();
     std::fs::remove_file(file).unwrap();
 }
+
+#[test]
+fn a_stop_at_time_outlives_a_signal_that_came_before_it() {
+    let dir = scratch("stop_at");
+    let mut args = run_args(&dir);
+    args.extend(["--stop-at".into(), "6000".into()]);
+    let mut child = granular().args(&args).spawn().unwrap();
+    let mut moments = Moments(1);
+    assert!(kill_later(&mut child, &dir, Duration::from_millis(200), &mut moments, "-TERM"), "the run ended first");
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(143), "{}", String::from_utf8_lossy(&o.stderr));
+    // The resumed run still stops at 6000, then a second resume runs to the end.
+    let o = granular().args(["resume", dir.to_str().unwrap()]).output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success() && stderr.contains("stopped at t = 6000.000000"), "{stderr}");
+    assert!(!dir.join("summary.json").exists());
+    let o = granular().args(["resume", dir.to_str().unwrap()]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("summary.json").exists());
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -144,6 +144,18 @@ fn refine(c: &Poly, mut a: f64, mut b: f64, fa: f64) -> (f64, f64) {
 /// h(0) ≤ 0 and h'(0) < 0 (roundoff overlap, approaching) gives 0. Where h is negative and turns further
 /// negative (a disc grazing inside by roundoff), the turning point is returned, as for flat faces. The search
 /// interval is closed by the Cauchy bound on the roots.
+///
+/// ```
+/// use granular::boundary::{Hit, earliest_descending_root};
+///
+/// // A disc 2 above a floor, at rest, g = 1: h(t) = 2 − t²/2 reaches 0 at t = 2.
+/// match earliest_descending_root(&[2.0, 0.0, -0.5], 10.0) {
+///     Hit::At(t) => assert!((t - 2.0).abs() < 1e-14),
+///     other => panic!("{other:?}"),
+/// }
+/// // Not within the horizon.
+/// assert_eq!(earliest_descending_root(&[2.0, 0.0, -0.5], 1.0), Hit::Never);
+/// ```
 pub fn earliest_descending_root(h: &[f64], horizon: f64) -> Hit {
     let mut p = [0.0; 5];
     p[..h.len().min(5)].copy_from_slice(&h[..h.len().min(5)]);

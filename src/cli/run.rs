@@ -140,8 +140,9 @@ fn continue_from(dir: &Path, cp: Checkpoint, scene: &Scene, bar: bool) -> Result
     for d in [dir.to_path_buf(), dir.join("snapshots")] {
         crate::output::remove_stale_temporaries(&d).map_err(|source| RunError::Write { path: d.clone(), source })?;
     }
-    // A resumed run goes on to the end: its own --stop-at is spent.
-    let checkpointing = Checkpointing { stop_at: None, ..cp.checkpointing };
+    // A resumed run goes on to the end, or to a --stop-at that a signal came before.
+    let stop_at = cp.checkpointing.stop_at.filter(|&t| t > cp.engine.time());
+    let checkpointing = Checkpointing { stop_at, ..cp.checkpointing };
     let driver = Driver { scene, out: dir, scene_path: &cp.scene_path, bar, checkpointing, resume: Some(cp.driver) };
     let g = scene.domain.gravity;
     if g == [0.0, 0.0] {

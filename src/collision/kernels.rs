@@ -62,6 +62,16 @@ pub fn impact_geometry(r: [f64; 2], v: [f64; 2]) -> ([f64; 2], f64, f64) {
 ///
 /// Uses the actual separation |r| (not Rᵢ + Rⱼ) for n̂, so roundoff overlaps stay harmless. A pair found
 /// receding (v_n ≤ 0) is left unchanged.
+///
+/// ```
+/// use granular::collision::kernels::resolve_pair;
+///
+/// // Equal masses head on at e = 0.5: the relative speed 2 becomes 1, momentum is kept, ½μ(1 − e²)v_n² is lost.
+/// let (mut vi, mut vj) = ([1.0, 0.0], [-1.0, 0.0]);
+/// let hit = resolve_pair([-1.0, 0.0], &mut vi, &mut vj, 1.0, 1.0, 0.5);
+/// assert_eq!((vi, vj), ([-0.5, 0.0], [0.5, 0.0]));
+/// assert_eq!(hit.dissipated, 0.5 * 0.5 * (1.0 - 0.25) * 4.0);
+/// ```
 #[inline(always)]
 pub fn resolve_pair(r: [f64; 2], vi: &mut [f64; 2], vj: &mut [f64; 2], mi: f64, mj: f64, e: f64) -> PairImpulse {
     let v = [vi[0] - vj[0], vi[1] - vj[1]];

@@ -63,6 +63,12 @@ fn stderr_of(x: &[f64], mean: f64) -> f64 {
 }
 
 /// Mean and standard error of independent values (replicas).
+///
+/// ```
+/// let e = granular::observe::independent(&[1.0, 2.0, 3.0, 4.0]);
+/// assert_eq!(e.mean, 2.5);
+/// assert!((e.stderr - (5.0f64 / 12.0).sqrt()).abs() < 1e-15); // s/√n, s² = 5/3
+/// ```
 pub fn independent(x: &[f64]) -> Estimate {
     let n = x.len();
     let mean = x.iter().sum::<f64>() / n as f64;
@@ -71,6 +77,16 @@ pub fn independent(x: &[f64]) -> Estimate {
 }
 
 /// Kolmogorov–Smirnov statistic D and asymptotic p-value of `samples` against the CDF `cdf`.
+///
+/// ```
+/// use granular::observe::stats::{ks_test, normal_cdf};
+///
+/// // Evenly spread quantiles of the uniform distribution fit it; the same points do not fit a Gaussian.
+/// let mut u: Vec<f64> = (0..1000).map(|k| (k as f64 + 0.5) / 1000.0).collect();
+/// let (d, p) = ks_test(&mut u.clone(), |x| x.clamp(0.0, 1.0));
+/// assert!(d <= 5e-4 + 1e-12 && p > 0.99);
+/// assert!(ks_test(&mut u, normal_cdf).1 < 1e-6);
+/// ```
 pub fn ks_test(samples: &mut [f64], cdf: impl Fn(f64) -> f64) -> (f64, f64) {
     samples.sort_by(f64::total_cmp);
     let n = samples.len() as f64;

@@ -44,6 +44,16 @@ fn cells(n: usize) -> (String, String) {
 }
 
 /// A `.vtp` PolyData file of the discs at `time`.
+///
+/// ```
+/// use granular::output::vtk::{collection, polydata};
+///
+/// let rows = [([1.0, 2.0], [0.5, 0.0], 0.5, 1.0), ([3.0, 2.0], [-0.5, 0.0], 0.5, 1.0)];
+/// let vtp = polydata(0.25, &rows);
+/// assert!(vtp.contains("<Piece NumberOfPoints=\"2\""));
+/// let pvd = collection(&[(0.25, "snap_000000.vtp".into())]);
+/// assert!(pvd.contains("timestep=\"2.50000000000000000e-1\"") && pvd.contains("file=\"snap_000000.vtp\""));
+/// ```
 pub fn polydata(time: f64, rows: &[DiscRow]) -> String {
     let n = rows.len();
     let (points, data) = arrays(rows);
