@@ -197,9 +197,9 @@ impl WithSimulation for Driver<'_> {
         let max_events = run.events.unwrap_or(u64::MAX);
         // Sampling by time, or by event chunks when only an event budget is known.
         let sample_dt = run.sample_every.or(run.time.map(|t| t / DEFAULT_SAMPLES as f64));
-        let chunk = if sample_dt.is_none() { (max_events / DEFAULT_SAMPLES).max(1) } else { u64::MAX };
+        let chunk = sample_dt.is_none().then(|| (max_events / DEFAULT_SAMPLES).max(1));
         // In event-chunk mode, sample k is due after k chunks.
-        let chunk_due = |k: u64| if chunk == u64::MAX { u64::MAX } else { k.saturating_mul(chunk) };
+        let chunk_due = |k: u64| chunk.map_or(u64::MAX, |c| k.saturating_mul(c));
         let state = match self.resume.clone() {
             Some(s) => s,
             None => DriverState {

@@ -208,8 +208,8 @@ pub fn sweep(
                 let r = &runs[k];
                 let dir = run_dir(&out, r.run);
                 // After a signal, runs not yet started wait for the re-launch.
-                if let Some(signal) = interrupt::requested() {
-                    return Err(RunError::Interrupted { signal, line: format!("run_{:05}: not started", r.run) });
+                if interrupt::requested().is_some() {
+                    return Ok(());
                 }
                 let outcome = run_or_resume(&scenes[k], &dir, &scene_path)?;
                 eprintln!("run_{:05}: {}", r.run, outcome.line);
@@ -220,17 +220,15 @@ pub fn sweep(
             })
             .collect()
     });
-    let mut signal = None;
     for result in results {
         match result {
-            Err(RunError::Interrupted { signal: s, line }) => {
-                eprintln!("{line}");
-                signal = Some(s);
-            }
+            Err(RunError::Interrupted { line, .. }) => eprintln!("{line}"),
             other => other?,
         }
     }
-    match signal {
+    // A signal that came after the last run finished interrupted nothing.
+    let unfinished = todo.iter().any(|&k| !run_dir(&out, runs[k].run).join("done.json").exists());
+    match interrupt::requested().filter(|_| unfinished) {
         Some(signal) => Err(RunError::Interrupted {
             signal,
             line: format!(

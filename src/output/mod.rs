@@ -8,6 +8,9 @@ pub mod xyz;
 use std::io::Write;
 use std::path::Path;
 
+/// What [`write_atomic`] puts between a file's name and the writer's process id in its temporary's name.
+const TEMPORARY: &str = ".tmp";
+
 /// Write `bytes` to `path` atomically (temporary file in the same folder, flushed, then renamed).
 ///
 /// ```
@@ -21,7 +24,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+    let tmp = dir.join(format!(".{name}{TEMPORARY}{}", std::process::id()));
     {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(bytes)?;
@@ -41,7 +44,7 @@ pub fn remove_stale_temporaries(dir: &Path) -> std::io::Result<usize> {
         let name = entry.file_name().to_string_lossy().into_owned();
         let stale = name.starts_with('.')
             && name
-                .rsplit_once(".tmp")
+                .rsplit_once(TEMPORARY)
                 .is_some_and(|(_, pid)| !pid.is_empty() && pid.bytes().all(|b| b.is_ascii_digit()) && pid != own);
         if stale && entry.file_type()?.is_file() {
             std::fs::remove_file(entry.path())?;
