@@ -9,8 +9,7 @@ use crate::scene::{WithSimulation, build_and};
 use serde::Serialize;
 use std::time::Instant;
 
-/// Largest overlap or wall penetration accepted, in σ (diameter 1).
-pub const OVERLAP_TOLERANCE: f64 = 1e-9;
+pub use crate::types::OVERLAP_TOLERANCE;
 /// Largest relative residual of the energy identity accepted.
 pub const ENERGY_TOLERANCE: f64 = 1e-9;
 

@@ -49,10 +49,12 @@ pub mod collision;
 pub mod config;
 pub mod engine;
 pub mod extreme;
+pub mod kernels;
 pub mod observe;
 pub mod output;
 pub mod scenarios;
 pub mod scene;
+pub mod types;
 
 /// The README's Rust examples, compiled and run as doc tests.
 #[cfg(doctest)]

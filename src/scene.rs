@@ -253,9 +253,7 @@ impl SpatialHash {
     fn is_free(&self, placed: &[DiscInit], pos: [f64; 2], r: f64, scene: &Scene) -> bool {
         let periodic = scene.domain.periodic_axes();
         let size = scene.domain.size;
-        let image = |a: usize, d: f64| {
-            if periodic[a] { d - size[a] * (d / size[a]).round() } else { d }
-        };
+        let image = |a: usize, d: f64| crate::types::minimum_image(d, size[a], periodic[a]);
         let check = |p: [f64; 2]| {
             let (kx, ky) = self.key(p);
             for dx in -1..=1 {

@@ -5,9 +5,8 @@
 use super::wall::{
     dot, moving_wall_impact, plane_clearance, plane_hit, reflect, set_normal_velocity, unit, validate_plane,
 };
-use super::{Boundary, DiscState, DomainInfo, Hit, SinusoidContact};
-use crate::config::{ConfigError, check_positive, check_range};
-use crate::engine::SimRng;
+use super::{BaseModel, Boundary, DiscState, DomainInfo, Drive, Hit, SinusoidContact, fill_key};
+use crate::types::{ConfigError, SimRng, check_positive, check_range};
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
@@ -64,6 +63,21 @@ impl VibratingBase {
     }
 }
 
+/// A vibrating base takes the drive's amplitude and frequency; its surface dips to −a.
+#[derive(Debug, Serialize, Deserialize)]
+struct VibratingModel {}
+
+#[typetag::serde(name = "vibrating_base")]
+impl BaseModel for VibratingModel {
+    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
+        fill_key(base, "amplitude", drive.amplitude);
+        fill_key(base, "omega", drive.omega);
+    }
+    fn lowest(&self, drive: &Drive) -> f64 {
+        -drive.amplitude
+    }
+}
+
 #[typetag::serde(name = "vibrating_base")]
 impl Boundary for VibratingBase {
     fn predict(&self, disc: &DiscState, gravity: [f64; 2], now: f64, horizon: f64) -> Hit {
@@ -114,6 +128,10 @@ impl Boundary for VibratingBase {
         }
     }
 
+    fn drive(&self) -> Option<Drive> {
+        Some(Drive::of_vibration(self.amplitude, self.omega))
+    }
+
     fn label(&self) -> String {
         format!("vibrating_base a={} ω={}", self.amplitude, self.omega)
     }
@@ -129,6 +147,22 @@ pub struct VibratingBaseSmallAmplitude(pub VibratingBase);
 
 /// Contacts resolved per impact on the small-amplitude base before the disc is let go.
 const MAX_REPEATED_HITS: usize = 64;
+
+/// The small-amplitude base takes the same drive as the exact one; its effective surface is placed as the exact
+/// one's, down to −a, and takes the drive's amplitude and frequency; its surface dips to −a.
+#[derive(Debug, Serialize, Deserialize)]
+struct SmallAmplitudeModel {}
+
+#[typetag::serde(name = "vibrating_base_small_amplitude")]
+impl BaseModel for SmallAmplitudeModel {
+    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
+        fill_key(base, "amplitude", drive.amplitude);
+        fill_key(base, "omega", drive.omega);
+    }
+    fn lowest(&self, drive: &Drive) -> f64 {
+        -drive.amplitude
+    }
+}
 
 #[typetag::serde(name = "vibrating_base_small_amplitude")]
 impl Boundary for VibratingBaseSmallAmplitude {
@@ -182,6 +216,10 @@ impl Boundary for VibratingBaseSmallAmplitude {
         if let Some(&phase) = state.first() {
             self.0.clock_phase = phase;
         }
+    }
+
+    fn drive(&self) -> Option<Drive> {
+        self.0.drive()
     }
 
     fn label(&self) -> String {
@@ -239,6 +277,18 @@ impl StochasticBase {
     }
 }
 
+/// A stochastic base draws its velocities from the drive's vibration (amplitude and frequency); it does not move.
+#[derive(Debug, Serialize, Deserialize)]
+struct StochasticModel {}
+
+#[typetag::serde(name = "stochastic_base")]
+impl BaseModel for StochasticModel {
+    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
+        fill_key(base, "amplitude", drive.amplitude);
+        fill_key(base, "omega", drive.omega);
+    }
+}
+
 #[typetag::serde(name = "stochastic_base")]
 impl Boundary for StochasticBase {
     fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64, _horizon: f64) -> Hit {
@@ -270,6 +320,10 @@ impl Boundary for StochasticBase {
         self.normal = unit(self.normal);
     }
 
+    fn drive(&self) -> Option<Drive> {
+        Some(Drive::of_vibration(self.amplitude, self.omega))
+    }
+
     fn label(&self) -> String {
         format!("stochastic_base aω={} weighting={:?}", self.amplitude * self.omega, self.weighting)
     }
@@ -288,6 +342,20 @@ pub struct ThermalBase {
     pub normal: [f64; 2],
     /// Wall temperature T_w ≥ 0.
     pub temperature: f64,
+}
+
+/// A thermal base takes the drive's temperature ([`Drive::temperature`]); it has no restitution.
+#[derive(Debug, Serialize, Deserialize)]
+struct ThermalModel {}
+
+#[typetag::serde(name = "thermal_base")]
+impl BaseModel for ThermalModel {
+    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
+        fill_key(base, "temperature", drive.temperature);
+    }
+    fn has_restitution(&self) -> bool {
+        false
+    }
 }
 
 #[typetag::serde(name = "thermal_base")]
@@ -338,6 +406,17 @@ pub struct SawtoothBase {
     /// Restitution e_w of the impact in the base's frame (default 1).
     #[serde(default = "one")]
     pub restitution: f64,
+}
+
+/// A sawtooth base moves at the drive's peak wall speed aω at every impact.
+#[derive(Debug, Serialize, Deserialize)]
+struct SawtoothModel {}
+
+#[typetag::serde(name = "sawtooth_base")]
+impl BaseModel for SawtoothModel {
+    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
+        fill_key(base, "speed", drive.wall_speed());
+    }
 }
 
 #[typetag::serde(name = "sawtooth_base")]

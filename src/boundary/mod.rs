@@ -4,56 +4,18 @@
 //! neighbour search must know them to form minimum images.
 
 mod bases;
-mod roots;
+mod drive;
 mod shapes;
 mod wall;
 
 pub use bases::{SawtoothBase, StochasticBase, ThermalBase, VibratingBase, VibratingBaseSmallAmplitude, Weighting};
-pub use roots::{Hit, SinusoidContact, earliest_descending_root, eval};
+pub use drive::{BaseModel, Drive, base_model, fill_key};
+pub use crate::kernels::{SinusoidContact, earliest_descending_root, eval};
+pub use crate::types::{DiscState, DomainInfo, Hit};
 pub use shapes::{BallWall, CompoundWall, CuboidWall, Part, PolylineWall, SegmentWall, Side};
 pub use wall::Wall;
 
-use crate::config::ConfigError;
-use crate::engine::SimRng;
-
-/// Kinematic state of one disc at the current time, as a boundary sees it.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DiscState {
-    /// Position at the current time.
-    pub pos: [f64; 2],
-    /// Velocity at the current time.
-    pub vel: [f64; 2],
-    /// Radius.
-    pub radius: f64,
-    /// Mass.
-    pub mass: f64,
-    /// At an impact: the collision rule's guard applies (the TC model: the disc collided less than t_c ago), so a
-    /// dissipative boundary must reflect elastically. Always false in predictions.
-    pub guarded: bool,
-}
-
-impl DiscState {
-    /// The restitution a boundary with restitution `e` applies to this impact: 1 when guarded.
-    #[inline]
-    pub fn restitution(&self, e: f64) -> f64 {
-        if self.guarded { 1.0 } else { e }
-    }
-}
-
-/// Geometry of the domain, for boundaries that check where they sit.
-#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
-pub struct DomainInfo {
-    /// Lower-left corner of the domain.
-    pub origin: [f64; 2],
-    /// Width and height of the domain.
-    pub length: [f64; 2],
-    /// Whether x and y are periodic.
-    pub periodic: [bool; 2],
-    /// Uniform acceleration.
-    pub gravity: [f64; 2],
-    /// Requested smallest cell width (0: the largest disc diameter).
-    pub cell_size: f64,
-}
+use crate::types::{ConfigError, SimRng};
 
 /// A wall or base. Hooks are called once per prediction of a disc and once per hit, never per neighbour test.
 ///
@@ -155,6 +117,12 @@ pub trait Boundary: std::fmt::Debug + Send + Sync {
 
     /// Short name for reports.
     fn label(&self) -> String;
+
+    /// The drive of a vibrating or stochastic base (`None` for anything else): lets `compare-bases` give another
+    /// base model the equivalent drive.
+    fn drive(&self) -> Option<Drive> {
+        None
+    }
 
     /// The inward normal of a static flat wall (`None` for anything else): lets observers find side walls.
     fn wall_normal(&self) -> Option<[f64; 2]> {

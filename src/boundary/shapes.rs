@@ -5,11 +5,10 @@
 //! in a parry bounding-volume hierarchy. A prediction only examines the pieces whose boxes meet the region the disc
 //! can reach before its next other event, so a polyline of 10⁴ segments costs little more than one segment.
 
-use super::roots::earliest_descending_root;
 use super::wall::{dot, reflect};
 use super::{Boundary, DiscState, DomainInfo, Hit};
-use crate::config::{ConfigError, check_finite_vector, check_positive, check_range};
-use crate::engine::{SimRng, outward_crossing};
+use crate::kernels::{earliest_descending_root, outward_crossing};
+use crate::types::{ConfigError, SimRng, check_finite_vector, check_positive, check_range};
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::math::{Isometry, Point, Vector};
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};

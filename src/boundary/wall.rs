@@ -1,6 +1,6 @@
 use super::{Boundary, DiscState, DomainInfo, Hit};
-use crate::config::{ConfigError, check_finite_vector, check_range};
-use crate::engine::{SimRng, outward_crossing};
+use crate::kernels::outward_crossing;
+use crate::types::{ConfigError, SimRng, check_finite_vector, check_range};
 use serde::{Deserialize, Serialize};
 
 /// Static flat wall through `point` with unit normal `normal` pointing into the domain; restitution e_w.

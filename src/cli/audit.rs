@@ -3,14 +3,12 @@
 use super::run::RunError;
 use crate::config::{ConfigError, Scene};
 use crate::output::xyz;
+use crate::types::OVERLAP_TOLERANCE;
 use std::collections::HashMap;
 use std::path::Path;
 
-/// Overlaps and penetrations up to this depth (σ) are roundoff.
-pub const TOLERANCE: f64 = 1e-9;
-
 /// Audit a snapshot; with a scene, pairs use its periodic images and discs are checked against its boundaries at
-/// the snapshot's `Time=`. Prints a report; an error if anything is beyond [`TOLERANCE`] or not finite.
+/// the snapshot's `Time=`. Prints a report; an error if anything is beyond [`OVERLAP_TOLERANCE`] or not finite.
 pub fn audit(file: &Path, scene_path: Option<&Path>) -> Result<(), RunError> {
     let frame = xyz::read(file).map_err(|e| ConfigError::invalid("FILE", file.display(), e.to_string()))?;
     let text = std::fs::read_to_string(file).map_err(|source| ConfigError::Io { path: file.to_path_buf(), source })?;
@@ -25,7 +23,7 @@ pub fn audit(file: &Path, scene_path: Option<&Path>) -> Result<(), RunError> {
     let scene = scene_path.map(|p| Scene::load(p, &[])).transpose()?;
     let (length, periodic) =
         scene.as_ref().map_or(([0.0; 2], [false; 2]), |s| (s.domain.size, s.domain.periodic_axes()));
-    let image = |a: usize, d: f64| if periodic[a] { d - length[a] * (d / length[a]).round() } else { d };
+    let image = |a: usize, d: f64| crate::types::minimum_image(d, length[a], periodic[a]);
     let finite = frame.pos.iter().flatten().chain(frame.vel.iter().flatten().flatten()).all(|x| x.is_finite());
     // Pairs: a hash grid of cells one largest diameter wide (periodic images by the minimum-image rule).
     let cell = (0..n).map(radius).fold(0.0, f64::max) * 2.0;
@@ -61,7 +59,7 @@ pub fn audit(file: &Path, scene_path: Option<&Path>) -> Result<(), RunError> {
                             }
                             let d = [image(0, p[0] - frame.pos[j][0]), image(1, p[1] - frame.pos[j][1])];
                             let depth = radius(i) + radius(j) - d[0].hypot(d[1]);
-                            if depth > TOLERANCE {
+                            if depth > OVERLAP_TOLERANCE {
                                 overlaps.push((depth, i, j));
                             }
                         }
@@ -81,7 +79,7 @@ pub fn audit(file: &Path, scene_path: Option<&Path>) -> Result<(), RunError> {
         for (i, p) in frame.pos.iter().enumerate() {
             for b in &boundaries {
                 let c = b.clearance(*p, radius(i), time);
-                if c < -TOLERANCE {
+                if c < -OVERLAP_TOLERANCE {
                     outside.push((-c, i, b.label()));
                 }
             }
@@ -90,13 +88,13 @@ pub fn audit(file: &Path, scene_path: Option<&Path>) -> Result<(), RunError> {
     }
     println!("{}: {n} discs at t = {time}", file.display());
     println!("  non-finite values: {}", if finite { "none" } else { "YES" });
-    println!("  overlapping pairs beyond {TOLERANCE:e} σ: {}", overlaps.len());
+    println!("  overlapping pairs beyond {OVERLAP_TOLERANCE:e} σ: {}", overlaps.len());
     for (d, i, j) in overlaps.iter().take(5) {
         println!("    discs {i} and {j} overlap by {d:.3e} σ");
     }
     match &scene {
         Some(_) => {
-            println!("  discs outside a wall beyond {TOLERANCE:e} σ: {}", outside.len());
+            println!("  discs outside a wall beyond {OVERLAP_TOLERANCE:e} σ: {}", outside.len());
             for (d, i, b) in outside.iter().take(5) {
                 println!("    disc {i} is {d:.3e} σ beyond {b}");
             }

@@ -7,6 +7,7 @@ use crate::observe::columns::{BoxObserver, BoxReport};
 use crate::observe::{self, Estimate, Sample, block_average};
 use crate::output::{vtk, write_atomic, xyz};
 use crate::scene::{WithSimulation, build_and};
+use crate::types::OVERLAP_TOLERANCE;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 use std::fmt::Write as _;
@@ -262,7 +263,7 @@ impl WithSimulation for Driver<'_> {
             let halt = sim.run(target, budget);
             if self.checkpointing.audit_every.is_some_and(|a| sim.counters().events() % a == 0) {
                 let audit = sim.audit();
-                if !audit.finite || audit.max_overlap > 1e-9 || audit.max_penetration > 1e-9 {
+                if !audit.finite || audit.max_overlap > OVERLAP_TOLERANCE || audit.max_penetration > OVERLAP_TOLERANCE {
                     self.write_samples(&samples)?;
                     return Err(RunError::Stalled(format!(
                         "audit after event {} (t = {:.9e}) failed: largest overlap {:.3e} σ, largest wall \

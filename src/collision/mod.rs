@@ -1,18 +1,10 @@
 //! Collision rules: what restitution a pair gets at impact. Selected in a scene file by `[collision] type = "…"`.
 
-pub mod kernels;
+pub use crate::kernels::pair as kernels;
+pub use crate::types::Impact;
 
-use crate::config::{ConfigError, check_range};
+use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
-
-/// What a rule may look at when a pair collides.
-#[derive(Clone, Copy, Debug)]
-pub struct Impact {
-    /// Normal impact speed (≥ 0).
-    pub normal_speed: f64,
-    /// Time since each disc's previous pair collision; ∞ before its first.
-    pub since_last: [f64; 2],
-}
 
 /// Normal restitution of a pair collision, registered by name with typetag.
 ///
@@ -180,13 +172,13 @@ impl CollisionRule for VelocityDependent {
         match self.model {
             Dependence::PowerLaw => {
                 check_range("collision.e0", need("e0", self.e0)?, 0.0, 1.0)?;
-                crate::config::check_positive("collision.v0", need("v0", self.v0)?)?;
+                check_positive("collision.v0", need("v0", self.v0)?)?;
                 forbid("dissipation", self.dissipation)?;
                 forbid("kappa", self.kappa)
             }
             Dependence::Viscoelastic => {
                 check_range("collision.dissipation", need("dissipation", self.dissipation)?, 0.0, f64::MAX)?;
-                crate::config::check_positive("collision.kappa", need("kappa", self.kappa)?)?;
+                check_positive("collision.kappa", need("kappa", self.kappa)?)?;
                 forbid("e0", self.e0)?;
                 forbid("v0", self.v0)
             }

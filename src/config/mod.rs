@@ -4,6 +4,7 @@
 
 use crate::boundary::Boundary;
 use crate::collision::{CollisionRule, Elastic};
+pub use crate::types::{ConfigError, check_finite_vector, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -16,85 +17,23 @@ const MAX_CELLS: f64 = 1e9;
 /// Largest disc count a scene may ask for; larger sizes are refused before anything is allocated.
 pub const MAX_DISCS: u64 = 100_000_000;
 
-/// A configuration error: what is wrong, where, and what would be valid.
-#[derive(Debug, thiserror::Error)]
-pub enum ConfigError {
-    /// A file could not be read.
-    #[error("cannot read {path}: {source}")]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// Why.
-        source: std::io::Error,
-    },
-    /// Not valid TOML, or a key of the wrong type or unknown (serde's message names it).
-    #[error("{path}: {message}")]
-    Parse {
-        /// The file (or `--set`).
-        path: String,
-        /// The parser's message, with the line and key.
-        message: String,
-    },
-    /// A value outside what the key allows.
-    #[error("`{key}` = {value} is not allowed: expected {allowed}")]
-    Invalid {
-        /// Dotted path of the key, e.g. `particles[0].radius`.
-        key: String,
-        /// The value found.
-        value: String,
-        /// What would be valid.
-        allowed: String,
-    },
-    /// The discs as placed overlap, lie outside a wall, or do not fit.
-    #[error("the initial state is not valid: {0}")]
-    InitialState(#[from] crate::engine::BuildError),
-    /// A `--set KEY.PATH=VALUE` that cannot be applied.
-    #[error("--set {item}: {reason}")]
-    Override {
-        /// The override as given.
-        item: String,
-        /// Why it cannot be applied.
-        reason: String,
-    },
-}
+/// A preset: physical parameters in, the scene's tables out. A scene file selects one with a `[scenario]` table
+/// (`type = "vibrated_box"`, …); registered with `#[typetag::serde(name = "…")]`, so a crate outside granular
+/// adds its own in one file.
+#[typetag::serde(tag = "type")]
+pub trait Scenario: std::fmt::Debug + Send + Sync {
+    /// The generated tables (`domain`, `particles`, `collision`, `boundary`); the file's own `seed` and `[run]`
+    /// are kept.
+    fn tables(&self) -> Result<toml::Table, ConfigError>;
 
-impl ConfigError {
-    /// A value out of its allowed set.
-    pub fn invalid(key: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
-        ConfigError::Invalid { key: key.into(), value: value.to_string(), allowed: allowed.into() }
+    /// What the scenario derived, as TOML comment lines for `granular config show`; by default its parameters.
+    fn describe(&self) -> Result<Option<String>, ConfigError> {
+        Ok(None)
     }
-}
 
-/// `lo ≤ value ≤ hi`, finite.
-///
-/// ```
-/// use granular::config::check_range;
-///
-/// assert!(check_range("collision.restitution", 0.9, 0.0, 1.0).is_ok());
-/// let err = check_range("collision.restitution", 1.5, 0.0, 1.0).unwrap_err();
-/// assert_eq!(err.to_string(), "`collision.restitution` = 1.5 is not allowed: expected a number in [0, 1]");
-/// ```
-pub fn check_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
-    if value.is_finite() && value >= lo && value <= hi {
-        Ok(())
-    } else if hi == f64::MAX {
-        Err(ConfigError::invalid(key, value, format!("a finite number ≥ {lo}")))
-    } else {
-        Err(ConfigError::invalid(key, value, format!("a number in [{lo}, {hi}]")))
-    }
-}
-
-/// `value > 0`, finite.
-pub fn check_positive(key: &str, value: f64) -> Result<(), ConfigError> {
-    if value.is_finite() && value > 0.0 { Ok(()) } else { Err(ConfigError::invalid(key, value, "a finite number > 0")) }
-}
-
-/// Both components finite.
-pub fn check_finite_vector(key: &str, v: [f64; 2]) -> Result<(), ConfigError> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(ConfigError::invalid(key, format!("[{}, {}]", v[0], v[1]), "two finite numbers"))
+    /// Observers the scenario's runs need unless `run.observables` says otherwise.
+    fn observables(&self) -> Vec<String> {
+        vec![]
     }
 }
 
@@ -282,7 +221,7 @@ impl Scene {
         }
         let mut header = String::new();
         if let Some(spec) = table.remove("scenario") {
-            let spec = crate::scenarios::Scenario::deserialize(spec)
+            let spec = Box::<dyn Scenario>::deserialize(spec)
                 .map_err(|e| ConfigError::Parse { path: origin.into(), message: format!("{e}\nin `scenario`") })?;
             for key in ["domain", "particles", "collision", "boundary"] {
                 if table.contains_key(key) {
@@ -298,7 +237,10 @@ impl Scene {
                     toml::Value::Array(spec.observables().into_iter().map(toml::Value::String).collect())
                 });
             }
-            header = spec.describe()?;
+            header = match spec.describe()? {
+                Some(h) => h,
+                None => format!("# scenario: {}\n", toml::to_string(&spec).unwrap_or_default().replace('\n', "; ")),
+            };
         }
         for item in late {
             apply_override(&mut table, item)?;

@@ -269,7 +269,7 @@ impl CellGrid {
     /// Minimum-image separation along `axis`.
     #[inline(always)]
     pub fn minimum_image(&self, axis: usize, d: f64) -> f64 {
-        if self.periodic[axis] { d - self.length[axis] * (d / self.length[axis]).round() } else { d }
+        crate::types::minimum_image(d, self.length[axis], self.periodic[axis])
     }
 
     /// Heap bytes held (for memory accounting; the links live in the disc records).

@@ -9,30 +9,17 @@ mod flight;
 mod queue;
 
 pub use cells::{Cell, CellGrid, Member, NIL, Stencil};
-pub use flight::{Ballistic, FreeFlight, Gravity, outward_crossing};
+pub use crate::kernels::outward_crossing;
+pub use crate::types::{BuildError, DiscInit, SimRng};
+pub use flight::{Ballistic, FreeFlight, Gravity};
 pub use queue::EventQueue;
 
-use crate::boundary::{Boundary, DiscState, DomainInfo, Hit};
-use crate::collision::kernels::{pair_contact_time, resolve_pair};
-use crate::collision::{CollisionRule, Impact};
+use crate::boundary::Boundary;
+use crate::collision::CollisionRule;
+use crate::kernels::{pair_contact_time, resolve_pair};
+use crate::types::{DiscState, DomainInfo, Hit, Impact};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
-
-/// The engine's random generator: xoshiro256++, the same stream on every platform for a given seed.
-pub type SimRng = rand_xoshiro::Xoshiro256PlusPlus;
-
-/// Initial state of one disc.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DiscInit {
-    /// Position.
-    pub pos: [f64; 2],
-    /// Velocity.
-    pub vel: [f64; 2],
-    /// Radius (> 0).
-    pub radius: f64,
-    /// Mass (> 0).
-    pub mass: f64,
-}
 
 /// Hot state of one disc, read together on every neighbour test: position, velocity and time stamp at the disc's
 /// last update, radius, its collision count (which invalidates pair events predicted before the last one) and the
@@ -173,61 +160,6 @@ impl Counters {
     pub fn events(&self) -> u64 {
         self.pair + self.boundary + self.cell
     }
-}
-
-/// Errors found while building a simulation from an initial state.
-#[derive(Debug, thiserror::Error, PartialEq)]
-pub enum BuildError {
-    #[error(
-        "discs {i} and {j} overlap by {overlap:.3e} σ at the start (centres {distance:.6} apart, need {contact:.6})"
-    )]
-    /// Two discs overlap.
-    Overlap {
-        /// First disc.
-        i: usize,
-        /// Second disc.
-        j: usize,
-        /// Contact distance minus centre distance.
-        overlap: f64,
-        /// Centre distance.
-        distance: f64,
-        /// Sum of the radii.
-        contact: f64,
-    },
-    #[error("disc {i} at ({x:.6}, {y:.6}) lies beyond {boundary} by {depth:.3e} σ")]
-    /// A disc lies beyond a boundary.
-    OutsideWall {
-        /// The disc.
-        i: usize,
-        /// Its x.
-        x: f64,
-        /// Its y.
-        y: f64,
-        /// The boundary's description.
-        boundary: String,
-        /// How far beyond.
-        depth: f64,
-    },
-    #[error("disc {i} has a non-finite or non-positive value ({what})")]
-    /// A disc with a non-finite position or velocity, or a non-positive radius or mass.
-    BadDisc {
-        /// The disc.
-        i: usize,
-        /// Which value.
-        what: &'static str,
-    },
-    #[error(
-        "the domain is too small along {axis}: a periodic axis needs at least 3 largest diameters ({need}), got {got}"
-    )]
-    /// A periodic axis shorter than three largest diameters (the cell stencil would see a disc twice).
-    PeriodicTooSmall {
-        /// `x` or `y`.
-        axis: char,
-        /// The shortest length allowed.
-        need: f64,
-        /// The length given.
-        got: f64,
-    },
 }
 
 /// Result of a geometric audit of the current state.

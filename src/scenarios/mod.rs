@@ -1,84 +1,97 @@
 //! Presets: physical parameters in, a ready [`Scene`] out. A scene file selects one with a `[scenario]` table
-//! (`type = "vibrated_box"`, …), which expands into the scene's domain, particles, collision and boundaries.
+//! (`type = "vibrated_box"`, …), which expands into the scene's domain, particles, collision and boundaries;
+//! each is a [`Scenario`](crate::config::Scenario) plug-in in its own file.
 
-mod presets;
+mod compartments;
+mod cooling;
+mod equilibrium;
+mod thermal_strip;
 mod vibrated_box;
 
-pub use presets::{Compartments, Cooling, Equilibrium, ThermalStrip};
+pub use compartments::Compartments;
+pub use cooling::Cooling;
+pub use equilibrium::Equilibrium;
+pub use thermal_strip::ThermalStrip;
 pub use vibrated_box::{Derived, VibratedBox};
 
-use crate::config::ConfigError;
-use serde::{Deserialize, Serialize};
+use crate::config::{ConfigError, Scenario, Scene, check_range};
 
-/// A scenario selectable from a scene file.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case")]
-pub enum Scenario {
-    /// The paper's vibrated box (Sunthar & Kumaran).
-    VibratedBox(VibratedBox),
-    /// Elastic hard discs in a periodic square box.
-    Equilibrium(Equilibrium),
-    /// Homogeneous cooling at constant restitution.
-    Cooling(Cooling),
-    /// A strip between a thermal wall and an elastic wall.
-    ThermalStrip(ThermalStrip),
-    /// Eggers' two vibrated compartments.
-    Compartments(Compartments),
+fn parse(text: String) -> toml::Table {
+    toml::from_str(&text).expect("generated scene parses")
 }
 
-impl Scenario {
-    /// The generated tables; the file's own `seed` and `[run]` are kept.
-    pub fn tables(&self) -> Result<toml::Table, ConfigError> {
-        match self {
-            Scenario::VibratedBox(b) => b.tables(),
-            Scenario::Equilibrium(s) => s.tables(),
-            Scenario::Cooling(s) => s.tables(),
-            Scenario::ThermalStrip(s) => s.tables(),
-            Scenario::Compartments(s) => s.tables(),
-        }
+/// Side of the square periodic box holding `n` discs of diameter 1 at area fraction φ: L = √(nπ/(4φ)).
+fn periodic_side(key: &str, n: u64, phi: f64) -> Result<f64, ConfigError> {
+    check_range(&format!("scenario.{key}"), phi, 1e-9, 0.78)?;
+    if n == 0 {
+        return Err(ConfigError::invalid("scenario.count", 0, "an integer ≥ 1"));
     }
-
-    /// What the scenario derived, as TOML comments.
-    pub fn describe(&self) -> Result<String, ConfigError> {
-        match self {
-            Scenario::VibratedBox(b) => b.describe(),
-            other => Ok(format!("# scenario: {}\n", toml::to_string(other).unwrap_or_default().replace('\n', "; "))),
-        }
-    }
-
-    /// Observers the scenario's runs need by default.
-    pub fn observables(&self) -> Vec<String> {
-        match self {
-            Scenario::VibratedBox(_) | Scenario::Compartments(_) => vec!["box".into()],
-            _ => vec![],
-        }
-    }
+    Ok((n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt())
 }
 
-use crate::config::Scene;
+fn periodic_box(n: u64, phi: f64, temperature: f64, rule: &str) -> Result<toml::Table, ConfigError> {
+    let l = periodic_side("area_fraction", n, phi)?;
+    check_range("scenario.temperature", temperature, 0.0, f64::MAX)?;
+    Ok(parse(format!(
+        "[domain]\nsize = [{l:?}, {l:?}]\nperiodic = [\"x\", \"y\"]\n\
+         [[particles]]\ncount = {n}\nplacement = \"lattice\"\ntemperature = {temperature:?}\n[collision]\n{rule}\n"
+    )))
+}
+
+fn unit() -> f64 {
+    1.0
+}
+
 
 /// A scenario with a seed and a one-unit run, as a scene (the presets below are always valid).
-fn preset(scenario: Scenario, seed: u64) -> Scene {
+fn preset(scenario: &dyn Scenario, seed: u64) -> Scene {
     let mut table = toml::Table::new();
     table.insert("seed".into(), toml::Value::Integer(seed as i64));
-    table.insert("scenario".into(), toml::Value::try_from(&scenario).expect("scenario serialises"));
+    table.insert("scenario".into(), toml::Value::try_from(scenario).expect("scenario serialises"));
     let text = format!("{}\n[run]\ntime = 1.0\n", toml::to_string(&table).expect("table serialises"));
     Scene::parse(&text, "preset", &[]).expect("presets are valid scenes")
 }
 
 /// Elastic hard-disc gas of `n` discs at area fraction `phi`, T = 1, started from a square lattice.
 pub fn equilibrium(n: u64, phi: f64, seed: u64) -> Scene {
-    preset(Scenario::Equilibrium(Equilibrium { count: n, area_fraction: phi, temperature: 1.0 }), seed)
+    preset(&Equilibrium { count: n, area_fraction: phi, temperature: 1.0 }, seed)
 }
 
 /// Homogeneous cooling of `n` discs with constant restitution `alpha` at area fraction `phi`, T₀ = 1.
 pub fn cooling(n: u64, phi: f64, alpha: f64, seed: u64) -> Scene {
-    preset(Scenario::Cooling(Cooling { count: n, area_fraction: phi, restitution: alpha, temperature: 1.0 }), seed)
+    preset(&Cooling { count: n, area_fraction: phi, restitution: alpha, temperature: 1.0 }, seed)
 }
 
 #[cfg(test)]
 mod tests {
-    use crate::config::Scene;
+    use crate::config::{ConfigError, Scenario, Scene, check_range};
+
+fn parse(text: String) -> toml::Table {
+    toml::from_str(&text).expect("generated scene parses")
+}
+
+/// Side of the square periodic box holding `n` discs of diameter 1 at area fraction φ: L = √(nπ/(4φ)).
+fn periodic_side(key: &str, n: u64, phi: f64) -> Result<f64, ConfigError> {
+    check_range(&format!("scenario.{key}"), phi, 1e-9, 0.78)?;
+    if n == 0 {
+        return Err(ConfigError::invalid("scenario.count", 0, "an integer ≥ 1"));
+    }
+    Ok((n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt())
+}
+
+fn periodic_box(n: u64, phi: f64, temperature: f64, rule: &str) -> Result<toml::Table, ConfigError> {
+    let l = periodic_side("area_fraction", n, phi)?;
+    check_range("scenario.temperature", temperature, 0.0, f64::MAX)?;
+    Ok(parse(format!(
+        "[domain]\nsize = [{l:?}, {l:?}]\nperiodic = [\"x\", \"y\"]\n\
+         [[particles]]\ncount = {n}\nplacement = \"lattice\"\ntemperature = {temperature:?}\n[collision]\n{rule}\n"
+    )))
+}
+
+fn unit() -> f64 {
+    1.0
+}
+
 
     fn scene(body: &str) -> Scene {
         Scene::parse(&format!("[scenario]\n{body}\n[run]\ntime = 1.0\n"), "scenario", &[]).unwrap()

@@ -1,9 +1,11 @@
 //! The paper's vibrated box (Sunthar & Kumaran): inelastic discs under gravity in a box of width W with elastic
-//! side walls, an open top and a vibrating base. Parameters map to the engine's as PHYSICS.md §1 states:
+//! side walls, an open top and a vibrating base. Parameters map to the engine's as the paper's section 2 gives
+//! them (the two readings of U₀ are compared in `docs/ARCHITECTURE.md`'s references):
 //! N_discs = Nσ W, T_ref = π Nσ / (4ν°), e = √(1 − 2√2 ε/(π Nσ)), U₀ = √(ε T_ref), ω = (g/√T_ref)/ratio,
 //! a = √2 U₀/ω (σ = m = g = 1).
 
-use crate::config::{ConfigError, check_positive, check_range};
+use crate::boundary::{Drive, base_model};
+use crate::config::{ConfigError, Scenario, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 
 fn one() -> f64 {
@@ -100,8 +102,16 @@ pub struct Derived {
     pub wall_speed: f64,
 }
 
+impl Derived {
+    /// The drive every base model takes its parameters from: the vibration (a, ω), with T_ref as its thermal
+    /// equivalent.
+    pub fn drive(&self) -> Drive {
+        Drive { amplitude: self.amplitude, omega: self.omega, temperature: self.t_ref }
+    }
+}
+
 impl VibratedBox {
-    /// PHYSICS.md §1 mapping.
+    /// The paper's mapping (Sunthar & Kumaran, section 2; see the module documentation).
     ///
     /// ```
     /// use granular::config::Scene;
@@ -139,33 +149,24 @@ impl VibratedBox {
         Ok(Derived { discs: discs as u64, restitution, t_ref, u0, omega, amplitude: wall_speed / omega, wall_speed })
     }
 
+}
+
+#[typetag::serde(name = "vibrated_box")]
+impl Scenario for VibratedBox {
     /// The scene's generated tables (domain, particles, collision, boundary) as TOML.
-    pub fn tables(&self) -> Result<toml::Table, ConfigError> {
+    fn tables(&self) -> Result<toml::Table, ConfigError> {
         let d = self.derive()?;
         let height = self.height.unwrap_or(8.0 * d.t_ref + 4.0 * self.n_sigma);
         check_positive("scenario.height", height)?;
         let mut base = self.base.clone();
         let kind = base.get("type").and_then(|v| v.as_str()).unwrap_or("").to_string();
-        let mut fill = |key: &str, v: f64| {
-            base.entry(key.to_string()).or_insert(toml::Value::Float(v));
-        };
-        match kind.as_str() {
-            "vibrating_base" | "vibrating_base_small_amplitude" | "stochastic_base" => {
-                fill("amplitude", d.amplitude);
-                fill("omega", d.omega);
-            }
-            "thermal_base" => fill("temperature", d.t_ref),
-            "sawtooth_base" => fill("speed", d.wall_speed),
-            other => {
-                return Err(ConfigError::invalid(
-                    "scenario.base.type",
-                    format!("\"{other}\""),
-                    "one of vibrating_base, vibrating_base_small_amplitude, stochastic_base, thermal_base, sawtooth_base",
-                ));
-            }
-        }
+        // The base model takes what it needs from the drive; the paper's reference temperature is its thermal
+        // equivalent.
+        let model = base_model("scenario.base.type", &kind)?;
+        let drive = d.drive();
+        model.fill(&drive, &mut base);
         // Lowest base position: the grid starts there.
-        let floor = if kind.starts_with("vibrating") { -d.amplitude } else { 0.0 };
+        let floor = model.lowest(&drive);
         let layer = (self.n_sigma * std::f64::consts::PI / (4.0 * 0.25)).max(2.0);
         let w = self.width;
         let text = format!(
@@ -211,9 +212,9 @@ impl VibratedBox {
     }
 
     /// Derived values as TOML comment lines, for `granular config show`.
-    pub fn describe(&self) -> Result<String, ConfigError> {
+    fn describe(&self) -> Result<Option<String>, ConfigError> {
         let d = self.derive()?;
-        Ok(format!(
+        Ok(Some(format!(
             "# vibrated_box: Nσ = {}, ε = {}, ν° = {}, (g/√T)/ω = {}, W = {}\n\
              # derived: discs = {}, e = {:.6}, T_ref = {:.6}, U₀ = {:.6}, aω = {:.6}, ω = {:.6}, a = {:.6}; TC guard t_c = {}\n",
             self.n_sigma,
@@ -229,7 +230,11 @@ impl VibratedBox {
             d.omega,
             d.amplitude,
             self.t_c
-        ))
+        )))
+    }
+
+    fn observables(&self) -> Vec<String> {
+        vec!["box".into()]
     }
 }
 

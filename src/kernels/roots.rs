@@ -3,28 +3,8 @@
 //!
 //! Both return the earliest time at which a clearance h(t) crosses from ≥ 0 to < 0, never a later root.
 
-use crate::engine::outward_crossing;
-
-/// What a boundary predicts for one disc.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Hit {
-    /// Contact after this delay.
-    At(f64),
-    /// No contact before this delay is guaranteed; look again then (a search that was cut short).
-    Recheck(f64),
-    /// No contact ever (moving away for good).
-    Never,
-}
-
-impl Hit {
-    /// Delay of the event (∞ for `Never`).
-    pub fn delay(self) -> f64 {
-        match self {
-            Hit::At(t) | Hit::Recheck(t) => t,
-            Hit::Never => f64::INFINITY,
-        }
-    }
-}
+use super::crossing::outward_crossing;
+use crate::types::Hit;
 
 /// Coefficients from t⁰ up, at most a quartic.
 type Poly = [f64; 5];

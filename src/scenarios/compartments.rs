@@ -1,0 +1,65 @@
+//! Eggers' two vibrated compartments joined by a slit (`[scenario] type = "compartments"`).
+
+use super::{parse};
+use crate::config::{ConfigError, Scenario, check_positive, check_range};
+use serde::{Deserialize, Serialize};
+
+/// Eggers' compartments (Phys. Rev. Lett. 83, 5322, 1999): a vibrated box of two chambers of width
+/// `chamber_width` each, separated by a wall with a slit of width `slit_width` at height `slit_height`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Compartments {
+    /// Number of discs (σ = 1).
+    pub count: u64,
+    /// Width of each chamber.
+    pub chamber_width: f64,
+    /// Height of the slit's lower edge above the base.
+    pub slit_height: f64,
+    /// Height of the slit.
+    pub slit_width: f64,
+    /// Top of the dividing wall.
+    pub divider_height: f64,
+    /// Restitution of disc–disc collisions.
+    pub restitution: f64,
+    /// The base: `type` and its keys (`amplitude`, `omega`, … as the base model needs).
+    pub base: toml::Table,
+}
+
+#[typetag::serde(name = "compartments")]
+impl Scenario for Compartments {
+    fn tables(&self) -> Result<toml::Table, ConfigError> {
+        check_positive("scenario.chamber_width", self.chamber_width)?;
+        check_positive("scenario.slit_width", self.slit_width)?;
+        check_range("scenario.slit_height", self.slit_height, 0.0, f64::MAX)?;
+        check_range("scenario.restitution", self.restitution, 0.0, 1.0)?;
+        if self.divider_height <= self.slit_height + self.slit_width {
+            return Err(ConfigError::invalid(
+                "scenario.divider_height",
+                self.divider_height,
+                "a height above the slit's top (slit_height + slit_width)",
+            ));
+        }
+        let (c, n, e) = (self.chamber_width, self.count, self.restitution);
+        let (low, high, top) = (self.slit_height, self.slit_height + self.slit_width, self.divider_height);
+        let w = 2.0 * c;
+        let mut table = parse(format!(
+            "[domain]\nsize = [{w:?}, {:?}]\ngravity = [0.0, -1.0]\n\
+             [[particles]]\ncount = {n}\nplacement = \"random\"\nregion = [[0.0, 0.6], [{w:?}, {:?}]]\ntemperature = 1.0\n\
+             [collision]\ntype = \"constant\"\nrestitution = {e:?}\n\
+             [[boundary]]\ntype = \"wall\"\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\n\
+             [[boundary]]\ntype = \"wall\"\npoint = [{w:?}, 0.0]\nnormal = [-1.0, 0.0]\n\
+             [[boundary]]\ntype = \"compound\"\nparts = [{{ shape = \"segment\", a = [{c:?}, 0.0], b = [{c:?}, {low:?}] }}, \
+             {{ shape = \"segment\", a = [{c:?}, {high:?}], b = [{c:?}, {top:?}] }}]\n",
+            2.0 * top,
+            top
+        ));
+        if let Some(toml::Value::Array(b)) = table.get_mut("boundary") {
+            b.insert(0, toml::Value::Table(self.base.clone()));
+        }
+        Ok(table)
+    }
+
+    fn observables(&self) -> Vec<String> {
+        vec!["box".into()]
+    }
+}

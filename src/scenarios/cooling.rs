@@ -1,0 +1,29 @@
+//! Homogeneous cooling at constant restitution (`[scenario] type = "cooling"`).
+
+use super::{periodic_box, unit};
+use crate::config::{ConfigError, Scenario, check_range};
+use serde::{Deserialize, Serialize};
+
+/// Homogeneous cooling of discs with constant restitution in a periodic square box.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Cooling {
+    /// Number of discs (σ = 1).
+    pub count: u64,
+    /// Area fraction φ of the discs in the box.
+    pub area_fraction: f64,
+    /// Constant restitution e in [0, 1].
+    pub restitution: f64,
+    /// Initial temperature (default 1).
+    #[serde(default = "unit")]
+    pub temperature: f64,
+}
+
+#[typetag::serde(name = "cooling")]
+impl Scenario for Cooling {
+    fn tables(&self) -> Result<toml::Table, ConfigError> {
+        check_range("scenario.restitution", self.restitution, 0.0, 1.0)?;
+        let rule = format!("type = \"constant\"\nrestitution = {:?}", self.restitution);
+        periodic_box(self.count, self.area_fraction, self.temperature, &rule)
+    }
+}

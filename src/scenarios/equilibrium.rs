@@ -1,0 +1,25 @@
+//! The elastic hard-disc gas in a periodic square box (`[scenario] type = "equilibrium"`).
+
+use super::{periodic_box, unit};
+use crate::config::{ConfigError, Scenario};
+use serde::{Deserialize, Serialize};
+
+/// Elastic hard-disc gas in a periodic square box, from a square lattice.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Equilibrium {
+    /// Number of discs (σ = 1).
+    pub count: u64,
+    /// Area fraction φ of the discs in the box.
+    pub area_fraction: f64,
+    /// Initial temperature (default 1).
+    #[serde(default = "unit")]
+    pub temperature: f64,
+}
+
+#[typetag::serde(name = "equilibrium")]
+impl Scenario for Equilibrium {
+    fn tables(&self) -> Result<toml::Table, ConfigError> {
+        periodic_box(self.count, self.area_fraction, self.temperature, "type = \"elastic\"")
+    }
+}

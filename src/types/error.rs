@@ -1,0 +1,141 @@
+//! Parameter and build errors, and the `check_*` helpers that name the offending key.
+
+use std::path::PathBuf;
+
+/// A configuration error: what is wrong, where, and what would be valid.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    /// A file could not be read.
+    #[error("cannot read {path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// Not valid TOML, or a key of the wrong type or unknown (serde's message names it).
+    #[error("{path}: {message}")]
+    Parse {
+        /// The file (or `--set`).
+        path: String,
+        /// The parser's message, with the line and key.
+        message: String,
+    },
+    /// A value outside what the key allows.
+    #[error("`{key}` = {value} is not allowed: expected {allowed}")]
+    Invalid {
+        /// Dotted path of the key, e.g. `particles[0].radius`.
+        key: String,
+        /// The value found.
+        value: String,
+        /// What would be valid.
+        allowed: String,
+    },
+    /// The discs as placed overlap, lie outside a wall, or do not fit.
+    #[error("the initial state is not valid: {0}")]
+    InitialState(#[from] BuildError),
+    /// A `--set KEY.PATH=VALUE` that cannot be applied.
+    #[error("--set {item}: {reason}")]
+    Override {
+        /// The override as given.
+        item: String,
+        /// Why it cannot be applied.
+        reason: String,
+    },
+}
+
+impl ConfigError {
+    /// A value out of its allowed set.
+    pub fn invalid(key: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
+        ConfigError::Invalid { key: key.into(), value: value.to_string(), allowed: allowed.into() }
+    }
+}
+
+/// `lo ≤ value ≤ hi`, finite.
+///
+/// ```
+/// use granular::config::check_range;
+///
+/// assert!(check_range("collision.restitution", 0.9, 0.0, 1.0).is_ok());
+/// let err = check_range("collision.restitution", 1.5, 0.0, 1.0).unwrap_err();
+/// assert_eq!(err.to_string(), "`collision.restitution` = 1.5 is not allowed: expected a number in [0, 1]");
+/// ```
+pub fn check_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(())
+    } else if hi == f64::MAX {
+        Err(ConfigError::invalid(key, value, format!("a finite number ≥ {lo}")))
+    } else {
+        Err(ConfigError::invalid(key, value, format!("a number in [{lo}, {hi}]")))
+    }
+}
+
+/// `value > 0`, finite.
+pub fn check_positive(key: &str, value: f64) -> Result<(), ConfigError> {
+    if value.is_finite() && value > 0.0 { Ok(()) } else { Err(ConfigError::invalid(key, value, "a finite number > 0")) }
+}
+
+/// Both components finite.
+pub fn check_finite_vector(key: &str, v: [f64; 2]) -> Result<(), ConfigError> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(ConfigError::invalid(key, format!("[{}, {}]", v[0], v[1]), "two finite numbers"))
+    }
+}
+
+/// Errors found while building a simulation from an initial state.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum BuildError {
+    #[error(
+        "discs {i} and {j} overlap by {overlap:.3e} σ at the start (centres {distance:.6} apart, need {contact:.6})"
+    )]
+    /// Two discs overlap.
+    Overlap {
+        /// First disc.
+        i: usize,
+        /// Second disc.
+        j: usize,
+        /// Contact distance minus centre distance.
+        overlap: f64,
+        /// Centre distance.
+        distance: f64,
+        /// Sum of the radii.
+        contact: f64,
+    },
+    #[error("disc {i} at ({x:.6}, {y:.6}) lies beyond {boundary} by {depth:.3e} σ")]
+    /// A disc lies beyond a boundary.
+    OutsideWall {
+        /// The disc.
+        i: usize,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+        /// The boundary's description.
+        boundary: String,
+        /// How far beyond.
+        depth: f64,
+    },
+    #[error("disc {i} has a non-finite or non-positive value ({what})")]
+    /// A disc with a non-finite position or velocity, or a non-positive radius or mass.
+    BadDisc {
+        /// The disc.
+        i: usize,
+        /// Which value.
+        what: &'static str,
+    },
+    #[error(
+        "the domain is too small along {axis}: a periodic axis needs at least 3 largest diameters ({need}), got {got}"
+    )]
+    /// A periodic axis shorter than three largest diameters (the cell stencil would see a disc twice).
+    PeriodicTooSmall {
+        /// `x` or `y`.
+        axis: char,
+        /// The shortest length allowed.
+        need: f64,
+        /// The length given.
+        got: f64,
+    },
+}
+

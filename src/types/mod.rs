@@ -1,0 +1,112 @@
+//! Plain types at the bottom of the crate: they import nothing from it, and everything else builds on them.
+//!
+//! The seeded generator, the domain's geometry and the one minimum-image rule, the disc and impact records that
+//! the engine hands to its plug-ins, what a boundary predicts ([`Hit`]), and parameter and build errors with the
+//! `check_*` helpers that name the offending key.
+
+mod error;
+
+pub use error::{BuildError, ConfigError, check_finite_vector, check_positive, check_range};
+
+/// The engine's random generator: xoshiro256++, the same stream on every platform for a given seed.
+pub type SimRng = rand_xoshiro::Xoshiro256PlusPlus;
+
+/// Largest overlap of two discs or penetration of a disc into a wall (σ) that counts as roundoff: audits, stress
+/// cases and `granular audit` all judge against it.
+pub const OVERLAP_TOLERANCE: f64 = 1e-9;
+
+/// Minimum-image separation `d` along an axis of length `length`: the nearest periodic image when `periodic`.
+///
+/// ```
+/// use granular::types::minimum_image;
+///
+/// assert_eq!(minimum_image(2.9, 3.0, true), 2.9 - 3.0);
+/// assert_eq!(minimum_image(2.9, 3.0, false), 2.9);
+/// ```
+#[inline(always)]
+pub fn minimum_image(d: f64, length: f64, periodic: bool) -> f64 {
+    if periodic { d - length * (d / length).round() } else { d }
+}
+
+/// Initial state of one disc.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiscInit {
+    /// Position.
+    pub pos: [f64; 2],
+    /// Velocity.
+    pub vel: [f64; 2],
+    /// Radius (> 0).
+    pub radius: f64,
+    /// Mass (> 0).
+    pub mass: f64,
+}
+
+/// Kinematic state of one disc at the current time, as a boundary sees it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiscState {
+    /// Position at the current time.
+    pub pos: [f64; 2],
+    /// Velocity at the current time.
+    pub vel: [f64; 2],
+    /// Radius.
+    pub radius: f64,
+    /// Mass.
+    pub mass: f64,
+    /// At an impact: the collision rule's guard applies (the TC model: the disc collided less than t_c ago), so a
+    /// dissipative boundary must reflect elastically. Always false in predictions.
+    pub guarded: bool,
+}
+
+impl DiscState {
+    /// The restitution a boundary with restitution `e` applies to this impact: 1 when guarded.
+    #[inline]
+    pub fn restitution(&self, e: f64) -> f64 {
+        if self.guarded { 1.0 } else { e }
+    }
+}
+
+/// Geometry of the domain, for boundaries that check where they sit.
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
+pub struct DomainInfo {
+    /// Lower-left corner of the domain.
+    pub origin: [f64; 2],
+    /// Width and height of the domain.
+    pub length: [f64; 2],
+    /// Whether x and y are periodic.
+    pub periodic: [bool; 2],
+    /// Uniform acceleration.
+    pub gravity: [f64; 2],
+    /// Requested smallest cell width (0: the largest disc diameter).
+    pub cell_size: f64,
+}
+
+/// What a boundary predicts for one disc.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Hit {
+    /// Contact after this delay.
+    At(f64),
+    /// No contact before this delay is guaranteed; look again then (a search that was cut short).
+    Recheck(f64),
+    /// No contact ever (moving away for good).
+    Never,
+}
+
+impl Hit {
+    /// Delay of the event (∞ for `Never`).
+    pub fn delay(self) -> f64 {
+        match self {
+            Hit::At(t) | Hit::Recheck(t) => t,
+            Hit::Never => f64::INFINITY,
+        }
+    }
+}
+
+/// What a rule may look at when a pair collides.
+#[derive(Clone, Copy, Debug)]
+pub struct Impact {
+    /// Normal impact speed (≥ 0).
+    pub normal_speed: f64,
+    /// Time since each disc's previous pair collision; ∞ before its first.
+    pub since_last: [f64; 2],
+}
+
