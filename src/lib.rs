@@ -47,6 +47,7 @@ pub mod boundary;
 pub mod cli;
 pub mod collision;
 pub mod config;
+pub mod driver;
 pub mod engine;
 pub mod extreme;
 pub mod kernels;

@@ -1,6 +1,6 @@
 //! `granular audit FILE.xyz [--scene SCENE.toml]`: overlaps and discs outside walls in a snapshot.
 
-use super::run::RunError;
+use crate::driver::RunError;
 use crate::config::{ConfigError, Scene};
 use crate::output::xyz;
 use crate::types::OVERLAP_TOLERANCE;
@@ -102,7 +102,7 @@ pub fn audit(file: &Path, scene_path: Option<&Path>) -> Result<(), RunError> {
         None => println!("  walls: not checked (give --scene SCENE.toml)"),
     }
     if !finite || !overlaps.is_empty() || !outside.is_empty() {
-        return Err(RunError::Stalled(format!(
+        return Err(RunError::CheckFailed(format!(
             "audit of {} failed: {} overlap(s), {} disc(s) outside walls{}",
             file.display(),
             overlaps.len(),

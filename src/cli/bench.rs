@@ -1,6 +1,6 @@
 //! `granular bench`: fixed workloads, each warmed up and then timed on one thread; a table and JSON.
 
-use super::run::RunError;
+use crate::driver::RunError;
 use crate::config::{ConfigError, Scene};
 use crate::engine::{FreeFlight, Simulation};
 use crate::output::write_atomic;

@@ -1,11 +1,11 @@
 //! `granular compare-bases`: one scene, each base model in turn, independent replicas in parallel, and a table
 //! with error bars.
 
-use super::run::{RunError, run_loaded};
+use crate::driver::{Job, RunError, Summary, run_jobs};
+use crate::boundary::{Boundary, base_model};
 use crate::config::{ConfigError, Scene};
+use serde::Deserialize;
 use crate::observe::{Estimate, independent};
-use crate::output::write_atomic;
-use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -23,8 +23,8 @@ pub const BASES: [&str; 6] = [
 /// of the base among the boundaries.
 ///
 /// A `[scenario]` scene gets `scenario.base = { type = … }` (the scenario derives the drive); any other scene has
-/// its first `*_base` boundary replaced, keeping `point`, `normal`, `restitution`, `amplitude` and `omega`; a
-/// thermal base then gets T_w = ½(aω)² (the wall's mean square velocity) and a sawtooth base V = aω.
+/// its first base-model boundary replaced, keeping `point`, `normal` and `restitution`, and the new base takes
+/// its parameters from the old one's [`Drive`](crate::boundary::Drive) ([`BaseModel::fill`](crate::boundary::BaseModel::fill)).
 fn with_base(text: &str, base: &str, seed: u64) -> Result<(toml::Table, usize), ConfigError> {
     let mut table: toml::Table =
         toml::from_str(text).map_err(|e| ConfigError::Parse { path: "scene".into(), message: e.to_string() })?;
@@ -32,6 +32,7 @@ fn with_base(text: &str, base: &str, seed: u64) -> Result<(toml::Table, usize), 
         "stochastic_base_unweighted" => ("stochastic_base", Some("none")),
         other => (other, None),
     };
+    let model = base_model("--bases", kind)?;
     let mut new = toml::Table::new();
     new.insert("type".into(), toml::Value::String(kind.into()));
     if let Some(w) = weighting {
@@ -46,50 +47,34 @@ fn with_base(text: &str, base: &str, seed: u64) -> Result<(toml::Table, usize), 
     let Some(toml::Value::Array(boundaries)) = table.get_mut("boundary") else {
         return Err(ConfigError::invalid("boundary", "(none)", "a scene with a base boundary to swap"));
     };
+    let is_base = |b: &toml::Value| b.get("type").and_then(|t| t.as_str()).is_some_and(|t| base_model("", t).is_ok());
     let index = boundaries
         .iter()
-        .position(|b| b.get("type").and_then(|t| t.as_str()).is_some_and(|t| t.ends_with("_base")))
-        .ok_or_else(|| ConfigError::invalid("boundary", "(no *_base entry)", "a scene with a base boundary to swap"))?;
+        .position(is_base)
+        .ok_or_else(|| ConfigError::invalid("boundary", "(no base model)", "a scene with a base boundary to swap"))?;
     let slot = &mut boundaries[index];
     let old = slot.as_table().cloned().unwrap_or_default();
-    let get = |k: &str| old.get(k).and_then(|v| v.as_float().or(v.as_integer().map(|i| i as f64)));
-    let drive = get("amplitude").zip(get("omega")).map(|(a, w)| a * w);
-    for key in ["point", "normal"] {
-        if let Some(v) = old.get(key) {
-            new.insert(key.into(), v.clone());
-        }
-    }
-    if kind != "thermal_base" {
-        if let Some(v) = old.get("restitution") {
-            new.insert("restitution".into(), v.clone());
-        }
-    }
-    let need_drive = || {
-        drive.ok_or_else(|| {
+    let drive = Box::<dyn Boundary>::deserialize(slot.clone())
+        .map_err(|e| ConfigError::Parse { path: format!("boundary[{index}]"), message: e.to_string() })?
+        .drive()
+        .ok_or_else(|| {
             ConfigError::invalid(
                 "boundary.amplitude",
                 "(missing)",
                 "a base with amplitude and omega to derive the others from",
             )
-        })
-    };
-    match kind {
-        "vibrating_base" | "vibrating_base_small_amplitude" | "stochastic_base" => {
-            need_drive()?;
-            for key in ["amplitude", "omega"] {
-                new.insert(key.into(), old[key].clone());
-            }
-        }
-        "thermal_base" => {
-            new.insert("temperature".into(), toml::Value::Float(0.5 * need_drive()?.powi(2)));
-        }
-        "sawtooth_base" => {
-            new.insert("speed".into(), toml::Value::Float(need_drive()?));
-        }
-        other => {
-            return Err(ConfigError::invalid("--bases", other, format!("one of {}", BASES.join(", "))));
+        })?;
+    for key in ["point", "normal"] {
+        if let Some(v) = old.get(key) {
+            new.insert(key.into(), v.clone());
         }
     }
+    if model.has_restitution() {
+        if let Some(v) = old.get("restitution") {
+            new.insert("restitution".into(), v.clone());
+        }
+    }
+    model.fill(&drive, &mut new);
     *slot = toml::Value::Table(new);
     Ok((table, index))
 }
@@ -103,7 +88,8 @@ struct Row {
     wall_seconds: Estimate,
 }
 
-/// Run the comparison and print (and write) the table.
+/// Run the comparison and print (and write) the table. Each replica is a run with a done marker: after an
+/// interruption the same command continues where it stopped.
 pub fn compare_bases(
     scene: &Path,
     bases: &[String],
@@ -115,58 +101,52 @@ pub fn compare_bases(
         std::fs::read_to_string(scene).map_err(|source| ConfigError::Io { path: scene.to_path_buf(), source })?;
     let bases: Vec<String> =
         if bases.is_empty() { BASES.iter().map(|s| s.to_string()).collect() } else { bases.to_vec() };
-    for b in &bases {
-        if !BASES.contains(&b.as_str()) {
-            return Err(
-                ConfigError::invalid("--bases", b, format!("a comma-separated list of {}", BASES.join(", "))).into()
-            );
-        }
-    }
     if replicas == 0 {
         return Err(ConfigError::invalid("--replicas", 0, "an integer ≥ 1").into());
     }
-    let jobs: Vec<(usize, usize)> = (0..bases.len()).flat_map(|b| (0..replicas).map(move |r| (b, r))).collect();
-    let results: Vec<Result<(usize, serde_json::Value), RunError>> = jobs
-        .par_iter()
-        .map(|&(b, r)| {
-            let (table, base_index) = with_base(&text, &bases[b], 1000 + r as u64)?;
+    let mut jobs = vec![];
+    let mut base_index = vec![];
+    for (b, base) in bases.iter().enumerate() {
+        for r in 0..replicas {
+            let (table, index) = with_base(&text, base, 1000 + r as u64)?;
             let scene_text = toml::to_string(&table).expect("a table serialises");
             let mut loaded = Scene::parse(&scene_text, &scene.display().to_string(), set)?;
             loaded.base_dir = scene.parent().map(Path::to_path_buf).unwrap_or_default();
-            let dir = out.join(&bases[b]).join(format!("replica_{r}"));
-            let outcome = run_loaded(&loaded, &dir, scene)?;
-            eprintln!("{} replica {r}: {}", bases[b], outcome.line);
-            let mut summary = outcome.summary;
-            summary["base_index"] = base_index.into();
-            Ok((b, summary))
-        })
-        .collect();
-    let mut per_base: Vec<Vec<serde_json::Value>> = vec![vec![]; bases.len()];
-    for r in results {
-        let (b, s) = r?;
-        per_base[b].push(s);
+            jobs.push(Job {
+                label: format!("{base} replica {r}"),
+                scene: loaded,
+                dir: out.join(base).join(format!("replica_{r}")),
+                scene_path: scene.to_path_buf(),
+                marker: serde_json::json!({ "base": base, "replica": r }),
+            });
+            base_index.push((b, index));
+        }
+    }
+    let summaries = run_jobs(&jobs)?;
+    let mut per_base: Vec<Vec<(&Summary, usize)>> = vec![vec![]; bases.len()];
+    for (s, &(b, index)) in summaries.iter().zip(&base_index) {
+        per_base[b].push((s, index));
     }
     let rows: Vec<Row> = per_base
         .iter()
         .enumerate()
         .map(|(b, runs)| {
-            let col = |f: &dyn Fn(&serde_json::Value) -> Option<f64>| {
-                independent(&runs.iter().filter_map(f).collect::<Vec<_>>())
+            let col = |f: &dyn Fn(&Summary, usize) -> Option<f64>| {
+                independent(&runs.iter().filter_map(|&(s, i)| f(s, i)).collect::<Vec<_>>())
             };
             let order: Vec<f64> =
-                runs.iter().filter_map(|s| s["observables"]["box"]["order_parameter"]["mean"].as_f64()).collect();
+                runs.iter().filter_map(|(s, _)| s.box_results().map(|r| r.order_parameter.mean)).collect();
             Row {
                 base: bases[b].clone(),
-                temperature: col(&|s| s["temperature"].as_f64()),
+                temperature: col(&|s, _| Some(s.temperature)),
                 order: (!order.is_empty()).then(|| independent(&order)),
-                injected_per_hit: col(&|s| {
-                    let b = s["base_index"].as_u64()? as usize;
-                    let e = s["energy_balance"]["injected_by_boundaries"][b].as_f64()?;
-                    let hits = s["hits_by_boundaries"][b].as_f64()?;
+                injected_per_hit: col(&|s, b| {
+                    let e = *s.energy_balance.injected_by_boundaries.get(b)?;
+                    let hits = *s.hits_by_boundaries.get(b)? as f64;
                     (hits > 0.0).then(|| e / hits)
                 }),
-                events_per_second: col(&|s| s["events_per_second"].as_f64()),
-                wall_seconds: col(&|s| s["wall_seconds"].as_f64()),
+                events_per_second: col(&|s, _| Some(s.events_per_second)),
+                wall_seconds: col(&|s, _| Some(s.wall_seconds)),
             }
         })
         .collect();
@@ -193,7 +173,7 @@ pub fn compare_bases(
     }
     print!("{table}");
     let path = out.join("compare.md");
-    write_atomic(&path, table.as_bytes()).map_err(|source| RunError::Write { path, source })
+    crate::driver::write(&path, table.as_bytes())
 }
 
 #[cfg(test)]

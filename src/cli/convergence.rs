@@ -7,7 +7,7 @@
 //! against the prefix's simulated and wall time, and a fit of the last points extrapolates the wall time a target
 //! relative error needs (error ∝ 1/√time once the blocks are decorrelated).
 
-use super::run::RunError;
+use crate::driver::RunError;
 use crate::config::Scene;
 use crate::engine::{FreeFlight, Halt, Simulation};
 use crate::observe::{self, Estimate, Sample, block_average};

@@ -4,7 +4,6 @@ mod audit;
 mod bench;
 mod compare;
 mod convergence;
-mod interrupt;
 mod reproduce;
 mod run;
 mod stress;
@@ -12,6 +11,7 @@ mod sweep;
 mod work_precision;
 
 use crate::config::Scene;
+use crate::driver::{Checkpointing, RunError, interrupt};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -169,7 +169,13 @@ enum ConfigAction {
 /// Run the command line; returns the process exit code.
 pub fn main() -> i32 {
     let cli = Cli::parse();
-    if matches!(cli.command, Command::Run { .. } | Command::Resume { .. } | Command::Sweep { list: false, .. })
+    // Every command that runs scenes checkpoints on SIGINT/SIGTERM; the quick ones (and `bench`, whose timing a
+    // checkpoint would spoil) end at once.
+    let long = !matches!(
+        cli.command,
+        Command::Audit { .. } | Command::Collect { .. } | Command::Config { .. } | Command::Bench { .. } | Command::Sweep { list: true, .. }
+    );
+    if long
         && let Err(e) = interrupt::install()
     {
         eprintln!("error: cannot install the SIGINT/SIGTERM handlers: {e}");
@@ -177,7 +183,7 @@ pub fn main() -> i32 {
     }
     let result = match cli.command {
         Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every } => {
-            run::run_scene(&scene, out, &set, run::Checkpointing { every: checkpoint_every, stop_at, audit_every })
+            run::run_scene(&scene, out, &set, Checkpointing { every: checkpoint_every, stop_at, audit_every })
         }
         Command::Resume { dir } => run::resume(&dir),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref()),
@@ -199,7 +205,7 @@ pub fn main() -> i32 {
     };
     match result {
         Ok(()) => 0,
-        Err(run::RunError::Interrupted { signal, line }) => {
+        Err(RunError::Interrupted { signal, line }) => {
             eprintln!("{line}");
             128 + signal
         }

@@ -1,12 +1,11 @@
 //! `granular reproduce`: the paper's cases (PHYSICS.md §1), run in parallel, and a report with one row per claim.
 
-use super::run::{Outcome, RunError, run_loaded};
 use crate::config::Scene;
+use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::observe::columns::BoxReport;
 use crate::observe::{Estimate, slope};
 use crate::output::svg::{Scale, Series, heat_map, heat_map_csv, line_plot, series_csv};
 use crate::output::write_atomic;
-use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -37,17 +36,20 @@ fn cases(quick: bool) -> Vec<Case> {
     v
 }
 
+/// A finished case: its summary and the box observer's report, both read back from the case's folder (so a
+/// case finished by an earlier, interrupted launch counts exactly as one finished now).
 struct Done {
     case: Case,
-    outcome: Outcome,
+    summary: Summary,
+    report: BoxReport,
 }
 
 impl Done {
     fn report(&self) -> &BoxReport {
-        &self.outcome.columns.as_ref().expect("box observer runs in every case").1
+        &self.report
     }
     fn temperature(&self) -> f64 {
-        self.outcome.summary["temperature"].as_f64().unwrap_or(f64::NAN)
+        self.summary.temperature
     }
 }
 
@@ -64,27 +66,35 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
     // Separation nucleates at a random time, up to ~6000 in the runs tried: average only after that.
     let (time, equilibrate, sample) = if quick { (12_000.0, 6000.0, 2.0) } else { (40_000.0, 10_000.0, 4.0) };
     let started = std::time::Instant::now();
-    let done: Vec<Result<Done, RunError>> = cases(quick)
-        .into_par_iter()
-        .enumerate()
-        .map(|(k, case)| {
-            let text = format!(
+    let cases = cases(quick);
+    let mut jobs = vec![];
+    for (k, case) in cases.iter().enumerate() {
+        let text = format!(
                 "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = {:?}\nepsilon = {:?}\nwidth = {:?}\nbase = {}\n\
                  [run]\ntime = {time:?}\nequilibrate = {equilibrate:?}\nsample_every = {sample:?}\n",
-                100 + k,
-                case.n_sigma,
-                case.epsilon,
-                case.width,
-                case.base
-            );
-            let scene = Scene::parse(&text, case.name, &[])?;
-            let dir = out.join(case.name);
-            let outcome = run_loaded(&scene, &dir, &PathBuf::from(case.name))?;
-            eprintln!("{}: {}", case.name, outcome.line);
-            Ok(Done { case, outcome })
-        })
-        .collect();
-    let done: Vec<Done> = done.into_iter().collect::<Result<_, _>>()?;
+            100 + k,
+            case.n_sigma,
+            case.epsilon,
+            case.width,
+            case.base
+        );
+        jobs.push(Job {
+            label: case.name.into(),
+            scene: Scene::parse(&text, case.name, &[])?,
+            dir: out.join(case.name),
+            scene_path: PathBuf::from(case.name),
+            marker: serde_json::json!({ "case": case.name }),
+        });
+    }
+    let summaries = run_jobs(&jobs)?;
+    let mut done = vec![];
+    for ((case, summary), job) in cases.into_iter().zip(summaries).zip(&jobs) {
+        let box_summary = summary
+            .box_results()
+            .ok_or_else(|| RunError::CheckFailed(format!("{}: no box observer in the summary", case.name)))?;
+        let report = BoxReport::read(&job.dir, &box_summary).map_err(RunError::CheckFailed)?;
+        done.push(Done { case, summary, report });
+    }
     let text = report_text(&done, quick, (time, equilibrate), started.elapsed().as_secs_f64());
     plots(out, by(&done, "above").report(), by(&done, "second_width").report(), by(&done, "above"))?;
     write_atomic(&out.join("report.md"), text.as_bytes())
@@ -285,7 +295,7 @@ fn plots(out: &Path, a: &BoxReport, second: &BoxReport, above: &Done) -> Result<
             .map(|r| r.chunks(3).map(|c| c.iter().sum::<f64>() / c.len() as f64).collect())
             .collect()
     };
-    let t_range = (0.0, above.outcome.summary["sim_time"].as_f64().unwrap_or(1.0));
+    let t_range = (0.0, above.summary.sim_time);
     let line = |title: &str, xl: &str, yl: &str, series: &[Series], xs: Scale, ys: Scale| {
         (line_plot(title, xl, yl, series, xs, ys), series_csv(xl, yl, series))
     };

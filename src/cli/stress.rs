@@ -1,6 +1,6 @@
 //! `granular stress`: the stiff and extreme cases at full length (or the CI sizes with `--quick`), a table and JSON.
 
-use super::run::RunError;
+use crate::driver::RunError;
 use crate::extreme::{Outcome, cases, run_case};
 use crate::output::write_atomic;
 use rayon::prelude::*;
@@ -29,7 +29,7 @@ pub fn stress(quick: bool, filter: Option<&str>, json: Option<&Path>) -> Result<
     }
     let failed = outcomes.iter().filter(|o| !o.passed).count();
     if failed > 0 {
-        return Err(RunError::Stalled(format!("{failed} extreme case(s) did not end as they must")));
+        return Err(RunError::CheckFailed(format!("{failed} extreme case(s) did not end as they must")));
     }
     Ok(())
 }

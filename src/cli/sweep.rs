@@ -17,11 +17,9 @@
 //! last; a re-launch skips runs whose `done.json` exists. `--shard i/n` runs the runs with k mod n = i; without it,
 //! the Slurm array variables pick the shard when set.
 
-use super::interrupt;
-use super::run::{RunError, run_or_resume};
+use crate::driver::{Job, RunError, Summary, interrupt, run_jobs};
 use crate::config::{ConfigError, Scene};
 use crate::output::write_atomic;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -192,81 +190,63 @@ pub fn sweep(
         }
         return Ok(());
     }
-    let todo: Vec<usize> =
-        (0..runs.len()).filter(|&k| !run_dir(&out, runs[k].run).join("done.json").exists()).collect();
+    let jobs: Vec<Job> = runs
+        .iter()
+        .zip(scenes)
+        .map(|(r, scene)| Job {
+            label: format!("run_{:05}", r.run),
+            scene,
+            dir: run_dir(&out, r.run),
+            scene_path: scene_path.clone(),
+            marker: serde_json::to_value(r).expect("a planned run serialises"),
+        })
+        .collect();
+    let done = jobs.iter().filter(|j| j.is_done()).count();
     eprintln!(
-        "sweep {}: shard {i}/{n}, {} run(s), {} already done, {} to run",
+        "sweep {}: shard {i}/{n}, {} run(s), {done} already done, {} to run",
         path.display(),
         runs.len(),
-        runs.len() - todo.len(),
-        todo.len()
+        runs.len() - done
     );
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool starts");
-    let results: Vec<Result<(), RunError>> = pool.install(|| {
-        todo.par_iter()
-            .map(|&k| {
-                let r = &runs[k];
-                let dir = run_dir(&out, r.run);
-                // After a signal, runs not yet started wait for the re-launch.
-                if interrupt::requested().is_some() {
-                    return Ok(());
-                }
-                let outcome = run_or_resume(&scenes[k], &dir, &scene_path)?;
-                eprintln!("run_{:05}: {}", r.run, outcome.line);
-                // Written last: its presence means every other file of the run is complete.
-                let marker = serde_json::to_string_pretty(r).expect("marker serialises");
-                write_atomic(&dir.join("done.json"), marker.as_bytes())
-                    .map_err(|source| RunError::Write { path: dir.join("done.json"), source })
-            })
-            .collect()
-    });
-    for result in results {
-        match result {
-            Err(RunError::Interrupted { line, .. }) => eprintln!("{line}"),
-            other => other?,
-        }
-    }
-    // A signal that came after the last run finished interrupted nothing.
-    let unfinished = todo.iter().any(|&k| !run_dir(&out, runs[k].run).join("done.json").exists());
-    match interrupt::requested().filter(|_| unfinished) {
-        Some(signal) => Err(RunError::Interrupted {
+    pool.install(|| run_jobs(&jobs)).map(|_| ()).map_err(|e| match e {
+        RunError::Interrupted { signal, .. } => RunError::Interrupted {
             signal,
             line: format!(
                 "sweep interrupted by {}: runs in progress are checkpointed; the same command continues them",
                 interrupt::name(signal)
             ),
-        }),
-        None => Ok(()),
-    }
+        },
+        other => other,
+    })
 }
 
-/// Scalars taken from each run's summary.json into the collected table.
-const COLUMNS: [(&str, &[&str]); 9] = [
-    ("temperature", &["observables", "temperature", "mean"]),
-    ("temperature_stderr", &["observables", "temperature", "stderr"]),
-    ("temperature_tau_int", &["observables", "temperature", "tau_int"]),
-    ("order_parameter", &["observables", "box", "order_parameter", "mean"]),
-    ("order_parameter_stderr", &["observables", "box", "order_parameter", "stderr"]),
-    ("compressibility", &["observables", "compressibility", "mean"]),
-    ("compressibility_stderr", &["observables", "compressibility", "stderr"]),
-    ("events", &["events", "total"]),
-    ("sim_time", &["sim_time"]),
+/// Scalars taken from each run's summary.json (through the typed [`Summary`]) into the collected table.
+type Column = (&'static str, fn(&Summary) -> Option<f64>);
+const COLUMNS: [Column; 9] = [
+    ("temperature", |s| Some(s.observables.scalars.temperature.mean)),
+    ("temperature_stderr", |s| Some(s.observables.scalars.temperature.stderr)),
+    ("temperature_tau_int", |s| Some(s.observables.scalars.temperature.tau_int)),
+    ("order_parameter", |s| s.box_results().map(|b| b.order_parameter.mean)),
+    ("order_parameter_stderr", |s| s.box_results().map(|b| b.order_parameter.stderr)),
+    ("compressibility", |s| s.observables.scalars.compressibility.map(|z| z.mean)),
+    ("compressibility_stderr", |s| s.observables.scalars.compressibility.map(|z| z.stderr)),
+    ("events", |s| Some(s.events.total as f64)),
+    ("sim_time", |s| Some(s.sim_time)),
 ];
 
 /// `granular collect DIR`: every completed run's marker and summary in one CSV and one JSON table.
 pub fn collect(dir: &Path) -> Result<(), RunError> {
-    let mut rows: Vec<(PlannedRun, serde_json::Value)> = vec![];
+    let mut rows: Vec<(PlannedRun, Summary)> = vec![];
     let entries = std::fs::read_dir(dir).map_err(|source| ConfigError::Io { path: dir.to_path_buf(), source })?;
     for e in entries.flatten() {
         let run = e.path();
-        let (Ok(marker), Ok(summary)) =
-            (std::fs::read_to_string(run.join("done.json")), std::fs::read_to_string(run.join("summary.json")))
-        else {
+        let Ok(marker) = std::fs::read_to_string(run.join("done.json")) else {
             continue;
         };
-        let bad = |what: &str, e: serde_json::Error| invalid(what, run.display(), &format!("valid JSON ({e})"));
-        let marker: PlannedRun = serde_json::from_str(&marker).map_err(|e| bad("done.json", e))?;
-        let summary: serde_json::Value = serde_json::from_str(&summary).map_err(|e| bad("summary.json", e))?;
+        let marker: PlannedRun = serde_json::from_str(&marker)
+            .map_err(|e| invalid("done.json", run.display(), &format!("valid JSON ({e})")))?;
+        let summary = Summary::read(&run).map_err(|e| invalid("summary.json", run.display(), &e))?;
         rows.push((marker, summary));
     }
     rows.sort_by_key(|(m, _)| m.run);
@@ -277,7 +257,6 @@ pub fn collect(dir: &Path) -> Result<(), RunError> {
     csv.push('\n');
     let mut table = vec![];
     for (m, s) in &rows {
-        let pick = |keys: &[&str]| keys.iter().try_fold(s, |v, k| v.get(k)).and_then(|v| v.as_f64());
         let _ = write!(
             csv,
             "{},{},{},{},\"{}\",{}",
@@ -286,12 +265,12 @@ pub fn collect(dir: &Path) -> Result<(), RunError> {
             m.replica,
             m.seed,
             m.overrides.join(" ").replace('"', "\"\""),
-            s["wall_seconds"].as_f64().unwrap_or(f64::NAN)
+            s.wall_seconds
         );
         let mut obj = serde_json::json!({ "run": m.run, "point": m.point, "replica": m.replica, "seed": m.seed,
-            "overrides": m.overrides, "wall_seconds": s["wall_seconds"] });
-        for (name, keys) in COLUMNS {
-            let v = pick(keys);
+            "overrides": m.overrides, "wall_seconds": s.wall_seconds });
+        for (name, pick) in COLUMNS {
+            let v = pick(s).filter(|x| x.is_finite());
             let _ = write!(csv, ",{}", v.map_or(String::new(), |x| x.to_string()));
             obj[name] = v.map_or(serde_json::Value::Null, |x| serde_json::json!(x));
         }

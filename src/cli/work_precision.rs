@@ -7,11 +7,10 @@
 //! (over replicas), their deviation from the reference in units of the combined error, and the wall time per unit
 //! of simulated time. The contact-time root finders have no tolerance to trade: they are exact to roundoff.
 
-use super::run::{RunError, run_loaded};
+use crate::driver::{Job, RunError, run_jobs};
 use crate::config::Scene;
 use crate::observe::{Estimate, independent};
 use crate::output::write_atomic;
-use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -56,11 +55,9 @@ fn configs() -> Vec<Config> {
 pub fn work_precision(out: &Path, quick: bool) -> Result<(), RunError> {
     let (time, equilibrate, replicas) = if quick { (1500.0, 300.0, 2) } else { (20_000.0, 2000.0, 8) };
     let configs = configs();
-    let jobs: Vec<(usize, usize)> = (0..configs.len()).flat_map(|c| (0..replicas).map(move |r| (c, r))).collect();
-    let results: Vec<Result<(usize, f64, f64, f64), RunError>> = jobs
-        .par_iter()
-        .map(|&(c, r)| {
-            let cfg = &configs[c];
+    let mut jobs = vec![];
+    for (c, cfg) in configs.iter().enumerate() {
+        for r in 0..replicas {
             let text = format!(
                 "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = 1.0\nepsilon = 0.75\nwidth = 104.0\n\
                  frequency_ratio = {:?}\nt_c = {:?}\nbase = {}\n[run]\ntime = {time:?}\nequilibrate = {equilibrate:?}\n\
@@ -70,19 +67,23 @@ pub fn work_precision(out: &Path, quick: bool) -> Result<(), RunError> {
                 cfg.t_c,
                 cfg.base
             );
-            let scene = Scene::parse(&text, &cfg.label, &[])?;
-            let dir = out.join(format!("case{c:02}_replica{r}"));
-            let o = run_loaded(&scene, &dir, &PathBuf::from(&cfg.label))?;
-            let t = o.summary["temperature"].as_f64().unwrap_or(f64::NAN);
-            let order = o.columns.as_ref().map_or(f64::NAN, |(_, rep)| rep.order_parameter.mean);
-            let wall = o.summary["wall_seconds"].as_f64().unwrap_or(f64::NAN);
-            Ok((c, t, order, wall / time))
-        })
-        .collect();
+            jobs.push((
+                c,
+                Job {
+                    label: format!("{} replica {r}", cfg.label),
+                    scene: Scene::parse(&text, &cfg.label, &[])?,
+                    dir: out.join(format!("case{c:02}_replica{r}")),
+                    scene_path: PathBuf::from(&cfg.label),
+                    marker: serde_json::json!({ "configuration": cfg.label, "replica": r }),
+                },
+            ));
+        }
+    }
+    let (index, jobs): (Vec<usize>, Vec<Job>) = jobs.into_iter().unzip();
     let mut per: Vec<Vec<(f64, f64, f64)>> = vec![vec![]; configs.len()];
-    for r in results {
-        let (c, t, o, w) = r?;
-        per[c].push((t, o, w));
+    for (&c, s) in index.iter().zip(run_jobs(&jobs)?) {
+        let order = s.box_results().map_or(f64::NAN, |b| b.order_parameter.mean);
+        per[c].push((s.temperature, order, s.wall_seconds / time));
     }
     let measured: Vec<Measured> = per
         .iter()

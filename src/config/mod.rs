@@ -4,6 +4,7 @@
 
 use crate::boundary::Boundary;
 use crate::collision::{CollisionRule, Elastic};
+use crate::observe::Observer;
 pub use crate::types::{ConfigError, check_finite_vector, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -144,9 +145,54 @@ pub struct Run {
     /// Simulated time discarded from averages at the start.
     #[serde(default)]
     pub equilibrate: f64,
-    /// Extra observers: `"box"` (column density, phase separation, g(r), f(u_x), spectra, wall flux, profiles).
+    /// Observers besides the whole-system scalars, by registered name (`"box"`: column density, phase
+    /// separation, g(r), f(u_x), spectra, wall flux, profiles) or as a table `{ type = "…", … }` with keys.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub observables: Vec<String>,
+    pub observables: Vec<ObserverSpec>,
+}
+
+/// One entry of `run.observables`: an observer's registered name, or a table with its `type` and keys.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum ObserverSpec {
+    /// `"box"`.
+    Name(String),
+    /// `{ type = "…", … }`.
+    Table(toml::Table),
+}
+
+impl ObserverSpec {
+    /// The observer's registered type name.
+    pub fn name(&self) -> &str {
+        match self {
+            ObserverSpec::Name(n) => n,
+            ObserverSpec::Table(t) => t.get("type").and_then(|v| v.as_str()).unwrap_or(""),
+        }
+    }
+
+    /// A fresh observer of this specification.
+    pub fn build(&self, key: &str) -> Result<Box<dyn Observer>, ConfigError> {
+        let table = match self {
+            ObserverSpec::Name(n) => {
+                let mut t = toml::Table::new();
+                t.insert("type".into(), toml::Value::String(n.clone()));
+                t
+            }
+            ObserverSpec::Table(t) => t.clone(),
+        };
+        if self.name() == "scalars" {
+            return Err(ConfigError::invalid(key, "\"scalars\"", "another observer: the scalars are always recorded"));
+        }
+        Box::<dyn Observer>::deserialize(toml::Value::Table(table))
+            .map_err(|e| ConfigError::invalid(key, format!("\"{}\"", self.name()), format!("a registered observer ({e})")))
+    }
+}
+
+impl Run {
+    /// Fresh observers of `run.observables`, in order.
+    pub fn observers(&self) -> Result<Vec<Box<dyn Observer>>, ConfigError> {
+        self.observables.iter().enumerate().map(|(k, o)| o.build(&format!("run.observables[{k}]"))).collect()
+    }
 }
 
 /// A whole scene: everything a run needs.
@@ -357,11 +403,7 @@ impl Scene {
             }
         }
         check_range("run.equilibrate", r.equilibrate, 0.0, f64::MAX)?;
-        for (k, o) in r.observables.iter().enumerate() {
-            if o != "box" {
-                return Err(ConfigError::invalid(format!("run.observables[{k}]"), format!("\"{o}\""), "\"box\""));
-            }
-        }
+        r.observers()?;
         Ok(())
     }
 

@@ -7,12 +7,14 @@
 mod cells;
 mod flight;
 mod queue;
+mod view;
 
 pub use cells::{Cell, CellGrid, Member, NIL, Stencil};
 pub use crate::kernels::outward_crossing;
 pub use crate::types::{BuildError, DiscInit, SimRng};
 pub use flight::{Ballistic, FreeFlight, Gravity};
 pub use queue::EventQueue;
+pub use view::SimView;
 
 use crate::boundary::Boundary;
 use crate::collision::CollisionRule;
@@ -160,6 +162,19 @@ impl Counters {
     pub fn events(&self) -> u64 {
         self.pair + self.boundary + self.cell
     }
+}
+
+/// The exact energy identity ΔE = injected − dissipated since a start (see [`Simulation::energy_identity`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnergyIdentity {
+    /// Kinetic + potential energy now.
+    pub final_energy: f64,
+    /// Energy given by all boundaries.
+    pub injected: f64,
+    /// (final − initial) − (injected − dissipated): zero to roundoff.
+    pub residual: f64,
+    /// The residual over the largest energy involved.
+    pub relative_residual: f64,
 }
 
 /// Result of a geometric audit of the current state.
@@ -940,6 +955,16 @@ impl<F: FreeFlight> Simulation<F> {
                 });
             });
         }
+    }
+
+    /// The energy identity since a start where kinetic + potential energy was `initial`.
+    pub fn energy_identity(&self, initial: f64) -> EnergyIdentity {
+        let c = &self.counters;
+        let final_energy = self.kinetic_energy() + self.potential_energy();
+        let injected: f64 = c.boundary_energy.iter().fold(0.0, |a, b| a + b);
+        let residual = (final_energy - initial) - (injected - c.dissipated);
+        let scale = initial.abs().max(final_energy.abs()).max(c.dissipated).max(f64::MIN_POSITIVE);
+        EnergyIdentity { final_energy, injected, residual, relative_residual: residual / scale }
     }
 
     /// Overlaps, penetrations and finiteness of the current state.

@@ -2,11 +2,13 @@
 //! Ñ(x) = N_x/N − 1, a phase-separation order parameter, dense and dilute regions with their pair distribution
 //! and horizontal velocity distribution, height profiles, the temporal spectrum of Ñ(x, t), and the side-wall flux.
 
-use super::stats::{Estimate, block_average};
-use crate::engine::{FreeFlight, Simulation};
+use super::stats::{Estimate, block_average, nan_if_null};
+use super::{Observer, load_postcard, save_postcard};
+use crate::engine::SimView;
 use rustfft::{FftPlanner, num_complex::Complex};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
+use std::path::Path;
 
 /// Width of a column bin (σ).
 pub const COLUMN_BIN: f64 = 2.0;
@@ -269,7 +271,7 @@ impl BoxObserver {
     }
 
     /// Record the current state.
-    pub fn sample<F: FreeFlight>(&mut self, sim: &Simulation<F>) {
+    pub fn sample(&mut self, sim: &dyn SimView) {
         let states: Vec<([f64; 2], [f64; 2])> = (0..sim.len()).map(|i| sim.state_of(i)).collect();
         let n_tilde = self.scaled_columns(states.iter().map(|s| s.0[0]));
         let regions = self.regions(&n_tilde);
@@ -505,6 +507,239 @@ impl BoxObserver {
             s.push('\n');
         }
         s
+    }
+}
+
+/// The scalar results of the box observer: summary.json's `observables.box`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BoxSummary {
+    /// Samples after equilibration that the averages use.
+    pub samples: usize,
+    /// Order parameter of the cosine modes of Ñ(x).
+    pub order_parameter: Estimate,
+    /// √(6/N): its value for uniformly random columns.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub order_parameter_uniform: f64,
+    /// Mean Ñ of the dense columns.
+    pub dense_level: Option<Estimate>,
+    /// Mean Ñ of the dilute columns.
+    pub dilute_level: Option<Estimate>,
+    /// Fraction of columns that are dense.
+    pub dense_fraction: Estimate,
+    /// Kurtosis of u_x in the dense columns.
+    pub kurtosis_dense: Option<Estimate>,
+    /// Kurtosis of u_x in the dilute columns.
+    pub kurtosis_dilute: Option<Estimate>,
+    /// g at contact in the dense columns.
+    pub g_contact_dense: Estimate,
+    /// g at contact in the dilute columns.
+    pub g_contact_dilute: Estimate,
+    /// Collisions per unit time with each side wall.
+    pub side_wall_flux: Option<Estimate>,
+    /// Radian frequency of the largest power of Ñ(x, t).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub dominant_frequency: f64,
+    /// Column where that frequency's power peaks.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub dominant_x: f64,
+}
+
+impl BoxReport {
+    /// The scalar part, for summary.json.
+    pub fn summary(&self) -> BoxSummary {
+        BoxSummary {
+            samples: self.samples,
+            order_parameter: self.order_parameter,
+            order_parameter_uniform: self.order_parameter_uniform,
+            dense_level: self.dense_level,
+            dilute_level: self.dilute_level,
+            dense_fraction: self.dense_fraction,
+            kurtosis_dense: self.kurtosis_dense,
+            kurtosis_dilute: self.kurtosis_dilute,
+            g_contact_dense: self.g_contact_dense,
+            g_contact_dilute: self.g_contact_dilute,
+            side_wall_flux: self.side_wall_flux,
+            dominant_frequency: self.dominant_frequency,
+            dominant_x: self.dominant_x,
+        }
+    }
+
+    /// Profiles, distributions and spectra as CSV files (name, contents) beside summary.json.
+    pub fn files(&self) -> Vec<(String, String)> {
+        let table = |header: &str, cols: &[&[f64]]| {
+            let mut s = format!("{header}\n");
+            // Columns without data (no samples after `run.equilibrate`) are NaN, not missing.
+            for k in 0..cols.iter().map(|c| c.len()).max().unwrap_or(0) {
+                let row: Vec<String> =
+                    cols.iter().map(|c| c.get(k).copied().unwrap_or(f64::NAN).to_string()).collect();
+                s.push_str(&row.join(","));
+                s.push('\n');
+            }
+            s
+        };
+        vec![
+            (
+                "columns.csv".into(),
+                table(COLUMNS_HEADER, &[&self.x, &self.scaled_density, &self.scaled_density_stderr]),
+            ),
+            (
+                "pair_distribution.csv".into(),
+                table(
+                    PAIR_HEADER,
+                    &[&self.r, &self.g_dense, &self.g_dense_stderr, &self.g_dilute, &self.g_dilute_stderr],
+                ),
+            ),
+            (
+                "velocity_distribution.csv".into(),
+                table(
+                    VELOCITY_HEADER,
+                    &[&self.u, &self.f_dense, &self.f_dense_stderr, &self.f_dilute, &self.f_dilute_stderr],
+                ),
+            ),
+            (
+                "profiles.csv".into(),
+                table(
+                    PROFILES_HEADER,
+                    &[
+                        &self.height,
+                        &self.density_profile,
+                        &self.density_profile_stderr,
+                        &self.temperature_profile,
+                        &self.temperature_profile_stderr,
+                    ],
+                ),
+            ),
+            ("spectrum.csv".into(), table(SPECTRUM_HEADER, &[&self.frequencies, &self.power])),
+        ]
+    }
+
+    /// Read a finished run's report back from its folder: the scalars from `summary.json` (through the typed
+    /// summary) and the curves from the CSV files [`BoxReport::files`] wrote. Every number comes back bit for bit
+    /// (the files hold shortest round-trip decimals).
+    pub fn read(dir: &Path, summary: &BoxSummary) -> Result<BoxReport, String> {
+        let columns = |name: &str, header: &str| -> Result<Vec<Vec<f64>>, String> {
+            let path = dir.join(name);
+            let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let mut lines = text.lines();
+            if lines.next() != Some(header) {
+                return Err(format!("{}: expected the header {header}", path.display()));
+            }
+            let width = header.split(',').count();
+            let mut cols = vec![vec![]; width];
+            for line in lines {
+                for (c, v) in cols.iter_mut().zip(line.split(',')) {
+                    c.push(v.parse::<f64>().map_err(|e| format!("{}: {v}: {e}", path.display()))?);
+                }
+            }
+            Ok(cols)
+        };
+        let mut c = columns("columns.csv", COLUMNS_HEADER)?.into_iter();
+        let mut g = columns("pair_distribution.csv", PAIR_HEADER)?.into_iter();
+        let mut f = columns("velocity_distribution.csv", VELOCITY_HEADER)?.into_iter();
+        let mut p = columns("profiles.csv", PROFILES_HEADER)?.into_iter();
+        let mut s = columns("spectrum.csv", SPECTRUM_HEADER)?.into_iter();
+        let next = |it: &mut std::vec::IntoIter<Vec<f64>>| it.next().unwrap_or_default();
+        let x = next(&mut c);
+        Ok(BoxReport {
+            samples: summary.samples,
+            // Bin centres are (j + ½) × bin.
+            bin: x.first().map_or(f64::NAN, |x0| 2.0 * x0),
+            x,
+            scaled_density: next(&mut c),
+            scaled_density_stderr: next(&mut c),
+            order_parameter: summary.order_parameter,
+            order_parameter_uniform: summary.order_parameter_uniform,
+            dense_level: summary.dense_level,
+            dilute_level: summary.dilute_level,
+            dense_fraction: summary.dense_fraction,
+            kurtosis_dense: summary.kurtosis_dense,
+            kurtosis_dilute: summary.kurtosis_dilute,
+            r: next(&mut g),
+            g_dense: next(&mut g),
+            g_dense_stderr: next(&mut g),
+            g_dilute: next(&mut g),
+            g_dilute_stderr: next(&mut g),
+            g_contact_dense: summary.g_contact_dense,
+            g_contact_dilute: summary.g_contact_dilute,
+            u: next(&mut f),
+            f_dense: next(&mut f),
+            f_dense_stderr: next(&mut f),
+            f_dilute: next(&mut f),
+            f_dilute_stderr: next(&mut f),
+            height: next(&mut p),
+            density_profile: next(&mut p),
+            density_profile_stderr: next(&mut p),
+            temperature_profile: next(&mut p),
+            temperature_profile_stderr: next(&mut p),
+            side_wall_flux: summary.side_wall_flux,
+            frequencies: next(&mut s),
+            power: next(&mut s),
+            dominant_frequency: summary.dominant_frequency,
+            dominant_x: summary.dominant_x,
+        })
+    }
+}
+
+const COLUMNS_HEADER: &str = "x,scaled_density,stderr";
+const PAIR_HEADER: &str = "r,g_dense,g_dense_stderr,g_dilute,g_dilute_stderr";
+const VELOCITY_HEADER: &str = "u,f_dense,f_dense_stderr,f_dilute,f_dilute_stderr";
+const PROFILES_HEADER: &str = "height,density,density_stderr,temperature,temperature_stderr";
+const SPECTRUM_HEADER: &str = "omega,power";
+
+/// `run.observables = ["box"]`: the vibrated-bed observer ([`BoxObserver`]) over the domain's width, with the
+/// side walls (static flat walls facing ±x) for the wall flux.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoxObservable {
+    #[serde(skip)]
+    live: Option<BoxObserver>,
+    /// The report at the end (summary and files share it).
+    #[serde(skip)]
+    report: std::sync::OnceLock<BoxReport>,
+}
+
+impl BoxObservable {
+    fn live(&self) -> &BoxObserver {
+        self.live.as_ref().expect("the driver sets observers up before use")
+    }
+
+    fn report(&self, from: f64) -> &BoxReport {
+        self.report.get_or_init(|| self.live().report(from))
+    }
+}
+
+#[typetag::serde(name = "box")]
+impl Observer for BoxObservable {
+    fn setup(&mut self, sim: &dyn SimView) {
+        let side: Vec<usize> = (0..sim.boundaries().len())
+            .filter(|&b| sim.boundaries()[b].wall_normal().is_some_and(|n| n[0].abs() > 0.999))
+            .collect();
+        self.live = Some(BoxObserver::new(sim.domain().length[0], sim.len(), 0.0, side));
+    }
+
+    fn sample(&mut self, sim: &dyn SimView) {
+        self.report = std::sync::OnceLock::new();
+        self.live.as_mut().expect("the driver sets observers up before use").sample(sim);
+    }
+
+    fn summarise(&self, from: f64, _sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
+        let summary = self.report(from).summary();
+        vec![("box".into(), serde_json::to_value(summary).expect("a summary serialises"))]
+    }
+
+    fn files(&self, from: f64) -> Vec<(String, String)> {
+        let mut files = self.report(from).files();
+        files.push(("spacetime.csv".into(), self.live().spacetime_csv(2000)));
+        files
+    }
+
+    fn save_state(&self) -> Vec<u8> {
+        save_postcard(&self.live)
+    }
+
+    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+        self.live = load_postcard(state)?;
+        Ok(())
     }
 }
 

@@ -1,10 +1,55 @@
-//! Observables with error bars, recorded at sampling times (a scene without sampling pays nothing).
+//! Observers: plug-ins that record the simulation at sampling times and report with error bars (a scene without
+//! sampling pays nothing, and no observer is called per event).
+//!
+//! An [`Observer`] is registered with `#[typetag::serde(name = "…")]` and chosen in a scene by name
+//! (`run.observables = ["box"]`) or as a table with its keys (`run.observables = [{ type = "…", … }]`). The run
+//! driver calls [`Observer::setup`] once, [`Observer::sample`] at every sample, and at the end writes what
+//! [`Observer::summarise`] returns into `summary.json`'s `observables` and what [`Observer::files`] returns beside
+//! it. The whole-system scalars (temperature, Sonine a₂, Z, cooling and collision rates) are the built-in
+//! [`Scalars`] observer, present in every run.
 
 pub mod columns;
+pub mod scalars;
 pub mod stats;
 
-use crate::engine::{FreeFlight, Simulation};
+use crate::engine::SimView;
+pub use scalars::Scalars;
 pub use stats::{Estimate, block_average, independent};
+
+/// Something that records the simulation at sampling times and reports what it found.
+#[typetag::serde(tag = "type")]
+pub trait Observer: std::fmt::Debug + Send + Sync {
+    /// Called once, before the first sample, with the simulation as built.
+    fn setup(&mut self, _sim: &dyn SimView) {}
+
+    /// Record the current state.
+    fn sample(&mut self, sim: &dyn SimView);
+
+    /// Results over the samples taken at or after time `from`, as `(key, value)` entries of `summary.json`'s
+    /// `observables` table.
+    fn summarise(&self, from: f64, sim: &dyn SimView) -> Vec<(String, serde_json::Value)>;
+
+    /// Files (name, contents) written beside `summary.json` when the run ends.
+    fn files(&self, _from: f64) -> Vec<(String, String)> {
+        vec![]
+    }
+
+    /// The recorded state, for checkpoints (configuration comes back from the scene).
+    fn save_state(&self) -> Vec<u8>;
+
+    /// Restore what [`Observer::save_state`] returned.
+    fn load_state(&mut self, state: &[u8]) -> Result<(), String>;
+}
+
+/// Save an observer's state with postcard (the checkpoint format).
+pub fn save_postcard<T: serde::Serialize>(state: &T) -> Vec<u8> {
+    postcard::to_stdvec(state).expect("observer state serialises")
+}
+
+/// Restore an observer's state saved with [`save_postcard`].
+pub fn load_postcard<T: serde::de::DeserializeOwned>(state: &[u8]) -> Result<T, String> {
+    postcard::from_bytes(state).map_err(|e| format!("an observer state written by this version ({e})"))
+}
 
 /// One sample of the whole-system state.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -30,7 +75,7 @@ pub struct Sample {
 }
 
 /// Measure the current state.
-pub fn sample<F: FreeFlight>(sim: &Simulation<F>) -> Sample {
+pub fn sample(sim: &dyn SimView) -> Sample {
     let n = sim.len().max(1) as f64;
     let (mut twice_ke, mut v2, mut v4) = (0.0, 0.0, 0.0);
     for i in 0..sim.len() {

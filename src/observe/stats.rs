@@ -1,15 +1,23 @@
 //! Error bars: block averaging (Flyvbjerg & Petersen 1989) and a Kolmogorov–Smirnov goodness-of-fit test.
 
-use serde::Serialize;
+use serde::{Deserialize, Deserializer, Serialize};
+
+/// Read a number that JSON may hold as `null` (how a NaN is written) back as NaN.
+pub fn nan_if_null<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
 
 /// A mean with its standard error and the integrated autocorrelation time the error implies.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Estimate {
     /// The mean.
+    #[serde(deserialize_with = "nan_if_null")]
     pub mean: f64,
     /// Its standard error.
+    #[serde(deserialize_with = "nan_if_null")]
     pub stderr: f64,
     /// τ_int in samples: stderr² = (2 τ_int) σ² / n.
+    #[serde(deserialize_with = "nan_if_null")]
     pub tau_int: f64,
     /// Samples the mean is over.
     pub samples: usize,

@@ -111,7 +111,7 @@ fn unit() -> f64 {
              divider_height = 30.0\nrestitution = 0.9\nbase = { type = \"vibrating_base\", amplitude = 0.1, omega = 30.0 }",
         );
         assert_eq!(s.boundary.len(), 4);
-        assert_eq!(s.run.observables, vec!["box".to_string()]);
+        assert_eq!(s.run.observables, vec![crate::config::ObserverSpec::Name("box".into())]);
         let shown = s.to_toml();
         assert!(Scene::parse(&shown, "shown", &[]).is_ok(), "{shown}");
     }

@@ -1,4 +1,4 @@
-//! SIGINT and SIGTERM during `run`, `resume` and `sweep`: the first sets a flag that the run loop polls (it writes a
+//! SIGINT and SIGTERM during any command that runs scenes: the first sets a flag that the run loop polls (it writes a
 //! checkpoint and exits with 128 + the signal number); a second one exits at once, losing nothing already written
 //! because every output is written to a temporary file and renamed.
 
@@ -10,10 +10,10 @@ static SIGNAL: AtomicUsize = AtomicUsize::new(0);
 static ARMED: AtomicBool = AtomicBool::new(false);
 
 /// Events between two polls of the flag: about 50 ms of a run at 10⁶ events/s.
-pub(super) const POLL_EVENTS: u64 = 1 << 16;
+pub const POLL_EVENTS: u64 = 1 << 16;
 
 /// Install the handlers (once per process; later calls add nothing).
-pub(super) fn install() -> std::io::Result<()> {
+pub fn install() -> std::io::Result<()> {
     static INSTALLED: AtomicBool = AtomicBool::new(false);
     if INSTALLED.swap(true, Ordering::SeqCst) {
         return Ok(());
@@ -28,7 +28,7 @@ pub(super) fn install() -> std::io::Result<()> {
 }
 
 /// The signal that asked the run to stop, if one did.
-pub(super) fn requested() -> Option<i32> {
+pub fn requested() -> Option<i32> {
     match SIGNAL.load(Ordering::SeqCst) {
         0 => None,
         s => Some(s as i32),
@@ -36,7 +36,7 @@ pub(super) fn requested() -> Option<i32> {
 }
 
 /// The conventional name of a termination signal.
-pub(super) fn name(signal: i32) -> &'static str {
+pub fn name(signal: i32) -> &'static str {
     match signal {
         signal_hook::consts::SIGINT => "SIGINT",
         signal_hook::consts::SIGTERM => "SIGTERM",

@@ -1,0 +1,89 @@
+//! Commands made of many runs (`sweep`, `reproduce`, `compare-bases`, `work-precision`): each run in its own
+//! folder with a done marker written last, so the same command launched again skips finished runs, continues
+//! checkpointed ones, and after SIGINT or SIGTERM stops every run in progress at a checkpoint.
+
+use super::{RunError, Summary, interrupt, run_or_resume, write};
+use crate::config::Scene;
+use rayon::prelude::*;
+use std::path::PathBuf;
+
+/// One run of a many-run command.
+pub struct Job {
+    /// A short name for log lines.
+    pub label: String,
+    /// The scene to run.
+    pub scene: Scene,
+    /// The run's folder.
+    pub dir: PathBuf,
+    /// The scene's file, or a name for it.
+    pub scene_path: PathBuf,
+    /// What `done.json` holds (written last: its presence means every other file of the run is complete).
+    pub marker: serde_json::Value,
+}
+
+/// How a job ended.
+pub enum JobOutcome {
+    /// It ran to its end, now or in an earlier launch.
+    Done(Box<Summary>),
+    /// A signal stopped it at a checkpoint, or came before it started.
+    Interrupted,
+}
+
+/// The done marker's file name.
+pub const DONE_FILE: &str = "done.json";
+
+impl Job {
+    /// Whether an earlier launch finished this very scene in this folder.
+    pub fn is_done(&self) -> bool {
+        self.dir.join(DONE_FILE).exists()
+            && std::fs::read_to_string(self.dir.join("config.toml")).is_ok_and(|t| t == self.scene.to_toml())
+    }
+
+    fn run(&self) -> Result<JobOutcome, RunError> {
+        if self.is_done() {
+            let summary = Summary::read(&self.dir).map_err(RunError::CheckFailed)?;
+            return Ok(JobOutcome::Done(Box::new(summary)));
+        }
+        // After a signal, runs not yet started wait for the re-launch.
+        if interrupt::requested().is_some() {
+            return Ok(JobOutcome::Interrupted);
+        }
+        let outcome = match run_or_resume(&self.scene, &self.dir, &self.scene_path) {
+            Err(RunError::Interrupted { line, .. }) => {
+                eprintln!("{}: {line}", self.label);
+                return Ok(JobOutcome::Interrupted);
+            }
+            other => other?,
+        };
+        eprintln!("{}: {}", self.label, outcome.line);
+        let marker = serde_json::to_string_pretty(&self.marker).expect("a marker serialises");
+        write(&self.dir.join(DONE_FILE), marker.as_bytes())?;
+        let summary = outcome.summary.ok_or_else(|| RunError::CheckFailed(format!("{}: no summary", self.label)))?;
+        Ok(JobOutcome::Done(Box::new(summary)))
+    }
+}
+
+/// Run every job (in parallel on the current rayon pool) and return their summaries in order; after a signal,
+/// the runs in progress are checkpointed and the error says that the same command continues them.
+pub fn run_jobs(jobs: &[Job]) -> Result<Vec<Summary>, RunError> {
+    let outcomes: Vec<Result<JobOutcome, RunError>> = jobs.par_iter().map(Job::run).collect();
+    let mut summaries = Vec::with_capacity(jobs.len());
+    let mut interrupted = false;
+    for o in outcomes {
+        match o? {
+            JobOutcome::Done(s) => summaries.push(*s),
+            JobOutcome::Interrupted => interrupted = true,
+        }
+    }
+    match interrupt::requested().filter(|_| interrupted) {
+        Some(signal) => Err(RunError::Interrupted {
+            signal,
+            line: format!(
+                "interrupted by {}: runs in progress are checkpointed; the same command continues them",
+                interrupt::name(signal)
+            ),
+        }),
+        None if interrupted => Err(RunError::CheckFailed("runs were skipped without a signal".into())),
+        None => Ok(summaries),
+    }
+}

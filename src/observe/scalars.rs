@@ -1,0 +1,112 @@
+//! The whole-system scalars of every run: one [`Sample`] per sampling time (the rows of `samples.csv`), and their
+//! averages with error bars — temperature, Sonine a₂, compressibility factor Z (elastic discs in a periodic box
+//! without walls or field), cooling rate per collision (inelastic, free), and collision rate per disc.
+
+use super::stats::{Estimate, block_average};
+use super::{Observer, Sample, compressibility_series, cooling_rate_series, load_postcard, sample, save_postcard};
+use crate::engine::SimView;
+use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+
+/// Records a [`Sample`] at every sampling time; always present (the run driver owns it).
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Scalars {
+    /// Every sample so far, the start included.
+    #[serde(skip)]
+    pub samples: Vec<Sample>,
+}
+
+/// The averages of [`Scalars`] over the production part of a run (summary.json's `observables`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ScalarReport {
+    /// Temperature Σ m v² / (2N).
+    pub temperature: Estimate,
+    /// Sonine coefficient a₂.
+    pub sonine_a2: Estimate,
+    /// Z = PA/(NT) from the collision virial: elastic discs, periodic along both axes, no walls or field.
+    pub compressibility: Option<Estimate>,
+    /// −d ln T / dτ per collision: inelastic discs without walls or field.
+    pub cooling_rate_per_collision: Option<Estimate>,
+    /// Pair collisions per disc per unit time.
+    pub collision_rate_per_disc: Estimate,
+}
+
+impl Scalars {
+    /// The averages over samples at or after `from`; which apply depends on the scene (`sim`).
+    pub fn report(&self, from: f64, sim: &dyn SimView) -> ScalarReport {
+        let n = sim.len();
+        let kept: Vec<Sample> = self.samples.iter().copied().filter(|s| s.time >= from).collect();
+        let series = |f: fn(&Sample) -> f64| block_average(&kept.iter().map(f).collect::<Vec<_>>());
+        let d = sim.domain();
+        let free = d.gravity == [0.0, 0.0] && sim.boundaries().is_empty();
+        let elastic = sim.rule().is_elastic();
+        ScalarReport {
+            temperature: series(|s| s.temperature),
+            sonine_a2: series(|s| s.sonine_a2),
+            compressibility: (free && d.periodic == [true, true] && elastic)
+                .then(|| block_average(&compressibility_series(&kept, n))),
+            cooling_rate_per_collision: (free && !elastic).then(|| block_average(&cooling_rate_series(&kept, n))),
+            collision_rate_per_disc: block_average(
+                &kept
+                    .windows(2)
+                    .filter(|w| w[1].time > w[0].time)
+                    .map(|w| {
+                        2.0 * (w[1].pair_collisions - w[0].pair_collisions) as f64
+                            / (n as f64 * (w[1].time - w[0].time))
+                    })
+                    .collect::<Vec<_>>(),
+            ),
+        }
+    }
+
+    /// `samples.csv`: one row per sample.
+    pub fn csv(&self) -> String {
+        let mut csv = String::from(
+            "time,temperature,kinetic_energy,potential_energy,sonine_a2,pair_collisions,virial,dissipated,boundary_energy\n",
+        );
+        for s in &self.samples {
+            let _ = writeln!(
+                csv,
+                "{},{},{},{},{},{},{},{},{}",
+                s.time,
+                s.temperature,
+                s.kinetic_energy,
+                s.potential_energy,
+                s.sonine_a2,
+                s.pair_collisions,
+                s.virial,
+                s.dissipated,
+                s.boundary_energy
+            );
+        }
+        csv
+    }
+}
+
+#[typetag::serde(name = "scalars")]
+impl Observer for Scalars {
+    fn sample(&mut self, sim: &dyn SimView) {
+        self.samples.push(sample(sim));
+    }
+
+    fn summarise(&self, from: f64, sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
+        let report = serde_json::to_value(self.report(from, sim)).expect("a report serialises");
+        match report {
+            serde_json::Value::Object(map) => map.into_iter().collect(),
+            _ => vec![],
+        }
+    }
+
+    fn files(&self, _from: f64) -> Vec<(String, String)> {
+        vec![("samples.csv".into(), self.csv())]
+    }
+
+    fn save_state(&self) -> Vec<u8> {
+        save_postcard(&self.samples)
+    }
+
+    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+        self.samples = load_postcard(state)?;
+        Ok(())
+    }
+}
