@@ -1,56 +1,118 @@
-//! Stiff and extreme cases: each runs to its end with time advancing, no NaN, no overlap or wall penetration beyond
-//! 10⁻⁹ σ and the energy identity holding, or stops at once with an error that says what happened and what to
-//! change. `tests/extreme.rs` runs the CI-sized set, `granular stress` the long one.
+//! Stiff and extreme cases, as data: each file in `scenes/stress/` is a scene with its declared expectation —
+//! it runs to its end with time advancing, no NaN, no overlap or wall penetration beyond 10⁻⁹ σ at any sample
+//! and the energy identity holding, or it stops at once with an error that says what happened and what to
+//! change. Every case runs through the one run driver (audits at every sample); `tests/extreme.rs` runs the
+//! CI sizes, `granular stress` the long ones (each file's `long` overrides).
+//!
+//! ```toml
+//! name = "bed at rest: inelastic floor under gravity, TC guard"
+//! expect = "complete"                                  # or "stop", with stop_with = "text of the error"
+//! check = { type = "comes_to_rest", fraction = 1e-4 }  # optional: comes_to_rest, free_volume, bounces
+//! stages = [["scenario.area_fraction=0.85"], …]        # optional: one run per stage, overrides of the scene
+//! long = ["run.time=2000.0"]                           # overrides of the scene for the long version
+//! [scene]
+//! …                                                    # any scene
+//! ```
 
-use crate::collision::Elastic;
 use crate::config::Scene;
-use crate::engine::{DiscInit, FreeFlight, Gravity, Halt, Simulation};
-use crate::scene::{WithSimulation, build_and};
-use serde::Serialize;
+use crate::driver::{Checkpointing, Job, JobOutcome, RunError, Summary};
+use crate::observe::{Sample, Scalars};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 pub use crate::types::OVERLAP_TOLERANCE;
 /// Largest relative residual of the energy identity accepted.
 pub const ENERGY_TOLERANCE: f64 = 1e-9;
 
+/// The case files, embedded so that `granular stress` runs from anywhere.
+const FILES: [(&str, &str); 14] = [
+    ("collapse_unguarded", include_str!("../scenes/stress/collapse_unguarded.toml")),
+    ("collapse_guarded", include_str!("../scenes/stress/collapse_guarded.toml")),
+    ("bed_at_rest", include_str!("../scenes/stress/bed_at_rest.toml")),
+    ("bed_at_rest_unguarded", include_str!("../scenes/stress/bed_at_rest_unguarded.toml")),
+    ("vibrating_tiny_amplitude", include_str!("../scenes/stress/vibrating_tiny_amplitude.toml")),
+    ("vibrating_huge_acceleration", include_str!("../scenes/stress/vibrating_huge_acceleration.toml")),
+    ("vibrating_fast_base_cold_discs", include_str!("../scenes/stress/vibrating_fast_base_cold_discs.toml")),
+    ("elastic_energy_drift", include_str!("../scenes/stress/elastic_energy_drift.toml")),
+    ("dense_crystal", include_str!("../scenes/stress/dense_crystal.toml")),
+    ("compression", include_str!("../scenes/stress/compression.toml")),
+    ("polydisperse", include_str!("../scenes/stress/polydisperse.toml")),
+    ("single_disc", include_str!("../scenes/stress/single_disc.toml")),
+    ("launched_disc", include_str!("../scenes/stress/launched_disc.toml")),
+    ("long_clock", include_str!("../scenes/stress/long_clock.toml")),
+];
+
 /// What a case must do.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Expect {
     /// Run to the end with every invariant holding.
     Complete,
-    /// Stop with an error containing this text.
-    Stop(&'static str),
+    /// Stop with an error containing the case's `stop_with`.
+    Stop,
 }
 
-/// One extreme case.
-#[derive(Clone, Debug)]
+/// A check of the end state beyond the invariants every case has.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Check {
+    /// Kinetic energy at the end at most `fraction` of the initial.
+    ComesToRest {
+        /// The largest fraction accepted.
+        fraction: f64,
+    },
+    /// Over the stages (crystals at rising φ), Z = PA/(NT) must rise, and stay within `tolerance` of the
+    /// free-volume value 1 / (1 − √(φ/φ_cp)) from φ = `from` on, where that theory becomes exact (Salsburg &
+    /// Wood 1962: Z → 2/(1 − φ/φ_cp) in 2D). Z is measured over the last three quarters of each stage.
+    FreeVolume {
+        /// Area fraction from which the theory must hold.
+        from: f64,
+        /// Relative tolerance.
+        tolerance: f64,
+    },
+    /// One disc bouncing elastically on `boundary`, launched at `speed` from `height` with period `period`:
+    /// the bounce count and the final height against the exact motion.
+    Bounces {
+        /// Index of the floor among the boundaries.
+        boundary: usize,
+        /// Time between bounces, 2 v / g.
+        period: f64,
+        /// Height of the disc's centre at each bounce.
+        height: f64,
+        /// Vertical speed after each bounce.
+        speed: f64,
+    },
+}
+
+/// One extreme case, as its file says.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Case {
-    /// Name, unique within [`cases`].
-    pub name: &'static str,
+    /// Name, unique among the cases.
+    pub name: String,
     /// What counts as success.
     pub expect: Expect,
-    kind: Kind,
-}
-
-#[derive(Clone, Debug)]
-enum Kind {
-    /// A scene (TOML), run until its `run.time` / `run.events`, audited at `audits` points; `check` looks at the
-    /// end state.
-    Scene { toml: String, audits: u32, check: Check },
-    /// A hexagonal crystal of `n` discs at increasing area fractions: the pressure must grow towards close packing
-    /// as free-volume theory says.
-    Compression { n: usize, fractions: Vec<f64>, events_per_stage: u64 },
-    /// One disc bouncing on an elastic floor until `until`: bounce times against the exact period.
-    LongClock { until: f64 },
-    /// A scene whose disc 0 is launched upwards at 10⁶ × the thermal speed of the second group.
-    Launched { toml: String, audits: u32 },
-}
-
-#[derive(Clone, Copy, Debug)]
-enum Check {
-    None,
-    /// Kinetic energy at the end at most this fraction of the initial.
-    ComesToRest(f64),
+    /// With `expect = "stop"`: text the error must contain.
+    #[serde(default)]
+    pub stop_with: Option<String>,
+    /// A check of the end state.
+    #[serde(default)]
+    pub check: Option<Check>,
+    /// One run per stage (overrides of the scene); one run if empty.
+    #[serde(default)]
+    pub stages: Vec<Vec<String>>,
+    /// Overrides of the scene for the long version.
+    #[serde(default)]
+    pub long: Vec<String>,
+    /// The scene.
+    pub scene: toml::Table,
+    /// The file's stem (not a key of the file).
+    #[serde(skip)]
+    pub file: String,
+    /// Whether this is the long version (not a key of the file).
+    #[serde(skip)]
+    pub long_version: bool,
 }
 
 /// How a case ended.
@@ -66,7 +128,7 @@ pub struct Outcome {
     pub status: String,
     /// Why the case failed its expectation (empty if it passed).
     pub failure: String,
-    /// Events processed.
+    /// Events processed (over every stage that ran to its end).
     pub events: u64,
     /// Simulated time reached.
     pub sim_time: f64,
@@ -76,7 +138,7 @@ pub struct Outcome {
     pub max_overlap: f64,
     /// Largest wall penetration found by the audits, in σ.
     pub max_penetration: f64,
-    /// |E_end − E_start − injected + dissipated| / E_start (exact energy identity).
+    /// Largest relative residual of the energy identity (summary.json's `energy_balance.relative_residual`).
     pub energy_residual: f64,
     /// Case-specific measurement.
     pub detail: String,
@@ -110,43 +172,6 @@ impl Outcome {
     }
 }
 
-fn elastic_gas(n: u64, phi: f64, events: u64) -> String {
-    let l = (n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt();
-    format!(
-        "seed = 11\n[domain]\nsize = [{l}, {l}]\nperiodic = [\"x\", \"y\"]\n[[particles]]\ncount = {n}\n\
-         placement = \"lattice\"\n[collision]\ntype = \"elastic\"\n[run]\nevents = {events}\n"
-    )
-}
-
-fn cooling_gas(n: u64, phi: f64, rule: &str, events: u64) -> String {
-    let l = (n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt();
-    format!(
-        "seed = 5\n[domain]\nsize = [{l}, {l}]\nperiodic = [\"x\", \"y\"]\n[[particles]]\ncount = {n}\n\
-         placement = \"lattice\"\n[collision]\n{rule}\n[run]\nevents = {events}\n"
-    )
-}
-
-/// Discs dropped on an inelastic floor between elastic side walls, no driving.
-fn settling_bed(rule: &str, time: f64) -> String {
-    format!(
-        "seed = 2\n[domain]\nsize = [40.0, 20.0]\ngravity = [0.0, -1.0]\n[[particles]]\ncount = 30\n\
-         region = [[0.0, 0.0], [40.0, 10.0]]\ntemperature = 2.0\n[collision]\n{rule}\n\
-         [[boundary]]\ntype = \"wall\"\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\nrestitution = 0.5\n\
-         [[boundary]]\ntype = \"wall\"\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\n\
-         [[boundary]]\ntype = \"wall\"\npoint = [40.0, 0.0]\nnormal = [-1.0, 0.0]\n[run]\ntime = {time}\n"
-    )
-}
-
-/// A bed of `n` discs over a vibrating base with amplitude `a` and frequency `omega`.
-fn vibrated(n: u64, a: f64, omega: f64, temperature: f64, time: f64) -> String {
-    format!(
-        "seed = 4\n[domain]\nsize = [20.0, 20.0]\nperiodic = [\"x\"]\ngravity = [0.0, -1.0]\n[[particles]]\n\
-         count = {n}\nregion = [[0.0, 1.0], [20.0, 8.0]]\ntemperature = {temperature}\n[collision]\n\
-         type = \"constant\"\nrestitution = 0.9\n[[boundary]]\ntype = \"vibrating_base\"\namplitude = {a:e}\n\
-         omega = {omega:e}\n[run]\ntime = {time}\n"
-    )
-}
-
 /// The cases; `long` gives the versions of `granular stress` (longer runs, larger systems).
 ///
 /// ```
@@ -154,271 +179,217 @@ fn vibrated(n: u64, a: f64, omega: f64, temperature: f64, time: f64) -> String {
 ///
 /// let all = cases(false);
 /// let single = all.iter().find(|c| c.name.contains("single")).expect("a single-disc case");
-/// let outcome = run_case(single);
+/// let out = std::env::temp_dir().join(format!("granular-doc-stress-{}", std::process::id()));
+/// let outcome = run_case(single, &out)?;
 /// assert!(outcome.passed, "{}", outcome.failure);
+/// # std::fs::remove_dir_all(&out).ok();
+/// # Ok::<(), granular::driver::RunError>(())
 /// ```
 pub fn cases(long: bool) -> Vec<Case> {
-    let scale = |ci: u64, stress: u64| if long { stress } else { ci };
-    let scene = |name, expect, toml: String, check| Case {
-        name,
-        expect,
-        kind: Kind::Scene { toml, audits: if long { 100 } else { 20 }, check },
-    };
-    let tc = "type = \"tc\"\nt_c = 1e-3\ninner = { type = \"constant\", restitution = 0.3 }";
-    let e03 = "type = \"constant\"\nrestitution = 0.3";
-    let tc_bed = "type = \"tc\"\nt_c = 1e-2\ninner = { type = \"constant\", restitution = 0.5 }";
-    let e05 = "type = \"constant\"\nrestitution = 0.5";
-    vec![
-        scene(
-            "inelastic collapse: cooling at e = 0.3, φ = 0.4, no guard",
-            Expect::Stop("inelastic collapse"),
-            cooling_gas(scale(400, 4000), 0.4, e03, scale(20_000_000, 200_000_000)),
-            Check::None,
-        ),
-        scene(
-            "inelastic collapse guarded: TC model, t_c = 1e-3",
-            Expect::Complete,
-            cooling_gas(scale(400, 4000), 0.4, tc, scale(2_000_000, 50_000_000)),
-            Check::None,
-        ),
-        scene(
-            "bed at rest: inelastic floor under gravity, TC guard",
-            Expect::Complete,
-            settling_bed(tc_bed, if long { 2000.0 } else { 300.0 }),
-            Check::ComesToRest(1e-4),
-        ),
-        scene(
-            "bed at rest without a guard",
-            Expect::Stop("inelastic collapse"),
-            settling_bed(e05, if long { 2000.0 } else { 300.0 }),
-            Check::None,
-        ),
-        scene(
-            "vibrating base: ω = 10⁴ (bed frequency 1), a = 10⁻⁶ σ",
-            Expect::Complete,
-            vibrated(20, 1e-6, 1e4, 1.0, if long { 500.0 } else { 50.0 }),
-            Check::None,
-        ),
-        scene(
-            "vibrating base: Γ = aω²/g = 10⁵ (a = 0.1, ω = 10³)",
-            Expect::Complete,
-            vibrated(20, 0.1, 1e3, 1.0, if long { 50.0 } else { 5.0 }),
-            Check::None,
-        ),
-        scene(
-            "vibrating base much faster than the discs (aω = 10, T = 10⁻⁴)",
-            Expect::Complete,
-            vibrated(20, 1e-2, 1e3, 1e-4, if long { 200.0 } else { 20.0 }),
-            Check::None,
-        ),
-        scene(
-            "elastic discs, periodic, energy drift",
-            Expect::Complete,
-            elastic_gas(1000, 0.5, scale(2_000_000, 100_000_000)),
-            Check::None,
-        ),
-        scene(
-            "dense crystal φ = 0.85 (hexagonal lattice)",
-            Expect::Complete,
-            crystal(400, 0.85, scale(1_000_000, 20_000_000)),
-            Check::None,
-        ),
-        Case {
-            name: "compression towards close packing: crystal φ = 0.85 → 0.905",
-            expect: Expect::Complete,
-            kind: Kind::Compression {
-                n: 400,
-                fractions: vec![0.85, 0.88, 0.89, 0.90, 0.905],
-                events_per_stage: scale(400_000, 10_000_000),
-            },
-        },
-        scene(
-            "polydisperse: size ratio 10",
-            Expect::Complete,
-            format!(
-                "seed = 6\n[domain]\nsize = [100.0, 100.0]\nperiodic = [\"x\", \"y\"]\n[[particles]]\ncount = 20\n\
-                 radius = 5.0\n[[particles]]\ncount = 1500\nradius = 0.5\n[collision]\ntype = \"elastic\"\n\
-                 [run]\nevents = {}\n",
-                scale(500_000, 20_000_000)
-            ),
-            Check::None,
-        ),
-        scene(
-            "a single disc, periodic",
-            Expect::Complete,
-            "seed = 1\n[domain]\nsize = [5.0, 5.0]\nperiodic = [\"x\", \"y\"]\n[[particles]]\ncount = 1\n\
-             [collision]\ntype = \"elastic\"\n[run]\ntime = 10000.0\n"
-                .into(),
-            Check::None,
-        ),
-        Case {
-            name: "a disc launched at 10⁶ × the thermal speed under gravity",
-            expect: Expect::Complete,
-            kind: Kind::Launched {
-                audits: if long { 100 } else { 20 },
-                toml: format!(
-                    "seed = 8\n[domain]\nsize = [30.0, 30.0]\nperiodic = [\"x\"]\ngravity = [0.0, -1.0]\n\
-                 cell_size = 4.0\n[[particles]]\ncount = 1\nregion = [[10.0, 1.0], [20.0, 3.0]]\n[[particles]]\ncount = 20\n\
-                 temperature = {}\nregion = [[0.0, 4.0], [10.0, 8.0]]\n[collision]\ntype = \"elastic\"\n[[boundary]]\n\
-                 type = \"wall\"\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\n[run]\ntime = {}\n",
-                    if long { "0.01" } else { "1e-4" },
-                    if long { 2.1e5 } else { 2.1e4 }
-                ),
-            },
-        },
-        Case {
-            name: "a long clock: t up to 10⁸",
-            expect: Expect::Complete,
-            kind: Kind::LongClock { until: 1e8 + 1000.0 },
-        },
-    ]
+    FILES
+        .iter()
+        .map(|(file, text)| {
+            let mut case: Case = toml::from_str(text).unwrap_or_else(|e| panic!("scenes/stress/{file}.toml: {e}"));
+            case.file = file.to_string();
+            case.long_version = long;
+            case
+        })
+        .collect()
 }
 
-struct Drive {
-    audits: u32,
-    check: Check,
-    until: f64,
-    events: u64,
-}
-
+/// What the stages of a case found.
+#[derive(Default)]
 struct Tally {
-    status: Result<(), String>,
+    /// The error that stopped a stage.
+    stopped: Option<String>,
     failure: Vec<String>,
     events: u64,
     sim_time: f64,
     max_overlap: f64,
     max_penetration: f64,
     energy_residual: f64,
-    detail: String,
+    /// (φ, Z) per stage, for the free-volume check.
+    pressures: Vec<(f64, f64)>,
+    detail: Vec<String>,
 }
 
-impl Tally {
-    fn new() -> Self {
-        Tally {
-            status: Ok(()),
-            failure: vec![],
-            events: 0,
-            sim_time: 0.0,
-            max_overlap: 0.0,
-            max_penetration: 0.0,
-            energy_residual: 0.0,
-            detail: String::new(),
+impl Case {
+    /// The scene of stage `k` (the long version's overrides after the stage's).
+    fn scene(&self, stage: &[String]) -> Result<Scene, RunError> {
+        let mut set = stage.to_vec();
+        if self.long_version {
+            set.extend(self.long.iter().cloned());
         }
-    }
-
-    fn failed(why: String) -> Self {
-        Tally { status: Err(why), ..Tally::new() }
-    }
-
-    fn absorb(&mut self, other: Tally) {
-        self.failure.extend(other.failure);
-        if self.status.is_ok() {
-            self.status = other.status;
-        }
-        self.events += other.events;
-        self.sim_time = other.sim_time;
-        self.max_overlap = self.max_overlap.max(other.max_overlap);
-        self.max_penetration = self.max_penetration.max(other.max_penetration);
-        if other.energy_residual.abs() > self.energy_residual.abs() {
-            self.energy_residual = other.energy_residual;
-        }
+        let text = toml::to_string(&self.scene).expect("a table serialises");
+        Ok(Scene::parse(&text, &format!("scenes/stress/{}.toml", self.file), &set)?)
     }
 }
 
-impl WithSimulation for Drive {
-    type Output = Tally;
-    fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> Tally {
-        drive_to(&mut sim, self.audits, self.check, self.until, self.events)
-    }
-}
-
-/// Relative residual of (ΔKE + ΔPE) − (injected − dissipated).
-fn energy_residual<F: FreeFlight>(sim: &Simulation<F>, initial: f64) -> f64 {
-    let c = sim.counters();
-    let e = sim.kinetic_energy() + sim.potential_energy();
-    let injected: f64 = c.boundary_energy.iter().sum();
-    let scale = initial.abs().max(e.abs()).max(c.dissipated).max(f64::MIN_POSITIVE);
-    ((e - initial) - (injected - c.dissipated)) / scale
-}
-
-/// Run `sim` to absolute time `until` or `events` events, auditing at `audits` evenly spaced points.
-fn drive_to<F: FreeFlight>(sim: &mut Simulation<F>, audits: u32, check: Check, until: f64, events: u64) -> Tally {
-    let initial = sim.kinetic_energy() + sim.potential_energy();
-    let ke0 = sim.kinetic_energy();
-    let mut t = Tally::new();
-    let start_events = sim.counters().events();
-    for k in 1..=audits {
-        let before = (sim.time(), sim.counters().events());
-        let target_time = if until.is_finite() { until * k as f64 / audits as f64 } else { f64::INFINITY };
-        let target_events = if events < u64::MAX { start_events + events * k as u64 / audits as u64 } else { u64::MAX };
-        let budget = target_events.saturating_sub(sim.counters().events());
-        let halt = sim.run(target_time, budget);
-        let audit = sim.audit();
-        t.max_overlap = t.max_overlap.max(audit.max_overlap);
-        t.max_penetration = t.max_penetration.max(audit.max_penetration);
-        if matches!(halt, Halt::Stalled | Halt::Fault) {
-            t.status = Err(sim.stop_reason().unwrap_or_default());
-            break;
-        }
-        if !audit.finite {
-            t.status = Err(format!("a non-finite position or velocity at t = {}", sim.time()));
-            break;
-        }
-        if halt == Halt::Exhausted {
-            t.failure.push(format!("no events left at t = {}", sim.time()));
-            break;
-        }
-        if sim.time() <= before.0 && sim.counters().events() > before.1 {
-            t.failure.push(format!(
-                "time did not advance over {} events at t = {}",
-                sim.counters().events() - before.1,
-                before.0
-            ));
-        }
-    }
-    t.events = sim.counters().events() - start_events;
-    t.sim_time = sim.time();
-    t.energy_residual = energy_residual(sim, initial);
-    if let Check::ComesToRest(fraction) = check {
-        let ke = sim.kinetic_energy();
-        t.detail = format!("kinetic energy {ke:.3e} of {ke0:.3e} at the start");
-        if t.status.is_ok() && ke > fraction * ke0 {
-            t.failure.push(format!("kinetic energy {ke:.3e} is above {fraction:e} of the initial {ke0:.3e}"));
-        }
-    }
-    t
-}
-
-/// Run one case and judge it against its expectation.
-pub fn run_case(case: &Case) -> Outcome {
+/// Run one case into `out/<file>/` (stage folders with done markers: an interrupted `granular stress` continues
+/// where it stopped) and judge it against its expectation. Errors are interruptions and unwritable files; a
+/// case that fails its expectation is an [`Outcome`] that did not pass.
+pub fn run_case(case: &Case, out: &Path) -> Result<Outcome, RunError> {
     let started = Instant::now();
-    let tally = match &case.kind {
-        Kind::Scene { toml, audits, check } => run_scene(case.name, toml, *audits, *check),
-        Kind::Compression { n, fractions, events_per_stage } => compression(*n, fractions, *events_per_stage),
-        Kind::LongClock { until } => long_clock(*until),
-        Kind::Launched { toml, audits } => launched(case.name, toml, *audits),
-    };
-    let wall = started.elapsed().as_secs_f64();
-    let mut failure = tally.failure.clone();
-    let status = match &tally.status {
-        Ok(()) => "completed".to_string(),
-        Err(e) => e.clone(),
-    };
-    match (&case.expect, &tally.status) {
-        (Expect::Complete, Ok(())) => {
-            if tally.max_overlap > OVERLAP_TOLERANCE {
-                failure.push(format!("overlap {:.3e} σ", tally.max_overlap));
+    let stages: Vec<Vec<String>> = if case.stages.is_empty() { vec![vec![]] } else { case.stages.clone() };
+    let mut t = Tally::default();
+    for (k, stage) in stages.iter().enumerate() {
+        let scene = match case.scene(stage) {
+            Ok(s) => s,
+            Err(e) => {
+                t.stopped = Some(e.to_string());
+                break;
             }
-            if tally.max_penetration > OVERLAP_TOLERANCE {
-                failure.push(format!("wall penetration {:.3e} σ", tally.max_penetration));
+        };
+        let dir =
+            if stages.len() == 1 { out.join(&case.file) } else { out.join(&case.file).join(format!("stage_{k}")) };
+        let job = Job {
+            label: format!("{} (stage {k})", case.file),
+            scene,
+            dir: dir.clone(),
+            scene_path: PathBuf::from(format!("scenes/stress/{}.toml", case.file)),
+            marker: serde_json::json!({ "case": case.name, "stage": k, "long": case.long_version }),
+            checkpointing: Checkpointing { audit_at_samples: true, ..Checkpointing::default() },
+        };
+        match job.run() {
+            Ok(JobOutcome::Done(summary)) => judge_stage(&job, &summary, case, &mut t)?,
+            Ok(JobOutcome::Interrupted) => {
+                return Err(RunError::Interrupted {
+                    signal: crate::driver::interrupt::requested().unwrap_or(15),
+                    line: "stress cases interrupted: the same command continues them".into(),
+                });
             }
-            if tally.energy_residual.is_nan() || tally.energy_residual.abs() > ENERGY_TOLERANCE {
-                failure.push(format!("energy identity residual {:.3e}", tally.energy_residual));
+            Err(e @ (RunError::Stalled(_) | RunError::AuditFailed(_) | RunError::Config(_))) => {
+                if let Ok(samples) = Scalars::read(&dir.join("samples.csv")) {
+                    let last = samples.last().copied().unwrap_or_default();
+                    t.sim_time = last.time;
+                    t.detail.push(format!(
+                        "stopped at t = {:.6e} after {} pair collisions",
+                        last.time, last.pair_collisions
+                    ));
+                }
+                if let Ok(a) = std::fs::read_to_string(dir.join("audits.json")) {
+                    if let Ok(a) = serde_json::from_str::<crate::driver::AuditRecord>(&a) {
+                        t.max_overlap = t.max_overlap.max(a.max_overlap);
+                        t.max_penetration = t.max_penetration.max(a.max_penetration);
+                    }
+                }
+                t.stopped = Some(e.to_string());
+                break;
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    if let Some(Check::FreeVolume { from, tolerance }) = &case.check {
+        free_volume(&mut t, *from, *tolerance);
+    }
+    Ok(verdict(case, t, started.elapsed().as_secs_f64()))
+}
+
+/// The invariants of a stage that ran to its end, and the case's check.
+fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(), RunError> {
+    let run = &job.scene.run;
+    t.events += s.events.total;
+    t.sim_time = s.sim_time;
+    let audits = s.audits.unwrap_or_default();
+    t.max_overlap = t.max_overlap.max(audits.max_overlap).max(s.max_overlap);
+    t.max_penetration = t.max_penetration.max(audits.max_penetration).max(s.max_penetration);
+    let r = s.energy_balance.relative_residual;
+    if r.is_nan() || r.abs() > t.energy_residual.abs() {
+        t.energy_residual = r;
+    }
+    if !(audits.finite && s.finite) {
+        t.failure.push(format!("a non-finite position or velocity by t = {}", s.sim_time));
+    }
+    if audits.stalled_intervals > 0 {
+        t.failure.push(format!("time did not advance over {} sampling interval(s)", audits.stalled_intervals));
+    }
+    let reached = run.time.is_some_and(|end| s.sim_time >= end) || run.events.is_some_and(|n| s.events.total >= n);
+    if !reached {
+        t.failure.push(format!("no events left at t = {}", s.sim_time));
+    }
+    let samples = Scalars::read(&job.dir.join("samples.csv")).map_err(RunError::CheckFailed)?;
+    t.detail.push(format!("{} pair, {} boundary, {} cell events", s.events.pair, s.events.boundary, s.events.cell));
+    match &case.check {
+        Some(Check::ComesToRest { fraction }) => {
+            let (ke0, ke) = (samples.first().map_or(f64::NAN, |s| s.kinetic_energy), s.kinetic_energy);
+            t.detail.push(format!("kinetic energy {ke:.3e} of {ke0:.3e} at the start"));
+            if !(ke <= fraction * ke0) {
+                t.failure.push(format!("kinetic energy {ke:.3e} is above {fraction:e} of the initial {ke0:.3e}"));
             }
         }
-        (Expect::Complete, Err(e)) => failure.push(format!("stopped: {e}")),
-        (Expect::Stop(text), Ok(())) => failure.push(format!("ran to the end; expected a stop with \"{text}\"")),
-        (Expect::Stop(text), Err(e)) => {
+        Some(Check::FreeVolume { .. }) => {
+            let area: f64 =
+                job.scene.particles.iter().map(|p| p.count as f64 * std::f64::consts::PI * p.radius * p.radius).sum();
+            let phi = area / (job.scene.domain.size[0] * job.scene.domain.size[1]);
+            t.pressures.push((phi, compressibility(&samples)));
+        }
+        Some(Check::Bounces { boundary, period, height, speed }) => {
+            let until = s.sim_time;
+            let phase = until - period * (until / period).floor();
+            // One disc of mass 1 under g = 1: its potential energy is its height.
+            let exact = height + speed * phase - 0.5 * phase * phase;
+            let y = s.potential_energy;
+            let bounces = s.hits_by_boundaries.get(*boundary).copied().unwrap_or(0);
+            let expected = (until / period).floor() as u64;
+            t.detail = vec![format!("{bounces} bounces (exact {expected}); height {y:.9e} against {exact:.9e}")];
+            if bounces != expected {
+                t.failure.push(format!("{bounces} bounces, exact {expected}"));
+            }
+            // Each bounce time carries roundoff of the local clock only (re-basing keeps it at 10⁻¹³ of the period).
+            if !((y - exact).abs() <= 1e-3) {
+                t.failure.push(format!("height {y} against the exact {exact}"));
+            }
+        }
+        None => {}
+    }
+    Ok(())
+}
+
+/// Z = 1 + Σ r·Δp / (2 KE Δt) (2D, NT = KE) over the last three quarters of the samples.
+fn compressibility(samples: &[Sample]) -> f64 {
+    let (Some(first), Some(last)) = (samples.get((samples.len().saturating_sub(1)) / 4), samples.last()) else {
+        return f64::NAN;
+    };
+    1.0 + (last.virial - first.virial) / (2.0 * last.kinetic_energy * (last.time - first.time))
+}
+
+fn free_volume(t: &mut Tally, from: f64, tolerance: f64) {
+    let phi_cp = std::f64::consts::PI / (2.0 * 3f64.sqrt());
+    let mut parts = vec![];
+    for (k, &(phi, z)) in t.pressures.iter().enumerate() {
+        let free_volume = 1.0 / (1.0 - (phi / phi_cp).sqrt());
+        parts.push(format!("φ = {phi:.3}: Z = {z:.2} (free volume {free_volume:.2})"));
+        if k > 0 && !(z > t.pressures[k - 1].1) {
+            t.failure.push(format!("Z fell from {:.2} to {z:.2} at φ = {phi:.3}", t.pressures[k - 1].1));
+        }
+        if phi >= from - 1e-12 && !((z / free_volume - 1.0).abs() <= tolerance) {
+            t.failure.push(format!("Z = {z:.2} at φ = {phi:.3}, free volume {free_volume:.2}"));
+        }
+    }
+    t.detail = vec![parts.join("; ")];
+}
+
+fn verdict(case: &Case, t: Tally, wall: f64) -> Outcome {
+    let mut failure = t.failure.clone();
+    match (&case.expect, &t.stopped) {
+        (Expect::Complete, None) => {
+            if t.max_overlap > OVERLAP_TOLERANCE {
+                failure.push(format!("overlap {:.3e} σ", t.max_overlap));
+            }
+            if t.max_penetration > OVERLAP_TOLERANCE {
+                failure.push(format!("wall penetration {:.3e} σ", t.max_penetration));
+            }
+            if t.energy_residual.is_nan() || t.energy_residual.abs() > ENERGY_TOLERANCE {
+                failure.push(format!("energy identity residual {:.3e}", t.energy_residual));
+            }
+        }
+        (Expect::Complete, Some(e)) => failure.push(format!("stopped: {e}")),
+        (Expect::Stop, None) => failure.push(format!(
+            "ran to the end; expected a stop with \"{}\"",
+            case.stop_with.as_deref().unwrap_or_default()
+        )),
+        (Expect::Stop, Some(e)) => {
+            let text = case.stop_with.as_deref().unwrap_or_default();
             if !e.contains(text) {
                 failure.push(format!("stopped with \"{e}\"; expected \"{text}\""));
             }
@@ -428,176 +399,40 @@ pub fn run_case(case: &Case) -> Outcome {
         }
     }
     Outcome {
-        name: case.name.to_string(),
+        name: case.name.clone(),
         expect: case.expect.clone(),
         passed: failure.is_empty(),
-        status,
+        status: t.stopped.clone().unwrap_or_else(|| "completed".into()),
         failure: failure.join("; "),
-        events: tally.events,
-        sim_time: tally.sim_time,
+        events: t.events,
+        sim_time: t.sim_time,
         wall_seconds: wall,
-        max_overlap: tally.max_overlap,
-        max_penetration: tally.max_penetration,
-        energy_residual: tally.energy_residual,
-        detail: tally.detail,
+        max_overlap: t.max_overlap,
+        max_penetration: t.max_penetration,
+        energy_residual: t.energy_residual,
+        detail: t.detail.join("; "),
     }
 }
 
-fn run_scene(name: &str, toml: &str, audits: u32, check: Check) -> Tally {
-    let scene = match Scene::parse(toml, name, &[]) {
-        Ok(s) => s,
-        Err(e) => return Tally::failed(e.to_string()),
-    };
-    let until = scene.run.time.unwrap_or(f64::INFINITY);
-    let events = scene.run.events.unwrap_or(u64::MAX);
-    build_and(&scene, Drive { audits, check, until, events }).unwrap_or_else(|e| Tally::failed(e.to_string()))
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-/// Disc 0 leaves the floor at 10⁶ × the others' thermal speed √T (10⁵ for T = 0.01 in the long version, 10⁴ for
-/// T = 10⁻⁴ in CI); it lands after 2 × 10⁵ (2 × 10⁴) and the run goes on a tenth of that.
-fn launched(name: &str, toml: &str, audits: u32) -> Tally {
-    let scene = match Scene::parse(toml, name, &[]) {
-        Ok(s) => s,
-        Err(e) => return Tally::failed(e.to_string()),
-    };
-    let scene = &scene;
-    let mut discs = match crate::scene::initial_discs(scene) {
-        Ok(d) => d,
-        Err(e) => return Tally::failed(e.to_string()),
-    };
-    discs[0].pos = [20.0, 2.0];
-    let thermal = scene.particles[1].temperature.sqrt();
-    discs[0].vel = [0.0, 1e6 * thermal];
-    let g = Gravity { g: scene.domain.gravity };
-    match crate::scene::build_with(scene, g, &discs) {
-        Ok(mut sim) => {
-            let until = scene.run.time.unwrap_or(f64::INFINITY);
-            let mut t = drive_to(&mut sim, audits, Check::None, until, u64::MAX);
-            let (p, v) = sim.state_of(0);
-            let c = sim.counters();
-            t.detail = format!(
-                "launched disc at y = {:.6e}, v_y = {:.6e} at t = {:.3e}; {} pair, {} boundary, {} cell events",
-                p[1],
-                v[1],
-                sim.time(),
-                c.pair,
-                c.boundary,
-                c.cell
-            );
-            t
-        }
-        Err(e) => Tally::failed(e.to_string()),
-    }
-}
-
-/// Scene text of a periodic hexagonal crystal of `n` discs (20 per row) at area fraction `phi`.
-fn crystal(n: u64, phi: f64, events: u64) -> String {
-    // Triangular lattice of spacing a: φ = π / (2√3 a²).
-    let a = (std::f64::consts::PI / (2.0 * 3f64.sqrt() * phi)).sqrt();
-    let rows = n / 20;
-    format!(
-        "seed = 3\n[domain]\nsize = [{w}, {h}]\nperiodic = [\"x\", \"y\"]\n[[particles]]\ncount = {n}\n\
-         placement = \"hexagonal\"\n[collision]\ntype = \"elastic\"\n[run]\nevents = {events}\n",
-        w = 20.0 * a,
-        h = rows as f64 * a * 3f64.sqrt() / 2.0
-    )
-}
-
-struct Pressure {
-    events: u64,
-}
-
-impl WithSimulation for Pressure {
-    type Output = (Tally, f64);
-    fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> (Tally, f64) {
-        let events = self.events;
-        // Equilibrate a quarter, measure the rest: Z = 1 + Σ r·Δp / (2 N T t) in 2D, T = KE / N.
-        sim.run(f64::INFINITY, events / 4);
-        let (v0, t0) = (sim.counters().virial, sim.time());
-        let tally = drive_to(&mut sim, 4, Check::None, f64::INFINITY, events - events / 4);
-        let z = 1.0 + (sim.counters().virial - v0) / (2.0 * sim.kinetic_energy() * (sim.time() - t0));
-        (tally, z)
-    }
-}
-
-/// Crystals at increasing φ: each must run clean, and Z = PA/(NT) must rise and stay within 5% of the free-volume
-/// value 1 / (1 − √(φ/φ_cp)) near close packing (φ ≥ 0.88), where that theory becomes exact (Salsburg & Wood 1962:
-/// Z → 2/(1 − φ/φ_cp) in 2D).
-fn compression(n: usize, fractions: &[f64], events: u64) -> Tally {
-    let phi_cp = std::f64::consts::PI / (2.0 * 3f64.sqrt());
-    let mut total = Tally::new();
-    let mut zs = vec![];
-    for &phi in fractions {
-        let text = crystal(n as u64, phi, events);
-        let scene = match Scene::parse(&text, "crystal", &[]) {
-            Ok(s) => s,
-            Err(e) => {
-                total.status = Err(e.to_string());
-                return total;
-            }
-        };
-        match build_and(&scene, Pressure { events }) {
-            Ok((stage, z)) => {
-                total.absorb(stage);
-                zs.push((phi, z));
-            }
-            Err(e) => {
-                total.status = Err(e.to_string());
-                return total;
+    #[test]
+    fn every_case_file_parses_with_a_unique_name_and_a_valid_scene() {
+        for long in [false, true] {
+            let all = cases(long);
+            let mut names: Vec<&str> = all.iter().map(|c| c.name.as_str()).collect();
+            names.sort();
+            names.dedup();
+            assert_eq!(names.len(), all.len());
+            for c in &all {
+                assert_eq!(c.expect == Expect::Stop, c.stop_with.is_some(), "{}", c.name);
+                let stages: Vec<Vec<String>> = if c.stages.is_empty() { vec![vec![]] } else { c.stages.clone() };
+                for s in &stages {
+                    c.scene(s).unwrap_or_else(|e| panic!("{} (long {long}): {e}", c.name));
+                }
             }
         }
     }
-    let mut parts = vec![];
-    for (k, &(phi, z)) in zs.iter().enumerate() {
-        let free_volume = 1.0 / (1.0 - (phi / phi_cp).sqrt());
-        parts.push(format!("φ = {phi}: Z = {z:.2} (free volume {free_volume:.2})"));
-        if k > 0 && z <= zs[k - 1].1 {
-            total.failure.push(format!("Z fell from {:.2} to {z:.2} at φ = {phi}", zs[k - 1].1));
-        }
-        if phi >= 0.88 && (z / free_volume - 1.0).abs() > 0.05 {
-            total.failure.push(format!("Z = {z:.2} at φ = {phi}, free volume {free_volume:.2}"));
-        }
-    }
-    total.detail = parts.join("; ");
-    total
-}
-
-/// One disc bouncing elastically on a floor (g = 1), launched at 10³: period 2000. Run to `until` and compare the
-/// bounce count and the height with the exact motion.
-fn long_clock(until: f64) -> Tally {
-    let domain = crate::boundary::DomainInfo {
-        origin: [0.0; 2],
-        length: [10.0, 10.0],
-        periodic: [true, false],
-        gravity: [0.0, -1.0],
-        cell_size: 0.0,
-    };
-    let floor: Box<dyn crate::boundary::Boundary> =
-        Box::new(crate::boundary::Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0 });
-    let disc = DiscInit { pos: [5.0, 0.5], vel: [0.1, 1e3], radius: 0.5, mass: 1.0 };
-    let mut t = Tally::new();
-    let mut sim =
-        match Simulation::new(Gravity { g: [0.0, -1.0] }, domain, &[disc], Box::new(Elastic {}), vec![floor], 1) {
-            Ok(s) => s,
-            Err(e) => {
-                t.status = Err(e.to_string());
-                return t;
-            }
-        };
-    t.absorb(drive_to(&mut sim, 50, Check::None, until, u64::MAX));
-    let period = 2000.0;
-    let phase = until - period * (until / period).floor();
-    let exact = 0.5 + 1e3 * phase - 0.5 * phase * phase;
-    let (p, _) = sim.state_of(0);
-    let bounces = sim.counters().boundary;
-    let expected = (until / period).floor() as u64;
-    t.detail = format!("{bounces} bounces (exact {expected}); height {:.9e} against {exact:.9e}", p[1]);
-    if bounces != expected {
-        t.failure.push(format!("{bounces} bounces, exact {expected}"));
-    }
-    // Each bounce time carries roundoff of the local clock only (re-basing keeps it at 10⁻¹³ of the period).
-    if (p[1] - exact).abs() > 1e-3 {
-        t.failure.push(format!("height {} against the exact {exact}", p[1]));
-    }
-    t
 }

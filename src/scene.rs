@@ -196,6 +196,11 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
         if !from_file_velocities {
             thermalise(&mut placed[start..], group.temperature, &mut rng);
         }
+        if let Some(v) = group.velocity {
+            for d in &mut placed[start..] {
+                d.vel = [d.vel[0] + v[0], d.vel[1] + v[1]];
+            }
+        }
     }
     Ok(placed)
 }

@@ -4,10 +4,62 @@
 use std::path::Path;
 use std::process::Command;
 
+/// Every bad scene, by file stem: a file added or lost shows here.
+const BAD_SCENES: [&str; 48] = [
+    "absurd_count",
+    "absurd_domain",
+    "ball_negative_radius",
+    "base_zero_normal",
+    "compound_unknown_part",
+    "disc_outside_container",
+    "huge_radius",
+    "nan_gravity",
+    "negative_amplitude",
+    "negative_domain",
+    "negative_radius",
+    "negative_temperature",
+    "negative_time",
+    "no_end",
+    "periodic_too_small",
+    "polyline_not_points",
+    "polyline_one_point",
+    "power_law_missing_v0",
+    "region_outside",
+    "restitution_above_one",
+    "restitution_negative",
+    "sample_every_too_fine",
+    "scalars_as_observer",
+    "scenario_bad_epsilon",
+    "scenario_unknown_base",
+    "segment_degenerate",
+    "syntax_error",
+    "tc_bad_inner",
+    "tc_negative",
+    "thermal_negative_temperature",
+    "too_many_for_lattice",
+    "too_many_for_random",
+    "unknown_axis",
+    "unknown_boundary",
+    "unknown_key",
+    "unknown_observer",
+    "unknown_placement",
+    "unknown_rule",
+    "unknown_scenario",
+    "unknown_weighting",
+    "wall_zero_normal",
+    "wrong_type",
+    "xyz_malformed",
+    "xyz_missing",
+    "xyz_overlap",
+    "zero_count",
+    "zero_mass",
+    "zero_omega",
+];
+
 #[test]
 fn every_bad_scene_is_refused_with_its_stated_error() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/configs/bad");
-    let mut checked = 0;
+    let mut checked = vec![];
     let mut entries: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
     entries.sort();
     for path in entries.into_iter().filter(|p| p.extension().is_some_and(|e| e == "toml")) {
@@ -26,7 +78,7 @@ fn every_bad_scene_is_refused_with_its_stated_error() {
         assert_eq!(out.status.code(), Some(2), "{}: exit {:?}, stderr {stderr}", path.display(), out.status);
         assert!(!stderr.contains("panicked"), "{}: panicked: {stderr}", path.display());
         assert!(stderr.contains(expected), "{}: expected `{expected}` in:\n{stderr}", path.display());
-        checked += 1;
+        checked.push(path.file_stem().unwrap().to_string_lossy().into_owned());
     }
-    assert!(checked >= 31, "only {checked} bad scenes found");
+    assert_eq!(checked, BAD_SCENES, "the bad scenes in tests/configs/bad/");
 }

@@ -6,7 +6,8 @@ use rayon::prelude::*;
 
 #[test]
 fn every_extreme_case_ends_as_it_must() {
-    let outcomes: Vec<Outcome> = cases(false).par_iter().map(run_case).collect();
+    let out = std::env::temp_dir().join(format!("granular-extreme-{}", std::process::id()));
+    let outcomes: Vec<Outcome> = cases(false).par_iter().map(|c| run_case(c, &out).unwrap()).collect();
     eprintln!("{}", Outcome::header());
     for o in &outcomes {
         eprintln!("{}", o.row());
@@ -14,4 +15,5 @@ fn every_extreme_case_ends_as_it_must() {
     let failed: Vec<String> =
         outcomes.iter().filter(|o| !o.passed).map(|o| format!("{}: {}", o.name, o.failure)).collect();
     assert!(failed.is_empty(), "{}", failed.join("\n"));
+    std::fs::remove_dir_all(&out).ok();
 }

@@ -58,8 +58,14 @@ pub trait BaseModel: std::fmt::Debug {
 pub fn base_model(key: &str, kind: &str) -> Result<Box<dyn BaseModel>, ConfigError> {
     let mut t = toml::Table::new();
     t.insert("type".into(), toml::Value::String(kind.into()));
-    Box::<dyn BaseModel>::deserialize(toml::Value::Table(t))
-        .map_err(|e| ConfigError::invalid(key, format!("\"{kind}\""), format!("a registered base model ({e})")))
+    Box::<dyn BaseModel>::deserialize(toml::Value::Table(t)).map_err(|e| {
+        ConfigError::invalid(key, format!("\"{kind}\""), format!("a registered base model ({})", first_line(&e)))
+    })
+}
+
+/// The first line of a deserializer's message (toml appends where in the table it was).
+fn first_line(e: &impl std::fmt::Display) -> String {
+    e.to_string().lines().next().unwrap_or_default().to_string()
 }
 
 /// Insert `key = value` into `table` unless the user gave it.

@@ -1,7 +1,7 @@
 //! `granular audit FILE.xyz [--scene SCENE.toml]`: overlaps and discs outside walls in a snapshot.
 
-use crate::driver::RunError;
 use crate::config::{ConfigError, Scene};
+use crate::driver::RunError;
 use crate::output::xyz;
 use crate::types::OVERLAP_TOLERANCE;
 use std::collections::HashMap;

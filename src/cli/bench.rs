@@ -1,7 +1,7 @@
 //! `granular bench`: fixed workloads, each warmed up and then timed on one thread; a table and JSON.
 
-use crate::driver::RunError;
 use crate::config::{ConfigError, Scene};
+use crate::driver::RunError;
 use crate::engine::{FreeFlight, Simulation};
 use crate::output::write_atomic;
 use crate::scenarios::{cooling, equilibrium};

@@ -1,11 +1,11 @@
 //! `granular compare-bases`: one scene, each base model in turn, independent replicas in parallel, and a table
 //! with error bars.
 
-use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::boundary::{Boundary, base_model};
 use crate::config::{ConfigError, Scene};
-use serde::Deserialize;
+use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::observe::{Estimate, independent};
+use serde::Deserialize;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -118,6 +118,7 @@ pub fn compare_bases(
                 dir: out.join(base).join(format!("replica_{r}")),
                 scene_path: scene.to_path_buf(),
                 marker: serde_json::json!({ "base": base, "replica": r }),
+                checkpointing: Default::default(),
             });
             base_index.push((b, index));
         }

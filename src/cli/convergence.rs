@@ -7,59 +7,19 @@
 //! against the prefix's simulated and wall time, and a fit of the last points extrapolates the wall time a target
 //! relative error needs (error ∝ 1/√time once the blocks are decorrelated).
 
-use crate::driver::RunError;
-use crate::config::Scene;
-use crate::engine::{FreeFlight, Halt, Simulation};
-use crate::observe::{self, Estimate, Sample, block_average};
+use crate::config::{ObserverSpec, Scene};
+use crate::driver::{Job, RunError, run_jobs};
+use crate::observe::wall_clock::WallClock;
+use crate::observe::{self, Estimate, Sample, Scalars, block_average};
 use crate::output::svg::{Scale, Series, line_plot};
 use crate::output::write_atomic;
-use crate::scene::{WithSimulation, build_and};
 use std::fmt::Write as _;
 use std::path::Path;
-use std::time::Instant;
 
 /// Samples when the scene gives no `run.sample_every`.
 const DEFAULT_SAMPLES: f64 = 2000.0;
 /// Fewest samples in the shortest prefix.
 const MIN_SAMPLES: usize = 64;
-
-struct Sampled {
-    samples: Vec<Sample>,
-    /// Wall seconds since the start of the run, at each sample.
-    wall: Vec<f64>,
-    n: usize,
-    stalled: Option<String>,
-}
-
-struct Record<'a> {
-    scene: &'a Scene,
-}
-
-impl WithSimulation for Record<'_> {
-    type Output = Sampled;
-    fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> Sampled {
-        let run = &self.scene.run;
-        let t_end = run.time.unwrap_or(f64::INFINITY);
-        let dt = run.sample_every.unwrap_or(t_end / DEFAULT_SAMPLES);
-        let started = Instant::now();
-        let mut out = Sampled { samples: vec![observe::sample(&sim)], wall: vec![0.0], n: sim.len(), stalled: None };
-        let mut k = 1u64;
-        while sim.time() < t_end {
-            let halt = sim.run((k as f64 * dt).min(t_end), u64::MAX);
-            if matches!(halt, Halt::Stalled | Halt::Fault) {
-                out.stalled = sim.stop_reason();
-                break;
-            }
-            out.samples.push(observe::sample(&sim));
-            out.wall.push(started.elapsed().as_secs_f64());
-            if halt == Halt::Exhausted {
-                break;
-            }
-            k += 1;
-        }
-        out
-    }
-}
 
 /// One observable: its name and its per-sample (or per-interval) series.
 type Observable = (&'static str, Vec<f64>);
@@ -80,6 +40,46 @@ fn observables(samples: &[Sample], n: usize, pressure: bool) -> Vec<Observable> 
     out
 }
 
+/// The run's samples with the wall time at each, read back from its folder.
+struct Sampled {
+    scene: Scene,
+    samples: Vec<Sample>,
+    /// Wall seconds since the start of the run, at each sample.
+    wall: Vec<f64>,
+    n: usize,
+}
+
+/// Run the scene (through the driver, into `out/run`, resumable) with the scalars sampled on the scene's
+/// schedule (default: 2000 samples) and the wall clock read at every sample.
+fn record(mut scene: Scene, path: &Path, out: &Path) -> Result<Sampled, RunError> {
+    let t_end = scene.run.time.unwrap_or(f64::INFINITY);
+    scene.run.sample_every = Some(scene.run.sample_every.unwrap_or(t_end / DEFAULT_SAMPLES));
+    scene.run.observables.push(ObserverSpec::Name("wall_clock".into()));
+    let dir = out.join("run");
+    let job = Job {
+        label: "convergence".into(),
+        scene,
+        dir: dir.clone(),
+        scene_path: path.to_path_buf(),
+        marker: serde_json::json!({ "convergence": path.display().to_string() }),
+        checkpointing: Default::default(),
+    };
+    let summary = run_jobs(std::slice::from_ref(&job))?.remove(0);
+    let samples = Scalars::read(&dir.join("samples.csv")).map_err(RunError::CheckFailed)?;
+    // The scalars sample the start too; the wall clock starts at 0 there.
+    let mut wall = vec![0.0];
+    wall.extend(WallClock::read(&dir.join("wall_clock.csv")).map_err(RunError::CheckFailed)?.into_iter().map(|r| r.1));
+    if wall.len() != samples.len() {
+        return Err(RunError::CheckFailed(format!(
+            "{}: {} samples but {} wall-clock readings",
+            dir.display(),
+            samples.len(),
+            wall.len()
+        )));
+    }
+    Ok(Sampled { scene: job.scene, samples, wall, n: summary.particles })
+}
+
 pub fn convergence(path: &Path, out: &Path, set: &[String]) -> Result<(), RunError> {
     let scene = Scene::load(path, set)?;
     if scene.run.time.is_none() {
@@ -90,10 +90,8 @@ pub fn convergence(path: &Path, out: &Path, set: &[String]) -> Result<(), RunErr
         )
         .into());
     }
-    let rec = build_and(&scene, Record { scene: &scene })?;
-    if let Some(msg) = &rec.stalled {
-        return Err(RunError::Stalled(msg.clone()));
-    }
+    let rec = record(scene, path, out)?;
+    let scene = &rec.scene;
     let first = rec.samples.iter().position(|s| s.time >= scene.run.equilibrate).unwrap_or(rec.samples.len());
     let samples = &rec.samples[first..];
     let wall0 = rec.wall.get(first).copied().unwrap_or(0.0);

@@ -135,6 +135,9 @@ enum Command {
         /// Also write the outcomes as JSON.
         #[arg(long)]
         json: Option<PathBuf>,
+        /// Folder of the cases' runs (done markers: an interrupted launch continues).
+        #[arg(long, default_value = "out/stress")]
+        out: PathBuf,
     },
     /// Time fixed workloads on one thread (elastic discs at φ = 0.3 and 0.5 for N = 10³…10⁶, homogeneous cooling,
     /// the paper's box at Nσ = 1 and 5 with the vibrating, stochastic and thermal bases) and print a table.
@@ -173,18 +176,23 @@ pub fn main() -> i32 {
     // checkpoint would spoil) end at once.
     let long = !matches!(
         cli.command,
-        Command::Audit { .. } | Command::Collect { .. } | Command::Config { .. } | Command::Bench { .. } | Command::Sweep { list: true, .. }
+        Command::Audit { .. }
+            | Command::Collect { .. }
+            | Command::Config { .. }
+            | Command::Bench { .. }
+            | Command::Sweep { list: true, .. }
     );
-    if long
-        && let Err(e) = interrupt::install()
-    {
+    if long && let Err(e) = interrupt::install() {
         eprintln!("error: cannot install the SIGINT/SIGTERM handlers: {e}");
         return 2;
     }
     let result = match cli.command {
-        Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every } => {
-            run::run_scene(&scene, out, &set, Checkpointing { every: checkpoint_every, stop_at, audit_every })
-        }
+        Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every } => run::run_scene(
+            &scene,
+            out,
+            &set,
+            Checkpointing { every: checkpoint_every, stop_at, audit_every, audit_at_samples: false },
+        ),
         Command::Resume { dir } => run::resume(&dir),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref()),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
@@ -194,7 +202,7 @@ pub fn main() -> i32 {
             sweep::sweep(&sweep, out, shard.as_deref(), threads, list)
         }
         Command::Collect { dir } => sweep::collect(&dir),
-        Command::Stress { quick, filter, json } => stress::stress(quick, filter.as_deref(), json.as_deref()),
+        Command::Stress { quick, filter, json, out } => stress::stress(quick, filter.as_deref(), json.as_deref(), &out),
         Command::Bench { json, quick, filter } => bench::bench(json.as_deref(), quick, filter.as_deref()),
         Command::CompareBases { scene, bases, replicas, out, set } => {
             compare::compare_bases(&scene, &bases, replicas, &out, &set)

@@ -70,7 +70,7 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
     let mut jobs = vec![];
     for (k, case) in cases.iter().enumerate() {
         let text = format!(
-                "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = {:?}\nepsilon = {:?}\nwidth = {:?}\nbase = {}\n\
+            "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = {:?}\nepsilon = {:?}\nwidth = {:?}\nbase = {}\n\
                  [run]\ntime = {time:?}\nequilibrate = {equilibrate:?}\nsample_every = {sample:?}\n",
             100 + k,
             case.n_sigma,
@@ -84,6 +84,7 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
             dir: out.join(case.name),
             scene_path: PathBuf::from(case.name),
             marker: serde_json::json!({ "case": case.name }),
+            checkpointing: Default::default(),
         });
     }
     let summaries = run_jobs(&jobs)?;

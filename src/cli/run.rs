@@ -59,8 +59,11 @@ pub fn run_scene(
 
 /// `granular resume DIR`.
 pub fn resume(dir: &Path) -> Result<(), RunError> {
-    let mut progress: Box<dyn Progress> =
-        if std::io::stderr().is_terminal() { Box::new(Bar::new()) } else { Box::new(LogLines(dir.display().to_string())) };
+    let mut progress: Box<dyn Progress> = if std::io::stderr().is_terminal() {
+        Box::new(Bar::new())
+    } else {
+        Box::new(LogLines(dir.display().to_string()))
+    };
     let outcome = driver::resume(dir, progress.as_mut())?;
     eprintln!("{}", outcome.line);
     Ok(())

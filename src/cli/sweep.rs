@@ -17,8 +17,8 @@
 //! last; a re-launch skips runs whose `done.json` exists. `--shard i/n` runs the runs with k mod n = i; without it,
 //! the Slurm array variables pick the shard when set.
 
-use crate::driver::{Job, RunError, Summary, interrupt, run_jobs};
 use crate::config::{ConfigError, Scene};
+use crate::driver::{Job, RunError, Summary, interrupt, run_jobs};
 use crate::output::write_atomic;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -199,6 +199,7 @@ pub fn sweep(
             dir: run_dir(&out, r.run),
             scene_path: scene_path.clone(),
             marker: serde_json::to_value(r).expect("a planned run serialises"),
+            checkpointing: Default::default(),
         })
         .collect();
     let done = jobs.iter().filter(|j| j.is_done()).count();

@@ -7,8 +7,8 @@
 //! (over replicas), their deviation from the reference in units of the combined error, and the wall time per unit
 //! of simulated time. The contact-time root finders have no tolerance to trade: they are exact to roundoff.
 
-use crate::driver::{Job, RunError, run_jobs};
 use crate::config::Scene;
+use crate::driver::{Job, RunError, run_jobs};
 use crate::observe::{Estimate, independent};
 use crate::output::write_atomic;
 use std::fmt::Write as _;
@@ -75,6 +75,7 @@ pub fn work_precision(out: &Path, quick: bool) -> Result<(), RunError> {
                     dir: out.join(format!("case{c:02}_replica{r}")),
                     scene_path: PathBuf::from(&cfg.label),
                     marker: serde_json::json!({ "configuration": cfg.label, "replica": r }),
+                    checkpointing: Default::default(),
                 },
             ));
         }

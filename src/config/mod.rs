@@ -114,6 +114,10 @@ pub struct Particles {
     /// Rectangle [[x0, y0], [x1, y1]] to place the discs in; the whole domain if absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub region: Option<[[f64; 2]; 2]>,
+    /// A drift velocity added to every disc of the group after the thermal draw (a launched disc, a moving
+    /// slab); none by default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity: Option<[f64; 2]>,
 }
 
 fn half() -> f64 {
@@ -183,8 +187,13 @@ impl ObserverSpec {
         if self.name() == "scalars" {
             return Err(ConfigError::invalid(key, "\"scalars\"", "another observer: the scalars are always recorded"));
         }
-        Box::<dyn Observer>::deserialize(toml::Value::Table(table))
-            .map_err(|e| ConfigError::invalid(key, format!("\"{}\"", self.name()), format!("a registered observer ({e})")))
+        Box::<dyn Observer>::deserialize(toml::Value::Table(table)).map_err(|e| {
+            ConfigError::invalid(
+                key,
+                format!("\"{}\"", self.name()),
+                format!("a registered observer ({})", e.to_string().lines().next().unwrap_or_default()),
+            )
+        })
     }
 }
 
@@ -326,6 +335,9 @@ impl Scene {
             check_positive(&key("radius"), p.radius)?;
             check_positive(&key("mass"), p.mass)?;
             check_range(&key("temperature"), p.temperature, 0.0, f64::MAX)?;
+            if let Some(v) = p.velocity {
+                check_finite_vector(&key("velocity"), v)?;
+            }
             if let Some([lo, hi]) = p.region {
                 check_finite_vector(&key("region[0]"), lo)?;
                 check_finite_vector(&key("region[1]"), hi)?;

@@ -2,7 +2,7 @@
 //! folder with a done marker written last, so the same command launched again skips finished runs, continues
 //! checkpointed ones, and after SIGINT or SIGTERM stops every run in progress at a checkpoint.
 
-use super::{RunError, Summary, interrupt, run_or_resume, write};
+use super::{Checkpointing, RunError, Summary, interrupt, run_or_resume, write};
 use crate::config::Scene;
 use rayon::prelude::*;
 use std::path::PathBuf;
@@ -19,6 +19,8 @@ pub struct Job {
     pub scene_path: PathBuf,
     /// What `done.json` holds (written last: its presence means every other file of the run is complete).
     pub marker: serde_json::Value,
+    /// Audits (checkpoints come only from signals).
+    pub checkpointing: Checkpointing,
 }
 
 /// How a job ended.
@@ -39,7 +41,8 @@ impl Job {
             && std::fs::read_to_string(self.dir.join("config.toml")).is_ok_and(|t| t == self.scene.to_toml())
     }
 
-    fn run(&self) -> Result<JobOutcome, RunError> {
+    /// Run it, or read its summary when an earlier launch finished it.
+    pub fn run(&self) -> Result<JobOutcome, RunError> {
         if self.is_done() {
             let summary = Summary::read(&self.dir).map_err(RunError::CheckFailed)?;
             return Ok(JobOutcome::Done(Box::new(summary)));
@@ -48,7 +51,7 @@ impl Job {
         if interrupt::requested().is_some() {
             return Ok(JobOutcome::Interrupted);
         }
-        let outcome = match run_or_resume(&self.scene, &self.dir, &self.scene_path) {
+        let outcome = match run_or_resume(&self.scene, &self.dir, &self.scene_path, self.checkpointing) {
             Err(RunError::Interrupted { line, .. }) => {
                 eprintln!("{}: {line}", self.label);
                 return Ok(JobOutcome::Interrupted);

@@ -12,7 +12,7 @@ mod job;
 pub mod summary;
 
 pub use job::{Job, JobOutcome, run_jobs};
-pub use summary::{EnergyBalance, EventTotals, Observables, Summary};
+pub use summary::{AuditRecord, EnergyBalance, EventTotals, Observables, Summary};
 
 use crate::config::{ConfigError, Scene};
 use crate::engine::{Ballistic, EngineState, FreeFlight, Gravity, Halt, Simulation};
@@ -75,6 +75,10 @@ pub struct Checkpointing {
     pub stop_at: Option<f64>,
     /// Audit the live state (overlaps, walls, finiteness) every this many events.
     pub audit_every: Option<u64>,
+    /// Also audit at every sample, recording the largest overlap and penetration found in the summary
+    /// (`audits`): the stress cases' invariant watch.
+    #[serde(default)]
+    pub audit_at_samples: bool,
 }
 
 impl Checkpointing {
@@ -143,6 +147,8 @@ struct DriverState {
     initial_energy: f64,
     /// Wall seconds spent before this process (earlier segments of a resumed run).
     wall_before: f64,
+    /// The audits so far, when the run audits at its samples.
+    audits: Option<AuditRecord>,
 }
 
 /// What a finished run hands back to its caller.
@@ -182,7 +188,12 @@ pub fn run_loaded(scene: &Scene, out: &Path, scene_path: &Path) -> Result<Outcom
 
 /// Run `scene` into `out`, continuing from `out`'s checkpoint when one of this very scene is there (an
 /// interrupted earlier launch); a checkpoint of another scene is replaced by a fresh run.
-pub fn run_or_resume(scene: &Scene, out: &Path, scene_path: &Path) -> Result<Outcome, RunError> {
+pub fn run_or_resume(
+    scene: &Scene,
+    out: &Path,
+    scene_path: &Path,
+    checkpointing: Checkpointing,
+) -> Result<Outcome, RunError> {
     if out.join(CHECKPOINT_FILE).exists() {
         let (cp, saved) = load_checkpoint(out)?;
         if cp.scene_toml == scene.to_toml() {
@@ -191,7 +202,7 @@ pub fn run_or_resume(scene: &Scene, out: &Path, scene_path: &Path) -> Result<Out
         }
         eprintln!("[{}] the checkpoint there is of another scene: starting afresh", out.display());
     }
-    run_loaded(scene, out, scene_path)
+    Run { scene, out, scene_path, checkpointing }.start(&mut LogLines(out.display().to_string()))
 }
 
 /// `granular resume DIR`: continue the run whose checkpoint is in DIR, writing to DIR.
@@ -293,6 +304,7 @@ impl WithSimulation for Loop<'_, '_> {
                     next_checkpoint: 1,
                     initial_energy: sim.kinetic_energy() + sim.potential_energy(),
                     wall_before: 0.0,
+                    audits: this.checkpointing.audit_at_samples.then(AuditRecord::default),
                 }
             }
         };
@@ -303,6 +315,7 @@ impl WithSimulation for Loop<'_, '_> {
             mut next_checkpoint,
             initial_energy,
             wall_before,
+            mut audits,
             ..
         } = state;
         let progress_every = t_end.is_finite().then(|| t_end / 10.0);
@@ -331,8 +344,7 @@ impl WithSimulation for Loop<'_, '_> {
             let halt = sim.run(target, budget);
             if this.checkpointing.audit_every.is_some_and(|a| sim.counters().events() % a == 0) {
                 let audit = sim.audit();
-                if !audit.finite || audit.max_overlap > OVERLAP_TOLERANCE || audit.max_penetration > OVERLAP_TOLERANCE
-                {
+                if !audit.finite || audit.max_overlap > OVERLAP_TOLERANCE || audit.max_penetration > OVERLAP_TOLERANCE {
                     this.write_series(&scalars)?;
                     return Err(RunError::AuditFailed(format!(
                         "audit after event {} (t = {:.9e}) failed: largest overlap {:.3e} σ, largest wall \
@@ -350,6 +362,9 @@ impl WithSimulation for Loop<'_, '_> {
                 scalars.sample(&sim);
                 this.write_series(&scalars)?;
                 let why = sim.stop_reason().unwrap_or_default();
+                if let Some(a) = &audits {
+                    this.write_audits(a)?;
+                }
                 return Err(RunError::Stalled(format!(
                     "{why} (samples up to this point are in {})",
                     this.out.join("samples.csv").display()
@@ -361,6 +376,9 @@ impl WithSimulation for Loop<'_, '_> {
                 scalars.sample(&sim);
                 for o in &mut observers {
                     o.sample(&sim);
+                }
+                if let Some(a) = audits.as_mut() {
+                    a.add(&sim.audit(), sim.time());
                 }
                 while sample_at(next_sample) <= sim.time() || chunk_due(next_sample) <= events {
                     next_sample += 1;
@@ -392,6 +410,7 @@ impl WithSimulation for Loop<'_, '_> {
                     next_checkpoint,
                     initial_energy,
                     wall_before: wall_before + started.elapsed().as_secs_f64(),
+                    audits,
                 };
                 this.checkpoint(&sim, driver)?;
                 if stopping {
@@ -418,6 +437,7 @@ impl WithSimulation for Loop<'_, '_> {
         }
         this.write_series(&scalars)?;
         let mut summary = summarise(&sim, this.scene, this.scene_path, &scalars, initial_energy, wall);
+        summary.audits = audits;
         for o in &observers {
             summary.observables.observers.extend(o.summarise(run.equilibrate, &sim));
             for (name, text) in o.files(run.equilibrate) {
@@ -481,6 +501,11 @@ impl Run<'_> {
         write(&dir.join("snapshots.pvd"), vtk::collection(&entries).as_bytes())
     }
 
+    /// The audit record of a run that stopped (`audits.json`; a finished run has it in its summary).
+    fn write_audits(&self, audits: &AuditRecord) -> Result<(), RunError> {
+        write(&self.out.join("audits.json"), serde_json::to_string_pretty(audits).expect("serialises").as_bytes())
+    }
+
     /// The series so far (`samples.csv`), written at every checkpoint, stall and end.
     fn write_series(&self, scalars: &Scalars) -> Result<(), RunError> {
         for (name, text) in scalars.files(self.scene.run.equilibrate) {
@@ -537,5 +562,6 @@ fn summarise<F: FreeFlight>(
             scalars: report,
             observers: Default::default(),
         },
+        audits: None,
     }
 }

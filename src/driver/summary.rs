@@ -112,6 +112,42 @@ pub struct Summary {
     pub hits_by_boundaries: Vec<u64>,
     /// Averages with error bars.
     pub observables: Observables,
+    /// What the audits at every sample found, when the run had them (the stress cases).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub audits: Option<AuditRecord>,
+}
+
+/// The audits of a run: how many, and the worst they found.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct AuditRecord {
+    /// Audits made.
+    pub count: u64,
+    /// Largest pair overlap found (σ).
+    pub max_overlap: f64,
+    /// Largest wall penetration found (σ).
+    pub max_penetration: f64,
+    /// Whether every audited state was finite.
+    pub finite: bool,
+    /// Sampling intervals over which time did not advance.
+    pub stalled_intervals: u64,
+    /// Time of the last audit.
+    pub last_time: f64,
+}
+
+impl AuditRecord {
+    /// Add an audit of the state at `time`.
+    pub fn add(&mut self, audit: &crate::engine::Audit, time: f64) {
+        if self.count == 0 {
+            self.finite = true;
+        } else if time <= self.last_time {
+            self.stalled_intervals += 1;
+        }
+        self.count += 1;
+        self.max_overlap = self.max_overlap.max(audit.max_overlap);
+        self.max_penetration = self.max_penetration.max(audit.max_penetration);
+        self.finite &= audit.finite;
+        self.last_time = time;
+    }
 }
 
 impl Summary {

@@ -570,8 +570,7 @@ impl BoxReport {
             let mut s = format!("{header}\n");
             // Columns without data (no samples after `run.equilibrate`) are NaN, not missing.
             for k in 0..cols.iter().map(|c| c.len()).max().unwrap_or(0) {
-                let row: Vec<String> =
-                    cols.iter().map(|c| c.get(k).copied().unwrap_or(f64::NAN).to_string()).collect();
+                let row: Vec<String> = cols.iter().map(|c| c.get(k).copied().unwrap_or(f64::NAN).to_string()).collect();
                 s.push_str(&row.join(","));
                 s.push('\n');
             }

@@ -11,6 +11,7 @@
 pub mod columns;
 pub mod scalars;
 pub mod stats;
+pub mod wall_clock;
 
 use crate::engine::SimView;
 pub use scalars::Scalars;

@@ -59,6 +59,33 @@ impl Scalars {
         }
     }
 
+    /// Read `samples.csv` back (every number bit for bit: the file holds shortest round-trip decimals).
+    pub fn read(path: &std::path::Path) -> Result<Vec<Sample>, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let bad = |what: &str| format!("{}: {what}", path.display());
+        text.lines()
+            .skip(1)
+            .map(|line| {
+                let v: Vec<&str> = line.split(',').collect();
+                if v.len() != 9 {
+                    return Err(bad(&format!("a row of 9 columns, found {line}")));
+                }
+                let f = |k: usize| v[k].parse::<f64>().map_err(|e| bad(&format!("{}: {e}", v[k])));
+                Ok(Sample {
+                    time: f(0)?,
+                    temperature: f(1)?,
+                    kinetic_energy: f(2)?,
+                    potential_energy: f(3)?,
+                    sonine_a2: f(4)?,
+                    pair_collisions: v[5].parse().map_err(|e| bad(&format!("{}: {e}", v[5])))?,
+                    virial: f(6)?,
+                    dissipated: f(7)?,
+                    boundary_energy: f(8)?,
+                })
+            })
+            .collect()
+    }
+
     /// `samples.csv`: one row per sample.
     pub fn csv(&self) -> String {
         let mut csv = String::from(

@@ -1,6 +1,6 @@
 //! Eggers' two vibrated compartments joined by a slit (`[scenario] type = "compartments"`).
 
-use super::{parse};
+use super::parse;
 use crate::config::{ConfigError, Scenario, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 

@@ -4,12 +4,14 @@
 
 mod compartments;
 mod cooling;
+mod crystal;
 mod equilibrium;
 mod thermal_strip;
 mod vibrated_box;
 
 pub use compartments::Compartments;
 pub use cooling::Cooling;
+pub use crystal::Crystal;
 pub use equilibrium::Equilibrium;
 pub use thermal_strip::ThermalStrip;
 pub use vibrated_box::{Derived, VibratedBox};
@@ -42,7 +44,6 @@ fn unit() -> f64 {
     1.0
 }
 
-
 /// A scenario with a seed and a one-unit run, as a scene (the presets below are always valid).
 fn preset(scenario: &dyn Scenario, seed: u64) -> Scene {
     let mut table = toml::Table::new();
@@ -64,34 +65,7 @@ pub fn cooling(n: u64, phi: f64, alpha: f64, seed: u64) -> Scene {
 
 #[cfg(test)]
 mod tests {
-    use crate::config::{ConfigError, Scenario, Scene, check_range};
-
-fn parse(text: String) -> toml::Table {
-    toml::from_str(&text).expect("generated scene parses")
-}
-
-/// Side of the square periodic box holding `n` discs of diameter 1 at area fraction φ: L = √(nπ/(4φ)).
-fn periodic_side(key: &str, n: u64, phi: f64) -> Result<f64, ConfigError> {
-    check_range(&format!("scenario.{key}"), phi, 1e-9, 0.78)?;
-    if n == 0 {
-        return Err(ConfigError::invalid("scenario.count", 0, "an integer ≥ 1"));
-    }
-    Ok((n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt())
-}
-
-fn periodic_box(n: u64, phi: f64, temperature: f64, rule: &str) -> Result<toml::Table, ConfigError> {
-    let l = periodic_side("area_fraction", n, phi)?;
-    check_range("scenario.temperature", temperature, 0.0, f64::MAX)?;
-    Ok(parse(format!(
-        "[domain]\nsize = [{l:?}, {l:?}]\nperiodic = [\"x\", \"y\"]\n\
-         [[particles]]\ncount = {n}\nplacement = \"lattice\"\ntemperature = {temperature:?}\n[collision]\n{rule}\n"
-    )))
-}
-
-fn unit() -> f64 {
-    1.0
-}
-
+    use crate::config::Scene;
 
     fn scene(body: &str) -> Scene {
         Scene::parse(&format!("[scenario]\n{body}\n[run]\ntime = 1.0\n"), "scenario", &[]).unwrap()

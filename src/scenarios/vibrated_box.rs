@@ -148,7 +148,6 @@ impl VibratedBox {
         }
         Ok(Derived { discs: discs as u64, restitution, t_ref, u0, omega, amplitude: wall_speed / omega, wall_speed })
     }
-
 }
 
 #[typetag::serde(name = "vibrated_box")]

@@ -138,4 +138,3 @@ pub enum BuildError {
         got: f64,
     },
 }
-

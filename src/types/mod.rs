@@ -109,4 +109,3 @@ pub struct Impact {
     /// Time since each disc's previous pair collision; ∞ before its first.
     pub since_last: [f64; 2],
 }
-

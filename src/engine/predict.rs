@@ -1,0 +1,123 @@
+//! Prediction: a disc's earliest cell crossing, boundary contact and pair contact, and putting it in the queue.
+
+use super::{FreeFlight, NO_CROSSING, Next, Simulation, Stencil, outward_crossing};
+use crate::kernels::pair_contact_time;
+use crate::types::Hit;
+
+impl<F: FreeFlight> Simulation<F> {
+    /// Disc `i`'s next cell crossing: time from now and encoded direction.
+    #[inline(always)]
+    pub(super) fn next_crossing(&self, i: usize) -> (f64, u8) {
+        let g = self.flight.gravity();
+        let d = &self.core.discs[i];
+        let cell = self.core.grid.cell_of(i);
+        let mut best = f64::INFINITY;
+        let mut dir = NO_CROSSING;
+        for (axis, &ga) in g.iter().enumerate() {
+            let (lo, hi) = self.core.grid.faces(cell, axis);
+            if lo > f64::NEG_INFINITY {
+                let t = outward_crossing(d.pos[axis] - lo, d.vel[axis], ga);
+                if t < best {
+                    best = t;
+                    dir = 2 * axis as u8;
+                }
+            }
+            if hi < f64::INFINITY {
+                let t = outward_crossing(hi - d.pos[axis], -d.vel[axis], -ga);
+                if t < best {
+                    best = t;
+                    dir = 2 * axis as u8 + 1;
+                }
+            }
+        }
+        (best, dir)
+    }
+
+    /// Earliest boundary contact of disc `i` before `best` (time from now), looking no further than `horizon`.
+    #[inline(always)]
+    pub(super) fn scan_boundaries(&self, i: usize, horizon: f64, best: &mut f64, next: &mut Next) {
+        if self.boundaries.is_empty() {
+            return;
+        }
+        let g = self.flight.gravity();
+        let state = self.disc_state(i);
+        for (b, wall) in self.boundaries.iter().enumerate() {
+            let (t, recheck) = match wall.predict(&state, g, self.core.now, horizon.min(*best)) {
+                Hit::At(t) => (t, false),
+                Hit::Recheck(t) => (t, true),
+                Hit::Never => continue,
+            };
+            if t < *best {
+                *best = t;
+                *next = Next::Boundary { index: b as u32, recheck };
+            }
+        }
+    }
+
+    /// Earliest contact of disc `i` before `best` (time from now) with the members of the stencil cells.
+    #[inline(always)]
+    pub(super) fn scan_pairs(&self, i: usize, stencil: Stencil, best: &mut f64, next: &mut Next) {
+        let d = &self.core.discs;
+        let (pi, vi, ri) = (d[i].pos, d[i].vel, d[i].radius);
+        let (grid, flight, now) = (&self.core.grid, self.flight, self.core.now);
+        stencil.for_each(|c, shift| {
+            grid.for_each_member(c, d, |j, dj| {
+                if j == i {
+                    return;
+                }
+                let (pj, vj) = flight.advance(dj.pos, dj.vel, now - dj.t);
+                let r = [pi[0] - pj[0] - shift[0], pi[1] - pj[1] - shift[1]];
+                let v = [vi[0] - vj[0], vi[1] - vj[1]];
+                let t = pair_contact_time(r, v, ri + dj.radius);
+                if t < *best {
+                    *best = t;
+                    *next = Next::Pair { partner: j as u32, stamp: dj.collisions };
+                }
+            });
+        });
+    }
+
+    /// Put disc `i`'s earliest event into the queue.
+    #[inline(always)]
+    pub(super) fn schedule(&mut self, i: usize, crossing: f64, dir: u8) {
+        if self.core.event_time[i].is_nan() && self.fault.is_none() {
+            self.fault = Some(format!(
+                "the prediction for disc {i} at t = {:.9e} gave a NaN event time ({:?})",
+                self.time(),
+                self.core.next[i]
+            ));
+        }
+        self.core.crossing[i] = dir;
+        self.core.queue.update(i, self.core.event_time[i].min(self.core.now + crossing));
+    }
+
+    /// Predict disc `i`'s earliest events from scratch; its stored state must be at the current time.
+    pub(super) fn predict(&mut self, i: usize) {
+        let (crossing, dir) = self.next_crossing(i);
+        let mut best = f64::INFINITY;
+        let mut next = Next::None;
+        self.scan_boundaries(i, crossing, &mut best, &mut next);
+        self.scan_pairs(i, self.core.grid.stencil(self.core.grid.cell_of(i)), &mut best, &mut next);
+        self.core.next[i] = next;
+        self.core.event_time[i] = self.core.now + best;
+        self.schedule(i, crossing, dir);
+    }
+
+    /// Re-predict disc `i` after it crossed into a new cell along `axis`: its pair event stays valid, so only the
+    /// cells that entered its stencil and the boundaries (whose search was cut at the crossing) are examined.
+    pub(super) fn predict_after_crossing(&mut self, i: usize, axis: usize, up: bool) {
+        if matches!(self.core.next[i], Next::Boundary { .. }) {
+            return self.predict(i);
+        }
+        let (crossing, dir) = self.next_crossing(i);
+        let mut best = self.core.event_time[i] - self.core.now;
+        let mut next = Next::None;
+        self.scan_boundaries(i, crossing, &mut best, &mut next);
+        self.scan_pairs(i, self.core.grid.entering(self.core.grid.cell_of(i), axis, up), &mut best, &mut next);
+        if next != Next::None {
+            self.core.next[i] = next;
+            self.core.event_time[i] = self.core.now + best;
+        }
+        self.schedule(i, crossing, dir);
+    }
+}
