@@ -120,7 +120,8 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
                         key("count"),
                         n,
                         format!(
-                            "fewer discs: a hexagonal lattice of {n} discs of radius {r} in a {} × {} region has                              sites {closest:.6} apart (needs {})",
+                            "fewer discs: a hexagonal lattice of {n} discs of radius {r} in a {} × {} region has \
+                             sites {closest:.6} apart (needs {})",
                             w[0],
                             w[1],
                             2.0 * r

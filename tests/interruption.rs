@@ -249,3 +249,56 @@ fn a_stop_at_time_outlives_a_signal_that_came_before_it() {
     assert!(dir.join("summary.json").exists());
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn an_interrupted_reproduction_continues_its_cases_and_reports_the_same_numbers() {
+    let (a, b) = (scratch("reproduce_reference"), scratch("reproduce_killed"));
+    let reproduce = |out: &Path| {
+        let mut c = granular();
+        c.args(["reproduce", "--quick", "--out", out.to_str().unwrap()]);
+        c
+    };
+    let o = reproduce(&a).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+
+    let child = reproduce(&b).spawn().unwrap();
+    let start = Instant::now();
+    while !b.join("above/config.toml").exists() && start.elapsed() < Duration::from_secs(60) {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    // Part-way: the short cases are done, the long ones are running.
+    std::thread::sleep(Duration::from_millis(4000));
+    Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap();
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(143), "the reproduction ended before SIGTERM: {stderr}");
+    assert!(stderr.contains("interrupted by SIGTERM"), "{stderr}");
+    assert!(!b.join("report.md").exists());
+    let cases: Vec<PathBuf> =
+        std::fs::read_dir(&a).unwrap().map(|e| e.unwrap().path()).filter(|p| p.is_dir()).collect();
+    let checkpointed = cases.iter().filter(|c| b.join(c.file_name().unwrap()).join("checkpoint.bin").exists()).count();
+    assert!(checkpointed > 0, "no case was caught mid-run: {stderr}");
+
+    let o = reproduce(&b).output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stderr.contains("continuing from its checkpoint"), "{stderr}");
+    // The report's numbers, and every file of every case, equal the uninterrupted run's; only the wall time of
+    // the launch differs.
+    let report = |dir: &Path| {
+        let text = std::fs::read_to_string(dir.join("report.md")).unwrap();
+        let wall = text.find(" cases in ").unwrap();
+        let end = wall + text[wall..].find(" s on this machine").unwrap();
+        format!("{}{}", &text[..wall], &text[end..])
+    };
+    assert_eq!(report(&a), report(&b));
+    for case in &cases {
+        let name = case.file_name().unwrap();
+        for f in ["samples.csv", "columns.csv", "pair_distribution.csv", "spectrum.csv", "spacetime.csv", "done.json"] {
+            let path = Path::new(name).join(f);
+            assert!(std::fs::read(a.join(&path)).unwrap() == std::fs::read(b.join(&path)).unwrap(), "{path:?} differs");
+        }
+    }
+    std::fs::remove_dir_all(a).unwrap();
+    std::fs::remove_dir_all(b).unwrap();
+}

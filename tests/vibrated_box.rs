@@ -4,7 +4,7 @@
 
 use granular::config::Scene;
 use granular::engine::Gravity;
-use granular::observe::columns::BoxObserver;
+use granular::observe::bed::BoxObserver;
 use granular::scene::build;
 
 fn order(epsilon: f64) -> (f64, f64, f64) {

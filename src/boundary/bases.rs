@@ -1,4 +1,4 @@
-//! Driven bases (PHYSICS.md §2): a flat base through `point` with inward normal `normal` (default: the floor
+//! Driven bases (`docs/model.md`, "Base models"): a flat base through `point` with inward normal `normal` (default: the floor
 //! y = 0), which gives energy to the discs that hit it. Every base takes the same placement keys, and the vibrating
 //! and stochastic ones the same `amplitude` and `omega`, so a scene swaps bases by changing `type` alone.
 
@@ -234,7 +234,8 @@ pub enum Weighting {
     /// The distribution a vibrating wall has at collision: arcsine weighted by the relative speed |v_n| + U.
     #[default]
     Flux,
-    /// The plain arcsine distribution of a sinusoid's velocity (among approaching walls).
+    /// `"none"`: the plain arcsine distribution of a sinusoid's velocity among approaching walls, unweighted by
+    /// the impact speed.
     None,
 }
 
@@ -253,7 +254,8 @@ pub struct StochasticBase {
     pub amplitude: f64,
     /// Angular frequency ω > 0 of that motion.
     pub omega: f64,
-    /// How U is drawn: `flux` (weighted by the relative impact speed, the default) or `unweighted`.
+    /// How U is drawn: `"flux"` (weighted by the relative impact speed, the default) or `"none"` (the plain
+    /// arcsine distribution, unweighted).
     #[serde(default)]
     pub weighting: Weighting,
     /// Restitution e_w of the impact in the base's frame (default 1).

@@ -1,8 +1,8 @@
-//! `granular reproduce`: the paper's cases (PHYSICS.md §1), run in parallel, and a report with one row per claim.
+//! `granular reproduce`: the paper's cases (`docs/model.md`), run in parallel, and a report with one row per claim.
 
 use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, run_jobs};
-use crate::observe::columns::BoxReport;
+use crate::observe::bed::BoxReport;
 use crate::observe::{Estimate, slope};
 use crate::output::svg::{Scale, Series, heat_map, heat_map_csv, line_plot, series_csv};
 use crate::output::write_atomic;
@@ -115,7 +115,7 @@ fn dense_regions(r: &BoxReport) -> usize {
     let mut count = 0;
     let mut inside = false;
     for &v in &r.scaled_density {
-        let now = v > crate::observe::columns::REGION_THRESHOLD;
+        let now = v > crate::observe::bed::REGION_THRESHOLD;
         if now && !inside {
             count += 1;
         }
@@ -272,7 +272,7 @@ fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall:
     let _ = writeln!(
         s,
         "\nBed temperatures (Σ v²/2N, time average): {}. T_ref from the paper's ν° is {:.2}: the exact base drives the \
-         bed to about {:.2} T_ref, the flux-weighted gain 4⟨U²⟩ per base collision (PHYSICS.md §5) rather than 2⟨U²⟩.",
+         bed to about {:.2} T_ref, the flux-weighted gain 4⟨U²⟩ per base collision (docs/model.md) rather than 2⟨U²⟩.",
         all.iter().map(|d| format!("{} {:.2}", d.case.name, d.temperature())).collect::<Vec<_>>().join(", "),
         std::f64::consts::PI / (4.0 * 0.077),
         above.temperature() / (std::f64::consts::PI / (4.0 * 0.077))

@@ -106,10 +106,6 @@ pub trait Progress {
     fn finish(&mut self) {}
 }
 
-/// No progress output.
-pub struct Silent;
-impl Progress for Silent {}
-
 /// A log line at every tenth of the run, labelled with the run's folder: for runs side by side.
 pub struct LogLines(pub String);
 impl Progress for LogLines {
@@ -178,12 +174,6 @@ impl Run<'_> {
         write(&self.out.join("config.toml"), self.scene.to_toml().as_bytes())?;
         build_and(self.scene, Loop { run: self, progress, resume: None })?
     }
-}
-
-/// Run a loaded scene, writing its files to `out`, quietly apart from log lines (for runs side by side).
-pub fn run_loaded(scene: &Scene, out: &Path, scene_path: &Path) -> Result<Outcome, RunError> {
-    let run = Run { scene, out, scene_path, checkpointing: Checkpointing::default() };
-    run.start(&mut LogLines(out.display().to_string()))
 }
 
 /// Run `scene` into `out`, continuing from `out`'s checkpoint when one of this very scene is there (an

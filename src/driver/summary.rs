@@ -1,7 +1,7 @@
 //! `summary.json`, typed: written from [`Summary`] and read back through it by every command that uses a run's
 //! results (`compare-bases`, `sweep`/`collect`, `reproduce`, `work-precision`).
 
-use crate::observe::columns::BoxSummary;
+use crate::observe::bed::BoxSummary;
 use crate::observe::scalars::ScalarReport;
 use crate::observe::stats::nan_if_null;
 use serde::{Deserialize, Serialize};

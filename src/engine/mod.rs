@@ -483,6 +483,7 @@ mod tests {
     use super::*;
     use crate::boundary::Wall;
     use crate::collision::Elastic;
+    use crate::types::Hit;
 
     fn periodic(l: f64) -> DomainInfo {
         DomainInfo { origin: [0.0; 2], length: [l, l], periodic: [true, true], gravity: [0.0; 2], cell_size: 0.0 }

@@ -8,7 +8,7 @@
 //! it. The whole-system scalars (temperature, Sonine a₂, Z, cooling and collision rates) are the built-in
 //! [`Scalars`] observer, present in every run.
 
-pub mod columns;
+pub mod bed;
 pub mod scalars;
 pub mod stats;
 pub mod wall_clock;

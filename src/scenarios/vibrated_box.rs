@@ -1,6 +1,6 @@
 //! The paper's vibrated box (Sunthar & Kumaran): inelastic discs under gravity in a box of width W with elastic
-//! side walls, an open top and a vibrating base. Parameters map to the engine's as the paper's section 2 gives
-//! them (the two readings of U₀ are compared in `docs/ARCHITECTURE.md`'s references):
+//! side walls, an open top and a vibrating base. Parameters map to the engine's as `docs/model.md` derives
+//! from the paper's definitions:
 //! N_discs = Nσ W, T_ref = π Nσ / (4ν°), e = √(1 − 2√2 ε/(π Nσ)), U₀ = √(ε T_ref), ω = (g/√T_ref)/ratio,
 //! a = √2 U₀/ω (σ = m = g = 1).
 
@@ -244,7 +244,7 @@ mod tests {
     #[test]
     fn papers_values_map_as_physics_md_states() {
         let d = VibratedBox::default().derive().unwrap();
-        // PHYSICS.md §1: e ≈ 0.570, T_ref ≈ 10.2, aω ≈ 3.91, ω ≈ 31.3, a ≈ 0.125, N = 624.
+        // The paper's values (docs/model.md): e ≈ 0.570, T_ref ≈ 10.2, aω ≈ 3.91, ω ≈ 31.3, a ≈ 0.125, N = 624.
         assert_eq!(d.discs, 624);
         assert!((d.restitution - 0.570).abs() < 5e-4, "{}", d.restitution);
         assert!((d.t_ref - 10.2).abs() < 0.05, "{}", d.t_ref);

@@ -1,11 +1,18 @@
-//! `granular-custom-plugin`: granular's command line with two more plug-ins, defined here.
+//! `granular-custom-plugin`: granular's command line with four more plug-ins, defined here.
 //!
 //! - `[[boundary]] type = "kicking_base"`: a flat base that sends every disc back up with the same normal speed
 //!   `speed` (a caricature of a strongly driven base), keeping its tangential velocity.
 //! - `[collision] type = "speed_capped"`: restitution `e` for impacts slower than `v_max`, elastic above (a toy
 //!   rule whose only purpose is to show the trait).
 //!
-//! `cargo run --release -- run scene.toml --out out` runs `scene.toml`, which uses both.
+//! - `[scenario] type = "kicked_bed"` (in `kicked_bed.rs`): a bed over the kicking base with the capped rule.
+//! - `run.observables = ["mean_height"]` (in `mean_height.rs`): the bed's mean height with its error bar.
+//!
+//! `cargo run --release -- run scene.toml --out out` runs `scene.toml`, which uses the first two;
+//! `scenario.toml` uses the scenario, which expands to them and asks for the observer.
+
+mod kicked_bed;
+mod mean_height;
 
 use granular::boundary::{Boundary, DiscState, DomainInfo, Hit};
 use granular::collision::{CollisionRule, Impact};
