@@ -16,7 +16,7 @@
 
 use crate::config::Scene;
 use crate::driver::{Checkpointing, Job, JobOutcome, RunError, Summary};
-use crate::observe::{Sample, Scalars};
+use crate::observe::{Sample, Scalars, compressibility_series};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -321,7 +321,7 @@ fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(),
             let area: f64 =
                 job.scene.particles.iter().map(|p| p.count as f64 * std::f64::consts::PI * p.radius * p.radius).sum();
             let phi = area / (job.scene.domain.size[0] * job.scene.domain.size[1]);
-            t.pressures.push((phi, compressibility(&samples)));
+            t.pressures.push((phi, compressibility(&samples, s.particles)));
         }
         Some(Check::Bounces { boundary, period, height, speed }) => {
             let until = s.sim_time;
@@ -345,12 +345,12 @@ fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(),
     Ok(())
 }
 
-/// Z = 1 + Σ r·Δp / (2 KE Δt) (2D, NT = KE) over the last three quarters of the samples.
-fn compressibility(samples: &[Sample]) -> f64 {
+/// Z over the last three quarters of the samples ([`compressibility_series`] of that one interval).
+fn compressibility(samples: &[Sample], n: usize) -> f64 {
     let (Some(first), Some(last)) = (samples.get((samples.len().saturating_sub(1)) / 4), samples.last()) else {
         return f64::NAN;
     };
-    1.0 + (last.virial - first.virial) / (2.0 * last.kinetic_energy * (last.time - first.time))
+    compressibility_series(&[*first, *last], n).first().copied().unwrap_or(f64::NAN)
 }
 
 fn free_volume(t: &mut Tally, from: f64, tolerance: f64) {
