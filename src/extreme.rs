@@ -313,7 +313,7 @@ fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(),
         Some(Check::ComesToRest { fraction }) => {
             let (ke0, ke) = (samples.first().map_or(f64::NAN, |s| s.kinetic_energy), s.kinetic_energy);
             t.detail.push(format!("kinetic energy {ke:.3e} of {ke0:.3e} at the start"));
-            if !(ke <= fraction * ke0) {
+            if ke.is_nan() || ke > fraction * ke0 {
                 t.failure.push(format!("kinetic energy {ke:.3e} is above {fraction:e} of the initial {ke0:.3e}"));
             }
         }
@@ -336,7 +336,7 @@ fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(),
                 t.failure.push(format!("{bounces} bounces, exact {expected}"));
             }
             // Each bounce time carries roundoff of the local clock only (re-basing keeps it at 10⁻¹³ of the period).
-            if !((y - exact).abs() <= 1e-3) {
+            if y.is_nan() || (y - exact).abs() > 1e-3 {
                 t.failure.push(format!("height {y} against the exact {exact}"));
             }
         }
@@ -359,10 +359,10 @@ fn free_volume(t: &mut Tally, from: f64, tolerance: f64) {
     for (k, &(phi, z)) in t.pressures.iter().enumerate() {
         let free_volume = 1.0 / (1.0 - (phi / phi_cp).sqrt());
         parts.push(format!("φ = {phi:.3}: Z = {z:.2} (free volume {free_volume:.2})"));
-        if k > 0 && !(z > t.pressures[k - 1].1) {
+        if k > 0 && (z.is_nan() || z <= t.pressures[k - 1].1) {
             t.failure.push(format!("Z fell from {:.2} to {z:.2} at φ = {phi:.3}", t.pressures[k - 1].1));
         }
-        if phi >= from - 1e-12 && !((z / free_volume - 1.0).abs() <= tolerance) {
+        if phi >= from - 1e-12 && (z.is_nan() || (z / free_volume - 1.0).abs() > tolerance) {
             t.failure.push(format!("Z = {z:.2} at φ = {phi:.3}, free volume {free_volume:.2}"));
         }
     }

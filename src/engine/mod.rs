@@ -205,7 +205,8 @@ impl EngineState {
 const REBASE_EVENTS_PER_DISC: u64 = 16;
 const REBASE_EVENTS_MIN: u64 = 1024;
 
-/// An event-driven simulation of discs under the free flight `F`: the engine's [`Core`] and its plug-ins.
+/// An event-driven simulation of discs under the free flight `F`: the engine's core state (what [`EngineState`]
+/// saves) and its plug-ins.
 #[derive(Debug)]
 pub struct Simulation<F: FreeFlight> {
     flight: F,

@@ -27,8 +27,8 @@ impl Scenario for Crystal {
     fn tables(&self) -> Result<toml::Table, ConfigError> {
         let close = std::f64::consts::PI / (2.0 * 3f64.sqrt());
         check_range("scenario.area_fraction", self.area_fraction, 1e-9, close * (1.0 - 1e-9))?;
-        let rows = if self.per_row == 0 { 0 } else { self.count / self.per_row };
-        if self.per_row == 0 || self.count % self.per_row != 0 || rows % 2 != 0 {
+        let rows = self.count.checked_div(self.per_row).unwrap_or(0);
+        if rows == 0 || self.count % self.per_row != 0 || rows % 2 != 0 {
             return Err(ConfigError::invalid(
                 "scenario.count",
                 self.count,

@@ -1,6 +1,6 @@
 //! Presets: physical parameters in, a ready [`Scene`] out. A scene file selects one with a `[scenario]` table
 //! (`type = "vibrated_box"`, …), which expands into the scene's domain, particles, collision and boundaries;
-//! each is a [`Scenario`](crate::config::Scenario) plug-in in its own file.
+//! each is a [`Scenario`] plug-in in its own file.
 
 mod compartments;
 mod cooling;
