@@ -55,6 +55,7 @@ pub mod observe;
 pub mod output;
 pub mod scenarios;
 pub mod scene;
+pub mod studies;
 pub mod types;
 
 /// The README's Rust examples, compiled and run as doc tests.

@@ -1,17 +1,11 @@
 //! The `granular` command line.
 
-mod audit;
-mod bench;
-mod compare;
-mod convergence;
-mod reproduce;
 mod run;
 mod stress;
-mod sweep;
-mod work_precision;
 
 use crate::config::Scene;
 use crate::driver::{Checkpointing, RunError, interrupt};
+use crate::studies::{audit, bench, compare, convergence, reproduce, sweep, work_precision};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -194,18 +188,22 @@ pub fn main() -> i32 {
             Checkpointing { every: checkpoint_every, stop_at, audit_every, audit_at_samples: false },
         ),
         Command::Resume { dir } => run::resume(&dir),
-        Command::Audit { file, scene } => audit::audit(&file, scene.as_deref()),
+        Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
-        Command::Convergence { scene, out, set } => convergence::convergence(&scene, &out, &set),
-        Command::WorkPrecision { quick, out } => work_precision::work_precision(&out, quick),
+        Command::Convergence { scene, out, set } => {
+            convergence::convergence(&scene, &out, &set, &mut |l| println!("{l}"))
+        }
+        Command::WorkPrecision { quick, out } => work_precision::work_precision(&out, quick, &mut |l| println!("{l}")),
         Command::Sweep { sweep, out, shard, threads, list } => {
-            sweep::sweep(&sweep, out, shard.as_deref(), threads, list)
+            sweep::sweep(&sweep, out, shard.as_deref(), threads, list, &mut |l| println!("{l}"))
         }
         Command::Collect { dir } => sweep::collect(&dir),
         Command::Stress { quick, filter, json, out } => stress::stress(quick, filter.as_deref(), json.as_deref(), &out),
-        Command::Bench { json, quick, filter } => bench::bench(json.as_deref(), quick, filter.as_deref()),
+        Command::Bench { json, quick, filter } => {
+            bench::bench(json.as_deref(), quick, filter.as_deref(), &mut |l| println!("{l}"))
+        }
         Command::CompareBases { scene, bases, replicas, out, set } => {
-            compare::compare_bases(&scene, &bases, replicas, &out, &set)
+            compare::compare_bases(&scene, &bases, replicas, &out, &set, &mut |l| println!("{l}"))
         }
         Command::Config { action: ConfigAction::Show { scene, set } } => {
             Scene::load(&scene, &set).map(|s| print!("{}", s.to_toml())).map_err(|e| e.into())

@@ -1,5 +1,6 @@
 //! `granular audit FILE.xyz [--scene SCENE.toml]`: overlaps and discs outside walls in a snapshot.
 
+use super::Print;
 use crate::config::{ConfigError, Scene};
 use crate::driver::RunError;
 use crate::output::xyz;
@@ -9,7 +10,7 @@ use std::path::Path;
 
 /// Audit a snapshot; with a scene, pairs use its periodic images and discs are checked against its boundaries at
 /// the snapshot's `Time=`. Prints a report; an error if anything is beyond [`OVERLAP_TOLERANCE`] or not finite.
-pub fn audit(file: &Path, scene_path: Option<&Path>) -> Result<(), RunError> {
+pub fn audit(file: &Path, scene_path: Option<&Path>, print: Print) -> Result<(), RunError> {
     let frame = xyz::read(file).map_err(|e| ConfigError::invalid("FILE", file.display(), e.to_string()))?;
     let text = std::fs::read_to_string(file).map_err(|source| ConfigError::Io { path: file.to_path_buf(), source })?;
     let time = text
@@ -86,20 +87,20 @@ pub fn audit(file: &Path, scene_path: Option<&Path>) -> Result<(), RunError> {
         }
         outside.sort_by(|a, b| b.0.total_cmp(&a.0));
     }
-    println!("{}: {n} discs at t = {time}", file.display());
-    println!("  non-finite values: {}", if finite { "none" } else { "YES" });
-    println!("  overlapping pairs beyond {OVERLAP_TOLERANCE:e} σ: {}", overlaps.len());
+    print(&format!("{}: {n} discs at t = {time}", file.display()));
+    print(&format!("  non-finite values: {}", if finite { "none" } else { "YES" }));
+    print(&format!("  overlapping pairs beyond {OVERLAP_TOLERANCE:e} σ: {}", overlaps.len()));
     for (d, i, j) in overlaps.iter().take(5) {
-        println!("    discs {i} and {j} overlap by {d:.3e} σ");
+        print(&format!("    discs {i} and {j} overlap by {d:.3e} σ"));
     }
     match &scene {
         Some(_) => {
-            println!("  discs outside a wall beyond {OVERLAP_TOLERANCE:e} σ: {}", outside.len());
+            print(&format!("  discs outside a wall beyond {OVERLAP_TOLERANCE:e} σ: {}", outside.len()));
             for (d, i, b) in outside.iter().take(5) {
-                println!("    disc {i} is {d:.3e} σ beyond {b}");
+                print(&format!("    disc {i} is {d:.3e} σ beyond {b}"));
             }
         }
-        None => println!("  walls: not checked (give --scene SCENE.toml)"),
+        None => print("  walls: not checked (give --scene SCENE.toml)"),
     }
     if !finite || !overlaps.is_empty() || !outside.is_empty() {
         return Err(RunError::CheckFailed(format!(

@@ -7,6 +7,7 @@
 //! (over replicas), their deviation from the reference in units of the combined error, and the wall time per unit
 //! of simulated time. The contact-time root finders have no tolerance to trade: they are exact to roundoff.
 
+use super::Print;
 use crate::config::Scene;
 use crate::driver::{Job, RunError, run_jobs};
 use crate::observe::{Estimate, independent};
@@ -52,7 +53,8 @@ fn configs() -> Vec<Config> {
     v
 }
 
-pub fn work_precision(out: &Path, quick: bool) -> Result<(), RunError> {
+/// Run every configuration with its replicas and write the report; `print` gets the report.
+pub fn work_precision(out: &Path, quick: bool, print: Print) -> Result<(), RunError> {
     let (time, equilibrate, replicas) = if quick { (1500.0, 300.0, 2) } else { (20_000.0, 2000.0, 8) };
     let configs = configs();
     let mut jobs = vec![];
@@ -166,6 +168,6 @@ pub fn work_precision(out: &Path, quick: bool) -> Result<(), RunError> {
     };
     write(out.join("work_precision.md"), md.as_bytes())?;
     write(out.join("work_precision.csv"), csv.as_bytes())?;
-    print!("{md}");
+    print(md.trim_end());
     Ok(())
 }

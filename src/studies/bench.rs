@@ -1,5 +1,6 @@
 //! `granular bench`: fixed workloads, each warmed up and then timed on one thread; a table and JSON.
 
+use super::Print;
 use crate::config::{ConfigError, Scene};
 use crate::driver::RunError;
 use crate::engine::{FreeFlight, Simulation};
@@ -14,16 +15,23 @@ use std::time::Instant;
 /// One workload's measurement.
 #[derive(Clone, Debug, Serialize)]
 pub struct Measurement {
+    /// The workload's name.
     pub workload: String,
+    /// Number of discs.
     pub particles: usize,
+    /// Pair collisions per wall second.
     pub collisions_per_second: f64,
     /// Pair + boundary + cell events per second.
     pub events_per_second: f64,
     /// Pair + boundary events per second (cell crossings excluded).
     pub pair_and_boundary_per_second: f64,
+    /// Simulated time per wall second.
     pub sim_time_per_second: f64,
+    /// Heap bytes per disc held by the engine.
     pub bytes_per_particle: f64,
+    /// Events in the timed part.
     pub events_timed: u64,
+    /// Wall seconds of the timed part (for an ensemble: of the whole ensemble).
     pub wall_seconds: f64,
     /// Threads the workload ran on (replicas run side by side for more than one).
     pub threads: usize,
@@ -116,8 +124,8 @@ fn ensemble(
     })
 }
 
-fn print_row(m: &Measurement) {
-    println!(
+fn row(m: &Measurement) -> String {
+    format!(
         "{:<52} {:>9} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3e} {:>8.0}",
         m.workload,
         m.particles,
@@ -126,12 +134,12 @@ fn print_row(m: &Measurement) {
         m.pair_and_boundary_per_second,
         m.sim_time_per_second,
         m.bytes_per_particle
-    );
+    )
 }
 
 /// Run every workload whose name contains `filter` (`quick`: N ≤ 10⁴ and shorter timing), print the table and
 /// write JSON to `json`.
-pub fn bench(json: Option<&Path>, quick: bool, filter: Option<&str>) -> Result<(), RunError> {
+pub fn bench(json: Option<&Path>, quick: bool, filter: Option<&str>, print: Print) -> Result<(), RunError> {
     let sizes: &[u64] = if quick { &[1_000, 10_000] } else { &[1_000, 10_000, 100_000, 1_000_000] };
     let timed = |n: u64| if quick { 500_000u64.max(n) } else { 3_000_000u64.max(4 * n) };
     let mut jobs: Vec<(String, Scene, u64, u64)> = vec![];
@@ -154,16 +162,16 @@ pub fn bench(json: Option<&Path>, quick: bool, filter: Option<&str>) -> Result<(
     }
     let keep = |name: &str| filter.is_none_or(|f| name.contains(f));
     let mut results = vec![];
-    println!(
+    print(&format!(
         "{:<52} {:>9} {:>12} {:>12} {:>12} {:>12} {:>8}",
         "workload", "N", "coll/s", "events/s", "pair+bnd/s", "simtime/s", "B/disc"
-    );
+    ));
     for (name, scene, warmup, events) in jobs {
         if !keep(&name) {
             continue;
         }
         let m = build_and(&scene, Timed { name, warmup, events })?;
-        print_row(&m);
+        print(&row(&m));
         results.push(m);
     }
     // Independent replicas of the paper's box: one thread against two.
@@ -173,14 +181,14 @@ pub fn bench(json: Option<&Path>, quick: bool, filter: Option<&str>) -> Result<(
         let warm = 50 * scene(1)?.disc_count();
         let events = if quick { 1_000_000 } else { 5_000_000 };
         let one = ensemble(name, scene, 2, 1, warm, events)?;
-        print_row(&one);
+        print(&row(&one));
         let two = ensemble(name, scene, 2, 2, warm, events)?;
-        print_row(&two);
-        println!(
+        print(&row(&two));
+        print(&format!(
             "ensemble speedup on 2 threads: {:.2}x events/s ({:.2}x in wall time, warm-up and set-up included)",
             two.events_per_second / one.events_per_second,
             one.wall_seconds / two.wall_seconds
-        );
+        ));
         results.push(one);
         results.push(two);
     }

@@ -1,6 +1,7 @@
 //! `granular compare-bases`: one scene, each base model in turn, independent replicas in parallel, and a table
 //! with error bars.
 
+use super::Print;
 use crate::boundary::{Boundary, base_model};
 use crate::config::{ConfigError, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs};
@@ -96,6 +97,7 @@ pub fn compare_bases(
     replicas: usize,
     out: &Path,
     set: &[String],
+    print: Print,
 ) -> Result<(), RunError> {
     let text =
         std::fs::read_to_string(scene).map_err(|source| ConfigError::Io { path: scene.to_path_buf(), source })?;
@@ -172,7 +174,7 @@ pub fn compare_bases(
             pm(&r.wall_seconds)
         );
     }
-    print!("{table}");
+    print(table.trim_end());
     let path = out.join("compare.md");
     crate::driver::write(&path, table.as_bytes())
 }

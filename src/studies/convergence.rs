@@ -7,6 +7,7 @@
 //! against the prefix's simulated and wall time, and a fit of the last points extrapolates the wall time a target
 //! relative error needs (error ∝ 1/√time once the blocks are decorrelated).
 
+use super::Print;
 use crate::config::{ObserverSpec, Scene};
 use crate::driver::{Job, RunError, run_jobs};
 use crate::observe::wall_clock::WallClock;
@@ -80,7 +81,8 @@ fn record(mut scene: Scene, path: &Path, out: &Path) -> Result<Sampled, RunError
     Ok(Sampled { scene: job.scene, samples, wall, n: summary.particles })
 }
 
-pub fn convergence(path: &Path, out: &Path, set: &[String]) -> Result<(), RunError> {
+/// Run the scene and report its error against run time; `print` gets the table and the advice.
+pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Result<(), RunError> {
     let scene = Scene::load(path, set)?;
     if scene.run.time.is_none() {
         return Err(crate::config::ConfigError::invalid(
@@ -156,8 +158,10 @@ pub fn convergence(path: &Path, out: &Path, set: &[String]) -> Result<(), RunErr
         }
         plots.push((name.to_string(), xs, ys));
     }
-    print!("{table}");
-    print!("{advice}");
+    print(table.trim_end());
+    if !advice.is_empty() {
+        print(advice.trim_end());
+    }
     let write = |p: &Path, bytes: &[u8]| {
         write_atomic(p, bytes).map_err(|source| RunError::Write { path: p.to_path_buf(), source })
     };

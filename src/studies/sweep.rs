@@ -17,6 +17,7 @@
 //! last; a re-launch skips runs whose `done.json` exists. `--shard i/n` runs the runs with k mod n = i; without it,
 //! the Slurm array variables pick the shard when set.
 
+use super::Print;
 use crate::config::{ConfigError, Scene};
 use crate::driver::{Job, RunError, Summary, interrupt, run_jobs};
 use crate::output::write_atomic;
@@ -51,9 +52,13 @@ fn one_replica() -> u64 {
 /// One run of a sweep.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct PlannedRun {
+    /// The run's index (its folder is `run_NNNNN`).
     pub run: usize,
+    /// The grid or list point.
     pub point: usize,
+    /// The replica at that point.
     pub replica: u64,
+    /// The run's seed, derived from the master seed, the point and the replica.
     pub seed: u64,
     /// The point's overrides (the sweep-wide ones come first when the run is loaded).
     pub overrides: Vec<String>,
@@ -162,6 +167,7 @@ pub fn sweep(
     shard_flag: Option<&str>,
     threads: usize,
     list: bool,
+    print: Print,
 ) -> Result<(), RunError> {
     let (sweep, scene_path) = load(path)?;
     let out = out.unwrap_or_else(|| {
@@ -179,14 +185,14 @@ pub fn sweep(
     }
     if list {
         for r in &runs {
-            println!(
+            print(&format!(
                 "run_{:05} point {} replica {} seed {} {}",
                 r.run,
                 r.point,
                 r.replica,
                 r.seed,
                 r.overrides.join(" ")
-            );
+            ));
         }
         return Ok(());
     }
