@@ -20,9 +20,9 @@ fn order(epsilon: f64) -> (f64, f64, f64) {
     let r = obs.report(6000.0);
     eprintln!(
         "ε = {epsilon}: order {:.4} ± {:.4} (uniform {:.4})",
-        r.order_parameter.mean, r.order_parameter.stderr, r.order_parameter_uniform
+        r.summary.order_parameter.mean, r.summary.order_parameter.stderr, r.summary.order_parameter_uniform
     );
-    (r.order_parameter.mean, r.order_parameter.stderr, r.order_parameter_uniform)
+    (r.summary.order_parameter.mean, r.summary.order_parameter.stderr, r.summary.order_parameter_uniform)
 }
 
 #[test]

@@ -63,6 +63,12 @@ impl VibratingBase {
     }
 }
 
+/// The vibration's keys, `amplitude` and `omega`, for the bases that move (or draw velocities) like it.
+fn fill_vibration(drive: &Drive, base: &mut toml::Table) {
+    fill_key(base, "amplitude", drive.amplitude);
+    fill_key(base, "omega", drive.omega);
+}
+
 /// A vibrating base takes the drive's amplitude and frequency; its surface dips to −a.
 #[derive(Debug, Serialize, Deserialize)]
 struct VibratingModel {}
@@ -70,8 +76,7 @@ struct VibratingModel {}
 #[typetag::serde(name = "vibrating_base")]
 impl BaseModel for VibratingModel {
     fn fill(&self, drive: &Drive, base: &mut toml::Table) {
-        fill_key(base, "amplitude", drive.amplitude);
-        fill_key(base, "omega", drive.omega);
+        fill_vibration(drive, base);
     }
     fn lowest(&self, drive: &Drive) -> f64 {
         -drive.amplitude
@@ -148,16 +153,15 @@ pub struct VibratingBaseSmallAmplitude(pub VibratingBase);
 /// Contacts resolved per impact on the small-amplitude base before the disc is let go.
 const MAX_REPEATED_HITS: usize = 64;
 
-/// The small-amplitude base takes the same drive as the exact one; its effective surface is placed as the exact
-/// one's, down to −a, and takes the drive's amplitude and frequency; its surface dips to −a.
+/// The small-amplitude base takes the exact one's drive (amplitude and frequency); the grid starts at −a for it
+/// too.
 #[derive(Debug, Serialize, Deserialize)]
 struct SmallAmplitudeModel {}
 
 #[typetag::serde(name = "vibrating_base_small_amplitude")]
 impl BaseModel for SmallAmplitudeModel {
     fn fill(&self, drive: &Drive, base: &mut toml::Table) {
-        fill_key(base, "amplitude", drive.amplitude);
-        fill_key(base, "omega", drive.omega);
+        fill_vibration(drive, base);
     }
     fn lowest(&self, drive: &Drive) -> f64 {
         -drive.amplitude
@@ -286,8 +290,7 @@ struct StochasticModel {}
 #[typetag::serde(name = "stochastic_base")]
 impl BaseModel for StochasticModel {
     fn fill(&self, drive: &Drive, base: &mut toml::Table) {
-        fill_key(base, "amplitude", drive.amplitude);
-        fill_key(base, "omega", drive.omega);
+        fill_vibration(drive, base);
     }
 }
 

@@ -123,8 +123,8 @@ fn over_blocks(curves: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
 /// What the observer found, with error bars.
 #[derive(Clone, Debug, Serialize)]
 pub struct BoxReport {
-    /// Samples after equilibration that the averages use.
-    pub samples: usize,
+    /// The scalar results (summary.json's `observables.box`).
+    pub summary: BoxSummary,
     /// Column bin width and the x of each bin centre.
     pub bin: f64,
     /// Bin centres.
@@ -133,20 +133,6 @@ pub struct BoxReport {
     pub scaled_density: Vec<f64>,
     /// Standard error of `scaled_density` per bin (block averages).
     pub scaled_density_stderr: Vec<f64>,
-    /// Order parameter √(Σ_{k≤3} c_k²) of the cosine modes c_k of Ñ(x), and its value for uniformly random columns.
-    pub order_parameter: Estimate,
-    /// √(6/N): the order parameter of uniformly random columns.
-    pub order_parameter_uniform: f64,
-    /// Mean Ñ in dense and dilute columns (when present), and the fraction of columns that are dense.
-    pub dense_level: Option<Estimate>,
-    /// Mean Ñ of the dilute columns.
-    pub dilute_level: Option<Estimate>,
-    /// Fraction of columns that are dense.
-    pub dense_fraction: Estimate,
-    /// Kurtosis ⟨u⁴⟩/⟨u²⟩² of the horizontal velocity in each region (Gaussian: 3).
-    pub kurtosis_dense: Option<Estimate>,
-    /// Kurtosis in the dilute columns.
-    pub kurtosis_dilute: Option<Estimate>,
     /// g(r) in the strip y < 4σ above the base, per region (reference: the same strip at the previous g(r)
     /// sample); peak value near contact.
     pub r: Vec<f64>,
@@ -158,11 +144,6 @@ pub struct BoxReport {
     pub g_dilute: Vec<f64>,
     /// Its standard error.
     pub g_dilute_stderr: Vec<f64>,
-    /// g at contact per region; the error is over blocks of 200 samples taken as independent, so the τ_int
-    /// it assumes is at most half a block (reported as `tau_int`).
-    pub g_contact_dense: Estimate,
-    /// g at contact in the dilute columns.
-    pub g_contact_dilute: Estimate,
     /// f(u) of u = u_x/√⟨u_x²⟩ per region.
     pub u: Vec<f64>,
     /// f(u) in the dense columns.
@@ -184,17 +165,11 @@ pub struct BoxReport {
     pub temperature_profile: Vec<f64>,
     /// Its standard error.
     pub temperature_profile_stderr: Vec<f64>,
-    /// Collisions per unit time with each side wall, averaged over the side walls.
-    pub side_wall_flux: Option<Estimate>,
     /// Temporal spectrum of Ñ(x, t): radian frequencies, power summed over x, the dominant frequency and where
     /// (the column) its power is largest.
     pub frequencies: Vec<f64>,
     /// Power at each frequency, summed over x.
     pub power: Vec<f64>,
-    /// Radian frequency of the largest power (zero frequency excluded).
-    pub dominant_frequency: f64,
-    /// Column centre where that frequency's power is largest.
-    pub dominant_x: f64,
 }
 
 impl BoxObserver {
@@ -424,22 +399,29 @@ impl BoxObserver {
             (!self.side_walls.is_empty() && rates.len() >= 2).then(|| block_average(&rates))
         };
         let (frequencies, power, dominant_frequency, dominant_x) = self.spectrum(&keep);
+        let contact_dense = contact(&g_dense, &g_dense_stderr);
+        let contact_dilute = contact(&g_dilute, &g_dilute_stderr);
         BoxReport {
-            samples: keep.len(),
+            summary: BoxSummary {
+                samples: keep.len(),
+                order_parameter: block_average(&pick(&self.order)),
+                order_parameter_uniform: (2.0 * MODES as f64 / (self.per_width * self.width)).sqrt(),
+                dense_level: finite(pick(&self.dense_level)),
+                dilute_level: finite(pick(&self.dilute_level)),
+                dense_fraction: block_average(&pick(&self.dense_fraction)),
+                kurtosis_dense: (self.kurtosis[0].len() >= 2).then(|| block_average(&self.kurtosis[0])),
+                kurtosis_dilute: (self.kurtosis[1].len() >= 2).then(|| block_average(&self.kurtosis[1])),
+                g_contact_dense: contact_dense,
+                g_contact_dilute: contact_dilute,
+                side_wall_flux: flux,
+                dominant_frequency,
+                dominant_x,
+            },
             bin: bw,
             x: (0..self.bins).map(|j| (j as f64 + 0.5) * bw).collect(),
             scaled_density: mean,
             scaled_density_stderr: err,
-            order_parameter: block_average(&pick(&self.order)),
-            order_parameter_uniform: (2.0 * MODES as f64 / (self.per_width * self.width)).sqrt(),
-            dense_level: finite(pick(&self.dense_level)),
-            dilute_level: finite(pick(&self.dilute_level)),
-            dense_fraction: block_average(&pick(&self.dense_fraction)),
-            kurtosis_dense: (self.kurtosis[0].len() >= 2).then(|| block_average(&self.kurtosis[0])),
-            kurtosis_dilute: (self.kurtosis[1].len() >= 2).then(|| block_average(&self.kurtosis[1])),
             r: (0..GR_BINS).map(|b| (b as f64 + 0.5) * dr).collect(),
-            g_contact_dense: contact(&g_dense, &g_dense_stderr),
-            g_contact_dilute: contact(&g_dilute, &g_dilute_stderr),
             g_dense,
             g_dense_stderr,
             g_dilute,
@@ -454,11 +436,8 @@ impl BoxObserver {
             density_profile_stderr,
             temperature_profile,
             temperature_profile_stderr,
-            side_wall_flux: flux,
             frequencies,
             power,
-            dominant_frequency,
-            dominant_x,
         }
     }
 
@@ -545,25 +524,6 @@ pub struct BoxSummary {
 }
 
 impl BoxReport {
-    /// The scalar part, for summary.json.
-    pub fn summary(&self) -> BoxSummary {
-        BoxSummary {
-            samples: self.samples,
-            order_parameter: self.order_parameter,
-            order_parameter_uniform: self.order_parameter_uniform,
-            dense_level: self.dense_level,
-            dilute_level: self.dilute_level,
-            dense_fraction: self.dense_fraction,
-            kurtosis_dense: self.kurtosis_dense,
-            kurtosis_dilute: self.kurtosis_dilute,
-            g_contact_dense: self.g_contact_dense,
-            g_contact_dilute: self.g_contact_dilute,
-            side_wall_flux: self.side_wall_flux,
-            dominant_frequency: self.dominant_frequency,
-            dominant_x: self.dominant_x,
-        }
-    }
-
     /// Profiles, distributions and spectra as CSV files (name, contents) beside summary.json.
     pub fn files(&self) -> Vec<(String, String)> {
         let table = |header: &str, cols: &[&[f64]]| {
@@ -640,26 +600,17 @@ impl BoxReport {
         let next = |it: &mut std::vec::IntoIter<Vec<f64>>| it.next().unwrap_or_default();
         let x = next(&mut c);
         Ok(BoxReport {
-            samples: summary.samples,
+            summary: *summary,
             // Bin centres are (j + ½) × bin.
             bin: x.first().map_or(f64::NAN, |x0| 2.0 * x0),
             x,
             scaled_density: next(&mut c),
             scaled_density_stderr: next(&mut c),
-            order_parameter: summary.order_parameter,
-            order_parameter_uniform: summary.order_parameter_uniform,
-            dense_level: summary.dense_level,
-            dilute_level: summary.dilute_level,
-            dense_fraction: summary.dense_fraction,
-            kurtosis_dense: summary.kurtosis_dense,
-            kurtosis_dilute: summary.kurtosis_dilute,
             r: next(&mut g),
             g_dense: next(&mut g),
             g_dense_stderr: next(&mut g),
             g_dilute: next(&mut g),
             g_dilute_stderr: next(&mut g),
-            g_contact_dense: summary.g_contact_dense,
-            g_contact_dilute: summary.g_contact_dilute,
             u: next(&mut f),
             f_dense: next(&mut f),
             f_dense_stderr: next(&mut f),
@@ -670,11 +621,8 @@ impl BoxReport {
             density_profile_stderr: next(&mut p),
             temperature_profile: next(&mut p),
             temperature_profile_stderr: next(&mut p),
-            side_wall_flux: summary.side_wall_flux,
             frequencies: next(&mut s),
             power: next(&mut s),
-            dominant_frequency: summary.dominant_frequency,
-            dominant_x: summary.dominant_x,
         })
     }
 }
@@ -722,7 +670,7 @@ impl Observer for BoxObservable {
     }
 
     fn summarise(&self, from: f64, _sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
-        let summary = self.report(from).summary();
+        let summary = self.report(from).summary;
         vec![("box".into(), serde_json::to_value(summary).expect("a summary serialises"))]
     }
 

@@ -106,8 +106,8 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
 
 /// Whether a bed is separated: its order parameter exceeds the uniform-noise level by 5σ and by a factor 2.
 fn separated(r: &BoxReport) -> bool {
-    let o = r.order_parameter;
-    o.mean > 2.0 * r.order_parameter_uniform && o.mean - r.order_parameter_uniform > 5.0 * o.stderr
+    let o = r.summary.order_parameter;
+    o.mean > 2.0 * r.summary.order_parameter_uniform && o.mean - r.summary.order_parameter_uniform > 5.0 * o.stderr
 }
 
 /// Contiguous dense stretches of the time-averaged Ñ(x) (above the region threshold).
@@ -164,12 +164,12 @@ fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall:
         "uniform below ε ≈ 0.3; above, coexisting dense and dilute regions of fixed density",
         format!(
             "ε = 0.2: order {} (uniform {:.3}); ε = 0.75: order {} (uniform {:.3}), dense Ñ {}, dilute Ñ {}",
-            fmt(&b.order_parameter),
-            b.order_parameter_uniform,
-            fmt(&a.order_parameter),
-            a.order_parameter_uniform,
-            fmt_opt(&a.dense_level),
-            fmt_opt(&a.dilute_level)
+            fmt(&b.summary.order_parameter),
+            b.summary.order_parameter_uniform,
+            fmt(&a.summary.order_parameter),
+            a.summary.order_parameter_uniform,
+            fmt_opt(&a.summary.dense_level),
+            fmt_opt(&a.summary.dilute_level)
         ),
         verdict(!separated(b) && separated(a)),
     );
@@ -182,13 +182,13 @@ fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall:
             "W = {}: {} dense region(s), order {}; W = {}: {} dense region(s), order {}; W = {}: order {} (uniform {:.3})",
             above.case.width,
             dense_regions(a),
-            fmt(&a.order_parameter),
+            fmt(&a.summary.order_parameter),
             second.case.width,
             dense_regions(r2),
-            fmt(&r2.order_parameter),
+            fmt(&r2.summary.order_parameter),
             narrow.case.width,
-            fmt(&n2.order_parameter),
-            n2.order_parameter_uniform
+            fmt(&n2.summary.order_parameter),
+            n2.summary.order_parameter_uniform
         ),
         verdict(separated(r2) && !separated(n2) && dense_regions(r2) != dense_regions(a)),
     );
@@ -207,21 +207,24 @@ fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall:
         "g(r): dilute region gas-like, dense region liquid-like",
         format!(
             "g at contact: dense {}, dilute {} (y < 4σ); plot `pair_distribution.svg`",
-            fmt(&a.g_contact_dense),
-            fmt(&a.g_contact_dilute)
+            fmt(&a.summary.g_contact_dense),
+            fmt(&a.summary.g_contact_dilute)
         ),
-        verdict(a.g_contact_dense.mean > 1.5 && a.g_contact_dense.mean > a.g_contact_dilute.mean + 0.5),
+        verdict(
+            a.summary.g_contact_dense.mean > 1.5
+                && a.summary.g_contact_dense.mean > a.summary.g_contact_dilute.mean + 0.5,
+        ),
     );
-    let gauss = a.kurtosis_dilute.is_some_and(|k| (k.mean - 3.0).abs() < 0.1 * 3.0);
-    let tails = a.kurtosis_dense.is_some_and(|k| k.mean - 3.0 > 3.0 * k.stderr);
+    let gauss = a.summary.kurtosis_dilute.is_some_and(|k| (k.mean - 3.0).abs() < 0.1 * 3.0);
+    let tails = a.summary.kurtosis_dense.is_some_and(|k| k.mean - 3.0 > 3.0 * k.stderr);
     row(
         &mut s,
         5,
         "f(u_x) Gaussian in the dilute region, non-Gaussian tails in the dense region",
         format!(
             "kurtosis (Gaussian 3): dilute {}, dense {}; plot `velocity_distribution.svg`",
-            fmt_opt(&a.kurtosis_dilute),
-            fmt_opt(&a.kurtosis_dense)
+            fmt_opt(&a.summary.kurtosis_dilute),
+            fmt_opt(&a.summary.kurtosis_dense)
         ),
         verdict(gauss && tails),
     );
@@ -232,22 +235,22 @@ fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall:
         "a thermal base does not separate; a flux-weighted stochastic base does",
         format!(
             "thermal (T_w = T_ref): order {}, T = {:.2}; stochastic: order {}, T = {:.2}; exact: T = {:.2}",
-            fmt(&t.order_parameter),
+            fmt(&t.summary.order_parameter),
             thermal.temperature(),
-            fmt(&st.order_parameter),
+            fmt(&st.summary.order_parameter),
             stochastic.temperature(),
             above.temperature()
         ),
         verdict(!separated(t) && separated(st)),
     );
-    let f = a.dominant_frequency;
+    let f = a.summary.dominant_frequency;
     row(
         &mut s,
         7,
         "temporal FFT of Ñ has one dominant peak at the interface, radian frequency ≈ 4 × 10⁻⁴",
         format!(
             "dominant radian frequency {f:.2e} at x = {:.0} (resolution {:.1e}); plot `spectrum.svg`",
-            a.dominant_x,
+            a.summary.dominant_x,
             a.frequencies.get(1).copied().unwrap_or(f64::NAN)
         ),
         verdict(f > 2e-4 && f < 8e-4),
@@ -255,7 +258,7 @@ fn report_text(all: &[Done], quick: bool, (time, equilibrate): (f64, f64), wall:
     let series: Vec<(f64, f64)> = all
         .iter()
         .filter(|d| d.case.name.starts_with("flux_"))
-        .filter_map(|d| d.report().side_wall_flux.map(|e| (d.case.n_sigma, e.mean)))
+        .filter_map(|d| d.report().summary.side_wall_flux.map(|e| (d.case.n_sigma, e.mean)))
         .collect();
     let (ln_n, ln_f): (Vec<f64>, Vec<f64>) = series.iter().map(|(n, f)| (n.ln(), f.ln())).unzip();
     let exponent = if series.len() >= 2 { slope(&ln_n, &ln_f) } else { f64::NAN };
