@@ -90,3 +90,49 @@ pub fn run_jobs(jobs: &[Job]) -> Result<Vec<Summary>, RunError> {
         None => Ok(summaries),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn job(dir: &std::path::Path, seed: u64) -> Job {
+        let text = format!(
+            "seed = {seed}\n[domain]\nsize = [10.0, 10.0]\nperiodic = [\"x\", \"y\"]\n[[particles]]\ncount = 16\n\
+             placement = \"lattice\"\n[run]\ntime = 5.0\nequilibrate = 5.0\n"
+        );
+        Job {
+            label: "test".into(),
+            scene: Scene::parse(&text, "job test", &[]).unwrap(),
+            dir: dir.to_path_buf(),
+            scene_path: "job test".into(),
+            marker: serde_json::json!({ "seed": seed }),
+            checkpointing: Checkpointing::default(),
+        }
+    }
+
+    fn summary(o: JobOutcome) -> Summary {
+        match o {
+            JobOutcome::Done(s) => *s,
+            JobOutcome::Interrupted => panic!("no signal was sent"),
+        }
+    }
+
+    #[test]
+    fn a_finished_job_is_read_back_and_another_scene_in_its_folder_runs_afresh() {
+        let dir = std::env::temp_dir().join(format!("granular-job-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let first = summary(job(&dir, 1).run().unwrap());
+        assert!(job(&dir, 1).is_done());
+        // Read back, not re-run: the wall time of the first launch comes back bit for bit, and so does every
+        // number, the NaN error bars of a one-sample average (null in JSON) included.
+        let again = summary(job(&dir, 1).run().unwrap());
+        assert!(first.observables.scalars.temperature.stderr.is_nan() && first.to_json().contains("null"));
+        assert_eq!(again.to_json(), first.to_json());
+        // The same folder with another scene is not done: it runs, and its trajectory differs.
+        assert!(!job(&dir, 2).is_done());
+        let other = summary(job(&dir, 2).run().unwrap());
+        assert_eq!(other.seed, 2);
+        assert_ne!(other.kinetic_energy.to_bits(), first.kinetic_energy.to_bits());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

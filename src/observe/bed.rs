@@ -798,3 +798,66 @@ mod velocity_tests {
         }
     }
 }
+
+#[cfg(test)]
+mod read_back_tests {
+    use super::*;
+
+    #[test]
+    fn a_report_read_back_from_its_files_equals_the_one_in_memory() {
+        // A synthetic bed: columns filled with a dense left half and a dilute right half, drifting velocities.
+        let mut obs = BoxObserver::new(100.0, 400, 0.0, vec![]);
+        let mut s = 7u64;
+        let mut u = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let regions = vec![Region::Dense; obs.bins];
+        for k in 0..300 {
+            let states: Vec<([f64; 2], [f64; 2])> = (0..400)
+                .map(|i| {
+                    let x = if i < 300 { 50.0 * u() } else { 50.0 + 50.0 * u() };
+                    ([x, 3.0 * u()], [u() - 0.5, u() - 0.5])
+                })
+                .collect();
+            obs.times.push(k as f64);
+            let n_tilde = obs.scaled_columns(states.iter().map(|s| s.0[0]));
+            obs.order.push(BoxObserver::order_of(&n_tilde));
+            obs.spacetime.push(n_tilde.iter().map(|&v| v as f32).collect());
+            obs.dense_level.push(n_tilde[..obs.bins / 2].iter().sum::<f64>() / (obs.bins / 2) as f64);
+            obs.dilute_level.push(n_tilde[obs.bins / 2..].iter().sum::<f64>() / (obs.bins / 2) as f64);
+            obs.dense_fraction.push(0.5);
+            obs.wall_hits.push((k as f64, 3 * k));
+            obs.side_walls = vec![0];
+            obs.accumulate_gr(&states, &regions);
+            let u: Vec<f64> = states.iter().map(|s| s.1[0]).collect();
+            let block = obs.blocks.last_mut().expect("accumulate_gr opens a block");
+            block.samples += 1;
+            for k in 0..2 {
+                if let Some(kurt) = block.add_velocities(k, &u) {
+                    obs.kurtosis[k].push(kurt);
+                }
+            }
+        }
+        let report = obs.report(0.0);
+        // Every kind of curve has data.
+        for curve in [&report.scaled_density, &report.g_dense, &report.f_dense, &report.density_profile, &report.power]
+        {
+            assert!(curve.iter().filter(|v| v.is_finite()).count() > 3, "{curve:?}");
+        }
+        assert!(report.summary.side_wall_flux.is_some() && report.summary.order_parameter.mean > 0.1);
+        let dir = std::env::temp_dir().join(format!("granular-bed-read-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for (name, text) in report.files() {
+            std::fs::write(dir.join(name), text).unwrap();
+        }
+        // Through JSON, as summary.json holds it.
+        let json = serde_json::to_string(&report.summary).unwrap();
+        let summary: BoxSummary = serde_json::from_str(&json).unwrap();
+        let back = BoxReport::read(&dir, &summary).unwrap();
+        assert_eq!(back.files(), report.files());
+        assert_eq!(serde_json::to_string(&back.summary).unwrap(), json);
+        assert_eq!(back.bin.to_bits(), report.bin.to_bits());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
