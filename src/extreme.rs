@@ -252,9 +252,9 @@ pub fn run_case(case: &Case, out: &Path) -> Result<Outcome, RunError> {
         };
         match job.run() {
             Ok(JobOutcome::Done(summary)) => judge_stage(&job, &summary, case, &mut t)?,
-            Ok(JobOutcome::Interrupted) => {
+            Ok(JobOutcome::Interrupted(signal)) => {
                 return Err(RunError::Interrupted {
-                    signal: crate::driver::interrupt::requested().unwrap_or(15),
+                    signal,
                     line: "stress cases interrupted: the same command continues them".into(),
                 });
             }
@@ -297,7 +297,7 @@ fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(),
     if r.is_nan() || r.abs() > t.energy_residual.abs() {
         t.energy_residual = r;
     }
-    if !(audits.finite && s.finite) {
+    if audits.non_finite > 0 || !s.finite {
         t.failure.push(format!("a non-finite position or velocity by t = {}", s.sim_time));
     }
     if audits.stalled_intervals > 0 {

@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::Command;
 
 /// Every bad scene, by file stem: a file added or lost shows here.
-const BAD_SCENES: [&str; 48] = [
+const BAD_SCENES: [&str; 47] = [
     "absurd_count",
     "absurd_domain",
     "ball_negative_radius",
@@ -28,7 +28,6 @@ const BAD_SCENES: [&str; 48] = [
     "restitution_above_one",
     "restitution_negative",
     "sample_every_too_fine",
-    "scalars_as_observer",
     "scenario_bad_epsilon",
     "scenario_unknown_base",
     "segment_degenerate",

@@ -161,10 +161,10 @@ struct SmallAmplitudeModel {}
 #[typetag::serde(name = "vibrating_base_small_amplitude")]
 impl BaseModel for SmallAmplitudeModel {
     fn fill(&self, drive: &Drive, base: &mut toml::Table) {
-        fill_vibration(drive, base);
+        VibratingModel {}.fill(drive, base)
     }
     fn lowest(&self, drive: &Drive) -> f64 {
-        -drive.amplitude
+        VibratingModel {}.lowest(drive)
     }
 }
 

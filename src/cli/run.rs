@@ -47,7 +47,6 @@ pub fn run_scene(
     checkpointing: Checkpointing,
 ) -> Result<(), RunError> {
     let scene = Scene::load(path, set)?;
-    checkpointing.validate()?;
     let out = out.unwrap_or_else(|| {
         PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("run".into()))
     });

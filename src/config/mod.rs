@@ -184,9 +184,6 @@ impl ObserverSpec {
             }
             ObserverSpec::Table(t) => t.clone(),
         };
-        if self.name() == "scalars" {
-            return Err(ConfigError::invalid(key, "\"scalars\"", "another observer: the scalars are always recorded"));
-        }
         Box::<dyn Observer>::deserialize(toml::Value::Table(table)).map_err(|e| {
             ConfigError::invalid(
                 key,

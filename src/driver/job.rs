@@ -27,8 +27,8 @@ pub struct Job {
 pub enum JobOutcome {
     /// It ran to its end, now or in an earlier launch.
     Done(Box<Summary>),
-    /// A signal stopped it at a checkpoint, or came before it started.
-    Interrupted,
+    /// This signal stopped it at a checkpoint, or came before it started.
+    Interrupted(i32),
 }
 
 /// The done marker's file name.
@@ -48,13 +48,13 @@ impl Job {
             return Ok(JobOutcome::Done(Box::new(summary)));
         }
         // After a signal, runs not yet started wait for the re-launch.
-        if interrupt::requested().is_some() {
-            return Ok(JobOutcome::Interrupted);
+        if let Some(signal) = interrupt::requested() {
+            return Ok(JobOutcome::Interrupted(signal));
         }
         let outcome = match run_or_resume(&self.scene, &self.dir, &self.scene_path, self.checkpointing) {
-            Err(RunError::Interrupted { line, .. }) => {
+            Err(RunError::Interrupted { signal, line }) => {
                 eprintln!("{}: {line}", self.label);
-                return Ok(JobOutcome::Interrupted);
+                return Ok(JobOutcome::Interrupted(signal));
             }
             other => other?,
         };
@@ -71,14 +71,14 @@ impl Job {
 pub fn run_jobs(jobs: &[Job]) -> Result<Vec<Summary>, RunError> {
     let outcomes: Vec<Result<JobOutcome, RunError>> = jobs.par_iter().map(Job::run).collect();
     let mut summaries = Vec::with_capacity(jobs.len());
-    let mut interrupted = false;
+    let mut interrupted = None;
     for o in outcomes {
         match o? {
             JobOutcome::Done(s) => summaries.push(*s),
-            JobOutcome::Interrupted => interrupted = true,
+            JobOutcome::Interrupted(signal) => interrupted = Some(signal),
         }
     }
-    match interrupt::requested().filter(|_| interrupted) {
+    match interrupted {
         Some(signal) => Err(RunError::Interrupted {
             signal,
             line: format!(
@@ -86,7 +86,6 @@ pub fn run_jobs(jobs: &[Job]) -> Result<Vec<Summary>, RunError> {
                 interrupt::name(signal)
             ),
         }),
-        None if interrupted => Err(RunError::CheckFailed("runs were skipped without a signal".into())),
         None => Ok(summaries),
     }
 }
@@ -113,7 +112,7 @@ mod tests {
     fn summary(o: JobOutcome) -> Summary {
         match o {
             JobOutcome::Done(s) => *s,
-            JobOutcome::Interrupted => panic!("no signal was sent"),
+            JobOutcome::Interrupted(_) => panic!("no signal was sent"),
         }
     }
 

@@ -498,10 +498,7 @@ impl Run<'_> {
 
     /// The series so far (`samples.csv`), written at every checkpoint, stall and end.
     fn write_series(&self, scalars: &Scalars) -> Result<(), RunError> {
-        for (name, text) in scalars.files(self.scene.run.equilibrate) {
-            write(&self.out.join(name), text.as_bytes())?;
-        }
-        Ok(())
+        write(&self.out.join("samples.csv"), scalars.csv().as_bytes())
     }
 }
 

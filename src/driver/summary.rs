@@ -126,8 +126,8 @@ pub struct AuditRecord {
     pub max_overlap: f64,
     /// Largest wall penetration found (σ).
     pub max_penetration: f64,
-    /// Whether every audited state was finite.
-    pub finite: bool,
+    /// Audited states with a non-finite position or velocity.
+    pub non_finite: u64,
     /// Sampling intervals over which time did not advance.
     pub stalled_intervals: u64,
     /// Time of the last audit.
@@ -137,15 +137,13 @@ pub struct AuditRecord {
 impl AuditRecord {
     /// Add an audit of the state at `time`.
     pub fn add(&mut self, audit: &crate::engine::Audit, time: f64) {
-        if self.count == 0 {
-            self.finite = true;
-        } else if time <= self.last_time {
+        if self.count > 0 && time <= self.last_time {
             self.stalled_intervals += 1;
         }
         self.count += 1;
         self.max_overlap = self.max_overlap.max(audit.max_overlap);
         self.max_penetration = self.max_penetration.max(audit.max_penetration);
-        self.finite &= audit.finite;
+        self.non_finite += u64::from(!audit.finite);
         self.last_time = time;
     }
 }

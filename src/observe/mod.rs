@@ -5,8 +5,8 @@
 //! (`run.observables = ["box"]`) or as a table with its keys (`run.observables = [{ type = "…", … }]`). The run
 //! driver calls [`Observer::setup`] once, [`Observer::sample`] at every sample, and at the end writes what
 //! [`Observer::summarise`] returns into `summary.json`'s `observables` and what [`Observer::files`] returns beside
-//! it. The whole-system scalars (temperature, Sonine a₂, Z, cooling and collision rates) are the built-in
-//! [`Scalars`] observer, present in every run.
+//! it. The whole-system scalars (temperature, Sonine a₂, Z, cooling and collision rates) are recorded by
+//! [`Scalars`] in every run, beside the observers.
 
 pub mod bed;
 pub mod scalars;

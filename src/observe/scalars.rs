@@ -3,16 +3,16 @@
 //! without walls or field), cooling rate per collision (inelastic, free), and collision rate per disc.
 
 use super::stats::{Estimate, block_average};
-use super::{Observer, Sample, compressibility_series, cooling_rate_series, load_postcard, sample, save_postcard};
+use super::{Sample, compressibility_series, cooling_rate_series, load_postcard, sample, save_postcard};
 use crate::engine::SimView;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 
-/// Records a [`Sample`] at every sampling time; always present (the run driver owns it).
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+/// Records a [`Sample`] at every sampling time, the start included; present in every run (the run driver owns
+/// it, so it is not one of the `run.observables`).
+#[derive(Clone, Debug, Default)]
 pub struct Scalars {
-    /// Every sample so far, the start included.
-    #[serde(skip)]
+    /// Every sample so far.
     pub samples: Vec<Sample>,
 }
 
@@ -86,6 +86,22 @@ impl Scalars {
             .collect()
     }
 
+    /// Record the current state.
+    pub fn sample(&mut self, sim: &dyn SimView) {
+        self.samples.push(sample(sim));
+    }
+
+    /// The samples so far, for checkpoints.
+    pub fn save_state(&self) -> Vec<u8> {
+        save_postcard(&self.samples)
+    }
+
+    /// Restore what [`Scalars::save_state`] returned.
+    pub fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+        self.samples = load_postcard(state)?;
+        Ok(())
+    }
+
     /// `samples.csv`: one row per sample.
     pub fn csv(&self) -> String {
         let mut csv = String::from(
@@ -107,33 +123,5 @@ impl Scalars {
             );
         }
         csv
-    }
-}
-
-#[typetag::serde(name = "scalars")]
-impl Observer for Scalars {
-    fn sample(&mut self, sim: &dyn SimView) {
-        self.samples.push(sample(sim));
-    }
-
-    fn summarise(&self, from: f64, sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
-        let report = serde_json::to_value(self.report(from, sim)).expect("a report serialises");
-        match report {
-            serde_json::Value::Object(map) => map.into_iter().collect(),
-            _ => vec![],
-        }
-    }
-
-    fn files(&self, _from: f64) -> Vec<(String, String)> {
-        vec![("samples.csv".into(), self.csv())]
-    }
-
-    fn save_state(&self) -> Vec<u8> {
-        save_postcard(&self.samples)
-    }
-
-    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
-        self.samples = load_postcard(state)?;
-        Ok(())
     }
 }
