@@ -235,11 +235,13 @@ fn work_precision_quick_compares_every_approximation_with_its_reference() {
 
 #[test]
 fn stress_reports_each_case_and_fails_on_a_failed_one() {
-    let o = granular(&["stress", "--quick", "--filter", "single disc"]);
+    let out = scratch("stress");
+    let out = out.to_str().unwrap();
+    let o = granular(&["stress", "--quick", "--filter", "single disc", "--out", out]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stdout).contains("a single disc, periodic"));
     // A filter that selects the unguarded collapse: it must stop with the collapse error, which is its expectation.
-    let o = granular(&["stress", "--quick", "--filter", "no guard"]);
+    let o = granular(&["stress", "--quick", "--filter", "no guard", "--out", out]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stdout).contains("inelastic collapse at t ="));
 }

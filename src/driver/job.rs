@@ -35,16 +35,21 @@ pub enum JobOutcome {
 pub const DONE_FILE: &str = "done.json";
 
 impl Job {
+    /// The summary of an earlier launch that finished this very scene in this folder (a summary this version
+    /// cannot read counts as not finished: the run is made again).
+    fn finished(&self) -> Option<Summary> {
+        let same = std::fs::read_to_string(self.dir.join("config.toml")).is_ok_and(|t| t == self.scene.to_toml());
+        (same && self.dir.join(DONE_FILE).exists()).then(|| Summary::read(&self.dir).ok()).flatten()
+    }
+
     /// Whether an earlier launch finished this very scene in this folder.
     pub fn is_done(&self) -> bool {
-        self.dir.join(DONE_FILE).exists()
-            && std::fs::read_to_string(self.dir.join("config.toml")).is_ok_and(|t| t == self.scene.to_toml())
+        self.finished().is_some()
     }
 
     /// Run it, or read its summary when an earlier launch finished it.
     pub fn run(&self) -> Result<JobOutcome, RunError> {
-        if self.is_done() {
-            let summary = Summary::read(&self.dir).map_err(RunError::CheckFailed)?;
+        if let Some(summary) = self.finished() {
             return Ok(JobOutcome::Done(Box::new(summary)));
         }
         // After a signal, runs not yet started wait for the re-launch.
