@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::Command;
 
 /// Every bad scene, by file stem: a file added or lost shows here.
-const BAD_SCENES: [&str; 47] = [
+const BAD_SCENES: [&str; 48] = [
     "absurd_count",
     "absurd_domain",
     "ball_negative_radius",
@@ -30,6 +30,7 @@ const BAD_SCENES: [&str; 47] = [
     "sample_every_too_fine",
     "scenario_bad_epsilon",
     "scenario_unknown_base",
+    "scenario_unknown_wall_velocity",
     "segment_degenerate",
     "syntax_error",
     "tc_bad_inner",

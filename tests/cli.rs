@@ -121,14 +121,43 @@ fn same_seed_same_trajectory() {
 #[test]
 fn config_show_prints_the_vibrated_box_derivation() {
     let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/paper.toml");
-    let o = granular(&["config", "show", scene.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = String::from_utf8(o.stdout).unwrap();
-    for needle in ["discs = 624", "e = 0.569880", "T_ref = 10.199976", "aω = 3.911517", "ω = 31.311251", "a = 0.124924"]
-    {
+    let show = |set: &[&str]| {
+        let mut args = vec!["config", "show", scene.to_str().unwrap()];
+        args.extend(set);
+        let o = granular(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    // The default reading: aω = U₀ = √(0.75 T_ref), a = U₀/ω.
+    let text = show(&[]);
+    for needle in [
+        "wall_velocity = \"amplitude\"",
+        "discs = 624",
+        "e = 0.569880",
+        "T_ref = 10.199976",
+        "U₀ = 2.765860",
+        "aω = 2.765860",
+        "ω = 31.311251",
+        "a = 0.088334",
+    ] {
         assert!(text.contains(needle), "missing {needle} in:\n{text}");
     }
     assert!(text.contains("type = \"vibrating_base\"") && text.contains("restitution = 0.5698"));
+    assert!(text.contains("amplitude = 0.08833"), "the base table carries a:\n{text}");
+    // The rms reading: aω = √2 U₀, the same e.
+    let text = show(&["--set", "scenario.wall_velocity=\"rms\""]);
+    for needle in ["wall_velocity = \"rms\"", "e = 0.569880", "aω = 3.911517", "a = 0.124924"] {
+        assert!(text.contains(needle), "missing {needle} in:\n{text}");
+    }
+    // The rms drive with the loss doubled, ε = πNσ(1 − e²)/(4√2): only for ε ≤ 0.555, so not at the paper's 0.75.
+    let text = show(&["--set", "scenario.wall_velocity=\"rms_corrected_e\"", "--set", "scenario.epsilon=0.5"]);
+    for needle in ["wall_velocity = \"rms_corrected_e\"", "e = 0.315727", "U₀ = 2.258315", "aω = 3.193740"] {
+        assert!(text.contains(needle), "missing {needle} in:\n{text}");
+    }
+    let o =
+        granular(&["config", "show", scene.to_str().unwrap(), "--set", "scenario.wall_velocity=\"rms_corrected_e\""]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.code() == Some(2) && err.contains("scenario.epsilon") && err.contains("0.555"), "{err}");
 }
 
 #[test]
@@ -137,27 +166,59 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
     let o = granular(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
-    for claim in 1..=8 {
-        assert!(report.contains(&format!("\n| {claim} |")), "no row for claim {claim}:\n{report}");
-    }
-    // Every plot comes with its data: a CSV of the same name with a header and a row per plotted value.
-    for plot in ["scaled_density", "pair_distribution", "velocity_distribution", "spacetime", "spectrum"] {
-        let svg = std::fs::read_to_string(out.join(format!("{plot}.svg"))).unwrap();
-        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{plot}");
-        let csv = std::fs::read_to_string(out.join(format!("{plot}.csv"))).unwrap();
-        let mut lines = csv.lines();
-        let columns = lines.next().unwrap().split(',').count();
-        assert_eq!(columns, 3, "{plot}.csv header");
-        let rows: Vec<&str> = lines.collect();
-        assert!(rows.len() > 10, "{plot}.csv has {} rows", rows.len());
+    // A row per claim in the side-by-side table and in each reading's table, every verdict one of four words.
+    for claim in 1..=11 {
+        let rows: Vec<&str> = report.lines().filter(|l| l.starts_with(&format!("| {claim} |"))).collect();
+        assert_eq!(rows.len(), 3, "claim {claim}: {rows:?}");
         for row in rows {
-            let value = row.rsplit(',').next().unwrap();
-            assert!(value.parse::<f64>().is_ok(), "{plot}.csv: {row}");
+            let cells: Vec<&str> = row.trim_matches('|').split(" | ").map(str::trim).collect();
+            for v in &cells[cells.len() - 1..] {
+                assert!(
+                    ["reproduced", "**not reproduced**", "undecided", "shown"].contains(v),
+                    "claim {claim}: verdict {v:?}"
+                );
+            }
         }
     }
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("above/summary.json")).unwrap()).unwrap();
-    assert!(summary["observables"]["box"]["order_parameter"]["stderr"].as_f64().unwrap() > 0.0);
+    assert!(report.contains("## Criteria") && report.find("## Criteria") < report.find("## Verdicts"));
+    // Every plot comes with its data: a CSV of the same name with a header and a row per plotted value, for
+    // each reading (and the default reading's at the top).
+    for dir in [out.clone(), out.join("amplitude"), out.join("rms")] {
+        for plot in [
+            "scaled_density",
+            "order_vs_epsilon",
+            "pair_distribution",
+            "velocity_distribution",
+            "spacetime",
+            "spectrum",
+            "welch_map",
+            "interface",
+            "flux",
+            "regions_vs_width",
+            "regions_over_time",
+        ] {
+            let svg = std::fs::read_to_string(dir.join(format!("{plot}.svg"))).unwrap();
+            assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{plot}");
+            let csv = std::fs::read_to_string(dir.join(format!("{plot}.csv"))).unwrap();
+            let mut lines = csv.lines();
+            let columns = lines.next().unwrap().split(',').count();
+            assert!(columns == 3 || columns == 4, "{plot}.csv header");
+            let rows: Vec<&str> = lines.collect();
+            assert!(rows.len() >= 2, "{plot}.csv has {} rows", rows.len());
+            for row in rows {
+                let value = row.split(',').nth(2).unwrap();
+                assert!(value.parse::<f64>().is_ok(), "{plot}.csv: {row}");
+            }
+        }
+    }
+    // Every case has its replicas, each with the box observer's error bars.
+    for reading in ["amplitude", "rms"] {
+        for r in 0..2 {
+            let path = out.join(format!("{reading}/above/r{r}/summary.json"));
+            let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+            assert!(summary["observables"]["box"]["order_parameter"]["stderr"].as_f64().unwrap() > 0.0);
+        }
+    }
 }
 
 #[test]

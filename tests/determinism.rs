@@ -1,6 +1,10 @@
 //! Same seed ⇒ same trajectory, bit for bit: a golden hash of the paper's box (vibrating base, TC rule, gravity,
-//! side walls) after 10⁵ events. The golden value changes only when the physics or the event order changes on
-//! purpose; update it then, and say why in the commit.
+//! side walls) after 10⁵ events, under each reading of the wall velocity. A golden value changes only when the
+//! physics or the event order changes on purpose; update it then, and say why in the commit.
+//!
+//! History: until the `wall_velocity` key, the paper's box drove its base at aω = √2 U₀ and its hash was
+//! 0x807552fc27b0637d. That drive is now `wall_velocity = "rms"` and keeps that hash bit for bit (nothing else
+//! moved); the default became `"amplitude"` (aω = U₀), pinned as a new value.
 
 use granular::config::Scene;
 use granular::engine::{FreeFlight, Simulation};
@@ -33,22 +37,34 @@ impl WithSimulation for Hash {
     }
 }
 
-fn paper_box(seed: u64) -> Scene {
+/// The paper's box; `reading` is a `wall_velocity` line, or empty for the default.
+fn paper_box(seed: u64, reading: &str) -> Scene {
     let text = format!(
-        "seed = {seed}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = 1.0\nepsilon = 0.75\nwidth = 104.0\n\
+        "seed = {seed}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = 1.0\nepsilon = 0.75\nwidth = 104.0\n{reading}\n\
          [run]\ntime = 1000.0\n"
     );
     Scene::parse(&text, "determinism", &[]).unwrap()
 }
 
-const GOLDEN: u64 = 0x807552fc27b0637d;
+/// The default reading, `wall_velocity = "amplitude"`.
+const GOLDEN: u64 = 0xa16ddd4c9b9d7d12;
+/// `wall_velocity = "rms"`: the value pinned before the key existed.
+const GOLDEN_RMS: u64 = 0x807552fc27b0637d;
 
 #[test]
 fn same_seed_gives_the_golden_trajectory_hash() {
-    let a = build_and(&paper_box(42), Hash).unwrap();
-    let b = build_and(&paper_box(42), Hash).unwrap();
+    let a = build_and(&paper_box(42, ""), Hash).unwrap();
+    let b = build_and(&paper_box(42, ""), Hash).unwrap();
     assert_eq!(a, b, "two runs of the same scene differ");
-    let other = build_and(&paper_box(43), Hash).unwrap();
+    let other = build_and(&paper_box(43, ""), Hash).unwrap();
     assert_ne!(a, other, "the seed does not reach the trajectory");
+    let explicit = build_and(&paper_box(42, "wall_velocity = \"amplitude\""), Hash).unwrap();
+    assert_eq!(a, explicit, "the default reading is not the amplitude reading");
     assert_eq!(a, GOLDEN, "trajectory hash {a:#018x} differs from the golden value");
+}
+
+#[test]
+fn the_rms_reading_keeps_the_hash_pinned_before_the_readings_existed() {
+    let a = build_and(&paper_box(42, "wall_velocity = \"rms\""), Hash).unwrap();
+    assert_eq!(a, GOLDEN_RMS, "trajectory hash {a:#018x} differs from the golden value");
 }

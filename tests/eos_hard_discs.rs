@@ -2,32 +2,10 @@
 //! 3435, 2006), within 3 standard errors and within 1 %.
 
 use granular::engine::Ballistic;
+use granular::observe::theory::kolafa_rottner;
 use granular::observe::{Sample, block_average, compressibility_series, sample};
 use granular::scenarios::equilibrium;
 use granular::scene::build;
-
-/// Kolafa–Rottner fit Z(x) = Σ Cᵢ xⁱ, x = φ/(1 − φ).
-fn kolafa_rottner(phi: f64) -> f64 {
-    let c = [
-        (0, 1.0),
-        (1, 2.0),
-        (2, 1.12801775),
-        (3, 0.00181895291),
-        (4, -0.0526134737),
-        (5, 0.0504960168),
-        (6, -0.0325537792),
-        (7, 0.0134578632),
-        (8, 0.00140888182),
-        (9, -0.00834273601),
-        (10, 0.00694127367),
-        (11, -0.00262254723),
-        (12, 0.000355746352),
-        (22, -5.24672938e-9),
-        (57, 5.88054639e-23),
-    ];
-    let x = phi / (1.0 - phi);
-    c.iter().map(|&(i, ci)| ci * x.powi(i)).sum()
-}
 
 fn measure(phi: f64, seed: u64) -> (f64, f64) {
     let n = 1024;

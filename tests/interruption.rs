@@ -263,7 +263,7 @@ fn an_interrupted_reproduction_continues_its_cases_and_reports_the_same_numbers(
 
     let child = reproduce(&b).spawn().unwrap();
     let start = Instant::now();
-    while !b.join("above/config.toml").exists() && start.elapsed() < Duration::from_secs(60) {
+    while !b.join("amplitude/above/r0/config.toml").exists() && start.elapsed() < Duration::from_secs(60) {
         std::thread::sleep(Duration::from_millis(5));
     }
     // Part-way: the short cases are done, the long ones are running.
@@ -274,9 +274,23 @@ fn an_interrupted_reproduction_continues_its_cases_and_reports_the_same_numbers(
     assert_eq!(o.status.code(), Some(143), "the reproduction ended before SIGTERM: {stderr}");
     assert!(stderr.contains("interrupted by SIGTERM"), "{stderr}");
     assert!(!b.join("report.md").exists());
-    let cases: Vec<PathBuf> =
-        std::fs::read_dir(&a).unwrap().map(|e| e.unwrap().path()).filter(|p| p.is_dir()).collect();
-    let checkpointed = cases.iter().filter(|c| b.join(c.file_name().unwrap()).join("checkpoint.bin").exists()).count();
+    // Every run's folder (reading/case/replica, and the elastic boxes), relative to the output folder.
+    fn runs(root: &Path, dir: &Path, found: &mut Vec<PathBuf>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                if p.join("done.json").exists() {
+                    found.push(p.strip_prefix(root).unwrap().to_path_buf());
+                } else {
+                    runs(root, &p, found);
+                }
+            }
+        }
+    }
+    let mut cases = vec![];
+    runs(&a, &a, &mut cases);
+    assert!(cases.len() > 40, "{} runs", cases.len());
+    let checkpointed = cases.iter().filter(|c| b.join(c).join("checkpoint.bin").exists()).count();
     assert!(checkpointed > 0, "no case was caught mid-run: {stderr}");
 
     let o = reproduce(&b).output().unwrap();
@@ -287,15 +301,40 @@ fn an_interrupted_reproduction_continues_its_cases_and_reports_the_same_numbers(
     // the launch differs.
     let report = |dir: &Path| {
         let text = std::fs::read_to_string(dir.join("report.md")).unwrap();
-        let wall = text.find(" cases in ").unwrap();
+        let wall = text.find(" runs in ").unwrap();
         let end = wall + text[wall..].find(" s on this machine").unwrap();
         format!("{}{}", &text[..wall], &text[end..])
     };
     assert_eq!(report(&a), report(&b));
     for case in &cases {
-        let name = case.file_name().unwrap();
-        for f in ["samples.csv", "columns.csv", "pair_distribution.csv", "spectrum.csv", "spacetime.csv", "done.json"] {
-            let path = Path::new(name).join(f);
+        for f in [
+            "samples.csv",
+            "series.csv",
+            "columns.csv",
+            "flux.csv",
+            "welch.csv",
+            "spacetime.csv",
+            "pair_distribution.csv",
+            "done.json",
+            "summary.json",
+        ] {
+            let path = case.join(f);
+            if !a.join(&path).exists() {
+                continue;
+            }
+            if f == "summary.json" {
+                // Wall-clock fields and the heap held differ between launches; the physics must not.
+                let strip = |d: &Path| {
+                    let mut v: serde_json::Value =
+                        serde_json::from_str(&std::fs::read_to_string(d.join(&path)).unwrap()).unwrap();
+                    for k in ["wall_seconds", "events_per_second", "collisions_per_second", "bytes_per_particle"] {
+                        v.as_object_mut().unwrap().remove(k);
+                    }
+                    v
+                };
+                assert_eq!(strip(&a), strip(&b), "{path:?} differs");
+                continue;
+            }
             assert!(std::fs::read(a.join(&path)).unwrap() == std::fs::read(b.join(&path)).unwrap(), "{path:?} differs");
         }
     }

@@ -1,6 +1,13 @@
 //! Observables of a vibrated bed in a box (Sunthar & Kumaran): column density and its scaled fluctuation
 //! Ñ(x) = N_x/N − 1, a phase-separation order parameter, dense and dilute regions with their pair distribution
-//! and horizontal velocity distribution, height profiles, the temporal spectrum of Ñ(x, t), and the side-wall flux.
+//! and horizontal velocity distribution, height profiles, the temporal spectrum of Ñ(x, t) (raw and Welch-averaged
+//! per column), the net horizontal particle flux across vertical lines, and the side-wall flux.
+//!
+//! **Dense region** (one definition for every use): Ñ(x) smoothed by a boxcar of ±20σ (clipped at the walls);
+//! a column is dense where the smoothed Ñ exceeds +0.4 and dilute where it is below −0.25. A dense region is a
+//! maximal run of at least 10 dense columns (20σ). For uniformly random discs at N = 1 per unit width the
+//! smoothed Ñ has a standard deviation of about 1/√42 ≈ 0.15, so +0.4 is 2.6 of them: a uniform bed shows a
+//! spurious region in a few per cent of its samples, a separated bed in nearly all.
 
 use super::stats::{Estimate, block_average, nan_if_null};
 use super::{Observer, load_postcard, save_postcard};
@@ -12,16 +19,25 @@ use std::path::Path;
 
 /// Width of a column bin (σ).
 pub const COLUMN_BIN: f64 = 2.0;
-/// Half-width, in bins, of the boxcar that smooths Ñ before regions are assigned (±10σ).
-const SMOOTH_BINS: usize = 5;
-/// Smoothed Ñ above this is dense, below its negative dilute.
-pub const REGION_THRESHOLD: f64 = 0.25;
+/// Half-width, in bins, of the boxcar that smooths Ñ before regions are assigned (±20σ).
+pub const SMOOTH_BINS: usize = 10;
+/// Smoothed Ñ above this is dense.
+pub const DENSE_THRESHOLD: f64 = 0.4;
+/// Smoothed Ñ below minus this is dilute.
+pub const DILUTE_THRESHOLD: f64 = 0.25;
+/// The fewest contiguous dense columns that make a dense region (20σ).
+pub const MIN_REGION_BINS: usize = 10;
+/// Frequency bins of the per-column Welch spectrum kept in `welch_map.csv`.
+const MAP_BINS: usize = 128;
+/// Height below which the net horizontal flux counts as "low" (the g(r) strip), above as "high".
+const FLUX_SPLIT: f64 = GR_STRIP;
 /// Cosine modes in the order parameter.
 const MODES: usize = 3;
 /// Strip above the base in which g(r) is measured (σ), and its range.
 const GR_STRIP: f64 = 4.0;
 const GR_MAX: f64 = 5.0;
-const GR_BINS: usize = 25;
+/// 0.05σ bins: the structure near contact (first minimum, second peak) is resolved.
+const GR_BINS: usize = 100;
 const VEL_BINS: usize = 60;
 const VEL_RANGE: f64 = 6.0;
 const HEIGHT_BIN: f64 = 0.5;
@@ -51,6 +67,12 @@ pub struct BoxObserver {
     dilute_level: Vec<f64>,
     dense_fraction: Vec<f64>,
     kurtosis: [Vec<f64>; 2],
+    /// Per sample: dense regions, their mean width, the interface position, the first cosine mode, ⟨v_x²⟩.
+    regions: Vec<f64>,
+    region_width: Vec<f64>,
+    interface: Vec<f64>,
+    first_mode: Vec<f64>,
+    horizontal_temperature: Vec<f64>,
     /// Histograms, one set per block of [`BLOCK`] samples: their spread gives the error bars.
     blocks: Vec<Histograms>,
     /// The strip at the previous g(r) sample, sorted by x: the uncorrelated reference.
@@ -71,6 +93,11 @@ struct Histograms {
     gr_norm: [Vec<f64>; 2],
     height_count: Vec<f64>,
     height_v2: Vec<f64>,
+    /// Σ v_x / bin width per column, below and above [`FLUX_SPLIT`]: the net particle flux across the column.
+    flux: [Vec<f64>; 2],
+    /// Discs in the g(r) strip and the strip's area, per region (their ratio is its number density).
+    strip_count: [f64; 2],
+    strip_area: [f64; 2],
 }
 
 impl Histograms {
@@ -83,6 +110,9 @@ impl Histograms {
             gr_norm: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
             height_count: vec![0.0; HEIGHT_BINS],
             height_v2: vec![0.0; HEIGHT_BINS],
+            flux: [vec![], vec![]],
+            strip_count: [0.0; 2],
+            strip_area: [0.0; 2],
         }
     }
 
@@ -170,6 +200,29 @@ pub struct BoxReport {
     pub frequencies: Vec<f64>,
     /// Power at each frequency, summed over x.
     pub power: Vec<f64>,
+    /// Net horizontal particle flux across the vertical line at each column centre (discs per unit time), below
+    /// and above the height split, with standard errors over blocks.
+    pub flux_low: Vec<f64>,
+    /// Its standard error.
+    pub flux_low_stderr: Vec<f64>,
+    /// Above the split.
+    pub flux_high: Vec<f64>,
+    /// Its standard error.
+    pub flux_high_stderr: Vec<f64>,
+    /// Welch spectrum of Ñ(x, t) summed over x: radian frequencies, mean power over segments, its standard error,
+    /// and the number of segments (the same in every row).
+    pub welch_omega: Vec<f64>,
+    /// Mean power.
+    pub welch_power: Vec<f64>,
+    /// Its standard error over segments.
+    pub welch_stderr: Vec<f64>,
+    /// Segments averaged.
+    pub welch_segments: usize,
+    /// Welch power per frequency (the first 128 bins, rows) and column (entries): the paper's Fig. 5.
+    pub welch_map: Vec<Vec<f64>>,
+    /// The per-sample record: time, order parameter, dense regions, their mean width, dense and dilute levels,
+    /// interface position, first cosine mode c₁ (positive: denser on the left), ⟨v_x²⟩.
+    pub series: Vec<[f64; 9]>,
 }
 
 impl BoxObserver {
@@ -190,6 +243,11 @@ impl BoxObserver {
             dilute_level: vec![],
             dense_fraction: vec![],
             kurtosis: [vec![], vec![]],
+            regions: vec![],
+            region_width: vec![],
+            interface: vec![],
+            first_mode: vec![],
+            horizontal_temperature: vec![],
             blocks: vec![],
             gr_previous: vec![],
             wall_hits: vec![],
@@ -228,15 +286,32 @@ impl BoxObserver {
             .sqrt()
     }
 
-    fn regions(&self, n_tilde: &[f64]) -> Vec<Region> {
+    /// The first cosine mode c₁ = (2/n) Σ_j Ñ_j cos(π(j + ½)/n): positive when the left half is denser.
+    pub fn first_mode(n_tilde: &[f64]) -> f64 {
+        let n = n_tilde.len() as f64;
+        n_tilde.iter().enumerate().map(|(j, v)| v * (std::f64::consts::PI * (j as f64 + 0.5) / n).cos()).sum::<f64>()
+            * 2.0
+            / n
+    }
+
+    /// Ñ smoothed by the ±[`SMOOTH_BINS`] boxcar, clipped at the walls.
+    pub fn smoothed(n_tilde: &[f64]) -> Vec<f64> {
         let n = n_tilde.len();
         (0..n)
             .map(|j| {
                 let (lo, hi) = (j.saturating_sub(SMOOTH_BINS), (j + SMOOTH_BINS).min(n - 1));
-                let s = n_tilde[lo..=hi].iter().sum::<f64>() / (hi - lo + 1) as f64;
-                if s > REGION_THRESHOLD {
+                n_tilde[lo..=hi].iter().sum::<f64>() / (hi - lo + 1) as f64
+            })
+            .collect()
+    }
+
+    fn regions(&self, n_tilde: &[f64]) -> Vec<Region> {
+        Self::smoothed(n_tilde)
+            .into_iter()
+            .map(|s| {
+                if s > DENSE_THRESHOLD {
                     Region::Dense
-                } else if s < -REGION_THRESHOLD {
+                } else if s < -DILUTE_THRESHOLD {
                     Region::Dilute
                 } else {
                     Region::Neither
@@ -245,12 +320,57 @@ impl BoxObserver {
             .collect()
     }
 
+    /// The dense regions of one Ñ profile, as (first, last) column: maximal runs of at least [`MIN_REGION_BINS`]
+    /// columns whose smoothed Ñ exceeds [`DENSE_THRESHOLD`].
+    pub fn dense_regions(n_tilde: &[f64]) -> Vec<(usize, usize)> {
+        let smooth = Self::smoothed(n_tilde);
+        let mut out = vec![];
+        let mut start = None;
+        for (j, &v) in smooth.iter().chain(std::iter::once(&f64::NEG_INFINITY)).enumerate() {
+            match (v > DENSE_THRESHOLD, start) {
+                (true, None) => start = Some(j),
+                (false, Some(a)) => {
+                    if j - a >= MIN_REGION_BINS {
+                        out.push((a, j - 1));
+                    }
+                    start = None;
+                }
+                _ => {}
+            }
+        }
+        out
+    }
+
+    /// The interface: the edge of the largest dense region nearest the box's centre, skipping an edge that lies
+    /// on a wall (x in σ; NaN without a region or when the region fills the box).
+    pub fn interface_of(regions: &[(usize, usize)], bins: usize, bin: f64) -> f64 {
+        let Some(&(a, b)) = regions.iter().max_by_key(|(a, b)| b - a) else {
+            return f64::NAN;
+        };
+        let mut edges = vec![];
+        if a > 0 {
+            edges.push(a as f64 * bin);
+        }
+        if b + 1 < bins {
+            edges.push((b + 1) as f64 * bin);
+        }
+        let centre = 0.5 * bins as f64 * bin;
+        edges.into_iter().min_by(|x, y| (x - centre).abs().total_cmp(&(y - centre).abs())).unwrap_or(f64::NAN)
+    }
+
     /// Record the current state.
     pub fn sample(&mut self, sim: &dyn SimView) {
         let states: Vec<([f64; 2], [f64; 2])> = (0..sim.len()).map(|i| sim.state_of(i)).collect();
+        let hits: u64 = self.side_walls.iter().map(|&b| sim.counters().boundary_hits[b]).sum();
+        self.record(sim.time(), &states, hits);
+    }
+
+    /// Record one sample given directly: the time, every disc's (position, velocity), and the side walls'
+    /// running total of impacts.
+    pub fn record(&mut self, time: f64, states: &[([f64; 2], [f64; 2])], hits: u64) {
         let n_tilde = self.scaled_columns(states.iter().map(|s| s.0[0]));
         let regions = self.regions(&n_tilde);
-        self.times.push(sim.time());
+        self.times.push(time);
         self.order.push(Self::order_of(&n_tilde));
         let level = |r: Region| {
             let v: Vec<f64> = n_tilde.iter().zip(&regions).filter(|(_, g)| **g == r).map(|(x, _)| *x).collect();
@@ -259,10 +379,32 @@ impl BoxObserver {
         self.dense_level.push(level(Region::Dense));
         self.dilute_level.push(level(Region::Dilute));
         self.dense_fraction.push(regions.iter().filter(|r| **r == Region::Dense).count() as f64 / self.bins as f64);
+        let dense = Self::dense_regions(&n_tilde);
+        let bw = self.width / self.bins as f64;
+        self.regions.push(dense.len() as f64);
+        self.region_width.push(if dense.is_empty() {
+            f64::NAN
+        } else {
+            dense.iter().map(|(a, b)| (b + 1 - a) as f64 * bw).sum::<f64>() / dense.len() as f64
+        });
+        self.interface.push(Self::interface_of(&dense, self.bins, bw));
+        self.first_mode.push(Self::first_mode(&n_tilde));
+        self.horizontal_temperature
+            .push(states.iter().map(|s| s.1[0] * s.1[0]).sum::<f64>() / states.len().max(1) as f64);
         if self.blocks.last().is_none_or(|b| b.samples == BLOCK) {
-            self.blocks.push(Histograms::new(sim.time()));
+            self.blocks.push(Histograms::new(time));
         }
-        self.blocks.last_mut().expect("a block exists").samples += 1;
+        let block = self.blocks.last_mut().expect("a block exists");
+        block.samples += 1;
+        // Net flux across the line through each column: Σ v_x δ(x − x_i), integrated over the column's width.
+        if block.flux[0].is_empty() {
+            block.flux = [vec![0.0; self.bins], vec![0.0; self.bins]];
+        }
+        for (p, v) in states {
+            let band = usize::from(p[1] - self.floor >= FLUX_SPLIT);
+            let j = ((p[0] / self.width * self.bins as f64).floor().max(0.0) as usize).min(self.bins - 1);
+            block.flux[band][j] += v[0] / bw;
+        }
         // Horizontal velocity per region.
         for (k, region) in [Region::Dense, Region::Dilute].into_iter().enumerate() {
             let u: Vec<f64> =
@@ -275,7 +417,7 @@ impl BoxObserver {
         }
         // Height profiles.
         let block = self.blocks.last_mut().expect("a block exists");
-        for (p, v) in &states {
+        for (p, v) in states {
             let b = ((p[1] - self.floor) / HEIGHT_BIN).floor();
             if b >= 0.0 && (b as usize) < HEIGHT_BINS {
                 block.height_count[b as usize] += 1.0;
@@ -283,9 +425,8 @@ impl BoxObserver {
             }
         }
         // Samples are far enough apart that the previous strip is an uncorrelated reference.
-        self.accumulate_gr(&states, &regions);
-        let hits: u64 = self.side_walls.iter().map(|&b| sim.counters().boundary_hits[b]).sum();
-        self.wall_hits.push((sim.time(), hits));
+        self.accumulate_gr(states, &regions);
+        self.wall_hits.push((time, hits));
         self.spacetime.push(n_tilde.iter().map(|&v| v as f32).collect());
     }
 
@@ -308,6 +449,9 @@ impl BoxObserver {
             let previous: Vec<[f64; 2]> =
                 before.iter().copied().filter(|p| regions[self.bin_of(p[0])] == region).collect();
             let n = members.len() as f64;
+            let columns = regions.iter().filter(|r| **r == region).count() as f64;
+            self.blocks[block_index].strip_count[k] += n;
+            self.blocks[block_index].strip_area[k] += columns * (self.width / self.bins as f64) * GR_STRIP;
             if members.len() >= 2 && !previous.is_empty() {
                 let pairs = 0.5 * n * (n - 1.0);
                 for (a, p) in members.iter().enumerate() {
@@ -341,7 +485,7 @@ impl BoxObserver {
     /// Averages from samples at or after `from` (time).
     pub fn report(&self, from: f64) -> BoxReport {
         let keep: Vec<usize> = (0..self.times.len()).filter(|&k| self.times[k] >= from).collect();
-        let pick = |v: &[f64]| keep.iter().map(|&k| v[k]).collect::<Vec<f64>>();
+        let pick = |v: &[f64]| keep.iter().filter_map(|&k| v.get(k).copied()).collect::<Vec<f64>>();
         let finite = |v: Vec<f64>| {
             let f: Vec<f64> = v.into_iter().filter(|x| x.is_finite()).collect();
             (f.len() >= 2).then(|| block_average(&f))
@@ -401,6 +545,38 @@ impl BoxObserver {
         let (frequencies, power, dominant_frequency, dominant_x) = self.spectrum(&keep);
         let contact_dense = contact(&g_dense, &g_dense_stderr);
         let contact_dilute = contact(&g_dilute, &g_dilute_stderr);
+        let flux_curve = |band: usize| {
+            curves(&|b: &Histograms| {
+                if b.flux[band].is_empty() {
+                    vec![f64::NAN; self.bins]
+                } else {
+                    b.flux[band].iter().map(|f| f / b.samples as f64).collect()
+                }
+            })
+        };
+        let ((flux_low, flux_low_stderr), (flux_high, flux_high_stderr)) = (flux_curve(0), flux_curve(1));
+        let strip_fraction = |k: usize| {
+            let (count, area) = blocks.iter().fold((0.0, 0.0), |(c, a), b| (c + b.strip_count[k], a + b.strip_area[k]));
+            if area > 0.0 { std::f64::consts::FRAC_PI_4 * count / area } else { f64::NAN }
+        };
+        let (welch_omega, welch_power, welch_stderr, welch_segments, welch_map) = self.welch(&keep);
+        let with_region: Vec<f64> = pick(&self.regions).iter().map(|&r| f64::from(r >= 1.0)).collect();
+        let series: Vec<[f64; 9]> = (0..self.times.len())
+            .map(|k| {
+                let at = |v: &[f64]| v.get(k).copied().unwrap_or(f64::NAN);
+                [
+                    self.times[k],
+                    at(&self.order),
+                    at(&self.regions),
+                    at(&self.region_width),
+                    at(&self.dense_level),
+                    at(&self.dilute_level),
+                    at(&self.interface),
+                    at(&self.first_mode),
+                    at(&self.horizontal_temperature),
+                ]
+            })
+            .collect();
         BoxReport {
             summary: BoxSummary {
                 samples: keep.len(),
@@ -416,6 +592,13 @@ impl BoxObserver {
                 side_wall_flux: flux,
                 dominant_frequency,
                 dominant_x,
+                separated_fraction: block_average(&with_region),
+                regions: block_average(&pick(&self.regions)),
+                region_width: finite(pick(&self.region_width)),
+                interface: finite(pick(&self.interface)),
+                horizontal_temperature: block_average(&pick(&self.horizontal_temperature)),
+                strip_area_fraction_dense: strip_fraction(0),
+                strip_area_fraction_dilute: strip_fraction(1),
             },
             bin: bw,
             x: (0..self.bins).map(|j| (j as f64 + 0.5) * bw).collect(),
@@ -438,7 +621,58 @@ impl BoxObserver {
             temperature_profile_stderr,
             frequencies,
             power,
+            flux_low,
+            flux_low_stderr,
+            flux_high,
+            flux_high_stderr,
+            welch_omega,
+            welch_power,
+            welch_stderr,
+            welch_segments,
+            welch_map,
+            series,
         }
+    }
+
+    /// Welch spectra of Ñ(x, t) per column over the kept samples ([`super::spectral::segment_length`] segments):
+    /// the power summed over columns with its standard error over segments, and the first [`MAP_BINS`] bins per
+    /// column.
+    #[allow(clippy::type_complexity)]
+    fn welch(&self, keep: &[usize]) -> (Vec<f64>, Vec<f64>, Vec<f64>, usize, Vec<Vec<f64>>) {
+        let n = keep.len();
+        if n < 20 {
+            return (vec![], vec![], vec![], 0, vec![]);
+        }
+        let dt = (self.times[keep[n - 1]] - self.times[keep[0]]) / (n - 1) as f64;
+        let l = super::spectral::segment_length(n);
+        let mut omega = vec![];
+        let mut totals: Vec<Vec<f64>> = vec![];
+        let mut map: Vec<Vec<f64>> = vec![];
+        for j in 0..self.bins {
+            let series: Vec<f64> = keep.iter().map(|&k| self.spacetime[k][j] as f64).collect();
+            let w = super::spectral::welch(&series, dt, l);
+            if totals.is_empty() {
+                totals = vec![vec![0.0; w.omega.len()]; w.segments.len()];
+                map = vec![vec![0.0; self.bins]; w.omega.len().min(MAP_BINS)];
+                omega = w.omega.clone();
+            }
+            for (t, seg) in totals.iter_mut().zip(&w.segments) {
+                for (a, b) in t.iter_mut().zip(seg) {
+                    *a += b;
+                }
+            }
+            let mean = w.mean();
+            for (row, m) in map.iter_mut().zip(&mean) {
+                row[j] = *m;
+            }
+        }
+        let (power, stderr): (Vec<f64>, Vec<f64>) = (0..omega.len())
+            .map(|k| {
+                let e = super::stats::independent(&totals.iter().map(|t| t[k]).collect::<Vec<_>>());
+                (e.mean, e.stderr)
+            })
+            .unzip();
+        (omega, power, stderr, totals.len(), map)
     }
 
     /// Power spectrum in time of Ñ at each column (mean removed), summed over columns; the dominant non-zero
@@ -521,6 +755,22 @@ pub struct BoxSummary {
     /// Column where that frequency's power peaks.
     #[serde(deserialize_with = "nan_if_null")]
     pub dominant_x: f64,
+    /// Fraction of samples with at least one dense region (the module's definition).
+    pub separated_fraction: Estimate,
+    /// Dense regions per sample.
+    pub regions: Estimate,
+    /// Mean width (σ) of the dense regions, over samples that have one.
+    pub region_width: Option<Estimate>,
+    /// Interface position (σ) over samples that have one; its `tau_int` (in samples) is the autocorrelation time.
+    pub interface: Option<Estimate>,
+    /// ⟨v_x²⟩ over all discs.
+    pub horizontal_temperature: Estimate,
+    /// Area fraction of the g(r) strip (y < 4σ above the base) in the dense columns.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub strip_area_fraction_dense: f64,
+    /// The same in the dilute columns.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub strip_area_fraction_dilute: f64,
 }
 
 impl BoxReport {
@@ -569,7 +819,48 @@ impl BoxReport {
                 ),
             ),
             ("spectrum.csv".into(), table(SPECTRUM_HEADER, &[&self.frequencies, &self.power])),
+            (
+                "flux.csv".into(),
+                table(
+                    FLUX_HEADER,
+                    &[&self.x, &self.flux_low, &self.flux_low_stderr, &self.flux_high, &self.flux_high_stderr],
+                ),
+            ),
+            (
+                "welch.csv".into(),
+                table(
+                    WELCH_HEADER,
+                    &[
+                        &self.welch_omega,
+                        &self.welch_power,
+                        &self.welch_stderr,
+                        &vec![self.welch_segments as f64; self.welch_omega.len()],
+                    ],
+                ),
+            ),
+            ("welch_map.csv".into(), {
+                let mut cols: Vec<Vec<f64>> =
+                    vec![self.welch_omega.iter().take(self.welch_map.len()).copied().collect()];
+                for j in 0..self.x.len() {
+                    cols.push(self.welch_map.iter().map(|row| row.get(j).copied().unwrap_or(f64::NAN)).collect());
+                }
+                let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
+                table(&self.map_header(), &refs)
+            }),
+            ("series.csv".into(), {
+                let cols: Vec<Vec<f64>> = (0..9).map(|c| self.series.iter().map(|r| r[c]).collect()).collect();
+                let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
+                table(SERIES_HEADER, &refs)
+            }),
         ]
+    }
+
+    fn map_header(&self) -> String {
+        let mut h = String::from("omega");
+        for x in &self.x {
+            let _ = write!(h, ",x{x}");
+        }
+        h
     }
 
     /// Read a finished run's report back from its folder: the scalars from `summary.json` (through the typed
@@ -597,8 +888,23 @@ impl BoxReport {
         let mut f = columns("velocity_distribution.csv", VELOCITY_HEADER)?.into_iter();
         let mut p = columns("profiles.csv", PROFILES_HEADER)?.into_iter();
         let mut s = columns("spectrum.csv", SPECTRUM_HEADER)?.into_iter();
+        let mut fl = columns("flux.csv", FLUX_HEADER)?.into_iter();
+        let mut we = columns("welch.csv", WELCH_HEADER)?.into_iter();
+        let series_cols = columns("series.csv", SERIES_HEADER)?;
         let next = |it: &mut std::vec::IntoIter<Vec<f64>>| it.next().unwrap_or_default();
         let x = next(&mut c);
+        let map_header = BoxReport { x: x.clone(), ..BoxReport::empty(*summary) }.map_header();
+        let map_cols = columns("welch_map.csv", &map_header)?;
+        let welch_map: Vec<Vec<f64>> =
+            (0..map_cols[0].len()).map(|k| map_cols[1..].iter().map(|c| c[k]).collect()).collect();
+        let series: Vec<[f64; 9]> =
+            (0..series_cols[0].len()).map(|k| std::array::from_fn(|c| series_cols[c][k])).collect();
+        let flux_x = next(&mut fl);
+        debug_assert_eq!(flux_x.len(), x.len());
+        let welch_omega = next(&mut we);
+        let welch_power = next(&mut we);
+        let welch_stderr = next(&mut we);
+        let welch_segments = next(&mut we).first().map_or(0, |&m| m as usize);
         Ok(BoxReport {
             summary: *summary,
             // Bin centres are (j + ½) × bin.
@@ -623,7 +929,55 @@ impl BoxReport {
             temperature_profile_stderr: next(&mut p),
             frequencies: next(&mut s),
             power: next(&mut s),
+            flux_low: next(&mut fl),
+            flux_low_stderr: next(&mut fl),
+            flux_high: next(&mut fl),
+            flux_high_stderr: next(&mut fl),
+            welch_omega,
+            welch_power,
+            welch_stderr,
+            welch_segments,
+            welch_map,
+            series,
         })
+    }
+
+    /// A report with no data (every curve empty).
+    fn empty(summary: BoxSummary) -> BoxReport {
+        BoxReport {
+            summary,
+            bin: f64::NAN,
+            x: vec![],
+            scaled_density: vec![],
+            scaled_density_stderr: vec![],
+            r: vec![],
+            g_dense: vec![],
+            g_dense_stderr: vec![],
+            g_dilute: vec![],
+            g_dilute_stderr: vec![],
+            u: vec![],
+            f_dense: vec![],
+            f_dense_stderr: vec![],
+            f_dilute: vec![],
+            f_dilute_stderr: vec![],
+            height: vec![],
+            density_profile: vec![],
+            density_profile_stderr: vec![],
+            temperature_profile: vec![],
+            temperature_profile_stderr: vec![],
+            frequencies: vec![],
+            power: vec![],
+            flux_low: vec![],
+            flux_low_stderr: vec![],
+            flux_high: vec![],
+            flux_high_stderr: vec![],
+            welch_omega: vec![],
+            welch_power: vec![],
+            welch_stderr: vec![],
+            welch_segments: 0,
+            welch_map: vec![],
+            series: vec![],
+        }
     }
 }
 
@@ -632,6 +986,9 @@ const PAIR_HEADER: &str = "r,g_dense,g_dense_stderr,g_dilute,g_dilute_stderr";
 const VELOCITY_HEADER: &str = "u,f_dense,f_dense_stderr,f_dilute,f_dilute_stderr";
 const PROFILES_HEADER: &str = "height,density,density_stderr,temperature,temperature_stderr";
 const SPECTRUM_HEADER: &str = "omega,power";
+const FLUX_HEADER: &str = "x,flux_low,flux_low_stderr,flux_high,flux_high_stderr";
+const WELCH_HEADER: &str = "omega,power,stderr,segments";
+const SERIES_HEADER: &str = "time,order_parameter,dense_regions,region_width,dense_level,dilute_level,interface,first_mode,horizontal_temperature";
 
 /// `run.observables = ["box"]`: the vibrated-bed observer ([`BoxObserver`]) over the domain's width, with the
 /// side walls (static flat walls facing ±x) for the wall flux.

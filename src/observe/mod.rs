@@ -9,8 +9,11 @@
 //! [`Scalars`] in every run, beside the observers.
 
 pub mod bed;
+pub mod pair;
 pub mod scalars;
+pub mod spectral;
 pub mod stats;
+pub mod theory;
 pub mod wall_clock;
 
 use crate::engine::SimView;

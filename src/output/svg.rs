@@ -19,6 +19,20 @@ pub struct Series<'a> {
     pub x: &'a [f64],
     /// Ordinates (same length as `x`).
     pub y: &'a [f64],
+    /// Standard errors of `y`, drawn as a shaded band ±1 standard error (empty: no band).
+    pub err: &'a [f64],
+}
+
+impl<'a> Series<'a> {
+    /// A curve without error bars.
+    pub fn new(name: &'a str, x: &'a [f64], y: &'a [f64]) -> Self {
+        Series { name, x, y, err: &[] }
+    }
+
+    /// A curve with a ±1 standard-error band.
+    pub fn with_err(name: &'a str, x: &'a [f64], y: &'a [f64], err: &'a [f64]) -> Self {
+        Series { name, x, y, err }
+    }
 }
 
 /// Axis scaling.
@@ -60,22 +74,59 @@ fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
+/// Tick positions (in axis units: log10 of the value on a log axis) and their labels: multiples of 1, 2 or 5
+/// × 10ᵏ on a linear axis, about five of them; powers of ten on a log axis (every second or fifth when there are
+/// many).
+pub fn ticks(r: (f64, f64), scale: Scale) -> Vec<(f64, String)> {
+    let span = r.1 - r.0;
+    if !(span.is_finite() && span > 0.0) {
+        return vec![];
+    }
+    if scale == Scale::Log {
+        let (lo, hi) = (r.0.ceil() as i64, r.1.floor() as i64);
+        if hi >= lo {
+            let step = ((hi - lo) / 6 + 1) as usize;
+            return (lo..=hi).step_by(step).map(|k| (k as f64, format!("1e{k}"))).collect();
+        }
+        // Less than a decade: linear ticks of the values.
+        return ticks((10f64.powf(r.0), 10f64.powf(r.1)), Scale::Linear)
+            .into_iter()
+            .filter(|(v, _)| *v > 0.0)
+            .map(|(v, l)| (v.log10(), l))
+            .collect();
+    }
+    let raw = span / 5.0;
+    let magnitude = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * magnitude).find(|s| *s >= raw).unwrap_or(10.0 * magnitude);
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    let mut v = (r.0 / step).ceil() * step;
+    let mut out = vec![];
+    while v <= r.1 + 1e-9 * step {
+        let label = if !(1e-3..1e5).contains(&step) { format!("{v:.1e}") } else { format!("{:.*}", decimals, v + 0.0) };
+        out.push((v, label));
+        v += step;
+    }
+    out
+}
+
 fn axes(s: &mut String, xr: (f64, f64), yr: (f64, f64), xs: Scale, ys: Scale, xlabel: &str, ylabel: &str) {
     let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let _ =
         writeln!(s, "<rect x=\"{LEFT}\" y=\"{TOP}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"black\"/>");
-    for k in 0..=4 {
-        let f = k as f64 / 4.0;
-        let label = |r: (f64, f64), sc: Scale| {
-            let v = r.0 + f * (r.1 - r.0);
-            if sc == Scale::Log { format!("{:.2e}", 10f64.powf(v)) } else { format!("{v:.3}") }
-        };
-        let x = LEFT + f * pw;
-        let y = TOP + ph - f * ph;
-        let _ =
-            writeln!(s, "<text x=\"{x}\" y=\"{}\" text-anchor=\"middle\">{}</text>", TOP + ph + 16.0, label(xr, xs));
-        let _ =
-            writeln!(s, "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>", LEFT - 4.0, y + 4.0, label(yr, ys));
+    for (v, label) in ticks(xr, xs) {
+        let x = LEFT + (v - xr.0) / (xr.1 - xr.0) * pw;
+        let _ = writeln!(
+            s,
+            "<line x1=\"{x:.1}\" y1=\"{}\" x2=\"{x:.1}\" y2=\"{}\" stroke=\"black\"/>",
+            TOP + ph,
+            TOP + ph + 4.0
+        );
+        let _ = writeln!(s, "<text x=\"{x:.1}\" y=\"{}\" text-anchor=\"middle\">{label}</text>", TOP + ph + 16.0);
+    }
+    for (v, label) in ticks(yr, ys) {
+        let y = TOP + ph - (v - yr.0) / (yr.1 - yr.0) * ph;
+        let _ = writeln!(s, "<line x1=\"{}\" y1=\"{y:.1}\" x2=\"{LEFT}\" y2=\"{y:.1}\" stroke=\"black\"/>", LEFT - 4.0);
+        let _ = writeln!(s, "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{label}</text>", LEFT - 6.0, y + 4.0);
     }
     let _ = writeln!(
         s,
@@ -96,7 +147,15 @@ fn axes(s: &mut String, xr: (f64, f64), yr: (f64, f64), xs: Scale, ys: Scale, xl
 /// A line plot of several series.
 pub fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series], xs: Scale, ys: Scale) -> String {
     let xr = range(series.iter().flat_map(|s| s.x.iter().copied()), xs);
-    let yr = range(series.iter().flat_map(|s| s.y.iter().copied()), ys);
+    let yr = range(
+        series.iter().flat_map(|s| {
+            s.y.iter().enumerate().flat_map(|(k, &y)| {
+                let e = s.err.get(k).copied().filter(|e| e.is_finite()).unwrap_or(0.0);
+                [y - e, y + e]
+            })
+        }),
+        ys,
+    );
     let mut s = header(title);
     axes(&mut s, xr, yr, xs, ys, xlabel, ylabel);
     let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
@@ -105,6 +164,38 @@ pub fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series], xs:
         (v - r.0) / (r.1 - r.0)
     };
     for (k, ser) in series.iter().enumerate() {
+        let c = COLOURS[k % COLOURS.len()];
+        // The ±1 standard-error band: the upper edge left to right, the lower edge back.
+        if !ser.err.is_empty() {
+            let point = |x: f64, y: f64| -> Option<(f64, f64)> {
+                let ok = x.is_finite()
+                    && y.is_finite()
+                    && (xs == Scale::Linear || x > 0.0)
+                    && (ys == Scale::Linear || y > 0.0);
+                ok.then(|| (LEFT + map(x, xr, xs) * pw, TOP + ph - map(y, yr, ys) * ph))
+            };
+            let pts: Vec<(f64, f64, f64)> = ser
+                .x
+                .iter()
+                .zip(ser.y)
+                .zip(ser.err)
+                .filter(|((x, y), e)| x.is_finite() && y.is_finite() && e.is_finite())
+                .map(|((&x, &y), &e)| (x, y, e))
+                .collect();
+            let upper: Vec<(f64, f64)> = pts.iter().filter_map(|&(x, y, e)| point(x, y + e)).collect();
+            let lower: Vec<(f64, f64)> = pts
+                .iter()
+                .rev()
+                .filter_map(|&(x, y, e)| point(x, (y - e).max(if ys == Scale::Log { y * 1e-3 } else { y - e })))
+                .collect();
+            if upper.len() >= 2 {
+                let mut d = String::new();
+                for (i, (px, py)) in upper.iter().chain(&lower).enumerate() {
+                    let _ = write!(d, "{}{px:.1},{py:.1} ", if i == 0 { "M" } else { "L" });
+                }
+                let _ = writeln!(s, "<path d=\"{d}Z\" fill=\"{c}\" fill-opacity=\"0.2\" stroke=\"none\"/>");
+            }
+        }
         let mut d = String::new();
         let mut pen_up = true;
         for (&x, &y) in ser.x.iter().zip(ser.y) {
@@ -119,7 +210,6 @@ pub fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series], xs:
             let _ = write!(d, "{}{px:.1},{py:.1} ", if pen_up { "M" } else { "L" });
             pen_up = false;
         }
-        let c = COLOURS[k % COLOURS.len()];
         let _ = writeln!(s, "<path d=\"{d}\" fill=\"none\" stroke=\"{c}\" stroke-width=\"1.5\"/>");
         let _ = writeln!(
             s,
@@ -171,12 +261,61 @@ pub fn heat_map(
     s
 }
 
-/// The data of a line plot as CSV, one row per point (`series,x,y`), so that every plot is also data.
+/// A heat map of non-negative `rows` (y, bottom to top) × columns (x) on a logarithmic colour scale: white at
+/// 10⁻³ of the largest value and below, dark red at the largest (a power spectrum over x and frequency).
+pub fn power_map(
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+    rows: &[Vec<f64>],
+) -> String {
+    let mut s = header(title);
+    axes(&mut s, x_range, y_range, Scale::Linear, Scale::Linear, xlabel, ylabel);
+    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let top = rows.iter().flatten().filter(|v| v.is_finite()).fold(0.0f64, |a, &v| a.max(v));
+    let nr = rows.len().max(1) as f64;
+    for (r, row) in rows.iter().enumerate() {
+        let nc = row.len().max(1) as f64;
+        for (c, &v) in row.iter().enumerate() {
+            let f = if top > 0.0 && v > 0.0 { ((v / top).log10() / 3.0 + 1.0).clamp(0.0, 1.0) } else { 0.0 };
+            let _ = writeln!(
+                s,
+                "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"rgb({:.0},{:.0},{:.0})\"/>",
+                LEFT + c as f64 / nc * pw,
+                TOP + ph - (r + 1) as f64 / nr * ph,
+                pw / nc + 0.3,
+                ph / nr + 0.3,
+                255.0 - 115.0 * f,
+                255.0 * (1.0 - f),
+                255.0 * (1.0 - f),
+            );
+        }
+    }
+    let _ = writeln!(
+        s,
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">colour: log power, top {top:.2e}, 3 decades</text>",
+        W - RIGHT,
+        TOP - 6.0
+    );
+    s.push_str("</svg>\n");
+    s
+}
+
+/// The data of a line plot as CSV, one row per point (`series,x,y`, and `stderr` when any series has error
+/// bars), so that every plot is also data.
 pub fn series_csv(xlabel: &str, ylabel: &str, series: &[Series]) -> String {
-    let mut s = format!("series,{},{}\n", csv_field(xlabel), csv_field(ylabel));
+    let bands = series.iter().any(|s| !s.err.is_empty());
+    let mut s = format!("series,{},{}{}\n", csv_field(xlabel), csv_field(ylabel), if bands { ",stderr" } else { "" });
     for ser in series {
-        for (x, y) in ser.x.iter().zip(ser.y) {
-            let _ = writeln!(s, "{},{x},{y}", csv_field(ser.name));
+        for (k, (x, y)) in ser.x.iter().zip(ser.y).enumerate() {
+            if bands {
+                let e = ser.err.get(k).copied().unwrap_or(f64::NAN);
+                let _ = writeln!(s, "{},{x},{y},{e}", csv_field(ser.name));
+            } else {
+                let _ = writeln!(s, "{},{x},{y}", csv_field(ser.name));
+            }
         }
     }
     s
@@ -209,7 +348,7 @@ mod tests {
     #[test]
     fn plot_data_has_a_row_per_point_and_quotes_awkward_names() {
         let (x, y) = ([1.0, 2.0], [3.0, 4.0]);
-        let csv = series_csv("r / σ", "g(r)", &[Series { name: "W = 1, 2", x: &x, y: &y }]);
+        let csv = series_csv("r / σ", "g(r)", &[Series::new("W = 1, 2", &x, &y)]);
         assert_eq!(csv, "series,r / σ,g(r)\n\"W = 1, 2\",1,3\n\"W = 1, 2\",2,4\n");
         let grid = heat_map_csv("x", "t", (0.0, 2.0), (0.0, 10.0), &[vec![1.0, 2.0]]);
         assert_eq!(grid, "x,t,value\n0.5,5,1\n1.5,5,2\n");
@@ -219,10 +358,30 @@ mod tests {
     fn plots_are_well_formed_svg() {
         let x = [1.0, 2.0, 3.0];
         let y = [1.0, f64::NAN, 9.0];
-        let svg = line_plot("a < b", "x", "y", &[Series { name: "s", x: &x, y: &y }], Scale::Log, Scale::Log);
+        let svg = line_plot("a < b", "x", "y", &[Series::new("s", &x, &y)], Scale::Log, Scale::Log);
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
         assert!(svg.contains("a &lt; b") && svg.contains("M"));
         let map = heat_map("m", "x", "t", (0.0, 1.0), (0.0, 1.0), &[vec![-1.0, 1.0], vec![0.0, 0.5]]);
         assert_eq!(map.matches("<rect").count(), 1 + 1 + 4);
+        let power = power_map("p", "x", "ω", (0.0, 1.0), (0.0, 1.0), &[vec![1.0, 1e-4], vec![0.0, 0.5]]);
+        assert_eq!(power.matches("<rect").count(), 1 + 1 + 4);
+        // A band is a closed, translucent path beside the curve.
+        let e = [0.5, 0.5, 0.5];
+        let band =
+            line_plot("b", "x", "y", &[Series::with_err("s", &x, &[1.0, 2.0, 3.0], &e)], Scale::Linear, Scale::Linear);
+        assert!(band.contains("fill-opacity=\"0.2\"") && band.contains("Z\""));
+        let csv = series_csv("x", "y", &[Series::with_err("s", &x, &[1.0, 2.0, 3.0], &e)]);
+        assert!(csv.starts_with("series,x,y,stderr\ns,1,1,0.5\n"), "{csv}");
+    }
+
+    #[test]
+    fn ticks_are_round_numbers_inside_the_range() {
+        let t: Vec<String> = ticks((0.03, 0.97), Scale::Linear).into_iter().map(|t| t.1).collect();
+        assert_eq!(t, ["0.2", "0.4", "0.6", "0.8"]);
+        let t: Vec<String> = ticks((-1.0, 624.0), Scale::Linear).into_iter().map(|t| t.1).collect();
+        assert_eq!(t, ["0", "200", "400", "600"]);
+        // A log axis from 3×10⁻⁵ to 2×10⁻²: its decades.
+        let t: Vec<String> = ticks((3e-5f64.log10(), 2e-2f64.log10()), Scale::Log).into_iter().map(|t| t.1).collect();
+        assert_eq!(t, ["1e-4", "1e-3", "1e-2"]);
     }
 }

@@ -14,7 +14,7 @@ pub use cooling::Cooling;
 pub use crystal::Crystal;
 pub use equilibrium::Equilibrium;
 pub use thermal_strip::ThermalStrip;
-pub use vibrated_box::{Derived, VibratedBox};
+pub use vibrated_box::{Derived, VibratedBox, WallVelocity};
 
 use crate::config::{ConfigError, Scenario, Scene, check_range};
 

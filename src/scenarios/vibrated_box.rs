@@ -2,7 +2,7 @@
 //! side walls, an open top and a vibrating base. Parameters map to the engine's as `docs/model.md` derives
 //! from the paper's definitions:
 //! N_discs = Nσ W, T_ref = π Nσ / (4ν°), e = √(1 − 2√2 ε/(π Nσ)), U₀ = √(ε T_ref), ω = (g/√T_ref)/ratio,
-//! a = √2 U₀/ω (σ = m = g = 1).
+//! and the base's velocity amplitude aω from U₀ by one of the readings of [`WallVelocity`] (σ = m = g = 1).
 
 use crate::boundary::{Drive, base_model};
 use crate::config::{ConfigError, Scenario, check_positive, check_range};
@@ -32,6 +32,69 @@ fn base() -> toml::Table {
     t
 }
 
+/// How the paper's wall velocity U₀ sets the base's velocity amplitude aω (`docs/model.md`, "Two readings of
+/// U₀"). The paper defines U₀² as "the mean square velocity of the vibrating surface" but balances energy with a
+/// gain of 2U₀² per base collision (its eq. 1); a flux-weighted sinusoidal base gains 4⟨U²⟩ = 2(aω)², so only
+/// one of the two can hold at once.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WallVelocity {
+    /// aω = U₀: the gain is 2U₀² per base collision, the balance behind eq. 1, so the bed sits at T ≈ T_ref and
+    /// the paper's e, ε and ν° hold together. The default.
+    #[default]
+    Amplitude,
+    /// ⟨U²⟩ = U₀², aω = √2 U₀: the text's words; the bed sits at T ≈ 2 T_ref.
+    Rms,
+    /// The rms drive with e re-derived so that the bed sits at T_ref. The rms drive gains 4U₀² per base
+    /// collision, twice the paper's 2U₀²; the dilute balance T ∝ gain/(Nσ(1 − e²)) keeps T = T_ref only if the
+    /// loss doubles too: ε = π Nσ (1 − e²)/(4√2). That needs ε ≤ π Nσ/(4√2) ≈ 0.555 Nσ (e ≥ 0); the paper's
+    /// ε = 0.75 at Nσ = 1 has no such e and is refused.
+    RmsCorrectedE,
+}
+
+impl WallVelocity {
+    /// The key's value as written in a scene.
+    pub fn name(self) -> &'static str {
+        match self {
+            WallVelocity::Amplitude => "amplitude",
+            WallVelocity::Rms => "rms",
+            WallVelocity::RmsCorrectedE => "rms_corrected_e",
+        }
+    }
+
+    /// Every reading, in the order the report lists them.
+    pub const ALL: [WallVelocity; 3] = [WallVelocity::Amplitude, WallVelocity::Rms, WallVelocity::RmsCorrectedE];
+
+    /// aω / U₀.
+    fn speed_per_u0(self) -> f64 {
+        match self {
+            WallVelocity::Amplitude => 1.0,
+            WallVelocity::Rms | WallVelocity::RmsCorrectedE => std::f64::consts::SQRT_2,
+        }
+    }
+
+    /// ε per unit (1 − e²)·π Nσ: 1/(2√2) for the paper's balance, 1/(4√2) for the rms drive's doubled gain.
+    fn epsilon_per_loss(self) -> f64 {
+        match self {
+            WallVelocity::Amplitude | WallVelocity::Rms => 1.0 / (2.0 * std::f64::consts::SQRT_2),
+            WallVelocity::RmsCorrectedE => 1.0 / (4.0 * std::f64::consts::SQRT_2),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for WallVelocity {
+    /// A name of [`WallVelocity::ALL`]; anything else is refused with the key, the value and the allowed names.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(d)?;
+        WallVelocity::ALL.into_iter().find(|w| w.name() == text).ok_or_else(|| {
+            serde::de::Error::custom(format!(
+                "scenario.wall_velocity = {text:?} is not a reading of U₀; allowed: {}",
+                WallVelocity::ALL.map(|w| format!("{:?}", w.name())).join(", ")
+            ))
+        })
+    }
+}
+
 /// The paper's control parameters.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -51,6 +114,11 @@ pub struct VibratedBox {
     /// Box width W.
     #[serde(default = "width")]
     pub width: f64,
+    /// Which reading of U₀ sets the base's velocity amplitude: `"amplitude"` (aω = U₀, default), `"rms"`
+    /// (aω = √2 U₀) or `"rms_corrected_e"` (aω = √2 U₀ with e re-derived so that the bed sits at T_ref; only
+    /// for ε ≤ 0.555 Nσ).
+    #[serde(default)]
+    pub wall_velocity: WallVelocity,
     /// The base model: `type` and any of its keys; `amplitude` and `omega` (vibrating and stochastic bases),
     /// `temperature` (thermal, default T_ref) and `speed` (sawtooth, default aω) are derived unless given.
     #[serde(default = "base")]
@@ -75,6 +143,7 @@ impl Default for VibratedBox {
             nu0: nu0(),
             frequency_ratio: ratio(),
             width: width(),
+            wall_velocity: WallVelocity::default(),
             base: base(),
             wall_restitution: one(),
             t_c: tc_default(),
@@ -88,18 +157,20 @@ impl Default for VibratedBox {
 pub struct Derived {
     /// Number of discs, N = Nσ W.
     pub discs: u64,
-    /// Restitution e = √(1 − 2√2 ε / (π Nσ)).
+    /// Restitution e = √(1 − 2√2 ε / (π Nσ)) (`rms_corrected_e`: √(1 − 4√2 ε / (π Nσ))).
     pub restitution: f64,
     /// Reference temperature T_ref = π Nσ / (4 ν°).
     pub t_ref: f64,
-    /// U₀ = √(ε T_ref): the base's rms velocity.
+    /// U₀ = √(ε T_ref): the paper's wall velocity.
     pub u0: f64,
     /// Base angular frequency ω = 1 / (√T_ref × frequency_ratio).
     pub omega: f64,
     /// Base amplitude a = aω / ω.
     pub amplitude: f64,
-    /// aω = √2 U₀.
+    /// aω: U₀ under the amplitude reading, √2 U₀ under the rms ones.
     pub wall_speed: f64,
+    /// The reading that set `wall_speed` (and, for `rms_corrected_e`, `restitution`).
+    pub reading: WallVelocity,
 }
 
 impl Derived {
@@ -121,6 +192,8 @@ impl VibratedBox {
     /// let d = VibratedBox { epsilon: 0.75, ..VibratedBox::default() }.derive()?;
     /// assert!((d.restitution - 0.569880).abs() < 1e-6);
     /// assert!((d.t_ref - 10.199976).abs() < 1e-6);
+    /// // The default reading: the base's velocity amplitude is U₀.
+    /// assert!((d.wall_speed - d.u0).abs() < 1e-12);
     /// # Ok::<(), granular::config::ConfigError>(())
     /// ```
     pub fn derive(&self) -> Result<Derived, ConfigError> {
@@ -130,14 +203,15 @@ impl VibratedBox {
         check_positive("scenario.width", self.width)?;
         check_range("scenario.wall_restitution", self.wall_restitution, 0.0, 1.0)?;
         check_range("scenario.t_c", self.t_c, 0.0, f64::MAX)?;
-        let most = std::f64::consts::PI * self.n_sigma / (2.0 * std::f64::consts::SQRT_2);
+        let reading = self.wall_velocity;
+        // ε = π Nσ (1 − e²) × epsilon_per_loss: e = 0 is the most ε can be.
+        let most = std::f64::consts::PI * self.n_sigma * reading.epsilon_per_loss();
         check_range("scenario.epsilon", self.epsilon, 0.0, most)?;
         let t_ref = std::f64::consts::PI * self.n_sigma / (4.0 * self.nu0);
-        let restitution =
-            (1.0 - 2.0 * std::f64::consts::SQRT_2 * self.epsilon / (std::f64::consts::PI * self.n_sigma)).sqrt();
+        let restitution = (1.0 - self.epsilon / most).sqrt();
         let u0 = (self.epsilon * t_ref).sqrt();
         let omega = 1.0 / (t_ref.sqrt() * self.frequency_ratio);
-        let wall_speed = std::f64::consts::SQRT_2 * u0;
+        let wall_speed = reading.speed_per_u0() * u0;
         let discs = (self.n_sigma * self.width).round();
         if discs < 1.0 || discs > crate::config::MAX_DISCS as f64 {
             return Err(ConfigError::invalid(
@@ -146,7 +220,16 @@ impl VibratedBox {
                 "a width holding 1 to 10⁸ discs at this n_sigma",
             ));
         }
-        Ok(Derived { discs: discs as u64, restitution, t_ref, u0, omega, amplitude: wall_speed / omega, wall_speed })
+        Ok(Derived {
+            discs: discs as u64,
+            restitution,
+            t_ref,
+            u0,
+            omega,
+            amplitude: wall_speed / omega,
+            wall_speed,
+            reading,
+        })
     }
 }
 
@@ -215,12 +298,19 @@ impl Scenario for VibratedBox {
         let d = self.derive()?;
         Ok(Some(format!(
             "# vibrated_box: Nσ = {}, ε = {}, ν° = {}, (g/√T)/ω = {}, W = {}\n\
+             # wall_velocity = \"{}\": {}\n\
              # derived: discs = {}, e = {:.6}, T_ref = {:.6}, U₀ = {:.6}, aω = {:.6}, ω = {:.6}, a = {:.6}; TC guard t_c = {}\n",
             self.n_sigma,
             self.epsilon,
             self.nu0,
             self.frequency_ratio,
             self.width,
+            d.reading.name(),
+            match d.reading {
+                WallVelocity::Amplitude => "aω = U₀ (gain 2U₀² per base collision; bed near T_ref)",
+                WallVelocity::Rms => "aω = √2 U₀ (⟨U²⟩ = U₀²; bed near 2 T_ref)",
+                WallVelocity::RmsCorrectedE => "aω = √2 U₀, e = √(1 − 4√2 ε/(π Nσ)) (doubled loss: bed near T_ref)",
+            },
             d.discs,
             d.restitution,
             d.t_ref,
@@ -243,21 +333,43 @@ mod tests {
 
     #[test]
     fn papers_values_map_as_physics_md_states() {
-        let d = VibratedBox::default().derive().unwrap();
-        // The paper's values (docs/model.md): e ≈ 0.570, T_ref ≈ 10.2, aω ≈ 3.91, ω ≈ 31.3, a ≈ 0.125, N = 624.
-        assert_eq!(d.discs, 624);
-        assert!((d.restitution - 0.570).abs() < 5e-4, "{}", d.restitution);
-        assert!((d.t_ref - 10.2).abs() < 0.05, "{}", d.t_ref);
-        assert!((d.wall_speed - 3.91).abs() < 5e-3, "{}", d.wall_speed);
-        assert!((d.omega - 31.3).abs() < 0.05, "{}", d.omega);
-        assert!((d.amplitude - 0.125).abs() < 5e-4, "{}", d.amplitude);
-        // Exact identities behind those numbers.
+        // The paper's values (docs/model.md): e ≈ 0.570, T_ref ≈ 10.2, U₀ ≈ 2.77, ω ≈ 31.3, N = 624.
         let pi = std::f64::consts::PI;
-        assert!((d.t_ref - pi / (4.0 * 0.077)).abs() < 1e-12);
-        assert!((d.restitution.powi(2) - (1.0 - 2.0 * 2f64.sqrt() * 0.75 / pi)).abs() < 1e-12);
-        assert!((d.u0 * d.u0 - 0.75 * d.t_ref).abs() < 1e-12);
-        assert!((d.omega * d.t_ref.sqrt() - 100.0).abs() < 1e-9);
-        assert!((d.amplitude * d.omega - 2f64.sqrt() * d.u0).abs() < 1e-12);
+        for reading in WallVelocity::ALL {
+            let epsilon = if reading == WallVelocity::RmsCorrectedE { 0.5 } else { 0.75 };
+            let d = VibratedBox { wall_velocity: reading, epsilon, ..VibratedBox::default() }.derive().unwrap();
+            assert_eq!(d.discs, 624);
+            assert_eq!(d.reading, reading);
+            assert!((d.t_ref - 10.2).abs() < 0.05, "{}", d.t_ref);
+            assert!((d.omega - 31.3).abs() < 0.05, "{}", d.omega);
+            // Exact identities behind those numbers.
+            assert!((d.t_ref - pi / (4.0 * 0.077)).abs() < 1e-12);
+            assert!((d.u0 * d.u0 - epsilon * d.t_ref).abs() < 1e-12);
+            assert!((d.omega * d.t_ref.sqrt() - 100.0).abs() < 1e-9);
+            assert!((d.amplitude * d.omega - d.wall_speed).abs() < 1e-12);
+            let (speed, loss) = match reading {
+                // aω = U₀ ≈ 2.77, a ≈ 0.088; e from ε = πNσ(1 − e²)/(2√2).
+                WallVelocity::Amplitude => (1.0, 2.0 * 2f64.sqrt()),
+                // aω = √2 U₀ ≈ 3.91, a ≈ 0.125.
+                WallVelocity::Rms => (2f64.sqrt(), 2.0 * 2f64.sqrt()),
+                // The same drive, e from ε = πNσ(1 − e²)/(4√2).
+                WallVelocity::RmsCorrectedE => (2f64.sqrt(), 4.0 * 2f64.sqrt()),
+            };
+            assert!((d.wall_speed - speed * d.u0).abs() < 1e-12);
+            assert!((d.restitution.powi(2) - (1.0 - loss * epsilon / pi)).abs() < 1e-12);
+        }
+        let amplitude = VibratedBox::default().derive().unwrap();
+        assert!((amplitude.restitution - 0.570).abs() < 5e-4 && (amplitude.amplitude - 0.0884).abs() < 5e-4);
+        let rms = VibratedBox { wall_velocity: WallVelocity::Rms, ..VibratedBox::default() }.derive().unwrap();
+        assert!((rms.restitution - 0.570).abs() < 5e-4 && (rms.amplitude - 0.125).abs() < 5e-4);
+        assert!((amplitude.u0 - 2.766).abs() < 5e-3, "{}", amplitude.u0);
+        // ε = 0.5: 1 − e² = 4√2 × 0.5/π ≈ 0.900, e ≈ 0.316; the paper's ε = 0.75 has no e ≥ 0.
+        let corrected = |epsilon| {
+            VibratedBox { wall_velocity: WallVelocity::RmsCorrectedE, epsilon, ..VibratedBox::default() }.derive()
+        };
+        assert!((corrected(0.5).unwrap().restitution - 0.3158).abs() < 5e-4);
+        let err = corrected(0.75).unwrap_err().to_string();
+        assert!(err.contains("scenario.epsilon") && err.contains("0.555"), "{err}");
     }
 
     #[test]

@@ -75,10 +75,13 @@ fn vibrated(n_sigma: f64, base: &str) -> Result<Scene, ConfigError> {
     vibrated_seed(n_sigma, base, 1)
 }
 
+/// The paper's box as a benchmark workload. Its drive is pinned to `wall_velocity = "rms"`, the drive every
+/// earlier measurement of this workload used, so that figures compare across versions whatever the scenario's
+/// default reading.
 fn vibrated_seed(n_sigma: f64, base: &str, seed: u64) -> Result<Scene, ConfigError> {
     Scene::parse(
         &format!(
-            "seed = {seed}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = {n_sigma:?}\nbase = {base}\n[run]\ntime = 1.0\n"
+            "seed = {seed}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = {n_sigma:?}\nwall_velocity = \"rms\"\nbase = {base}\n[run]\ntime = 1.0\n"
         ),
         "bench",
         &[],

@@ -166,7 +166,7 @@ pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Res
         write_atomic(p, bytes).map_err(|source| RunError::Write { path: p.to_path_buf(), source })
     };
     write(&out.join("convergence.csv"), csv.as_bytes())?;
-    let series: Vec<Series> = plots.iter().map(|(n, x, y)| Series { name: n, x, y }).collect();
+    let series: Vec<Series> = plots.iter().map(|(n, x, y)| Series::new(n, x, y)).collect();
     let svg = line_plot(
         "standard error against run time",
         "wall time of the production run (s)",

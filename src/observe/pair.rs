@@ -1,0 +1,135 @@
+//! `run.observables = ["pair_distribution"]`: the radial distribution function g(r) of a homogeneous periodic
+//! box, g(r) = A ⟨pairs in [r, r + dr)⟩ / (½ N (N − 1) · 2π r̄ dr) with r̄ the bin's mean radius
+//! (π(r₂² − r₁²) = 2π r̄ dr exactly), error bars from blocks of samples.
+
+use super::stats::independent;
+use super::{Observer, load_postcard, save_postcard};
+use crate::engine::SimView;
+use crate::types::minimum_image;
+use serde::{Deserialize, Serialize};
+
+fn bin() -> f64 {
+    0.05
+}
+fn r_max() -> f64 {
+    5.0
+}
+
+/// Samples per block: the spread of block means gives the error bars.
+const BLOCK: usize = 20;
+
+/// g(r) in a periodic box; `bin` (default 0.05σ) and `r_max` (default 5σ) are its keys.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PairDistribution {
+    /// Bin width in r.
+    #[serde(default = "bin")]
+    pub bin: f64,
+    /// Largest r (at most half the shorter box side).
+    #[serde(default = "r_max")]
+    pub r_max: f64,
+    /// Per block: (start time, samples, pair counts per bin).
+    #[serde(skip)]
+    blocks: Vec<(f64, usize, Vec<f64>)>,
+    #[serde(skip)]
+    norm: f64,
+}
+
+impl PairDistribution {
+    /// g(r) over the blocks that start at or after `from`: bin centres, mean and standard error.
+    pub fn curve(&self, from: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let bins = self.bins();
+        let r: Vec<f64> = (0..bins).map(|b| (b as f64 + 0.5) * self.bin).collect();
+        let used: Vec<&(f64, usize, Vec<f64>)> = self.blocks.iter().filter(|b| b.0 >= from && b.1 > 0).collect();
+        let (mut g, mut e) = (vec![f64::NAN; bins], vec![f64::NAN; bins]);
+        for k in 0..bins {
+            let shell = std::f64::consts::PI * self.bin * self.bin * (2.0 * k as f64 + 1.0);
+            let per_block: Vec<f64> = used.iter().map(|b| b.2[k] / (b.1 as f64 * self.norm * shell)).collect();
+            if !per_block.is_empty() {
+                let est = independent(&per_block);
+                g[k] = est.mean;
+                e[k] = est.stderr;
+            }
+        }
+        (r, g, e)
+    }
+
+    fn bins(&self) -> usize {
+        (self.r_max / self.bin).round().max(1.0) as usize
+    }
+}
+
+#[typetag::serde(name = "pair_distribution")]
+impl Observer for PairDistribution {
+    fn setup(&mut self, sim: &dyn SimView) {
+        let d = sim.domain();
+        let n = sim.len() as f64;
+        // Pair density ½N(N − 1)/A: a shell of area a then holds a·½N(N − 1)/A pairs on average.
+        self.norm = 0.5 * n * (n - 1.0) / (d.length[0] * d.length[1]);
+        self.r_max = self.r_max.min(0.5 * d.length[0].min(d.length[1]));
+    }
+
+    fn sample(&mut self, sim: &dyn SimView) {
+        let d = *sim.domain();
+        if self.blocks.last().is_none_or(|b| b.1 == BLOCK) {
+            self.blocks.push((sim.time(), 0, vec![0.0; self.bins()]));
+        }
+        let bins = self.bins();
+        let mut p: Vec<[f64; 2]> = (0..sim.len()).map(|i| sim.state_of(i).0).collect();
+        p.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let block = self.blocks.last_mut().expect("a block exists");
+        block.1 += 1;
+        // Pairs within r_max: sorted by x, each disc scans forward; with periodic x, images shifted by +L of the
+        // discs within r_max of x = 0 close the ring (r_max ≤ L/2, so no pair is counted twice).
+        let n = p.len();
+        if d.periodic[0] {
+            let wrap: Vec<[f64; 2]> =
+                p.iter().take_while(|q| q[0] - d.origin[0] < self.r_max).map(|q| [q[0] + d.length[0], q[1]]).collect();
+            p.extend(wrap);
+        }
+        for i in 0..n {
+            for (k, q) in p.iter().enumerate().skip(i + 1) {
+                let dx = q[0] - p[i][0];
+                if dx >= self.r_max {
+                    break;
+                }
+                if k >= n && k - n == i {
+                    continue;
+                }
+                let dy = minimum_image(q[1] - p[i][1], d.length[1], d.periodic[1]);
+                let r = dx.hypot(dy);
+                if r < self.r_max {
+                    let b = (r / self.bin) as usize;
+                    if b < bins {
+                        block.2[b] += 1.0;
+                    }
+                }
+            }
+        }
+    }
+
+    fn summarise(&self, from: f64, _sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
+        let (r, g, _) = self.curve(from);
+        // The contact value: the first bin at or beyond r = σ.
+        let contact = r.iter().position(|&r| r >= 1.0).map_or(f64::NAN, |k| g[k]);
+        vec![("pair_distribution".into(), serde_json::json!({ "contact": contact, "bin": self.bin }))]
+    }
+
+    fn files(&self, from: f64) -> Vec<(String, String)> {
+        let (r, g, e) = self.curve(from);
+        let mut s = String::from("r,g,stderr\n");
+        for k in 0..r.len() {
+            s.push_str(&format!("{},{},{}\n", r[k], g[k], e[k]));
+        }
+        vec![("pair_distribution.csv".into(), s)]
+    }
+
+    fn save_state(&self) -> Vec<u8> {
+        save_postcard(&(&self.blocks, self.norm, self.r_max))
+    }
+
+    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+        (self.blocks, self.norm, self.r_max) = load_postcard(state)?;
+        Ok(())
+    }
+}

@@ -1,0 +1,820 @@
+//! The claims' measurements over replicas and the criteria that decide them. Every criterion is stated in
+//! [`CRITERIA`] (the report prints it before its tables) and applied here mechanically.
+
+use super::{Done, Kind, Plan, Reading, Replica};
+use crate::observe::spectral::{Peak, chi_square_survival, test_peak};
+use crate::observe::theory::kolafa_rottner;
+use crate::observe::{Estimate, independent};
+
+/// The criteria, as the report states them.
+pub const CRITERIA: &str = "\
+- **Dense region** (one definition throughout): Ñ(x) = N_x/N − 1 in 2σ columns, smoothed by a ±20σ boxcar; a \
+column is dense where the smoothed Ñ exceeds +0.4 (dilute below −0.25), and a dense region is a run of at least \
+10 dense columns (20σ). For uniformly random discs at N = 1 the smoothed Ñ has a standard deviation of ≈ 0.15.
+- **A replica separates** when at least half of its samples after equilibration hold a dense region. **A case \
+separates** (\"yes\") when at least ¾ of its replicas do, does not (\"no\") when at most ¼ do, and is \"mixed\" \
+otherwise.
+- Every number is the mean over replicas ± the standard error across replicas, unless the row says otherwise.
+- **1 (transition):** reproduced when the lowest ε does not separate, ε = 0.75 does, and the ε at which the \
+replica-mean fraction of separated samples crosses ½ (linear interpolation; the range from the mean ± one \
+standard error) lies in [0.2, 0.4].
+- **2 (widths):** reproduced when the smallest width does not separate, the largest does, the number of dense \
+regions per sample at the largest width exceeds that at W = 624 by more than 2 combined standard errors, and \
+the mean region width at the largest W is within a factor 2 of that at W = 624.
+- **4 (g(r), 0.05σ bins, y < 4σ):** liquid-like when g has a first minimum in r ∈ (1.05, 1.9] below 1 and a \
+second peak in the next σ above 1, each by more than 3 standard errors; reproduced when the dense g(r) is \
+liquid-like and the dilute one is not.
+- **5 (f(u_x)):** reproduced when the dilute kurtosis is within 0.3 of the Gaussian 3 and the dense kurtosis \
+exceeds 3 by more than 0.3 and by more than 3 standard errors.
+- **6 (bases):** reproduced when the thermal base at the matched temperature and at T_w = T_ref does not separate \
+and the flux-weighted stochastic base does.
+- **7 (interface spectrum):** the Welch spectra of Ñ(x, t) (Hann window, half-overlapping segments, summed over \
+x) averaged over replicas; the highest peak against a Lorentzian (red-noise) background fitted without it, \
+tested with χ²₂ₘ/(2M) for M segments in all and a Bonferroni factor for the bins searched (ω ≤ 0.01). \
+Reproduced when the peak is significant (p < 0.01), resolved (at least 3 bins from zero), at a radian frequency \
+in [2, 8] × 10⁻⁴, and in more than half of the replicas its power is largest within max(2 s.d., 20σ) of the \
+interface's mean position.
+- **8 (side-wall flux):** N varied at the e and wall drive of Nσ = 1; the exponent of F ∝ N^b from a weighted \
+fit of ln F against ln N; reproduced when b − ½ exceeds 3 standard errors.
+- **9 (levels fixed):** the dense and dilute levels in four successive windows after equilibration (each window \
+the replica mean, error from the replicas' block errors) agree with a constant: χ² p ≥ 0.01 for both.
+- **10 (zero net flux):** the net horizontal particle flux across vertical lines at x = W/8 … 7W/8 (the \
+time average of Σ v_x over the discs in a ±5σ band, replicas combined with their block errors) is consistent \
+with zero: χ² p ≥ 0.01 over the 7 lines. Over a long record continuity forces this (the flux is the change of \
+the discs to one side, over the time); the same flux split below and above y = 4σ is reported beside it, where \
+opposite signs reveal a circulation that the whole-column flux hides.
+- **11 (left–right symmetry):** over every separating replica at W = 624, the sign of the first cosine mode of \
+the time-averaged Ñ (positive: denser on the left); no bias when the two-sided binomial p ≥ 0.01.";
+
+/// A row's verdict.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// The criterion holds.
+    Reproduced,
+    /// It does not.
+    NotReproduced,
+    /// The replicas disagree or the data cannot decide.
+    Undecided,
+    /// A figure, not a test.
+    Shown,
+}
+
+impl Verdict {
+    /// The table's text.
+    pub fn text(self) -> &'static str {
+        match self {
+            Verdict::Reproduced => "reproduced",
+            Verdict::NotReproduced => "**not reproduced**",
+            Verdict::Undecided => "undecided",
+            Verdict::Shown => "shown",
+        }
+    }
+
+    fn of(ok: bool) -> Verdict {
+        if ok { Verdict::Reproduced } else { Verdict::NotReproduced }
+    }
+}
+
+/// One row of a reading's table.
+pub struct Row {
+    /// The claim's number.
+    pub number: usize,
+    /// The paper's claim.
+    pub claim: &'static str,
+    /// What was measured.
+    pub measured: String,
+    /// The verdict.
+    pub verdict: Verdict,
+}
+
+/// Mean of the finite values (NaN if none).
+pub fn mean(values: impl Iterator<Item = f64>) -> f64 {
+    let v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 }
+}
+
+/// Mean ± standard error across the finite values (replicas).
+pub fn across(values: impl Iterator<Item = f64>) -> Estimate {
+    let v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    independent(&v)
+}
+
+/// Mean of estimates with the error of the mean from their own errors (√Σσ²/n): replicas' block errors.
+pub fn combine(estimates: &[Estimate]) -> Estimate {
+    let e: Vec<&Estimate> = estimates.iter().filter(|e| e.mean.is_finite() && e.stderr.is_finite()).collect();
+    let n = e.len() as f64;
+    Estimate {
+        mean: e.iter().map(|e| e.mean).sum::<f64>() / n,
+        stderr: e.iter().map(|e| e.stderr * e.stderr).sum::<f64>().sqrt() / n,
+        tau_int: f64::NAN,
+        samples: e.len(),
+    }
+}
+
+/// "a ± b" with three decimals (or significant digits for small numbers).
+pub fn fmt(e: &Estimate) -> String {
+    if e.mean.abs() < 0.01 && e.mean != 0.0 {
+        format!("{:.2e} ± {:.1e}", e.mean, e.stderr)
+    } else {
+        format!("{:.3} ± {:.3}", e.mean, e.stderr)
+    }
+}
+
+/// Whether a case separates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Decision {
+    /// At least ¾ of the replicas separate.
+    Yes,
+    /// At most ¼ do.
+    No,
+    /// In between.
+    Mixed,
+}
+
+/// A replica separates when at least half its samples hold a dense region.
+pub fn replica_separates(r: &Replica) -> bool {
+    r.report.summary.separated_fraction.mean >= 0.5
+}
+
+/// The case's decision and how many of its replicas separate.
+pub fn separates(d: &Done) -> (Decision, usize, usize) {
+    let n = d.replicas.len();
+    let k = d.replicas.iter().filter(|r| replica_separates(r)).count();
+    let decision = if 4 * k >= 3 * n {
+        Decision::Yes
+    } else if 4 * k <= n {
+        Decision::No
+    } else {
+        Decision::Mixed
+    };
+    (decision, k, n)
+}
+
+/// "separates (k of n)", "uniform (…)" or "mixed (…)".
+pub fn decision_text(d: &Done) -> String {
+    let (dec, k, n) = separates(d);
+    // Where the separating replicas put their dense side (sign of the first cosine mode).
+    let left = d.replicas.iter().zip(first_modes(d)).filter(|(r, c1)| replica_separates(r) && *c1 > 0.0).count();
+    format!(
+        "{} ({k} of {n}{})",
+        match dec {
+            Decision::Yes => "separates",
+            Decision::No => "uniform",
+            Decision::Mixed => "mixed",
+        },
+        if k > 0 { format!("; denser on the left in {left}, on the right in {}", k - left) } else { String::new() }
+    )
+}
+
+/// Where `y(x)` first crosses ½ going up (linear interpolation), if it does.
+pub fn crossing(x: &[f64], y: &[f64]) -> Option<f64> {
+    (1..x.len()).find_map(|k| {
+        (y[k - 1] < 0.5 && y[k] >= 0.5).then(|| x[k - 1] + (0.5 - y[k - 1]) / (y[k] - y[k - 1]) * (x[k] - x[k - 1]))
+    })
+}
+
+/// The wall temperature at which the thermal base gives a bed temperature `target`: log–log interpolation in
+/// the (T_w, T_bed) points, or proportional scaling from a single point.
+pub fn interpolate_wall_temperature(points: &[(f64, f64)], target: f64) -> f64 {
+    let mut p: Vec<(f64, f64)> = points.iter().copied().filter(|(a, b)| *a > 0.0 && *b > 0.0).collect();
+    p.sort_by(|a, b| a.0.total_cmp(&b.0));
+    match p.len() {
+        0 => f64::NAN,
+        1 => p[0].0 * target / p[0].1,
+        _ => {
+            // The bracketing pair, or the nearest end pair.
+            let k = (1..p.len()).find(|&k| p[k].1 >= target).unwrap_or(p.len() - 1);
+            let ((x0, y0), (x1, y1)) = (p[k - 1], p[k]);
+            let s = (x1.ln() - x0.ln()) / (y1.ln() - y0.ln());
+            (x0.ln() + s * (target.ln() - y0.ln())).exp()
+        }
+    }
+}
+
+/// First minimum and second peak of a g(r) with errors.
+pub struct Structure {
+    /// r, g and standard error at the first minimum.
+    pub minimum: (f64, f64, f64),
+    /// r, g and standard error at the second peak.
+    pub second: (f64, f64, f64),
+}
+
+impl Structure {
+    /// A first minimum below 1 and a second peak above 1, each by more than 3 standard errors.
+    pub fn liquid_like(&self) -> bool {
+        1.0 - self.minimum.1 > 3.0 * self.minimum.2 && self.second.1 - 1.0 > 3.0 * self.second.2
+    }
+}
+
+/// The structure of g(r): the minimum over r ∈ (1.05, 1.9], then the maximum over the σ beyond it.
+pub fn structure(r: &[f64], g: &[f64], e: &[f64]) -> Option<Structure> {
+    let pick = |lo: f64, hi: f64, better: &dyn Fn(f64, f64) -> bool| {
+        (0..r.len())
+            .filter(|&k| r[k] > lo && r[k] <= hi && g[k].is_finite())
+            .reduce(|a, b| if better(g[b], g[a]) { b } else { a })
+    };
+    let m = pick(1.05, 1.9, &|a, b| a < b)?;
+    let p = pick(r[m], r[m] + 1.0, &|a, b| a > b)?;
+    Some(Structure { minimum: (r[m], g[m], e[m]), second: (r[p], g[p], e[p]) })
+}
+
+/// Exact two-sided binomial p-value of k successes in n fair trials (the total probability of outcomes no
+/// likelier than k).
+pub fn binomial_two_sided(k: usize, n: usize) -> f64 {
+    let pmf = |j: usize| -> f64 {
+        let mut c = 1.0;
+        for i in 0..j {
+            c *= (n - i) as f64 / (i + 1) as f64;
+        }
+        c * 0.5f64.powi(n as i32)
+    };
+    let pk = pmf(k);
+    ((0..=n).map(pmf).filter(|&p| p <= pk * (1.0 + 1e-9)).sum::<f64>()).min(1.0)
+}
+
+/// Weighted least-squares slope of y against x with standard errors `e` of y, and the slope's standard error
+/// (scaled up by √(χ²/dof) when the points scatter more than their errors say).
+pub fn weighted_slope(x: &[f64], y: &[f64], e: &[f64]) -> (f64, f64) {
+    let w: Vec<f64> = e.iter().map(|e| 1.0 / (e * e).max(1e-300)).collect();
+    let sw: f64 = w.iter().sum();
+    let mx = x.iter().zip(&w).map(|(x, w)| x * w).sum::<f64>() / sw;
+    let my = y.iter().zip(&w).map(|(y, w)| y * w).sum::<f64>() / sw;
+    let sxx: f64 = x.iter().zip(&w).map(|(x, w)| w * (x - mx).powi(2)).sum();
+    let sxy: f64 = x.iter().zip(y).zip(&w).map(|((x, y), w)| w * (x - mx) * (y - my)).sum();
+    let b = sxy / sxx;
+    let chi2: f64 = x.iter().zip(y).zip(&w).map(|((x, y), w)| w * (y - my - b * (x - mx)).powi(2)).sum();
+    let dof = (x.len() as f64 - 2.0).max(1.0);
+    (b, (1.0 / sxx).sqrt() * (chi2 / dof).sqrt().max(1.0))
+}
+
+/// χ² of estimates against their weighted mean, its degrees of freedom and p-value.
+pub fn constant_fit(values: &[Estimate]) -> (f64, usize, f64) {
+    let v: Vec<&Estimate> = values.iter().filter(|e| e.mean.is_finite() && e.stderr > 0.0).collect();
+    if v.len() < 2 {
+        return (f64::NAN, 0, f64::NAN);
+    }
+    let w: Vec<f64> = v.iter().map(|e| 1.0 / (e.stderr * e.stderr)).collect();
+    let m = v.iter().zip(&w).map(|(e, w)| e.mean * w).sum::<f64>() / w.iter().sum::<f64>();
+    let chi2: f64 = v.iter().zip(&w).map(|(e, w)| w * (e.mean - m).powi(2)).sum();
+    let dof = v.len() - 1;
+    (chi2, dof, chi_square_survival(chi2, dof as f64))
+}
+
+/// Rows of the per-sample series at or after `from`.
+fn after(r: &Replica, from: f64) -> Vec<[f64; 9]> {
+    r.report.series.iter().copied().filter(|row| row[0] >= from).collect()
+}
+
+/// Column indices of `series.csv`.
+const REGIONS: usize = 2;
+const DENSE: usize = 4;
+const DILUTE: usize = 5;
+const INTERFACE: usize = 6;
+
+/// One replica's mean of a series column over a window (block-averaged, NaNs dropped).
+fn window(rows: &[[f64; 9]], col: usize) -> Estimate {
+    let v: Vec<f64> = rows.iter().map(|r| r[col]).filter(|x| x.is_finite()).collect();
+    if v.len() < 2 {
+        Estimate { mean: f64::NAN, stderr: f64::NAN, tau_int: f64::NAN, samples: v.len() }
+    } else {
+        crate::observe::block_average(&v)
+    }
+}
+
+/// The dense and dilute levels in four successive windows after equilibration.
+pub fn levels_in_windows(d: &Done) -> [Vec<Estimate>; 2] {
+    let from = d.case.time.1;
+    let span = (d.case.time.0 - from) / 4.0;
+    let mut out = [vec![], vec![]];
+    for w in 0..4 {
+        let (lo, hi) = (from + w as f64 * span, from + (w + 1) as f64 * span);
+        for (k, col) in [DENSE, DILUTE].into_iter().enumerate() {
+            let per: Vec<Estimate> = d
+                .replicas
+                .iter()
+                .map(|r| {
+                    window(
+                        &r.report.series.iter().copied().filter(|x| x[0] >= lo && x[0] < hi).collect::<Vec<_>>(),
+                        col,
+                    )
+                })
+                .collect();
+            out[k].push(combine(&per));
+        }
+    }
+    out
+}
+
+/// Net flux across the lines x = kW/8 (k = 1…7), below and above the split: each the mean over ±2 columns,
+/// replicas combined with their block errors.
+pub fn net_flux(d: &Done) -> Vec<(f64, Estimate, Estimate)> {
+    let first = &d.replicas[0].report;
+    let bins = first.x.len();
+    (1..8)
+        .map(|k| {
+            let j = (k * bins / 8).min(bins.saturating_sub(1));
+            let band = |r: &Replica, low: bool| {
+                let (v, e) = if low {
+                    (&r.report.flux_low, &r.report.flux_low_stderr)
+                } else {
+                    (&r.report.flux_high, &r.report.flux_high_stderr)
+                };
+                let cols: Vec<usize> = (j.saturating_sub(2)..=(j + 2).min(bins - 1)).collect();
+                let n = cols.len() as f64;
+                // Neighbouring columns' fluxes are nearly equal (continuity): their errors add, not in quadrature.
+                Estimate {
+                    mean: cols.iter().map(|&c| v[c]).sum::<f64>() / n,
+                    stderr: cols.iter().map(|&c| e[c]).sum::<f64>() / n,
+                    tau_int: f64::NAN,
+                    samples: 0,
+                }
+            };
+            let low: Vec<Estimate> = d.replicas.iter().map(|r| band(r, true)).collect();
+            let high: Vec<Estimate> = d.replicas.iter().map(|r| band(r, false)).collect();
+            (first.x[j], combine(&low), combine(&high))
+        })
+        .collect()
+}
+
+/// The side-wall flux predicted by hydrostatic balance with the hard-disc equation of state, from a replica's
+/// measured profiles: the wall's collision rate per unit length is p/√(2πmT) with p = n Z(φ) T, so
+/// F = ∫ n(y) Z(φ(y)) √(T(y)/2π) dy.
+pub fn eos_flux(r: &Replica) -> f64 {
+    let rep = &r.report;
+    let dy = rep.height.get(1).zip(rep.height.first()).map_or(f64::NAN, |(a, b)| a - b);
+    rep.density_profile
+        .iter()
+        .zip(&rep.temperature_profile)
+        .filter(|(n, t)| n.is_finite() && t.is_finite() && **n > 0.0)
+        .map(|(&n, &t)| {
+            n * kolafa_rottner((std::f64::consts::FRAC_PI_4 * n).min(0.9)) * (t / std::f64::consts::TAU).sqrt() * dy
+        })
+        .sum()
+}
+
+/// The pooled Welch spectrum of a case (replica means averaged, error across replicas) and its peak test.
+pub struct Spectrum {
+    /// Radian frequencies.
+    pub omega: Vec<f64>,
+    /// Power.
+    pub power: Vec<f64>,
+    /// Standard error across replicas.
+    pub stderr: Vec<f64>,
+    /// Segments in all.
+    pub segments: usize,
+    /// The peak test.
+    pub peak: Option<Peak>,
+}
+
+/// Pool the replicas' Welch spectra and test the peak among ω ≤ 0.01 (at least 16 bins).
+pub fn spectrum(d: &Done) -> Spectrum {
+    let first = &d.replicas[0].report;
+    let omega = first.welch_omega.clone();
+    let (power, stderr): (Vec<f64>, Vec<f64>) = (0..omega.len())
+        .map(|k| {
+            let e = across(d.replicas.iter().map(|r| r.report.welch_power.get(k).copied().unwrap_or(f64::NAN)));
+            (e.mean, e.stderr)
+        })
+        .unzip();
+    let segments: usize = d.replicas.iter().map(|r| r.report.welch_segments).sum();
+    let last = omega.iter().rposition(|&w| w <= 0.01).unwrap_or(0).max(16);
+    let peak = test_peak(&omega, &power, segments, last);
+    Spectrum { omega, power, stderr, segments, peak }
+}
+
+/// Per replica: the column where the peak frequency's power is largest, the interface's mean position and its
+/// spread over time.
+pub fn peak_positions(d: &Done, bin: usize) -> Vec<(f64, f64, f64)> {
+    d.replicas
+        .iter()
+        .map(|r| {
+            let rep = &r.report;
+            let x_peak = rep
+                .welch_map
+                .get(bin)
+                .and_then(|row| (0..row.len()).max_by(|&a, &b| row[a].total_cmp(&row[b])).map(|j| rep.x[j]));
+            let xs: Vec<f64> = after(r, d.case.time.1).iter().map(|s| s[INTERFACE]).filter(|x| x.is_finite()).collect();
+            let m = mean(xs.iter().copied());
+            let sd = (xs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / xs.len().max(1) as f64).sqrt();
+            (x_peak.unwrap_or(f64::NAN), m, sd)
+        })
+        .collect()
+}
+
+/// Time-averaged first cosine mode per replica (positive: denser on the left).
+pub fn first_modes(d: &Done) -> Vec<f64> {
+    d.replicas.iter().map(|r| crate::observe::bed::BoxObserver::first_mode(&r.report.scaled_density)).collect()
+}
+
+/// P(|u| > 3) from a histogram f(u) over bin centres u.
+fn tail(u: &[f64], f: &[f64]) -> f64 {
+    let du = u.get(1).zip(u.first()).map_or(f64::NAN, |(a, b)| a - b);
+    u.iter().zip(f).filter(|(u, f)| u.abs() > 3.0 && f.is_finite()).map(|(_, f)| f * du).sum()
+}
+
+/// Sorted (x, case) pairs of the cases of one family.
+fn family(r: &Reading, key: impl Fn(&Kind) -> Option<f64>) -> Vec<(f64, &Done)> {
+    let mut v: Vec<(f64, &Done)> = r.done.iter().filter_map(|d| key(&d.case.kind).map(|x| (x, d))).collect();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+/// The ε scan including the reference (ε = 0.75).
+pub fn epsilon_scan(r: &Reading) -> Vec<(f64, &Done)> {
+    family(r, |k| match k {
+        Kind::Epsilon(e) => Some(*e),
+        Kind::Reference => Some(0.75),
+        _ => None,
+    })
+}
+
+/// The W scan including the reference (W = 624).
+pub fn width_scan(r: &Reading) -> Vec<(f64, &Done)> {
+    family(r, |k| match k {
+        Kind::Width(w) => Some(*w),
+        Kind::Reference => Some(624.0),
+        _ => None,
+    })
+}
+
+/// The flux series.
+pub fn flux_series(r: &Reading) -> Vec<(f64, &Done)> {
+    family(r, |k| if let Kind::Flux(n) = k { Some(*n) } else { None })
+}
+
+/// Quarter-to-quarter change of the dense-region count per sample (coarsening shows as a decrease).
+fn coarsening(d: &Done) -> Estimate {
+    let from = d.case.time.1;
+    let span = (d.case.time.0 - from) / 4.0;
+    across(d.replicas.iter().map(|r| {
+        let rows = after(r, from);
+        let q = |lo: f64, hi: f64| mean(rows.iter().filter(|x| x[0] >= lo && x[0] < hi).map(|x| x[REGIONS]));
+        q(from + 3.0 * span, from + 4.0 * span + 1.0) - q(from, from + span)
+    }))
+}
+
+fn order(d: &Done) -> Estimate {
+    across(d.replicas.iter().map(|r| r.report.summary.order_parameter.mean))
+}
+
+fn fraction(d: &Done) -> Estimate {
+    across(d.replicas.iter().map(|r| r.report.summary.separated_fraction.mean))
+}
+
+fn regions(d: &Done) -> Estimate {
+    across(d.replicas.iter().map(|r| r.report.summary.regions.mean))
+}
+
+fn region_width(d: &Done) -> Estimate {
+    across(d.replicas.iter().map(|r| r.report.summary.region_width.map_or(f64::NAN, |e| e.mean)))
+}
+
+/// The ε at which the separated fraction crosses ½, with the range from ± one standard error.
+pub fn transition(r: &Reading) -> Option<(f64, f64, f64)> {
+    let scan = epsilon_scan(r);
+    let x: Vec<f64> = scan.iter().map(|s| s.0).collect();
+    let f: Vec<Estimate> = scan.iter().map(|s| fraction(s.1)).collect();
+    let at = |shift: f64| crossing(&x, &f.iter().map(|e| e.mean + shift * e.stderr.max(0.0)).collect::<Vec<_>>());
+    let mid = at(0.0)?;
+    Some((mid, at(1.0).unwrap_or(mid).min(mid), at(-1.0).unwrap_or(mid).max(mid)))
+}
+
+/// Every row of one reading's table.
+pub fn rows(r: &Reading, plan: &Plan) -> Vec<Row> {
+    let reference = r.case(&Kind::Reference).expect("the reference case ran");
+    let mut rows = vec![];
+    // 1: the transition.
+    let scan = epsilon_scan(r);
+    let located = transition(r);
+    let lowest = scan.first().map(|s| separates(s.1).0);
+    let ok1 = lowest == Some(Decision::No)
+        && separates(reference).0 == Decision::Yes
+        && located.is_some_and(|(m, _, _)| (0.2..=0.4).contains(&m));
+    rows.push(Row {
+        number: 1,
+        claim: "uniform below ε ≈ 0.3; above, coexisting dense and dilute regions",
+        measured: format!(
+            "{}; separated fraction crosses ½ at ε = {}",
+            scan.iter()
+                .map(|(e, d)| format!("ε = {e}: {}, order {}", decision_text(d), fmt(&order(d))))
+                .collect::<Vec<_>>()
+                .join("; "),
+            located.map_or("— (no crossing)".into(), |(m, lo, hi)| format!("{m:.3} ({lo:.3}–{hi:.3})"))
+        ),
+        verdict: Verdict::of(ok1),
+    });
+    // 2: widths.
+    let widths = width_scan(r);
+    let smallest_separating = widths
+        .iter()
+        .filter(|(_, d)| separates(d).0 == Decision::Yes)
+        .map(|w| w.0)
+        .find(|&w| widths.iter().filter(|(x, _)| *x >= w).all(|(_, d)| separates(d).0 == Decision::Yes));
+    let (small, large) = (widths.first(), widths.last());
+    let ok2 = match (small, large) {
+        (Some((_, s)), Some((wl, l))) if *wl > 624.0 => {
+            let (rl, r0) = (regions(l), regions(reference));
+            let (wl_, w0) = (region_width(l), region_width(reference));
+            separates(s).0 == Decision::No
+                && separates(l).0 == Decision::Yes
+                && rl.mean - r0.mean > 2.0 * rl.stderr.hypot(r0.stderr)
+                && (0.5..=2.0).contains(&(wl_.mean / w0.mean))
+        }
+        _ => false,
+    };
+    rows.push(Row {
+        number: 2,
+        claim: "changing W changes the number of regions, not their length scale; small widths do not separate",
+        measured: format!(
+            "{}; smallest width that separates (and every wider one): {}",
+            widths
+                .iter()
+                .map(|(w, d)| format!(
+                    "W = {w}: {}, regions per sample {}, width {}σ{}",
+                    decision_text(d),
+                    fmt(&regions(d)),
+                    fmt(&region_width(d)),
+                    if *w >= 624.0 {
+                        format!(", change first→last quarter {}", fmt(&coarsening(d)))
+                    } else {
+                        String::new()
+                    }
+                ))
+                .collect::<Vec<_>>()
+                .join("; "),
+            smallest_separating.map_or("none".into(), |w| format!("W = {w}"))
+        ),
+        verdict: if large.is_some_and(|l| l.0 > 624.0) { Verdict::of(ok2) } else { Verdict::Undecided },
+    });
+    // 3: the profile.
+    let dense = across(reference.replicas.iter().map(|x| x.report.summary.dense_level.map_or(f64::NAN, |e| e.mean)));
+    let dilute = across(reference.replicas.iter().map(|x| x.report.summary.dilute_level.map_or(f64::NAN, |e| e.mean)));
+    rows.push(Row {
+        number: 3,
+        claim: "scaled column density Ñ(x) = N_x/N − 1 across the width (time average, space–time map)",
+        measured: format!(
+            "ε = 0.75, W = 624: dense level Ñ {}, dilute level Ñ {}; plots `scaled_density.svg` (two widths), `spacetime.svg`",
+            fmt(&dense),
+            fmt(&dilute)
+        ),
+        verdict: Verdict::Shown,
+    });
+    // 4: g(r).
+    let g = |k: usize| {
+        let rep0 = &reference.replicas[0].report;
+        let curve = |x: &Replica| if k == 0 { x.report.g_dense.clone() } else { x.report.g_dilute.clone() };
+        let est: Vec<Estimate> =
+            (0..rep0.r.len()).map(|b| across(reference.replicas.iter().map(|x| curve(x)[b]))).collect();
+        (
+            rep0.r.clone(),
+            est.iter().map(|e| e.mean).collect::<Vec<_>>(),
+            est.iter().map(|e| e.stderr).collect::<Vec<_>>(),
+        )
+    };
+    let (rr, gd, ed) = g(0);
+    let (_, gl, el) = g(1);
+    let sd = structure(&rr, &gd, &ed);
+    let sl = structure(&rr, &gl, &el);
+    let describe = |s: &Option<Structure>| {
+        s.as_ref().map_or("—".into(), |s| {
+            format!(
+                "min {:.3} ± {:.3} at r = {:.3}, 2nd peak {:.3} ± {:.3} at {:.3}",
+                s.minimum.1, s.minimum.2, s.minimum.0, s.second.1, s.second.2, s.second.0
+            )
+        })
+    };
+    let contact = |g: &[f64], e: &[f64]| {
+        let k = rr.iter().position(|&x| x >= 1.0).unwrap_or(0);
+        format!("{:.2} ± {:.2}", g.get(k).copied().unwrap_or(f64::NAN), e.get(k).copied().unwrap_or(f64::NAN))
+    };
+    let eq_text = r
+        .equilibrium
+        .iter()
+        .zip(["dense", "dilute"])
+        .filter_map(|(e, name)| {
+            e.as_ref().map(|e| {
+                let s = structure(&e.r, &e.g, &e.stderr);
+                format!(
+                    "elastic box at the {name} φ = {:.3}: contact {}, {}",
+                    e.area_fraction,
+                    contact(&e.g, &e.stderr),
+                    describe(&s)
+                )
+            })
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    let liquid = |s: &Option<Structure>| s.as_ref().is_some_and(Structure::liquid_like);
+    rows.push(Row {
+        number: 4,
+        claim: "g(r): dilute region gas-like, dense region liquid-like",
+        measured: format!(
+            "dense (strip φ = {:.3}): contact {}, {} → {}; dilute (φ = {:.3}): contact {}, {} → {}; {eq_text}; plot `pair_distribution.svg`",
+            mean(reference.replicas.iter().map(|x| x.report.summary.strip_area_fraction_dense)),
+            contact(&gd, &ed),
+            describe(&sd),
+            if liquid(&sd) { "liquid-like" } else { "not liquid-like" },
+            mean(reference.replicas.iter().map(|x| x.report.summary.strip_area_fraction_dilute)),
+            contact(&gl, &el),
+            describe(&sl),
+            if liquid(&sl) { "liquid-like" } else { "not liquid-like" },
+        ),
+        verdict: Verdict::of(liquid(&sd) && !liquid(&sl)),
+    });
+    // 5: kurtosis.
+    let kd = across(reference.replicas.iter().map(|x| x.report.summary.kurtosis_dense.map_or(f64::NAN, |e| e.mean)));
+    let kl = across(reference.replicas.iter().map(|x| x.report.summary.kurtosis_dilute.map_or(f64::NAN, |e| e.mean)));
+    let td = across(reference.replicas.iter().map(|x| tail(&x.report.u, &x.report.f_dense)));
+    let tl = across(reference.replicas.iter().map(|x| tail(&x.report.u, &x.report.f_dilute)));
+    let ok5 = (kl.mean - 3.0).abs() < 0.3 && kd.mean - 3.0 > 0.3 && kd.mean - 3.0 > 3.0 * kd.stderr;
+    rows.push(Row {
+        number: 5,
+        claim: "f(u_x) Gaussian in the dilute region, non-Gaussian tails in the dense region",
+        measured: format!(
+            "kurtosis (Gaussian 3): dilute {}, dense {}; P(|u| > 3) (Gaussian 2.7e-3): dilute {}, dense {}; plot `velocity_distribution.svg`",
+            fmt(&kl),
+            fmt(&kd),
+            fmt(&tl),
+            fmt(&td)
+        ),
+        verdict: Verdict::of(ok5),
+    });
+    // 6: bases.
+    let matched = r.case(&Kind::Matched);
+    let at_ref = r.case(&Kind::Thermal(1.0));
+    let stochastic = r.case(&Kind::Stochastic).expect("the stochastic case ran");
+    let thermal_scan = family(r, |k| if let Kind::Thermal(f) = k { Some(*f) } else { None });
+    let temp = |d: &Done| across(d.replicas.iter().map(|x| x.summary.temperature));
+    let ok6 = matched.is_some_and(|m| separates(m).0 == Decision::No)
+        && at_ref.is_some_and(|m| separates(m).0 == Decision::No)
+        && separates(stochastic).0 == Decision::Yes;
+    rows.push(Row {
+        number: 6,
+        claim: "a thermal base does not separate; a flux-weighted stochastic base does",
+        measured: format!(
+            "vibrating: T = {}; thermal at the matched T_w = {}: {}, T = {} (calibration {}); {}; stochastic: {}, T = {}",
+            fmt(&temp(reference)),
+            matched.and_then(|m| m.case.wall_temperature).map_or("—".into(), |t| format!("{t:.3}")),
+            matched.map_or("—".into(), decision_text),
+            matched.map_or("—".into(), |m| fmt(&temp(m))),
+            r.calibration.steps.iter().map(|(a, b)| format!("T_w {a:.3} → T {b:.3}")).collect::<Vec<_>>().join(", "),
+            thermal_scan
+                .iter()
+                .map(|(f, d)| format!("T_w = {f} T_ref: {}, T = {}, order {}", decision_text(d), fmt(&temp(d)), fmt(&order(d))))
+                .collect::<Vec<_>>()
+                .join("; "),
+            decision_text(stochastic),
+            fmt(&temp(stochastic))
+        ),
+        verdict: Verdict::of(ok6),
+    });
+    // 7: the interface spectrum.
+    let spec = spectrum(reference);
+    let tau = across(
+        reference
+            .replicas
+            .iter()
+            .map(|x| x.report.summary.interface.map_or(f64::NAN, |e| e.tau_int * plan.sample_every)),
+    );
+    let (measured7, verdict7) = match &spec.peak {
+        None => ("record too short for a Welch spectrum with a background fit".to_string(), Verdict::Undecided),
+        Some(p) => {
+            let pos = peak_positions(reference, p.bin);
+            let agree = pos.iter().filter(|(xp, xi, sd)| (xp - xi).abs() <= (2.0 * sd).max(20.0)).count();
+            let ok = p.significant() && p.resolved() && (2e-4..=8e-4).contains(&p.omega) && 2 * agree > pos.len();
+            (
+                format!(
+                    "Welch, {} segments of {:.3e} time units: peak at ω = {:.2e} (bin {}, resolution {:.2e}), {:.2} × the background (corner {:.2e}), p = {:.2e}; \
+                     its power largest at the interface in {agree} of {} replicas (peak x vs interface: {}); interface autocorrelation time {}; plots `spectrum.svg`, `welch_map.svg`, `interface.svg`",
+                    spec.segments,
+                    std::f64::consts::TAU / p.resolution,
+                    p.omega,
+                    p.bin,
+                    p.resolution,
+                    p.ratio,
+                    p.background.corner,
+                    p.p_value,
+                    pos.len(),
+                    pos.iter().map(|(a, b, s)| format!("{a:.0}/{b:.0}±{s:.0}")).collect::<Vec<_>>().join(", "),
+                    fmt(&tau),
+                ),
+                if spec.omega.len() < 8 { Verdict::Undecided } else { Verdict::of(ok) },
+            )
+        }
+    };
+    rows.push(Row {
+        number: 7,
+        claim: "temporal FFT of Ñ has one dominant peak at the interface, radian frequency ≈ 4 × 10⁻⁴",
+        measured: measured7,
+        verdict: verdict7,
+    });
+    // 8: side-wall flux against N.
+    let series = flux_series(r);
+    let mut pts = vec![];
+    let mut text8 = vec![];
+    for (n, d) in &series {
+        let f = across(d.replicas.iter().map(|x| x.report.summary.side_wall_flux.map_or(f64::NAN, |e| e.mean)));
+        let tx = across(d.replicas.iter().map(|x| x.report.summary.horizontal_temperature.mean));
+        let dilute = across(
+            d.replicas
+                .iter()
+                .map(|x| n * (x.report.summary.horizontal_temperature.mean / std::f64::consts::TAU).sqrt()),
+        );
+        let eos = across(d.replicas.iter().map(eos_flux));
+        text8.push(format!(
+            "Nσ = {n}: F = {}, T_x = {}, dilute N√(T_x/2π) = {}, hydrostatic + EOS = {}",
+            fmt(&f),
+            fmt(&tx),
+            fmt(&dilute),
+            fmt(&eos)
+        ));
+        pts.push((*n, f, tx));
+    }
+    let fit = |sel: &dyn Fn(&(f64, Estimate, Estimate)) -> Estimate| {
+        let ok: Vec<&(f64, Estimate, Estimate)> =
+            pts.iter().filter(|p| sel(p).mean > 0.0 && sel(p).stderr > 0.0).collect();
+        if ok.len() < 2 {
+            return (f64::NAN, f64::NAN);
+        }
+        let x: Vec<f64> = ok.iter().map(|p| p.0.ln()).collect();
+        let y: Vec<f64> = ok.iter().map(|p| sel(p).mean.ln()).collect();
+        let e: Vec<f64> = ok.iter().map(|p| sel(p).stderr / sel(p).mean).collect();
+        weighted_slope(&x, &y, &e)
+    };
+    let (b, be) = fit(&|p| p.1);
+    let (bt, bte) = fit(&|p| p.2);
+    rows.push(Row {
+        number: 8,
+        claim: "side-wall flux grows faster than √N at fixed e and wall drive (dilute theory: √N, as T ∝ 1/N)",
+        measured: format!(
+            "W = 52: {}; F ∝ N^({b:.3} ± {be:.3}), T_x ∝ N^({bt:.3} ± {bte:.3}); plot `flux.svg`",
+            text8.join("; ")
+        ),
+        verdict: if b.is_finite() { Verdict::of(b - 0.5 > 3.0 * be) } else { Verdict::Undecided },
+    });
+    // 9: the levels stay fixed.
+    let [dw, lw] = levels_in_windows(reference);
+    let (c1, n1, p1) = constant_fit(&dw);
+    let (c2, n2, p2) = constant_fit(&lw);
+    rows.push(Row {
+        number: 9,
+        claim: "after formation the dense and dilute levels stay fixed",
+        measured: format!(
+            "dense level by quarter: {} (χ² = {c1:.2}/{n1}, p = {p1:.3}); dilute: {} (χ² = {c2:.2}/{n2}, p = {p2:.3})",
+            dw.iter().map(fmt).collect::<Vec<_>>().join(", "),
+            lw.iter().map(fmt).collect::<Vec<_>>().join(", ")
+        ),
+        verdict: if separates(reference).0 != Decision::Yes || !(p1.is_finite() && p2.is_finite()) {
+            Verdict::Undecided
+        } else {
+            Verdict::of(p1 >= 0.01 && p2 >= 0.01)
+        },
+    });
+    // 10: zero net flux across vertical lines (the whole column), and its split by height.
+    let flux = net_flux(reference);
+    let chi = |values: &[Estimate]| {
+        let chi2: f64 = values.iter().map(|e| (e.mean / e.stderr).powi(2)).sum();
+        (chi2, values.len(), chi_square_survival(chi2, values.len() as f64))
+    };
+    let totals: Vec<Estimate> = flux
+        .iter()
+        .map(|(_, a, b)| Estimate {
+            mean: a.mean + b.mean,
+            stderr: a.stderr.hypot(b.stderr),
+            tau_int: f64::NAN,
+            samples: 0,
+        })
+        .collect();
+    let split: Vec<Estimate> = flux.iter().flat_map(|(_, a, b)| [*a, *b]).collect();
+    let (chi_t, n_t, p_t) = chi(&totals);
+    let (chi_s, n_s, p_s) = chi(&split);
+    rows.push(Row {
+        number: 10,
+        claim: "in the separated state the net particle flux across any vertical line is zero",
+        measured: format!(
+            "ε = 0.75, W = 624, discs per unit time across x (whole column): {}; χ² = {chi_t:.1}/{n_t}, p = {p_t:.3}.              Split at y = 4σ (below / above): {}; χ² = {chi_s:.1}/{n_s}, p = {p_s:.3}{}",
+            flux.iter().zip(&totals).map(|((x, _, _), t)| format!("x = {x:.0}: {}", fmt(t))).collect::<Vec<_>>().join("; "),
+            flux.iter().map(|(x, a, b)| format!("x = {x:.0}: {} / {}", fmt(a), fmt(b))).collect::<Vec<_>>().join("; "),
+            if p_s < 0.01 { " — opposite fluxes below and above: a circulation" } else { "" }
+        ),
+        verdict: if separates(reference).0 == Decision::Yes { Verdict::of(p_t >= 0.01) } else { Verdict::Undecided },
+    });
+    // 11: left–right symmetry.
+    let mut signs = vec![];
+    for d in r.done.iter().filter(|d| d.case.width == 624.0 && d.case.n_sigma == 1.0) {
+        for (rep, c1) in d.replicas.iter().zip(first_modes(d)) {
+            if replica_separates(rep) {
+                signs.push(c1 > 0.0);
+            }
+        }
+    }
+    let left = signs.iter().filter(|s| **s).count();
+    let p11 = binomial_two_sided(left, signs.len());
+    rows.push(Row {
+        number: 11,
+        claim: "left–right symmetry: the dense region forms on either side without bias",
+        measured: format!("of {} separating replicas at W = 624 (every base and ε), {left} denser on the left; two-sided binomial p = {p11:.3}", signs.len()),
+        verdict: if signs.len() < 4 { Verdict::Undecided } else { Verdict::of(p11 >= 0.01) },
+    });
+    rows
+}

@@ -1,0 +1,460 @@
+//! `granular reproduce`: the paper's claims (`docs/model.md`), each measured over independent replicas under
+//! both readings of the wall velocity U₀, and a report (`report.md`) whose verdicts follow criteria it states
+//! before its tables.
+//!
+//! The cases, per reading: the reference bed (ε = 0.75, W = 624) run long enough for ten periods of the
+//! interface motion; an ε scan and a W scan at W = 624 and ε = 0.75; the thermal base at several wall
+//! temperatures and at the wall temperature that matches the vibrated bed's temperature (found by a short
+//! calibration loop); the flux-weighted stochastic base; the side-wall flux against N at fixed e and wall drive;
+//! and elastic hard-disc boxes at the dense and dilute regions' area fractions for g(r). Every case runs
+//! [`Plan::replicas`] seeds. Cases are [`Job`]s: a launch that is interrupted continues where it stopped.
+
+mod claims;
+mod report;
+
+use crate::config::Scene;
+use crate::driver::{Job, RunError, Summary, run_jobs};
+use crate::observe::bed::BoxReport;
+use crate::scenarios::{VibratedBox, WallVelocity};
+use std::path::{Path, PathBuf};
+
+/// What the reproduction runs: the same plan for every reading.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// Full or `--quick`.
+    pub quick: bool,
+    /// Independent seeds per case.
+    pub replicas: usize,
+    /// Sampling interval (time units).
+    pub sample_every: f64,
+    /// Length and equilibration of the reference bed (ε = 0.75, W = 624).
+    pub long: (f64, f64),
+    /// Length and equilibration of every other case.
+    pub scan: (f64, f64),
+    /// The ε scan at W = 624 (besides the reference's 0.75).
+    pub epsilons: Vec<f64>,
+    /// The W scan at ε = 0.75 (besides the reference's 624).
+    pub widths: Vec<f64>,
+    /// Thermal-base wall temperatures, as multiples of T_ref.
+    pub thermal: Vec<f64>,
+    /// Nσ of the side-wall flux series (W = 52, e and wall drive of Nσ = 1).
+    pub flux_n: Vec<f64>,
+    /// Elastic boxes for g(r): discs, time, equilibration.
+    pub equilibrium: (u64, f64, f64),
+}
+
+impl Plan {
+    /// The plan of a full or a `--quick` reproduction.
+    pub fn new(quick: bool) -> Plan {
+        if quick {
+            Plan {
+                quick,
+                replicas: 2,
+                sample_every: 2.0,
+                long: (8000.0, 3000.0),
+                scan: (6000.0, 3000.0),
+                epsilons: vec![0.2],
+                widths: vec![52.0, 312.0],
+                thermal: vec![1.0],
+                flux_n: vec![1.0, 2.0],
+                equilibrium: (256, 40.0, 10.0),
+            }
+        } else {
+            Plan {
+                quick,
+                replicas: 4,
+                sample_every: 4.0,
+                // 1.9 × 10⁵ after equilibration: twelve periods of the paper's 1.6 × 10⁴.
+                long: (200_000.0, 10_000.0),
+                // Separation nucleates at a random time, up to ~6000 in the runs tried: average after 10⁴.
+                scan: (40_000.0, 10_000.0),
+                epsilons: vec![0.1, 0.2, 0.3, 0.4, 0.5, 1.0],
+                widths: vec![52.0, 104.0, 156.0, 312.0, 1248.0, 2496.0],
+                // The rms reading's bed needs T_w ≈ 3.7 T_ref to reach its own temperature: the scan brackets it.
+                thermal: vec![0.5, 1.0, 2.0, 4.0],
+                flux_n: vec![1.0, 2.0, 3.0, 4.0],
+                equilibrium: (1024, 400.0, 50.0),
+            }
+        }
+    }
+}
+
+/// The readings the report has a table for.
+pub const READINGS: [WallVelocity; 2] = [WallVelocity::Amplitude, WallVelocity::Rms];
+
+/// The ε of the one case run under `rms_corrected_e` (which exists only for ε ≤ 0.555 at Nσ = 1).
+pub const CORRECTED_EPSILON: f64 = 0.5;
+
+/// What a case is, for the analysis.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Kind {
+    /// ε = 0.75, W = 624, the long runs.
+    Reference,
+    /// The ε scan.
+    Epsilon(f64),
+    /// The W scan.
+    Width(f64),
+    /// The thermal base at T_w = factor × T_ref.
+    Thermal(f64),
+    /// The thermal base at the calibrated T_w.
+    Matched,
+    /// The flux-weighted stochastic base.
+    Stochastic,
+    /// The side-wall flux at Nσ.
+    Flux(f64),
+    /// The bed at ε = [`CORRECTED_EPSILON`] under `rms_corrected_e`, scan length.
+    Corrected,
+}
+
+/// One case: its replicas' scenes.
+#[derive(Clone, Debug)]
+pub struct Case {
+    /// The reading of U₀.
+    pub reading: WallVelocity,
+    /// Folder name under the reading's folder.
+    pub name: String,
+    /// What it is.
+    pub kind: Kind,
+    /// Nσ, ε, W.
+    pub n_sigma: f64,
+    /// ε.
+    pub epsilon: f64,
+    /// W.
+    pub width: f64,
+    /// The base table (TOML inline table).
+    pub base: String,
+    /// Length and equilibration.
+    pub time: (f64, f64),
+    /// Wall temperature for thermal cases.
+    pub wall_temperature: Option<f64>,
+}
+
+/// One finished replica, read back from its folder.
+pub struct Replica {
+    /// Its summary.
+    pub summary: Summary,
+    /// The box observer's report.
+    pub report: BoxReport,
+}
+
+/// A finished case.
+pub struct Done {
+    /// The case.
+    pub case: Case,
+    /// Its replicas, in seed order.
+    pub replicas: Vec<Replica>,
+}
+
+/// A stable seed from a case's folder: FNV-1a of its path (adding cases never reseeds the others).
+fn seed_of(path: &str) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    for b in path.bytes() {
+        h = (h ^ b as u64).wrapping_mul(0x100000001b3);
+    }
+    1 + (h >> 34)
+}
+
+const VIBRATING: &str = "{ type = \"vibrating_base\" }";
+
+/// T_ref of the paper's bed at Nσ = 1.
+fn t_ref(reading: WallVelocity) -> Result<crate::scenarios::Derived, RunError> {
+    Ok(VibratedBox { wall_velocity: reading, ..VibratedBox::default() }.derive()?)
+}
+
+fn vibrated(reading: WallVelocity, name: String, kind: Kind, time: (f64, f64)) -> Case {
+    Case {
+        reading,
+        name,
+        kind,
+        n_sigma: 1.0,
+        epsilon: 0.75,
+        width: 624.0,
+        base: VIBRATING.into(),
+        time,
+        wall_temperature: None,
+    }
+}
+
+fn thermal(reading: WallVelocity, name: String, kind: Kind, t_w: f64, time: (f64, f64)) -> Case {
+    Case {
+        base: format!("{{ type = \"thermal_base\", temperature = {t_w:?} }}"),
+        wall_temperature: Some(t_w),
+        ..vibrated(reading, name, kind, time)
+    }
+}
+
+/// The first phase's cases for one reading (everything but the calibrated thermal base).
+fn cases(plan: &Plan, reading: WallVelocity) -> Result<Vec<Case>, RunError> {
+    let d = t_ref(reading)?;
+    let mut v = vec![vibrated(reading, "above".into(), Kind::Reference, plan.long)];
+    for &e in &plan.epsilons {
+        v.push(Case { epsilon: e, ..vibrated(reading, format!("epsilon_{e}"), Kind::Epsilon(e), plan.scan) });
+    }
+    for &w in &plan.widths {
+        v.push(Case { width: w, ..vibrated(reading, format!("width_{w}"), Kind::Width(w), plan.scan) });
+    }
+    for &f in &plan.thermal {
+        v.push(thermal(reading, format!("thermal_{f}"), Kind::Thermal(f), f * d.t_ref, plan.scan));
+    }
+    v.push(Case {
+        base: "{ type = \"stochastic_base\" }".into(),
+        ..vibrated(reading, "stochastic".into(), Kind::Stochastic, plan.scan)
+    });
+    // The paper's protocol: N grows, e and the wall drive stay those of Nσ = 1 (ε ∝ Nσ keeps e; a and ω given).
+    for &n in &plan.flux_n {
+        v.push(Case {
+            n_sigma: n,
+            epsilon: 0.75 * n,
+            width: 52.0,
+            base: format!("{{ type = \"vibrating_base\", amplitude = {:?}, omega = {:?} }}", d.amplitude, d.omega),
+            ..vibrated(reading, format!("flux_n{n}"), Kind::Flux(n), plan.scan)
+        });
+    }
+    Ok(v)
+}
+
+/// Folder of replica `k` of a case.
+fn replica_dir(out: &Path, case: &Case, k: usize) -> PathBuf {
+    out.join(case.reading.name()).join(&case.name).join(format!("r{k}"))
+}
+
+/// Version of the case folders' contents: a folder written by another version runs again.
+const LAYOUT: u32 = 2;
+
+fn job(out: &Path, case: &Case, k: usize, sample_every: f64) -> Result<Job, RunError> {
+    let dir = replica_dir(out, case, k);
+    let label = format!("{}/{}/r{k}", case.reading.name(), case.name);
+    let text = format!(
+        "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nwall_velocity = \"{}\"\nn_sigma = {:?}\nepsilon = {:?}\n\
+         width = {:?}\nbase = {}\n[run]\ntime = {:?}\nequilibrate = {:?}\nsample_every = {sample_every:?}\n",
+        seed_of(&label),
+        case.reading.name(),
+        case.n_sigma,
+        case.epsilon,
+        case.width,
+        case.base,
+        case.time.0,
+        case.time.1,
+    );
+    Ok(Job {
+        scene: Scene::parse(&text, &label, &[])?,
+        scene_path: PathBuf::from(&label),
+        marker: serde_json::json!({ "case": label, "layout": LAYOUT }),
+        label,
+        dir,
+        checkpointing: Default::default(),
+    })
+}
+
+/// Run the cases' replicas (longest first, so that the two cores finish together) and read them back.
+fn run_cases(out: &Path, cases: Vec<Case>, plan: &Plan) -> Result<Vec<Done>, RunError> {
+    let mut index = vec![];
+    for c in 0..cases.len() {
+        for k in 0..plan.replicas {
+            index.push((c, k));
+        }
+    }
+    let cost = |c: &Case| c.time.0 * c.width * c.n_sigma.powf(1.5);
+    index.sort_by(|a, b| cost(&cases[b.0]).total_cmp(&cost(&cases[a.0])));
+    let jobs: Vec<Job> =
+        index.iter().map(|&(c, k)| job(out, &cases[c], k, plan.sample_every)).collect::<Result<_, _>>()?;
+    let summaries = run_jobs(&jobs)?;
+    let mut done: Vec<Done> = cases.into_iter().map(|case| Done { case, replicas: vec![] }).collect();
+    let mut order: Vec<(usize, usize, Summary, PathBuf)> =
+        index.into_iter().zip(summaries).zip(jobs).map(|(((c, k), s), j)| (c, k, s, j.dir)).collect();
+    order.sort_by_key(|o| (o.0, o.1));
+    for (c, _, summary, dir) in order {
+        let box_summary = summary
+            .box_results()
+            .ok_or_else(|| RunError::CheckFailed(format!("{}: no box observer in the summary", dir.display())))?;
+        let report = BoxReport::read(&dir, &box_summary).map_err(RunError::CheckFailed)?;
+        done[c].replicas.push(Replica { summary, report });
+    }
+    Ok(done)
+}
+
+/// The elastic hard-disc g(r) at an area fraction: one periodic box (`pair_distribution` observer).
+pub struct Equilibrium {
+    /// Area fraction run (the measured one, capped at 0.72 below the square lattice's packing).
+    pub area_fraction: f64,
+    /// Bin centres, g(r) and its standard error.
+    pub r: Vec<f64>,
+    /// g(r).
+    pub g: Vec<f64>,
+    /// Its standard error over blocks.
+    pub stderr: Vec<f64>,
+}
+
+fn equilibrium_job(out: &Path, reading: WallVelocity, name: &str, phi: f64, plan: &Plan) -> Result<Job, RunError> {
+    let (count, time, equilibrate) = plan.equilibrium;
+    let label = format!("{}/{name}", reading.name());
+    let text = format!(
+        "seed = {}\n[scenario]\ntype = \"equilibrium\"\ncount = {count}\narea_fraction = {phi:?}\n[run]\n\
+         time = {time:?}\nequilibrate = {equilibrate:?}\nsample_every = 0.5\nobservables = [\"pair_distribution\"]\n",
+        seed_of(&label)
+    );
+    Ok(Job {
+        scene: Scene::parse(&text, &label, &[])?,
+        scene_path: PathBuf::from(&label),
+        marker: serde_json::json!({ "case": label, "layout": LAYOUT }),
+        label,
+        dir: out.join(reading.name()).join(name),
+        checkpointing: Default::default(),
+    })
+}
+
+fn read_equilibrium(dir: &Path, phi: f64) -> Result<Equilibrium, RunError> {
+    let path = dir.join("pair_distribution.csv");
+    let text = std::fs::read_to_string(&path).map_err(|e| RunError::CheckFailed(format!("{}: {e}", path.display())))?;
+    let mut eq = Equilibrium { area_fraction: phi, r: vec![], g: vec![], stderr: vec![] };
+    for line in text.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap_or(f64::NAN)).collect();
+        if v.len() == 3 {
+            eq.r.push(v[0]);
+            eq.g.push(v[1]);
+            eq.stderr.push(v[2]);
+        }
+    }
+    Ok(eq)
+}
+
+/// The thermal base's calibration for one reading: the wall temperatures tried and the bed temperature each
+/// gave (one replica each), ending at the one within 2 % of the vibrated bed's.
+pub struct Calibration {
+    /// The vibrated bed's temperature (reference case, mean over replicas).
+    pub target: f64,
+    /// (T_w, bed T) per step.
+    pub steps: Vec<(f64, f64)>,
+}
+
+/// Everything one reading ran.
+pub struct Reading {
+    /// Which.
+    pub reading: WallVelocity,
+    /// The cases.
+    pub done: Vec<Done>,
+    /// g(r) of elastic boxes at the dense and the dilute strip's area fraction.
+    pub equilibrium: [Option<Equilibrium>; 2],
+    /// The thermal base's calibration.
+    pub calibration: Calibration,
+}
+
+impl Reading {
+    /// The case of this kind.
+    pub fn case(&self, kind: &Kind) -> Option<&Done> {
+        self.done.iter().find(|d| &d.case.kind == kind)
+    }
+}
+
+/// Run every case of every reading and write `out/report.md` with its plots (per reading in `out/<reading>/`,
+/// the default reading's also in `out/`).
+pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
+    let plan = Plan::new(quick);
+    let started = std::time::Instant::now();
+    // Phase 1: every case that needs nothing from another.
+    let mut first = vec![];
+    for reading in READINGS {
+        first.extend(cases(&plan, reading)?);
+    }
+    // The rms drive with the loss doubled holds T = T_ref only for ε ≤ 0.555 (`WallVelocity::RmsCorrectedE`).
+    let corrected = Case {
+        epsilon: CORRECTED_EPSILON,
+        ..vibrated(WallVelocity::RmsCorrectedE, format!("epsilon_{CORRECTED_EPSILON}"), Kind::Corrected, plan.scan)
+    };
+    first.push(corrected);
+    let mut done = run_cases(out, first, &plan)?;
+    let corrected = done.pop().expect("the corrected reading's case was pushed last");
+    // Phase 2: the thermal base calibrated to each reading's bed temperature, a step per launch of both readings
+    // together; and elastic boxes at the measured area fractions.
+    let mut calibrations: Vec<Calibration> = vec![];
+    for reading in READINGS {
+        let target = claims::mean(
+            done.iter()
+                .filter(|d| d.case.reading == reading && d.case.kind == Kind::Reference)
+                .flat_map(|d| d.replicas.iter().map(|r| r.summary.temperature)),
+        );
+        calibrations.push(Calibration { target, steps: vec![] });
+    }
+    let scan_points = |reading: WallVelocity| -> Vec<(f64, f64)> {
+        done.iter()
+            .filter(|d| d.case.reading == reading && matches!(d.case.kind, Kind::Thermal(_)))
+            .map(|d| {
+                (
+                    d.case.wall_temperature.unwrap_or(f64::NAN),
+                    claims::mean(d.replicas.iter().map(|r| r.summary.temperature)),
+                )
+            })
+            .collect()
+    };
+    let mut guesses: Vec<f64> = READINGS
+        .iter()
+        .zip(&calibrations)
+        .map(|(r, c)| claims::interpolate_wall_temperature(&scan_points(*r), c.target))
+        .collect();
+    let calibration_time = (plan.scan.0 * 0.5, plan.scan.1 * 0.5);
+    let mut eq_jobs = vec![];
+    let mut eq_phis = vec![];
+    for reading in READINGS {
+        let reference = done.iter().find(|d| d.case.reading == reading && d.case.kind == Kind::Reference).expect("ran");
+        let phi = |f: fn(&Replica) -> f64| claims::mean(reference.replicas.iter().map(f)).clamp(0.01, 0.72);
+        for (name, p) in [
+            ("equilibrium_dense", phi(|r| r.report.summary.strip_area_fraction_dense)),
+            ("equilibrium_dilute", phi(|r| r.report.summary.strip_area_fraction_dilute)),
+        ] {
+            if p.is_finite() {
+                eq_jobs.push(equilibrium_job(out, reading, name, p, &plan)?);
+            }
+            eq_phis.push((reading, name, p));
+        }
+    }
+    for step in 0..4 {
+        let mut jobs = vec![];
+        let mut pending = vec![];
+        for (i, reading) in READINGS.into_iter().enumerate() {
+            let settled =
+                calibrations[i].steps.last().is_some_and(|&(_, t)| (t / calibrations[i].target - 1.0).abs() < 0.02);
+            if settled || !guesses[i].is_finite() {
+                continue;
+            }
+            let case = thermal(reading, format!("calibrate_{step}"), Kind::Matched, guesses[i], calibration_time);
+            jobs.push(job(out, &case, 0, plan.sample_every)?);
+            pending.push(i);
+        }
+        if step == 0 {
+            jobs.extend(std::mem::take(&mut eq_jobs));
+        }
+        if pending.is_empty() && step > 0 {
+            break;
+        }
+        let summaries = run_jobs(&jobs)?;
+        for (i, s) in pending.iter().zip(&summaries) {
+            calibrations[*i].steps.push((guesses[*i], s.temperature));
+            // T_bed grows with T_w about in proportion: rescale.
+            guesses[*i] *= calibrations[*i].target / s.temperature;
+        }
+    }
+    let mut equilibrium: Vec<[Option<Equilibrium>; 2]> = READINGS.iter().map(|_| [None, None]).collect();
+    for (reading, name, p) in eq_phis {
+        let i = READINGS.iter().position(|r| *r == reading).expect("a reading");
+        let k = usize::from(name.ends_with("dilute"));
+        if p.is_finite() {
+            equilibrium[i][k] = Some(read_equilibrium(&out.join(reading.name()).join(name), p)?);
+        }
+    }
+    // Phase 3: the thermal base at the calibrated temperature, all replicas.
+    let matched: Vec<Case> = READINGS
+        .iter()
+        .zip(&calibrations)
+        .filter_map(|(r, c)| {
+            c.steps.last().map(|&(t_w, _)| thermal(*r, "thermal_matched".into(), Kind::Matched, t_w, plan.scan))
+        })
+        .collect();
+    done.extend(run_cases(out, matched, &plan)?);
+    let mut readings = vec![];
+    for ((reading, calibration), equilibrium) in READINGS.into_iter().zip(calibrations).zip(equilibrium) {
+        let (mine, rest): (Vec<Done>, Vec<Done>) = done.into_iter().partition(|d| d.case.reading == reading);
+        done = rest;
+        readings.push(Reading { reading, done: mine, equilibrium, calibration });
+    }
+    report::write(out, &plan, &readings, &corrected, started.elapsed().as_secs_f64())
+}
