@@ -4,7 +4,6 @@
 
 use super::{Checkpointing, RunError, Summary, interrupt, run_or_resume, write};
 use crate::config::Scene;
-use rayon::prelude::*;
 use std::path::PathBuf;
 
 /// One run of a many-run command.
@@ -72,9 +71,27 @@ impl Job {
 }
 
 /// Run every job (in parallel on the current rayon pool) and return their summaries in order; after a signal,
-/// the runs in progress are checkpointed and the error says that the same command continues them.
+/// the runs in progress are checkpointed and the error says that the same command continues them. The jobs
+/// start in the order given, each on the first thread that is free, so listing the longest first keeps every
+/// thread busy to the end.
 pub fn run_jobs(jobs: &[Job]) -> Result<Vec<Summary>, RunError> {
-    let outcomes: Vec<Result<JobOutcome, RunError>> = jobs.par_iter().map(Job::run).collect();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let done: Vec<std::sync::OnceLock<Result<JobOutcome, RunError>>> =
+        jobs.iter().map(|_| Default::default()).collect();
+    let workers = rayon::current_num_threads().min(jobs.len()).max(1);
+    rayon::scope(|s| {
+        for _ in 0..workers {
+            s.spawn(|_| {
+                loop {
+                    let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(job) = jobs.get(k) else { break };
+                    let _ = done[k].set(job.run());
+                }
+            });
+        }
+    });
+    let outcomes: Vec<Result<JobOutcome, RunError>> =
+        done.into_iter().map(|d| d.into_inner().expect("every job ran")).collect();
     let mut summaries = Vec::with_capacity(jobs.len());
     let mut interrupted = None;
     for o in outcomes {
