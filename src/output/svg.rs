@@ -223,6 +223,27 @@ pub fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series], xs:
     s
 }
 
+/// The plot area tiled by `rows` (bottom to top) × columns (left to right), each cell filled with `colour(value)`
+/// as (red, green, blue) in 0–255.
+fn cells(s: &mut String, rows: &[Vec<f64>], colour: impl Fn(f64) -> (f64, f64, f64)) {
+    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let nr = rows.len().max(1) as f64;
+    for (r, row) in rows.iter().enumerate() {
+        let nc = row.len().max(1) as f64;
+        for (c, &v) in row.iter().enumerate() {
+            let (red, green, blue) = colour(v);
+            let _ = writeln!(
+                s,
+                "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"rgb({red:.0},{green:.0},{blue:.0})\"/>",
+                LEFT + c as f64 / nc * pw,
+                TOP + ph - (r + 1) as f64 / nr * ph,
+                pw / nc + 0.3,
+                ph / nr + 0.3,
+            );
+        }
+    }
+}
+
 /// A heat map of `rows` (time, bottom to top) × columns (x), blue (low) to red (high), symmetric about 0.
 pub fn heat_map(
     title: &str,
@@ -234,28 +255,12 @@ pub fn heat_map(
 ) -> String {
     let mut s = header(title);
     axes(&mut s, x_range, y_range, Scale::Linear, Scale::Linear, xlabel, ylabel);
-    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let limit = rows.iter().flatten().filter(|v| v.is_finite()).fold(1e-12f64, |a, v| a.max(v.abs()));
-    let nr = rows.len().max(1) as f64;
-    for (r, row) in rows.iter().enumerate() {
-        let nc = row.len().max(1) as f64;
-        for (c, &v) in row.iter().enumerate() {
-            let f = (v / limit).clamp(-1.0, 1.0);
-            let (red, blue) = if f >= 0.0 { (255.0, 255.0 * (1.0 - f)) } else { (255.0 * (1.0 + f), 255.0) };
-            let green = 255.0 * (1.0 - f.abs());
-            let _ = writeln!(
-                s,
-                "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"rgb({:.0},{:.0},{:.0})\"/>",
-                LEFT + c as f64 / nc * pw,
-                TOP + ph - (r + 1) as f64 / nr * ph,
-                pw / nc + 0.3,
-                ph / nr + 0.3,
-                red,
-                green,
-                blue
-            );
-        }
-    }
+    cells(&mut s, rows, |v| {
+        let f = (v / limit).clamp(-1.0, 1.0);
+        let (red, blue) = if f >= 0.0 { (255.0, 255.0 * (1.0 - f)) } else { (255.0 * (1.0 + f), 255.0) };
+        (red, 255.0 * (1.0 - f.abs()), blue)
+    });
     let _ = writeln!(s, "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">colour: ±{limit:.2}</text>", W - RIGHT, TOP - 6.0);
     s.push_str("</svg>\n");
     s
@@ -273,26 +278,11 @@ pub fn power_map(
 ) -> String {
     let mut s = header(title);
     axes(&mut s, x_range, y_range, Scale::Linear, Scale::Linear, xlabel, ylabel);
-    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let top = rows.iter().flatten().filter(|v| v.is_finite()).fold(0.0f64, |a, &v| a.max(v));
-    let nr = rows.len().max(1) as f64;
-    for (r, row) in rows.iter().enumerate() {
-        let nc = row.len().max(1) as f64;
-        for (c, &v) in row.iter().enumerate() {
-            let f = if top > 0.0 && v > 0.0 { ((v / top).log10() / 3.0 + 1.0).clamp(0.0, 1.0) } else { 0.0 };
-            let _ = writeln!(
-                s,
-                "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"rgb({:.0},{:.0},{:.0})\"/>",
-                LEFT + c as f64 / nc * pw,
-                TOP + ph - (r + 1) as f64 / nr * ph,
-                pw / nc + 0.3,
-                ph / nr + 0.3,
-                255.0 - 115.0 * f,
-                255.0 * (1.0 - f),
-                255.0 * (1.0 - f),
-            );
-        }
-    }
+    cells(&mut s, rows, |v| {
+        let f = if top > 0.0 && v > 0.0 { ((v / top).log10() / 3.0 + 1.0).clamp(0.0, 1.0) } else { 0.0 };
+        (255.0 - 115.0 * f, 255.0 * (1.0 - f), 255.0 * (1.0 - f))
+    });
     let _ = writeln!(
         s,
         "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">colour: log power, top {top:.2e}, 3 decades</text>",
