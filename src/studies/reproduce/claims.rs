@@ -818,3 +818,58 @@ pub fn rows(r: &Reading, plan: &Plan) -> Vec<Row> {
     });
     rows
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn binomial_p_values_are_exact() {
+        // n = 4: P(k) = 1, 4, 6, 4, 1 over 16.
+        assert_eq!(binomial_two_sided(2, 4), 1.0);
+        assert!((binomial_two_sided(0, 4) - 2.0 / 16.0).abs() < 1e-15);
+        assert!((binomial_two_sided(1, 4) - 10.0 / 16.0).abs() < 1e-15);
+        // 20 of 20 on one side: 2 × 2⁻²⁰.
+        assert!((binomial_two_sided(20, 20) - 2.0f64.powi(-19)).abs() < 1e-18);
+    }
+
+    #[test]
+    fn crossing_interpolates_the_first_rise_through_a_half() {
+        assert_eq!(crossing(&[0.1, 0.3, 0.5], &[0.0, 0.25, 0.75]), Some(0.4));
+        assert_eq!(crossing(&[0.1, 0.3], &[0.6, 0.9]), None);
+    }
+
+    #[test]
+    fn weighted_slope_recovers_a_power_law_and_inflates_for_scatter() {
+        let x: Vec<f64> = [1.0f64, 2.0, 3.0, 4.0].iter().map(|n| n.ln()).collect();
+        let y: Vec<f64> = x.iter().map(|l| 0.3 + 1.5 * l).collect();
+        let (b, e) = weighted_slope(&x, &y, &[0.01; 4]);
+        assert!((b - 1.5).abs() < 1e-12 && e > 0.0);
+        // Points off the line by 10 error bars: the slope's error grows by √(χ²/dof).
+        let bent = [y[0], y[1] + 0.1, y[2] - 0.1, y[3]];
+        assert!(weighted_slope(&x, &bent, &[0.01; 4]).1 > 5.0 * e);
+    }
+
+    #[test]
+    fn wall_temperature_interpolates_in_log_log() {
+        // T_bed = T_w^0.9: the target 10 needs T_w = 10^(1/0.9).
+        let points: Vec<(f64, f64)> = [5.0f64, 10.0, 20.0, 40.0].iter().map(|&t| (t, t.powf(0.9))).collect();
+        let t = interpolate_wall_temperature(&points, 10.0);
+        assert!((t - 10f64.powf(1.0 / 0.9)).abs() < 1e-9, "{t}");
+        assert!((interpolate_wall_temperature(&[(2.0, 1.0)], 3.0) - 6.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_liquid_g_has_a_minimum_below_and_a_second_peak_above_one() {
+        let r: Vec<f64> = (0..100).map(|k| (k as f64 + 0.5) * 0.05).collect();
+        let liquid: Vec<f64> = r
+            .iter()
+            .map(|&r| if r < 1.0 { 0.0 } else { 1.0 + 0.5 * (-(r - 1.0)).exp() * (6.0 * (r - 1.0)).cos() })
+            .collect();
+        let gas: Vec<f64> = r.iter().map(|&r| if r < 1.0 { 0.0 } else { 1.0 }).collect();
+        let err = vec![0.01; 100];
+        let s = structure(&r, &liquid, &err).unwrap();
+        assert!(s.liquid_like() && (s.minimum.0 - 1.525).abs() < 0.06, "{:?} {:?}", s.minimum, s.second);
+        assert!(!structure(&r, &gas, &err).unwrap().liquid_like());
+    }
+}
