@@ -845,7 +845,7 @@ impl BoxReport {
                     cols.push(self.welch_map.iter().map(|row| row.get(j).copied().unwrap_or(f64::NAN)).collect());
                 }
                 let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
-                table(&self.map_header(), &refs)
+                table(&map_header(&self.x), &refs)
             }),
             ("series.csv".into(), {
                 let cols: Vec<Vec<f64>> = (0..9).map(|c| self.series.iter().map(|r| r[c]).collect()).collect();
@@ -853,14 +853,6 @@ impl BoxReport {
                 table(SERIES_HEADER, &refs)
             }),
         ]
-    }
-
-    fn map_header(&self) -> String {
-        let mut h = String::from("omega");
-        for x in &self.x {
-            let _ = write!(h, ",x{x}");
-        }
-        h
     }
 
     /// Read a finished run's report back from its folder: the scalars from `summary.json` (through the typed
@@ -893,8 +885,7 @@ impl BoxReport {
         let series_cols = columns("series.csv", SERIES_HEADER)?;
         let next = |it: &mut std::vec::IntoIter<Vec<f64>>| it.next().unwrap_or_default();
         let x = next(&mut c);
-        let map_header = BoxReport { x: x.clone(), ..BoxReport::empty(*summary) }.map_header();
-        let map_cols = columns("welch_map.csv", &map_header)?;
+        let map_cols = columns("welch_map.csv", &map_header(&x))?;
         let welch_map: Vec<Vec<f64>> =
             (0..map_cols[0].len()).map(|k| map_cols[1..].iter().map(|c| c[k]).collect()).collect();
         let series: Vec<[f64; 9]> =
@@ -941,44 +932,6 @@ impl BoxReport {
             series,
         })
     }
-
-    /// A report with no data (every curve empty).
-    fn empty(summary: BoxSummary) -> BoxReport {
-        BoxReport {
-            summary,
-            bin: f64::NAN,
-            x: vec![],
-            scaled_density: vec![],
-            scaled_density_stderr: vec![],
-            r: vec![],
-            g_dense: vec![],
-            g_dense_stderr: vec![],
-            g_dilute: vec![],
-            g_dilute_stderr: vec![],
-            u: vec![],
-            f_dense: vec![],
-            f_dense_stderr: vec![],
-            f_dilute: vec![],
-            f_dilute_stderr: vec![],
-            height: vec![],
-            density_profile: vec![],
-            density_profile_stderr: vec![],
-            temperature_profile: vec![],
-            temperature_profile_stderr: vec![],
-            frequencies: vec![],
-            power: vec![],
-            flux_low: vec![],
-            flux_low_stderr: vec![],
-            flux_high: vec![],
-            flux_high_stderr: vec![],
-            welch_omega: vec![],
-            welch_power: vec![],
-            welch_stderr: vec![],
-            welch_segments: 0,
-            welch_map: vec![],
-            series: vec![],
-        }
-    }
 }
 
 const COLUMNS_HEADER: &str = "x,scaled_density,stderr";
@@ -986,6 +939,15 @@ const PAIR_HEADER: &str = "r,g_dense,g_dense_stderr,g_dilute,g_dilute_stderr";
 const VELOCITY_HEADER: &str = "u,f_dense,f_dense_stderr,f_dilute,f_dilute_stderr";
 const PROFILES_HEADER: &str = "height,density,density_stderr,temperature,temperature_stderr";
 const SPECTRUM_HEADER: &str = "omega,power";
+
+/// Header of `welch_map.csv`: the frequency, then one column per column centre x.
+fn map_header(x: &[f64]) -> String {
+    let mut h = String::from("omega");
+    for x in x {
+        let _ = write!(h, ",x{x}");
+    }
+    h
+}
 const FLUX_HEADER: &str = "x,flux_low,flux_low_stderr,flux_high,flux_high_stderr";
 const WELCH_HEADER: &str = "omega,power,stderr,segments";
 const SERIES_HEADER: &str = "time,order_parameter,dense_regions,region_width,dense_level,dilute_level,interface,first_mode,horizontal_temperature";

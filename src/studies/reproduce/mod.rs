@@ -156,8 +156,8 @@ fn seed_of(path: &str) -> u64 {
 
 const VIBRATING: &str = "{ type = \"vibrating_base\" }";
 
-/// T_ref of the paper's bed at Nσ = 1.
-fn t_ref(reading: WallVelocity) -> Result<crate::scenarios::Derived, RunError> {
+/// The derived parameters (T_ref, a, ω, …) of the paper's bed at Nσ = 1, ε = 0.75 under a reading.
+fn derived(reading: WallVelocity) -> Result<crate::scenarios::Derived, RunError> {
     Ok(VibratedBox { wall_velocity: reading, ..VibratedBox::default() }.derive()?)
 }
 
@@ -185,7 +185,7 @@ fn thermal(reading: WallVelocity, name: String, kind: Kind, t_w: f64, time: (f64
 
 /// The first phase's cases for one reading (everything but the calibrated thermal base).
 fn cases(plan: &Plan, reading: WallVelocity) -> Result<Vec<Case>, RunError> {
-    let d = t_ref(reading)?;
+    let d = derived(reading)?;
     let mut v = vec![vibrated(reading, "above".into(), Kind::Reference, plan.long)];
     for &e in &plan.epsilons {
         v.push(Case { epsilon: e, ..vibrated(reading, format!("epsilon_{e}"), Kind::Epsilon(e), plan.scan) });
