@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::Command;
 
 /// Every bad scene, by file stem: a file added or lost shows here.
-const BAD_SCENES: [&str; 48] = [
+const BAD_SCENES: [&str; 49] = [
     "absurd_count",
     "absurd_domain",
     "ball_negative_radius",
@@ -31,6 +31,7 @@ const BAD_SCENES: [&str; 48] = [
     "scenario_bad_epsilon",
     "scenario_unknown_base",
     "scenario_unknown_wall_velocity",
+    "scenario_zero_cell_size",
     "segment_degenerate",
     "syntax_error",
     "tc_bad_inner",

@@ -4,7 +4,12 @@
 //!
 //! History: until the `wall_velocity` key, the paper's box drove its base at aω = √2 U₀ and its hash was
 //! 0x807552fc27b0637d. That drive is now `wall_velocity = "rms"` and keeps that hash bit for bit (nothing else
-//! moved); the default became `"amplitude"` (aω = U₀), pinned as a new value.
+//! moved); the default became `"amplitude"` (aω = U₀), pinned as a new value (0xa16ddd4c9b9d7d12).
+//!
+//! Re-pinned by the second performance issue, with the physics unchanged: the box's cells became √(2T/Nσ) wide
+//! (5.5σ at the paper's point, 4σ before), and a disc that crosses a cell keeps its predicted boundary contact
+//! instead of predicting it again. Both move event times by roundoff only: with the old 4σ cells the new code's
+//! positions after 982 pair collisions differ from the old code's by at most 8 × 10⁻¹¹.
 
 use granular::config::Scene;
 use granular::engine::{FreeFlight, Simulation};
@@ -47,9 +52,9 @@ fn paper_box(seed: u64, reading: &str) -> Scene {
 }
 
 /// The default reading, `wall_velocity = "amplitude"`.
-const GOLDEN: u64 = 0xa16ddd4c9b9d7d12;
-/// `wall_velocity = "rms"`: the value pinned before the key existed.
-const GOLDEN_RMS: u64 = 0x807552fc27b0637d;
+const GOLDEN: u64 = 0xcc42e970214a9158;
+/// `wall_velocity = "rms"`: the drive pinned before the key existed (0x807552fc27b0637d until the re-pinning).
+const GOLDEN_RMS: u64 = 0xb591f2c4cdfad94c;
 
 #[test]
 fn same_seed_gives_the_golden_trajectory_hash() {
@@ -64,7 +69,7 @@ fn same_seed_gives_the_golden_trajectory_hash() {
 }
 
 #[test]
-fn the_rms_reading_keeps_the_hash_pinned_before_the_readings_existed() {
+fn the_rms_reading_has_its_own_golden_hash() {
     let a = build_and(&paper_box(42, "wall_velocity = \"rms\""), Hash).unwrap();
     assert_eq!(a, GOLDEN_RMS, "trajectory hash {a:#018x} differs from the golden value");
 }

@@ -100,6 +100,10 @@ impl Boundary for VibratingBase {
         contact.earliest(horizon, tolerance(self.point, self.normal, disc, self.amplitude))
     }
 
+    fn ignores_horizon(&self) -> bool {
+        self.amplitude == 0.0
+    }
+
     fn collide(&mut self, disc: &mut DiscState, now: f64, _rng: &mut SimRng) {
         let wall = self.amplitude * self.omega * self.theta(now).cos();
         reflect(disc, self.normal, wall, self.restitution);
@@ -172,6 +176,10 @@ impl BaseModel for SmallAmplitudeModel {
 impl Boundary for VibratingBaseSmallAmplitude {
     fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64, _horizon: f64) -> Hit {
         plane_hit(self.0.point, self.0.normal, disc, gravity)
+    }
+
+    fn ignores_horizon(&self) -> bool {
+        true
     }
 
     fn collide(&mut self, disc: &mut DiscState, now: f64, _rng: &mut SimRng) {
@@ -300,6 +308,10 @@ impl Boundary for StochasticBase {
         plane_hit(self.point, self.normal, disc, gravity)
     }
 
+    fn ignores_horizon(&self) -> bool {
+        true
+    }
+
     fn collide(&mut self, disc: &mut DiscState, _now: f64, rng: &mut SimRng) {
         let mut vn = dot(disc.vel, self.normal);
         for _ in 0..MAX_REPEATED_HITS {
@@ -369,6 +381,10 @@ impl Boundary for ThermalBase {
         plane_hit(self.point, self.normal, disc, gravity)
     }
 
+    fn ignores_horizon(&self) -> bool {
+        true
+    }
+
     fn collide(&mut self, disc: &mut DiscState, _now: f64, rng: &mut SimRng) {
         let t = self.temperature / disc.mass;
         let vn = (-2.0 * t * (1.0 - rng.random::<f64>()).ln()).sqrt();
@@ -428,6 +444,10 @@ impl BaseModel for SawtoothModel {
 impl Boundary for SawtoothBase {
     fn predict(&self, disc: &DiscState, gravity: [f64; 2], _now: f64, _horizon: f64) -> Hit {
         plane_hit(self.point, self.normal, disc, gravity)
+    }
+
+    fn ignores_horizon(&self) -> bool {
+        true
     }
 
     fn collide(&mut self, disc: &mut DiscState, _now: f64, _rng: &mut SimRng) {
@@ -548,5 +568,39 @@ mod tests {
             base.collide(&mut d, k as f64 * 0.0137, &mut rng);
             assert!(d.vel[1] > 0.0, "{k}: {:?}", d.vel);
         }
+    }
+
+    #[test]
+    fn a_base_that_ignores_the_horizon_predicts_the_same_contact_with_any_horizon() {
+        let bases = [
+            "type = \"wall\"\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]",
+            "type = \"vibrating_base\"\namplitude = 0.0\nomega = 3.0",
+            "type = \"vibrating_base_small_amplitude\"\namplitude = 0.1\nomega = 3.0",
+            "type = \"stochastic_base\"\namplitude = 0.1\nomega = 3.0",
+            "type = \"thermal_base\"\ntemperature = 2.0",
+            "type = \"sawtooth_base\"\nspeed = 1.0",
+        ];
+        let domain = DomainInfo {
+            origin: [0.0; 2],
+            length: [10.0; 2],
+            periodic: [false; 2],
+            gravity: [0.0, -1.0],
+            cell_size: 0.0,
+        };
+        for text in bases {
+            let mut base: Box<dyn Boundary> = toml::from_str(text).unwrap();
+            base.prepare(&domain);
+            assert!(base.ignores_horizon(), "{text}");
+            for k in 0..200 {
+                let x = k as f64 * 0.618_034 % 1.0;
+                let disc = DiscState { pos: [5.0, 0.5 + 4.0 * x], vel: [0.2, 3.0 - 6.0 * x], ..falling(0.0) };
+                let far = base.predict(&disc, domain.gravity, 0.1 * k as f64, f64::INFINITY);
+                let near = base.predict(&disc, domain.gravity, 0.1 * k as f64, 1e-3);
+                assert_eq!(far, near, "{text}: disc {k}");
+            }
+        }
+        let exact: Box<dyn Boundary> =
+            toml::from_str("type = \"vibrating_base\"\namplitude = 0.1\nomega = 3.0").unwrap();
+        assert!(!exact.ignores_horizon(), "the exact base's search stops at the horizon");
     }
 }

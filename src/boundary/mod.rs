@@ -92,6 +92,12 @@ pub trait Boundary: std::fmt::Debug + Send + Sync {
     /// `horizon` (the disc's earliest other event) is needed: the disc is re-predicted by then.
     fn predict(&self, disc: &DiscState, gravity: [f64; 2], now: f64, horizon: f64) -> Hit;
 
+    /// Whether [`Boundary::predict`] never looks at `horizon` (it gives the exact contact, or `Never`, however far
+    /// away): a disc that only crossed a cell then keeps its prediction, and the engine does not ask again.
+    fn ignores_horizon(&self) -> bool {
+        false
+    }
+
     /// Change the disc's velocity at impact (the engine books the energy and impulse it gives).
     fn collide(&mut self, disc: &mut DiscState, now: f64, rng: &mut SimRng);
 

@@ -85,6 +85,10 @@ impl Boundary for Wall {
         plane_hit(self.point, self.normal, disc, gravity)
     }
 
+    fn ignores_horizon(&self) -> bool {
+        true
+    }
+
     fn collide(&mut self, disc: &mut DiscState, _now: f64, _rng: &mut SimRng) {
         reflect(disc, self.normal, 0.0, self.restitution);
     }

@@ -213,8 +213,15 @@ pub struct Simulation<F: FreeFlight> {
     core: Core,
     rule: Box<dyn CollisionRule>,
     boundaries: Vec<Box<dyn Boundary>>,
+    /// The boundaries whose predictions stop at the horizon, so are asked again after a cell crossing.
+    cut_by_horizon: Vec<usize>,
     /// The event that produced a non-finite value, if one did.
     fault: Option<String>,
+}
+
+/// Indices of the boundaries that look at the prediction horizon.
+fn cut_by_horizon(boundaries: &[Box<dyn Boundary>]) -> Vec<usize> {
+    (0..boundaries.len()).filter(|&b| !boundaries[b].ignores_horizon()).collect()
 }
 
 impl<F: FreeFlight> Simulation<F> {
@@ -323,7 +330,8 @@ impl<F: FreeFlight> Simulation<F> {
             time_per_event: f64::NAN,
             collapse: None,
         };
-        let mut sim = Simulation { flight, core, rule, boundaries, fault: None };
+        let cut_by_horizon = cut_by_horizon(&boundaries);
+        let mut sim = Simulation { flight, core, rule, boundaries, cut_by_horizon, fault: None };
         sim.check_initial_state()?;
         for i in 0..n {
             sim.predict(i);
@@ -475,7 +483,8 @@ impl<F: FreeFlight> Simulation<F> {
             b.prepare(&core.domain);
             b.load_state(s);
         }
-        Ok(Simulation { flight, core, rule, boundaries, fault: None })
+        let cut_by_horizon = cut_by_horizon(&boundaries);
+        Ok(Simulation { flight, core, rule, boundaries, cut_by_horizon, fault: None })
     }
 }
 

@@ -33,15 +33,24 @@ impl<F: FreeFlight> Simulation<F> {
         (best, dir)
     }
 
-    /// Earliest boundary contact of disc `i` before `best` (time from now), looking no further than `horizon`.
+    /// Earliest contact of disc `i` before `best` (time from now) with the boundaries `which` (indices), looking
+    /// no further than `horizon`.
     #[inline(always)]
-    pub(super) fn scan_boundaries(&self, i: usize, horizon: f64, best: &mut f64, next: &mut Next) {
+    pub(super) fn scan_boundaries(
+        &self,
+        i: usize,
+        which: impl Iterator<Item = usize>,
+        horizon: f64,
+        best: &mut f64,
+        next: &mut Next,
+    ) {
         if self.boundaries.is_empty() {
             return;
         }
         let g = self.flight.gravity();
         let state = self.disc_state(i);
-        for (b, wall) in self.boundaries.iter().enumerate() {
+        for b in which {
+            let wall = &self.boundaries[b];
             let (t, recheck) = match wall.predict(&state, g, self.core.now, horizon.min(*best)) {
                 Hit::At(t) => (t, false),
                 Hit::Recheck(t) => (t, true),
@@ -96,23 +105,24 @@ impl<F: FreeFlight> Simulation<F> {
         let (crossing, dir) = self.next_crossing(i);
         let mut best = f64::INFINITY;
         let mut next = Next::None;
-        self.scan_boundaries(i, crossing, &mut best, &mut next);
+        self.scan_boundaries(i, 0..self.boundaries.len(), crossing, &mut best, &mut next);
         self.scan_pairs(i, self.core.grid.stencil(self.core.grid.cell_of(i)), &mut best, &mut next);
         self.core.next[i] = next;
         self.core.event_time[i] = self.core.now + best;
         self.schedule(i, crossing, dir);
     }
 
-    /// Re-predict disc `i` after it crossed into a new cell along `axis`: its pair event stays valid, so only the
-    /// cells that entered its stencil and the boundaries (whose search was cut at the crossing) are examined.
+    /// Re-predict disc `i` after it crossed into a new cell along `axis`: its pair or boundary event stays valid
+    /// (every pair in the cells it keeps was examined when that event was found), so only the cells that entered
+    /// its stencil and the boundaries whose search was cut at the crossing are examined.
     pub(super) fn predict_after_crossing(&mut self, i: usize, axis: usize, up: bool) {
-        if matches!(self.core.next[i], Next::Boundary { .. }) {
+        if matches!(self.core.next[i], Next::Boundary { recheck: true, .. }) {
             return self.predict(i);
         }
         let (crossing, dir) = self.next_crossing(i);
         let mut best = self.core.event_time[i] - self.core.now;
         let mut next = Next::None;
-        self.scan_boundaries(i, crossing, &mut best, &mut next);
+        self.scan_boundaries(i, self.cut_by_horizon.iter().copied(), crossing, &mut best, &mut next);
         self.scan_pairs(i, self.core.grid.entering(self.core.grid.cell_of(i), axis, up), &mut best, &mut next);
         if next != Next::None {
             self.core.next[i] = next;

@@ -211,13 +211,16 @@ impl SinusoidContact {
     pub fn earliest(&self, horizon: f64, tolerance: f64) -> Hit {
         let a = self.amplitude;
         let m = a * self.omega * self.omega + self.c2.abs();
-        let (f0, d0) = self.f(0.0);
-        if f0 <= 0.0 && d0 < 0.0 {
-            return Hit::At(0.0);
-        }
+        // Above the band f ≥ c − a > 0: the band entry (a quadratic) bounds the contact from below with no
+        // trigonometry, and most discs are above the band.
         let mut t = 0.0;
         if self.c0 - a > 0.0 {
             t = outward_crossing(self.c0 - a, self.c1, self.c2);
+        } else {
+            let (f0, d0) = self.f(0.0);
+            if f0 <= 0.0 && d0 < 0.0 {
+                return Hit::At(0.0);
+            }
         }
         for _ in 0..MAX_STEPS {
             if t.is_nan() || t > horizon {

@@ -65,6 +65,13 @@ impl WallVelocity {
     /// Every reading, in the order the report lists them.
     pub const ALL: [WallVelocity; 3] = [WallVelocity::Amplitude, WallVelocity::Rms, WallVelocity::RmsCorrectedE];
 
+    /// The bed temperature the drive gives, over T_ref: the gain per base collision (∝ (aω)²) over the loss
+    /// per pair collision (∝ 1 − e²) at the same ε, relative to the paper's balance (measured: 0.985, 1.98,
+    /// 0.958, docs/model.md).
+    pub fn temperature_per_t_ref(self) -> f64 {
+        self.speed_per_u0().powi(2) * self.epsilon_per_loss() * 2.0 * std::f64::consts::SQRT_2
+    }
+
     /// aω / U₀.
     fn speed_per_u0(self) -> f64 {
         match self {
@@ -94,6 +101,9 @@ impl<'de> Deserialize<'de> for WallVelocity {
         })
     }
 }
+
+/// Discs a cell at the base holds with the default cell size (between the 1.5 and 3 that measured fastest in the benchmark boxes).
+const DISCS_PER_BASE_CELL: f64 = 2.0;
 
 /// The paper's control parameters.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -133,6 +143,11 @@ pub struct VibratedBox {
     /// Height of the cell grid (discs may fly above it); default 8 T_ref/g + 4Nσ.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub height: Option<f64>,
+    /// Width and height of the neighbour cells; default √(2 T/(Nσ g)) at the expected bed temperature T (at
+    /// least one diameter), so that a cell at the base holds about two discs: the bed is a dilute gas whose
+    /// events are mostly cell crossings when cells are one diameter wide.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cell_size: Option<f64>,
 }
 
 impl Default for VibratedBox {
@@ -148,6 +163,7 @@ impl Default for VibratedBox {
             wall_restitution: one(),
             t_c: tc_default(),
             height: None,
+            cell_size: None,
         }
     }
 }
@@ -251,13 +267,16 @@ impl Scenario for VibratedBox {
         let floor = model.lowest(&drive);
         let layer = (self.n_sigma * std::f64::consts::PI / (4.0 * 0.25)).max(2.0);
         let w = self.width;
+        let bed_temperature = d.t_ref * d.reading.temperature_per_t_ref();
+        let cell = self.cell_size.unwrap_or((DISCS_PER_BASE_CELL * bed_temperature / self.n_sigma).sqrt().max(1.0));
+        check_positive("scenario.cell_size", cell)?;
         let text = format!(
             r#"
             [domain]
             size = [{w:?}, {height:?}]
             origin = [0.0, {floor:?}]
             gravity = [0.0, -1.0]
-            cell_size = 4.0
+            cell_size = {cell:?}
             [[particles]]
             count = {discs}
             placement = "random"
