@@ -2,6 +2,12 @@
 """The vibrated bed in granular and in LAMMPS (soft discs, GRANULAR package), side by side.
 
     python3 bench/lammps_vibrated_bed.py [--scene examples/vibrated_bed.toml] [--time 100] [--equilibrate 20]
+                                         [--granular-time T]
+
+A scenario scene (`scenes/paper.toml`, the paper's bed A) is expanded with `granular config show` first; its TC
+guard (a contact time of 10⁻⁴) has no soft-disc counterpart and is left out of the LAMMPS run, whose contacts
+cannot collapse. granular may run longer than LAMMPS (`--granular-time`, default the larger of the LAMMPS time and
+2000) so that its start-up is not what is timed; both rates are simulated time per CPU second.
 
 Both codes run the scene's bed for the same simulated time on one core. granular runs it event-driven with hard
 discs; LAMMPS runs soft frictionless Hookean discs (`pair_style gran/hooke`, `fix wall/gran ... wiggle` for the
@@ -67,20 +73,40 @@ def find_lammps():
     return path
 
 
-def bed_parameters(scene_path):
-    """The bed the scene describes: one species of discs, a vibrating base, two flat side walls, gravity."""
+def expanded_scene(scene_path, exe):
+    """The scene's tables; a scenario is expanded to them by `granular config show`."""
     scene = tomllib.loads(scene_path.read_text())
+    if "scenario" in scene:
+        shown = subprocess.run([str(exe), "config", "show", str(scene_path)], check=True, capture_output=True,
+                               text=True)
+        scene = tomllib.loads(shown.stdout)
+    return scene
+
+
+def restitution_of(collision):
+    """The constant restitution of a `constant` rule, or of the one a `tc` guard wraps."""
+    if collision["type"] == "constant":
+        return collision["restitution"]
+    if collision["type"] == "tc" and collision.get("inner", {}).get("type") == "constant":
+        return collision["inner"]["restitution"]
+    return None
+
+
+def bed_parameters(scene):
+    """The bed the scene describes: one species of discs, a vibrating base, two flat side walls, gravity."""
     (species,) = scene["particles"]
     base = [b for b in scene["boundary"] if b["type"] == "vibrating_base"]
     walls = [b for b in scene["boundary"] if b["type"] == "wall"]
-    if len(base) != 1 or len(walls) != 2 or scene["collision"]["type"] != "constant":
-        sys.exit("error: the scene must have one vibrating_base, two walls and a constant restitution")
+    e = restitution_of(scene["collision"])
+    if len(base) != 1 or len(walls) != 2 or e is None:
+        sys.exit("error: the scene must have one vibrating_base, two walls and a constant restitution "
+                 "(optionally inside a tc guard)")
     xs = sorted(w["point"][0] for w in walls)
     return {
         "n": species["count"],
         "radius": species.get("radius", 0.5),
         "mass": species.get("mass", 1.0),
-        "restitution": scene["collision"]["restitution"],
+        "restitution": e,
         "base_restitution": base[0].get("restitution", 1.0),
         "amplitude": base[0]["amplitude"],
         "omega": base[0]["omega"],
@@ -178,21 +204,24 @@ def main():
     ap.add_argument("--time", type=float, default=100.0, help="simulated time measured (after equilibration)")
     ap.add_argument("--equilibrate", type=float, default=20.0)
     ap.add_argument("--steps-per-contact", type=float, default=50.0, help="LAMMPS time steps per contact time")
+    ap.add_argument("--granular-time", type=float, default=None,
+                    help="simulated time granular runs (default: the larger of LAMMPS's and 2000)")
     args = ap.parse_args()
     scene = Path(args.scene)
-    p = bed_parameters(scene)
+    subprocess.run(["cargo", "build", "--release", "--quiet"], cwd=ROOT, check=True)
+    exe = ROOT / "target" / "release" / "granular"
+    p = bed_parameters(expanded_scene(scene, exe))
     OUT.mkdir(parents=True, exist_ok=True)
     lmp = find_lammps()
 
     # granular first: its bed temperature sets the impact speeds the soft contacts must resist.
-    subprocess.run(["cargo", "build", "--release", "--quiet"], cwd=ROOT, check=True)
-    exe = ROOT / "target" / "release" / "granular"
     total = args.equilibrate + args.time
+    total_g = args.granular_time if args.granular_time is not None else max(total, 2000.0)
     gdir = OUT / "granular_run"
     cpu_g, _ = run_timed([
         str(exe), "run", str(scene), "--out", str(gdir),
-        "--set", f"run.time={total}", "--set", f"run.equilibrate={args.equilibrate}",
-        "--set", "run.sample_every=0.5", "--set", f"run.snapshot_every={total}",
+        "--set", f"run.time={total_g}", "--set", f"run.equilibrate={args.equilibrate}",
+        "--set", "run.sample_every=0.5", "--set", f"run.snapshot_every={total_g}", "--set", "run.observables=[]",
     ])
     summary = json.loads((gdir / "summary.json").read_text())
     t_g = summary["observables"]["temperature"]
@@ -222,6 +251,7 @@ def main():
         "discs": p["n"],
         "simulated_time": total,
         "granular": {
+            "simulated_time": sim_g,
             "cpu_seconds": cpu_g,
             "sim_time_per_cpu_second": sim_g / cpu_g,
             "temperature": t_g["mean"],
@@ -248,7 +278,8 @@ def main():
     result["temperature_difference"] = diff
     result["temperature_difference_sigma"] = diff / sigma if sigma > 0 else float("nan")
     (OUT / "lammps_comparison.json").write_text(json.dumps(result, indent=2) + "\n")
-    print(f"scene {result['scene']}: {p['n']} discs, {total:g} time units (T averaged after {args.equilibrate:g})")
+    print(f"scene {result['scene']}: {p['n']} discs, {total:g} time units in LAMMPS and {sim_g:g} in granular "
+          f"(T averaged after {args.equilibrate:g})")
     print(f"{'code':<10} {'CPU s':>10} {'sim time / CPU s':>18} {'T':>18}")
     for name in ("granular", "lammps"):
         r = result[name]

@@ -238,10 +238,17 @@ fn bench_quick_writes_the_promised_json_fields() {
             "events_per_second",
             "sim_time_per_second",
             "bytes_per_particle",
+            "cell_crossings_per_collision",
+            "ns_per_event",
         ] {
             assert!(row.get(key).is_some(), "{key} missing in {row}");
         }
-        assert!(row["events_per_second"].as_f64().unwrap() > 0.0);
+        let rate = row["events_per_second"].as_f64().unwrap();
+        assert!(rate > 0.0);
+        // ns_per_event is the same throughput, inverted.
+        let ns = row["ns_per_event"].as_f64().unwrap();
+        assert!((ns * rate / 1e9 - 1.0).abs() < 1e-9, "{ns} ns per event at {rate} events/s");
+        assert!(row["cell_crossings_per_collision"].as_f64().unwrap() >= 0.0);
     }
 }
 

@@ -105,8 +105,10 @@ impl<F: FreeFlight> Simulation<F> {
         let (crossing, dir) = self.next_crossing(i);
         let mut best = f64::INFINITY;
         let mut next = Next::None;
-        self.scan_boundaries(i, 0..self.boundaries.len(), crossing, &mut best, &mut next);
+        // Pairs first: the boundaries then search only up to the earliest pair contact, which spares the exact
+        // base's root search whenever a collision comes first.
         self.scan_pairs(i, self.core.grid.stencil(self.core.grid.cell_of(i)), &mut best, &mut next);
+        self.scan_boundaries(i, 0..self.boundaries.len(), crossing, &mut best, &mut next);
         self.core.next[i] = next;
         self.core.event_time[i] = self.core.now + best;
         self.schedule(i, crossing, dir);
@@ -122,8 +124,8 @@ impl<F: FreeFlight> Simulation<F> {
         let (crossing, dir) = self.next_crossing(i);
         let mut best = self.core.event_time[i] - self.core.now;
         let mut next = Next::None;
-        self.scan_boundaries(i, self.cut_by_horizon.iter().copied(), crossing, &mut best, &mut next);
         self.scan_pairs(i, self.core.grid.entering(self.core.grid.cell_of(i), axis, up), &mut best, &mut next);
+        self.scan_boundaries(i, self.cut_by_horizon.iter().copied(), crossing, &mut best, &mut next);
         if next != Next::None {
             self.core.next[i] = next;
             self.core.event_time[i] = self.core.now + best;

@@ -27,6 +27,10 @@ pub struct Measurement {
     pub pair_and_boundary_per_second: f64,
     /// Simulated time per wall second.
     pub sim_time_per_second: f64,
+    /// Cell crossings per pair collision (what cells cost a dilute gas).
+    pub cell_crossings_per_collision: f64,
+    /// Wall nanoseconds per event (pair + boundary + cell), 10⁹ / `events_per_second`.
+    pub ns_per_event: f64,
     /// Heap bytes per disc held by the engine.
     pub bytes_per_particle: f64,
     /// Events in the timed part.
@@ -55,6 +59,7 @@ impl WithSimulation for Timed {
         let c = sim.counters();
         let pairs = (c.pair - c0.pair) as f64;
         let boundary = (c.boundary - c0.boundary) as f64;
+        let crossings = (c.cell - c0.cell) as f64;
         let events = (c.events() - c0.events()) as f64;
         Measurement {
             workload: self.name,
@@ -63,6 +68,8 @@ impl WithSimulation for Timed {
             events_per_second: events / wall,
             pair_and_boundary_per_second: (pairs + boundary) / wall,
             sim_time_per_second: (sim.time() - t0) / wall,
+            cell_crossings_per_collision: crossings / pairs,
+            ns_per_event: 1e9 * wall / events,
             bytes_per_particle: sim.bytes_per_disc(),
             events_timed: events as u64,
             wall_seconds: wall,
@@ -120,6 +127,12 @@ fn ensemble(
         events_per_second: sum(|m| m.events_per_second),
         pair_and_boundary_per_second: sum(|m| m.pair_and_boundary_per_second),
         sim_time_per_second: sum(|m| m.sim_time_per_second),
+        cell_crossings_per_collision: {
+            let pairs: f64 = parts.iter().map(|m| m.collisions_per_second * m.wall_seconds).sum();
+            parts.iter().map(|m| m.cell_crossings_per_collision * m.collisions_per_second * m.wall_seconds).sum::<f64>()
+                / pairs
+        },
+        ns_per_event: 1e9 / sum(|m| m.events_per_second),
         bytes_per_particle: parts[0].bytes_per_particle,
         events_timed: parts.iter().map(|m| m.events_timed).sum(),
         wall_seconds: wall,
@@ -129,14 +142,16 @@ fn ensemble(
 
 fn row(m: &Measurement) -> String {
     format!(
-        "{:<52} {:>9} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3e} {:>8.0}",
+        "{:<52} {:>9} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3e} {:>8.0} {:>10.2} {:>8.0}",
         m.workload,
         m.particles,
         m.collisions_per_second,
         m.events_per_second,
         m.pair_and_boundary_per_second,
         m.sim_time_per_second,
-        m.bytes_per_particle
+        m.bytes_per_particle,
+        m.cell_crossings_per_collision,
+        m.ns_per_event
     )
 }
 
@@ -166,8 +181,8 @@ pub fn bench(json: Option<&Path>, quick: bool, filter: Option<&str>, print: Prin
     let keep = |name: &str| filter.is_none_or(|f| name.contains(f));
     let mut results = vec![];
     print(&format!(
-        "{:<52} {:>9} {:>12} {:>12} {:>12} {:>12} {:>8}",
-        "workload", "N", "coll/s", "events/s", "pair+bnd/s", "simtime/s", "B/disc"
+        "{:<52} {:>9} {:>12} {:>12} {:>12} {:>12} {:>8} {:>10} {:>8}",
+        "workload", "N", "coll/s", "events/s", "pair+bnd/s", "simtime/s", "B/disc", "cross/coll", "ns/event"
     ));
     for (name, scene, warmup, events) in jobs {
         if !keep(&name) {
