@@ -166,6 +166,14 @@ pub fn bench(json: Option<&Path>, quick: bool, filter: Option<&str>, print: Prin
             jobs.push((format!("elastic phi={phi} N={n}"), equilibrium(n, phi, 1), 2 * n.max(50_000), timed(n)));
         }
     }
+    // DynamO's comparison system: number density ρσ² = 0.5, so φ = πρσ²/4.
+    let phi = std::f64::consts::FRAC_PI_8;
+    jobs.push((
+        "elastic rho=0.5 N=10000 (DynamO's system)".into(),
+        equilibrium(10_000, phi, 1),
+        100_000,
+        timed(10_000),
+    ));
     jobs.push(("cooling alpha=0.9 N=10000".into(), cooling(10_000, 0.1, 0.9, 1), 100_000, timed(10_000)));
     for (n_sigma, label) in [(1.0, "1"), (5.0, "5")] {
         for (base, name) in [
