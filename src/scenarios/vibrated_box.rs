@@ -102,7 +102,8 @@ impl<'de> Deserialize<'de> for WallVelocity {
     }
 }
 
-/// Discs a cell at the base holds with the default cell size (between the 1.5 and 3 that measured fastest in the benchmark boxes).
+/// Discs a cell at the base holds with the default cell size (between the 1.5 and 3 that measured fastest in the
+/// benchmark boxes).
 const DISCS_PER_BASE_CELL: f64 = 2.0;
 
 /// The paper's control parameters.
