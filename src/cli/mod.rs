@@ -5,7 +5,7 @@ mod stress;
 
 use crate::config::Scene;
 use crate::driver::{Checkpointing, RunError, interrupt};
-use crate::studies::{audit, bench, compare, convergence, reproduce, sweep, work_precision};
+use crate::studies::{audit, bench, compare, convergence, phase_diagram, reproduce, sweep, work_precision};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -58,6 +58,28 @@ enum Command {
         /// Output folder.
         #[arg(long, default_value = "out/reproduce")]
         out: PathBuf,
+    },
+    /// Map the paper's bed (W = 624) over ε × Nσ: separated, convecting or uniform per point, the transition line
+    /// ε_c(Nσ), phase_diagram.csv, maps and report.md; resumable and shardable like `sweep`.
+    PhaseDiagram {
+        /// A 3 × 3 subgrid (ε = 0.1, 0.5, 1; Nσ = 1, 2, 3) with short runs (under 3 minutes on 2 cores).
+        #[arg(long)]
+        quick: bool,
+        /// Output folder.
+        #[arg(long, default_value = "out/phase_diagram")]
+        out: PathBuf,
+        /// Reading of the wall velocity U₀: amplitude (aω = U₀) or rms (aω = √2 U₀).
+        #[arg(long, default_value = "amplitude")]
+        reading: String,
+        /// Comma-separated ε values instead of the grid's (a point with e² < 0 is an error).
+        #[arg(long, value_delimiter = ',')]
+        epsilon: Vec<f64>,
+        /// Comma-separated Nσ values instead of the grid's.
+        #[arg(long = "n-sigma", value_delimiter = ',')]
+        n_sigma: Vec<f64>,
+        /// Run only shard i of n (runs with index mod n = i); defaults to the Slurm array variables when set.
+        #[arg(long, value_name = "i/n")]
+        shard: Option<String>,
     },
     /// Run one scene with each base model (independent replicas in parallel) and tabulate temperature, order
     /// parameter, energy injected per boundary impact, events/s and wall time, with error bars.
@@ -190,6 +212,12 @@ pub fn main() -> i32 {
         Command::Resume { dir } => run::resume(&dir),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
+        Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard } => {
+            phase_reading(&reading).and_then(|r| {
+                let plan = phase_diagram::Plan::new(quick, epsilon, n_sigma);
+                phase_diagram::phase_diagram(&out, &plan, r, shard.as_deref(), &mut |l| println!("{l}"))
+            })
+        }
         Command::Convergence { scene, out, set } => {
             convergence::convergence(&scene, &out, &set, &mut |l| println!("{l}"))
         }
@@ -218,6 +246,18 @@ pub fn main() -> i32 {
         Err(e) => {
             eprintln!("error: {e}");
             2
+        }
+    }
+}
+
+/// `--reading` of `phase-diagram`.
+fn phase_reading(text: &str) -> Result<crate::scenarios::WallVelocity, RunError> {
+    use crate::scenarios::WallVelocity;
+    match text {
+        "amplitude" => Ok(WallVelocity::Amplitude),
+        "rms" => Ok(WallVelocity::Rms),
+        other => {
+            Err(crate::config::ConfigError::invalid("--reading", format!("\"{other}\""), "amplitude or rms").into())
         }
     }
 }

@@ -184,13 +184,15 @@ impl ObserverSpec {
             }
             ObserverSpec::Table(t) => t.clone(),
         };
-        Box::<dyn Observer>::deserialize(toml::Value::Table(table)).map_err(|e| {
+        let observer = Box::<dyn Observer>::deserialize(toml::Value::Table(table)).map_err(|e| {
             ConfigError::invalid(
                 key,
                 format!("\"{}\"", self.name()),
                 format!("a registered observer ({})", e.to_string().lines().next().unwrap_or_default()),
             )
-        })
+        })?;
+        observer.validate(key)?;
+        Ok(observer)
     }
 }
 

@@ -9,6 +9,7 @@
 //! [`Scalars`] in every run, beside the observers.
 
 pub mod bed;
+pub mod flow;
 pub mod pair;
 pub mod scalars;
 pub mod spectral;
@@ -23,6 +24,11 @@ pub use stats::{Estimate, block_average, independent};
 /// Something that records the simulation at sampling times and reports what it found.
 #[typetag::serde(tag = "type")]
 pub trait Observer: std::fmt::Debug + Send + Sync {
+    /// Check the observer's keys; `key` is where it sits in the scene (`run.observables[k]`).
+    fn validate(&self, _key: &str) -> Result<(), crate::types::ConfigError> {
+        Ok(())
+    }
+
     /// Called once, before the first sample, with the simulation as built.
     fn setup(&mut self, _sim: &dyn SimView) {}
 

@@ -61,6 +61,11 @@ impl PairDistribution {
 
 #[typetag::serde(name = "pair_distribution")]
 impl Observer for PairDistribution {
+    fn validate(&self, key: &str) -> Result<(), crate::types::ConfigError> {
+        crate::types::check_positive(&format!("{key}.bin"), self.bin)?;
+        crate::types::check_range(&format!("{key}.r_max"), self.r_max, self.bin, 1e6)
+    }
+
     fn setup(&mut self, sim: &dyn SimView) {
         let d = sim.domain();
         let n = sim.len() as f64;

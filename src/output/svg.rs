@@ -1,4 +1,4 @@
-//! Minimal SVG plots (line plots and a heat map) for reports: plain text, no fonts or system libraries needed.
+//! Minimal SVG plots (line plots, heat maps with colour bars, arrows over a map) for reports: plain text, no fonts or system libraries needed.
 //! Every plot is written beside the CSV of its data.
 
 use std::fmt::Write as _;
@@ -62,12 +62,77 @@ fn range(values: impl Iterator<Item = f64>, scale: Scale) -> (f64, f64) {
 }
 
 fn header(title: &str) -> String {
+    header_of_width(title, W)
+}
+
+/// Room right of a map's plot area for its colour bar.
+const BAR: f64 = 90.0;
+/// Steps of a colour bar's gradient.
+const BAR_STEPS: usize = 32;
+
+fn header_of_width(title: &str, width: f64) -> String {
     format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
          <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
         W / 2.0,
         escape(title)
     )
+}
+
+/// A map's header: the plot's width plus room for the colour bar.
+fn map_header(title: &str) -> String {
+    header_of_width(title, W + BAR)
+}
+
+/// A vertical colour bar right of the plot area: values `range` bottom to top, `colour(f)` at the fraction f ∈ [0, 1]
+/// of the range, round ticks, and `label` beside it.
+fn colour_bar(s: &mut String, range: (f64, f64), label: &str, colour: impl Fn(f64) -> (f64, f64, f64)) {
+    let ph = H - TOP - BOTTOM;
+    let (x, w) = (W + 4.0, 14.0);
+    for k in 0..BAR_STEPS {
+        let f = (k as f64 + 0.5) / BAR_STEPS as f64;
+        let (r, g, b) = colour(f);
+        let _ = writeln!(
+            s,
+            "<rect x=\"{x}\" y=\"{:.2}\" width=\"{w}\" height=\"{:.2}\" fill=\"rgb({r:.0},{g:.0},{b:.0})\"/>",
+            TOP + ph - (k + 1) as f64 / BAR_STEPS as f64 * ph,
+            ph / BAR_STEPS as f64 + 0.3
+        );
+    }
+    let _ = writeln!(s, "<rect x=\"{x}\" y=\"{TOP}\" width=\"{w}\" height=\"{ph}\" fill=\"none\" stroke=\"black\"/>");
+    for (v, text) in ticks(range, Scale::Linear) {
+        let y = TOP + ph - (v - range.0) / (range.1 - range.0) * ph;
+        let _ =
+            writeln!(s, "<line x1=\"{}\" y1=\"{y:.1}\" x2=\"{}\" y2=\"{y:.1}\" stroke=\"black\"/>", x + w, x + w + 3.0);
+        let _ = writeln!(s, "<text x=\"{}\" y=\"{:.1}\">{text}</text>", x + w + 5.0, y + 4.0);
+    }
+    let lx = W + BAR - 8.0;
+    let _ = writeln!(
+        s,
+        "<text x=\"{lx}\" y=\"{}\" text-anchor=\"middle\" transform=\"rotate(-90 {lx} {})\">{}</text>",
+        TOP + ph / 2.0,
+        TOP + ph / 2.0,
+        escape(label)
+    );
+}
+
+/// Blue (−1) through white (0) to red (+1).
+fn diverging(f: f64) -> (f64, f64, f64) {
+    let f = f.clamp(-1.0, 1.0);
+    let (red, blue) = if f >= 0.0 { (255.0, 255.0 * (1.0 - f)) } else { (255.0 * (1.0 + f), 255.0) };
+    (red, 255.0 * (1.0 - f.abs()), blue)
+}
+
+/// White (0) to dark red (1).
+fn reds(f: f64) -> (f64, f64, f64) {
+    let f = f.clamp(0.0, 1.0);
+    (255.0 - 115.0 * f, 255.0 * (1.0 - f), 255.0 * (1.0 - f))
+}
+
+/// White (0) to dark blue (1).
+fn blues(f: f64) -> (f64, f64, f64) {
+    let f = f.clamp(0.0, 1.0);
+    (255.0 * (1.0 - 0.9 * f), 255.0 * (1.0 - 0.75 * f), 255.0 - 100.0 * f)
 }
 
 fn escape(s: &str) -> String {
@@ -253,15 +318,81 @@ pub fn heat_map(
     y_range: (f64, f64),
     rows: &[Vec<f64>],
 ) -> String {
-    let mut s = header(title);
+    heat_map_labelled(title, xlabel, ylabel, x_range, y_range, rows, "value")
+}
+
+/// [`heat_map`] with the colour bar's label.
+pub fn heat_map_labelled(
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+    rows: &[Vec<f64>],
+    bar_label: &str,
+) -> String {
+    let mut s = map_header(title);
     axes(&mut s, x_range, y_range, Scale::Linear, Scale::Linear, xlabel, ylabel);
     let limit = rows.iter().flatten().filter(|v| v.is_finite()).fold(1e-12f64, |a, v| a.max(v.abs()));
-    cells(&mut s, rows, |v| {
-        let f = (v / limit).clamp(-1.0, 1.0);
-        let (red, blue) = if f >= 0.0 { (255.0, 255.0 * (1.0 - f)) } else { (255.0 * (1.0 + f), 255.0) };
-        (red, 255.0 * (1.0 - f.abs()), blue)
-    });
-    let _ = writeln!(s, "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">colour: ±{limit:.2}</text>", W - RIGHT, TOP - 6.0);
+    cells(&mut s, rows, |v| diverging(v / limit));
+    colour_bar(&mut s, (-limit, limit), bar_label, |f| diverging(2.0 * f - 1.0));
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Arrows (x, y, u, v) in data units over a sequential (white to blue) map of non-negative `rows`, scaled so that
+/// the fastest arrow spans 0.9 of a cell; NaN arrows are left out.
+#[allow(clippy::too_many_arguments)]
+pub fn quiver_map(
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+    rows: &[Vec<f64>],
+    bar_label: &str,
+    arrows: &[(f64, f64, f64, f64)],
+) -> String {
+    let mut s = map_header(title);
+    axes(&mut s, x_range, y_range, Scale::Linear, Scale::Linear, xlabel, ylabel);
+    let top = rows.iter().flatten().filter(|v| v.is_finite()).fold(0.0f64, |a, &v| a.max(v)).max(1e-300);
+    cells(&mut s, rows, |v| blues(v / top));
+    colour_bar(&mut s, (0.0, top), bar_label, blues);
+    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let px = |x: f64| LEFT + (x - x_range.0) / (x_range.1 - x_range.0) * pw;
+    let py = |y: f64| TOP + ph - (y - y_range.0) / (y_range.1 - y_range.0) * ph;
+    let columns = rows.first().map_or(1, |r| r.len()).max(1) as f64;
+    let cell_px = (pw / columns).min(ph / rows.len().max(1) as f64);
+    // Pixels per unit speed, the same along both axes so that arrows point along the flow as drawn.
+    let fastest =
+        arrows.iter().filter(|a| a.2.is_finite() && a.3.is_finite()).fold(0.0f64, |m, a| m.max(a.2.hypot(a.3)));
+    let scale = if fastest > 0.0 { 0.9 * cell_px / fastest } else { 0.0 };
+    for &(x, y, u, v) in arrows.iter().filter(|a| a.2.is_finite() && a.3.is_finite()) {
+        let (x0, y0) = (px(x), py(y));
+        let (dx, dy) = (u * scale, -v * scale);
+        let len = dx.hypot(dy);
+        if len < 0.5 {
+            continue;
+        }
+        let (x1, y1) = (x0 + dx, y0 + dy);
+        let (ux, uy) = (dx / len, dy / len);
+        let head = (0.35 * len).min(4.0);
+        let _ = writeln!(
+            s,
+            "<path d=\"M{x0:.1},{y0:.1} L{x1:.1},{y1:.1} M{:.1},{:.1} L{x1:.1},{y1:.1} L{:.1},{:.1}\" stroke=\"black\" \
+             stroke-width=\"0.8\" fill=\"none\"/>",
+            x1 - head * (ux - 0.5 * uy),
+            y1 - head * (uy + 0.5 * ux),
+            x1 - head * (ux + 0.5 * uy),
+            y1 - head * (uy - 0.5 * ux),
+        );
+    }
+    let _ = writeln!(
+        s,
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">longest arrow: speed {fastest:.3}</text>",
+        W - RIGHT,
+        TOP - 6.0
+    );
     s.push_str("</svg>\n");
     s
 }
@@ -276,19 +407,87 @@ pub fn power_map(
     y_range: (f64, f64),
     rows: &[Vec<f64>],
 ) -> String {
-    let mut s = header(title);
+    let mut s = map_header(title);
     axes(&mut s, x_range, y_range, Scale::Linear, Scale::Linear, xlabel, ylabel);
     let top = rows.iter().flatten().filter(|v| v.is_finite()).fold(0.0f64, |a, &v| a.max(v));
     cells(&mut s, rows, |v| {
         let f = if top > 0.0 && v > 0.0 { ((v / top).log10() / 3.0 + 1.0).clamp(0.0, 1.0) } else { 0.0 };
-        (255.0 - 115.0 * f, 255.0 * (1.0 - f), 255.0 * (1.0 - f))
+        reds(f)
     });
+    let decade = if top > 0.0 { top.log10() } else { 0.0 };
+    colour_bar(&mut s, (decade - 3.0, decade), "log₁₀ power", reds);
+    s.push_str("</svg>\n");
+    s
+}
+
+/// A grid of labelled cells: columns `x_labels` (left to right) × rows `y_labels` (bottom to top), each filled on
+/// a white-to-red scale over `range` by its value (grey where NaN) and marked with its text: a phase diagram
+/// over unevenly spaced parameters.
+#[allow(clippy::too_many_arguments)]
+pub fn category_grid(
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    x_labels: &[String],
+    y_labels: &[String],
+    values: &[Vec<f64>],
+    marks: &[Vec<String>],
+    range: (f64, f64),
+    bar_label: &str,
+) -> String {
+    let mut s = map_header(title);
+    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let (nc, nr) = (x_labels.len().max(1) as f64, y_labels.len().max(1) as f64);
+    for (r, row) in values.iter().enumerate() {
+        for (c, &v) in row.iter().enumerate() {
+            let (red, green, blue) =
+                if v.is_finite() { reds((v - range.0) / (range.1 - range.0)) } else { (200.0, 200.0, 200.0) };
+            let (x, y) = (LEFT + c as f64 / nc * pw, TOP + ph - (r + 1) as f64 / nr * ph);
+            let _ = writeln!(
+                s,
+                "<rect x=\"{x:.2}\" y=\"{y:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"rgb({red:.0},{green:.0},{blue:.0})\" \
+                 stroke=\"white\"/>",
+                pw / nc,
+                ph / nr
+            );
+            if let Some(m) = marks.get(r).and_then(|m| m.get(c)) {
+                let _ = writeln!(
+                    s,
+                    "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" font-size=\"14\">{}</text>",
+                    x + 0.5 * pw / nc,
+                    y + 0.5 * ph / nr + 5.0,
+                    escape(m)
+                );
+            }
+        }
+    }
+    let _ =
+        writeln!(s, "<rect x=\"{LEFT}\" y=\"{TOP}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"black\"/>");
+    for (c, label) in x_labels.iter().enumerate() {
+        let x = LEFT + (c as f64 + 0.5) / nc * pw;
+        let _ =
+            writeln!(s, "<text x=\"{x:.1}\" y=\"{}\" text-anchor=\"middle\">{}</text>", TOP + ph + 16.0, escape(label));
+    }
+    for (r, label) in y_labels.iter().enumerate() {
+        let y = TOP + ph - (r as f64 + 0.5) / nr * ph;
+        let _ =
+            writeln!(s, "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>", LEFT - 6.0, y + 4.0, escape(label));
+    }
     let _ = writeln!(
         s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">colour: log power, top {top:.2e}, 3 decades</text>",
-        W - RIGHT,
-        TOP - 6.0
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>",
+        LEFT + pw / 2.0,
+        H - 10.0,
+        escape(xlabel)
     );
+    let _ = writeln!(
+        s,
+        "<text x=\"16\" y=\"{}\" text-anchor=\"middle\" transform=\"rotate(-90 16 {})\">{}</text>",
+        TOP + ph / 2.0,
+        TOP + ph / 2.0,
+        escape(ylabel)
+    );
+    colour_bar(&mut s, range, bar_label, reds);
     s.push_str("</svg>\n");
     s
 }
@@ -351,10 +550,18 @@ mod tests {
         let svg = line_plot("a < b", "x", "y", &[Series::new("s", &x, &y)], Scale::Log, Scale::Log);
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
         assert!(svg.contains("a &lt; b") && svg.contains("M"));
+        // Background, frame, 4 cells, and the colour bar's steps and frame.
         let map = heat_map("m", "x", "t", (0.0, 1.0), (0.0, 1.0), &[vec![-1.0, 1.0], vec![0.0, 0.5]]);
-        assert_eq!(map.matches("<rect").count(), 1 + 1 + 4);
+        assert_eq!(map.matches("<rect").count(), 1 + 1 + 4 + BAR_STEPS + 1);
         let power = power_map("p", "x", "ω", (0.0, 1.0), (0.0, 1.0), &[vec![1.0, 1e-4], vec![0.0, 0.5]]);
-        assert_eq!(power.matches("<rect").count(), 1 + 1 + 4);
+        assert_eq!(power.matches("<rect").count(), 1 + 1 + 4 + BAR_STEPS + 1);
+        assert!(power.contains("log₁₀ power"));
+        // One arrow per finite vector long enough to draw, each a path with its head.
+        let arrows =
+            [(0.25, 0.25, 1.0, 0.0), (0.75, 0.25, 0.0, -1.0), (0.25, 0.75, f64::NAN, 0.0), (0.75, 0.75, 0.0, 0.0)];
+        let q = quiver_map("q", "x", "z", (0.0, 1.0), (0.0, 1.0), &[vec![1.0, 2.0], vec![0.0, 0.5]], "n", &arrows);
+        assert_eq!(q.matches("<path").count(), 2);
+        assert!(q.contains("longest arrow: speed 1.000"));
         // A band is a closed, translucent path beside the curve.
         let e = [0.5, 0.5, 0.5];
         let band =

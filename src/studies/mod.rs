@@ -7,6 +7,7 @@ pub mod audit;
 pub mod bench;
 pub mod compare;
 pub mod convergence;
+pub mod phase_diagram;
 pub mod reproduce;
 pub mod sweep;
 pub mod work_precision;

@@ -133,7 +133,7 @@ fn plan(sweep: &SweepFile) -> Vec<PlannedRun> {
 }
 
 /// Shard `i/n` from the flag, else from Slurm's array variables, else the whole sweep (0/1).
-fn shard(flag: Option<&str>) -> Result<(usize, usize), RunError> {
+pub(crate) fn shard(flag: Option<&str>) -> Result<(usize, usize), RunError> {
     let parse = |text: &str, key: &str| -> Result<(usize, usize), RunError> {
         let bad = || invalid(key, text, "i/n with 0 ≤ i < n");
         let (i, n) = text.split_once('/').ok_or_else(bad)?;

@@ -9,7 +9,7 @@
 //! and elastic hard-disc boxes at the dense and dilute regions' area fractions for g(r). Every case runs
 //! [`Plan::replicas`] seeds. Cases are [`Job`]s: a launch that is interrupted continues where it stopped.
 
-mod claims;
+pub(crate) mod claims;
 mod report;
 
 use crate::config::Scene;
@@ -146,7 +146,7 @@ pub struct Done {
 }
 
 /// A stable seed from a case's folder: FNV-1a of its path (adding cases never reseeds the others).
-fn seed_of(path: &str) -> u64 {
+pub(crate) fn seed_of(path: &str) -> u64 {
     let mut h: u64 = 0xcbf29ce484222325;
     for b in path.bytes() {
         h = (h ^ b as u64).wrapping_mul(0x100000001b3);
