@@ -5,7 +5,7 @@ mod stress;
 
 use crate::config::Scene;
 use crate::driver::{Checkpointing, RunError, interrupt};
-use crate::studies::{audit, bench, compare, convergence, phase_diagram, reproduce, sweep, work_precision};
+use crate::studies::{audit, bench, compare, convergence, phase_diagram, render, reproduce, sweep, work_precision};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -58,6 +58,24 @@ enum Command {
         /// Output folder.
         #[arg(long, default_value = "out/reproduce")]
         out: PathBuf,
+    },
+    /// Draw a snapshot to scale (discs coloured by a value, the scene's walls and base, a colour bar) as SVG; a
+    /// folder of snapshots gives one frame per snapshot in the --out folder.
+    Render {
+        /// An extended-XYZ snapshot, or a folder of them (e.g. OUT/snapshots).
+        snapshot: PathBuf,
+        /// The scene the snapshot belongs to: its boundaries are drawn and its box sets the horizontal extent.
+        #[arg(long)]
+        scene: Option<PathBuf>,
+        /// The image (FILE.svg), or the frames' folder for a folder of snapshots.
+        #[arg(long)]
+        out: PathBuf,
+        /// Colour by speed, vx, height or id.
+        #[arg(long, default_value = "speed")]
+        color: String,
+        /// Only x0 ≤ x ≤ x1 (an exploded view), as x0,x1.
+        #[arg(long, value_name = "x0,x1")]
+        window: Option<String>,
     },
     /// Map the paper's bed (W = 624) over ε × Nσ: separated, convecting or uniform per point, the transition line
     /// ε_c(Nσ), phase_diagram.csv, maps and report.md; resumable and shardable like `sweep`.
@@ -212,6 +230,9 @@ pub fn main() -> i32 {
         Command::Resume { dir } => run::resume(&dir),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
+        Command::Render { snapshot, scene, out, color, window } => {
+            render::render(&snapshot, scene.as_deref(), &out, &color, window.as_deref(), &mut |l| println!("{l}"))
+        }
         Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard } => {
             phase_reading(&reading).and_then(|r| {
                 let plan = phase_diagram::Plan::new(quick, epsilon, n_sigma);

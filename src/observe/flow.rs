@@ -386,7 +386,8 @@ impl FlowReport {
         s
     }
 
-    /// Arrows of the mean velocity over the density map.
+    /// Arrows of the mean number flux n u (so that near-empty cells, whose mean velocity is noise, stay short) over
+    /// the density map.
     pub fn svg(&self, title: &str) -> String {
         let columns = self.x.len();
         let rows: Vec<Vec<f64>> = self.density.0.chunks(columns.max(1)).map(|r| r.to_vec()).collect();
@@ -398,7 +399,8 @@ impl FlowReport {
         for (row, z) in self.z.iter().enumerate() {
             for (col, x) in self.x.iter().enumerate() {
                 let c = row * columns + col;
-                arrows.push((*x, *z, self.ux.0[c], self.uz.0[c]));
+                let n = self.density.0[c];
+                arrows.push((*x, *z, n * self.ux.0[c], n * self.uz.0[c]));
             }
         }
         svg::quiver_map(title, "x / σ", "z / σ", x_range, z_range, &rows, "number density n σ²", &arrows)

@@ -389,7 +389,7 @@ pub fn quiver_map(
     }
     let _ = writeln!(
         s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">longest arrow: speed {fastest:.3}</text>",
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">longest arrow: {fastest:.3}</text>",
         W - RIGHT,
         TOP - 6.0
     );
@@ -561,7 +561,7 @@ mod tests {
             [(0.25, 0.25, 1.0, 0.0), (0.75, 0.25, 0.0, -1.0), (0.25, 0.75, f64::NAN, 0.0), (0.75, 0.75, 0.0, 0.0)];
         let q = quiver_map("q", "x", "z", (0.0, 1.0), (0.0, 1.0), &[vec![1.0, 2.0], vec![0.0, 0.5]], "n", &arrows);
         assert_eq!(q.matches("<path").count(), 2);
-        assert!(q.contains("longest arrow: speed 1.000"));
+        assert!(q.contains("longest arrow: 1.000"));
         // A band is a closed, translucent path beside the curve.
         let e = [0.5, 0.5, 0.5];
         let band =

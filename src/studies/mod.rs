@@ -8,6 +8,7 @@ pub mod bench;
 pub mod compare;
 pub mod convergence;
 pub mod phase_diagram;
+pub mod render;
 pub mod reproduce;
 pub mod sweep;
 pub mod work_precision;

@@ -1,0 +1,188 @@
+//! A picture of the bed: discs to scale (equal scale along x and y), boundaries as line segments, discs coloured by
+//! a value with a colour bar; plain SVG, no fonts or system libraries.
+
+use std::fmt::Write as _;
+
+/// One disc to draw.
+#[derive(Clone, Copy, Debug)]
+pub struct Drawn {
+    /// Centre.
+    pub pos: [f64; 2],
+    /// Radius.
+    pub radius: f64,
+    /// The value that sets its colour.
+    pub value: f64,
+}
+
+/// The part of the plane drawn, in data units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View {
+    /// Lower-left corner.
+    pub min: [f64; 2],
+    /// Upper-right corner.
+    pub max: [f64; 2],
+}
+
+/// Width in pixels of the drawn area (the height follows from the view's aspect ratio).
+pub const WIDTH: f64 = 1600.0;
+/// Tallest drawn area in pixels: a tall view keeps its aspect ratio and gets narrower.
+const MAX_HEIGHT: f64 = 1200.0;
+const MARGIN: f64 = 30.0;
+const BAR: f64 = 110.0;
+
+/// Pixels per data unit, and the drawn area's width and height, for `view`.
+pub fn scale(view: &View) -> (f64, f64, f64) {
+    let (w, h) = (view.max[0] - view.min[0], view.max[1] - view.min[1]);
+    let s = (WIDTH / w).min(MAX_HEIGHT / h);
+    (s, w * s, h * s)
+}
+
+/// Viridis-like ramp from dark blue (0) through green to yellow (1).
+fn ramp(f: f64) -> (f64, f64, f64) {
+    const STOPS: [(f64, f64, f64); 5] =
+        [(68.0, 1.0, 84.0), (59.0, 82.0, 139.0), (33.0, 145.0, 140.0), (94.0, 201.0, 98.0), (253.0, 231.0, 37.0)];
+    let f = if f.is_finite() { f.clamp(0.0, 1.0) } else { 0.0 };
+    let x = f * (STOPS.len() - 1) as f64;
+    let k = (x.floor() as usize).min(STOPS.len() - 2);
+    let t = x - k as f64;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1), a.2 + t * (b.2 - a.2))
+}
+
+/// The SVG of `discs` (those whose centre lies in the view) and boundary `segments` over `view`, coloured by value
+/// over `range` with the colour bar labelled `label`, and `title` above.
+pub fn svg(
+    title: &str,
+    view: &View,
+    discs: &[Drawn],
+    segments: &[[[f64; 2]; 2]],
+    range: (f64, f64),
+    label: &str,
+) -> String {
+    let (s, pw, ph) = scale(view);
+    let (width, height) = (pw + 2.0 * MARGIN + BAR, ph + 2.0 * MARGIN + 20.0);
+    let px = |x: f64| MARGIN + (x - view.min[0]) * s;
+    let py = |y: f64| MARGIN + 20.0 + ph - (y - view.min[1]) * s;
+    let mut out = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" font-family=\"sans-serif\" \
+         font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
+         <text x=\"{MARGIN}\" y=\"18\" font-size=\"14\">{}</text>\n\
+         <rect x=\"{MARGIN}\" y=\"{}\" width=\"{pw:.1}\" height=\"{ph:.1}\" fill=\"none\" stroke=\"#bbb\"/>\n",
+        escape(title),
+        MARGIN + 20.0
+    );
+    let span = if range.1 > range.0 { range.1 - range.0 } else { 1.0 };
+    let _ = writeln!(out, "<g stroke=\"none\">");
+    for d in discs {
+        let inside = (0..2).all(|a| d.pos[a] >= view.min[a] && d.pos[a] <= view.max[a]);
+        if !inside {
+            continue;
+        }
+        let (r, g, b) = ramp((d.value - range.0) / span);
+        let _ = writeln!(
+            out,
+            "<circle cx=\"{:.2}\" cy=\"{:.2}\" r=\"{:.2}\" fill=\"rgb({r:.0},{g:.0},{b:.0})\"/>",
+            px(d.pos[0]),
+            py(d.pos[1]),
+            d.radius * s
+        );
+    }
+    out.push_str("</g>\n<g stroke=\"black\" stroke-width=\"2\">\n");
+    for seg in segments {
+        let _ = writeln!(
+            out,
+            "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\"/>",
+            px(seg[0][0]),
+            py(seg[0][1]),
+            px(seg[1][0]),
+            py(seg[1][1])
+        );
+    }
+    out.push_str("</g>\n");
+    // Colour bar.
+    let (bx, top, bh) = (MARGIN + pw + 16.0, MARGIN + 20.0, ph.max(60.0));
+    const STEPS: usize = 32;
+    for k in 0..STEPS {
+        let (r, g, b) = ramp((k as f64 + 0.5) / STEPS as f64);
+        let _ = writeln!(
+            out,
+            "<rect x=\"{bx:.1}\" y=\"{:.2}\" width=\"14\" height=\"{:.2}\" fill=\"rgb({r:.0},{g:.0},{b:.0})\"/>",
+            top + bh - (k + 1) as f64 / STEPS as f64 * bh,
+            bh / STEPS as f64 + 0.3
+        );
+    }
+    for (v, text) in super::svg::ticks(range, super::svg::Scale::Linear) {
+        let y = top + bh - (v - range.0) / span * bh;
+        let _ = writeln!(out, "<text x=\"{:.1}\" y=\"{:.1}\">{text}</text>", bx + 18.0, y + 4.0);
+    }
+    let lx = bx + BAR - 14.0;
+    let _ = writeln!(
+        out,
+        "<text x=\"{lx:.1}\" y=\"{:.1}\" text-anchor=\"middle\" transform=\"rotate(-90 {lx:.1} {:.1})\">{}</text>",
+        top + bh / 2.0,
+        top + bh / 2.0,
+        escape(label)
+    );
+    out.push_str("</svg>\n");
+    out
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// Where the zero level of `f` crosses a grid over `view` (marching squares, `n` cells along x, square cells):
+/// line segments, with the crossing on each cell edge interpolated linearly.
+pub fn zero_contour(view: &View, n: usize, f: impl Fn([f64; 2]) -> f64) -> Vec<[[f64; 2]; 2]> {
+    let h = (view.max[0] - view.min[0]) / n.max(1) as f64;
+    let m = ((view.max[1] - view.min[1]) / h).ceil().max(1.0) as usize;
+    let at = |i: usize, k: usize| [view.min[0] + i as f64 * h, view.min[1] + k as f64 * h];
+    let values: Vec<Vec<f64>> = (0..=m).map(|k| (0..=n).map(|i| f(at(i, k))).collect()).collect();
+    let mut segments = vec![];
+    for k in 0..m {
+        for i in 0..n {
+            // Corners counter-clockwise from the lower left, and the edges between them.
+            let corners = [(i, k), (i + 1, k), (i + 1, k + 1), (i, k + 1)];
+            let mut points = vec![];
+            for e in 0..4 {
+                let (a, b) = (corners[e], corners[(e + 1) % 4]);
+                let (fa, fb) = (values[a.1][a.0], values[b.1][b.0]);
+                if (fa < 0.0) != (fb < 0.0) && fa.is_finite() && fb.is_finite() {
+                    let t = fa / (fa - fb);
+                    let (pa, pb) = (at(a.0, a.1), at(b.0, b.1));
+                    points.push([pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])]);
+                }
+            }
+            for pair in points.chunks_exact(2) {
+                segments.push([pair[0], pair[1]]);
+            }
+        }
+    }
+    segments
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn discs_in_the_view_are_drawn_to_scale() {
+        let view = View { min: [0.0, 0.0], max: [100.0, 25.0] };
+        let discs: Vec<Drawn> =
+            (0..10).map(|k| Drawn { pos: [10.0 * k as f64 + 5.0, 2.0], radius: 0.5, value: k as f64 }).collect();
+        let text = svg("t", &view, &discs, &[], (0.0, 9.0), "id");
+        assert_eq!(text.matches("<circle").count(), 10);
+        // 16 px per unit: a disc of radius 0.5 has r = 8 px.
+        assert!(text.contains("r=\"8.00\""), "{text}");
+        let narrow = View { min: [0.0, 0.0], max: [50.0, 25.0] };
+        assert_eq!(svg("t", &narrow, &discs, &[], (0.0, 9.0), "id").matches("<circle").count(), 5);
+    }
+
+    #[test]
+    fn the_contour_of_a_line_is_that_line() {
+        let view = View { min: [0.0, 0.0], max: [10.0, 10.0] };
+        let segments = zero_contour(&view, 20, |p| p[1] - 3.3);
+        assert_eq!(segments.len(), 20);
+        assert!(segments.iter().flatten().all(|q| (q[1] - 3.3).abs() < 1e-12));
+    }
+}

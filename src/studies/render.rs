@@ -1,0 +1,222 @@
+//! `granular render SNAPSHOT.xyz [--scene SCENE.toml] --out FILE.svg [--color speed|vx|height|id] [--window x0,x1]`:
+//! a snapshot drawn to scale, its scene's boundaries (the zero level of each boundary's clearance at the snapshot's
+//! time) and a colour bar; a folder of snapshots gives one frame per snapshot, on one colour scale.
+
+use super::Print;
+use crate::config::{ConfigError, Scene};
+use crate::driver::{RunError, write};
+use crate::output::render::{self, Drawn, View};
+use crate::output::xyz;
+use std::path::{Path, PathBuf};
+
+/// What sets a disc's colour.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColourKey {
+    /// |v|.
+    Speed,
+    /// v_x.
+    Vx,
+    /// y.
+    Height,
+    /// The disc's index in the file.
+    Id,
+}
+
+impl ColourKey {
+    /// The key of `--color`.
+    pub fn parse(text: &str) -> Result<ColourKey, ConfigError> {
+        match text {
+            "speed" => Ok(ColourKey::Speed),
+            "vx" => Ok(ColourKey::Vx),
+            "height" => Ok(ColourKey::Height),
+            "id" => Ok(ColourKey::Id),
+            other => Err(ConfigError::invalid("--color", format!("\"{other}\""), "speed, vx, height or id")),
+        }
+    }
+
+    fn label(self) -> &'static str {
+        match self {
+            ColourKey::Speed => "speed |v|",
+            ColourKey::Vx => "horizontal velocity v_x",
+            ColourKey::Height => "height y",
+            ColourKey::Id => "disc index",
+        }
+    }
+}
+
+/// One snapshot, read and checked.
+struct Snapshot {
+    path: PathBuf,
+    frame: xyz::Frame,
+    time: f64,
+}
+
+fn read(path: &Path) -> Result<Snapshot, RunError> {
+    let frame = xyz::read(path)
+        .map_err(|e| ConfigError::invalid("SNAPSHOT", path.display(), format!("an extended-XYZ snapshot ({e})")))?;
+    let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
+    let time = text
+        .lines()
+        .nth(1)
+        .and_then(|h| h.split_whitespace().find_map(|f| f.strip_prefix("Time=")))
+        .and_then(|t| t.parse::<f64>().ok())
+        .unwrap_or(0.0);
+    Ok(Snapshot { path: path.to_path_buf(), frame, time })
+}
+
+fn radius(f: &xyz::Frame, i: usize) -> f64 {
+    f.radius.as_ref().map_or(0.5, |r| r[i])
+}
+
+fn value(key: ColourKey, f: &xyz::Frame, i: usize) -> Result<f64, ConfigError> {
+    let velocity = || {
+        f.vel.as_ref().map(|v| v[i]).ok_or_else(|| {
+            ConfigError::invalid("--color", "speed or vx", "a key the snapshot has data for: it has no `velo` column")
+        })
+    };
+    Ok(match key {
+        ColourKey::Speed => {
+            let v = velocity()?;
+            v[0].hypot(v[1])
+        }
+        ColourKey::Vx => velocity()?[0],
+        ColourKey::Height => f.pos[i][1],
+        ColourKey::Id => i as f64,
+    })
+}
+
+/// Parse `--window x0,x1` and check it against the horizontal extent `[lo, hi]` of what can be drawn.
+fn window(text: &str, lo: f64, hi: f64) -> Result<(f64, f64), ConfigError> {
+    let bad = |why: String| ConfigError::invalid("--window", text, why);
+    let (a, b) = text.split_once(',').ok_or_else(|| bad("x0,x1: two numbers separated by a comma".into()))?;
+    let (x0, x1): (f64, f64) = (
+        a.trim().parse().map_err(|_| bad("x0,x1: two numbers separated by a comma".into()))?,
+        b.trim().parse().map_err(|_| bad("x0,x1: two numbers separated by a comma".into()))?,
+    );
+    if !(x0.is_finite() && x1.is_finite() && x1 > x0) {
+        return Err(bad("x0,x1 with x1 > x0".into()));
+    }
+    if x0 >= hi || x1 <= lo {
+        return Err(bad(format!("a window that overlaps the box's x range [{lo}, {hi}]")));
+    }
+    Ok((x0.max(lo), x1.min(hi)))
+}
+
+/// Render a snapshot file to `out` (`.svg`), or every `*.xyz` of a folder to `out/frame_NNNNN.svg`.
+pub fn render(
+    input: &Path,
+    scene: Option<&Path>,
+    out: &Path,
+    colour: &str,
+    window_text: Option<&str>,
+    print: Print,
+) -> Result<(), RunError> {
+    let key = ColourKey::parse(colour)?;
+    let folder = input.is_dir();
+    let snapshots: Vec<Snapshot> = if folder {
+        let mut files: Vec<PathBuf> = std::fs::read_dir(input)
+            .map_err(|source| ConfigError::Io { path: input.to_path_buf(), source })?
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "xyz"))
+            .collect();
+        files.sort();
+        if files.is_empty() {
+            return Err(ConfigError::invalid(
+                "SNAPSHOT",
+                input.display(),
+                "a snapshot file, or a folder with .xyz snapshots",
+            )
+            .into());
+        }
+        files.iter().map(|p| read(p)).collect::<Result<_, _>>()?
+    } else {
+        if out.extension().is_none_or(|x| x != "svg") {
+            return Err(ConfigError::invalid(
+                "--out",
+                out.display(),
+                "a file ending in .svg (PNG output is not built in: convert the SVG, e.g. with rsvg-convert)",
+            )
+            .into());
+        }
+        vec![read(input)?]
+    };
+    let scene = scene.map(|p| Scene::load(p, &[])).transpose()?;
+    let boundaries = match &scene {
+        Some(s) => {
+            let (_, mut b) = crate::scene::plugins(s)?;
+            let domain = s.domain_info();
+            for x in &mut b {
+                x.prepare(&domain);
+            }
+            b
+        }
+        None => vec![],
+    };
+    // The horizontal extent: the scene's box, or the discs'.
+    let extent = |f: &xyz::Frame| {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for (i, p) in f.pos.iter().enumerate() {
+            lo = lo.min(p[0] - radius(f, i));
+            hi = hi.max(p[0] + radius(f, i));
+        }
+        (lo, hi)
+    };
+    let (lo, hi) = match &scene {
+        Some(s) => (s.domain.origin[0], s.domain.origin[0] + s.domain.size[0]),
+        None => snapshots
+            .iter()
+            .map(|s| extent(&s.frame))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |a, b| (a.0.min(b.0), a.1.max(b.1))),
+    };
+    let (x0, x1) = match window_text {
+        Some(w) => window(w, lo, hi)?,
+        None => (lo, hi),
+    };
+    // One colour scale and one view height for every frame.
+    let (mut vmin, mut vmax, mut ymin, mut ymax) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    for s in &snapshots {
+        for i in 0..s.frame.pos.len() {
+            let v = value(key, &s.frame, i)?;
+            vmin = vmin.min(v);
+            vmax = vmax.max(v);
+            ymin = ymin.min(s.frame.pos[i][1] - radius(&s.frame, i));
+            ymax = ymax.max(s.frame.pos[i][1] + radius(&s.frame, i));
+        }
+    }
+    let range = match key {
+        ColourKey::Speed => (0.0, vmax.max(1e-12)),
+        ColourKey::Vx => (-vmax.abs().max(vmin.abs()).max(1e-12), vmax.abs().max(vmin.abs()).max(1e-12)),
+        _ if vmax > vmin => (vmin, vmax),
+        _ => (vmin - 0.5, vmin + 0.5),
+    };
+    if let Some(s) = &scene {
+        ymin = ymin.min(s.domain.origin[1]);
+    }
+    let pad = 0.02 * (x1 - x0).max(ymax - ymin);
+    let view = View { min: [x0 - pad, ymin - pad], max: [x1 + pad, ymax + pad] };
+    if folder {
+        std::fs::create_dir_all(out).map_err(|source| RunError::Write { path: out.to_path_buf(), source })?;
+    }
+    for (k, s) in snapshots.iter().enumerate() {
+        let discs: Vec<Drawn> = (0..s.frame.pos.len())
+            .map(|i| Ok(Drawn { pos: s.frame.pos[i], radius: radius(&s.frame, i), value: value(key, &s.frame, i)? }))
+            .collect::<Result<_, ConfigError>>()?;
+        let mut segments = vec![];
+        for b in &boundaries {
+            segments.extend(render::zero_contour(&view, 400, |p| b.clearance(p, 0.0, s.time)));
+        }
+        let drawn = discs.iter().filter(|d| (0..2).all(|a| d.pos[a] >= view.min[a] && d.pos[a] <= view.max[a])).count();
+        let title = format!("{} at t = {:.6}: {} discs shown", s.path.display(), s.time, drawn);
+        let text = render::svg(&title, &view, &discs, &segments, range, key.label());
+        let target = if folder { out.join(format!("frame_{k:05}.svg")) } else { out.to_path_buf() };
+        write(&target, text.as_bytes())?;
+        if !folder {
+            print(&format!("{}: {drawn} discs drawn", target.display()));
+        }
+    }
+    if folder {
+        print(&format!("{}: {} frames", out.display(), snapshots.len()));
+    }
+    Ok(())
+}
