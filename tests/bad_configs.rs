@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::Command;
 
 /// Every bad scene, by file stem: a file added or lost shows here.
-const BAD_SCENES: [&str; 49] = [
+const BAD_SCENES: [&str; 52] = [
     "absurd_count",
     "absurd_domain",
     "ball_negative_radius",
@@ -20,6 +20,7 @@ const BAD_SCENES: [&str; 49] = [
     "negative_temperature",
     "negative_time",
     "no_end",
+    "pair_distribution_negative_bin",
     "periodic_too_small",
     "polyline_not_points",
     "polyline_one_point",
@@ -47,6 +48,8 @@ const BAD_SCENES: [&str; 49] = [
     "unknown_rule",
     "unknown_scenario",
     "unknown_weighting",
+    "velocity_field_rows_taller_than_grid",
+    "velocity_field_zero_bin",
     "wall_zero_normal",
     "wrong_type",
     "xyz_malformed",
