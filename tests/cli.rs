@@ -167,7 +167,7 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     // A row per claim in the side-by-side table and in each reading's table, every verdict one of four words.
-    for claim in 1..=11 {
+    for claim in 1..=12 {
         let rows: Vec<&str> = report.lines().filter(|l| l.starts_with(&format!("| {claim} |"))).collect();
         assert_eq!(rows.len(), 3, "claim {claim}: {rows:?}");
         for row in rows {
@@ -181,6 +181,13 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
         }
     }
     assert!(report.contains("## Criteria") && report.find("## Criteria") < report.find("## Verdicts"));
+    // The paper's Fig. 1: the bed near each wall, discs drawn.
+    for reading in ["amplitude", "rms"] {
+        for side in ["left", "right"] {
+            let svg = std::fs::read_to_string(out.join(reading).join(format!("fig1_{side}.svg"))).unwrap();
+            assert!(svg.matches("<circle").count() > 10, "{reading} {side}");
+        }
+    }
     // Every plot comes with its data: a CSV of the same name with a header and a row per plotted value, for
     // each reading (and the default reading's at the top).
     for dir in [out.clone(), out.join("amplitude"), out.join("rms")] {
@@ -196,6 +203,8 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
             "flux",
             "regions_vs_width",
             "regions_over_time",
+            "homogeneous_profile",
+            "homogeneous_temperature",
         ] {
             let svg = std::fs::read_to_string(dir.join(format!("{plot}.svg"))).unwrap();
             assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{plot}");

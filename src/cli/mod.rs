@@ -76,6 +76,9 @@ enum Command {
         /// Only x0 ≤ x ≤ x1 (an exploded view), as x0,x1.
         #[arg(long, value_name = "x0,x1")]
         window: Option<String>,
+        /// Draw up to this height (default: the highest disc).
+        #[arg(long, value_name = "Y")]
+        top: Option<f64>,
     },
     /// Map the paper's bed (W = 624) over ε × Nσ: separated, convecting or uniform per point, the transition line
     /// ε_c(Nσ), phase_diagram.csv, maps and report.md; resumable and shardable like `sweep`.
@@ -230,8 +233,8 @@ pub fn main() -> i32 {
         Command::Resume { dir } => run::resume(&dir),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
-        Command::Render { snapshot, scene, out, color, window } => {
-            render::render(&snapshot, scene.as_deref(), &out, &color, window.as_deref(), &mut |l| println!("{l}"))
+        Command::Render { snapshot, scene, out, color, window, top } => {
+            render::render(&snapshot, scene.as_deref(), &out, &color, window.as_deref(), top, &mut |l| println!("{l}"))
         }
         Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard } => {
             phase_reading(&reading).and_then(|r| {

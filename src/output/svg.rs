@@ -149,6 +149,19 @@ pub fn ticks(r: (f64, f64), scale: Scale) -> Vec<(f64, String)> {
     }
     if scale == Scale::Log {
         let (lo, hi) = (r.0.ceil() as i64, r.1.floor() as i64);
+        if r.1 - r.0 < 2.0 && hi >= lo {
+            // Under two decades: 1, 2 and 5 × 10ᵏ.
+            let mut out = vec![];
+            for k in (r.0.floor() as i64)..=(r.1.ceil() as i64) {
+                for m in [1.0f64, 2.0, 5.0] {
+                    let v = (m * 10f64.powi(k as i32)).log10();
+                    if v >= r.0 && v <= r.1 {
+                        out.push((v, if m == 1.0 { format!("1e{k}") } else { format!("{m}e{k}") }));
+                    }
+                }
+            }
+            return out;
+        }
         if hi >= lo {
             let step = ((hi - lo) / 6 + 1) as usize;
             return (lo..=hi).step_by(step).map(|k| (k as f64, format!("1e{k}"))).collect();
@@ -580,5 +593,8 @@ mod tests {
         // A log axis from 3×10⁻⁵ to 2×10⁻²: its decades.
         let t: Vec<String> = ticks((3e-5f64.log10(), 2e-2f64.log10()), Scale::Log).into_iter().map(|t| t.1).collect();
         assert_eq!(t, ["1e-4", "1e-3", "1e-2"]);
+        // Under two decades, the 2s and 5s too.
+        let t: Vec<String> = ticks((3e-3f64.log10(), 8e-2f64.log10()), Scale::Log).into_iter().map(|t| t.1).collect();
+        assert_eq!(t, ["5e-3", "1e-2", "2e-2", "5e-2"]);
     }
 }

@@ -1,4 +1,5 @@
-//! `granular render SNAPSHOT.xyz [--scene SCENE.toml] --out FILE.svg [--color speed|vx|height|id] [--window x0,x1]`:
+//! `granular render SNAPSHOT.xyz [--scene SCENE.toml] --out FILE.svg [--color speed|vx|height|id] [--window x0,x1]
+//! [--top Y]`:
 //! a snapshot drawn to scale, its scene's boundaries (the zero level of each boundary's clearance at the snapshot's
 //! time) and a colour bar; a folder of snapshots gives one frame per snapshot, on one colour scale.
 
@@ -109,6 +110,7 @@ pub fn render(
     out: &Path,
     colour: &str,
     window_text: Option<&str>,
+    top: Option<f64>,
     print: Print,
 ) -> Result<(), RunError> {
     let key = ColourKey::parse(colour)?;
@@ -192,6 +194,14 @@ pub fn render(
     };
     if let Some(s) = &scene {
         ymin = ymin.min(s.domain.origin[1]);
+    }
+    if let Some(t) = top {
+        if !(t.is_finite() && t > ymin) {
+            return Err(
+                ConfigError::invalid("--top", t, format!("a height above the lowest drawn point, {ymin}")).into()
+            );
+        }
+        ymax = t;
     }
     let pad = 0.02 * (x1 - x0).max(ymax - ymin);
     let view = View { min: [x0 - pad, ymin - pad], max: [x1 + pad, ymax + pad] };

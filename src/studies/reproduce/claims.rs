@@ -44,7 +44,14 @@ with zero: χ² p ≥ 0.01 over the 7 lines. Over a long record continuity force
 the discs to one side, over the time); the same flux split below and above y = 4σ is reported beside it, where \
 opposite signs reveal a circulation that the whole-column flux hides.
 - **11 (left–right symmetry):** over every separating replica at W = 624, the sign of the first cosine mode of \
-the time-averaged Ñ (positive: denser on the left); no bias when the two-sided binomial p ≥ 0.01.";
+the time-averaged Ñ (positive: denser on the left); no bias when the two-sided binomial p ≥ 0.01.
+- **12 (homogeneous state):** the uniform bed at ε = 0.2 against the dilute isothermal profile that defines the \
+paper's parameters, ν(z) = ν° e^{−gz/T_ref}: a least-squares fit of ln ν over 1 ≤ z ≤ 2 T_ref/g per replica gives \
+the base area fraction ν₀ and the scale height h; reproduced when ν₀ is within 15% of ν° = 0.077 and h within 15% \
+of T_ref/g (the mapping's own approximation: the bed's temperature is T_ref only to the extent kinetic theory \
+says; the error bars are far smaller). Hydrostatic balance with the hard-disc equation of state, p = n T Z(φ) \
+(Kolafa–Rottner Z) against the weight W(z) = g ∫_z^∞ n above, is reported beside it as the largest |p/W − 1| \
+over 1 ≤ z ≤ 3 T_ref/g.";
 
 /// A row's verdict.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -350,6 +357,101 @@ pub fn eos_flux(r: &Replica) -> f64 {
             n * kolafa_rottner((std::f64::consts::FRAC_PI_4 * n).min(0.9)) * (t / std::f64::consts::TAU).sqrt() * dy
         })
         .sum()
+}
+
+/// The uniform bed against kinetic theory (criterion 12): replica-mean profiles, the dilute and hydrostatic
+/// predictions, and the fitted base area fraction and scale height.
+pub struct Homogeneous {
+    /// Bin centres above the base.
+    pub z: Vec<f64>,
+    /// Measured area fraction ν(z) = π n/4 and its error across replicas.
+    pub nu: (Vec<f64>, Vec<f64>),
+    /// Measured temperature T(z) and its error.
+    pub temperature: (Vec<f64>, Vec<f64>),
+    /// ν° e^{−z/T_ref}.
+    pub dilute: Vec<f64>,
+    /// ν solving n T(z) Z(πn/4) = W(z): hydrostatic balance with the measured T(z) and weight above.
+    pub hydrostatic: Vec<f64>,
+    /// Fitted base area fraction and scale height, across replicas.
+    pub nu0: Estimate,
+    /// The scale height h.
+    pub scale_height: Estimate,
+    /// Largest |p/W − 1| over 1 ≤ z ≤ 3 T_ref.
+    pub balance: f64,
+}
+
+/// Criterion 12 on the case `d` (the ε = 0.2 bed) with the paper's T_ref.
+pub fn homogeneous(d: &Done, t_ref: f64) -> Homogeneous {
+    let first = &d.replicas[0].report;
+    let z = first.height.clone();
+    let dz = z.get(1).map_or(0.5, |z1| z1 - z[0]);
+    let quarter = std::f64::consts::FRAC_PI_4;
+    let bin = |pick: &dyn Fn(&Replica) -> &Vec<f64>| -> (Vec<f64>, Vec<f64>) {
+        (0..z.len())
+            .map(|k| across(d.replicas.iter().map(|r| pick(r).get(k).copied().unwrap_or(f64::NAN))))
+            .map(|e| (e.mean, e.stderr))
+            .unzip()
+    };
+    let (n, n_err) = bin(&|r| &r.report.density_profile);
+    let temperature = bin(&|r| &r.report.temperature_profile);
+    let nu = (n.iter().map(|x| quarter * x).collect(), n_err.iter().map(|x| quarter * x).collect());
+    let dilute = z.iter().map(|z| 0.077 * (-z / t_ref).exp()).collect();
+    // Weight above the middle of each bin (g = m = 1): half this bin plus every bin above.
+    let mut above = vec![0.0; z.len()];
+    let mut acc = 0.0;
+    for k in (0..z.len()).rev() {
+        let nk = if n[k].is_finite() { n[k] } else { 0.0 };
+        above[k] = acc + 0.5 * nk * dz;
+        acc += nk * dz;
+    }
+    let pressure = |n: f64, t: f64| n * t * kolafa_rottner((quarter * n).min(0.9));
+    let hydrostatic = (0..z.len())
+        .map(|k| {
+            let t = temperature.0[k];
+            if !(t.is_finite() && t > 0.0 && above[k] > 0.0) {
+                return f64::NAN;
+            }
+            let (mut lo, mut hi) = (0.0, 1.14);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if pressure(mid, t) < above[k] { lo = mid } else { hi = mid }
+            }
+            quarter * 0.5 * (lo + hi)
+        })
+        .collect();
+    let balance = (0..z.len())
+        .filter(|&k| z[k] >= 1.0 && z[k] <= 3.0 * t_ref && n[k] > 0.0 && temperature.0[k].is_finite())
+        .map(|k| (pressure(n[k], temperature.0[k]) / above[k] - 1.0).abs())
+        .fold(0.0, f64::max);
+    let fits: Vec<(f64, f64)> = d
+        .replicas
+        .iter()
+        .map(|r| {
+            let pts: Vec<(f64, f64)> = r
+                .report
+                .height
+                .iter()
+                .zip(&r.report.density_profile)
+                .filter(|(z, n)| **z >= 1.0 && **z <= 2.0 * t_ref && **n > 0.0)
+                .map(|(&z, &n)| (z, (quarter * n).ln()))
+                .collect();
+            let x: Vec<f64> = pts.iter().map(|p| p.0).collect();
+            let y: Vec<f64> = pts.iter().map(|p| p.1).collect();
+            let b = crate::observe::slope(&x, &y);
+            let a = y.iter().sum::<f64>() / y.len() as f64 - b * x.iter().sum::<f64>() / x.len() as f64;
+            (a.exp(), -1.0 / b)
+        })
+        .collect();
+    Homogeneous {
+        z,
+        nu,
+        temperature,
+        dilute,
+        hydrostatic,
+        nu0: across(fits.iter().map(|f| f.0)),
+        scale_height: across(fits.iter().map(|f| f.1)),
+        balance,
+    }
 }
 
 /// The pooled Welch spectrum of a case (replica means averaged, error across replicas) and its peak test.
@@ -816,6 +918,31 @@ pub fn rows(r: &Reading, plan: &Plan) -> Vec<Row> {
         measured: format!("of {} separating replicas at W = 624 (every base and ε), {left} denser on the left; two-sided binomial p = {p11:.3}", signs.len()),
         verdict: if signs.len() < 4 { Verdict::Undecided } else { Verdict::of(p11 >= 0.01) },
     });
+    // 12: the homogeneous state against kinetic theory.
+    let t_ref = std::f64::consts::PI / (4.0 * 0.077);
+    if let Some(d) = r.case(&Kind::Epsilon(0.2)) {
+        let h = homogeneous(d, t_ref);
+        let within = |e: &Estimate, target: f64| (e.mean / target - 1.0).abs() <= 0.15;
+        let decided = h.nu0.stderr < 0.05 * h.nu0.mean && h.scale_height.stderr < 0.05 * h.scale_height.mean;
+        rows.push(Row {
+            number: 12,
+            claim: "the homogeneous bed is the dilute isothermal gas ν° e^{−gz/T} of the parameter mapping",
+            measured: format!(
+                "ε = 0.2: fitted base area fraction ν₀ = {} against ν° = 0.077 ({:+.0}%), scale height {}σ against T_ref/g = {t_ref:.2}σ ({:+.0}%); hydrostatic balance with the hard-disc EOS holds to |p/W − 1| ≤ {:.3} over 1 ≤ z ≤ {:.0}σ; plot `homogeneous_profile.svg`",
+                fmt(&h.nu0),
+                100.0 * (h.nu0.mean / 0.077 - 1.0),
+                fmt(&h.scale_height),
+                100.0 * (h.scale_height.mean / t_ref - 1.0),
+                h.balance,
+                3.0 * t_ref
+            ),
+            verdict: if decided {
+                Verdict::of(within(&h.nu0, 0.077) && within(&h.scale_height, t_ref))
+            } else {
+                Verdict::Undecided
+            },
+        });
+    }
     rows
 }
 

@@ -456,5 +456,48 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
         done = rest;
         readings.push(Reading { reading, done: mine, equilibrium, calibration });
     }
+    figure(out, &plan)?;
     report::write(out, &plan, &readings, &corrected, started.elapsed().as_secs_f64())
+}
+
+/// The paper's Fig. 1, per reading: the reference bed (ε = 0.75, W = 624) after a scan's length, drawn near the
+/// left and the right wall (`fig1_left.svg`, `fig1_right.svg`), up to 25σ above the base, discs coloured by speed.
+fn figure(out: &Path, plan: &Plan) -> Result<(), RunError> {
+    let time = plan.scan.0;
+    let mut jobs = vec![];
+    for reading in READINGS {
+        let label = format!("{}/figure", reading.name());
+        let text = format!(
+            "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nwall_velocity = \"{}\"\nn_sigma = 1.0\nepsilon = 0.75\n\
+             width = 624.0\nbase = {VIBRATING}\n[run]\ntime = {time:?}\nequilibrate = 0.0\nsample_every = {time:?}\n\
+             snapshot_every = {time:?}\n",
+            seed_of(&label),
+            reading.name(),
+        );
+        jobs.push(Job {
+            scene: Scene::parse(&text, &label, &[])?,
+            scene_path: PathBuf::from(&label),
+            marker: serde_json::json!({ "case": label, "layout": LAYOUT }),
+            dir: out.join(&label),
+            label,
+            checkpointing: Default::default(),
+        });
+    }
+    run_jobs(&jobs)?;
+    for (reading, j) in READINGS.iter().zip(&jobs) {
+        let mut snaps: Vec<PathBuf> = std::fs::read_dir(j.dir.join("snapshots"))
+            .map_err(|source| RunError::Write { path: j.dir.clone(), source })?
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "xyz"))
+            .collect();
+        snaps.sort();
+        let last = snaps.last().ok_or_else(|| RunError::CheckFailed(format!("{}: no snapshot", j.label)))?;
+        let scene = j.dir.join("config.toml");
+        for (name, window) in [("fig1_left.svg", "0,100"), ("fig1_right.svg", "524,624")] {
+            let target = out.join(reading.name()).join(name);
+            super::render::render(last, Some(&scene), &target, "speed", Some(window), Some(25.0), &mut |_| {})?;
+        }
+    }
+    Ok(())
 }

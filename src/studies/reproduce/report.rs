@@ -136,7 +136,13 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
         for row in rows {
             let _ = writeln!(s, "| {} | {} | {} | {} |", row.number, row.claim, row.measured, row.verdict.text());
         }
-        let _ = writeln!(s, "\nPlots and their data: `{}/`.", r.reading.name());
+        let _ = writeln!(
+            s,
+            "\nPlots and their data: `{0}/`; the paper's Fig. 1 (the bed near each side wall after {1} time units, \
+             discs coloured by speed): `{0}/fig1_left.svg`, `{0}/fig1_right.svg`.",
+            r.reading.name(),
+            plan.scan.0
+        );
     }
     let _ = writeln!(s, "\n## Findings\n");
     for line in findings(readings, &tables) {
@@ -286,6 +292,39 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         Scale::Linear,
         Scale::Linear,
     );
+    // The uniform bed against kinetic theory (row 12).
+    if let Some(d) = r.case(&Kind::Epsilon(0.2)) {
+        let h = claims::homogeneous(d, std::f64::consts::PI / (4.0 * 0.077));
+        let top = h.z.iter().position(|&z| z > 4.0 * std::f64::consts::PI / (4.0 * 0.077)).unwrap_or(h.z.len());
+        let z = &h.z[..top];
+        line(
+            "homogeneous_profile",
+            "Uniform bed (ε = 0.2): area fraction against height",
+            "z / σ",
+            "area fraction ν",
+            &[
+                Series::with_err("measured", z, &h.nu.0[..top], &h.nu.1[..top]),
+                Series::new("dilute: ν° exp(−gz/T_ref)", z, &h.dilute[..top]),
+                Series::new("hydrostatic: n T(z) Z(φ) = weight above", z, &h.hydrostatic[..top]),
+            ],
+            Scale::Linear,
+            Scale::Log,
+        );
+        line(
+            "homogeneous_temperature",
+            "Uniform bed (ε = 0.2): temperature against height",
+            "z / σ",
+            "T / T_ref",
+            &[Series::with_err(
+                "measured",
+                z,
+                &h.temperature.0[..top].iter().map(|t| t / (std::f64::consts::PI / (4.0 * 0.077))).collect::<Vec<_>>(),
+                &h.temperature.1[..top].iter().map(|t| t / (std::f64::consts::PI / (4.0 * 0.077))).collect::<Vec<_>>(),
+            )],
+            Scale::Linear,
+            Scale::Linear,
+        );
+    }
     // g(r).
     let rr = reference.replicas[0].report.r.clone();
     let (gd, ed) = per_bin(reference, |x| &x.report.g_dense);
