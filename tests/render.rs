@@ -129,8 +129,13 @@ fn a_window_shows_only_its_part_and_a_folder_gives_one_frame_per_snapshot() {
         "height",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let frames = std::fs::read_dir(&movie).unwrap().count();
+    let frames = std::fs::read_dir(&movie)
+        .unwrap()
+        .filter(|e| e.as_ref().unwrap().file_name().to_string_lossy().starts_with("frame_"))
+        .count();
     assert_eq!(frames, 3, "snapshots at t = 0, 2, 4");
+    let animation = std::fs::read_to_string(movie.join("movie.svg")).unwrap();
+    assert_eq!(animation.matches("<animate").count(), 3);
 }
 
 #[test]

@@ -127,6 +127,32 @@ pub fn svg(
     out
 }
 
+/// An animated SVG of equally sized `frames` (each a document from [`svg`]), one after the other for `seconds` each,
+/// looping: every frame is a group shown only during its slot (SMIL `animate` on `display`, which browsers play).
+pub fn animated(frames: &[String], seconds: f64) -> String {
+    let Some(first) = frames.first() else { return String::new() };
+    let header = first.lines().next().unwrap_or_default();
+    let n = frames.len();
+    let total = seconds * n as f64;
+    let mut out = format!("{header}\n");
+    for (k, frame) in frames.iter().enumerate() {
+        let body: Vec<&str> = frame.lines().skip(1).filter(|l| *l != "</svg>").collect();
+        let (on, off) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+        let _ = writeln!(
+            out,
+            "<g display=\"none\"><animate attributeName=\"display\" values=\"none;inline;none\" \
+             keyTimes=\"0;{on:.6};{off:.6}\" calcMode=\"discrete\" dur=\"{total}s\" repeatCount=\"indefinite\"/>"
+        );
+        for line in body {
+            out.push_str(line);
+            out.push('\n');
+        }
+        out.push_str("</g>\n");
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
@@ -176,6 +202,17 @@ mod tests {
         assert!(text.contains("r=\"8.00\""), "{text}");
         let narrow = View { min: [0.0, 0.0], max: [50.0, 25.0] };
         assert_eq!(svg("t", &narrow, &discs, &[], (0.0, 9.0), "id").matches("<circle").count(), 5);
+    }
+
+    #[test]
+    fn an_animation_holds_every_frame_once() {
+        let view = View { min: [0.0, 0.0], max: [10.0, 10.0] };
+        let frame = |x: f64| svg("f", &view, &[Drawn { pos: [x, 5.0], radius: 0.5, value: 0.0 }], &[], (0.0, 1.0), "v");
+        let movie = animated(&[frame(2.0), frame(4.0), frame(6.0)], 0.5);
+        assert_eq!(movie.matches("<circle").count(), 3);
+        assert_eq!(movie.matches("<animate").count(), 3);
+        assert_eq!(movie.matches("<svg").count(), 1);
+        assert!(movie.contains("keyTimes=\"0;0.333333;0.666667\"") && movie.contains("dur=\"1.5s\""));
     }
 
     #[test]

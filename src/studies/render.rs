@@ -1,7 +1,8 @@
 //! `granular render SNAPSHOT.xyz [--scene SCENE.toml] --out FILE.svg [--color speed|vx|height|id] [--window x0,x1]
 //! [--top Y]`:
 //! a snapshot drawn to scale, its scene's boundaries (the zero level of each boundary's clearance at the snapshot's
-//! time) and a colour bar; a folder of snapshots gives one frame per snapshot, on one colour scale.
+//! time) and a colour bar; a folder of snapshots gives one frame per snapshot, on one colour scale, and `movie.svg`,
+//! the frames as a looping animation.
 
 use super::Print;
 use crate::config::{ConfigError, Scene};
@@ -208,6 +209,7 @@ pub fn render(
     if folder {
         std::fs::create_dir_all(out).map_err(|source| RunError::Write { path: out.to_path_buf(), source })?;
     }
+    let mut frames = vec![];
     for (k, s) in snapshots.iter().enumerate() {
         let discs: Vec<Drawn> = (0..s.frame.pos.len())
             .map(|i| Ok(Drawn { pos: s.frame.pos[i], radius: radius(&s.frame, i), value: value(key, &s.frame, i)? }))
@@ -221,12 +223,15 @@ pub fn render(
         let text = render::svg(&title, &view, &discs, &segments, range, key.label());
         let target = if folder { out.join(format!("frame_{k:05}.svg")) } else { out.to_path_buf() };
         write(&target, text.as_bytes())?;
+        frames.push(text);
         if !folder {
             print(&format!("{}: {drawn} discs drawn", target.display()));
         }
     }
     if folder {
-        print(&format!("{}: {} frames", out.display(), snapshots.len()));
+        // The frames as one looping animation, half a second each.
+        write(&out.join("movie.svg"), render::animated(&frames, 0.5).as_bytes())?;
+        print(&format!("{}: {} frames and movie.svg", out.display(), snapshots.len()));
     }
     Ok(())
 }
