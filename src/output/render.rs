@@ -1,6 +1,7 @@
 //! A picture of the bed: discs to scale (equal scale along x and y), boundaries as line segments, discs coloured by
 //! a value with a colour bar; plain SVG, no fonts or system libraries.
 
+use super::svg::escape;
 use std::fmt::Write as _;
 
 /// One disc to draw.
@@ -151,10 +152,6 @@ pub fn animated(frames: &[String], seconds: f64) -> String {
     }
     out.push_str("</svg>\n");
     out
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 /// Where the zero level of `f` crosses a grid over `view` (marching squares, `n` cells along x, square cells):

@@ -135,7 +135,8 @@ fn blues(f: f64) -> (f64, f64, f64) {
     (255.0 * (1.0 - 0.9 * f), 255.0 * (1.0 - 0.75 * f), 255.0 - 100.0 * f)
 }
 
-fn escape(s: &str) -> String {
+/// Text made safe for SVG.
+pub(crate) fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 

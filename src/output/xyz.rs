@@ -70,6 +70,8 @@ pub struct Frame {
     pub vel: Option<Vec<[f64; 2]>>,
     /// Radii, when the file has a `radius` column.
     pub radius: Option<Vec<f64>>,
+    /// The comment line's `Time=`, when it has one.
+    pub time: Option<f64>,
 }
 
 /// Errors reading an extended-XYZ file, with the line they were found on.
@@ -126,6 +128,7 @@ pub fn parse(text: &str) -> Result<Frame, XyzError> {
         pos: Vec::with_capacity(n.min(1 << 24)),
         vel: velo.map(|_| Vec::new()),
         radius: radius.map(|_| Vec::new()),
+        time: comment.split_whitespace().find_map(|f| f.strip_prefix("Time=")).and_then(|t| t.parse().ok()),
     };
     for k in 0..n {
         let line_no = k + 3;
@@ -163,6 +166,7 @@ mod tests {
         assert_eq!(f.pos, vec![[0.1, 1.0 / 3.0], [1.1, 1.0 / 3.0]]);
         assert_eq!(f.vel.unwrap()[1], [-0.7, 1e-300]);
         assert_eq!(f.radius.unwrap(), vec![0.5, 0.5]);
+        assert_eq!(f.time, Some(1.25));
     }
 
     #[test]

@@ -12,13 +12,7 @@ use std::path::Path;
 /// the snapshot's `Time=`. Prints a report; an error if anything is beyond [`OVERLAP_TOLERANCE`] or not finite.
 pub fn audit(file: &Path, scene_path: Option<&Path>, print: Print) -> Result<(), RunError> {
     let frame = xyz::read(file).map_err(|e| ConfigError::invalid("FILE", file.display(), e.to_string()))?;
-    let text = std::fs::read_to_string(file).map_err(|source| ConfigError::Io { path: file.to_path_buf(), source })?;
-    let time = text
-        .lines()
-        .nth(1)
-        .and_then(|h| h.split_whitespace().find_map(|f| f.strip_prefix("Time=")))
-        .and_then(|t| t.parse::<f64>().ok())
-        .unwrap_or(0.0);
+    let time = frame.time.unwrap_or(0.0);
     let n = frame.pos.len();
     let radius = |i: usize| frame.radius.as_ref().map_or(0.5, |r| r[i]);
     let scene = scene_path.map(|p| Scene::load(p, &[])).transpose()?;

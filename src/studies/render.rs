@@ -56,13 +56,7 @@ struct Snapshot {
 fn read(path: &Path) -> Result<Snapshot, RunError> {
     let frame = xyz::read(path)
         .map_err(|e| ConfigError::invalid("SNAPSHOT", path.display(), format!("an extended-XYZ snapshot ({e})")))?;
-    let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
-    let time = text
-        .lines()
-        .nth(1)
-        .and_then(|h| h.split_whitespace().find_map(|f| f.strip_prefix("Time=")))
-        .and_then(|t| t.parse::<f64>().ok())
-        .unwrap_or(0.0);
+    let time = frame.time.unwrap_or(0.0);
     Ok(Snapshot { path: path.to_path_buf(), frame, time })
 }
 
