@@ -207,6 +207,12 @@ fn axes(s: &mut String, xr: (f64, f64), yr: (f64, f64), xs: Scale, ys: Scale, xl
         let _ = writeln!(s, "<line x1=\"{}\" y1=\"{y:.1}\" x2=\"{LEFT}\" y2=\"{y:.1}\" stroke=\"black\"/>", LEFT - 4.0);
         let _ = writeln!(s, "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{label}</text>", LEFT - 6.0, y + 4.0);
     }
+    axis_labels(s, xlabel, ylabel);
+}
+
+/// The x label under the plot area and the y label, rotated, left of it.
+fn axis_labels(s: &mut String, xlabel: &str, ylabel: &str) {
+    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let _ = writeln!(
         s,
         "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>",
@@ -487,20 +493,7 @@ pub fn category_grid(
         let _ =
             writeln!(s, "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>", LEFT - 6.0, y + 4.0, escape(label));
     }
-    let _ = writeln!(
-        s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>",
-        LEFT + pw / 2.0,
-        H - 10.0,
-        escape(xlabel)
-    );
-    let _ = writeln!(
-        s,
-        "<text x=\"16\" y=\"{}\" text-anchor=\"middle\" transform=\"rotate(-90 16 {})\">{}</text>",
-        TOP + ph / 2.0,
-        TOP + ph / 2.0,
-        escape(ylabel)
-    );
+    axis_labels(&mut s, xlabel, ylabel);
     colour_bar(&mut s, range, bar_label, reds);
     s.push_str("</svg>\n");
     s
