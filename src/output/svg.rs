@@ -329,20 +329,9 @@ fn cells(s: &mut String, rows: &[Vec<f64>], colour: impl Fn(f64) -> (f64, f64, f
     }
 }
 
-/// A heat map of `rows` (time, bottom to top) × columns (x), blue (low) to red (high), symmetric about 0.
+/// A heat map of `rows` (time, bottom to top) × columns (x), blue (low) to red (high), symmetric about 0, with a
+/// colour bar labelled `bar_label`.
 pub fn heat_map(
-    title: &str,
-    xlabel: &str,
-    ylabel: &str,
-    x_range: (f64, f64),
-    y_range: (f64, f64),
-    rows: &[Vec<f64>],
-) -> String {
-    heat_map_labelled(title, xlabel, ylabel, x_range, y_range, rows, "value")
-}
-
-/// [`heat_map`] with the colour bar's label.
-pub fn heat_map_labelled(
     title: &str,
     xlabel: &str,
     ylabel: &str,
@@ -558,7 +547,7 @@ mod tests {
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
         assert!(svg.contains("a &lt; b") && svg.contains("M"));
         // Background, frame, 4 cells, and the colour bar's steps and frame.
-        let map = heat_map("m", "x", "t", (0.0, 1.0), (0.0, 1.0), &[vec![-1.0, 1.0], vec![0.0, 0.5]]);
+        let map = heat_map("m", "x", "t", (0.0, 1.0), (0.0, 1.0), &[vec![-1.0, 1.0], vec![0.0, 0.5]], "v");
         assert_eq!(map.matches("<rect").count(), 1 + 1 + 4 + BAR_STEPS + 1);
         let power = power_map("p", "x", "ω", (0.0, 1.0), (0.0, 1.0), &[vec![1.0, 1e-4], vec![0.0, 0.5]]);
         assert_eq!(power.matches("<rect").count(), 1 + 1 + 4 + BAR_STEPS + 1);

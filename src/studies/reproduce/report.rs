@@ -481,7 +481,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
     let map_title = "Ñ(x, t), ε = 0.75, first replica (red dense, blue dilute)";
     files.push((
         "spacetime",
-        heat_map(map_title, "x", "t", (0.0, width), t_range, &rows),
+        heat_map(map_title, "x", "t", (0.0, width), t_range, &rows, "Ñ(x, t)"),
         heat_map_csv("x", "t", (0.0, width), t_range, &rows),
     ));
     let bins = first.welch_map.len().min(64);
