@@ -1,7 +1,7 @@
 //! Build: a validated [`Scene`] becomes a running [`Simulation`] — placement, velocities, free-flight choice.
 
 use crate::config::{ConfigError, Placement, Scene};
-use crate::engine::{Ballistic, DiscInit, FreeFlight, Gravity, SimRng, Simulation};
+use crate::engine::{Audit, Ballistic, DiscInit, EngineState, FreeFlight, Gravity, Halt, SimRng, SimView, Simulation};
 use crate::output::xyz;
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -20,8 +20,88 @@ pub trait WithSimulation {
 
 /// Build the scene and hand the simulation to `job`: gravity-free scenes get [`Ballistic`] flight.
 pub fn build_and<J: WithSimulation>(scene: &Scene, job: J) -> Result<J::Output, ConfigError> {
-    let g = scene.domain.gravity;
-    Ok(if g == [0.0, 0.0] { job.run(build(scene, Ballistic)?) } else { job.run(build(scene, Gravity { g })?) })
+    Ok(AnySimulation::build(scene)?.drive(job))
+}
+
+/// A built simulation whichever free flight the scene compiled to, for callers that hold one across calls (the
+/// Python module): one `match` per call, the event loop inside stays monomorphic.
+#[derive(Debug)]
+pub enum AnySimulation {
+    /// A gravity-free scene.
+    Ballistic(Simulation<Ballistic>),
+    /// A scene under uniform gravity.
+    Gravity(Simulation<Gravity>),
+}
+
+impl AnySimulation {
+    /// Build `scene` ([`build_and`]) and keep the simulation.
+    pub fn build(scene: &Scene) -> Result<AnySimulation, ConfigError> {
+        let g = scene.domain.gravity;
+        Ok(if g == [0.0, 0.0] {
+            AnySimulation::Ballistic(build(scene, Ballistic)?)
+        } else {
+            AnySimulation::Gravity(build(scene, Gravity { g })?)
+        })
+    }
+
+    /// Rebuild a saved engine of `scene` with fresh copies of its plug-ins; the error says why the state does not fit.
+    pub fn restore(scene: &Scene, state: EngineState) -> Result<AnySimulation, String> {
+        let (rule, boundaries) = plugins(scene).map_err(|e| e.to_string())?;
+        let g = scene.domain.gravity;
+        Ok(if g == [0.0, 0.0] {
+            AnySimulation::Ballistic(Simulation::restore(Ballistic, state, rule, boundaries)?)
+        } else {
+            AnySimulation::Gravity(Simulation::restore(Gravity { g }, state, rule, boundaries)?)
+        })
+    }
+
+    /// Hand the simulation to `job`, statically dispatched on its free flight.
+    pub fn drive<J: WithSimulation>(self, job: J) -> J::Output {
+        match self {
+            AnySimulation::Ballistic(s) => job.run(s),
+            AnySimulation::Gravity(s) => job.run(s),
+        }
+    }
+
+    /// The read-only view observers get: time, discs, counters, energies.
+    pub fn view(&self) -> &dyn SimView {
+        match self {
+            AnySimulation::Ballistic(s) => s,
+            AnySimulation::Gravity(s) => s,
+        }
+    }
+
+    /// [`Simulation::run`]: to absolute time `until` or `max_events` more events.
+    pub fn run(&mut self, until: f64, max_events: u64) -> Halt {
+        match self {
+            AnySimulation::Ballistic(s) => s.run(until, max_events),
+            AnySimulation::Gravity(s) => s.run(until, max_events),
+        }
+    }
+
+    /// [`Simulation::save`].
+    pub fn save(&self) -> EngineState {
+        match self {
+            AnySimulation::Ballistic(s) => s.save(),
+            AnySimulation::Gravity(s) => s.save(),
+        }
+    }
+
+    /// [`Simulation::audit`].
+    pub fn audit(&self) -> Audit {
+        match self {
+            AnySimulation::Ballistic(s) => s.audit(),
+            AnySimulation::Gravity(s) => s.audit(),
+        }
+    }
+
+    /// [`Simulation::stop_reason`]: why the last run stalled or faulted.
+    pub fn stop_reason(&self) -> Option<String> {
+        match self {
+            AnySimulation::Ballistic(s) => s.stop_reason(),
+            AnySimulation::Gravity(s) => s.stop_reason(),
+        }
+    }
 }
 
 /// Build the scene with the given free flight (which must match the scene's gravity).

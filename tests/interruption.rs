@@ -341,3 +341,90 @@ fn an_interrupted_reproduction_continues_its_cases_and_reports_the_same_numbers(
     std::fs::remove_dir_all(a).unwrap();
     std::fs::remove_dir_all(b).unwrap();
 }
+
+/// A progress that asks the run to stop at its `after`-th segment, as a host with its own signal handling does
+/// (the Python module answers `interrupted` from Python's Ctrl-C).
+struct StopAfter {
+    after: usize,
+    asked: usize,
+}
+impl granular::driver::Progress for StopAfter {
+    fn interrupted(&mut self) -> Option<i32> {
+        self.asked += 1;
+        (self.asked >= self.after).then_some(2)
+    }
+}
+
+#[test]
+fn a_progress_that_asks_to_stop_interrupts_like_sigint_and_resume_finishes_the_same_run() {
+    use granular::config::Scene;
+    use granular::driver::{self, Checkpointing, LogLines, RunError};
+    let scene_path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/vibrated_bed.toml");
+    let scene = Scene::load(&scene_path, &["run.time=600".into()]).unwrap();
+    let (cut, whole) = (scratch("progress_cut"), scratch("progress_whole"));
+    let run = |out: &Path, progress: &mut dyn driver::Progress| {
+        driver::Run { scene: &scene, out, scene_path: &scene_path, checkpointing: Checkpointing::default() }
+            .start(progress)
+    };
+    let stopped = run(&cut, &mut StopAfter { after: 50, asked: 0 });
+    assert!(matches!(&stopped, Err(RunError::Interrupted { signal: 2, line }) if line.contains("SIGINT")));
+    assert!(cut.join("checkpoint.bin").exists() && !cut.join("summary.json").exists());
+    let resumed = driver::resume(&cut, &mut LogLines("cut".into())).unwrap().summary.unwrap();
+    let straight = run(&whole, &mut LogLines("whole".into())).unwrap().summary.unwrap();
+    assert_eq!(resumed.events, straight.events);
+    assert_eq!(resumed.kinetic_energy.to_bits(), straight.kinetic_energy.to_bits());
+    assert_eq!(std::fs::read(cut.join("samples.csv")).unwrap(), std::fs::read(whole.join("samples.csv")).unwrap());
+}
+
+#[test]
+fn a_saved_simulation_and_a_runs_checkpoint_load_back_as_simulations() {
+    use granular::config::Scene;
+    use granular::driver::{self, Checkpointing};
+    use granular::scene::AnySimulation;
+    let scene_path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/vibrated_bed.toml");
+    let scene = Scene::load(&scene_path, &[]).unwrap();
+    let dir = scratch("simulation_file");
+    std::fs::create_dir_all(&dir).unwrap();
+    let state = |s: &AnySimulation| (0..s.view().len()).map(|i| s.view().state_of(i)).collect::<Vec<_>>();
+
+    let mut straight = AnySimulation::build(&scene).unwrap();
+    straight.run(50.0, u64::MAX);
+    let mut sim = AnySimulation::build(&scene).unwrap();
+    sim.run(20.0, u64::MAX);
+    driver::save_simulation(&dir.join("sim.bin"), &scene, &sim).unwrap();
+    let (again, mut loaded) = driver::load_simulation(&dir.join("sim.bin")).unwrap();
+    assert_eq!(
+        again.to_toml().lines().filter(|l| !l.starts_with('#')).collect::<Vec<_>>().join("\n").trim(),
+        scene.to_toml().lines().filter(|l| !l.starts_with('#')).collect::<Vec<_>>().join("\n").trim()
+    );
+    assert_eq!(loaded.view().time(), 20.0);
+    loaded.run(50.0, u64::MAX);
+    assert_eq!(state(&loaded), state(&straight), "continued bit for bit");
+
+    // A run stopped at t = 20 hands its engine over too (the folder or its checkpoint.bin).
+    let out = dir.join("run");
+    let checkpointing = Checkpointing { stop_at: Some(20.0), ..Checkpointing::default() };
+    driver::Run { scene: &scene, out: &out, scene_path: &scene_path, checkpointing }
+        .start(&mut driver::LogLines("run".into()))
+        .unwrap();
+    for path in [out.clone(), out.join("checkpoint.bin")] {
+        let (_, mut from_run) = driver::load_simulation(&path).unwrap();
+        assert_eq!(from_run.view().time(), 20.0);
+        from_run.run(50.0, u64::MAX);
+        assert_eq!(state(&from_run), state(&straight));
+    }
+
+    // Snapshots in the format the extension names; anything else is refused naming the path.
+    for ext in ["xyz", "vtp", "vtu"] {
+        driver::write_snapshot(&dir.join(format!("s.{ext}")), straight.view()).unwrap();
+    }
+    let xyz = std::fs::read_to_string(dir.join("s.xyz")).unwrap();
+    assert!(xyz.starts_with("40\n") && xyz.contains("Time=5.00000000000000000e1"));
+    assert!(std::fs::read_to_string(dir.join("s.vtp")).unwrap().contains("<VTKFile"));
+    let err = driver::write_snapshot(&dir.join("s.png"), straight.view()).unwrap_err().to_string();
+    assert!(err.contains("s.png") && err.contains(".xyz, .vtp or .vtu"), "{err}");
+    // Garbage is a clear error, not a panic.
+    std::fs::write(dir.join("junk.bin"), b"not a checkpoint").unwrap();
+    let err = driver::load_simulation(&dir.join("junk.bin")).unwrap_err().to_string();
+    assert!(err.contains("checkpoint"), "{err}");
+}

@@ -15,10 +15,10 @@ pub use job::{Job, JobOutcome, run_jobs};
 pub use summary::{AuditRecord, EnergyBalance, EventTotals, Observables, Summary};
 
 use crate::config::{ConfigError, Scene};
-use crate::engine::{Ballistic, EngineState, FreeFlight, Gravity, Halt, Simulation};
+use crate::engine::{EngineState, FreeFlight, Halt, SimView, Simulation};
 use crate::observe::{Observer, Scalars};
 use crate::output::{vtk, write_atomic, xyz};
-use crate::scene::{WithSimulation, build_and};
+use crate::scene::{AnySimulation, WithSimulation, build_and};
 use crate::types::OVERLAP_TOLERANCE;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -96,10 +96,17 @@ impl Checkpointing {
     }
 }
 
-/// How a run tells the world how far it is; the command line draws a bar or prints lines.
+/// How a run tells the world how far it is, and hears that it should stop; the command line draws a bar or prints
+/// lines.
 pub trait Progress {
     /// Called after every segment of the run (often: keep it cheap).
     fn tick(&mut self, _time: f64, _t_end: f64) {}
+    /// Asked after every segment (at most [`interrupt::POLL_EVENTS`] events apart): the number of a signal that
+    /// asks the run to checkpoint and stop, if one arrived. By default the process's SIGINT/SIGTERM flag
+    /// ([`interrupt::requested`]); a host with its own signal handling (the Python module) answers from that.
+    fn interrupted(&mut self) -> Option<i32> {
+        interrupt::requested()
+    }
     /// Called at every tenth of the run's time.
     fn milestone(&mut self, _time: f64, _t_end: f64, _events: u64, _wall: f64) {}
     /// The run has ended (or stopped).
@@ -202,9 +209,12 @@ pub fn resume(dir: &Path, progress: &mut dyn Progress) -> Result<Outcome, RunErr
 }
 
 fn load_checkpoint(dir: &Path) -> Result<(Checkpoint, Scene), RunError> {
-    let path = dir.join(CHECKPOINT_FILE);
+    load_checkpoint_file(&dir.join(CHECKPOINT_FILE))
+}
+
+fn load_checkpoint_file(path: &Path) -> Result<(Checkpoint, Scene), RunError> {
     let bad = |what: String| ConfigError::invalid("checkpoint", path.display(), what);
-    let bytes = std::fs::read(&path).map_err(|e| bad(format!("a readable checkpoint file ({e})")))?;
+    let bytes = std::fs::read(path).map_err(|e| bad(format!("a readable checkpoint file ({e})")))?;
     let cp: Checkpoint =
         postcard::from_bytes(&bytes).map_err(|e| bad(format!("a checkpoint written by this version ({e})")))?;
     if cp.version != CHECKPOINT_VERSION {
@@ -217,7 +227,6 @@ fn load_checkpoint(dir: &Path) -> Result<(Checkpoint, Scene), RunError> {
 
 fn continue_from(dir: &Path, cp: Checkpoint, scene: &Scene, progress: &mut dyn Progress) -> Result<Outcome, RunError> {
     let bad = |what: String| ConfigError::invalid("checkpoint", dir.join(CHECKPOINT_FILE).display(), what);
-    let (rule, boundaries) = crate::scene::plugins(scene)?;
     // A killed process may have left half-written temporaries; the files they were for are intact.
     for d in [dir.to_path_buf(), dir.join("snapshots")] {
         crate::output::remove_stale_temporaries(&d).map_err(|source| RunError::Write { path: d.clone(), source })?;
@@ -226,13 +235,97 @@ fn continue_from(dir: &Path, cp: Checkpoint, scene: &Scene, progress: &mut dyn P
     let stop_at = cp.checkpointing.stop_at.filter(|&t| t > cp.engine.time());
     let checkpointing = Checkpointing { stop_at, ..cp.checkpointing };
     let run = Run { scene, out: dir, scene_path: &cp.scene_path, checkpointing };
-    let looped = Loop { run: &run, progress, resume: Some(cp.driver) };
-    let g = scene.domain.gravity;
-    if g == [0.0, 0.0] {
-        looped.run(Simulation::restore(Ballistic, cp.engine, rule, boundaries).map_err(bad)?)
-    } else {
-        looped.run(Simulation::restore(Gravity { g }, cp.engine, rule, boundaries).map_err(bad)?)
-    }
+    let sim = AnySimulation::restore(scene, cp.engine).map_err(bad)?;
+    sim.drive(Loop { run: &run, progress, resume: Some(cp.driver) })
+}
+
+/// What a snapshot holds: the frame's header and each disc's position, velocity, radius and mass now.
+pub fn snapshot_rows(sim: &dyn SimView) -> (xyz::FrameInfo, Vec<vtk::DiscRow>) {
+    let d = sim.domain();
+    let info = xyz::FrameInfo {
+        time: sim.time(),
+        pair_collisions: sim.counters().pair,
+        origin: d.origin,
+        length: d.length,
+        periodic: d.periodic,
+    };
+    let rows = (0..sim.len())
+        .map(|i| {
+            let (p, v) = sim.state_of(i);
+            let (r, m) = sim.radius_mass(i);
+            (p, v, r, m)
+        })
+        .collect();
+    (info, rows)
+}
+
+/// Write one snapshot of `sim` to `path`, in the format its extension names: `.xyz` (extended XYZ, as in a run's
+/// `snapshots/`), `.vtp` (VTK polydata) or `.vtu` (VTK unstructured grid).
+pub fn write_snapshot(path: &Path, sim: &dyn SimView) -> Result<(), RunError> {
+    let (info, rows) = snapshot_rows(sim);
+    let text = match path.extension().and_then(|e| e.to_str()) {
+        Some("xyz") => xyz::format_frame(rows.len(), &info, |i| rows[i]),
+        Some("vtp") => vtk::polydata(sim.time(), &rows),
+        Some("vtu") => vtk::unstructured(sim.time(), &rows),
+        _ => {
+            return Err(ConfigError::invalid(
+                "snapshot path",
+                path.display(),
+                "a file name ending in .xyz, .vtp or .vtu",
+            )
+            .into());
+        }
+    };
+    write(path, text.as_bytes())
+}
+
+/// Leading field of a bare simulation's file (see [`save_simulation`]), distinct from [`Checkpoint`]'s version.
+const SIMULATION_MAGIC: u32 = 0x4752_5331;
+
+/// A simulation saved outside a run: the resolved scene and the engine, no driver.
+#[derive(Serialize, Deserialize)]
+struct SimulationFile {
+    magic: u32,
+    version: u32,
+    scene_toml: String,
+    base_dir: PathBuf,
+    engine: EngineState,
+}
+
+/// Save a simulation built from `scene` to `path` (atomically), for [`load_simulation`].
+pub fn save_simulation(path: &Path, scene: &Scene, sim: &AnySimulation) -> Result<(), RunError> {
+    let file = SimulationFile {
+        magic: SIMULATION_MAGIC,
+        version: CHECKPOINT_VERSION,
+        scene_toml: scene.to_toml(),
+        base_dir: scene.base_dir.clone(),
+        engine: sim.save(),
+    };
+    write(path, &postcard::to_stdvec(&file).expect("simulations serialise"))
+}
+
+/// Load a simulation saved by [`save_simulation`], or the engine of a run's checkpoint (a run folder or its
+/// `checkpoint.bin`: the simulation where the run stopped, without its observers), with its scene.
+pub fn load_simulation(path: &Path) -> Result<(Scene, AnySimulation), RunError> {
+    let file = if path.is_dir() { path.join(CHECKPOINT_FILE) } else { path.to_path_buf() };
+    let bad = |what: String| ConfigError::invalid("checkpoint", file.display(), what);
+    let bytes = std::fs::read(&file).map_err(|e| bad(format!("a readable checkpoint file ({e})")))?;
+    let (scene, engine) = match postcard::from_bytes::<SimulationFile>(&bytes) {
+        Ok(f) if f.magic == SIMULATION_MAGIC => {
+            if f.version != CHECKPOINT_VERSION {
+                return Err(bad(format!("checkpoint format {CHECKPOINT_VERSION}, found {}", f.version)).into());
+            }
+            let mut scene = Scene::parse(&f.scene_toml, &file.display().to_string(), &[])?;
+            scene.base_dir = f.base_dir;
+            (scene, f.engine)
+        }
+        _ => {
+            let (cp, scene) = load_checkpoint_file(&file)?;
+            (scene, cp.engine)
+        }
+    };
+    let sim = AnySimulation::restore(&scene, engine).map_err(bad)?;
+    Ok((scene, sim))
 }
 
 /// The loop over one simulation.
@@ -382,7 +475,7 @@ impl WithSimulation for Loop<'_, '_> {
             if done {
                 break;
             }
-            let signal = interrupt::requested();
+            let signal = progress.interrupted();
             let stopping = sim.time() >= stop_at || signal.is_some();
             if checkpoint_at(next_checkpoint) <= sim.time() || stopping {
                 while checkpoint_at(next_checkpoint) <= sim.time() {
@@ -464,22 +557,8 @@ impl Run<'_> {
     }
 
     fn snapshot<F: FreeFlight>(&self, sim: &Simulation<F>, k: u64) -> Result<(), RunError> {
-        let d = sim.domain();
-        let info = xyz::FrameInfo {
-            time: sim.time(),
-            pair_collisions: sim.counters().pair,
-            origin: d.origin,
-            length: d.length,
-            periodic: d.periodic,
-        };
-        let rows: Vec<vtk::DiscRow> = (0..sim.len())
-            .map(|i| {
-                let (p, v) = sim.state_of(i);
-                let (r, m) = sim.radius_mass(i);
-                (p, v, r, m)
-            })
-            .collect();
-        let text = xyz::format_frame(sim.len(), &info, |i| rows[i]);
+        let (info, rows) = snapshot_rows(sim);
+        let text = xyz::format_frame(rows.len(), &info, |i| rows[i]);
         let dir = self.out.join("snapshots");
         write(&dir.join(format!("snap_{k:06}.xyz")), text.as_bytes())?;
         write(&dir.join(format!("snap_{k:06}.vtp")), vtk::polydata(sim.time(), &rows).as_bytes())?;

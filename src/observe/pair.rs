@@ -46,9 +46,11 @@ impl PairDistribution {
             let shell = std::f64::consts::PI * self.bin * self.bin * (2.0 * k as f64 + 1.0);
             let per_block: Vec<f64> = used.iter().map(|b| b.2[k] / (b.1 as f64 * self.norm * shell)).collect();
             if !per_block.is_empty() {
-                let est = independent(&per_block);
-                g[k] = est.mean;
-                e[k] = est.stderr;
+                // The mean pools every sample (a last, partial block weighs by its samples, not as a full block);
+                // the spread of the block means gives the error bar.
+                let (pairs, samples) = used.iter().fold((0.0, 0usize), |(p, n), b| (p + b.2[k], n + b.1));
+                g[k] = pairs / (samples as f64 * self.norm * shell);
+                e[k] = independent(&per_block).stderr;
             }
         }
         (r, g, e)
@@ -136,5 +138,21 @@ impl Observer for PairDistribution {
     fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
         (self.blocks, self.norm, self.r_max) = load_postcard(state)?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A last, partial block weighs by its samples: the mean is the pooled count over every sample (it once was the
+    /// plain mean of block means, which gave a one-sample block the weight of twenty).
+    #[test]
+    fn partial_last_block_weighs_by_its_samples() {
+        let mut g = PairDistribution { bin: 1.0, r_max: 1.0, blocks: vec![], norm: 1.0 };
+        let shell = std::f64::consts::PI; // π (r₂² − r₁²) of the bin [0, 1)
+        g.blocks = vec![(0.0, BLOCK, vec![BLOCK as f64 * shell]), (1.0, 1, vec![22.0 * shell])];
+        let (_, mean, _) = g.curve(0.0);
+        assert!((mean[0] - (BLOCK as f64 + 22.0) / (BLOCK as f64 + 1.0)).abs() < 1e-12, "{}", mean[0]);
     }
 }

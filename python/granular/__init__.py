@@ -1,0 +1,55 @@
+"""granular: event-driven granular dynamics (inelastic hard discs, gravity, vibrating and thermal bases).
+
+The Rust library, driven from Python::
+
+    import granular
+    scene = granular.scenarios.vibrated_box(n_sigma=1, epsilon=0.75, width=104, run={"time": 500})
+    sim = scene.build()
+    sim.run(until=100.0)
+    sim.positions, sim.velocities, sim.radii     # numpy copies, (N, 2), (N, 2), (N,)
+    summary = granular.run(scene, out="out/box")  # exactly `granular run`, summary.json as a dict
+    samples = granular.read_samples("out/box")    # a pandas DataFrame (a dict of arrays without pandas)
+
+Errors: a bad scene raises ConfigError (a ValueError) with the command line's message; a collapse raises
+StalledError; Ctrl-C stops a run cleanly (KeyboardInterrupt), the simulation or the run folder left usable.
+"""
+
+from . import scenarios
+from ._native import (
+    AuditError,
+    ConfigError,
+    Scene,
+    Simulation,
+    StalledError,
+    __version__,
+    read_summary,
+    resume,
+    run,
+)
+from ._native import read_samples_columns as _read_samples_columns
+
+__all__ = [
+    "AuditError",
+    "ConfigError",
+    "Scene",
+    "Simulation",
+    "StalledError",
+    "read_samples",
+    "read_summary",
+    "resume",
+    "run",
+    "scenarios",
+]
+
+
+def read_samples(dir):
+    """A run folder's samples.csv (one row per sample: time, temperature, energies, a2, collisions, virial, ...).
+
+    A pandas DataFrame when pandas is installed, otherwise a dict of numpy arrays in the file's column order.
+    """
+    columns = dict(_read_samples_columns(dir))
+    try:
+        import pandas
+    except ImportError:
+        return columns
+    return pandas.DataFrame(columns)

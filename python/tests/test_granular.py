@@ -1,0 +1,311 @@
+"""The Python module against the library's own command line and against exact identities (issue 17)."""
+
+import os
+import pathlib
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import granular
+
+EXAMPLES = ["equilibrium.toml", "vibrated_bed.toml", "cooling.toml", "thermal_walls.toml", "hopper.toml"]
+
+
+def read_xyz(path):
+    """Positions and velocities of an extended-XYZ snapshot, parsed exactly (the file holds 17 significant
+    digits, so every double comes back bit for bit)."""
+    lines = pathlib.Path(path).read_text().splitlines()
+    n = int(lines[0])
+    rows = [line.split() for line in lines[2 : 2 + n]]
+    pos = np.array([[float(r[1]), float(r[2])] for r in rows])
+    vel = np.array([[float(r[4]), float(r[5])] for r in rows])
+    return pos, vel
+
+
+# --- scenes ---------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", EXAMPLES + ["../scenes/paper.toml"])
+def test_scene_round_trips_through_toml(root, name):
+    scene = granular.Scene.from_file(root / "examples" / name)
+    again = granular.Scene.from_toml(scene.to_toml())
+    # What a [scenario] derived is a header of comments; the scene itself comes back unchanged.
+    body = "\n".join(line for line in scene.to_toml().splitlines() if not line.startswith("#"))
+    assert again.to_toml().strip() == body.strip()
+    assert again.seed == scene.seed and again.disc_count == scene.disc_count
+    # The same scene builds the same discs.
+    a, b = scene.build(), again.build()
+    assert np.array_equal(a.positions, b.positions) and np.array_equal(a.velocities, b.velocities)
+
+
+def test_scenario_constructor_is_the_scene_file(root):
+    """scenarios.vibrated_box(...) is the scene that scenes/paper.toml's [scenario] table gives."""
+    from_file = granular.Scene.from_file(root / "scenes" / "paper.toml")
+    built = granular.scenarios.vibrated_box(
+        n_sigma=1.0,
+        epsilon=0.75,
+        wall_velocity="amplitude",
+        nu0=0.077,
+        frequency_ratio=0.01,
+        width=624.0,
+        base={"type": "vibrating_base"},
+        seed=1,
+        run={"time": 20000.0, "equilibrate": 2000.0, "sample_every": 2.0, "snapshot_every": 5000.0},
+    )
+    assert built.to_toml() == from_file.to_toml()
+    assert built.disc_count == 624
+
+
+def test_overrides_take_python_values(root):
+    scene = granular.Scene.from_file(
+        root / "examples" / "vibrated_bed.toml",
+        set={"run.time": 20, "boundary.0.type": "stochastic_base", "particles.0.count": np.int64(30), "seed": 9},
+    )
+    assert scene.disc_count == 30 and scene.seed == 9
+    assert 'type = "stochastic_base"' in scene.to_toml()
+
+
+# --- errors ----------------------------------------------------------------------------------------------------
+
+BAD = [
+    # (override on examples/equilibrium.toml, the key the message must name)
+    ({"particles.0.radius": -1.0}, "particles[0].radius"),
+    ({"collision.type": "no_such_rule"}, "no_such_rule"),
+    ({"run.sample_every": 0.0}, "run.sample_every"),
+]
+
+
+@pytest.mark.parametrize("overrides,key", BAD)
+def test_bad_scene_raises_config_error_with_the_cli_message(root, cli, overrides, key):
+    path = root / "examples" / "equilibrium.toml"
+    with pytest.raises(granular.ConfigError) as caught:
+        granular.Scene.from_file(path, set=overrides)
+    assert isinstance(caught.value, ValueError)
+    message = str(caught.value)
+    assert key in message
+    args = [a for k, v in overrides.items() for a in ("--set", f"{k}={v}")]
+    done = cli("config", "show", path, *args, check=False)
+    assert done.returncode == 2, done.stderr
+    assert message in done.stderr, f"python: {message}\ncli: {done.stderr}"
+
+
+def test_bad_scenario_key_and_bad_run_argument(root):
+    with pytest.raises(granular.ConfigError, match="wall_velocity"):
+        granular.scenarios.vibrated_box(wall_velocity="loud")
+    sim = granular.Scene.from_file(root / "examples" / "equilibrium.toml").build()
+    with pytest.raises(granular.ConfigError, match="until"):
+        sim.run(until=float("nan"))
+    with pytest.raises(granular.ConfigError):
+        sim.run()
+    with pytest.raises(granular.ConfigError, match="snapshot path"):
+        sim.snapshot("frame.png")
+
+
+def test_collapse_raises_stalled_error():
+    """Homogeneous cooling at e = 0.3 without a guard collapses (scenes/stress/collapse_unguarded.toml)."""
+    scene = granular.scenarios.cooling(
+        count=400, area_fraction=0.4, restitution=0.3, seed=5, run={"events": 20_000_000}
+    )
+    sim = scene.build()
+    with pytest.raises(granular.StalledError, match="inelastic collapse"):
+        sim.run(events=20_000_000)
+
+
+# --- the same trajectories as the command line ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", ["equilibrium.toml", "vibrated_bed.toml"])
+def test_positions_equal_the_cli_snapshots_bit_for_bit(root, cli, tmp_path, name):
+    """Ballistic (periodic gas) and gravity (vibrated bed) flight: the same seed gives the same doubles."""
+    path = root / "examples" / name
+    every, end = 10.0, 30.0
+    sets = {"run.time": end, "run.snapshot_every": every}
+    cli("run", path, "--out", tmp_path / "cli", *[a for k, v in sets.items() for a in ("--set", f"{k}={v}")])
+    sim = granular.Scene.from_file(path, set=sets).build()
+    for k in range(4):
+        if k > 0:
+            assert sim.run(until=k * every) == "time"
+        snap = tmp_path / "cli" / "snapshots" / f"snap_{k:06d}.xyz"
+        pos, vel = read_xyz(snap)
+        assert np.array_equal(sim.positions, pos), f"positions differ at t = {k * every}"
+        assert np.array_equal(sim.velocities, vel), f"velocities differ at t = {k * every}"
+        # The snapshot Python writes is the command line's, byte for byte.
+        mine = tmp_path / f"mine_{k}.xyz"
+        sim.snapshot(mine)
+        assert mine.read_text() == snap.read_text()
+
+
+def test_run_is_the_cli_run(root, cli, tmp_path):
+    path = root / "examples" / "vibrated_bed.toml"
+    sets = {"run.time": 300.0}
+    cli("run", path, "--out", tmp_path / "cli", "--set", "run.time=300.0")
+    summary = granular.run(granular.Scene.from_file(path, set=sets), out=tmp_path / "py")
+    theirs = granular.read_summary(tmp_path / "cli")
+    for key in ["events", "sim_time", "kinetic_energy", "temperature", "temperature_stderr", "energy_balance"]:
+        assert summary[key] == theirs[key], key
+    assert (tmp_path / "py" / "samples.csv").read_text() == (tmp_path / "cli" / "samples.csv").read_text()
+    assert (tmp_path / "py" / "config.toml").read_text() == (tmp_path / "cli" / "config.toml").read_text()
+    samples = granular.read_samples(tmp_path / "py")
+    assert list(samples.columns)[:2] == ["time", "temperature"]
+    assert len(samples) == 301 and samples["time"].iloc[-1] == 300.0  # every 1.0 from 0
+    # The summary's temperature is the mean over the samples from run.equilibrate (200) on.
+    kept = samples["temperature"][samples["time"] >= 200.0]
+    assert np.isclose(kept.mean(), summary["temperature"], rtol=1e-12)
+
+
+def test_read_samples_without_pandas(root, tmp_path, monkeypatch):
+    granular.run(granular.Scene.from_file(root / "examples" / "equilibrium.toml", set={"run.time": 5}), out=tmp_path)
+    import builtins
+
+    real_import = builtins.__import__
+
+    def no_pandas(name, *args, **kwargs):
+        if name == "pandas":
+            raise ImportError("no pandas here")
+        return real_import(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", no_pandas)
+    columns = granular.read_samples(tmp_path)
+    assert isinstance(columns, dict) and list(columns)[0] == "time"
+    assert columns["pair_collisions"].dtype == np.uint64 and len(columns["time"]) == 11  # every 0.5 from 0
+
+
+# --- physics driven from Python ------------------------------------------------------------------------------
+
+
+def test_elastic_energy_is_conserved(root):
+    """An elastic periodic gas keeps its kinetic energy to roundoff over 10^6 events, and the energy the module
+    reports is ½ Σ m v² of the velocities it hands out."""
+    sim = granular.Scene.from_file(root / "examples" / "equilibrium.toml").build()
+    e0 = sim.kinetic_energy()
+    assert sim.run(events=1_000_000) == "events"
+    assert sim.counters["events"] == 1_000_000 and sim.counters["pair"] > 500_000
+    e1 = sim.kinetic_energy()
+    assert abs(e1 - e0) / e0 < 1e-10
+    v = sim.velocities
+    assert np.isclose(0.5 * np.sum(sim.masses[:, None] * v * v), e1, rtol=1e-12, atol=0)
+    audit = sim.audit()
+    assert audit["finite"] and audit["max_overlap"] < 1e-9
+
+
+def test_checkpoint_and_resume_continue_bit_for_bit(root, tmp_path):
+    scene = granular.Scene.from_file(root / "examples" / "vibrated_bed.toml")
+    straight = scene.build()
+    straight.run(until=40.0)
+    halves = scene.build()
+    halves.run(until=20.0)
+    halves.checkpoint(tmp_path / "sim.bin")
+    resumed = granular.Simulation.resume(tmp_path / "sim.bin")
+    assert resumed.time == 20.0 and resumed.scene.to_toml() == scene.to_toml()
+    resumed.run(until=40.0)
+    assert np.array_equal(resumed.positions, straight.positions)
+    assert np.array_equal(resumed.velocities, straight.velocities)
+    assert resumed.counters == straight.counters
+
+
+def test_gr_from_freud_matches_the_pair_distribution_observer(tmp_path, root):
+    """g(r) of an equilibrium gas (φ = 0.5): freud on the run's snapshots against the project's observer sampled
+    at the same instants, bin by bin within three of the observer's standard errors."""
+    freud = pytest.importorskip("freud")
+    every = 2.0
+    scene = granular.Scene.from_file(
+        root / "examples" / "equilibrium.toml",
+        set={
+            "run.time": 202.0,
+            "run.equilibrate": 2.0,
+            "run.sample_every": every,
+            "run.snapshot_every": every,
+            "run.observables": [{"type": "pair_distribution", "bin": 0.05, "r_max": 5.0}],
+        },
+    )
+    granular.run(scene, out=tmp_path)
+    ours = np.genfromtxt(tmp_path / "pair_distribution.csv", delimiter=",", names=True)
+    length = 40.1065
+    box = freud.box.Box.square(length)
+    rdf = freud.density.RDF(bins=100, r_max=5.0, normalization_mode="finite_size")
+    frames = sorted((tmp_path / "snapshots").glob("snap_*.xyz"))[1:]  # from t = 2: the observer's samples
+    assert len(frames) == 101
+    for f in frames:
+        pos, _ = read_xyz(f)
+        points = np.zeros((len(pos), 3))
+        points[:, :2] = pos - length / 2
+        rdf.compute(system=(box, points), reset=False)
+    assert np.allclose(rdf.bin_centers, ours["r"])
+    contact = ours["r"] > 1.0
+    diff = np.abs(rdf.rdf[contact] - ours["g"][contact])
+    assert np.all(diff <= 3 * ours["stderr"][contact]), np.max(diff / ours["stderr"][contact])
+    # On the very same frames the two counts agree up to freud's single precision (a few pairs on bin edges);
+    # 101 samples make a last block of one, which once weighed as much as a full block of 20 in the observer's
+    # mean and put it up to 0.9 standard errors (1 %) off freud.
+    assert np.allclose(rdf.rdf[contact], ours["g"][contact], rtol=1e-3, atol=0), np.max(diff)
+    # Inside the core there are no pairs at all, in either.
+    assert np.all(rdf.rdf[ours["r"] < 0.95] == 0) and np.all(ours["g"][ours["r"] < 0.95] == 0)
+    # The contact value is Kolafa–Rottner's hard-disc g(σ⁺) at φ = 0.5 (≈ 3.0 within the first bin's slope).
+    assert 2.5 < ours["g"][20] < 3.3
+
+
+# --- threads and signals -------------------------------------------------------------------------------------
+
+
+def _work(root):
+    sim = granular.Scene.from_file(root / "examples" / "equilibrium.toml").build()
+    sim.run(events=1_500_000)
+    return sim
+
+
+def test_two_threads_run_in_parallel(root):
+    """The GIL is released while the engine runs: two simulations in two threads take less wall time than one
+    after the other (best of three, to ride out a noisy machine)."""
+    if (os.cpu_count() or 1) < 2:
+        pytest.skip("one core")
+    ratios = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        _work(root)
+        _work(root)
+        serial = time.perf_counter() - t0
+        threads = [threading.Thread(target=_work, args=(root,)) for _ in range(2)]
+        t0 = time.perf_counter()
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        ratios.append((time.perf_counter() - t0) / serial)
+    assert min(ratios) < 0.8, ratios
+
+
+def _interrupt_soon(delay):
+    timer = threading.Timer(delay, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    return timer
+
+
+def test_ctrl_c_stops_run_and_leaves_the_simulation_usable(root):
+    scene = granular.Scene.from_file(root / "examples" / "equilibrium.toml")
+    straight = scene.build()
+    straight.run(events=3_000_000)
+    sim = scene.build()
+    timer = _interrupt_soon(0.2)  # 3e6 events take about 2 s
+    with pytest.raises(KeyboardInterrupt):
+        sim.run(events=3_000_000)
+    timer.join()
+    done = sim.counters["events"]
+    assert 0 < done < 3_000_000
+    sim.run(events=3_000_000 - done)
+    assert np.array_equal(sim.positions, straight.positions) and sim.counters == straight.counters
+
+
+def test_ctrl_c_stops_a_driver_run_with_a_checkpoint(root, tmp_path):
+    scene = granular.Scene.from_file(root / "examples" / "equilibrium.toml", set={"run.time": 600.0})
+    timer = _interrupt_soon(0.2)  # the run takes about 2 s
+    with pytest.raises(KeyboardInterrupt):
+        granular.run(scene, out=tmp_path / "cut")
+    timer.join()
+    assert (tmp_path / "cut" / "checkpoint.bin").exists() and (tmp_path / "cut" / "samples.csv").exists()
+    finished = granular.resume(tmp_path / "cut")
+    whole = granular.run(scene, out=tmp_path / "whole")
+    assert finished["events"] == whole["events"] and finished["kinetic_energy"] == whole["kinetic_energy"]
+    assert (tmp_path / "cut" / "samples.csv").read_text() == (tmp_path / "whole" / "samples.csv").read_text()
