@@ -283,7 +283,16 @@ def _interrupt_soon(delay):
     return timer
 
 
-def test_ctrl_c_stops_run_and_leaves_the_simulation_usable(root):
+@pytest.fixture
+def ctrl_c():
+    """Python's own Ctrl-C handler, as a terminal or a notebook kernel has it: a process started in the background
+    (as CI may start this suite) inherits SIGINT ignored, and Python then installs no handler."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
+def test_ctrl_c_stops_run_and_leaves_the_simulation_usable(root, ctrl_c):
     scene = granular.Scene.from_file(root / "examples" / "equilibrium.toml")
     straight = scene.build()
     straight.run(events=3_000_000)
@@ -298,7 +307,7 @@ def test_ctrl_c_stops_run_and_leaves_the_simulation_usable(root):
     assert np.array_equal(sim.positions, straight.positions) and sim.counters == straight.counters
 
 
-def test_ctrl_c_stops_a_driver_run_with_a_checkpoint(root, tmp_path):
+def test_ctrl_c_stops_a_driver_run_with_a_checkpoint(root, tmp_path, ctrl_c):
     scene = granular.Scene.from_file(root / "examples" / "equilibrium.toml", set={"run.time": 600.0})
     timer = _interrupt_soon(0.2)  # the run takes about 2 s
     with pytest.raises(KeyboardInterrupt):
