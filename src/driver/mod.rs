@@ -240,7 +240,7 @@ fn continue_from(dir: &Path, cp: Checkpoint, scene: &Scene, progress: &mut dyn P
 }
 
 /// What a snapshot holds: the frame's header and each disc's position, velocity, radius and mass now.
-pub fn snapshot_rows(sim: &dyn SimView) -> (xyz::FrameInfo, Vec<vtk::DiscRow>) {
+fn snapshot_rows(sim: &dyn SimView) -> (xyz::FrameInfo, Vec<vtk::DiscRow>) {
     let d = sim.domain();
     let info = xyz::FrameInfo {
         time: sim.time(),
