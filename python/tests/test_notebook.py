@@ -17,3 +17,34 @@ def test_vibrated_box_notebook_runs(root):
     assert len(images) == 3, f"{len(images)} figures"
     text = "".join(o.get("text", "") for o in outputs if o.output_type == "stream")
     assert "two runs in" in text and "kurtosis: dense" in text
+
+
+def test_interrupting_the_kernel_stops_a_run_and_the_simulation_goes_on(root):
+    """Ctrl-C in a notebook is an interrupt of its kernel (SIGINT to the kernel process): sim.run raises
+    KeyboardInterrupt between two events and the next cell continues the same simulation."""
+    jupyter_client = pytest.importorskip("jupyter_client")
+    km, kc = jupyter_client.manager.start_new_kernel(kernel_name="python3")
+    try:
+
+        def execute(code, interrupt_after=None):
+            msg_id = kc.execute(code)
+            if interrupt_after is not None:
+                import time
+
+                time.sleep(interrupt_after)
+                km.interrupt_kernel()
+            reply = kc.get_shell_msg(timeout=120)
+            while reply["parent_header"].get("msg_id") != msg_id:
+                reply = kc.get_shell_msg(timeout=120)
+            return reply["content"]
+
+        scene = root / "examples" / "equilibrium.toml"
+        setup = execute(f"import granular\nsim = granular.Scene.from_file({str(scene)!r}).build()\nsim.run(until=1.0)")
+        assert setup["status"] == "ok", setup
+        cut = execute("sim.run(events=50_000_000)", interrupt_after=1.0)
+        assert cut["status"] == "error" and cut["ename"] == "KeyboardInterrupt", cut
+        after = execute("done = sim.counters['events']\nassert 0 < done < 50_000_000\nsim.run(events=1000)")
+        assert after["status"] == "ok", after
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)
