@@ -399,16 +399,22 @@ fn drive(
     }
 }
 
-/// Exactly what the command line's `granular run SCENE --out DIR` does: config.toml, samples.csv, the observers'
-/// files, snapshots and summary.json in `out`; returns the summary as a dict.
+/// Exactly what the command line's `granular run SCENE --out DIR [--checkpoint-every T] [--stop-at T]
+/// [--audit-every N]` does: config.toml, samples.csv, the observers' files, snapshots and summary.json in `out`;
+/// returns the summary as a dict (None when the run stopped at `stop_at`, its checkpoint written for `resume`).
 #[pyfunction]
-#[pyo3(signature = (scene, out))]
-fn run<'py>(py: Python<'py>, scene: &Scene, out: PathBuf) -> PyResult<Bound<'py, PyAny>> {
+#[pyo3(signature = (scene, out, checkpoint_every=None, stop_at=None, audit_every=None))]
+fn run<'py>(
+    py: Python<'py>,
+    scene: &Scene,
+    out: PathBuf,
+    checkpoint_every: Option<f64>,
+    stop_at: Option<f64>,
+    audit_every: Option<u64>,
+) -> PyResult<Bound<'py, PyAny>> {
     let (inner, path) = (&scene.inner, &scene.path);
-    drive(py, |progress| {
-        driver::Run { scene: inner, out: &out, scene_path: path, checkpointing: Checkpointing::default() }
-            .start(progress)
-    })
+    let checkpointing = Checkpointing { every: checkpoint_every, stop_at, audit_every, ..Checkpointing::default() };
+    drive(py, |progress| driver::Run { scene: inner, out: &out, scene_path: path, checkpointing }.start(progress))
 }
 
 /// `granular resume DIR`: continue the interrupted run in `dir` to its end; returns the summary as a dict.

@@ -156,6 +156,17 @@ def test_run_is_the_cli_run(root, cli, tmp_path):
     assert np.isclose(kept.mean(), summary["temperature"], rtol=1e-12)
 
 
+def test_stop_at_and_resume_give_the_uninterrupted_run(root, tmp_path):
+    scene = granular.Scene.from_file(root / "examples" / "vibrated_bed.toml", set={"run.time": 300.0})
+    assert granular.run(scene, out=tmp_path / "cut", stop_at=120.0, checkpoint_every=50.0) is None
+    assert granular.Simulation.resume(tmp_path / "cut").time == 120.0
+    finished = granular.resume(tmp_path / "cut")
+    whole = granular.run(scene, out=tmp_path / "whole")
+    assert finished["events"] == whole["events"] and finished["energy_balance"] == whole["energy_balance"]
+    with pytest.raises(granular.ConfigError, match="--stop-at"):
+        granular.run(scene, out=tmp_path / "bad", stop_at=-1.0)
+
+
 def test_read_samples_without_pandas(root, tmp_path, monkeypatch):
     granular.run(granular.Scene.from_file(root / "examples" / "equilibrium.toml", set={"run.time": 5}), out=tmp_path)
     import builtins
