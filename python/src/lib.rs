@@ -71,21 +71,21 @@ fn to_python<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<B
 /// A Python value as the TOML value a scene key takes (bool, int, float, str, list/tuple, dict).
 fn to_toml(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
     let bad = |what: &str| {
-        ConfigError::new_err(format!(
-            "`{key}` = {} is not allowed: expected {what}",
-            v.repr().map(|r| r.to_string()).unwrap_or_default()
-        ))
+        let shown = v.repr().map(|r| r.to_string()).unwrap_or_default();
+        config_error(&RustConfigError::invalid(key, shown, what))
     };
+    // A numpy scalar or array: its Python value (tolist gives a bool, int or float for a scalar, lists otherwise).
+    if v.hasattr("dtype")? {
+        return to_toml(key, &v.call_method0("tolist")?);
+    }
     if v.is_instance_of::<PyBool>() {
         return Ok(toml::Value::Boolean(v.extract()?));
     }
-    if v.is_instance_of::<PyInt>() || v.hasattr("__index__")? && !v.is_instance_of::<PyFloat>() {
+    if v.is_instance_of::<PyInt>() {
         return v.extract::<i64>().map(toml::Value::Integer).map_err(|_| bad("an integer that fits 64 bits"));
     }
-    if let Ok(x) = v.extract::<f64>()
-        && !v.is_instance_of::<PyString>()
-    {
-        return Ok(toml::Value::Float(x));
+    if v.is_instance_of::<PyFloat>() {
+        return Ok(toml::Value::Float(v.extract()?));
     }
     if let Ok(s) = v.cast::<PyString>() {
         return Ok(toml::Value::String(s.to_string()));
@@ -99,9 +99,8 @@ fn to_toml(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
         }
         return Ok(toml::Value::Table(t));
     }
-    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() || v.hasattr("tolist")? {
-        let items: Vec<Bound<'_, PyAny>> =
-            if v.hasattr("tolist")? { v.call_method0("tolist")?.extract()? } else { v.extract()? };
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
+        let items: Vec<Bound<'_, PyAny>> = v.extract()?;
         return items
             .iter()
             .enumerate()
@@ -433,19 +432,22 @@ fn read_summary(py: Python<'_>, dir: PathBuf) -> PyResult<Bound<'_, PyAny>> {
 /// A run folder's samples.csv, read by the library, as {column: numpy array} in the file's column order.
 #[pyfunction]
 fn read_samples_columns(py: Python<'_>, dir: PathBuf) -> PyResult<Vec<(String, Bound<'_, PyAny>)>> {
-    let path = dir.join("samples.csv");
-    let samples = Scalars::read(&path).map_err(ConfigError::new_err)?;
-    let header = std::fs::read_to_string(&path)?.lines().next().unwrap_or_default().to_string();
+    let samples = Scalars::read(&dir.join("samples.csv")).map_err(ConfigError::new_err)?;
     let rows: Vec<serde_json::Value> =
         samples.iter().map(|s| serde_json::to_value(s).expect("samples serialise")).collect();
-    let numpy = py.import("numpy")?;
+    // The columns in samples.csv's order, named by the one header the library writes (a NaN sample, e.g. a₂ of a
+    // bed at rest, is JSON's null).
+    let header = Scalars::default().csv();
     header
+        .trim_end()
         .split(',')
         .map(|name| {
-            let column: Vec<&serde_json::Value> = rows.iter().map(|r| &r[name]).collect();
-            let list = to_python(py, &column)?;
-            let dtype = if name == "pair_collisions" { "uint64" } else { "float64" };
-            Ok((name.to_string(), numpy.call_method1("asarray", (list, dtype))?))
+            let column = if name == "pair_collisions" {
+                PyArray1::from_vec(py, rows.iter().map(|r| r[name].as_u64().expect("a count")).collect()).into_any()
+            } else {
+                PyArray1::from_vec(py, rows.iter().map(|r| r[name].as_f64().unwrap_or(f64::NAN)).collect()).into_any()
+            };
+            Ok((name.to_string(), column))
         })
         .collect()
 }

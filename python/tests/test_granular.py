@@ -62,9 +62,16 @@ def test_scenario_constructor_is_the_scene_file(root):
 def test_overrides_take_python_values(root):
     scene = granular.Scene.from_file(
         root / "examples" / "vibrated_bed.toml",
-        set={"run.time": 20, "boundary.0.type": "stochastic_base", "particles.0.count": np.int64(30), "seed": 9},
+        set={
+            "run.time": 20,
+            "boundary.0.type": "stochastic_base",
+            "particles.0.count": np.int64(30),
+            "seed": 9,
+            "domain.size": np.array([40.0, 80.0]),
+        },
     )
     assert scene.disc_count == 30 and scene.seed == 9
+    assert "size = [40.0, 80.0]" in scene.to_toml()
     assert 'type = "stochastic_base"' in scene.to_toml()
 
 
@@ -254,7 +261,7 @@ def test_gr_from_freud_matches_the_pair_distribution_observer(tmp_path, root):
     assert np.allclose(rdf.rdf[contact], ours["g"][contact], rtol=1e-3, atol=0), np.max(diff)
     # Inside the core there are no pairs at all, in either.
     assert np.all(rdf.rdf[ours["r"] < 0.95] == 0) and np.all(ours["g"][ours["r"] < 0.95] == 0)
-    # The contact value is Kolafa–Rottner's hard-disc g(σ⁺) at φ = 0.5 (≈ 3.0 within the first bin's slope).
+    # Hard discs at φ = 0.5 have g(σ⁺) ≈ 3.1 (Henderson; Kolafa–Rottner); the bin [1, 1.05) averages over its fall.
     assert 2.5 < ours["g"][20] < 3.3
 
 
