@@ -4,11 +4,15 @@
 
 Prints, for examples/vibrated_bed.toml at run.time = 100 (about 2.6e4 events):
 - the command line's `granular run` as a whole process, and `python3 -c "import granular; granular.run(...)"`;
-- inside one Python process, granular.run's call time against the run's own wall_seconds (summary.json);
+- side by side, the run's work in each: the command line's process less a process that does nothing
+  (`granular --version`), and granular.run's call time inside one Python process; each beside the run loop's own
+  wall_seconds (summary.json), so what lies outside the loop (building, config.toml, samples.csv, summary.json)
+  shows in both;
 - the cost of one sim.run call that processes no event (argument checks, GIL release, the signal check).
 Medians over REPEATS (default 20).
 """
 
+import json
 import pathlib
 import statistics
 import subprocess
@@ -31,9 +35,10 @@ def wall(cmd):
     return time.perf_counter() - t0
 
 
-cli, py_proc = [], []
+cli, idle, py_proc = [], [], []
 for k in range(repeats):
     cli.append(wall([BIN, "run", SCENE, "--out", tmp / f"cli{k}", "--set", "run.time=100"]))
+    idle.append(wall([BIN, "--version"]))
     code = f"import granular; granular.run(granular.Scene.from_file({str(SCENE)!r}, set={{'run.time': 100}}), out={str(tmp / f'py{k}')!r})"
     py_proc.append(wall([sys.executable, "-c", code]))
 
@@ -53,10 +58,14 @@ for _ in range(n):
     sim.run(until=sim.time)  # no event to process
 per_call = (time.perf_counter() - t0) / n
 
+cli_loop = [json.loads((tmp / f"cli{k}" / "summary.json").read_text())["wall_seconds"] for k in range(repeats)]
 ms = lambda xs: 1e3 * statistics.median(xs)
+cli_run = ms(cli) - ms(idle)
 print(f"events per run: {s['events']['total']}")
-print(f"whole process, command line:        {ms(cli):7.2f} ms")
+print(f"whole process, command line:        {ms(cli):7.2f} ms (a process doing nothing: {ms(idle):.2f} ms)")
 print(f"whole process, python3 -c granular: {ms(py_proc):7.2f} ms")
-print(f"granular.run call in Python:        {ms(calls):7.2f} ms (the run's own wall_seconds {ms(inside):.2f} ms)")
-print(f"overhead per granular.run call:     {ms([c - i for c, i in zip(calls, inside)]):7.2f} ms")
+print(f"the run in the command line:        {cli_run:7.2f} ms (its loop's wall_seconds {ms(cli_loop):.2f} ms)")
+print(f"the run as granular.run in Python:  {ms(calls):7.2f} ms (its loop's wall_seconds {ms(inside):.2f} ms)")
+# Negative when the warm Python process (its scene parsed once) beats a fresh process that parses the file.
+print(f"granular.run less the command line: {ms(calls) - cli_run:7.2f} ms")
 print(f"sim.run call with no event:         {1e6 * per_call:7.2f} µs")
