@@ -1,20 +1,174 @@
-//! The layering: no module of `src/` imports one that imports it back (`../shared/tools/layers.py` finds every
-//! circle), and `docs/ARCHITECTURE.md` lists exactly the edges the script prints.
+//! The layering: no module of `src/` imports one that imports it back, and `docs/ARCHITECTURE.md` lists exactly
+//! the edges found here. The check reads `src/` itself, so it needs nothing outside the repository.
+//!
+//! A module is a first-level file or folder of `src/` (`src/engine/queue.rs` belongs to `engine`). An edge A -> B
+//! is any `crate::B` path (or a `crate::{B::…, …}` group) in A's files outside `#[cfg(test)]` modules and comments.
 
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
-use std::process::Command;
+
+/// Module name -> the modules it uses.
+type Edges = BTreeMap<String, BTreeSet<String>>;
+
+/// The text before the file's `#[cfg(test)] mod …` (test modules sit last by convention), without `//` comments.
+fn code_of(text: &str) -> String {
+    let mut end = text.len();
+    let mut from = 0;
+    while let Some(i) = text[from..].find("#[cfg(test)]") {
+        let at = from + i;
+        let rest = text[at + "#[cfg(test)]".len()..].trim_start();
+        if rest.strip_prefix("mod").is_some_and(|r| r.starts_with(char::is_whitespace)) {
+            end = at;
+            break;
+        }
+        from = at + 1;
+    }
+    text[..end].lines().map(|l| l.find("//").map_or(l, |c| &l[..c])).collect::<Vec<_>>().join("\n")
+}
+
+fn leading_ident(s: &str) -> &str {
+    let s = s.trim_start();
+    let n = s.find(|c: char| !(c.is_alphanumeric() || c == '_')).unwrap_or(s.len());
+    &s[..n]
+}
+
+/// The first-level modules named by the `crate::` paths of `code`.
+fn used_modules(code: &str) -> BTreeSet<String> {
+    let mut used = BTreeSet::new();
+    for (i, _) in code.match_indices("crate::") {
+        let rest = &code[i + "crate::".len()..];
+        if let Some(group) = rest.strip_prefix('{') {
+            // Split the group's top-level items at commas outside nested braces.
+            let (mut depth, mut start) = (0usize, 0usize);
+            for (j, c) in group.char_indices() {
+                match c {
+                    '{' => depth += 1,
+                    '}' if depth == 0 => {
+                        used.insert(leading_ident(&group[start..j]).to_string());
+                        break;
+                    }
+                    '}' => depth -= 1,
+                    ',' if depth == 0 => {
+                        used.insert(leading_ident(&group[start..j]).to_string());
+                        start = j + 1;
+                    }
+                    _ => {}
+                }
+            }
+        } else {
+            used.insert(leading_ident(rest).to_string());
+        }
+    }
+    used.remove("");
+    used
+}
+
+/// Every edge among the first-level modules of the source folder `src`.
+fn module_edges(src: &Path) -> Edges {
+    fn walk(dir: &Path, files: &mut Vec<std::path::PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let p = entry.unwrap().path();
+            if p.is_dir() {
+                walk(&p, files);
+            } else if p.extension().is_some_and(|e| e == "rs") {
+                files.push(p);
+            }
+        }
+    }
+    let mut files = Vec::new();
+    walk(src, &mut files);
+    let mut edges = Edges::new();
+    for p in files {
+        let rel = p.strip_prefix(src).unwrap();
+        let first = rel.components().next().unwrap().as_os_str().to_string_lossy();
+        let module = first.strip_suffix(".rs").unwrap_or(&first).to_string();
+        if module == "lib" || module == "main" {
+            continue;
+        }
+        let code = code_of(&std::fs::read_to_string(&p).unwrap());
+        let targets = edges.entry(module.clone()).or_default();
+        targets.extend(used_modules(&code).into_iter().filter(|t| *t != module));
+    }
+    edges.retain(|_, t| !t.is_empty());
+    edges
+}
+
+/// The strongly connected groups of two or more modules (Tarjan), each sorted.
+fn circles(edges: &Edges) -> Vec<Vec<String>> {
+    struct Tarjan<'a> {
+        edges: &'a Edges,
+        index: BTreeMap<&'a str, usize>,
+        low: BTreeMap<&'a str, usize>,
+        stack: Vec<&'a str>,
+        found: Vec<Vec<String>>,
+    }
+    impl<'a> Tarjan<'a> {
+        fn visit(&mut self, v: &'a str) {
+            let i = self.index.len();
+            self.index.insert(v, i);
+            self.low.insert(v, i);
+            self.stack.push(v);
+            for w in self.edges.get(v).into_iter().flatten() {
+                let w = w.as_str();
+                if !self.index.contains_key(w) {
+                    self.visit(w);
+                    let lw = self.low[w];
+                    self.low.entry(v).and_modify(|l| *l = (*l).min(lw));
+                } else if self.stack.contains(&w) {
+                    let iw = self.index[w];
+                    self.low.entry(v).and_modify(|l| *l = (*l).min(iw));
+                }
+            }
+            if self.low[v] == self.index[v] {
+                let at = self.stack.iter().position(|&x| x == v).unwrap();
+                let mut group: Vec<String> = self.stack.drain(at..).map(str::to_string).collect();
+                if group.len() > 1 {
+                    group.sort();
+                    self.found.push(group);
+                }
+            }
+        }
+    }
+    let mut t = Tarjan { edges, index: BTreeMap::new(), low: BTreeMap::new(), stack: Vec::new(), found: Vec::new() };
+    let nodes: BTreeSet<&str> =
+        edges.iter().flat_map(|(a, bs)| std::iter::once(a.as_str()).chain(bs.iter().map(String::as_str))).collect();
+    for v in nodes {
+        if !t.index.contains_key(v) {
+            t.visit(v);
+        }
+    }
+    t.found
+}
+
+fn listing(edges: &Edges) -> Vec<String> {
+    edges.iter().map(|(a, bs)| format!("{a} -> {}", bs.iter().cloned().collect::<Vec<_>>().join(", "))).collect()
+}
 
 #[test]
 fn modules_form_layers_without_a_circle_as_the_architecture_document_says() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let script = root.join("../shared/tools/layers.py");
-    assert!(script.exists(), "{} is missing", script.display());
-    let o = Command::new("python3").arg(&script).arg(root.join("src")).output().unwrap();
-    let text = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "circles among the modules:\n{text}");
+    let edges = module_edges(&root.join("src"));
+    assert!(edges.len() >= 10, "{edges:?}");
+    let found = circles(&edges);
+    assert!(found.is_empty(), "circles among the modules: {found:?}\n{}", listing(&edges).join("\n"));
     let doc = std::fs::read_to_string(root.join("docs/ARCHITECTURE.md")).unwrap();
-    let edges: Vec<&str> = text.lines().filter(|l| l.starts_with("  ") && l.contains(" -> ")).map(str::trim).collect();
-    assert!(edges.len() >= 10, "{text}");
     let listed: Vec<&str> = doc.lines().filter(|l| l.contains(" -> ") && !l.contains('|')).map(str::trim).collect();
-    assert_eq!(listed, edges, "docs/ARCHITECTURE.md's listing differs from layers.py's");
+    assert_eq!(listed, listing(&edges), "docs/ARCHITECTURE.md's listing differs from the modules' edges");
+}
+
+#[test]
+fn a_planted_circle_and_its_edges_are_found() {
+    let dir = std::env::temp_dir().join(format!("granular-layers-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("a")).unwrap();
+    std::fs::write(dir.join("lib.rs"), "pub mod a; pub mod b; pub mod c; use crate::c::X;").unwrap();
+    std::fs::write(dir.join("a/mod.rs"), "use crate::{b::{Y, Z}, c};\n// crate::d in a comment\n").unwrap();
+    std::fs::write(dir.join("b.rs"), "fn f() { crate::a::g() }\n#[cfg(test)]\nmod tests { use crate::c; }\n").unwrap();
+    std::fs::write(dir.join("c.rs"), "#[cfg(test)] fn only_in_tests() {}\npub struct X(crate::b::Y);\n").unwrap();
+    let edges = module_edges(&dir);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(listing(&edges), ["a -> b, c", "b -> a", "c -> b"]);
+    assert_eq!(circles(&edges), [vec!["a".to_string(), "b".into(), "c".into()]]);
+    let acyclic: Edges = [("a".to_string(), ["b".to_string()].into()), ("b".to_string(), ["c".to_string()].into())].into();
+    assert!(circles(&acyclic).is_empty());
 }
