@@ -55,7 +55,9 @@ pub mod observe;
 pub mod output;
 pub mod scenarios;
 pub mod scene;
+pub mod stats;
 pub mod studies;
+pub mod theory;
 pub mod types;
 
 /// The README's Rust examples, compiled and run as doc tests.

@@ -169,6 +169,7 @@ fn a_planted_circle_and_its_edges_are_found() {
     std::fs::remove_dir_all(&dir).unwrap();
     assert_eq!(listing(&edges), ["a -> b, c", "b -> a", "c -> b"]);
     assert_eq!(circles(&edges), [vec!["a".to_string(), "b".into(), "c".into()]]);
-    let acyclic: Edges = [("a".to_string(), ["b".to_string()].into()), ("b".to_string(), ["c".to_string()].into())].into();
+    let acyclic: Edges =
+        [("a".to_string(), ["b".to_string()].into()), ("b".to_string(), ["c".to_string()].into())].into();
     assert!(circles(&acyclic).is_empty());
 }

@@ -2,10 +2,10 @@
 //! 3435, 2006), within 3 standard errors and within 1 %.
 
 use granular::engine::Ballistic;
-use granular::observe::theory::kolafa_rottner;
 use granular::observe::{Sample, block_average, compressibility_series, sample};
 use granular::scenarios::equilibrium;
 use granular::scene::build;
+use granular::theory::kolafa_rottner;
 
 fn measure(phi: f64, seed: u64) -> (f64, f64) {
     let n = 1024;

@@ -2,9 +2,9 @@
 //! v/√T, pooled over well-separated snapshots, must not reject at p = 0.001.
 
 use granular::engine::Ballistic;
-use granular::observe::stats::{ks_test, normal_cdf};
 use granular::scenarios::equilibrium;
 use granular::scene::build;
+use granular::stats::{ks_test, normal_cdf};
 
 #[test]
 fn velocity_components_are_gaussian() {

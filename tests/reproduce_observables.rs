@@ -3,7 +3,7 @@
 //! the `pair_distribution` observer against the Kolafa–Rottner contact value.
 
 use granular::observe::bed::{BoxObserver, MIN_REGION_BINS, SMOOTH_BINS};
-use granular::observe::theory::kolafa_rottner;
+use granular::theory::kolafa_rottner;
 use std::path::Path;
 use std::process::Command;
 

@@ -3,8 +3,8 @@
 
 use granular::config::Scene;
 use granular::engine::{Ballistic, Gravity};
-use granular::observe::block_average;
 use granular::scene::build;
+use granular::stats::block_average;
 
 #[test]
 fn gas_between_two_thermal_walls_has_the_wall_temperature_everywhere() {

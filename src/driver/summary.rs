@@ -3,7 +3,7 @@
 
 use crate::observe::bed::BoxSummary;
 use crate::observe::scalars::ScalarReport;
-use crate::observe::stats::nan_if_null;
+use crate::stats::nan_if_null;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;

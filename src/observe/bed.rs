@@ -9,9 +9,9 @@
 //! smoothed Ñ has a standard deviation of about 1/√42 ≈ 0.15, so +0.4 is 2.6 of them: a uniform bed shows a
 //! spurious region in a few per cent of its samples, a separated bed in nearly all.
 
-use super::stats::{Estimate, block_average, nan_if_null};
 use super::{Observer, load_postcard, save_postcard};
 use crate::engine::SimView;
+use crate::stats::{Estimate, block_average, nan_if_null};
 use rustfft::{FftPlanner, num_complex::Complex};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -143,7 +143,7 @@ fn over_blocks(curves: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
             if v.is_empty() {
                 (f64::NAN, f64::NAN)
             } else {
-                let e = super::stats::independent(&v);
+                let e = crate::stats::independent(&v);
                 (e.mean, e.stderr)
             }
         })
@@ -634,7 +634,7 @@ impl BoxObserver {
         }
     }
 
-    /// Welch spectra of Ñ(x, t) per column over the kept samples ([`super::spectral::segment_length`] segments):
+    /// Welch spectra of Ñ(x, t) per column over the kept samples ([`crate::stats::spectral::segment_length`] segments):
     /// the power summed over columns with its standard error over segments, and the first [`MAP_BINS`] bins per
     /// column.
     #[allow(clippy::type_complexity)]
@@ -644,13 +644,13 @@ impl BoxObserver {
             return (vec![], vec![], vec![], 0, vec![]);
         }
         let dt = (self.times[keep[n - 1]] - self.times[keep[0]]) / (n - 1) as f64;
-        let l = super::spectral::segment_length(n);
+        let l = crate::stats::spectral::segment_length(n);
         let mut omega = vec![];
         let mut totals: Vec<Vec<f64>> = vec![];
         let mut map: Vec<Vec<f64>> = vec![];
         for j in 0..self.bins {
             let series: Vec<f64> = keep.iter().map(|&k| self.spacetime[k][j] as f64).collect();
-            let w = super::spectral::welch(&series, dt, l);
+            let w = crate::stats::spectral::welch(&series, dt, l);
             if totals.is_empty() {
                 totals = vec![vec![0.0; w.omega.len()]; w.segments.len()];
                 map = vec![vec![0.0; self.bins]; w.omega.len().min(MAP_BINS)];
@@ -668,7 +668,7 @@ impl BoxObserver {
         }
         let (power, stderr): (Vec<f64>, Vec<f64>) = (0..omega.len())
             .map(|k| {
-                let e = super::stats::independent(&totals.iter().map(|t| t[k]).collect::<Vec<_>>());
+                let e = crate::stats::independent(&totals.iter().map(|t| t[k]).collect::<Vec<_>>());
                 (e.mean, e.stderr)
             })
             .unzip();
@@ -977,9 +977,7 @@ impl BoxObservable {
 #[typetag::serde(name = "box")]
 impl Observer for BoxObservable {
     fn setup(&mut self, sim: &dyn SimView) {
-        let side: Vec<usize> = (0..sim.boundaries().len())
-            .filter(|&b| sim.boundaries()[b].wall_normal().is_some_and(|n| n[0].abs() > 0.999))
-            .collect();
+        let side = super::side_walls(sim.boundaries()).concat();
         self.live = Some(BoxObserver::new(sim.domain().length[0], sim.len(), 0.0, side));
     }
 
@@ -1104,7 +1102,7 @@ mod velocity_tests {
                 (0..2000).map(|_| 3.0 * (-2.0 * u().ln()).sqrt() * (std::f64::consts::TAU * u()).cos()).collect();
             kurt.push(h.add_velocities(1, &v).unwrap());
         }
-        let k = crate::observe::independent(&kurt);
+        let k = crate::stats::independent(&kurt);
         // Sampling error of the kurtosis of 2000 normals ≈ √(24/2000) ≈ 0.11 per sample, 0.011 for 100.
         assert!((k.mean - 3.0).abs() < 4.0 * k.stderr && k.stderr < 0.02, "kurtosis {} ± {}", k.mean, k.stderr);
         let du = 2.0 * VEL_RANGE / VEL_BINS as f64;

@@ -11,10 +11,10 @@
 //! changes of C(x) between columns where C differs from 0 by more than [`SIGNIFICANT`] standard errors (0 when no
 //! column does). Without mean flow C(x)/stderr is a standard normal per column: χ²/dof of C against 0 is ≈ 1.
 
-use super::stats::{Estimate, independent};
 use super::{Observer, load_postcard, save_postcard};
 use crate::engine::SimView;
 use crate::output::svg;
+use crate::stats::{Estimate, independent};
 use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -145,15 +145,15 @@ pub struct FlowSummary {
     /// Circulation strength: the largest |C(x)|, with that column's standard error.
     pub circulation: Estimate,
     /// χ² of C(x) against 0 per column: ≈ 1 without mean flow.
-    #[serde(deserialize_with = "super::stats::nan_if_null")]
+    #[serde(deserialize_with = "crate::stats::nan_if_null")]
     pub circulation_chi2: f64,
     /// Columns in that χ².
     pub columns: usize,
     /// χ² of the net flux Q(x) against 0 per column: ≈ 1 when no mass drifts sideways (closed rolls or no flow).
-    #[serde(deserialize_with = "super::stats::nan_if_null")]
+    #[serde(deserialize_with = "crate::stats::nan_if_null")]
     pub net_flux_chi2: f64,
     /// Mean roll width W / rolls (NaN without rolls).
-    #[serde(deserialize_with = "super::stats::nan_if_null")]
+    #[serde(deserialize_with = "crate::stats::nan_if_null")]
     pub roll_width: f64,
 }
 

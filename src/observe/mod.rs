@@ -10,16 +10,17 @@
 
 pub mod bed;
 pub mod flow;
+pub mod lateral;
 pub mod pair;
 pub mod scalars;
-pub mod spectral;
-pub mod stats;
-pub mod theory;
 pub mod wall_clock;
 
 use crate::engine::SimView;
 pub use scalars::Scalars;
-pub use stats::{Estimate, block_average, independent};
+// The analysis floor's modules under their earlier paths (`observe::stats`, `observe::spectral`,
+// `observe::theory`), which scripts and plug-ins outside the crate use.
+pub use crate::stats::{self, Estimate, block_average, independent, spectral};
+pub use crate::theory;
 
 /// Something that records the simulation at sampling times and reports what it found.
 #[typetag::serde(tag = "type")]
@@ -49,6 +50,14 @@ pub trait Observer: std::fmt::Debug + Send + Sync {
 
     /// Restore what [`Observer::save_state`] returned.
     fn load_state(&mut self, state: &[u8]) -> Result<(), String>;
+}
+
+/// The side walls among `boundaries`: static flat walls whose inward normal is +x (index 0) or −x (index 1).
+pub fn side_walls(boundaries: &[Box<dyn crate::boundary::Boundary>]) -> [Vec<usize>; 2] {
+    let facing = |sign: f64| -> Vec<usize> {
+        (0..boundaries.len()).filter(|&b| boundaries[b].wall_normal().is_some_and(|n| sign * n[0] > 0.999)).collect()
+    };
+    [facing(1.0), facing(-1.0)]
 }
 
 /// Save an observer's state with postcard (the checkpoint format).

@@ -2,9 +2,9 @@
 //! box, g(r) = A ⟨pairs in [r, r + dr)⟩ / (½ N (N − 1) · 2π r̄ dr) with r̄ the bin's mean radius
 //! (π(r₂² − r₁²) = 2π r̄ dr exactly), error bars from blocks of samples.
 
-use super::stats::independent;
 use super::{Observer, load_postcard, save_postcard};
 use crate::engine::SimView;
+use crate::stats::independent;
 use crate::types::minimum_image;
 use serde::{Deserialize, Serialize};
 

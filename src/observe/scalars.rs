@@ -2,9 +2,9 @@
 //! averages with error bars — temperature, Sonine a₂, compressibility factor Z (elastic discs in a periodic box
 //! without walls or field), cooling rate per collision (inelastic, free), and collision rate per disc.
 
-use super::stats::{Estimate, block_average};
 use super::{Sample, compressibility_series, cooling_rate_series, load_postcard, sample, save_postcard};
 use crate::engine::SimView;
+use crate::stats::{Estimate, block_average};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 

@@ -6,6 +6,7 @@
 
 use crate::boundary::{Drive, base_model};
 use crate::config::{ConfigError, Scenario, check_positive, check_range};
+use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use serde::{Deserialize, Serialize};
 
 fn one() -> f64 {
@@ -15,13 +16,13 @@ fn epsilon() -> f64 {
     0.75
 }
 fn nu0() -> f64 {
-    0.077
+    PAPER_NU0
 }
 fn ratio() -> f64 {
     0.01
 }
 fn width() -> f64 {
-    624.0
+    PAPER_WIDTH
 }
 fn tc_default() -> f64 {
     1e-4
@@ -224,7 +225,7 @@ impl VibratedBox {
         // ε = π Nσ (1 − e²) × epsilon_per_loss: e = 0 is the most ε can be.
         let most = std::f64::consts::PI * self.n_sigma * reading.epsilon_per_loss();
         check_range("scenario.epsilon", self.epsilon, 0.0, most)?;
-        let t_ref = std::f64::consts::PI * self.n_sigma / (4.0 * self.nu0);
+        let t_ref = reference_temperature(self.n_sigma, self.nu0);
         let restitution = (1.0 - self.epsilon / most).sqrt();
         let u0 = (self.epsilon * t_ref).sqrt();
         let omega = 1.0 / (t_ref.sqrt() * self.frequency_ratio);

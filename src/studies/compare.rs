@@ -5,7 +5,7 @@ use super::Print;
 use crate::boundary::{Boundary, base_model};
 use crate::config::{ConfigError, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs};
-use crate::observe::{Estimate, independent};
+use crate::stats::{Estimate, independent};
 use serde::Deserialize;
 use std::fmt::Write as _;
 use std::path::Path;

@@ -12,16 +12,16 @@
 //! (or the Slurm array variables) runs every n-th of them.
 
 use super::Print;
-use super::reproduce::claims::{across, crossing};
 use super::reproduce::seed_of;
 use super::sweep::shard;
 use crate::config::{ConfigError, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs, write};
-use crate::observe::Estimate;
 use crate::observe::bed::BoxSummary;
 use crate::observe::flow::FlowSummary;
 use crate::output::svg;
 use crate::scenarios::{VibratedBox, WallVelocity};
+use crate::stats::{Estimate, across, crossing};
+use crate::theory::mapping::PAPER_WIDTH;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -486,7 +486,7 @@ fn convection(plan: &Plan, results: &[PointResult]) -> String {
         }
         let Some(r) = results.iter().find(|r| r.point.n_sigma == n && r.point.epsilon == eps) else { continue };
         let k = r.roll_count();
-        let width = if k.mean > 0.0 { format!("{:.0}", 624.0 / k.mean) } else { "—".into() };
+        let width = if k.mean > 0.0 { format!("{:.0}", PAPER_WIDTH / k.mean) } else { "—".into() };
         let _ = writeln!(
             s,
             "| {n} | {} | {:.1} ± {:.1} | {width} | {:.1} ± {:.1} | {:.1} ± {:.1} | {}/{} |",

@@ -10,8 +10,8 @@
 use super::Print;
 use crate::config::Scene;
 use crate::driver::{Job, RunError, run_jobs};
-use crate::observe::{Estimate, independent};
 use crate::output::write_atomic;
+use crate::stats::{Estimate, independent};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 

@@ -2,9 +2,10 @@
 //! [`CRITERIA`] (the report prints it before its tables) and applied here mechanically.
 
 use super::{Done, Kind, Plan, Reading, Replica};
-use crate::observe::spectral::{Peak, chi_square_survival, test_peak};
-use crate::observe::theory::kolafa_rottner;
-use crate::observe::{Estimate, independent};
+use crate::stats::spectral::{Peak, chi_square_survival, test_peak};
+use crate::stats::{Estimate, across, binomial_two_sided, combine, constant_fit, crossing, mean, weighted_slope};
+use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
+use crate::theory::{pressure, profiles};
 
 /// The criteria, as the report states them.
 pub const CRITERIA: &str = "\
@@ -94,30 +95,6 @@ pub struct Row {
     pub verdict: Verdict,
 }
 
-/// Mean of the finite values (NaN if none).
-pub fn mean(values: impl Iterator<Item = f64>) -> f64 {
-    let v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
-    if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 }
-}
-
-/// Mean ± standard error across the finite values (replicas).
-pub fn across(values: impl Iterator<Item = f64>) -> Estimate {
-    let v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
-    independent(&v)
-}
-
-/// Mean of estimates with the error of the mean from their own errors (√Σσ²/n): replicas' block errors.
-pub fn combine(estimates: &[Estimate]) -> Estimate {
-    let e: Vec<&Estimate> = estimates.iter().filter(|e| e.mean.is_finite() && e.stderr.is_finite()).collect();
-    let n = e.len() as f64;
-    Estimate {
-        mean: e.iter().map(|e| e.mean).sum::<f64>() / n,
-        stderr: e.iter().map(|e| e.stderr * e.stderr).sum::<f64>().sqrt() / n,
-        tau_int: f64::NAN,
-        samples: e.len(),
-    }
-}
-
 /// "a ± b" with three decimals (or significant digits for small numbers).
 pub fn fmt(e: &Estimate) -> String {
     if e.mean.abs() < 0.01 && e.mean != 0.0 {
@@ -173,13 +150,6 @@ pub fn decision_text(d: &Done) -> String {
     )
 }
 
-/// Where `y(x)` first crosses ½ going up (linear interpolation), if it does.
-pub fn crossing(x: &[f64], y: &[f64]) -> Option<f64> {
-    (1..x.len()).find_map(|k| {
-        (y[k - 1] < 0.5 && y[k] >= 0.5).then(|| x[k - 1] + (0.5 - y[k - 1]) / (y[k] - y[k - 1]) * (x[k] - x[k - 1]))
-    })
-}
-
 /// The wall temperature at which the thermal base gives a bed temperature `target`: log–log interpolation in
 /// the (T_w, T_bed) points, or proportional scaling from a single point.
 pub fn interpolate_wall_temperature(points: &[(f64, f64)], target: f64) -> f64 {
@@ -225,48 +195,6 @@ pub fn structure(r: &[f64], g: &[f64], e: &[f64]) -> Option<Structure> {
     Some(Structure { minimum: (r[m], g[m], e[m]), second: (r[p], g[p], e[p]) })
 }
 
-/// Exact two-sided binomial p-value of k successes in n fair trials (the total probability of outcomes no
-/// likelier than k).
-pub fn binomial_two_sided(k: usize, n: usize) -> f64 {
-    let pmf = |j: usize| -> f64 {
-        let mut c = 1.0;
-        for i in 0..j {
-            c *= (n - i) as f64 / (i + 1) as f64;
-        }
-        c * 0.5f64.powi(n as i32)
-    };
-    let pk = pmf(k);
-    ((0..=n).map(pmf).filter(|&p| p <= pk * (1.0 + 1e-9)).sum::<f64>()).min(1.0)
-}
-
-/// Weighted least-squares slope of y against x with standard errors `e` of y, and the slope's standard error
-/// (scaled up by √(χ²/dof) when the points scatter more than their errors say).
-pub fn weighted_slope(x: &[f64], y: &[f64], e: &[f64]) -> (f64, f64) {
-    let w: Vec<f64> = e.iter().map(|e| 1.0 / (e * e).max(1e-300)).collect();
-    let sw: f64 = w.iter().sum();
-    let mx = x.iter().zip(&w).map(|(x, w)| x * w).sum::<f64>() / sw;
-    let my = y.iter().zip(&w).map(|(y, w)| y * w).sum::<f64>() / sw;
-    let sxx: f64 = x.iter().zip(&w).map(|(x, w)| w * (x - mx).powi(2)).sum();
-    let sxy: f64 = x.iter().zip(y).zip(&w).map(|((x, y), w)| w * (x - mx) * (y - my)).sum();
-    let b = sxy / sxx;
-    let chi2: f64 = x.iter().zip(y).zip(&w).map(|((x, y), w)| w * (y - my - b * (x - mx)).powi(2)).sum();
-    let dof = (x.len() as f64 - 2.0).max(1.0);
-    (b, (1.0 / sxx).sqrt() * (chi2 / dof).sqrt().max(1.0))
-}
-
-/// χ² of estimates against their weighted mean, its degrees of freedom and p-value.
-pub fn constant_fit(values: &[Estimate]) -> (f64, usize, f64) {
-    let v: Vec<&Estimate> = values.iter().filter(|e| e.mean.is_finite() && e.stderr > 0.0).collect();
-    if v.len() < 2 {
-        return (f64::NAN, 0, f64::NAN);
-    }
-    let w: Vec<f64> = v.iter().map(|e| 1.0 / (e.stderr * e.stderr)).collect();
-    let m = v.iter().zip(&w).map(|(e, w)| e.mean * w).sum::<f64>() / w.iter().sum::<f64>();
-    let chi2: f64 = v.iter().zip(&w).map(|(e, w)| w * (e.mean - m).powi(2)).sum();
-    let dof = v.len() - 1;
-    (chi2, dof, chi_square_survival(chi2, dof as f64))
-}
-
 /// Rows of the per-sample series at or after `from`.
 fn after(r: &Replica, from: f64) -> Vec<[f64; 9]> {
     r.report.series.iter().copied().filter(|row| row[0] >= from).collect()
@@ -284,7 +212,7 @@ fn window(rows: &[[f64; 9]], col: usize) -> Estimate {
     if v.len() < 2 {
         Estimate { mean: f64::NAN, stderr: f64::NAN, tau_int: f64::NAN, samples: v.len() }
     } else {
-        crate::observe::block_average(&v)
+        crate::stats::block_average(&v)
     }
 }
 
@@ -349,14 +277,7 @@ pub fn net_flux(d: &Done) -> Vec<(f64, Estimate, Estimate)> {
 pub fn eos_flux(r: &Replica) -> f64 {
     let rep = &r.report;
     let dy = rep.height.get(1).zip(rep.height.first()).map_or(f64::NAN, |(a, b)| a - b);
-    rep.density_profile
-        .iter()
-        .zip(&rep.temperature_profile)
-        .filter(|(n, t)| n.is_finite() && t.is_finite() && **n > 0.0)
-        .map(|(&n, &t)| {
-            n * kolafa_rottner((std::f64::consts::FRAC_PI_4 * n).min(0.9)) * (t / std::f64::consts::TAU).sqrt() * dy
-        })
-        .sum()
+    profiles::side_wall_rate(&rep.density_profile, &rep.temperature_profile, dy)
 }
 
 /// The uniform bed against kinetic theory (criterion 12): replica-mean profiles, the dilute and hydrostatic
@@ -395,30 +316,9 @@ pub fn homogeneous(d: &Done, t_ref: f64) -> Homogeneous {
     let (n, n_err) = bin(&|r| &r.report.density_profile);
     let temperature = bin(&|r| &r.report.temperature_profile);
     let nu = (n.iter().map(|x| quarter * x).collect(), n_err.iter().map(|x| quarter * x).collect());
-    let dilute = z.iter().map(|z| 0.077 * (-z / t_ref).exp()).collect();
-    // Weight above the middle of each bin (g = m = 1): half this bin plus every bin above.
-    let mut above = vec![0.0; z.len()];
-    let mut acc = 0.0;
-    for k in (0..z.len()).rev() {
-        let nk = if n[k].is_finite() { n[k] } else { 0.0 };
-        above[k] = acc + 0.5 * nk * dz;
-        acc += nk * dz;
-    }
-    let pressure = |n: f64, t: f64| n * t * kolafa_rottner((quarter * n).min(0.9));
-    let hydrostatic = (0..z.len())
-        .map(|k| {
-            let t = temperature.0[k];
-            if !(t.is_finite() && t > 0.0 && above[k] > 0.0) {
-                return f64::NAN;
-            }
-            let (mut lo, mut hi) = (0.0, 1.14);
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                if pressure(mid, t) < above[k] { lo = mid } else { hi = mid }
-            }
-            quarter * 0.5 * (lo + hi)
-        })
-        .collect();
+    let dilute = z.iter().map(|&z| profiles::dilute_area_fraction(z, PAPER_NU0, t_ref)).collect();
+    let above = profiles::weight_above(&n, dz);
+    let hydrostatic = (0..z.len()).map(|k| profiles::hydrostatic_area_fraction(above[k], temperature.0[k])).collect();
     let balance = (0..z.len())
         .filter(|&k| z[k] >= 1.0 && z[k] <= 3.0 * t_ref && n[k] > 0.0 && temperature.0[k].is_finite())
         .map(|k| (pressure(n[k], temperature.0[k]) / above[k] - 1.0).abs())
@@ -534,7 +434,7 @@ pub fn epsilon_scan(r: &Reading) -> Vec<(f64, &Done)> {
 pub fn width_scan(r: &Reading) -> Vec<(f64, &Done)> {
     family(r, |k| match k {
         Kind::Width(w) => Some(*w),
-        Kind::Reference => Some(624.0),
+        Kind::Reference => Some(PAPER_WIDTH),
         _ => None,
     })
 }
@@ -614,7 +514,7 @@ pub fn rows(r: &Reading, plan: &Plan) -> Vec<Row> {
         .find(|&w| widths.iter().filter(|(x, _)| *x >= w).all(|(_, d)| separates(d).0 == Decision::Yes));
     let (small, large) = (widths.first(), widths.last());
     let ok2 = match (small, large) {
-        (Some((_, s)), Some((wl, l))) if *wl > 624.0 => {
+        (Some((_, s)), Some((wl, l))) if *wl > PAPER_WIDTH => {
             let (rl, r0) = (regions(l), regions(reference));
             let (wl_, w0) = (region_width(l), region_width(reference));
             separates(s).0 == Decision::No
@@ -636,7 +536,7 @@ pub fn rows(r: &Reading, plan: &Plan) -> Vec<Row> {
                     decision_text(d),
                     fmt(&regions(d)),
                     fmt(&region_width(d)),
-                    if *w >= 624.0 {
+                    if *w >= PAPER_WIDTH {
                         format!(", change first→last quarter {}", fmt(&coarsening(d)))
                     } else {
                         String::new()
@@ -646,7 +546,7 @@ pub fn rows(r: &Reading, plan: &Plan) -> Vec<Row> {
                 .join("; "),
             smallest_separating.map_or("none".into(), |w| format!("W = {w}"))
         ),
-        verdict: if large.is_some_and(|l| l.0 > 624.0) { Verdict::of(ok2) } else { Verdict::Undecided },
+        verdict: if large.is_some_and(|l| l.0 > PAPER_WIDTH) { Verdict::of(ok2) } else { Verdict::Undecided },
     });
     // 3: the profile.
     let dense = across(reference.replicas.iter().map(|x| x.report.summary.dense_level.map_or(f64::NAN, |e| e.mean)));
@@ -903,7 +803,7 @@ pub fn rows(r: &Reading, plan: &Plan) -> Vec<Row> {
     });
     // 11: left–right symmetry.
     let mut signs = vec![];
-    for d in r.done.iter().filter(|d| d.case.width == 624.0 && d.case.n_sigma == 1.0) {
+    for d in r.done.iter().filter(|d| d.case.width == PAPER_WIDTH && d.case.n_sigma == 1.0) {
         for (rep, c1) in d.replicas.iter().zip(first_modes(d)) {
             if replica_separates(rep) {
                 signs.push(c1 > 0.0);
@@ -919,7 +819,7 @@ pub fn rows(r: &Reading, plan: &Plan) -> Vec<Row> {
         verdict: if signs.len() < 4 { Verdict::Undecided } else { Verdict::of(p11 >= 0.01) },
     });
     // 12: the homogeneous state against kinetic theory.
-    let t_ref = std::f64::consts::PI / (4.0 * 0.077);
+    let t_ref = reference_temperature(1.0, PAPER_NU0);
     if let Some(d) = r.case(&Kind::Epsilon(0.2)) {
         let h = homogeneous(d, t_ref);
         let within = |e: &Estimate, target: f64| (e.mean / target - 1.0).abs() <= 0.15;

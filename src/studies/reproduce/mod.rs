@@ -16,6 +16,7 @@ use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::observe::bed::BoxReport;
 use crate::scenarios::{VibratedBox, WallVelocity};
+use crate::theory::mapping::PAPER_WIDTH;
 use std::path::{Path, PathBuf};
 
 /// What the reproduction runs: the same plan for every reading.
@@ -168,7 +169,7 @@ fn vibrated(reading: WallVelocity, name: String, kind: Kind, time: (f64, f64)) -
         kind,
         n_sigma: 1.0,
         epsilon: 0.75,
-        width: 624.0,
+        width: PAPER_WIDTH,
         base: VIBRATING.into(),
         time,
         wall_temperature: None,
@@ -368,7 +369,7 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
     // together; and elastic boxes at the measured area fractions.
     let mut calibrations: Vec<Calibration> = vec![];
     for reading in READINGS {
-        let target = claims::mean(
+        let target = crate::stats::mean(
             done.iter()
                 .filter(|d| d.case.reading == reading && d.case.kind == Kind::Reference)
                 .flat_map(|d| d.replicas.iter().map(|r| r.summary.temperature)),
@@ -381,7 +382,7 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
             .map(|d| {
                 (
                     d.case.wall_temperature.unwrap_or(f64::NAN),
-                    claims::mean(d.replicas.iter().map(|r| r.summary.temperature)),
+                    crate::stats::mean(d.replicas.iter().map(|r| r.summary.temperature)),
                 )
             })
             .collect()
@@ -396,7 +397,7 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
     let mut eq_phis = vec![];
     for reading in READINGS {
         let reference = done.iter().find(|d| d.case.reading == reading && d.case.kind == Kind::Reference).expect("ran");
-        let phi = |f: fn(&Replica) -> f64| claims::mean(reference.replicas.iter().map(f)).clamp(0.01, 0.72);
+        let phi = |f: fn(&Replica) -> f64| crate::stats::mean(reference.replicas.iter().map(f)).clamp(0.01, 0.72);
         for (name, p) in [
             ("equilibrium_dense", phi(|r| r.report.summary.strip_area_fraction_dense)),
             ("equilibrium_dilute", phi(|r| r.report.summary.strip_area_fraction_dilute)),

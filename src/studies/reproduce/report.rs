@@ -1,12 +1,14 @@
 //! The reproduction's report (`report.md`) and its plots, each written beside the CSV of its data.
 
-use super::claims::{self, CRITERIA, Row, Verdict, across, fmt};
+use super::claims::{self, CRITERIA, Row, Verdict, fmt};
 use super::{Done, Kind, Plan, Reading};
 use crate::driver::RunError;
-use crate::observe::Estimate;
 use crate::output::svg::{Scale, Series, heat_map, heat_map_csv, line_plot, power_map, series_csv};
 use crate::output::write_atomic;
 use crate::scenarios::WallVelocity;
+use crate::stats::Estimate;
+use crate::stats::across;
+use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -43,7 +45,7 @@ fn reading_title(r: WallVelocity) -> &'static str {
 
 /// Write `report.md` and every plot.
 pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wall: f64) -> Result<(), RunError> {
-    let t_ref = std::f64::consts::PI / (4.0 * 0.077);
+    let t_ref = reference_temperature(1.0, PAPER_NU0);
     let tables: Vec<Vec<Row>> = readings.iter().map(|r| claims::rows(r, plan)).collect();
     let runs: usize =
         readings.iter().flat_map(|r| &r.done).map(|d| d.replicas.len()).sum::<usize>() + corrected.replicas.len();
@@ -249,7 +251,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
     };
     // Ñ(x) for W = 624 and the widest other width, against x/W (the paper's Fig. 2).
     let widths = claims::width_scan(r);
-    let other = widths.iter().rev().find(|(w, _)| *w != 624.0).map(|w| w.1);
+    let other = widths.iter().rev().find(|(w, _)| *w != PAPER_WIDTH).map(|w| w.1);
     let profile = |d: &Done| {
         let (m, e) = mirrored(d, |x| x.report.scaled_density.clone());
         let x: Vec<f64> = d.replicas[0].report.x.iter().map(|x| x / d.case.width).collect();
@@ -294,8 +296,9 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
     );
     // The uniform bed against kinetic theory (row 12).
     if let Some(d) = r.case(&Kind::Epsilon(0.2)) {
-        let h = claims::homogeneous(d, std::f64::consts::PI / (4.0 * 0.077));
-        let top = h.z.iter().position(|&z| z > 4.0 * std::f64::consts::PI / (4.0 * 0.077)).unwrap_or(h.z.len());
+        let t_ref = reference_temperature(1.0, PAPER_NU0);
+        let h = claims::homogeneous(d, t_ref);
+        let top = h.z.iter().position(|&z| z > 4.0 * t_ref).unwrap_or(h.z.len());
         let z = &h.z[..top];
         line(
             "homogeneous_profile",
@@ -318,8 +321,8 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
             &[Series::with_err(
                 "measured",
                 z,
-                &h.temperature.0[..top].iter().map(|t| t / (std::f64::consts::PI / (4.0 * 0.077))).collect::<Vec<_>>(),
-                &h.temperature.1[..top].iter().map(|t| t / (std::f64::consts::PI / (4.0 * 0.077))).collect::<Vec<_>>(),
+                &h.temperature.0[..top].iter().map(|t| t / t_ref).collect::<Vec<_>>(),
+                &h.temperature.1[..top].iter().map(|t| t / t_ref).collect::<Vec<_>>(),
             )],
             Scale::Linear,
             Scale::Linear,
@@ -435,7 +438,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
     let over_time =
         |d: &Done| -> (Vec<f64>, Vec<f64>) { d.replicas[0].report.series.iter().map(|x| (x[0], x[2])).unzip() };
     let (t0, c0) = over_time(reference);
-    let widest = widths.last().map(|w| w.1).filter(|d| d.case.width != 624.0);
+    let widest = widths.last().map(|w| w.1).filter(|d| d.case.width != PAPER_WIDTH);
     let (t1, c1) = widest.map_or((vec![], vec![]), over_time);
     let widest_name = widest.map_or(String::new(), |d| format!("W = {}", d.case.width));
     let mut counts = vec![Series::new("W = 624", &t0, &c0)];

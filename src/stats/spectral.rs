@@ -6,7 +6,7 @@
 //! "Spectral analysis for physical applications", 1993, §6.17): the peak test uses that law, with a Bonferroni
 //! correction for the number of frequencies searched.
 
-use super::stats::normal_cdf;
+use super::normal_cdf;
 use rustfft::{FftPlanner, num_complex::Complex};
 
 /// Segment-averaged periodograms of one series.
@@ -40,7 +40,7 @@ pub fn segment_length(n: usize) -> usize {
 /// samples. Normalised so that Σ_k S_k Δω/π over the one-sided bins approximates the variance of x.
 ///
 /// ```
-/// use granular::observe::spectral::welch;
+/// use granular::stats::spectral::welch;
 ///
 /// // White noise of variance 1: the density is flat at dt (the one-sided PSD in radian frequency is var·dt/π·π).
 /// let mut s = 1u64;

@@ -1,5 +1,11 @@
-//! Error bars: block averaging (Flyvbjerg & Petersen 1989) and a Kolmogorov–Smirnov goodness-of-fit test.
+//! The analysis floor's statistics: error bars by block averaging (Flyvbjerg & Petersen 1989), means across
+//! replicas, fits and tests ([`fit`]), Welch spectra with a red-noise peak test ([`spectral`]) and a
+//! Kolmogorov–Smirnov goodness-of-fit test. Nothing here knows the engine: every function takes numbers.
 
+pub mod fit;
+pub mod spectral;
+
+pub use fit::{across, binomial_two_sided, combine, constant_fit, crossing, local_log_slope, mean, weighted_slope};
 use serde::{Deserialize, Deserializer, Serialize};
 
 /// Read a number that JSON may hold as `null` (how a NaN is written) back as NaN.
@@ -27,7 +33,7 @@ pub struct Estimate {
 /// statistical error), with at least 16 blocks left.
 ///
 /// ```
-/// use granular::observe::block_average;
+/// use granular::stats::block_average;
 ///
 /// // A series correlated over runs of 8: the naive error would be √8 too small.
 /// let x: Vec<f64> = (0..4096).map(|k| if (k / 8) % 2 == 0 { 1.0 } else { -1.0 }).collect();
@@ -73,7 +79,7 @@ fn stderr_of(x: &[f64], mean: f64) -> f64 {
 /// Mean and standard error of independent values (replicas).
 ///
 /// ```
-/// let e = granular::observe::independent(&[1.0, 2.0, 3.0, 4.0]);
+/// let e = granular::stats::independent(&[1.0, 2.0, 3.0, 4.0]);
 /// assert_eq!(e.mean, 2.5);
 /// assert!((e.stderr - (5.0f64 / 12.0).sqrt()).abs() < 1e-15); // s/√n, s² = 5/3
 /// ```
@@ -87,7 +93,7 @@ pub fn independent(x: &[f64]) -> Estimate {
 /// Kolmogorov–Smirnov statistic D and asymptotic p-value of `samples` against the CDF `cdf`.
 ///
 /// ```
-/// use granular::observe::stats::{ks_test, normal_cdf};
+/// use granular::stats::{ks_test, normal_cdf};
 ///
 /// // Evenly spread quantiles of the uniform distribution fit it; the same points do not fit a Gaussian.
 /// let mut u: Vec<f64> = (0..1000).map(|k| (k as f64 + 0.5) / 1000.0).collect();

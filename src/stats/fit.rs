@@ -1,0 +1,178 @@
+//! Fits and tests on estimates: means across replicas, combined block errors, weighted least squares, χ² against
+//! a constant, an exact binomial test, and the local log-slope of a curve sampled with errors.
+
+use super::spectral::chi_square_survival;
+use super::{Estimate, independent};
+
+/// Mean of the finite values (NaN if none).
+pub fn mean(values: impl Iterator<Item = f64>) -> f64 {
+    let v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 }
+}
+
+/// Mean ± standard error across the finite values (replicas).
+pub fn across(values: impl Iterator<Item = f64>) -> Estimate {
+    let v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    independent(&v)
+}
+
+/// Mean of estimates with the error of the mean from their own errors (√Σσ²/n): replicas' block errors.
+pub fn combine(estimates: &[Estimate]) -> Estimate {
+    let e: Vec<&Estimate> = estimates.iter().filter(|e| e.mean.is_finite() && e.stderr.is_finite()).collect();
+    let n = e.len() as f64;
+    Estimate {
+        mean: e.iter().map(|e| e.mean).sum::<f64>() / n,
+        stderr: e.iter().map(|e| e.stderr * e.stderr).sum::<f64>().sqrt() / n,
+        tau_int: f64::NAN,
+        samples: e.len(),
+    }
+}
+
+/// Where `y(x)` first crosses ½ going up (linear interpolation), if it does.
+pub fn crossing(x: &[f64], y: &[f64]) -> Option<f64> {
+    (1..x.len()).find_map(|k| {
+        (y[k - 1] < 0.5 && y[k] >= 0.5).then(|| x[k - 1] + (0.5 - y[k - 1]) / (y[k] - y[k - 1]) * (x[k] - x[k - 1]))
+    })
+}
+
+/// Exact two-sided binomial p-value of k successes in n fair trials (the total probability of outcomes no
+/// likelier than k).
+pub fn binomial_two_sided(k: usize, n: usize) -> f64 {
+    let pmf = |j: usize| -> f64 {
+        let mut c = 1.0;
+        for i in 0..j {
+            c *= (n - i) as f64 / (i + 1) as f64;
+        }
+        c * 0.5f64.powi(n as i32)
+    };
+    let pk = pmf(k);
+    ((0..=n).map(pmf).filter(|&p| p <= pk * (1.0 + 1e-9)).sum::<f64>()).min(1.0)
+}
+
+/// Weighted least-squares slope of y against x with standard errors `e` of y, and the slope's standard error
+/// (scaled up by √(χ²/dof) when the points scatter more than their errors say).
+pub fn weighted_slope(x: &[f64], y: &[f64], e: &[f64]) -> (f64, f64) {
+    let w: Vec<f64> = e.iter().map(|e| 1.0 / (e * e).max(1e-300)).collect();
+    let sw: f64 = w.iter().sum();
+    let mx = x.iter().zip(&w).map(|(x, w)| x * w).sum::<f64>() / sw;
+    let my = y.iter().zip(&w).map(|(y, w)| y * w).sum::<f64>() / sw;
+    let sxx: f64 = x.iter().zip(&w).map(|(x, w)| w * (x - mx).powi(2)).sum();
+    let sxy: f64 = x.iter().zip(y).zip(&w).map(|((x, y), w)| w * (x - mx) * (y - my)).sum();
+    let b = sxy / sxx;
+    let chi2: f64 = x.iter().zip(y).zip(&w).map(|((x, y), w)| w * (y - my - b * (x - mx)).powi(2)).sum();
+    let dof = (x.len() as f64 - 2.0).max(1.0);
+    (b, (1.0 / sxx).sqrt() * (chi2 / dof).sqrt().max(1.0))
+}
+
+/// χ² of estimates against their weighted mean, its degrees of freedom and p-value.
+pub fn constant_fit(values: &[Estimate]) -> (f64, usize, f64) {
+    let v: Vec<&Estimate> = values.iter().filter(|e| e.mean.is_finite() && e.stderr > 0.0).collect();
+    if v.len() < 2 {
+        return (f64::NAN, 0, f64::NAN);
+    }
+    let w: Vec<f64> = v.iter().map(|e| 1.0 / (e.stderr * e.stderr)).collect();
+    let m = v.iter().zip(&w).map(|(e, w)| e.mean * w).sum::<f64>() / w.iter().sum::<f64>();
+    let chi2: f64 = v.iter().zip(&w).map(|(e, w)| w * (e.mean - m).powi(2)).sum();
+    let dof = v.len() - 1;
+    (chi2, dof, chi_square_survival(chi2, dof as f64))
+}
+
+/// The local log-slope d ln y / d ln x at `at` of a curve sampled with standard errors: a weighted least-squares
+/// quadratic in u = ln(x/at) through the points with |u| ≤ `window` (a straight line when only two are there),
+/// whose linear coefficient is the slope; its standard error from the fit's covariance, scaled up by √(χ²/dof)
+/// when the points scatter more than their errors say. The errors of ln y are e/y.
+///
+/// ```
+/// use granular::stats::local_log_slope;
+///
+/// // y = x / (1 + x²): d ln y / d ln x = (1 − x²)/(1 + x²), zero at x = 1 and −0.6 at x = 2.
+/// let x: Vec<f64> = (1..=40).map(|k| 0.1 * k as f64).collect();
+/// let y: Vec<f64> = x.iter().map(|x| x / (1.0 + x * x)).collect();
+/// let e: Vec<f64> = y.iter().map(|y| 1e-3 * y).collect();
+/// let s = local_log_slope(&x, &y, &e, 2.0, 0.1).unwrap();
+/// assert!((s.mean + 0.6).abs() < 0.01, "{s:?}");
+/// ```
+pub fn local_log_slope(x: &[f64], y: &[f64], e: &[f64], at: f64, window: f64) -> Option<Estimate> {
+    let pts: Vec<(f64, f64, f64)> = x
+        .iter()
+        .zip(y)
+        .zip(e)
+        .filter(|((x, y), e)| **x > 0.0 && **y > 0.0 && **e > 0.0 && e.is_finite())
+        .map(|((&x, &y), &e)| ((x / at).ln(), y.ln(), (y / e).powi(2)))
+        .filter(|(u, _, _)| u.abs() <= window)
+        .collect();
+    let terms = if pts.len() >= 4 { 3 } else { 2 };
+    if pts.len() < terms {
+        return None;
+    }
+    // Normal equations of the weighted fit ln y = Σ c_j u^j.
+    let mut a = nalgebra::DMatrix::<f64>::zeros(terms, terms);
+    let mut b = nalgebra::DVector::<f64>::zeros(terms);
+    for &(u, v, w) in &pts {
+        for i in 0..terms {
+            b[i] += w * v * u.powi(i as i32);
+            for j in 0..terms {
+                a[(i, j)] += w * u.powi((i + j) as i32);
+            }
+        }
+    }
+    let cov = a.try_inverse()?;
+    let c = &cov * b;
+    let chi2: f64 =
+        pts.iter().map(|&(u, v, w)| w * (v - (0..terms).map(|j| c[j] * u.powi(j as i32)).sum::<f64>()).powi(2)).sum();
+    let dof = pts.len() - terms;
+    let scale = if dof > 0 { (chi2 / dof as f64).sqrt().max(1.0) } else { 1.0 };
+    Some(Estimate { mean: c[1], stderr: cov[(1, 1)].sqrt() * scale, tau_int: f64::NAN, samples: pts.len() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A planted van der Waals-like curve with 2% Gaussian noise: the slope estimate at five points lies within
+    /// 3 of its own standard errors of the exact slope, and the error is of the size the noise implies.
+    #[test]
+    fn the_log_slope_recovers_a_planted_curve_within_its_error() {
+        let mut s = 11u64;
+        let mut gauss = || {
+            let mut u = || {
+                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                (s >> 11) as f64 / (1u64 << 53) as f64
+            };
+            (-2.0 * u().max(1e-300).ln()).sqrt() * (std::f64::consts::TAU * u()).cos()
+        };
+        // P(N) = N e^{−N/2} + 0.1 N²: d ln P/d ln N changes sign twice between N = 1 and N = 8.
+        let p = |n: f64| n * (-n / 2.0).exp() + 0.1 * n * n;
+        let slope = |n: f64| n * ((1.0 - n / 2.0) * (-n / 2.0).exp() + 0.2 * n) / p(n);
+        let x: Vec<f64> = (0..60).map(|k| 0.5 * 1.05f64.powi(k)).collect();
+        let y: Vec<f64> = x.iter().map(|&n| p(n) * (1.0 + 0.02 * gauss())).collect();
+        let e: Vec<f64> = x.iter().map(|&n| 0.02 * p(n)).collect();
+        let mut errors = vec![];
+        for at in [1.0, 2.0, 3.0, 5.0, 8.0] {
+            let est = local_log_slope(&x, &y, &e, at, 0.25).unwrap();
+            assert!((est.mean - slope(at)).abs() < 3.0 * est.stderr, "at {at}: {est:?} against {}", slope(at));
+            errors.push(est.stderr);
+        }
+        // Eleven points of 2% spread over ±0.25 in ln N: the slope's error is about 0.02/(0.25 · √(11/3)) ≈ 0.04.
+        assert!(errors.iter().all(|&s| s > 0.01 && s < 0.15), "{errors:?}");
+        // Too few points give no estimate.
+        assert!(local_log_slope(&x[..1], &y[..1], &e[..1], 0.5, 0.1).is_none());
+    }
+
+    #[test]
+    fn weighted_slope_of_a_line_is_exact() {
+        let x = [1.0, 2.0, 3.0, 4.0];
+        let y = [3.0, 5.0, 7.0, 9.0];
+        let (b, e) = weighted_slope(&x, &y, &[0.1; 4]);
+        assert!((b - 2.0).abs() < 1e-12);
+        // No scatter: the error is the errors' own, 0.1/√Σ(x − x̄)² = 0.1/√5.
+        assert!((e - 0.1 / 5f64.sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn binomial_two_sided_matches_exact_values() {
+        // n = 10, k = 0: 2 × 2⁻¹⁰; k = 5 is the likeliest outcome: p = 1.
+        assert!((binomial_two_sided(0, 10) - 2.0 / 1024.0).abs() < 1e-15);
+        assert!((binomial_two_sided(5, 10) - 1.0).abs() < 1e-12);
+    }
+}
