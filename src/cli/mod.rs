@@ -5,7 +5,9 @@ mod stress;
 
 use crate::config::Scene;
 use crate::driver::{Checkpointing, RunError, interrupt};
-use crate::studies::{audit, bench, compare, convergence, phase_diagram, render, reproduce, sweep, work_precision};
+use crate::studies::{
+    audit, bench, compare, convergence, lateral_eos, phase_diagram, render, reproduce, sweep, work_precision,
+};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -101,6 +103,31 @@ enum Command {
         /// Run only shard i of n (runs with index mod n = i); defaults to the Slurm array variables when set.
         #[arg(long, value_name = "i/n")]
         shard: Option<String>,
+    },
+    /// The lateral equation of state of a `vibrated_box` scene: the side walls' x-impulse per unit time P (the
+    /// column's integrated lateral pressure) against discs per unit width N at the scene's own e and drive, in a
+    /// box too narrow to separate; lateral_eos.csv, .svg, .md and d ln P / d ln N at the scene's Nσ (dP/dN < 0:
+    /// laterally unstable, Argentina, Clerc & Soto 2002). Resumable like `reproduce`.
+    LateralEos {
+        scene: PathBuf,
+        /// Comma-separated Nσ values (default: ten from Nσ/4 to 8 Nσ, three with --quick; the scene's own always).
+        #[arg(long = "n-sigma", value_delimiter = ',')]
+        n_sigma: Vec<f64>,
+        /// Independent replicas per point (default 4, 2 with --quick).
+        #[arg(long)]
+        replicas: Option<usize>,
+        /// Box width (default 52).
+        #[arg(long)]
+        width: Option<f64>,
+        /// Three points, 2 replicas, 3000 time units each (under a minute on 2 cores; not conclusive).
+        #[arg(long)]
+        quick: bool,
+        /// Output folder.
+        #[arg(long, default_value = "out/lateral_eos")]
+        out: PathBuf,
+        /// Override a value of the scene file by dotted path, e.g. --set scenario.base.type=thermal_base.
+        #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
+        set: Vec<String>,
     },
     /// Run one scene with each base model (independent replicas in parallel) and tabulate temperature, order
     /// parameter, energy injected per boundary impact, events/s and wall time, with error bars.
@@ -257,6 +284,13 @@ pub fn main() -> i32 {
         Command::CompareBases { scene, bases, replicas, out, set } => {
             compare::compare_bases(&scene, &bases, replicas, &out, &set, &mut |l| println!("{l}"))
         }
+        Command::LateralEos { scene, n_sigma, replicas, width, quick, out, set } => {
+            lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|reference| {
+                check_lateral(&n_sigma, replicas, width)?;
+                let plan = lateral_eos::Plan::new(quick, reference.n_sigma, n_sigma, replicas, width);
+                lateral_eos::lateral_eos(&scene, &set, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
+            })
+        }
         Command::Config { action: ConfigAction::Show { scene, set } } => {
             Scene::load(&scene, &set).map(|s| print!("{}", s.to_toml())).map_err(|e| e.into())
         }
@@ -284,4 +318,19 @@ fn phase_reading(text: &str) -> Result<crate::scenarios::WallVelocity, RunError>
             Err(crate::config::ConfigError::invalid("--reading", format!("\"{other}\""), "amplitude or rms").into())
         }
     }
+}
+
+/// `lateral-eos`'s own values: positive Nσ, at least two replicas (an error across replicas), a positive width.
+fn check_lateral(n_sigma: &[f64], replicas: Option<usize>, width: Option<f64>) -> Result<(), RunError> {
+    use crate::config::{ConfigError, check_positive};
+    for n in n_sigma {
+        check_positive("--n-sigma", *n)?;
+    }
+    if let Some(r) = replicas.filter(|&r| r < 2) {
+        return Err(ConfigError::invalid("--replicas", r, "2 or more (the error bars are across replicas)").into());
+    }
+    if let Some(w) = width {
+        check_positive("--width", w)?;
+    }
+    Ok(())
 }

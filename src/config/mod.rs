@@ -277,28 +277,38 @@ impl Scene {
         if let Some(spec) = table.remove("scenario") {
             let spec = Box::<dyn Scenario>::deserialize(spec)
                 .map_err(|e| ConfigError::Parse { path: origin.into(), message: format!("{e}\nin `scenario`") })?;
-            for key in ["domain", "particles", "collision", "boundary"] {
-                if table.contains_key(key) {
-                    return Err(ConfigError::invalid(key, "(a table)", "no such table: the [scenario] generates it"));
-                }
-            }
-            for (k, v) in spec.tables()? {
-                table.insert(k, v);
-            }
-            let run = table.entry("run").or_insert_with(|| toml::Value::Table(toml::Table::new()));
-            if let toml::Value::Table(run) = run {
-                run.entry("observables").or_insert_with(|| {
-                    toml::Value::Array(spec.observables().into_iter().map(toml::Value::String).collect())
-                });
-            }
-            header = match spec.describe()? {
-                Some(h) => h,
-                None => format!("# scenario: {}\n", toml::to_string(&spec).unwrap_or_default().replace('\n', "; ")),
-            };
+            header = expand_scenario(&mut table, spec.as_ref())?;
         }
         for item in late {
             apply_override(&mut table, item)?;
         }
+        Scene::from_table(table, header, origin)
+    }
+
+    /// The scene a scenario generates, with its seed and run: what a scene file holding this `[scenario]`, `seed`
+    /// and `[run]` parses to (studies build their runs this way, not from text).
+    ///
+    /// ```
+    /// use granular::config::{Run, Scene};
+    /// use granular::scenarios::VibratedBox;
+    ///
+    /// let run = Run { time: Some(10.0), ..Run::default() };
+    /// let built = Scene::from_scenario(3, &VibratedBox { width: 52.0, ..VibratedBox::default() }, run, "box")?;
+    /// let text = "seed = 3\n[scenario]\ntype = \"vibrated_box\"\nwidth = 52.0\n[run]\ntime = 10.0\n";
+    /// assert_eq!(built.to_toml(), Scene::parse(text, "box", &[])?.to_toml());
+    /// # Ok::<(), granular::config::ConfigError>(())
+    /// ```
+    pub fn from_scenario(seed: u64, scenario: &dyn Scenario, run: Run, origin: &str) -> Result<Scene, ConfigError> {
+        let mut table = toml::Table::new();
+        table.insert("seed".into(), toml::Value::Integer(seed as i64));
+        let run = toml::Value::try_from(&run)
+            .map_err(|e| ConfigError::Parse { path: origin.into(), message: format!("{e}\nin `run`") })?;
+        table.insert("run".into(), run);
+        let header = expand_scenario(&mut table, scenario)?;
+        Scene::from_table(table, header, origin)
+    }
+
+    fn from_table(table: toml::Table, header: String, origin: &str) -> Result<Scene, ConfigError> {
         let mut scene: Scene = Scene::deserialize(toml::Value::Table(table))
             .map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;
         scene.header = header;
@@ -433,6 +443,28 @@ impl Scene {
     pub fn disc_count(&self) -> u64 {
         self.particles.iter().map(|p| p.count).sum()
     }
+}
+
+/// Put the tables `spec` generates into a scene's `table` (refusing a table the scenario owns), default
+/// `run.observables` to the scenario's, and return the header of derived values.
+fn expand_scenario(table: &mut toml::Table, spec: &dyn Scenario) -> Result<String, ConfigError> {
+    for key in ["domain", "particles", "collision", "boundary"] {
+        if table.contains_key(key) {
+            return Err(ConfigError::invalid(key, "(a table)", "no such table: the [scenario] generates it"));
+        }
+    }
+    for (k, v) in spec.tables()? {
+        table.insert(k, v);
+    }
+    let run = table.entry("run").or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    if let toml::Value::Table(run) = run {
+        run.entry("observables")
+            .or_insert_with(|| toml::Value::Array(spec.observables().into_iter().map(toml::Value::String).collect()));
+    }
+    Ok(match spec.describe()? {
+        Some(h) => h,
+        None => format!("# scenario: {}\n", toml::to_string(&spec).unwrap_or_default().replace('\n', "; ")),
+    })
 }
 
 /// Apply one `key.path=value` override. Path parts are table keys or array indices (`particles.0.count`); the

@@ -7,6 +7,7 @@ pub mod audit;
 pub mod bench;
 pub mod compare;
 pub mod convergence;
+pub mod lateral_eos;
 pub mod phase_diagram;
 pub mod render;
 pub mod reproduce;
@@ -15,3 +16,13 @@ pub mod work_precision;
 
 /// Where a study's report lines go (one line or block per call, without the final newline).
 pub type Print<'a> = &'a mut dyn FnMut(&str);
+
+/// The one seed derivation of the studies: a stable seed from a run's folder name, FNV-1a of the path (adding
+/// runs never reseeds the others).
+pub fn seed_of(path: &str) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    for b in path.bytes() {
+        h = (h ^ b as u64).wrapping_mul(0x100000001b3);
+    }
+    1 + (h >> 34)
+}

@@ -12,7 +12,7 @@
 //! (or the Slurm array variables) runs every n-th of them.
 
 use super::Print;
-use super::reproduce::seed_of;
+use super::seed_of;
 use super::sweep::shard;
 use crate::config::{ConfigError, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs, write};

@@ -47,6 +47,29 @@ pub fn side_wall_rate(n: &[f64], t: &[f64], dy: f64) -> f64 {
         .sum()
 }
 
+/// The integrated pressure P = ∫ p dz of a laterally uniform isothermal column of `n_per_width` discs per unit
+/// width at temperature `t` under gravity g = 1, with the hard-disc equation of state locally (hydrostatic balance
+/// dp/dz = −n, so dz = −dp/n and P = ∫₀^N p / n(p) dp; midpoint rule in 4000 steps). In an elastic column in
+/// equilibrium p_xx = p_yy, so this is also the side walls' force: N T for an ideal gas, N T + (π/4) N² to the
+/// second virial order.
+///
+/// ```
+/// use granular::theory::profiles::isothermal_column_pressure;
+/// let (n, t) = (1e-3, 10.0);
+/// let second = n * t + std::f64::consts::FRAC_PI_4 * n * n;
+/// assert!((isothermal_column_pressure(n, t) / second - 1.0).abs() < 1e-6);
+/// ```
+pub fn isothermal_column_pressure(n_per_width: f64, t: f64) -> f64 {
+    const STEPS: usize = 4000;
+    let dp = n_per_width / STEPS as f64;
+    (0..STEPS)
+        .map(|k| {
+            let p = (k as f64 + 0.5) * dp;
+            p / density_at_pressure(p, t) * dp
+        })
+        .sum()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

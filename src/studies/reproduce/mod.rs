@@ -12,6 +12,7 @@
 pub(crate) mod claims;
 mod report;
 
+use super::seed_of;
 use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::observe::bed::BoxReport;
@@ -144,15 +145,6 @@ pub struct Done {
     pub case: Case,
     /// Its replicas, in seed order.
     pub replicas: Vec<Replica>,
-}
-
-/// A stable seed from a case's folder: FNV-1a of its path (adding cases never reseeds the others).
-pub(crate) fn seed_of(path: &str) -> u64 {
-    let mut h: u64 = 0xcbf29ce484222325;
-    for b in path.bytes() {
-        h = (h ^ b as u64).wrapping_mul(0x100000001b3);
-    }
-    1 + (h >> 34)
 }
 
 const VIBRATING: &str = "{ type = \"vibrating_base\" }";
