@@ -64,3 +64,8 @@ pub mod types;
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeExamples;
+
+/// `docs/extending.md`'s examples (a scenario and plug-ins written in Rust), compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/extending.md")]
+pub struct ExtendingExamples;

@@ -1,4 +1,4 @@
-"""The README's Python example prints what the README says it prints."""
+"""The Python README's example (python/README.md, linked from the README) prints what it says it prints."""
 
 import re
 import subprocess
@@ -6,8 +6,7 @@ import sys
 
 
 def test_readme_python_example_output(root, tmp_path):
-    readme = (root / "README.md").read_text()
-    section = readme[readme.index("\n## Python\n") :]
+    section = (root / "python" / "README.md").read_text()
     code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
     shown = re.search(r"```text\n(.*?)```", section, re.S).group(1)
     assert len(code.strip().splitlines()) == 10, "the README promises ten lines"

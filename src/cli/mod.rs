@@ -128,6 +128,17 @@ enum Command {
         /// Override a value of the scene file by dotted path, e.g. --set scenario.base.type=thermal_base.
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
+        /// Scan the spinodal instead: at every (Nσ, ε) of --n-sigma (default 1, 2, 3, 4) × --epsilon (default 0.1 …
+        /// 1) the log-slope at the point's own e and drive; ε_s(Nσ) where it turns negative (spinodal.csv,
+        /// spinodal_line.csv, spinodal.svg).
+        #[arg(long)]
+        spinodal: bool,
+        /// Comma-separated ε values of the spinodal scan.
+        #[arg(long, value_delimiter = ',')]
+        epsilon: Vec<f64>,
+        /// A phase diagram's transition.csv, drawn beside the spinodal line.
+        #[arg(long)]
+        transition: Option<PathBuf>,
     },
     /// Run one scene with each base model (independent replicas in parallel) and tabulate temperature, order
     /// parameter, energy injected per boundary impact, events/s and wall time, with error bars.
@@ -284,11 +295,17 @@ pub fn main() -> i32 {
         Command::CompareBases { scene, bases, replicas, out, set } => {
             compare::compare_bases(&scene, &bases, replicas, &out, &set, &mut |l| println!("{l}"))
         }
-        Command::LateralEos { scene, n_sigma, replicas, width, quick, out, set } => {
+        Command::LateralEos { scene, n_sigma, replicas, width, quick, out, set, spinodal, epsilon, transition } => {
             lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|reference| {
                 check_lateral(&n_sigma, replicas, width)?;
-                let plan = lateral_eos::Plan::new(quick, reference.n_sigma, n_sigma, replicas, width);
-                lateral_eos::lateral_eos(&scene, &set, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
+                let print = &mut |l: &str| println!("{l}");
+                if spinodal {
+                    let plan = lateral_eos::SpinodalPlan::new(quick, n_sigma, epsilon, replicas, width);
+                    lateral_eos::spinodal(&scene, &set, &plan, transition.as_deref(), &out, print).map(|_| ())
+                } else {
+                    let plan = lateral_eos::Plan::new(quick, reference.n_sigma, n_sigma, replicas, width);
+                    lateral_eos::lateral_eos(&scene, &set, &plan, &out, print).map(|_| ())
+                }
             })
         }
         Command::Config { action: ConfigAction::Show { scene, set } } => {

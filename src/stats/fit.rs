@@ -30,8 +30,22 @@ pub fn combine(estimates: &[Estimate]) -> Estimate {
 
 /// Where `y(x)` first crosses ½ going up (linear interpolation), if it does.
 pub fn crossing(x: &[f64], y: &[f64]) -> Option<f64> {
-    (1..x.len()).find_map(|k| {
-        (y[k - 1] < 0.5 && y[k] >= 0.5).then(|| x[k - 1] + (0.5 - y[k - 1]) / (y[k] - y[k - 1]) * (x[k] - x[k - 1]))
+    level_crossing(x, y, 0.5, true)
+}
+
+/// Where `y(x)` first crosses `level` going up (`upward`) or down (linear interpolation), if it does.
+///
+/// ```
+/// use granular::stats::fit::level_crossing;
+/// let (x, y) = ([0.0, 1.0, 2.0, 3.0], [1.0, 0.5, -0.5, 1.0]);
+/// assert_eq!(level_crossing(&x, &y, 0.0, false), Some(1.5));
+/// assert_eq!(level_crossing(&x, &y, 0.0, true), Some(2.0 + 1.0 / 3.0));
+/// ```
+pub fn level_crossing(x: &[f64], y: &[f64], level: f64, upward: bool) -> Option<f64> {
+    let sign = if upward { 1.0 } else { -1.0 };
+    (1..x.len().min(y.len())).find_map(|k| {
+        let (a, b) = (sign * (y[k - 1] - level), sign * (y[k] - level));
+        (a < 0.0 && b >= 0.0).then(|| x[k - 1] + (level - y[k - 1]) / (y[k] - y[k - 1]) * (x[k] - x[k - 1]))
     })
 }
 

@@ -14,10 +14,11 @@
 use super::{Print, seed_of};
 use crate::boundary::base_model;
 use crate::config::{ConfigError, ObserverSpec, Run, Scene, apply_override};
-use crate::driver::{Job, RunError, run_jobs, write};
+use crate::driver::{Job, RunError, Summary, run_jobs, write};
 use crate::observe::lateral::LateralSummary;
 use crate::output::svg::{self, Scale, Series};
 use crate::scenarios::VibratedBox;
+use crate::stats::fit::level_crossing;
 use crate::stats::{Estimate, across, combine, local_log_slope};
 use serde::Deserialize;
 use std::fmt::Write as _;
@@ -128,14 +129,16 @@ pub fn at_fixed_drive(reference: &VibratedBox, n_sigma: f64, width: f64) -> Resu
     })
 }
 
-fn jobs(reference: &VibratedBox, plan: &Plan, out: &Path) -> Result<Vec<Job>, RunError> {
+/// The runs of one curve: every N of the plan (largest first, so the longest runs start first), each replica
+/// in `out/<prefix>n_<N>/r<k>`, seeded by that relative name.
+fn jobs(reference: &VibratedBox, plan: &Plan, out: &Path, prefix: &str) -> Result<Vec<Job>, RunError> {
     let (time, equilibrate, every) = plan.time;
     let mut jobs = vec![];
-    // The largest N first: the longest runs start first.
     for &n in plan.n_sigma.iter().rev() {
         let scenario = at_fixed_drive(reference, n, plan.width)?;
         for k in 0..plan.replicas {
-            let name = format!("n_{n}/r{k}");
+            let name = format!("{prefix}n_{n}/r{k}");
+            let dir = out.join(&name);
             let run = Run {
                 time: Some(time),
                 equilibrate,
@@ -147,8 +150,8 @@ fn jobs(reference: &VibratedBox, plan: &Plan, out: &Path) -> Result<Vec<Job>, Ru
                 scene: Scene::from_scenario(seed_of(&name), &scenario, run, &name)?,
                 scene_path: PathBuf::from(&name),
                 marker: serde_json::json!({ "n_sigma": n, "replica": k }),
-                dir: out.join(&name),
-                label: name,
+                label: dir.display().to_string(),
+                dir,
                 checkpointing: Default::default(),
             });
         }
@@ -156,30 +159,8 @@ fn jobs(reference: &VibratedBox, plan: &Plan, out: &Path) -> Result<Vec<Job>, Ru
     Ok(jobs)
 }
 
-/// Run (or continue) every point and write `lateral_eos.csv`, `lateral_eos.svg` and `lateral_eos.md` to `out`.
-pub fn lateral_eos(
-    scene: &Path,
-    set: &[String],
-    plan: &Plan,
-    out: &Path,
-    print: Print,
-) -> Result<LateralEos, RunError> {
-    let reference = scenario_of(scene, set)?;
-    let d = reference.derive()?;
-    let jobs = jobs(&reference, plan, out)?;
-    print(&format!(
-        "lateral EOS of {}: e = {:.6}, aω = {:.6}, ω = {:.6} ({} reading, {} base) at Nσ = {}, W = {}; {} runs",
-        scene.display(),
-        d.restitution,
-        d.wall_speed,
-        d.omega,
-        d.reading.name(),
-        reference.base.get("type").and_then(|v| v.as_str()).unwrap_or("?"),
-        plan.n_sigma.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
-        plan.width,
-        jobs.len()
-    ));
-    let summaries = run_jobs(&jobs)?;
+/// The curve from its runs' summaries (in the order [`jobs`] lists them), with the log-slope at every point.
+fn curve(summaries: &[Summary], reference: &VibratedBox, plan: &Plan) -> Result<LateralEos, RunError> {
     let mut points = vec![];
     for (k, &n) in plan.n_sigma.iter().rev().enumerate() {
         let runs = &summaries[k * plan.replicas..(k + 1) * plan.replicas];
@@ -209,7 +190,40 @@ pub fn lateral_eos(
     }
     let own = reference.n_sigma;
     let slope = points.iter().find(|p| p.n_sigma == own).and_then(|p| p.log_slope);
-    let result = LateralEos { points, own, slope };
+    Ok(LateralEos { points, own, slope })
+}
+
+fn describe(reference: &VibratedBox) -> Result<String, ConfigError> {
+    let d = reference.derive()?;
+    Ok(format!(
+        "e = {:.6}, aω = {:.6}, ω = {:.6} ({} reading, {} base)",
+        d.restitution,
+        d.wall_speed,
+        d.omega,
+        d.reading.name(),
+        reference.base.get("type").and_then(|v| v.as_str()).unwrap_or("?"),
+    ))
+}
+
+/// Run (or continue) every point and write `lateral_eos.csv`, `lateral_eos.svg` and `lateral_eos.md` to `out`.
+pub fn lateral_eos(
+    scene: &Path,
+    set: &[String],
+    plan: &Plan,
+    out: &Path,
+    print: Print,
+) -> Result<LateralEos, RunError> {
+    let reference = scenario_of(scene, set)?;
+    let jobs = jobs(&reference, plan, out, "")?;
+    print(&format!(
+        "lateral EOS of {}: {} at Nσ = {}, W = {}; {} runs",
+        scene.display(),
+        describe(&reference)?,
+        plan.n_sigma.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
+        plan.width,
+        jobs.len()
+    ));
+    let result = curve(&run_jobs(&jobs)?, &reference, plan)?;
     write_files(&result, plan, out)?;
     for line in table(&result).lines() {
         print(line);
@@ -305,4 +319,190 @@ fn write_files(r: &LateralEos, plan: &Plan, out: &Path) -> Result<(), RunError> 
     );
     write(&out.join("lateral_eos.md"), md.as_bytes())?;
     Ok(())
+}
+
+/// The spinodal scan: at every (Nσ, ε) of the grid, the log-slope of P(N) at the point itself (its own e and
+/// drive, N = Nσ × 0.71, 1, 1.41), and per Nσ the ε_s where the slope first turns negative as ε grows.
+#[derive(Clone, Debug)]
+pub struct SpinodalPlan {
+    /// Nσ of the scan.
+    pub n_sigma: Vec<f64>,
+    /// ε of the scan, ascending.
+    pub epsilon: Vec<f64>,
+    /// The curve's plan at each point (its `n_sigma` is replaced by the point's three).
+    pub curve: Plan,
+}
+
+impl SpinodalPlan {
+    /// The default grid (Nσ = 1 … 4, ε = 0.1 … 1.0; with `quick` Nσ = 1, 2 and ε = 0.25, 0.5, 0.75, 1), with
+    /// `n_sigma` and `epsilon` replacing it when given.
+    pub fn new(quick: bool, n_sigma: Vec<f64>, epsilon: Vec<f64>, replicas: Option<usize>, width: Option<f64>) -> Self {
+        let mut curve = Plan::new(quick, 1.0, vec![1.0], replicas, width);
+        curve.time = if quick { (3000.0, 500.0, 2.0) } else { (10_000.0, 1000.0, 2.0) };
+        curve.window = 0.4;
+        let or = |v: Vec<f64>, d: &[f64]| if v.is_empty() { d.to_vec() } else { v };
+        let mut epsilon =
+            or(epsilon, if quick { &[0.25, 0.5, 0.75, 1.0] } else { &[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.75, 1.0] });
+        epsilon.sort_by(f64::total_cmp);
+        SpinodalPlan { n_sigma: or(n_sigma, if quick { &[1.0, 2.0] } else { &[1.0, 2.0, 3.0, 4.0] }), epsilon, curve }
+    }
+}
+
+/// One Nσ of the spinodal line.
+#[derive(Clone, Debug)]
+pub struct SpinodalPoint {
+    /// Nσ.
+    pub n_sigma: f64,
+    /// The log-slope at each ε of the plan (None where the point has no e).
+    pub slopes: Vec<Option<Estimate>>,
+    /// ε_s: where the slope first crosses zero going down, and the range where slope ± one standard error does.
+    pub epsilon_s: Option<(f64, f64, f64)>,
+}
+
+/// Run (or continue) the scan of `plan` on the scene's reading and base; write `spinodal.csv`,
+/// `spinodal_line.csv` and `spinodal.svg` (with a phase diagram's `transition.csv` drawn beside it when given).
+pub fn spinodal(
+    scene: &Path,
+    set: &[String],
+    plan: &SpinodalPlan,
+    transition: Option<&Path>,
+    out: &Path,
+    print: Print,
+) -> Result<Vec<SpinodalPoint>, RunError> {
+    let base = scenario_of(scene, set)?;
+    let mut cases = vec![];
+    for &n in &plan.n_sigma {
+        for &eps in &plan.epsilon {
+            let reference = VibratedBox { n_sigma: n, epsilon: eps, ..base.clone() };
+            if reference.derive().is_err() {
+                continue;
+            }
+            let curve = Plan { n_sigma: vec![0.71 * n, n, 1.41 * n], ..plan.curve.clone() };
+            let jobs = jobs(&reference, &curve, out, &format!("eps_{eps}_n_{n}/"))?;
+            cases.push((n, eps, reference, curve, jobs));
+        }
+    }
+    let all: Vec<Job> = cases.iter_mut().flat_map(|c| std::mem::take(&mut c.4)).collect();
+    print(&format!(
+        "spinodal scan of {} ({}): Nσ = {:?}, ε = {:?}; {} runs",
+        scene.display(),
+        describe(&base)?,
+        plan.n_sigma,
+        plan.epsilon,
+        all.len()
+    ));
+    let summaries = run_jobs(&all)?;
+    let per = 3 * plan.curve.replicas;
+    let mut csv =
+        String::from("n_sigma,epsilon,restitution,log_slope,log_slope_stderr,pressure,pressure_stderr,temperature\n");
+    let mut slope_of = std::collections::BTreeMap::new();
+    for (k, (n, eps, reference, curve, _)) in cases.iter().enumerate() {
+        let c = self::curve(&summaries[k * per..(k + 1) * per], reference, curve)?;
+        let own = c.points.iter().find(|p| p.n_sigma == *n).expect("the point's own N is on its curve");
+        let (s, se) = c.slope.map_or((f64::NAN, f64::NAN), |e| (e.mean, e.stderr));
+        let _ = writeln!(
+            csv,
+            "{n},{eps},{},{s},{se},{},{},{}",
+            reference.derive()?.restitution,
+            own.pressure.mean,
+            own.pressure.stderr,
+            own.temperature.mean
+        );
+        slope_of.insert((n.to_bits(), eps.to_bits()), c.slope);
+    }
+    let line: Vec<SpinodalPoint> = plan
+        .n_sigma
+        .iter()
+        .map(|&n| {
+            let slopes: Vec<Option<Estimate>> =
+                plan.epsilon.iter().map(|e| slope_of.get(&(n.to_bits(), e.to_bits())).copied().flatten()).collect();
+            let (x, y): (Vec<f64>, Vec<Estimate>) =
+                plan.epsilon.iter().zip(&slopes).filter_map(|(e, s)| s.map(|s| (*e, s))).unzip();
+            let at = |shift: f64| {
+                let v: Vec<f64> = y.iter().map(|s| s.mean + shift * s.stderr).collect();
+                level_crossing(&x, &v, 0.0, false)
+            };
+            let epsilon_s = at(0.0).map(|mid| {
+                let (a, b) = (at(-1.0).unwrap_or(mid), at(1.0).unwrap_or(mid));
+                (mid, a.min(b), a.max(b))
+            });
+            SpinodalPoint { n_sigma: n, slopes, epsilon_s }
+        })
+        .collect();
+    write(&out.join("spinodal.csv"), csv.as_bytes())?;
+    let mut lines = String::from("n_sigma,epsilon_s,epsilon_s_low,epsilon_s_high\n");
+    for p in &line {
+        let (m, lo, hi) = p.epsilon_s.unwrap_or((f64::NAN, f64::NAN, f64::NAN));
+        let _ = writeln!(lines, "{},{m},{lo},{hi}", p.n_sigma);
+        print(&format!(
+            "Nσ = {}: d ln P/d ln N by ε: {}; ε_s = {}",
+            p.n_sigma,
+            plan.epsilon
+                .iter()
+                .zip(&p.slopes)
+                .map(|(e, s)| s.map_or(format!("{e}: —"), |s| format!("{e}: {:.3} ± {:.3}", s.mean, s.stderr)))
+                .collect::<Vec<_>>()
+                .join(", "),
+            p.epsilon_s
+                .map_or("— (no sign change in the scan)".into(), |(m, lo, hi)| format!("{m:.3} ({lo:.3}–{hi:.3})"))
+        ));
+    }
+    write(&out.join("spinodal_line.csv"), lines.as_bytes())?;
+    let measured = match transition {
+        Some(path) => read_transition(path)?,
+        None => vec![],
+    };
+    let with: Vec<&SpinodalPoint> = line.iter().filter(|p| p.epsilon_s.is_some()).collect();
+    let (sx, sy, se): (Vec<f64>, Vec<f64>, Vec<f64>) = with
+        .iter()
+        .map(|p| {
+            let (m, lo, hi) = p.epsilon_s.expect("filtered");
+            (p.n_sigma, m, 0.5 * (hi - lo))
+        })
+        .fold((vec![], vec![], vec![]), |mut acc, (a, b, c)| {
+            acc.0.push(a);
+            acc.1.push(b);
+            acc.2.push(c);
+            acc
+        });
+    let (mx, my, me): (Vec<f64>, Vec<f64>, Vec<f64>) =
+        measured.iter().fold((vec![], vec![], vec![]), |mut acc, &(a, b, c)| {
+            acc.0.push(a);
+            acc.1.push(b);
+            acc.2.push(c);
+            acc
+        });
+    let mut series = vec![Series::with_err("ε_s: d ln P/d ln N = 0 (lateral spinodal, W = 52)", &sx, &sy, &se)];
+    if !measured.is_empty() {
+        series.push(Series::with_err("ε_c: measured transition (phase diagram)", &mx, &my, &me));
+    }
+    let plot = svg::line_plot(
+        "Lateral-pressure spinodal against the measured transition",
+        "Nσ",
+        "ε",
+        &series,
+        Scale::Linear,
+        Scale::Linear,
+    );
+    write(&out.join("spinodal.svg"), plot.as_bytes())?;
+    print(&format!("wrote {}/spinodal.csv, spinodal_line.csv, spinodal.svg", out.display()));
+    Ok(line)
+}
+
+/// The first series of a phase diagram's `transition.csv` (`series,Nσ,ε_c,stderr`) as (Nσ, ε_c, stderr).
+fn read_transition(path: &Path) -> Result<Vec<(f64, f64, f64)>, RunError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
+    let rows: Vec<Vec<&str>> = text.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let first = rows.first().map(|r| r[0]).unwrap_or_default();
+    rows.iter()
+        .filter(|r| r.len() == 4 && r[0] == first)
+        .map(|r| {
+            let num = |v: &str| {
+                v.parse::<f64>().map_err(|_| {
+                    ConfigError::invalid("--transition", path.display(), "a transition.csv of phase-diagram")
+                })
+            };
+            Ok((num(r[1])?, num(r[2])?, num(r[3])?))
+        })
+        .collect()
 }
