@@ -128,8 +128,8 @@ enum Command {
         /// Override a value of the scene file by dotted path, e.g. --set scenario.base.type=thermal_base.
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
-        /// Scan the spinodal instead: at every (Nσ, ε) of --n-sigma (default 1, 2, 3, 4) × --epsilon (default 0.1 …
-        /// 1) the log-slope at the point's own e and drive; ε_s(Nσ) where it turns negative (spinodal.csv,
+        /// Scan the spinodal instead: at every (Nσ, ε) of --n-sigma (default 1 to 4) and --epsilon (default 0.1 to
+        /// 1), the log-slope at the point's own e and drive; ε_s(Nσ) where it turns negative (spinodal.csv,
         /// spinodal_line.csv, spinodal.svg).
         #[arg(long)]
         spinodal: bool,
