@@ -63,3 +63,7 @@ for k in (1, 2, 3, 4):
 open(out, "w").write("\n".join(rows) + "\n")
 print("\n".join(rows))
 EOF
+# Quasi-static ramps in ε and waiting times at W = 624 (the bed carried from step to step).
+$bin hysteresis scenes/paper.toml --out "$work/hysteresis" | grep -v '^\[' | grep -v '^\(down\|up\|waiting\)/' |
+    tee "$work/hysteresis.txt"
+keep hysteresis hysteresis

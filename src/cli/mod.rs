@@ -6,7 +6,8 @@ mod stress;
 use crate::config::Scene;
 use crate::driver::{Checkpointing, RunError, interrupt};
 use crate::studies::{
-    audit, bench, compare, convergence, lateral_eos, phase_diagram, render, reproduce, sweep, work_precision,
+    audit, bench, compare, convergence, hysteresis, lateral_eos, phase_diagram, render, reproduce, sweep,
+    work_precision,
 };
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -139,6 +140,24 @@ enum Command {
         /// A phase diagram's transition.csv, drawn beside the spinodal line.
         #[arg(long)]
         transition: Option<PathBuf>,
+    },
+    /// Quasi-static ramps in ε of a `vibrated_box` scene (down from a separated bed, up from a uniform one, the
+    /// bed carried from step to step) and the waiting time until a uniform bed first separates at fixed ε:
+    /// hysteresis.csv, waiting.csv, hysteresis.svg and .md. Resumable like `reproduce`.
+    Hysteresis {
+        scene: PathBuf,
+        /// Three steps and one waiting-time point, short runs (a look, not a verdict).
+        #[arg(long)]
+        quick: bool,
+        /// Independent replicas (default 4, 2 with --quick).
+        #[arg(long)]
+        replicas: Option<usize>,
+        /// Output folder.
+        #[arg(long, default_value = "out/hysteresis")]
+        out: PathBuf,
+        /// Override a value of the scene file by dotted path.
+        #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
+        set: Vec<String>,
     },
     /// Run one scene with each base model (independent replicas in parallel) and tabulate temperature, order
     /// parameter, energy injected per boundary impact, events/s and wall time, with error bars.
@@ -306,6 +325,13 @@ pub fn main() -> i32 {
                     let plan = lateral_eos::Plan::new(quick, reference.n_sigma, n_sigma, replicas, width);
                     lateral_eos::lateral_eos(&scene, &set, &plan, &out, print).map(|_| ())
                 }
+            })
+        }
+        Command::Hysteresis { scene, quick, replicas, out, set } => {
+            lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
+                check_lateral(&[], replicas, None)?;
+                let plan = hysteresis::Plan::new(quick, replicas);
+                hysteresis::hysteresis(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
             })
         }
         Command::Config { action: ConfigAction::Show { scene, set } } => {
