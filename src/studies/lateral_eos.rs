@@ -205,7 +205,8 @@ fn describe(reference: &VibratedBox) -> Result<String, ConfigError> {
     ))
 }
 
-/// Run (or continue) every point and write `lateral_eos.csv`, `lateral_eos.svg` and `lateral_eos.md` to `out`.
+/// Run (or continue) every point of the scene's curve and write `lateral_eos.csv`, `lateral_eos.svg` and
+/// `lateral_eos.md` to `out`.
 pub fn lateral_eos(
     scene: &Path,
     set: &[String],
@@ -214,16 +215,21 @@ pub fn lateral_eos(
     print: Print,
 ) -> Result<LateralEos, RunError> {
     let reference = scenario_of(scene, set)?;
-    let jobs = jobs(&reference, plan, out, "")?;
+    print(&format!("lateral EOS of {}:", scene.display()));
+    curve_of(&reference, plan, out, print)
+}
+
+/// [`lateral_eos`] of a scenario value (as `reproduce` runs it at the paper's point).
+pub fn curve_of(reference: &VibratedBox, plan: &Plan, out: &Path, print: Print) -> Result<LateralEos, RunError> {
+    let jobs = jobs(reference, plan, out, "")?;
     print(&format!(
-        "lateral EOS of {}: {} at Nσ = {}, W = {}; {} runs",
-        scene.display(),
-        describe(&reference)?,
+        "lateral EOS at {} at Nσ = {}, W = {}; {} runs",
+        describe(reference)?,
         plan.n_sigma.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
         plan.width,
         jobs.len()
     ));
-    let result = curve(&run_jobs(&jobs)?, &reference, plan)?;
+    let result = curve(&run_jobs(&jobs)?, reference, plan)?;
     write_files(&result, plan, out)?;
     for line in table(&result).lines() {
         print(line);

@@ -12,6 +12,7 @@
 pub(crate) mod claims;
 mod report;
 
+use super::lateral_eos::{self, LateralEos};
 use super::seed_of;
 use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, run_jobs};
@@ -330,6 +331,17 @@ pub struct Reading {
     pub equilibrium: [Option<Equilibrium>; 2],
     /// The thermal base's calibration.
     pub calibration: Calibration,
+    /// The lateral equation of state at the paper's point on the vibrating base and on the thermal base at the
+    /// calibrated wall temperature (W = 52): the measured reason behind claims 1, 6 and 8.
+    pub lateral: Lateral,
+}
+
+/// The lateral equation of state of one reading ([`lateral_eos`](crate::studies::lateral_eos)).
+pub struct Lateral {
+    /// The vibrating base at the paper's point.
+    pub vibrating: LateralEos,
+    /// The thermal base at the wall temperature that gives the vibrated bed's own temperature, and that T_w.
+    pub thermal: Option<(f64, LateralEos)>,
 }
 
 impl Reading {
@@ -447,10 +459,31 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
     for ((reading, calibration), equilibrium) in READINGS.into_iter().zip(calibrations).zip(equilibrium) {
         let (mine, rest): (Vec<Done>, Vec<Done>) = done.into_iter().partition(|d| d.case.reading == reading);
         done = rest;
-        readings.push(Reading { reading, done: mine, equilibrium, calibration });
+        let lateral = lateral(out, &plan, reading, &calibration)?;
+        readings.push(Reading { reading, done: mine, equilibrium, calibration, lateral });
     }
     figure(out, &plan)?;
     report::write(out, &plan, &readings, &corrected, started.elapsed().as_secs_f64())
+}
+
+/// Phase 4: the lateral equation of state of `reading` at the paper's point (`<reading>/lateral_eos/`) and on the
+/// thermal base at the calibrated wall temperature (`<reading>/lateral_eos_thermal/`).
+fn lateral(out: &Path, plan: &Plan, reading: WallVelocity, calibration: &Calibration) -> Result<Lateral, RunError> {
+    let paper = VibratedBox { wall_velocity: reading, ..VibratedBox::default() };
+    let curve = lateral_eos::Plan::new(plan.quick, paper.n_sigma, vec![], None, None);
+    let dir = out.join(reading.name());
+    let vibrating = lateral_eos::curve_of(&paper, &curve, &dir.join("lateral_eos"), &mut |_| {})?;
+    let thermal = match calibration.steps.last() {
+        Some(&(t_w, _)) => {
+            let mut base = toml::Table::new();
+            base.insert("type".into(), toml::Value::String("thermal_base".into()));
+            base.insert("temperature".into(), toml::Value::Float(t_w));
+            let thermal = VibratedBox { base, ..paper };
+            Some((t_w, lateral_eos::curve_of(&thermal, &curve, &dir.join("lateral_eos_thermal"), &mut |_| {})?))
+        }
+        None => None,
+    };
+    Ok(Lateral { vibrating, thermal })
 }
 
 /// The paper's Fig. 1, per reading: the reference bed (ε = 0.75, W = 624) after a scan's length, drawn near the

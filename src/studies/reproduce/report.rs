@@ -150,6 +150,10 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
     for line in findings(readings, &tables) {
         let _ = writeln!(s, "- {line}");
     }
+    let _ = writeln!(s, "\n## Why: the lateral equation of state\n");
+    for line in why(readings) {
+        let _ = writeln!(s, "- {line}");
+    }
     let _ = writeln!(
         s,
         "\nEach replica's folder (`<reading>/<case>/r<k>/`) holds summary.json, samples.csv, series.csv (per sample: order \
@@ -166,6 +170,49 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
     save(&out.join("report.md"), &s)?;
     eprintln!("report in {}", out.join("report.md").display());
     Ok(())
+}
+
+/// The sign of d ln P/d ln N at Nσ = 1 (the criterion, stated before the data: negative or positive by more than
+/// two standard errors, else undecided) under each reading, on the vibrating and the matched thermal base, and
+/// what it says about claims 1, 6 and 8.
+fn why(readings: &[Reading]) -> Vec<String> {
+    let sign = |e: Option<Estimate>| match e {
+        Some(e) if e.mean + 2.0 * e.stderr < 0.0 => format!("{} (negative: laterally unstable)", fmt(&e)),
+        Some(e) if e.mean - 2.0 * e.stderr > 0.0 => format!("{} (positive: laterally stable)", fmt(&e)),
+        Some(e) => format!("{} (undecided at 2 standard errors)", fmt(&e)),
+        None => "— (too few points)".into(),
+    };
+    let mut lines = vec![];
+    for r in readings {
+        let name = r.reading.name();
+        lines.push(format!(
+            "**{name}**: the integrated lateral pressure P (side walls' x-impulse per unit time, W = 52, `{name}/lateral_eos/`) \
+             at the paper's e and drive has d ln P/d ln N = {} at Nσ = 1. Claim 1: a uniform bed whose P falls with N \
+             separates (the van der Waals-like mechanism), so where the uniform bed still holds, the width or the \
+             run length keeps it (see the spinodal, `granular lateral-eos --spinodal`). Claim 8: coexisting columns \
+             balance P, not the particle flux N√(T/2π) the paper's argument uses.",
+            sign(r.lateral.vibrating.slope)
+        ));
+        if let Some((t_w, thermal)) = &r.lateral.thermal {
+            let meaning = match thermal.slope {
+                Some(e) if e.mean + 2.0 * e.stderr < 0.0 => {
+                    "its P falls with N as the vibrating base's does, so it separates for the same mechanical reason: \
+                     the claim that a thermal base does not separate fails at the bed's own temperature"
+                }
+                Some(e) if e.mean - 2.0 * e.stderr > 0.0 => {
+                    "its P rises with N, so the uniform bed is mechanically stable and what the region detector counts \
+                     under this base is a fluctuation, not a coexisting phase"
+                }
+                _ => "the slope cannot decide",
+            };
+            lines.push(format!(
+                "**{name}**, claim 6: the thermal base at the matched T_w = {t_w:.3} (`{name}/lateral_eos_thermal/`) has \
+                 d ln P/d ln N = {} at Nσ = 1: {meaning}.",
+                sign(thermal.slope)
+            ));
+        }
+    }
+    lines
 }
 
 /// Plain statements of what reproduces under which reading.
