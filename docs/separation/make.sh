@@ -14,7 +14,7 @@ cargo build --release --quiet
 keep() { # the command's own files, not its run folders
     mkdir -p "$docs/$2"
     for f in "$work/$1"/*.csv "$work/$1"/*.svg "$work/$1"/*.md "$work/$1"/*.json; do
-        [ -e "$f" ] && cp "$f" "$docs/$2/"
+        if [ -e "$f" ]; then cp "$f" "$docs/$2/"; fi
     done
 }
 curve() { # NAME [--set ...]: the full curve at W = 52

@@ -377,6 +377,7 @@ pub fn spinodal(
 ) -> Result<Vec<SpinodalPoint>, RunError> {
     let base = scenario_of(scene, set)?;
     let mut cases = vec![];
+    let mut all = vec![];
     for &n in &plan.n_sigma {
         for &eps in &plan.epsilon {
             let reference = VibratedBox { n_sigma: n, epsilon: eps, ..base.clone() };
@@ -384,11 +385,10 @@ pub fn spinodal(
                 continue;
             }
             let curve = Plan { n_sigma: vec![0.71 * n, n, 1.41 * n], ..plan.curve.clone() };
-            let jobs = jobs(&reference, &curve, out, &format!("eps_{eps}_n_{n}/"))?;
-            cases.push((n, eps, reference, curve, jobs));
+            all.extend(jobs(&reference, &curve, out, &format!("eps_{eps}_n_{n}/"))?);
+            cases.push((reference, curve));
         }
     }
-    let all: Vec<Job> = cases.iter_mut().flat_map(|c| std::mem::take(&mut c.4)).collect();
     print(&format!(
         "spinodal scan of {} ({}): Nσ = {:?}, ε = {:?}; {} runs",
         scene.display(),
@@ -402,82 +402,81 @@ pub fn spinodal(
     let mut csv =
         String::from("n_sigma,epsilon,restitution,log_slope,log_slope_stderr,pressure,pressure_stderr,temperature\n");
     let mut slope_of = std::collections::BTreeMap::new();
-    for (k, (n, eps, reference, curve, _)) in cases.iter().enumerate() {
+    for (k, (reference, curve)) in cases.iter().enumerate() {
+        let (n, eps) = (reference.n_sigma, reference.epsilon);
         let c = self::curve(&summaries[k * per..(k + 1) * per], reference, curve)?;
-        let own = c.points.iter().find(|p| p.n_sigma == *n).expect("the point's own N is on its curve");
+        let own = c.points.iter().find(|p| p.n_sigma == n).expect("the point's own N is on its curve");
         let (s, se) = c.slope.map_or((f64::NAN, f64::NAN), |e| (e.mean, e.stderr));
-        let _ = writeln!(
-            csv,
-            "{n},{eps},{},{s},{se},{},{},{}",
-            reference.derive()?.restitution,
-            own.pressure.mean,
-            own.pressure.stderr,
-            own.temperature.mean
-        );
+        let e = reference.derive()?.restitution;
+        let (p, pe, t) = (own.pressure.mean, own.pressure.stderr, own.temperature.mean);
+        let _ = writeln!(csv, "{n},{eps},{e},{s},{se},{p},{pe},{t}");
         slope_of.insert((n.to_bits(), eps.to_bits()), c.slope);
     }
+    write(&out.join("spinodal.csv"), csv.as_bytes())?;
     let line: Vec<SpinodalPoint> = plan
         .n_sigma
         .iter()
         .map(|&n| {
-            let slopes: Vec<Option<Estimate>> =
-                plan.epsilon.iter().map(|e| slope_of.get(&(n.to_bits(), e.to_bits())).copied().flatten()).collect();
-            let (x, y): (Vec<f64>, Vec<Estimate>) =
-                plan.epsilon.iter().zip(&slopes).filter_map(|(e, s)| s.map(|s| (*e, s))).unzip();
-            let at = |shift: f64| {
-                let v: Vec<f64> = y.iter().map(|s| s.mean + shift * s.stderr).collect();
-                level_crossing(&x, &v, 0.0, false)
-            };
-            let epsilon_s = at(0.0).map(|mid| {
-                let (a, b) = (at(-1.0).unwrap_or(mid), at(1.0).unwrap_or(mid));
-                (mid, a.min(b), a.max(b))
-            });
-            SpinodalPoint { n_sigma: n, slopes, epsilon_s }
+            let slopes = plan.epsilon.iter().map(|e| slope_of.get(&(n.to_bits(), e.to_bits())).copied().flatten());
+            spinodal_point(n, &plan.epsilon, slopes.collect())
         })
         .collect();
-    write(&out.join("spinodal.csv"), csv.as_bytes())?;
-    let mut lines = String::from("n_sigma,epsilon_s,epsilon_s_low,epsilon_s_high\n");
     for p in &line {
-        let (m, lo, hi) = p.epsilon_s.unwrap_or((f64::NAN, f64::NAN, f64::NAN));
-        let _ = writeln!(lines, "{},{m},{lo},{hi}", p.n_sigma);
-        print(&format!(
-            "Nσ = {}: d ln P/d ln N by ε: {}; ε_s = {}",
-            p.n_sigma,
-            plan.epsilon
-                .iter()
-                .zip(&p.slopes)
-                .map(|(e, s)| s.map_or(format!("{e}: —"), |s| format!("{e}: {:.3} ± {:.3}", s.mean, s.stderr)))
-                .collect::<Vec<_>>()
-                .join(", "),
-            p.epsilon_s
-                .map_or("— (no sign change in the scan)".into(), |(m, lo, hi)| format!("{m:.3} ({lo:.3}–{hi:.3})"))
-        ));
+        print(&describe_point(p, &plan.epsilon));
     }
-    write(&out.join("spinodal_line.csv"), lines.as_bytes())?;
     let measured = match transition {
         Some(path) => read_transition(path)?,
         None => vec![],
     };
-    let with: Vec<&SpinodalPoint> = line.iter().filter(|p| p.epsilon_s.is_some()).collect();
-    let (sx, sy, se): (Vec<f64>, Vec<f64>, Vec<f64>) = with
+    write_line(&line, &measured, out)?;
+    print(&format!("wrote {}/spinodal.csv, spinodal_line.csv, spinodal.svg", out.display()));
+    Ok(line)
+}
+
+/// ε_s at one Nσ from the slopes at each ε: where the slope first crosses zero going down, and the range where
+/// slope ± one standard error does.
+fn spinodal_point(n_sigma: f64, epsilon: &[f64], slopes: Vec<Option<Estimate>>) -> SpinodalPoint {
+    let (x, y): (Vec<f64>, Vec<Estimate>) = epsilon.iter().zip(&slopes).filter_map(|(e, s)| s.map(|s| (*e, s))).unzip();
+    let at = |shift: f64| {
+        let v: Vec<f64> = y.iter().map(|s| s.mean + shift * s.stderr).collect();
+        level_crossing(&x, &v, 0.0, false)
+    };
+    let epsilon_s = at(0.0).map(|mid| {
+        let (a, b) = (at(-1.0).unwrap_or(mid), at(1.0).unwrap_or(mid));
+        (mid, a.min(b), a.max(b))
+    });
+    SpinodalPoint { n_sigma, slopes, epsilon_s }
+}
+
+fn describe_point(p: &SpinodalPoint, epsilon: &[f64]) -> String {
+    let slopes: Vec<String> = epsilon
         .iter()
-        .map(|p| {
-            let (m, lo, hi) = p.epsilon_s.expect("filtered");
-            (p.n_sigma, m, 0.5 * (hi - lo))
-        })
-        .fold((vec![], vec![], vec![]), |mut acc, (a, b, c)| {
-            acc.0.push(a);
-            acc.1.push(b);
-            acc.2.push(c);
-            acc
-        });
-    let (mx, my, me): (Vec<f64>, Vec<f64>, Vec<f64>) =
-        measured.iter().fold((vec![], vec![], vec![]), |mut acc, &(a, b, c)| {
-            acc.0.push(a);
-            acc.1.push(b);
-            acc.2.push(c);
-            acc
-        });
+        .zip(&p.slopes)
+        .map(|(e, s)| s.map_or(format!("{e}: —"), |s| format!("{e}: {:.3} ± {:.3}", s.mean, s.stderr)))
+        .collect();
+    let at = p
+        .epsilon_s
+        .map_or("— (no sign change in the scan)".into(), |(m, lo, hi)| format!("{m:.3} ({lo:.3}–{hi:.3})"));
+    format!("Nσ = {}: d ln P/d ln N by ε: {}; ε_s = {at}", p.n_sigma, slopes.join(", "))
+}
+
+/// `spinodal_line.csv` and `spinodal.svg`: ε_s(Nσ) with its range, beside the measured (Nσ, ε_c, stderr) points.
+fn write_line(line: &[SpinodalPoint], measured: &[(f64, f64, f64)], out: &Path) -> Result<(), RunError> {
+    let mut csv = String::from("n_sigma,epsilon_s,epsilon_s_low,epsilon_s_high\n");
+    let (mut sx, mut sy, mut se) = (vec![], vec![], vec![]);
+    for p in line {
+        let (m, lo, hi) = p.epsilon_s.unwrap_or((f64::NAN, f64::NAN, f64::NAN));
+        let _ = writeln!(csv, "{},{m},{lo},{hi}", p.n_sigma);
+        if p.epsilon_s.is_some() {
+            sx.push(p.n_sigma);
+            sy.push(m);
+            se.push(0.5 * (hi - lo));
+        }
+    }
+    write(&out.join("spinodal_line.csv"), csv.as_bytes())?;
+    let mx: Vec<f64> = measured.iter().map(|m| m.0).collect();
+    let my: Vec<f64> = measured.iter().map(|m| m.1).collect();
+    let me: Vec<f64> = measured.iter().map(|m| m.2).collect();
     let mut series = vec![Series::with_err("ε_s: d ln P/d ln N = 0 (lateral spinodal, W = 52)", &sx, &sy, &se)];
     if !measured.is_empty() {
         series.push(Series::with_err("ε_c: measured transition (phase diagram)", &mx, &my, &me));
@@ -490,9 +489,7 @@ pub fn spinodal(
         Scale::Linear,
         Scale::Linear,
     );
-    write(&out.join("spinodal.svg"), plot.as_bytes())?;
-    print(&format!("wrote {}/spinodal.csv, spinodal_line.csv, spinodal.svg", out.display()));
-    Ok(line)
+    write(&out.join("spinodal.svg"), plot.as_bytes())
 }
 
 /// The first series of a phase diagram's `transition.csv` (`series,Nσ,ε_c,stderr`) as (Nσ, ε_c, stderr).
