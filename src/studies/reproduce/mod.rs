@@ -336,7 +336,7 @@ pub struct Reading {
     pub lateral: Lateral,
 }
 
-/// The lateral equation of state of one reading ([`lateral_eos`](crate::studies::lateral_eos)).
+/// The lateral equation of state of one reading ([`lateral_eos`]).
 pub struct Lateral {
     /// The vibrating base at the paper's point.
     pub vibrating: LateralEos,
