@@ -67,3 +67,25 @@ EOF
 $bin hysteresis scenes/paper.toml --out "$work/hysteresis" | grep -v '^\[' | grep -v '^\(down\|up\|waiting\)/' |
     tee "$work/hysteresis.txt"
 keep hysteresis hysteresis
+# The region detector's false-alarm rate on a uniform bed (ε = 0.1) at each width: the fraction of samples in which
+# it finds a dense region although the bed does not separate.
+mkdir -p "$docs/false_alarm"
+for w in 156 312 624 1248; do
+    for k in 1 2; do
+        d="$work/false_alarm/w_${w}_r$k"
+        [ -e "$d/summary.json" ] ||
+            $bin run scenes/paper.toml --out "$d" --set seed=$k --set scenario.epsilon=0.1 --set scenario.width=$w \
+                --set run.time=20000 --set run.equilibrate=2000 --set run.snapshot_every=20000 >/dev/null 2>&1
+    done
+done
+python3 - "$work" "$docs/false_alarm/false_alarm.csv" <<'EOF2'
+import json, sys
+work, out = sys.argv[1], sys.argv[2]
+rows = ["width,replica,separated_fraction,separated_fraction_stderr,order_parameter"]
+for w in (156, 312, 624, 1248):
+    for k in (1, 2):
+        box = json.load(open(f"{work}/false_alarm/w_{w}_r{k}/summary.json"))["observables"]["box"]
+        rows.append(f"{w},{k},{box['separated_fraction']['mean']},{box['separated_fraction']['stderr']},{box['order_parameter']['mean']}")
+open(out, "w").write("\n".join(rows) + "\n")
+print("\n".join(rows))
+EOF2
