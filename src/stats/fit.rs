@@ -92,7 +92,7 @@ pub fn constant_fit(values: &[Estimate]) -> (f64, usize, f64) {
 }
 
 /// The local log-slope d ln y / d ln x at `at` of a curve sampled with standard errors: a weighted least-squares
-/// quadratic in u = ln(x/at) through the points with |u| ≤ `window` (a straight line when only two are there),
+/// quadratic in u = ln(x/at) through the points with |u| ≤ `window` (a straight line when fewer than four are there),
 /// whose linear coefficient is the slope; its standard error from the fit's covariance, scaled up by √(χ²/dof)
 /// when the points scatter more than their errors say. The errors of ln y are e/y.
 ///
