@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates every file of docs/separation/ from the current code (docs/separation.md reads its numbers from
 # them): the lateral equation of state P(N) of the paper's bed at its own drive under each reading and base, the
-# spinodal scan beside the measured transition, and the separated bed's own lateral pressure. Resumable (the run
-# folders stay in $WORK); about an hour on 2 cores.
+# spinodal scan beside the measured transition, the separated bed's own lateral pressure, the ramps in ε, and the
+# width threshold with each width's uniform bed. Resumable (the run folders stay in $WORK); about two hours on 2
+# cores.
 #
 #   docs/separation/make.sh [WORK_DIR]
 set -euo pipefail
@@ -24,11 +25,16 @@ curve() { # NAME [--set ...]: the full curve at W = 52
     keep "$name" "$name"
 }
 mkdir -p "$work"
-# The spinodal at the Nσ where the phase diagram measured a transition (amplitude reading), beside it.
+# The spinodal (amplitude reading) at the Nσ where the phase diagram measured a transition, beside it; then
+# Nσ = 6 and 8, where the spinodal is expected below ε = 0.2 (Nσ = 4: 0.18), on a grid finer at the low end.
 $bin lateral-eos scenes/paper.toml --spinodal --n-sigma 1,2,3,4 \
     --transition docs/phase_diagram/transition.csv --out "$work/spinodal_amplitude" | grep -v '^\[' |
     tee "$work/spinodal_amplitude.txt"
 keep spinodal_amplitude spinodal_amplitude
+$bin lateral-eos scenes/paper.toml --spinodal --n-sigma 6,8 --epsilon 0.05,0.1,0.15,0.2,0.3,0.5 \
+    --transition docs/phase_diagram/transition.csv --out "$work/spinodal_amplitude_dense" | grep -v '^\[' |
+    tee "$work/spinodal_amplitude_dense.txt"
+keep spinodal_amplitude_dense spinodal_amplitude_dense
 $bin lateral-eos scenes/paper.toml --spinodal --n-sigma 1,2 --set 'scenario.wall_velocity="rms"' \
     --out "$work/spinodal_rms" | grep -v '^\[' | tee "$work/spinodal_rms.txt"
 keep spinodal_rms spinodal_rms
@@ -67,25 +73,8 @@ EOF
 $bin hysteresis scenes/paper.toml --out "$work/hysteresis" | grep -v '^\[' | grep -v '^\(down\|up\|waiting\)/' |
     tee "$work/hysteresis.txt"
 keep hysteresis hysteresis
-# The region detector's false-alarm rate on a uniform bed (ε = 0.1) at each width: the fraction of samples in which
-# it finds a dense region although the bed does not separate.
-mkdir -p "$docs/false_alarm"
-for w in 156 312 624 1248; do
-    for k in 1 2; do
-        d="$work/false_alarm/w_${w}_r$k"
-        [ -e "$d/summary.json" ] ||
-            $bin run scenes/paper.toml --out "$d" --set seed=$k --set scenario.epsilon=0.1 --set scenario.width=$w \
-                --set run.time=20000 --set run.equilibrate=2000 --set run.snapshot_every=20000 >/dev/null 2>&1
-    done
-done
-python3 - "$work" "$docs/false_alarm/false_alarm.csv" <<'EOF2'
-import json, sys
-work, out = sys.argv[1], sys.argv[2]
-rows = ["width,replica,separated_fraction,separated_fraction_stderr,order_parameter"]
-for w in (156, 312, 624, 1248):
-    for k in (1, 2):
-        box = json.load(open(f"{work}/false_alarm/w_{w}_r{k}/summary.json"))["observables"]["box"]
-        rows.append(f"{w},{k},{box['separated_fraction']['mean']},{box['separated_fraction']['stderr']},{box['order_parameter']['mean']}")
-open(out, "w").write("\n".join(rows) + "\n")
-print("\n".join(rows))
-EOF2
+# The width threshold W_c(ε) at ε = 0.5, 0.6, 0.75, 1 (W = 156 … 4992), each width's uniform bed (ε = 0.1: the
+# detectors' false-alarm levels), and the lateral correlation length of every point.
+$bin width-threshold scenes/paper.toml --out "$work/width_threshold" | grep -v '^\[' | grep -v '^eps_' |
+    tee "$work/width_threshold.txt"
+keep width_threshold width_threshold

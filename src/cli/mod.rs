@@ -7,7 +7,7 @@ mod theory;
 use crate::config::Scene;
 use crate::driver::{Checkpointing, RunError, interrupt};
 use crate::studies::{
-    audit, bench, compare, convergence, hysteresis, lateral_eos, phase_diagram, render, reproduce, sweep,
+    audit, bench, compare, convergence, hysteresis, lateral_eos, phase_diagram, render, reproduce, sweep, width,
     work_precision,
 };
 use clap::{Parser, Subcommand};
@@ -161,6 +161,30 @@ enum Command {
         replicas: Option<usize>,
         /// Output folder.
         #[arg(long, default_value = "out/hysteresis")]
+        out: PathBuf,
+        /// Override a value of the scene file by dotted path.
+        #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
+        set: Vec<String>,
+    },
+    /// The smallest box width at which a `vibrated_box` scene's bed separates, at several ε, judged against the
+    /// uniform bed (ε = 0.1) at every width; with the lateral correlation length of the bed's density
+    /// fluctuations: width_threshold.csv, .svg and .md. Resumable like `reproduce`.
+    WidthThreshold {
+        scene: PathBuf,
+        /// ε = 0.75 at W = 156 and 624, short runs (a look, not a verdict).
+        #[arg(long)]
+        quick: bool,
+        /// Comma-separated ε (default 0.5,0.6,0.75,1).
+        #[arg(long, value_delimiter = ',')]
+        epsilon: Vec<f64>,
+        /// Comma-separated widths W in σ (default 156,312,624,1248,2496,4992).
+        #[arg(long, value_delimiter = ',')]
+        widths: Vec<f64>,
+        /// Independent replicas per point (default 2).
+        #[arg(long)]
+        replicas: Option<usize>,
+        /// Output folder.
+        #[arg(long, default_value = "out/width_threshold")]
         out: PathBuf,
         /// Override a value of the scene file by dotted path.
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
@@ -339,6 +363,19 @@ pub fn main() -> i32 {
                 check_lateral(&[], replicas, None)?;
                 let plan = hysteresis::Plan::new(quick, replicas);
                 hysteresis::hysteresis(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
+            })
+        }
+        Command::WidthThreshold { scene, quick, epsilon, widths, replicas, out, set } => {
+            lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
+                check_lateral(&[], replicas, None)?;
+                for w in &widths {
+                    crate::config::check_positive("--widths", *w)?;
+                }
+                for e in &epsilon {
+                    crate::config::check_range("--epsilon", *e, 0.0, f64::MAX)?;
+                }
+                let plan = width::Plan::new(quick, epsilon, widths, replicas);
+                width::width_threshold(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
             })
         }
         Command::Theory { what } => theory::run(what),

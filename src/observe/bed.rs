@@ -11,6 +11,7 @@
 
 use super::{Observer, load_postcard, save_postcard};
 use crate::engine::SimView;
+use crate::stats::structure::{OrnsteinZernike, StructureFactor, cosine_structure_factor, ornstein_zernike};
 use crate::stats::{Estimate, block_average, nan_if_null};
 use rustfft::{FftPlanner, num_complex::Complex};
 use serde::{Deserialize, Serialize};
@@ -33,6 +34,12 @@ const MAP_BINS: usize = 128;
 const FLUX_SPLIT: f64 = GR_STRIP;
 /// Cosine modes in the order parameter.
 const MODES: usize = 3;
+/// The structure factor S(q) of the columns is kept up to this q (σ⁻¹; wavelengths ≥ 2π σ, four column bins).
+pub const STRUCTURE_Q_MAX: f64 = 1.0;
+/// Its Ornstein–Zernike fit uses q ≤ this (wavelengths ≥ 4π σ).
+pub const STRUCTURE_Q_FIT: f64 = 0.5;
+/// "Low q": the modes with q ≤ this (wavelengths ≥ 40π ≈ 126σ), whose mean S is `structure_factor_low`.
+pub const STRUCTURE_Q_LOW: f64 = 0.05;
 /// Strip above the base in which g(r) is measured (σ), and its range.
 const GR_STRIP: f64 = 4.0;
 const GR_MAX: f64 = 5.0;
@@ -223,6 +230,8 @@ pub struct BoxReport {
     /// The per-sample record: time, order parameter, dense regions, their mean width, dense and dilute levels,
     /// interface position, first cosine mode c₁ (positive: denser on the left), ⟨v_x²⟩.
     pub series: Vec<[f64; 9]>,
+    /// The static structure factor of the column counts, q ≤ [`STRUCTURE_Q_MAX`] ([`cosine_structure_factor`]).
+    pub structure_factor: StructureFactor,
 }
 
 impl BoxObserver {
@@ -561,6 +570,22 @@ impl BoxObserver {
         };
         let (welch_omega, welch_power, welch_stderr, welch_segments, welch_map) = self.welch(&keep);
         let with_region: Vec<f64> = pick(&self.regions).iter().map(|&r| f64::from(r >= 1.0)).collect();
+        let profiles: Vec<&[f32]> = keep.iter().filter_map(|&k| self.spacetime.get(k).map(Vec::as_slice)).collect();
+        let structure_factor =
+            cosine_structure_factor(&profiles, self.per_width * self.width, self.width, STRUCTURE_Q_MAX);
+        let low: Vec<(f64, f64)> = structure_factor
+            .q
+            .iter()
+            .zip(structure_factor.s.iter().zip(&structure_factor.stderr))
+            .filter(|(q, _)| **q <= STRUCTURE_Q_LOW)
+            .map(|(_, (s, e))| (*s, *e))
+            .collect();
+        let structure_factor_low = (!low.is_empty()).then(|| Estimate {
+            mean: low.iter().map(|l| l.0).sum::<f64>() / low.len() as f64,
+            stderr: low.iter().map(|l| l.1 * l.1).sum::<f64>().sqrt() / low.len() as f64,
+            tau_int: f64::NAN,
+            samples: low.len(),
+        });
         let series: Vec<[f64; 9]> = (0..self.times.len())
             .map(|k| {
                 let at = |v: &[f64]| v.get(k).copied().unwrap_or(f64::NAN);
@@ -599,6 +624,8 @@ impl BoxObserver {
                 horizontal_temperature: block_average(&pick(&self.horizontal_temperature)),
                 strip_area_fraction_dense: strip_fraction(0),
                 strip_area_fraction_dilute: strip_fraction(1),
+                structure_factor_low,
+                ornstein_zernike: ornstein_zernike(&structure_factor, STRUCTURE_Q_FIT),
             },
             bin: bw,
             x: (0..self.bins).map(|j| (j as f64 + 0.5) * bw).collect(),
@@ -631,6 +658,7 @@ impl BoxObserver {
             welch_segments,
             welch_map,
             series,
+            structure_factor,
         }
     }
 
@@ -771,6 +799,14 @@ pub struct BoxSummary {
     /// The same in the dilute columns.
     #[serde(deserialize_with = "nan_if_null")]
     pub strip_area_fraction_dilute: f64,
+    /// Mean S(q) of the column counts over the modes with q ≤ [`STRUCTURE_Q_LOW`] (1 for independent columns; it
+    /// does not depend on W for a uniform bed and grows with W for a separated one); its error from the modes'.
+    #[serde(default)]
+    pub structure_factor_low: Option<Estimate>,
+    /// The Ornstein–Zernike fit B + A/(1 + ξ²q²) of S(q) over q ≤ [`STRUCTURE_Q_FIT`]: the lateral correlation length
+    /// ξ of the bed's density fluctuations.
+    #[serde(default)]
+    pub ornstein_zernike: Option<OrnsteinZernike>,
 }
 
 impl BoxReport {
@@ -847,6 +883,13 @@ impl BoxReport {
                 let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
                 table(&map_header(&self.x), &refs)
             }),
+            (
+                "structure_factor.csv".into(),
+                table(
+                    STRUCTURE_HEADER,
+                    &[&self.structure_factor.q, &self.structure_factor.s, &self.structure_factor.stderr],
+                ),
+            ),
             ("series.csv".into(), {
                 let cols: Vec<Vec<f64>> = (0..9).map(|c| self.series.iter().map(|r| r[c]).collect()).collect();
                 let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
@@ -883,6 +926,12 @@ impl BoxReport {
         let mut fl = columns("flux.csv", FLUX_HEADER)?.into_iter();
         let mut we = columns("welch.csv", WELCH_HEADER)?.into_iter();
         let series_cols = columns("series.csv", SERIES_HEADER)?;
+        // Runs written before the structure factor was kept have no file for it.
+        let mut sq = if dir.join("structure_factor.csv").exists() {
+            columns("structure_factor.csv", STRUCTURE_HEADER)?.into_iter()
+        } else {
+            Vec::new().into_iter()
+        };
         let next = |it: &mut std::vec::IntoIter<Vec<f64>>| it.next().unwrap_or_default();
         let x = next(&mut c);
         let map_cols = columns("welch_map.csv", &map_header(&x))?;
@@ -930,6 +979,7 @@ impl BoxReport {
             welch_segments,
             welch_map,
             series,
+            structure_factor: StructureFactor { q: next(&mut sq), s: next(&mut sq), stderr: next(&mut sq) },
         })
     }
 }
@@ -950,6 +1000,7 @@ fn map_header(x: &[f64]) -> String {
 }
 const FLUX_HEADER: &str = "x,flux_low,flux_low_stderr,flux_high,flux_high_stderr";
 const WELCH_HEADER: &str = "omega,power,stderr,segments";
+const STRUCTURE_HEADER: &str = "q,structure_factor,stderr";
 const SERIES_HEADER: &str = "time,order_parameter,dense_regions,region_width,dense_level,dilute_level,interface,first_mode,horizontal_temperature";
 
 /// `run.observables = ["box"]`: the vibrated-bed observer ([`BoxObserver`]) over the domain's width, with the

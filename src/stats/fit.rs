@@ -90,9 +90,36 @@ pub fn exponential_fit(x: &[f64], y: &[f64], lo: f64, hi: f64) -> (f64, f64) {
     (a.exp(), -1.0 / b)
 }
 
-/// Weighted least-squares slope of y against x with standard errors `e` of y, and the slope's standard error
-/// (scaled up by √(χ²/dof) when the points scatter more than their errors say).
-pub fn weighted_slope(x: &[f64], y: &[f64], e: &[f64]) -> (f64, f64) {
+/// A weighted straight-line fit y = intercept + slope·x, with the parameters' standard errors and covariance
+/// (scaled up by χ²/dof when the points scatter more than their errors say).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line {
+    /// The value at x = 0.
+    pub intercept: f64,
+    /// dy/dx.
+    pub slope: f64,
+    /// The intercept's standard error.
+    pub intercept_stderr: f64,
+    /// The slope's standard error.
+    pub slope_stderr: f64,
+    /// cov(intercept, slope).
+    pub covariance: f64,
+    /// χ²/dof of the points about the line.
+    pub chi2_per_dof: f64,
+}
+
+/// Weighted least-squares line through (x, y) with standard errors `e` of y.
+///
+/// ```
+/// use granular::stats::fit::weighted_line;
+/// let x = [0.0, 1.0, 2.0, 3.0];
+/// let y = [1.0, 3.0, 5.0, 7.0];
+/// let l = weighted_line(&x, &y, &[0.1; 4]);
+/// assert!((l.intercept - 1.0).abs() < 1e-12 && (l.slope - 2.0).abs() < 1e-12);
+/// // Unscaled errors for a perfect fit: var(b) = 1/Σw(x − x̄)² = 0.01/5.
+/// assert!((l.slope_stderr - (0.01f64 / 5.0).sqrt()).abs() < 1e-12);
+/// ```
+pub fn weighted_line(x: &[f64], y: &[f64], e: &[f64]) -> Line {
     let w: Vec<f64> = e.iter().map(|e| 1.0 / (e * e).max(1e-300)).collect();
     let sw: f64 = w.iter().sum();
     let mx = x.iter().zip(&w).map(|(x, w)| x * w).sum::<f64>() / sw;
@@ -102,7 +129,24 @@ pub fn weighted_slope(x: &[f64], y: &[f64], e: &[f64]) -> (f64, f64) {
     let b = sxy / sxx;
     let chi2: f64 = x.iter().zip(y).zip(&w).map(|((x, y), w)| w * (y - my - b * (x - mx)).powi(2)).sum();
     let dof = (x.len() as f64 - 2.0).max(1.0);
-    (b, (1.0 / sxx).sqrt() * (chi2 / dof).sqrt().max(1.0))
+    let scale = (chi2 / dof).max(1.0);
+    // a = ȳ − b x̄ with var(ȳ) = 1/Σw, var(b) = 1/Sxx, cov(ȳ, b) = 0.
+    let var_b = scale / sxx;
+    Line {
+        intercept: my - b * mx,
+        slope: b,
+        intercept_stderr: (scale / sw + mx * mx * var_b).sqrt(),
+        slope_stderr: var_b.sqrt(),
+        covariance: -mx * var_b,
+        chi2_per_dof: chi2 / dof,
+    }
+}
+
+/// Weighted least-squares slope of y against x with standard errors `e` of y, and the slope's standard error
+/// (scaled up by √(χ²/dof) when the points scatter more than their errors say).
+pub fn weighted_slope(x: &[f64], y: &[f64], e: &[f64]) -> (f64, f64) {
+    let l = weighted_line(x, y, e);
+    (l.slope, l.slope_stderr)
 }
 
 /// χ² of estimates against their weighted mean, its degrees of freedom and p-value.

@@ -1,9 +1,11 @@
 //! The analysis floor's statistics: error bars by block averaging (Flyvbjerg & Petersen 1989), means across
-//! replicas, fits and tests ([`fit`]), Welch spectra with a red-noise peak test ([`spectral`]) and a
-//! Kolmogorov–Smirnov goodness-of-fit test. Nothing here knows the engine: every function takes numbers.
+//! replicas, fits and tests ([`fit`]), Welch spectra with a red-noise peak test ([`spectral`]), the static
+//! structure factor of a row of columns with its Ornstein–Zernike fit ([`structure`]) and a Kolmogorov–Smirnov
+//! goodness-of-fit test. Nothing here knows the engine: every function takes numbers.
 
 pub mod fit;
 pub mod spectral;
+pub mod structure;
 
 pub use fit::{across, binomial_two_sided, combine, constant_fit, crossing, local_log_slope, mean, weighted_slope};
 use serde::{Deserialize, Deserializer, Serialize};

@@ -5,8 +5,8 @@
 //! ramp stays separated and the up ramp stays uniform is a metastable (hysteresis) window; a waiting time that
 //! grows past the run length says ε_c of a fixed-length run is a property of the run length, not of the bed.
 
-use super::{Print, seed_of};
-use crate::config::{ObserverSpec, Placement, Run, Scene};
+use super::{Print, box_run, seed_of};
+use crate::config::{Placement, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs, write};
 use crate::observe::bed::BoxReport;
 use crate::output::svg::{self, Scale, Series};
@@ -83,17 +83,6 @@ fn scenario(base: &VibratedBox, epsilon: f64) -> VibratedBox {
     VibratedBox { epsilon, ..base.clone() }
 }
 
-fn run(time: f64, equilibrate: f64, every: f64) -> Run {
-    Run {
-        time: Some(time),
-        equilibrate,
-        sample_every: Some(every),
-        snapshot_every: Some(time),
-        observables: vec![ObserverSpec::Name("box".into())],
-        ..Run::default()
-    }
-}
-
 fn job(scene: Scene, name: String, out: &Path) -> Job {
     Job {
         scene,
@@ -147,7 +136,7 @@ pub fn hysteresis(
                 let mut scene = Scene::from_scenario(
                     seed_of(&name),
                     &scenario(base, eps[k]),
-                    run(plan.step.0, plan.step.1, plan.sample_every),
+                    box_run(plan.step.0, plan.step.1, plan.sample_every),
                     &name,
                 )?;
                 if k > 0 {
@@ -178,8 +167,12 @@ pub fn hysteresis(
     for &e in eps {
         for r in 0..plan.replicas {
             let name = format!("waiting/eps_{e}/r{r}");
-            let scene =
-                Scene::from_scenario(seed_of(&name), &scenario(base, e), run(*length, 0.0, plan.sample_every), &name)?;
+            let scene = Scene::from_scenario(
+                seed_of(&name),
+                &scenario(base, e),
+                box_run(*length, 0.0, plan.sample_every),
+                &name,
+            )?;
             jobs.push(job(scene, name, out));
         }
     }

@@ -14,6 +14,7 @@ pub mod render;
 pub mod reproduce;
 pub mod sweep;
 pub mod theory;
+pub mod width;
 pub mod work_precision;
 
 /// Where a study's report lines go (one line or block per call, without the final newline).
@@ -27,4 +28,17 @@ pub fn seed_of(path: &str) -> u64 {
         h = (h ^ b as u64).wrapping_mul(0x100000001b3);
     }
     1 + (h >> 34)
+}
+
+/// The run of a box study: `time` long, averages after `equilibrate`, a sample every `every`, one snapshot at the
+/// end, the box observer.
+pub fn box_run(time: f64, equilibrate: f64, every: f64) -> crate::config::Run {
+    crate::config::Run {
+        time: Some(time),
+        equilibrate,
+        sample_every: Some(every),
+        snapshot_every: Some(time),
+        observables: vec![crate::config::ObserverSpec::Name("box".into())],
+        ..crate::config::Run::default()
+    }
 }

@@ -14,6 +14,7 @@ mod report;
 
 use super::lateral_eos::{self, LateralEos};
 use super::seed_of;
+use super::width::{self, WidthThreshold};
 use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::observe::bed::BoxReport;
@@ -342,6 +343,8 @@ pub struct Lateral {
     pub vibrating: LateralEos,
     /// The thermal base at the wall temperature that gives the vibrated bed's own temperature, and that T_w.
     pub thermal: Option<(f64, LateralEos)>,
+    /// The width threshold at the paper's ε ([`width`]: W = 156 … 624, each width's uniform bed beside it).
+    pub width: WidthThreshold,
 }
 
 impl Reading {
@@ -467,7 +470,8 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
 }
 
 /// Phase 4: the lateral equation of state of `reading` at the paper's point (`<reading>/lateral_eos/`) and on the
-/// thermal base at the calibrated wall temperature (`<reading>/lateral_eos_thermal/`).
+/// thermal base at the calibrated wall temperature (`<reading>/lateral_eos_thermal/`), and the width threshold at
+/// the paper's ε (`<reading>/width_threshold/`).
 fn lateral(out: &Path, plan: &Plan, reading: WallVelocity, calibration: &Calibration) -> Result<Lateral, RunError> {
     let paper = VibratedBox { wall_velocity: reading, ..VibratedBox::default() };
     let curve = lateral_eos::Plan::new(plan.quick, paper.n_sigma, vec![], None, None);
@@ -483,7 +487,15 @@ fn lateral(out: &Path, plan: &Plan, reading: WallVelocity, calibration: &Calibra
         }
         None => None,
     };
-    Ok(Lateral { vibrating, thermal })
+    let widths = width::Plan {
+        epsilon: vec![paper.epsilon],
+        widths: if plan.quick { vec![156.0, PAPER_WIDTH] } else { vec![156.0, 312.0, PAPER_WIDTH] },
+        baseline: 0.1,
+        replicas: 2,
+        time: if plan.quick { (2000.0, 500.0, 2.0) } else { (20_000.0, 5000.0, 2.0) },
+    };
+    let width = width::width_threshold(&paper, &widths, &dir.join("width_threshold"), &mut |_| {})?;
+    Ok(Lateral { vibrating, thermal, width })
 }
 
 /// The paper's Fig. 1, per reading: the reference bed (ε = 0.75, W = 624) after a scan's length, drawn near the

@@ -8,6 +8,7 @@ use crate::output::write_atomic;
 use crate::scenarios::WallVelocity;
 use crate::stats::Estimate;
 use crate::stats::across;
+use crate::studies::width;
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -193,6 +194,7 @@ fn why(readings: &[Reading]) -> Vec<String> {
              balance P, not the particle flux N√(T/2π) the paper's argument uses.",
             sign(r.lateral.vibrating.slope)
         ));
+        lines.push(width_line(r));
         if let Some((t_w, thermal)) = &r.lateral.thermal {
             let meaning = match thermal.slope {
                 Some(e) if e.mean + 2.0 * e.stderr < 0.0 => {
@@ -213,6 +215,51 @@ fn why(readings: &[Reading]) -> Vec<String> {
         }
     }
     lines
+}
+
+/// Claims 1 and 2 against the width threshold at the paper's ε (the criterion is [`crate::studies::width`]'s,
+/// stated there before its runs).
+fn width_line(r: &Reading) -> String {
+    let name = r.reading.name();
+    let w = &r.lateral.width;
+    let cells: Vec<String> = w
+        .points
+        .iter()
+        .map(|p| {
+            let base = w.baseline.iter().find(|b| b.width == p.width);
+            format!(
+                "{} at W = {} ({}{})",
+                fmt(&p.dense_fraction),
+                p.width,
+                base.map_or("—".into(), |b| format!(
+                    "{} on the uniform bed at ε = {}",
+                    fmt(&b.dense_fraction),
+                    b.epsilon
+                )),
+                if p.correlation_length.mean.is_finite() && !base.is_some_and(|b| p.separates(b)) {
+                    format!("; ξ = {}σ", fmt(&p.correlation_length))
+                } else {
+                    String::new()
+                }
+            )
+        })
+        .collect();
+    let verdict = match w.threshold.first().and_then(|t| t.1) {
+        Some(wc) if wc > w.points[0].width => format!(
+            "the bed separates from W_c = {wc} on and narrower boxes stay uniform: the finite width suppresses the \
+             instability, so a transition measured at one width depends on that width (claim 1), \
+             and a box too narrow for the instability shows no region at all (claim 2)"
+        ),
+        Some(wc) => format!("every width from W = {wc} separates: the width does not suppress the instability here"),
+        None => "no width of the plan meets the criterion".into(),
+    };
+    format!(
+        "**{name}**, width (`{name}/width_threshold/`, criterion: dense fraction of columns ≥ {} and {} combined \
+         standard errors above the uniform bed's): at the paper's ε the dense fraction is {}; {verdict}.",
+        width::DENSE_FRACTION,
+        width::ABOVE_BASELINE,
+        cells.join(", ")
+    )
 }
 
 /// Plain statements of what reproduces under which reading.
