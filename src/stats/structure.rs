@@ -81,6 +81,8 @@ pub fn cosine_structure_factor(profiles: &[&[f32]], discs: f64, width: f64, q_ma
         }
     }
     let scale = 0.5 * discs;
+    // With two or more full groups the mean is theirs (a last, partial group is left out, as block averaging
+    // leaves out a partial block); with fewer, every sample counts and no error is given.
     let (s, stderr): (Vec<f64>, Vec<f64>) = grouped
         .iter()
         .zip(&sum)
