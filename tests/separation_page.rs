@@ -55,6 +55,29 @@ fn the_spinodal_table_quotes_the_spinodal_line() {
     }
 }
 
+/// docs/phase_diagram/transition.svg is what `phase-diagram --redraw` draws from its transition.csv and the
+/// spinodal lines of docs/separation/ (the spinodal beside the measured transition), byte for byte.
+#[test]
+fn the_transition_plot_is_redrawn_from_its_files() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = std::env::temp_dir().join(format!("granular_redraw_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(root.join("docs/phase_diagram/transition.csv"), dir.join("transition.csv")).unwrap();
+    let lines = ["spinodal_amplitude", "spinodal_amplitude_dense"]
+        .map(|d| root.join(format!("docs/separation/{d}/spinodal_line.csv")).display().to_string());
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_granular"))
+        .args(["phase-diagram", "--redraw"])
+        .arg(&dir)
+        .args(["--spinodal", &lines.join(",")])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let drawn = std::fs::read_to_string(dir.join("transition.svg")).unwrap();
+    assert!(drawn.contains("lateral-pressure spinodal"), "the spinodal is drawn");
+    assert_eq!(drawn, read("docs/phase_diagram/transition.svg"), "docs/separation/make.sh redraws it");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn the_base_table_quotes_each_curve_slope() {
     let page = read("docs/separation.md");

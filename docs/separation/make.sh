@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every file of docs/separation/ from the current code (docs/separation.md reads its numbers from
 # them): the lateral equation of state P(N) of the paper's bed at its own drive under each reading and base, the
-# spinodal scan beside the measured transition, the separated bed's own lateral pressure, the ramps in ε, and the
+# spinodal scan beside the measured transition (also drawn into docs/phase_diagram/transition.svg), the separated bed's own lateral pressure, the ramps in ε, and the
 # width threshold with each width's uniform bed. Resumable (the run folders stay in $WORK); about two hours on 2
 # cores.
 #
@@ -26,15 +26,18 @@ curve() { # NAME [--set ...]: the full curve at W = 52
 }
 mkdir -p "$work"
 # The spinodal (amplitude reading) at the Nσ where the phase diagram measured a transition, beside it; then
-# Nσ = 6 and 8, where the spinodal is expected below ε = 0.2 (Nσ = 4: 0.18), on a grid finer at the low end.
+# Nσ = 5 … 8, where the spinodal is expected below ε = 0.2 (Nσ = 4: 0.18), on a grid finer at the low end.
 $bin lateral-eos scenes/paper.toml --spinodal --n-sigma 1,2,3,4 \
     --transition docs/phase_diagram/transition.csv --out "$work/spinodal_amplitude" | grep -v '^\[' |
     tee "$work/spinodal_amplitude.txt"
 keep spinodal_amplitude spinodal_amplitude
-$bin lateral-eos scenes/paper.toml --spinodal --n-sigma 6,8 --epsilon 0.05,0.1,0.15,0.2,0.3,0.5 \
+$bin lateral-eos scenes/paper.toml --spinodal --n-sigma 5,6,7,8 --epsilon 0.05,0.1,0.15,0.2,0.3,0.5 \
     --transition docs/phase_diagram/transition.csv --out "$work/spinodal_amplitude_dense" | grep -v '^\[' |
     tee "$work/spinodal_amplitude_dense.txt"
 keep spinodal_amplitude_dense spinodal_amplitude_dense
+# The phase diagram's transition line gains the spinodal (its own runs are not repeated).
+$bin phase-diagram --redraw docs/phase_diagram \
+    --spinodal "$docs/spinodal_amplitude/spinodal_line.csv,$docs/spinodal_amplitude_dense/spinodal_line.csv"
 $bin lateral-eos scenes/paper.toml --spinodal --n-sigma 1,2 --set 'scenario.wall_velocity="rms"' \
     --out "$work/spinodal_rms" | grep -v '^\[' | tee "$work/spinodal_rms.txt"
 keep spinodal_rms spinodal_rms

@@ -105,6 +105,14 @@ enum Command {
         /// Run only shard i of n (runs with index mod n = i); defaults to the Slurm array variables when set.
         #[arg(long, value_name = "i/n")]
         shard: Option<String>,
+        /// Comma-separated `spinodal_line.csv` files of `lateral-eos --spinodal`: transition.svg draws their
+        /// ε_s(Nσ) beside the measured ε_c(Nσ).
+        #[arg(long, value_delimiter = ',')]
+        spinodal: Vec<PathBuf>,
+        /// Run nothing: redraw FOLDER/transition.svg from the transition.csv a finished phase diagram left in
+        /// FOLDER and the --spinodal files.
+        #[arg(long, value_name = "FOLDER", conflicts_with_all = ["quick", "epsilon", "n_sigma", "shard"])]
+        redraw: Option<PathBuf>,
     },
     /// The lateral equation of state of a `vibrated_box` scene: the side walls' x-impulse per unit time P (the
     /// column's integrated lateral pressure) against discs per unit width N at the scene's own e and drive, in a
@@ -276,6 +284,10 @@ enum Command {
         /// Only the workloads whose name contains this text.
         #[arg(long)]
         filter: Option<String>,
+        /// Timed events of each single-thread workload (default 5 × 10⁵ with --quick, 3 × 10⁶ or 4N without);
+        /// `bench/instructions.sh` counts fewer.
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+        events: Option<u64>,
     },
     /// Scene-file utilities.
     Config {
@@ -324,10 +336,14 @@ pub fn main() -> i32 {
         Command::Render { snapshot, scene, out, color, window, top } => {
             render::render(&snapshot, scene.as_deref(), &out, &color, window.as_deref(), top, &mut |l| println!("{l}"))
         }
-        Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard } => {
+        Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard, spinodal, redraw } => {
             phase_reading(&reading).and_then(|r| {
+                let print = &mut |l: &str| println!("{l}");
+                if let Some(folder) = redraw {
+                    return phase_diagram::redraw(&folder, r, &spinodal, print);
+                }
                 let plan = phase_diagram::Plan::new(quick, epsilon, n_sigma);
-                phase_diagram::phase_diagram(&out, &plan, r, shard.as_deref(), &mut |l| println!("{l}"))
+                phase_diagram::phase_diagram(&out, &plan, r, shard.as_deref(), &spinodal, print)
             })
         }
         Command::Convergence { scene, out, set } => {
@@ -339,8 +355,8 @@ pub fn main() -> i32 {
         }
         Command::Collect { dir } => sweep::collect(&dir),
         Command::Stress { quick, filter, json, out } => stress::stress(quick, filter.as_deref(), json.as_deref(), &out),
-        Command::Bench { json, quick, filter } => {
-            bench::bench(json.as_deref(), quick, filter.as_deref(), &mut |l| println!("{l}"))
+        Command::Bench { json, quick, filter, events } => {
+            bench::bench(json.as_deref(), quick, filter.as_deref(), events, &mut |l| println!("{l}"))
         }
         Command::CompareBases { scene, bases, replicas, out, set } => {
             compare::compare_bases(&scene, &bases, replicas, &out, &set, &mut |l| println!("{l}"))

@@ -61,6 +61,39 @@ impl Stencil {
     }
 }
 
+/// The 3 × 3 cells around one cell, in the order of [`Stencil::for_each`]: an interior cell's are its flat index
+/// ± 1 and ± one row with no image shift, known without building a [`Stencil`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Around {
+    /// A cell with a neighbour on every side inside the grid: its flat index and the cells per row.
+    Interior {
+        /// Flat index of the centre cell.
+        flat: u32,
+        /// Cells per row.
+        row: u32,
+    },
+    /// Cells listed with their image shifts: a cell on an edge of the grid (wrapped or cut there), or the cells
+    /// that entered a stencil.
+    Listed(Stencil),
+}
+
+impl Around {
+    /// Visit each cell with its image shift, in the order of [`Stencil::for_each`].
+    #[inline(always)]
+    pub fn for_each(&self, mut visit: impl FnMut(u32, [f64; 2])) {
+        match *self {
+            Around::Interior { flat, row } => {
+                for centre in [flat - row, flat, flat + row] {
+                    for c in [centre - 1, centre, centre + 1] {
+                        visit(c, [0.0, 0.0]);
+                    }
+                }
+            }
+            Around::Listed(ref stencil) => stencil.for_each(visit),
+        }
+    }
+}
+
 impl CellGrid {
     /// Grid over [origin, origin + length) with cells no narrower than `min_width`, for `discs` discs.
     ///
@@ -205,6 +238,17 @@ impl CellGrid {
         st
     }
 
+    /// The 3 × 3 cells around `cell`: [`CellGrid::stencil`] without its construction for an interior cell.
+    #[inline(always)]
+    pub fn around(&self, cell: Cell) -> Around {
+        let [c, r] = [cell[0] as usize, cell[1] as usize];
+        if c > 0 && r > 0 && c + 1 < self.count[0] && r + 1 < self.count[1] {
+            Around::Interior { flat: self.flat(cell) as u32, row: self.count[0] as u32 }
+        } else {
+            Around::Listed(self.stencil(cell))
+        }
+    }
+
     /// The cells that entered the stencil of a disc that has just crossed along `axis` (upwards if `up`) into
     /// `cell`: the row or column beyond it, empty at the end of a non-periodic axis.
     #[inline(always)]
@@ -309,6 +353,22 @@ mod tests {
         assert_eq!(cells.len(), 9);
         assert!(cells.contains(&(99, [-10.0, -10.0])));
         assert!(cells.contains(&(1, [0.0, 0.0])));
+    }
+
+    #[test]
+    fn around_visits_the_stencil_in_its_order() {
+        for (periodic, count) in [([true, true], [5.0, 4.0]), ([true, false], [3.0, 6.0]), ([false, false], [4.0, 3.0])]
+        {
+            let g = CellGrid::new([0.0, 0.0], count, periodic, 1.0, 0);
+            for c in 0..g.count()[0] as u32 {
+                for r in 0..g.count()[1] as u32 {
+                    let (mut a, mut b) = (vec![], vec![]);
+                    g.around([c, r]).for_each(|f, s| a.push((f, s)));
+                    g.stencil([c, r]).for_each(|f, s| b.push((f, s)));
+                    assert_eq!(a, b, "cell {c}, {r} of {count:?}, periodic {periodic:?}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -14,7 +14,7 @@ mod watch;
 
 pub use crate::kernels::outward_crossing;
 pub use crate::types::{BuildError, DiscInit, SimRng};
-pub use cells::{Cell, CellGrid, Member, NIL, Stencil};
+pub use cells::{Around, Cell, CellGrid, Member, NIL, Stencil};
 pub use flight::{Ballistic, FreeFlight, Gravity};
 pub use queue::EventQueue;
 pub use view::SimView;

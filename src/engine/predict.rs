@@ -1,6 +1,6 @@
 //! Prediction: a disc's earliest cell crossing, boundary contact and pair contact, and putting it in the queue.
 
-use super::{FreeFlight, NO_CROSSING, Next, Simulation, Stencil, outward_crossing};
+use super::{Around, FreeFlight, NO_CROSSING, Next, Simulation, outward_crossing};
 use crate::kernels::pair_contact_time;
 use crate::types::Hit;
 
@@ -65,11 +65,11 @@ impl<F: FreeFlight> Simulation<F> {
 
     /// Earliest contact of disc `i` before `best` (time from now) with the members of the stencil cells.
     #[inline(always)]
-    pub(super) fn scan_pairs(&self, i: usize, stencil: Stencil, best: &mut f64, next: &mut Next) {
+    pub(super) fn scan_pairs(&self, i: usize, cells: Around, best: &mut f64, next: &mut Next) {
         let d = &self.core.discs;
         let (pi, vi, ri) = (d[i].pos, d[i].vel, d[i].radius);
         let (grid, flight, now) = (&self.core.grid, self.flight, self.core.now);
-        stencil.for_each(|c, shift| {
+        cells.for_each(|c, shift| {
             grid.for_each_member(c, d, |j, dj| {
                 if j == i {
                     return;
@@ -107,7 +107,7 @@ impl<F: FreeFlight> Simulation<F> {
         let mut next = Next::None;
         // Pairs first: the boundaries then search only up to the earliest pair contact, which spares the exact
         // base's root search whenever a collision comes first.
-        self.scan_pairs(i, self.core.grid.stencil(self.core.grid.cell_of(i)), &mut best, &mut next);
+        self.scan_pairs(i, self.core.grid.around(self.core.grid.cell_of(i)), &mut best, &mut next);
         self.scan_boundaries(i, 0..self.boundaries.len(), crossing, &mut best, &mut next);
         self.core.next[i] = next;
         self.core.event_time[i] = self.core.now + best;
@@ -124,7 +124,8 @@ impl<F: FreeFlight> Simulation<F> {
         let (crossing, dir) = self.next_crossing(i);
         let mut best = self.core.event_time[i] - self.core.now;
         let mut next = Next::None;
-        self.scan_pairs(i, self.core.grid.entering(self.core.grid.cell_of(i), axis, up), &mut best, &mut next);
+        let entering = self.core.grid.entering(self.core.grid.cell_of(i), axis, up);
+        self.scan_pairs(i, Around::Listed(entering), &mut best, &mut next);
         self.scan_boundaries(i, self.cut_by_horizon.iter().copied(), crossing, &mut best, &mut next);
         if next != Next::None {
             self.core.next[i] = next;

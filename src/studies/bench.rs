@@ -54,7 +54,7 @@ impl WithSimulation for Timed {
         sim.run(f64::INFINITY, self.warmup);
         let (c0, t0) = (sim.counters().clone(), sim.time());
         let start = Instant::now();
-        sim.run(f64::INFINITY, self.events);
+        measured_events(&mut sim, self.events);
         let wall = start.elapsed().as_secs_f64().max(1e-9);
         let c = sim.counters();
         let pairs = (c.pair - c0.pair) as f64;
@@ -76,6 +76,13 @@ impl WithSimulation for Timed {
             threads: 1,
         }
     }
+}
+
+/// The timed part of a workload, a function of its own so that an instruction counter can count it alone
+/// (`bench/instructions.sh` runs callgrind with `--toggle-collect` on this name). Never inlined, or its name is gone.
+#[inline(never)]
+pub fn measured_events<F: FreeFlight>(sim: &mut Simulation<F>, events: u64) {
+    sim.run(f64::INFINITY, events);
 }
 
 fn vibrated(n_sigma: f64, base: &str) -> Result<Scene, ConfigError> {
@@ -156,10 +163,17 @@ fn row(m: &Measurement) -> String {
 }
 
 /// Run every workload whose name contains `filter` (`quick`: N ≤ 10⁴ and shorter timing), print the table and
-/// write JSON to `json`.
-pub fn bench(json: Option<&Path>, quick: bool, filter: Option<&str>, print: Print) -> Result<(), RunError> {
+/// write JSON to `json`. `events` replaces the timed events of every single-thread workload (an instruction count
+/// needs fewer than a wall time).
+pub fn bench(
+    json: Option<&Path>,
+    quick: bool,
+    filter: Option<&str>,
+    events: Option<u64>,
+    print: Print,
+) -> Result<(), RunError> {
     let sizes: &[u64] = if quick { &[1_000, 10_000] } else { &[1_000, 10_000, 100_000, 1_000_000] };
-    let timed = |n: u64| if quick { 500_000u64.max(n) } else { 3_000_000u64.max(4 * n) };
+    let timed = |n: u64| events.unwrap_or(if quick { 500_000u64.max(n) } else { 3_000_000u64.max(4 * n) });
     let mut jobs: Vec<(String, Scene, u64, u64)> = vec![];
     for &phi in &[0.3, 0.5] {
         for &n in sizes {

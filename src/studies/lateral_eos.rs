@@ -492,6 +492,30 @@ fn write_line(line: &[SpinodalPoint], measured: &[(f64, f64, f64)], out: &Path) 
     write(&out.join("spinodal.svg"), plot.as_bytes())
 }
 
+/// One row of a `spinodal_line.csv`: (Nσ, ε_s, low, high), the range where slope ± one standard error crosses 0.
+pub type SpinodalRow = (f64, f64, f64, f64);
+
+/// The points of a `spinodal_line.csv` (`n_sigma,epsilon_s,epsilon_s_low,epsilon_s_high`) that have an ε_s;
+/// `key` names the option that gave the file in an error.
+pub fn read_spinodal_line(path: &Path, key: &str) -> Result<Vec<SpinodalRow>, RunError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
+    let bad = || ConfigError::invalid(key, path.display(), "a spinodal_line.csv of `lateral-eos --spinodal`");
+    if text.lines().next() != Some("n_sigma,epsilon_s,epsilon_s_low,epsilon_s_high") {
+        return Err(bad().into());
+    }
+    let mut out = vec![];
+    for line in text.lines().skip(1).filter(|l| !l.is_empty()) {
+        let v = line.split(',').map(|x| x.parse::<f64>()).collect::<Result<Vec<f64>, _>>().map_err(|_| bad())?;
+        if v.len() != 4 {
+            return Err(bad().into());
+        }
+        if v[1].is_finite() {
+            out.push((v[0], v[1], v[2], v[3]));
+        }
+    }
+    Ok(out)
+}
+
 /// The first series of a phase diagram's `transition.csv` (`series,Nσ,ε_c,stderr`) as (Nσ, ε_c, stderr).
 pub fn read_transition(path: &Path) -> Result<Vec<(f64, f64, f64)>, RunError> {
     let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;

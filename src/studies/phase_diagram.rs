@@ -12,6 +12,7 @@
 //! (or the Slurm array variables) runs every n-th of them.
 
 use super::Print;
+use super::lateral_eos::SpinodalRow;
 use super::seed_of;
 use super::sweep::shard;
 use crate::config::{ConfigError, Scene};
@@ -234,8 +235,10 @@ pub fn phase_diagram(
     plan: &Plan,
     reading: WallVelocity,
     shard_flag: Option<&str>,
+    spinodal: &[PathBuf],
     print: Print,
 ) -> Result<(), RunError> {
+    let spinodal_lines = read_spinodals(spinodal)?;
     let (run, skipped) = points(plan, reading)?;
     let (i, n) = shard(shard_flag)?;
     let mut all: Vec<(Point, usize)> = run.iter().flat_map(|&p| (0..plan.replicas).map(move |k| (p, k))).collect();
@@ -283,17 +286,55 @@ pub fn phase_diagram(
     let x: Vec<f64> = line.iter().map(|l| l.0).collect();
     let y: Vec<f64> = line.iter().map(|l| l.1).collect();
     let e: Vec<f64> = line.iter().map(|l| 0.5 * (l.3 - l.2)).collect();
-    let series = [svg::Series::with_err("ε_c (separated fraction = ½)", &x, &y, &e)];
-    let title = format!("transition line ({} reading)", reading.name());
-    write(
-        &dir.join("transition.svg"),
-        svg::line_plot(&title, "Nσ", "ε_c", &series, svg::Scale::Linear, svg::Scale::Linear).as_bytes(),
-    )?;
+    let series = [svg::Series::with_err(MEASURED, &x, &y, &e)];
     write(&dir.join("transition.csv"), svg::series_csv("Nσ", "ε_c", &series).as_bytes())?;
+    let measured: Vec<(f64, f64, f64)> = (0..x.len()).map(|k| (x[k], y[k], e[k])).collect();
+    write(&dir.join("transition.svg"), transition_plot(reading, &measured, &spinodal_lines).as_bytes())?;
     let text = report(plan, &results, &skipped, &line, reading);
     write(&dir.join("report.md"), text.as_bytes())?;
     print(&text);
     print(&format!("wrote {}", dir.join("report.md").display()));
+    Ok(())
+}
+
+/// Name of the measured transition's series in `transition.csv`.
+const MEASURED: &str = "ε_c (separated fraction = ½)";
+
+fn read_spinodals(paths: &[PathBuf]) -> Result<Vec<Vec<SpinodalRow>>, RunError> {
+    paths.iter().map(|p| super::lateral_eos::read_spinodal_line(p, "--spinodal")).collect()
+}
+
+/// `transition.svg`: the measured ε_c(Nσ) with its error, and beside it the lateral-pressure spinodal ε_s(Nσ) of
+/// each `spinodal_line.csv` given (one line through all of their points, its bars the ±1σ range of the zero).
+fn transition_plot(reading: WallVelocity, measured: &[(f64, f64, f64)], spinodal: &[Vec<SpinodalRow>]) -> String {
+    let column = |f: fn(&(f64, f64, f64)) -> f64| measured.iter().map(f).collect::<Vec<f64>>();
+    let (x, y, e) = (column(|m| m.0), column(|m| m.1), column(|m| m.2));
+    let mut series = vec![svg::Series::with_err(MEASURED, &x, &y, &e)];
+    let mut points: Vec<SpinodalRow> = spinodal.iter().flatten().copied().collect();
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let sx: Vec<f64> = points.iter().map(|p| p.0).collect();
+    let sy: Vec<f64> = points.iter().map(|p| p.1).collect();
+    let se: Vec<f64> = points.iter().map(|p| 0.5 * (p.3 - p.2)).collect();
+    if !points.is_empty() {
+        series.push(svg::Series::with_err("ε_s: lateral-pressure spinodal (d ln P/d ln N = 0, W = 52)", &sx, &sy, &se));
+    }
+    let title = format!("transition line ({} reading)", reading.name());
+    let y_label = if points.is_empty() { "ε_c" } else { "ε" };
+    svg::line_plot(&title, "Nσ", y_label, &series, svg::Scale::Linear, svg::Scale::Linear)
+}
+
+/// Redraw `folder/transition.svg` from the `transition.csv` a finished phase diagram left there and the
+/// `spinodal` files, without running anything.
+pub fn redraw(folder: &Path, reading: WallVelocity, spinodal: &[PathBuf], print: Print) -> Result<(), RunError> {
+    let measured = super::lateral_eos::read_transition(&folder.join("transition.csv"))?;
+    let lines = read_spinodals(spinodal)?;
+    write(&folder.join("transition.svg"), transition_plot(reading, &measured, &lines).as_bytes())?;
+    print(&format!(
+        "wrote {} ({} measured points, {} spinodal points)",
+        folder.join("transition.svg").display(),
+        measured.len(),
+        lines.iter().map(Vec::len).sum::<usize>()
+    ));
     Ok(())
 }
 

@@ -25,7 +25,20 @@ pub const OVERLAP_TOLERANCE: f64 = 1e-9;
 /// ```
 #[inline(always)]
 pub fn minimum_image(d: f64, length: f64, periodic: bool) -> f64 {
-    if periodic { d - length * (d / length).round() } else { d }
+    if !periodic {
+        return d;
+    }
+    // d − L·round(d/L) with the rounding done by comparisons where it gives 0 or ±1 (every separation of two
+    // positions inside the domain): the same bits, without the library call `round` is on x86-64.
+    let x = d / length;
+    let k = if x.abs() < 0.5 {
+        0.0f64.copysign(x)
+    } else if x.abs() < 1.5 {
+        1.0f64.copysign(x)
+    } else {
+        x.round()
+    };
+    d - length * k
 }
 
 /// What a base does to the discs that hit it, in the terms a continuum theory takes as its boundary condition:
@@ -132,4 +145,25 @@ pub struct Impact {
     pub normal_speed: f64,
     /// Time since each disc's previous pair collision; ∞ before its first.
     pub since_last: [f64; 2],
+}
+
+#[cfg(test)]
+mod tests {
+    use super::minimum_image;
+
+    #[test]
+    fn minimum_image_has_the_bits_of_the_rounding_rule() {
+        let length = 7.3;
+        let mut cases =
+            vec![0.0, -0.0, 0.5 * length, -0.5 * length, 1.5 * length, -1.5 * length, 3.2 * length, -9.9 * length];
+        for k in -400..=400 {
+            let d = k as f64 * 0.025 * length;
+            cases.extend([d, d.next_up(), d.next_down()]);
+        }
+        for d in cases {
+            let rule = d - length * (d / length).round();
+            assert_eq!(minimum_image(d, length, true).to_bits(), rule.to_bits(), "d = {d:e}");
+            assert_eq!(minimum_image(d, length, false).to_bits(), d.to_bits());
+        }
+    }
 }
