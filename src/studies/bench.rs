@@ -1,11 +1,11 @@
 //! `granular bench`: fixed workloads, each warmed up and then timed on one thread; a table and JSON.
 
-use super::Print;
-use crate::config::{ConfigError, Scene};
+use super::{Print, base_table};
+use crate::config::{ConfigError, Run, Scene};
 use crate::driver::RunError;
 use crate::engine::{FreeFlight, Simulation};
 use crate::output::write_atomic;
-use crate::scenarios::{cooling, equilibrium};
+use crate::scenarios::{VibratedBox, WallVelocity, cooling, equilibrium};
 use crate::scene::{WithSimulation, build_and};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -93,13 +93,13 @@ fn vibrated(n_sigma: f64, base: &str) -> Result<Scene, ConfigError> {
 /// earlier measurement of this workload used, so that figures compare across versions whatever the scenario's
 /// default reading.
 fn vibrated_seed(n_sigma: f64, base: &str, seed: u64) -> Result<Scene, ConfigError> {
-    Scene::parse(
-        &format!(
-            "seed = {seed}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = {n_sigma:?}\nwall_velocity = \"rms\"\nbase = {base}\n[run]\ntime = 1.0\n"
-        ),
-        "bench",
-        &[],
-    )
+    let scenario = VibratedBox {
+        n_sigma,
+        wall_velocity: WallVelocity::Rms,
+        base: base_table(base, &[]),
+        ..VibratedBox::default()
+    };
+    Scene::from_scenario(seed, &scenario, Run { time: Some(1.0), ..Run::default() }, "bench")
 }
 
 /// `replicas` independent copies of `scene` (seeds 1, 2, …), each warmed up and timed, side by side on
@@ -190,11 +190,9 @@ pub fn bench(
     ));
     jobs.push(("cooling alpha=0.9 N=10000".into(), cooling(10_000, 0.1, 0.9, 1), 100_000, timed(10_000)));
     for (n_sigma, label) in [(1.0, "1"), (5.0, "5")] {
-        for (base, name) in [
-            ("{ type = \"vibrating_base\" }", "vibrating"),
-            ("{ type = \"stochastic_base\" }", "stochastic"),
-            ("{ type = \"thermal_base\" }", "thermal"),
-        ] {
+        for (base, name) in
+            [("vibrating_base", "vibrating"), ("stochastic_base", "stochastic"), ("thermal_base", "thermal")]
+        {
             let scene = vibrated(n_sigma, base)?;
             let warm = 50 * scene.disc_count();
             jobs.push((format!("vibrated box n_sigma={label} {name} base"), scene, warm, timed(10_000)));
@@ -217,7 +215,7 @@ pub fn bench(
     // Independent replicas of the paper's box: one thread against two.
     let name = "ensemble vibrated box n_sigma=1 vibrating base";
     if keep(name) {
-        let scene = |seed| vibrated_seed(1.0, "{ type = \"vibrating_base\" }", seed);
+        let scene = |seed| vibrated_seed(1.0, "vibrating_base", seed);
         let warm = 50 * scene(1)?.disc_count();
         let events = if quick { 1_000_000 } else { 5_000_000 };
         let one = ensemble(name, scene, 2, 1, warm, events)?;

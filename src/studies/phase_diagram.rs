@@ -11,11 +11,11 @@
 //! standard error). Runs are [`Job`]s: a launch skips finished runs, continues checkpointed ones, and `--shard i/n`
 //! (or the Slurm array variables) runs every n-th of them.
 
-use super::Print;
 use super::lateral_eos::SpinodalRow;
 use super::seed_of;
 use super::sweep::shard;
-use crate::config::{ConfigError, Scene};
+use super::{Print, base_table};
+use crate::config::{ConfigError, ObserverSpec, Run, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs, write};
 use crate::observe::bed::BoxSummary;
 use crate::observe::flow::FlowSummary;
@@ -176,19 +176,27 @@ fn job(out: &Path, reading: WallVelocity, p: Point, k: usize, plan: &Plan) -> Re
     let name = format!("{}/r{k}", label(reading, p));
     let (time, equilibrate, every) = plan.time;
     // The bed's scale height is T_ref/g: the flow grid reaches 4 of them, in 20 rows.
-    let text = format!(
-        "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nwall_velocity = \"{}\"\nn_sigma = {:?}\nepsilon = {:?}\n\
-         width = 624.0\nbase = {{ type = \"vibrating_base\" }}\n[run]\ntime = {time:?}\nequilibrate = {equilibrate:?}\n\
-         sample_every = {every:?}\nobservables = [\"box\", {{ type = \"velocity_field\", height = {:?}, height_bin = {:?} }}]\n",
-        seed_of(&name),
-        reading.name(),
-        p.n_sigma,
-        p.epsilon,
-        4.0 * t_ref,
-        0.2 * t_ref,
-    );
+    let scenario = VibratedBox {
+        wall_velocity: reading,
+        n_sigma: p.n_sigma,
+        epsilon: p.epsilon,
+        width: PAPER_WIDTH,
+        base: base_table("vibrating_base", &[]),
+        ..VibratedBox::default()
+    };
+    let mut flow = toml::Table::new();
+    flow.insert("type".into(), toml::Value::String("velocity_field".into()));
+    flow.insert("height".into(), toml::Value::Float(4.0 * t_ref));
+    flow.insert("height_bin".into(), toml::Value::Float(0.2 * t_ref));
+    let run = Run {
+        time: Some(time),
+        equilibrate,
+        sample_every: Some(every),
+        observables: vec![ObserverSpec::Name("box".into()), ObserverSpec::Table(flow)],
+        ..Run::default()
+    };
     Ok(Job {
-        scene: Scene::parse(&text, &name, &[])?,
+        scene: Scene::from_scenario(seed_of(&name), &scenario, run, &name)?,
         scene_path: PathBuf::from(&name),
         marker: serde_json::json!({ "point": name }),
         dir: out.join(&name),

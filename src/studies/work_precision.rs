@@ -7,10 +7,11 @@
 //! (over replicas), their deviation from the reference in units of the combined error, and the wall time per unit
 //! of simulated time. The contact-time root finders have no tolerance to trade: they are exact to roundoff.
 
-use super::Print;
-use crate::config::Scene;
+use super::{Print, base_table};
+use crate::config::{Run, Scene};
 use crate::driver::{Job, RunError, run_jobs};
 use crate::output::write_atomic;
+use crate::scenarios::VibratedBox;
 use crate::stats::{Estimate, independent};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -19,6 +20,7 @@ struct Config {
     group: &'static str,
     label: String,
     ratio: f64,
+    /// The base model's type.
     base: &'static str,
     t_c: f64,
 }
@@ -34,21 +36,15 @@ fn configs() -> Vec<Config> {
     let mut v = vec![];
     for ratio in [0.04, 0.01, 0.0025] {
         for (base, name) in [
-            ("{ type = \"vibrating_base\" }", "exact"),
-            ("{ type = \"vibrating_base_small_amplitude\" }", "small-amplitude"),
-            ("{ type = \"stochastic_base\" }", "stochastic (flux)"),
+            ("vibrating_base", "exact"),
+            ("vibrating_base_small_amplitude", "small-amplitude"),
+            ("stochastic_base", "stochastic (flux)"),
         ] {
             v.push(Config { group: "base", label: format!("{name} at ratio {ratio}"), ratio, base, t_c: 1e-4 });
         }
     }
     for t_c in [1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
-        v.push(Config {
-            group: "tc",
-            label: format!("t_c = {t_c:e}"),
-            ratio: 0.01,
-            base: "{ type = \"vibrating_base\" }",
-            t_c,
-        });
+        v.push(Config { group: "tc", label: format!("t_c = {t_c:e}"), ratio: 0.01, base: "vibrating_base", t_c });
     }
     v
 }
@@ -60,20 +56,19 @@ pub fn work_precision(out: &Path, quick: bool, print: Print) -> Result<(), RunEr
     let mut jobs = vec![];
     for (c, cfg) in configs.iter().enumerate() {
         for r in 0..replicas {
-            let text = format!(
-                "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = 1.0\nepsilon = 0.75\nwidth = 104.0\n\
-                 frequency_ratio = {:?}\nt_c = {:?}\nbase = {}\n[run]\ntime = {time:?}\nequilibrate = {equilibrate:?}\n\
-                 sample_every = 2.0\n",
-                1000 + r,
-                cfg.ratio,
-                cfg.t_c,
-                cfg.base
-            );
+            let scenario = VibratedBox {
+                width: 104.0,
+                frequency_ratio: cfg.ratio,
+                t_c: cfg.t_c,
+                base: base_table(cfg.base, &[]),
+                ..VibratedBox::default()
+            };
+            let run = Run { time: Some(time), equilibrate, sample_every: Some(2.0), ..Run::default() };
             jobs.push((
                 c,
                 Job {
                     label: format!("{} replica {r}", cfg.label),
-                    scene: Scene::parse(&text, &cfg.label, &[])?,
+                    scene: Scene::from_scenario(1000 + r as u64, &scenario, run, &cfg.label)?,
                     dir: out.join(format!("case{c:02}_replica{r}")),
                     scene_path: PathBuf::from(&cfg.label),
                     marker: serde_json::json!({ "configuration": cfg.label, "replica": r }),

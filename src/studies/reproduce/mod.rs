@@ -13,9 +13,9 @@ pub(crate) mod claims;
 mod report;
 
 use super::lateral_eos::{self, LateralEos};
-use super::seed_of;
 use super::width::{self, WidthThreshold};
-use crate::config::Scene;
+use super::{base_table, seed_of};
+use crate::config::{ObserverSpec, Run, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::observe::bed::BoxReport;
 use crate::scenarios::{VibratedBox, WallVelocity};
@@ -125,8 +125,8 @@ pub struct Case {
     pub epsilon: f64,
     /// W.
     pub width: f64,
-    /// The base table (TOML inline table).
-    pub base: String,
+    /// The scenario's `base` table.
+    pub base: toml::Table,
     /// Length and equilibration.
     pub time: (f64, f64),
     /// Wall temperature for thermal cases.
@@ -149,8 +149,6 @@ pub struct Done {
     pub replicas: Vec<Replica>,
 }
 
-const VIBRATING: &str = "{ type = \"vibrating_base\" }";
-
 /// The derived parameters (T_ref, a, ω, …) of the paper's bed at Nσ = 1, ε = 0.75 under a reading.
 fn derived(reading: WallVelocity) -> Result<crate::scenarios::Derived, RunError> {
     Ok(VibratedBox { wall_velocity: reading, ..VibratedBox::default() }.derive()?)
@@ -164,7 +162,7 @@ fn vibrated(reading: WallVelocity, name: String, kind: Kind, time: (f64, f64)) -
         n_sigma: 1.0,
         epsilon: 0.75,
         width: PAPER_WIDTH,
-        base: VIBRATING.into(),
+        base: base_table("vibrating_base", &[]),
         time,
         wall_temperature: None,
     }
@@ -172,7 +170,7 @@ fn vibrated(reading: WallVelocity, name: String, kind: Kind, time: (f64, f64)) -
 
 fn thermal(reading: WallVelocity, name: String, kind: Kind, t_w: f64, time: (f64, f64)) -> Case {
     Case {
-        base: format!("{{ type = \"thermal_base\", temperature = {t_w:?} }}"),
+        base: base_table("thermal_base", &[("temperature", t_w)]),
         wall_temperature: Some(t_w),
         ..vibrated(reading, name, kind, time)
     }
@@ -192,7 +190,7 @@ fn cases(plan: &Plan, reading: WallVelocity) -> Result<Vec<Case>, RunError> {
         v.push(thermal(reading, format!("thermal_{f}"), Kind::Thermal(f), f * d.t_ref, plan.scan));
     }
     v.push(Case {
-        base: "{ type = \"stochastic_base\" }".into(),
+        base: base_table("stochastic_base", &[]),
         ..vibrated(reading, "stochastic".into(), Kind::Stochastic, plan.scan)
     });
     // The paper's protocol: N grows, e and the wall drive stay those of Nσ = 1 (ε ∝ Nσ keeps e; a and ω given).
@@ -201,7 +199,7 @@ fn cases(plan: &Plan, reading: WallVelocity) -> Result<Vec<Case>, RunError> {
             n_sigma: n,
             epsilon: 0.75 * n,
             width: 52.0,
-            base: format!("{{ type = \"vibrating_base\", amplitude = {:?}, omega = {:?} }}", d.amplitude, d.omega),
+            base: base_table("vibrating_base", &[("amplitude", d.amplitude), ("omega", d.omega)]),
             ..vibrated(reading, format!("flux_n{n}"), Kind::Flux(n), plan.scan)
         });
     }
@@ -219,20 +217,18 @@ const LAYOUT: u32 = 2;
 fn job(out: &Path, case: &Case, k: usize, sample_every: f64) -> Result<Job, RunError> {
     let dir = replica_dir(out, case, k);
     let label = format!("{}/{}/r{k}", case.reading.name(), case.name);
-    let text = format!(
-        "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nwall_velocity = \"{}\"\nn_sigma = {:?}\nepsilon = {:?}\n\
-         width = {:?}\nbase = {}\n[run]\ntime = {:?}\nequilibrate = {:?}\nsample_every = {sample_every:?}\n",
-        seed_of(&label),
-        case.reading.name(),
-        case.n_sigma,
-        case.epsilon,
-        case.width,
-        case.base,
-        case.time.0,
-        case.time.1,
-    );
+    let scenario = VibratedBox {
+        wall_velocity: case.reading,
+        n_sigma: case.n_sigma,
+        epsilon: case.epsilon,
+        width: case.width,
+        base: case.base.clone(),
+        ..VibratedBox::default()
+    };
+    let run =
+        Run { time: Some(case.time.0), equilibrate: case.time.1, sample_every: Some(sample_every), ..Run::default() };
     Ok(Job {
-        scene: Scene::parse(&text, &label, &[])?,
+        scene: Scene::from_scenario(seed_of(&label), &scenario, run, &label)?,
         scene_path: PathBuf::from(&label),
         marker: serde_json::json!({ "case": label, "layout": LAYOUT }),
         label,
@@ -283,13 +279,16 @@ pub struct Equilibrium {
 fn equilibrium_job(out: &Path, reading: WallVelocity, name: &str, phi: f64, plan: &Plan) -> Result<Job, RunError> {
     let (count, time, equilibrate) = plan.equilibrium;
     let label = format!("{}/{name}", reading.name());
-    let text = format!(
-        "seed = {}\n[scenario]\ntype = \"equilibrium\"\ncount = {count}\narea_fraction = {phi:?}\n[run]\n\
-         time = {time:?}\nequilibrate = {equilibrate:?}\nsample_every = 0.5\nobservables = [\"pair_distribution\"]\n",
-        seed_of(&label)
-    );
+    let scenario = crate::scenarios::Equilibrium { count, area_fraction: phi, temperature: 1.0 };
+    let run = Run {
+        time: Some(time),
+        equilibrate,
+        sample_every: Some(0.5),
+        observables: vec![ObserverSpec::Name("pair_distribution".into())],
+        ..Run::default()
+    };
     Ok(Job {
-        scene: Scene::parse(&text, &label, &[])?,
+        scene: Scene::from_scenario(seed_of(&label), &scenario, run, &label)?,
         scene_path: PathBuf::from(&label),
         marker: serde_json::json!({ "case": label, "layout": LAYOUT }),
         label,
@@ -505,15 +504,16 @@ fn figure(out: &Path, plan: &Plan) -> Result<(), RunError> {
     let mut jobs = vec![];
     for reading in READINGS {
         let label = format!("{}/figure", reading.name());
-        let text = format!(
-            "seed = {}\n[scenario]\ntype = \"vibrated_box\"\nwall_velocity = \"{}\"\nn_sigma = 1.0\nepsilon = 0.75\n\
-             width = 624.0\nbase = {VIBRATING}\n[run]\ntime = {time:?}\nequilibrate = 0.0\nsample_every = {time:?}\n\
-             snapshot_every = {time:?}\n",
-            seed_of(&label),
-            reading.name(),
-        );
+        let scenario = VibratedBox { wall_velocity: reading, width: PAPER_WIDTH, ..VibratedBox::default() };
+        let run = Run {
+            time: Some(time),
+            equilibrate: 0.0,
+            sample_every: Some(time),
+            snapshot_every: Some(time),
+            ..Run::default()
+        };
         jobs.push(Job {
-            scene: Scene::parse(&text, &label, &[])?,
+            scene: Scene::from_scenario(seed_of(&label), &scenario, run, &label)?,
             scene_path: PathBuf::from(&label),
             marker: serde_json::json!({ "case": label, "layout": LAYOUT }),
             dir: out.join(&label),

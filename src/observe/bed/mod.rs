@@ -1,0 +1,437 @@
+//! Observables of a vibrated bed in a box (Sunthar & Kumaran): column density and its scaled fluctuation
+//! Ñ(x) = N_x/N − 1, a phase-separation order parameter, dense and dilute regions with their pair distribution
+//! and horizontal velocity distribution, height profiles, the temporal spectrum of Ñ(x, t) (raw and Welch-averaged
+//! per column), the net horizontal particle flux across vertical lines, and the side-wall flux.
+//!
+//! **Dense region** (one definition for every use): Ñ(x) smoothed by a boxcar of ±20σ (clipped at the walls);
+//! a column is dense where the smoothed Ñ exceeds +0.4 and dilute where it is below −0.25. A dense region is a
+//! maximal run of at least 10 dense columns (20σ). For uniformly random discs at N = 1 per unit width the
+//! smoothed Ñ has a standard deviation of about 1/√42 ≈ 0.15, so +0.4 is 2.6 of them: a uniform bed shows a
+//! spurious region in a few per cent of its samples, a separated bed in nearly all.
+
+use super::{Observer, load_postcard, save_postcard};
+use crate::engine::SimView;
+use crate::stats::structure::{OrnsteinZernike, StructureFactor, cosine_structure_factor, ornstein_zernike};
+use crate::stats::{Estimate, block_average, nan_if_null};
+use rustfft::{FftPlanner, num_complex::Complex};
+use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Width of a column bin (σ).
+pub const COLUMN_BIN: f64 = 2.0;
+/// Half-width, in bins, of the boxcar that smooths Ñ before regions are assigned (±20σ).
+pub const SMOOTH_BINS: usize = 10;
+/// Smoothed Ñ above this is dense.
+pub const DENSE_THRESHOLD: f64 = 0.4;
+/// Smoothed Ñ below minus this is dilute.
+pub const DILUTE_THRESHOLD: f64 = 0.25;
+/// The fewest contiguous dense columns that make a dense region (20σ).
+pub const MIN_REGION_BINS: usize = 10;
+/// Frequency bins of the per-column Welch spectrum kept in `welch_map.csv`.
+const MAP_BINS: usize = 128;
+/// Height below which the net horizontal flux counts as "low" (the g(r) strip), above as "high".
+const FLUX_SPLIT: f64 = GR_STRIP;
+/// Cosine modes in the order parameter.
+const MODES: usize = 3;
+/// The structure factor S(q) of the columns is kept up to this q (σ⁻¹; wavelengths ≥ 2π σ, four column bins).
+pub const STRUCTURE_Q_MAX: f64 = 1.0;
+/// Its Ornstein–Zernike fit uses q ≤ this (wavelengths ≥ 4π σ).
+pub const STRUCTURE_Q_FIT: f64 = 0.5;
+/// "Low q": the modes with q ≤ this (wavelengths ≥ 40π ≈ 126σ), whose mean S is `structure_factor_low`.
+pub const STRUCTURE_Q_LOW: f64 = 0.05;
+/// Strip above the base in which g(r) is measured (σ), and its range.
+const GR_STRIP: f64 = 4.0;
+const GR_MAX: f64 = 5.0;
+/// 0.05σ bins: the structure near contact (first minimum, second peak) is resolved.
+const GR_BINS: usize = 100;
+const VEL_BINS: usize = 60;
+const VEL_RANGE: f64 = 6.0;
+const HEIGHT_BIN: f64 = 0.5;
+const HEIGHT_BINS: usize = 160;
+
+/// Region of a column.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Region {
+    Dense = 0,
+    Dilute = 1,
+    Neither = 2,
+}
+
+/// Records the bed at every sample.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct BoxObserver {
+    width: f64,
+    /// Discs per unit width N.
+    per_width: f64,
+    floor: f64,
+    bins: usize,
+    side_walls: Vec<usize>,
+    times: Vec<f64>,
+    spacetime: Vec<Vec<f32>>,
+    order: Vec<f64>,
+    dense_level: Vec<f64>,
+    dilute_level: Vec<f64>,
+    dense_fraction: Vec<f64>,
+    kurtosis: [Vec<f64>; 2],
+    /// Per sample: dense regions, their mean width, the interface position, the first cosine mode, ⟨v_x²⟩.
+    regions: Vec<f64>,
+    region_width: Vec<f64>,
+    interface: Vec<f64>,
+    first_mode: Vec<f64>,
+    horizontal_temperature: Vec<f64>,
+    /// Histograms, one set per block of [`BLOCK`] samples: their spread gives the error bars.
+    blocks: Vec<Histograms>,
+    /// The strip at the previous g(r) sample, sorted by x: the uncorrelated reference.
+    gr_previous: Vec<[f64; 2]>,
+    wall_hits: Vec<(f64, u64)>,
+}
+
+/// Samples per block of histograms.
+const BLOCK: usize = 200;
+
+/// Histograms of one block of samples.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+struct Histograms {
+    start: f64,
+    samples: usize,
+    velocity: [Vec<f64>; 2],
+    gr_counts: [Vec<f64>; 2],
+    gr_norm: [Vec<f64>; 2],
+    height_count: Vec<f64>,
+    height_v2: Vec<f64>,
+    /// Σ v_x / bin width per column, below and above [`FLUX_SPLIT`]: the net particle flux across the column.
+    flux: [Vec<f64>; 2],
+    /// Discs in the g(r) strip and the strip's area, per region (their ratio is its number density).
+    strip_count: [f64; 2],
+    strip_area: [f64; 2],
+}
+
+impl Histograms {
+    fn new(start: f64) -> Self {
+        Histograms {
+            start,
+            samples: 0,
+            velocity: [vec![0.0; VEL_BINS], vec![0.0; VEL_BINS]],
+            gr_counts: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
+            gr_norm: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
+            height_count: vec![0.0; HEIGHT_BINS],
+            height_v2: vec![0.0; HEIGHT_BINS],
+            flux: [vec![], vec![]],
+            strip_count: [0.0; 2],
+            strip_area: [0.0; 2],
+        }
+    }
+
+    /// Add horizontal velocities of one region (k = 0 dense, 1 dilute), scaled by their r.m.s.; returns the
+    /// kurtosis ⟨u⁴⟩/⟨u²⟩² of the sample.
+    fn add_velocities(&mut self, k: usize, u: &[f64]) -> Option<f64> {
+        let m2 = u.iter().map(|x| x * x).sum::<f64>() / u.len() as f64;
+        let m4 = u.iter().map(|x| x.powi(4)).sum::<f64>() / u.len() as f64;
+        if u.is_empty() || m2 <= 0.0 {
+            return None;
+        }
+        for x in u {
+            let b = ((x / m2.sqrt() + VEL_RANGE) / (2.0 * VEL_RANGE) * VEL_BINS as f64).floor();
+            if b >= 0.0 && (b as usize) < VEL_BINS {
+                self.velocity[k][b as usize] += 1.0;
+            }
+        }
+        Some(m4 / (m2 * m2))
+    }
+}
+
+/// Per-bin mean and standard error over blocks of a per-block curve (NaN entries skipped).
+fn over_blocks(curves: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
+    let bins = curves.first().map_or(0, Vec::len);
+    (0..bins)
+        .map(|b| {
+            let v: Vec<f64> = curves.iter().map(|c| c[b]).filter(|x| x.is_finite()).collect();
+            if v.is_empty() {
+                (f64::NAN, f64::NAN)
+            } else {
+                let e = crate::stats::independent(&v);
+                (e.mean, e.stderr)
+            }
+        })
+        .unzip()
+}
+
+mod regions;
+mod report;
+mod spectra;
+
+pub use report::{BoxReport, BoxSummary};
+
+impl BoxObserver {
+    /// An observer for a bed of `discs` over `width`, base mean plane at `floor`; `side_walls` are the indices of
+    /// the side-wall boundaries (for the flux).
+    pub fn new(width: f64, discs: usize, floor: f64, side_walls: Vec<usize>) -> Self {
+        let bins = ((width / COLUMN_BIN).round() as usize).max(1);
+        BoxObserver {
+            width,
+            per_width: discs as f64 / width,
+            floor,
+            bins,
+            side_walls,
+            times: vec![],
+            spacetime: vec![],
+            order: vec![],
+            dense_level: vec![],
+            dilute_level: vec![],
+            dense_fraction: vec![],
+            kurtosis: [vec![], vec![]],
+            regions: vec![],
+            region_width: vec![],
+            interface: vec![],
+            first_mode: vec![],
+            horizontal_temperature: vec![],
+            blocks: vec![],
+            gr_previous: vec![],
+            wall_hits: vec![],
+        }
+    }
+
+    fn bin_of(&self, x: f64) -> usize {
+        ((x / self.width * self.bins as f64).floor().max(0.0) as usize).min(self.bins - 1)
+    }
+
+    /// Record the current state.
+    pub fn sample(&mut self, sim: &dyn SimView) {
+        let states: Vec<([f64; 2], [f64; 2])> = (0..sim.len()).map(|i| sim.state_of(i)).collect();
+        let hits: u64 = self.side_walls.iter().map(|&b| sim.counters().boundary_hits[b]).sum();
+        self.record(sim.time(), &states, hits);
+    }
+
+    /// Record one sample given directly: the time, every disc's (position, velocity), and the side walls'
+    /// running total of impacts.
+    pub fn record(&mut self, time: f64, states: &[([f64; 2], [f64; 2])], hits: u64) {
+        let n_tilde = self.scaled_columns(states.iter().map(|s| s.0[0]));
+        let regions = self.regions(&n_tilde);
+        self.times.push(time);
+        self.order.push(Self::order_of(&n_tilde));
+        let level = |r: Region| {
+            let v: Vec<f64> = n_tilde.iter().zip(&regions).filter(|(_, g)| **g == r).map(|(x, _)| *x).collect();
+            if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 }
+        };
+        self.dense_level.push(level(Region::Dense));
+        self.dilute_level.push(level(Region::Dilute));
+        self.dense_fraction.push(regions.iter().filter(|r| **r == Region::Dense).count() as f64 / self.bins as f64);
+        let dense = Self::dense_regions(&n_tilde);
+        let bw = self.width / self.bins as f64;
+        self.regions.push(dense.len() as f64);
+        self.region_width.push(if dense.is_empty() {
+            f64::NAN
+        } else {
+            dense.iter().map(|(a, b)| (b + 1 - a) as f64 * bw).sum::<f64>() / dense.len() as f64
+        });
+        self.interface.push(Self::interface_of(&dense, self.bins, bw));
+        self.first_mode.push(Self::first_mode(&n_tilde));
+        self.horizontal_temperature
+            .push(states.iter().map(|s| s.1[0] * s.1[0]).sum::<f64>() / states.len().max(1) as f64);
+        if self.blocks.last().is_none_or(|b| b.samples == BLOCK) {
+            self.blocks.push(Histograms::new(time));
+        }
+        let block = self.blocks.last_mut().expect("a block exists");
+        block.samples += 1;
+        // Net flux across the line through each column: Σ v_x δ(x − x_i), integrated over the column's width.
+        if block.flux[0].is_empty() {
+            block.flux = [vec![0.0; self.bins], vec![0.0; self.bins]];
+        }
+        for (p, v) in states {
+            let band = usize::from(p[1] - self.floor >= FLUX_SPLIT);
+            let j = ((p[0] / self.width * self.bins as f64).floor().max(0.0) as usize).min(self.bins - 1);
+            block.flux[band][j] += v[0] / bw;
+        }
+        // Horizontal velocity per region.
+        for (k, region) in [Region::Dense, Region::Dilute].into_iter().enumerate() {
+            let u: Vec<f64> =
+                states.iter().filter(|s| regions[self.bin_of(s.0[0])] == region).map(|s| s.1[0]).collect();
+            if u.len() >= 10 {
+                if let Some(kurt) = self.blocks.last_mut().expect("a block exists").add_velocities(k, &u) {
+                    self.kurtosis[k].push(kurt);
+                }
+            }
+        }
+        // Height profiles.
+        let block = self.blocks.last_mut().expect("a block exists");
+        for (p, v) in states {
+            let b = ((p[1] - self.floor) / HEIGHT_BIN).floor();
+            if b >= 0.0 && (b as usize) < HEIGHT_BINS {
+                block.height_count[b as usize] += 1.0;
+                block.height_v2[b as usize] += 0.5 * (v[0] * v[0] + v[1] * v[1]);
+            }
+        }
+        // Samples are far enough apart that the previous strip is an uncorrelated reference.
+        self.accumulate_gr(states, &regions);
+        self.wall_hits.push((time, hits));
+        self.spacetime.push(n_tilde.iter().map(|&v| v as f32).collect());
+    }
+
+    /// Pair distances in the strip near the base, per region, against a reference with the same (strongly
+    /// height-dependent) density but no correlations: pairs between this sample's strip and the previous one's.
+    /// g(r) = [pairs(r) / (n(n−1)/2)] / [cross pairs(r) / (n n′)].
+    fn accumulate_gr(&mut self, states: &[([f64; 2], [f64; 2])], regions: &[Region]) {
+        let dr = GR_MAX / GR_BINS as f64;
+        let mut strip: Vec<[f64; 2]> = states.iter().map(|s| s.0).filter(|p| p[1] - self.floor < GR_STRIP).collect();
+        strip.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let before = std::mem::replace(&mut self.gr_previous, strip.clone());
+        if self.blocks.is_empty() {
+            self.blocks.push(Histograms::new(0.0));
+        }
+        let block_index = self.blocks.len() - 1;
+        for (k, region) in [Region::Dense, Region::Dilute].into_iter().enumerate() {
+            // Both sets selected with the current region map.
+            let members: Vec<[f64; 2]> =
+                strip.iter().copied().filter(|p| regions[self.bin_of(p[0])] == region).collect();
+            let previous: Vec<[f64; 2]> =
+                before.iter().copied().filter(|p| regions[self.bin_of(p[0])] == region).collect();
+            let n = members.len() as f64;
+            let columns = regions.iter().filter(|r| **r == region).count() as f64;
+            self.blocks[block_index].strip_count[k] += n;
+            self.blocks[block_index].strip_area[k] += columns * (self.width / self.bins as f64) * GR_STRIP;
+            if members.len() >= 2 && !previous.is_empty() {
+                let pairs = 0.5 * n * (n - 1.0);
+                for (a, p) in members.iter().enumerate() {
+                    for q in &members[a + 1..] {
+                        if q[0] - p[0] >= GR_MAX {
+                            break;
+                        }
+                        let r = (q[0] - p[0]).hypot(q[1] - p[1]);
+                        if r < GR_MAX {
+                            self.blocks[block_index].gr_counts[k][(r / dr) as usize] += 1.0 / pairs;
+                        }
+                    }
+                }
+                let cross = n * previous.len() as f64;
+                let start = |x: f64| previous.partition_point(|q| q[0] <= x - GR_MAX);
+                for p in &members {
+                    for q in &previous[start(p[0])..] {
+                        if q[0] - p[0] >= GR_MAX {
+                            break;
+                        }
+                        let r = (q[0] - p[0]).hypot(q[1] - p[1]);
+                        if r < GR_MAX {
+                            self.blocks[block_index].gr_norm[k][(r / dr) as usize] += 1.0 / cross;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `run.observables = ["box"]`: the vibrated-bed observer ([`BoxObserver`]) over the domain's width, with the
+/// side walls (static flat walls facing ±x) for the wall flux.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoxObservable {
+    #[serde(skip)]
+    live: Option<BoxObserver>,
+    /// The report at the end (summary and files share it).
+    #[serde(skip)]
+    report: std::sync::OnceLock<BoxReport>,
+}
+
+impl BoxObservable {
+    fn live(&self) -> &BoxObserver {
+        self.live.as_ref().expect("the driver sets observers up before use")
+    }
+
+    fn report(&self, from: f64) -> &BoxReport {
+        self.report.get_or_init(|| self.live().report(from))
+    }
+}
+
+#[typetag::serde(name = "box")]
+impl Observer for BoxObservable {
+    fn setup(&mut self, sim: &dyn SimView) {
+        let side = super::side_walls(sim.boundaries()).concat();
+        self.live = Some(BoxObserver::new(sim.domain().length[0], sim.len(), 0.0, side));
+    }
+
+    fn sample(&mut self, sim: &dyn SimView) {
+        self.report = std::sync::OnceLock::new();
+        self.live.as_mut().expect("the driver sets observers up before use").sample(sim);
+    }
+
+    fn summarise(&self, from: f64, _sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
+        let summary = self.report(from).summary;
+        vec![("box".into(), serde_json::to_value(summary).expect("a summary serialises"))]
+    }
+
+    fn files(&self, from: f64) -> Vec<(String, String)> {
+        let mut files = self.report(from).files();
+        files.push(("spacetime.csv".into(), self.live().spacetime_csv(2000)));
+        files
+    }
+
+    fn save_state(&self) -> Vec<u8> {
+        save_postcard(&self.live)
+    }
+
+    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+        self.live = load_postcard(state)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod pair_tests {
+    use super::*;
+
+    #[test]
+    fn ideal_gas_with_a_height_gradient_has_g_equal_to_one() {
+        // Uncorrelated points with a barometric-like density in the strip, all in one "dense" region: g(r) = 1.
+        let mut obs = BoxObserver::new(200.0, 400, 0.0, vec![]);
+        let regions = vec![Region::Dense; obs.bins];
+        let mut s = 99u64;
+        let mut u = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..200 {
+            let states: Vec<([f64; 2], [f64; 2])> =
+                (0..400).map(|_| ([200.0 * u(), -(1.0 - u()).ln().min(3.99)], [0.0, 0.0])).collect();
+            obs.accumulate_gr(&states, &regions);
+        }
+        let b = &obs.blocks[0];
+        let g: Vec<f64> = b.gr_counts[0].iter().zip(&b.gr_norm[0]).map(|(c, n)| c / n).collect();
+        // Bins between r = 1 and 4: each holds thousands of pairs; within 5 %.
+        for (b, v) in g.iter().enumerate().skip(5).take(15) {
+            assert!((v - 1.0).abs() < 0.05, "bin {b}: g = {v}");
+        }
+    }
+}
+
+#[cfg(test)]
+mod velocity_tests {
+    use super::*;
+
+    #[test]
+    fn gaussian_velocities_have_kurtosis_three_and_the_normal_density() {
+        let mut h = Histograms::new(0.0);
+        let mut s = 2024u64;
+        let mut u = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((s >> 11) as f64 / (1u64 << 53) as f64).max(1e-300)
+        };
+        let mut kurt = vec![];
+        for _ in 0..100 {
+            let v: Vec<f64> =
+                (0..2000).map(|_| 3.0 * (-2.0 * u().ln()).sqrt() * (std::f64::consts::TAU * u()).cos()).collect();
+            kurt.push(h.add_velocities(1, &v).unwrap());
+        }
+        let k = crate::stats::independent(&kurt);
+        // Sampling error of the kurtosis of 2000 normals ≈ √(24/2000) ≈ 0.11 per sample, 0.011 for 100.
+        assert!((k.mean - 3.0).abs() < 4.0 * k.stderr && k.stderr < 0.02, "kurtosis {} ± {}", k.mean, k.stderr);
+        let du = 2.0 * VEL_RANGE / VEL_BINS as f64;
+        let total: f64 = h.velocity[1].iter().sum();
+        for b in 25..35 {
+            let x = -VEL_RANGE + (b as f64 + 0.5) * du;
+            let f = h.velocity[1][b] / (total * du);
+            let normal = (-0.5 * x * x).exp() / (2.0 * std::f64::consts::PI).sqrt();
+            assert!((f - normal).abs() < 0.02, "bin {b}: {f} vs {normal}");
+        }
+    }
+}

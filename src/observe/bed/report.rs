@@ -1,0 +1,569 @@
+//! The box observer's results: the report with error bars (`BoxReport`), its scalar summary (`BoxSummary`,
+//! summary.json's `observables.box`), and the CSV files it writes and reads back.
+
+use super::*;
+
+/// What the observer found, with error bars.
+#[derive(Clone, Debug, Serialize)]
+pub struct BoxReport {
+    /// The scalar results (summary.json's `observables.box`).
+    pub summary: BoxSummary,
+    /// Column bin width and the x of each bin centre.
+    pub bin: f64,
+    /// Bin centres.
+    pub x: Vec<f64>,
+    /// Time-averaged Ñ(x) and its standard error per bin.
+    pub scaled_density: Vec<f64>,
+    /// Standard error of `scaled_density` per bin (block averages).
+    pub scaled_density_stderr: Vec<f64>,
+    /// g(r) in the strip y < 4σ above the base, per region (reference: the same strip at the previous g(r)
+    /// sample); peak value near contact.
+    pub r: Vec<f64>,
+    /// g(r) in the dense columns.
+    pub g_dense: Vec<f64>,
+    /// Its standard error.
+    pub g_dense_stderr: Vec<f64>,
+    /// g(r) in the dilute columns.
+    pub g_dilute: Vec<f64>,
+    /// Its standard error.
+    pub g_dilute_stderr: Vec<f64>,
+    /// f(u) of u = u_x/√⟨u_x²⟩ per region.
+    pub u: Vec<f64>,
+    /// f(u) in the dense columns.
+    pub f_dense: Vec<f64>,
+    /// Its standard error.
+    pub f_dense_stderr: Vec<f64>,
+    /// f(u) in the dilute columns.
+    pub f_dilute: Vec<f64>,
+    /// Its standard error.
+    pub f_dilute_stderr: Vec<f64>,
+    /// Number density and temperature against height. Every curve's error bar is the standard error over
+    /// blocks of 200 samples.
+    pub height: Vec<f64>,
+    /// Number density per height bin.
+    pub density_profile: Vec<f64>,
+    /// Its standard error.
+    pub density_profile_stderr: Vec<f64>,
+    /// Temperature per height bin.
+    pub temperature_profile: Vec<f64>,
+    /// Its standard error.
+    pub temperature_profile_stderr: Vec<f64>,
+    /// Temporal spectrum of Ñ(x, t): radian frequencies, power summed over x, the dominant frequency and where
+    /// (the column) its power is largest.
+    pub frequencies: Vec<f64>,
+    /// Power at each frequency, summed over x.
+    pub power: Vec<f64>,
+    /// Net horizontal particle flux across the vertical line at each column centre (discs per unit time), below
+    /// and above the height split, with standard errors over blocks.
+    pub flux_low: Vec<f64>,
+    /// Its standard error.
+    pub flux_low_stderr: Vec<f64>,
+    /// Above the split.
+    pub flux_high: Vec<f64>,
+    /// Its standard error.
+    pub flux_high_stderr: Vec<f64>,
+    /// Welch spectrum of Ñ(x, t) summed over x: radian frequencies, mean power over segments, its standard error,
+    /// and the number of segments (the same in every row).
+    pub welch_omega: Vec<f64>,
+    /// Mean power.
+    pub welch_power: Vec<f64>,
+    /// Its standard error over segments.
+    pub welch_stderr: Vec<f64>,
+    /// Segments averaged.
+    pub welch_segments: usize,
+    /// Welch power per frequency (the first 128 bins, rows) and column (entries): the paper's Fig. 5.
+    pub welch_map: Vec<Vec<f64>>,
+    /// The per-sample record: time, order parameter, dense regions, their mean width, dense and dilute levels,
+    /// interface position, first cosine mode c₁ (positive: denser on the left), ⟨v_x²⟩.
+    pub series: Vec<[f64; 9]>,
+    /// The static structure factor of the column counts, q ≤ [`STRUCTURE_Q_MAX`] ([`cosine_structure_factor`]).
+    pub structure_factor: StructureFactor,
+}
+
+impl BoxObserver {
+    /// Averages from samples at or after `from` (time).
+    pub fn report(&self, from: f64) -> BoxReport {
+        let keep: Vec<usize> = (0..self.times.len()).filter(|&k| self.times[k] >= from).collect();
+        let pick = |v: &[f64]| keep.iter().filter_map(|&k| v.get(k).copied()).collect::<Vec<f64>>();
+        let finite = |v: Vec<f64>| {
+            let f: Vec<f64> = v.into_iter().filter(|x| x.is_finite()).collect();
+            (f.len() >= 2).then(|| block_average(&f))
+        };
+        let bw = self.width / self.bins as f64;
+        let mut mean = vec![0.0; self.bins];
+        let mut err = vec![0.0; self.bins];
+        for j in 0..self.bins {
+            let series: Vec<f64> = keep.iter().map(|&k| self.spacetime[k][j] as f64).collect();
+            let e = block_average(&series);
+            mean[j] = e.mean;
+            err[j] = e.stderr;
+        }
+        let dr = GR_MAX / GR_BINS as f64;
+        let du = 2.0 * VEL_RANGE / VEL_BINS as f64;
+        let blocks: Vec<&Histograms> = self.blocks.iter().filter(|b| b.start >= from && b.samples > 0).collect();
+        let curves =
+            |f: &dyn Fn(&Histograms) -> Vec<f64>| over_blocks(&blocks.iter().map(|b| f(b)).collect::<Vec<_>>());
+        let g = |k: usize| {
+            curves(&|b: &Histograms| {
+                b.gr_counts[k].iter().zip(&b.gr_norm[k]).map(|(c, n)| if *n > 0.0 { c / n } else { f64::NAN }).collect()
+            })
+        };
+        let ((g_dense, g_dense_stderr), (g_dilute, g_dilute_stderr)) = (g(0), g(1));
+        // First bin at or beyond contact, r ∈ [1, 1.2).
+        let contact_bin = (1.0 / dr).round() as usize;
+        let contact = |g: &[f64], e: &[f64]| Estimate {
+            mean: g.get(contact_bin).copied().unwrap_or(f64::NAN),
+            stderr: e.get(contact_bin).copied().unwrap_or(f64::NAN),
+            tau_int: 0.5 * BLOCK as f64,
+            samples: self.blocks.len(),
+        };
+        let f = |k: usize| {
+            curves(&|b: &Histograms| {
+                let total: f64 = b.velocity[k].iter().sum();
+                b.velocity[k].iter().map(|c| if total > 0.0 { c / (total * du) } else { f64::NAN }).collect()
+            })
+        };
+        let ((f_dense, f_dense_stderr), (f_dilute, f_dilute_stderr)) = (f(0), f(1));
+        let width = self.width;
+        let (density_profile, density_profile_stderr) = curves(&|b: &Histograms| {
+            b.height_count.iter().map(|c| c / (b.samples as f64 * width * HEIGHT_BIN)).collect()
+        });
+        let (temperature_profile, temperature_profile_stderr) = curves(&|b: &Histograms| {
+            b.height_count.iter().zip(&b.height_v2).map(|(c, e)| if *c > 0.0 { e / c } else { f64::NAN }).collect()
+        });
+        let flux = {
+            let rates: Vec<f64> = keep
+                .windows(2)
+                .map(|w| {
+                    let (a, b) = (self.wall_hits[w[0]], self.wall_hits[w[1]]);
+                    (b.1 - a.1) as f64 / ((b.0 - a.0) * self.side_walls.len().max(1) as f64)
+                })
+                .collect();
+            (!self.side_walls.is_empty() && rates.len() >= 2).then(|| block_average(&rates))
+        };
+        let (frequencies, power, dominant_frequency, dominant_x) = self.spectrum(&keep);
+        let contact_dense = contact(&g_dense, &g_dense_stderr);
+        let contact_dilute = contact(&g_dilute, &g_dilute_stderr);
+        let flux_curve = |band: usize| {
+            curves(&|b: &Histograms| {
+                if b.flux[band].is_empty() {
+                    vec![f64::NAN; self.bins]
+                } else {
+                    b.flux[band].iter().map(|f| f / b.samples as f64).collect()
+                }
+            })
+        };
+        let ((flux_low, flux_low_stderr), (flux_high, flux_high_stderr)) = (flux_curve(0), flux_curve(1));
+        let strip_fraction = |k: usize| {
+            let (count, area) = blocks.iter().fold((0.0, 0.0), |(c, a), b| (c + b.strip_count[k], a + b.strip_area[k]));
+            if area > 0.0 { std::f64::consts::FRAC_PI_4 * count / area } else { f64::NAN }
+        };
+        let (welch_omega, welch_power, welch_stderr, welch_segments, welch_map) = self.welch(&keep);
+        let with_region: Vec<f64> = pick(&self.regions).iter().map(|&r| f64::from(r >= 1.0)).collect();
+        let profiles: Vec<&[f32]> = keep.iter().filter_map(|&k| self.spacetime.get(k).map(Vec::as_slice)).collect();
+        let structure_factor =
+            cosine_structure_factor(&profiles, self.per_width * self.width, self.width, STRUCTURE_Q_MAX);
+        let low: Vec<(f64, f64)> = structure_factor
+            .q
+            .iter()
+            .zip(structure_factor.s.iter().zip(&structure_factor.stderr))
+            .filter(|(q, _)| **q <= STRUCTURE_Q_LOW)
+            .map(|(_, (s, e))| (*s, *e))
+            .collect();
+        let structure_factor_low = (!low.is_empty()).then(|| Estimate {
+            mean: low.iter().map(|l| l.0).sum::<f64>() / low.len() as f64,
+            stderr: low.iter().map(|l| l.1 * l.1).sum::<f64>().sqrt() / low.len() as f64,
+            tau_int: f64::NAN,
+            samples: low.len(),
+        });
+        let series: Vec<[f64; 9]> = (0..self.times.len())
+            .map(|k| {
+                let at = |v: &[f64]| v.get(k).copied().unwrap_or(f64::NAN);
+                [
+                    self.times[k],
+                    at(&self.order),
+                    at(&self.regions),
+                    at(&self.region_width),
+                    at(&self.dense_level),
+                    at(&self.dilute_level),
+                    at(&self.interface),
+                    at(&self.first_mode),
+                    at(&self.horizontal_temperature),
+                ]
+            })
+            .collect();
+        BoxReport {
+            summary: BoxSummary {
+                samples: keep.len(),
+                order_parameter: block_average(&pick(&self.order)),
+                order_parameter_uniform: (2.0 * MODES as f64 / (self.per_width * self.width)).sqrt(),
+                dense_level: finite(pick(&self.dense_level)),
+                dilute_level: finite(pick(&self.dilute_level)),
+                dense_fraction: block_average(&pick(&self.dense_fraction)),
+                kurtosis_dense: (self.kurtosis[0].len() >= 2).then(|| block_average(&self.kurtosis[0])),
+                kurtosis_dilute: (self.kurtosis[1].len() >= 2).then(|| block_average(&self.kurtosis[1])),
+                g_contact_dense: contact_dense,
+                g_contact_dilute: contact_dilute,
+                side_wall_flux: flux,
+                dominant_frequency,
+                dominant_x,
+                separated_fraction: block_average(&with_region),
+                regions: block_average(&pick(&self.regions)),
+                region_width: finite(pick(&self.region_width)),
+                interface: finite(pick(&self.interface)),
+                horizontal_temperature: block_average(&pick(&self.horizontal_temperature)),
+                strip_area_fraction_dense: strip_fraction(0),
+                strip_area_fraction_dilute: strip_fraction(1),
+                structure_factor_low,
+                ornstein_zernike: ornstein_zernike(&structure_factor, STRUCTURE_Q_FIT),
+            },
+            bin: bw,
+            x: (0..self.bins).map(|j| (j as f64 + 0.5) * bw).collect(),
+            scaled_density: mean,
+            scaled_density_stderr: err,
+            r: (0..GR_BINS).map(|b| (b as f64 + 0.5) * dr).collect(),
+            g_dense,
+            g_dense_stderr,
+            g_dilute,
+            g_dilute_stderr,
+            u: (0..VEL_BINS).map(|b| -VEL_RANGE + (b as f64 + 0.5) * du).collect(),
+            f_dense,
+            f_dense_stderr,
+            f_dilute,
+            f_dilute_stderr,
+            height: (0..HEIGHT_BINS).map(|b| (b as f64 + 0.5) * HEIGHT_BIN).collect(),
+            density_profile,
+            density_profile_stderr,
+            temperature_profile,
+            temperature_profile_stderr,
+            frequencies,
+            power,
+            flux_low,
+            flux_low_stderr,
+            flux_high,
+            flux_high_stderr,
+            welch_omega,
+            welch_power,
+            welch_stderr,
+            welch_segments,
+            welch_map,
+            series,
+            structure_factor,
+        }
+    }
+}
+
+/// The scalar results of the box observer: summary.json's `observables.box`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BoxSummary {
+    /// Samples after equilibration that the averages use.
+    pub samples: usize,
+    /// Order parameter of the cosine modes of Ñ(x).
+    pub order_parameter: Estimate,
+    /// √(6/N): its value for uniformly random columns.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub order_parameter_uniform: f64,
+    /// Mean Ñ of the dense columns.
+    pub dense_level: Option<Estimate>,
+    /// Mean Ñ of the dilute columns.
+    pub dilute_level: Option<Estimate>,
+    /// Fraction of columns that are dense.
+    pub dense_fraction: Estimate,
+    /// Kurtosis of u_x in the dense columns.
+    pub kurtosis_dense: Option<Estimate>,
+    /// Kurtosis of u_x in the dilute columns.
+    pub kurtosis_dilute: Option<Estimate>,
+    /// g at contact in the dense columns.
+    pub g_contact_dense: Estimate,
+    /// g at contact in the dilute columns.
+    pub g_contact_dilute: Estimate,
+    /// Collisions per unit time with each side wall.
+    pub side_wall_flux: Option<Estimate>,
+    /// Radian frequency of the largest power of Ñ(x, t).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub dominant_frequency: f64,
+    /// Column where that frequency's power peaks.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub dominant_x: f64,
+    /// Fraction of samples with at least one dense region (the module's definition).
+    pub separated_fraction: Estimate,
+    /// Dense regions per sample.
+    pub regions: Estimate,
+    /// Mean width (σ) of the dense regions, over samples that have one.
+    pub region_width: Option<Estimate>,
+    /// Interface position (σ) over samples that have one; its `tau_int` (in samples) is the autocorrelation time.
+    pub interface: Option<Estimate>,
+    /// ⟨v_x²⟩ over all discs.
+    pub horizontal_temperature: Estimate,
+    /// Area fraction of the g(r) strip (y < 4σ above the base) in the dense columns.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub strip_area_fraction_dense: f64,
+    /// The same in the dilute columns.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub strip_area_fraction_dilute: f64,
+    /// Mean S(q) of the column counts over the modes with q ≤ [`STRUCTURE_Q_LOW`] (1 for independent columns; it
+    /// does not depend on W for a uniform bed and grows with W for a separated one); its error from the modes'.
+    #[serde(default)]
+    pub structure_factor_low: Option<Estimate>,
+    /// The Ornstein–Zernike fit B + A/(1 + ξ²q²) of S(q) over q ≤ [`STRUCTURE_Q_FIT`]: the lateral correlation length
+    /// ξ of the bed's density fluctuations.
+    #[serde(default)]
+    pub ornstein_zernike: Option<OrnsteinZernike>,
+}
+
+impl BoxReport {
+    /// Profiles, distributions and spectra as CSV files (name, contents) beside summary.json.
+    pub fn files(&self) -> Vec<(String, String)> {
+        let table = |header: &str, cols: &[&[f64]]| {
+            let mut s = format!("{header}\n");
+            // Columns without data (no samples after `run.equilibrate`) are NaN, not missing.
+            for k in 0..cols.iter().map(|c| c.len()).max().unwrap_or(0) {
+                let row: Vec<String> = cols.iter().map(|c| c.get(k).copied().unwrap_or(f64::NAN).to_string()).collect();
+                s.push_str(&row.join(","));
+                s.push('\n');
+            }
+            s
+        };
+        vec![
+            (
+                "columns.csv".into(),
+                table(COLUMNS_HEADER, &[&self.x, &self.scaled_density, &self.scaled_density_stderr]),
+            ),
+            (
+                "pair_distribution.csv".into(),
+                table(
+                    PAIR_HEADER,
+                    &[&self.r, &self.g_dense, &self.g_dense_stderr, &self.g_dilute, &self.g_dilute_stderr],
+                ),
+            ),
+            (
+                "velocity_distribution.csv".into(),
+                table(
+                    VELOCITY_HEADER,
+                    &[&self.u, &self.f_dense, &self.f_dense_stderr, &self.f_dilute, &self.f_dilute_stderr],
+                ),
+            ),
+            (
+                "profiles.csv".into(),
+                table(
+                    PROFILES_HEADER,
+                    &[
+                        &self.height,
+                        &self.density_profile,
+                        &self.density_profile_stderr,
+                        &self.temperature_profile,
+                        &self.temperature_profile_stderr,
+                    ],
+                ),
+            ),
+            ("spectrum.csv".into(), table(SPECTRUM_HEADER, &[&self.frequencies, &self.power])),
+            (
+                "flux.csv".into(),
+                table(
+                    FLUX_HEADER,
+                    &[&self.x, &self.flux_low, &self.flux_low_stderr, &self.flux_high, &self.flux_high_stderr],
+                ),
+            ),
+            (
+                "welch.csv".into(),
+                table(
+                    WELCH_HEADER,
+                    &[
+                        &self.welch_omega,
+                        &self.welch_power,
+                        &self.welch_stderr,
+                        &vec![self.welch_segments as f64; self.welch_omega.len()],
+                    ],
+                ),
+            ),
+            ("welch_map.csv".into(), {
+                let mut cols: Vec<Vec<f64>> =
+                    vec![self.welch_omega.iter().take(self.welch_map.len()).copied().collect()];
+                for j in 0..self.x.len() {
+                    cols.push(self.welch_map.iter().map(|row| row.get(j).copied().unwrap_or(f64::NAN)).collect());
+                }
+                let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
+                table(&map_header(&self.x), &refs)
+            }),
+            (
+                "structure_factor.csv".into(),
+                table(
+                    STRUCTURE_HEADER,
+                    &[&self.structure_factor.q, &self.structure_factor.s, &self.structure_factor.stderr],
+                ),
+            ),
+            ("series.csv".into(), {
+                let cols: Vec<Vec<f64>> = (0..9).map(|c| self.series.iter().map(|r| r[c]).collect()).collect();
+                let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
+                table(SERIES_HEADER, &refs)
+            }),
+        ]
+    }
+
+    /// Read a finished run's report back from its folder: the scalars from `summary.json` (through the typed
+    /// summary) and the curves from the CSV files [`BoxReport::files`] wrote. Every number comes back bit for bit
+    /// (the files hold shortest round-trip decimals).
+    pub fn read(dir: &Path, summary: &BoxSummary) -> Result<BoxReport, String> {
+        let columns = |name: &str, header: &str| -> Result<Vec<Vec<f64>>, String> {
+            let path = dir.join(name);
+            let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let mut lines = text.lines();
+            if lines.next() != Some(header) {
+                return Err(format!("{}: expected the header {header}", path.display()));
+            }
+            let width = header.split(',').count();
+            let mut cols = vec![vec![]; width];
+            for line in lines {
+                for (c, v) in cols.iter_mut().zip(line.split(',')) {
+                    c.push(v.parse::<f64>().map_err(|e| format!("{}: {v}: {e}", path.display()))?);
+                }
+            }
+            Ok(cols)
+        };
+        let mut c = columns("columns.csv", COLUMNS_HEADER)?.into_iter();
+        let mut g = columns("pair_distribution.csv", PAIR_HEADER)?.into_iter();
+        let mut f = columns("velocity_distribution.csv", VELOCITY_HEADER)?.into_iter();
+        let mut p = columns("profiles.csv", PROFILES_HEADER)?.into_iter();
+        let mut s = columns("spectrum.csv", SPECTRUM_HEADER)?.into_iter();
+        let mut fl = columns("flux.csv", FLUX_HEADER)?.into_iter();
+        let mut we = columns("welch.csv", WELCH_HEADER)?.into_iter();
+        let series_cols = columns("series.csv", SERIES_HEADER)?;
+        // Runs written before the structure factor was kept have no file for it.
+        let mut sq = if dir.join("structure_factor.csv").exists() {
+            columns("structure_factor.csv", STRUCTURE_HEADER)?.into_iter()
+        } else {
+            Vec::new().into_iter()
+        };
+        let next = |it: &mut std::vec::IntoIter<Vec<f64>>| it.next().unwrap_or_default();
+        let x = next(&mut c);
+        let map_cols = columns("welch_map.csv", &map_header(&x))?;
+        let welch_map: Vec<Vec<f64>> =
+            (0..map_cols[0].len()).map(|k| map_cols[1..].iter().map(|c| c[k]).collect()).collect();
+        let series: Vec<[f64; 9]> =
+            (0..series_cols[0].len()).map(|k| std::array::from_fn(|c| series_cols[c][k])).collect();
+        let flux_x = next(&mut fl);
+        debug_assert_eq!(flux_x.len(), x.len());
+        let welch_omega = next(&mut we);
+        let welch_power = next(&mut we);
+        let welch_stderr = next(&mut we);
+        let welch_segments = next(&mut we).first().map_or(0, |&m| m as usize);
+        Ok(BoxReport {
+            summary: *summary,
+            // Bin centres are (j + ½) × bin.
+            bin: x.first().map_or(f64::NAN, |x0| 2.0 * x0),
+            x,
+            scaled_density: next(&mut c),
+            scaled_density_stderr: next(&mut c),
+            r: next(&mut g),
+            g_dense: next(&mut g),
+            g_dense_stderr: next(&mut g),
+            g_dilute: next(&mut g),
+            g_dilute_stderr: next(&mut g),
+            u: next(&mut f),
+            f_dense: next(&mut f),
+            f_dense_stderr: next(&mut f),
+            f_dilute: next(&mut f),
+            f_dilute_stderr: next(&mut f),
+            height: next(&mut p),
+            density_profile: next(&mut p),
+            density_profile_stderr: next(&mut p),
+            temperature_profile: next(&mut p),
+            temperature_profile_stderr: next(&mut p),
+            frequencies: next(&mut s),
+            power: next(&mut s),
+            flux_low: next(&mut fl),
+            flux_low_stderr: next(&mut fl),
+            flux_high: next(&mut fl),
+            flux_high_stderr: next(&mut fl),
+            welch_omega,
+            welch_power,
+            welch_stderr,
+            welch_segments,
+            welch_map,
+            series,
+            structure_factor: StructureFactor { q: next(&mut sq), s: next(&mut sq), stderr: next(&mut sq) },
+        })
+    }
+}
+
+const COLUMNS_HEADER: &str = "x,scaled_density,stderr";
+const PAIR_HEADER: &str = "r,g_dense,g_dense_stderr,g_dilute,g_dilute_stderr";
+const VELOCITY_HEADER: &str = "u,f_dense,f_dense_stderr,f_dilute,f_dilute_stderr";
+const PROFILES_HEADER: &str = "height,density,density_stderr,temperature,temperature_stderr";
+const SPECTRUM_HEADER: &str = "omega,power";
+
+/// Header of `welch_map.csv`: the frequency, then one column per column centre x.
+fn map_header(x: &[f64]) -> String {
+    let mut h = String::from("omega");
+    for x in x {
+        let _ = write!(h, ",x{x}");
+    }
+    h
+}
+const FLUX_HEADER: &str = "x,flux_low,flux_low_stderr,flux_high,flux_high_stderr";
+const WELCH_HEADER: &str = "omega,power,stderr,segments";
+const STRUCTURE_HEADER: &str = "q,structure_factor,stderr";
+const SERIES_HEADER: &str = "time,order_parameter,dense_regions,region_width,dense_level,dilute_level,interface,first_mode,horizontal_temperature";
+
+#[cfg(test)]
+mod read_back_tests {
+    use super::*;
+
+    #[test]
+    fn a_report_read_back_from_its_files_equals_the_one_in_memory() {
+        // A synthetic bed: columns filled with a dense left half and a dilute right half, drifting velocities.
+        let mut obs = BoxObserver::new(100.0, 400, 0.0, vec![]);
+        let mut s = 7u64;
+        let mut u = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let regions = vec![Region::Dense; obs.bins];
+        for k in 0..300 {
+            let states: Vec<([f64; 2], [f64; 2])> = (0..400)
+                .map(|i| {
+                    let x = if i < 300 { 50.0 * u() } else { 50.0 + 50.0 * u() };
+                    ([x, 3.0 * u()], [u() - 0.5, u() - 0.5])
+                })
+                .collect();
+            obs.times.push(k as f64);
+            let n_tilde = obs.scaled_columns(states.iter().map(|s| s.0[0]));
+            obs.order.push(BoxObserver::order_of(&n_tilde));
+            obs.spacetime.push(n_tilde.iter().map(|&v| v as f32).collect());
+            obs.dense_level.push(n_tilde[..obs.bins / 2].iter().sum::<f64>() / (obs.bins / 2) as f64);
+            obs.dilute_level.push(n_tilde[obs.bins / 2..].iter().sum::<f64>() / (obs.bins / 2) as f64);
+            obs.dense_fraction.push(0.5);
+            obs.wall_hits.push((k as f64, 3 * k));
+            obs.side_walls = vec![0];
+            obs.accumulate_gr(&states, &regions);
+            let u: Vec<f64> = states.iter().map(|s| s.1[0]).collect();
+            let block = obs.blocks.last_mut().expect("accumulate_gr opens a block");
+            block.samples += 1;
+            for k in 0..2 {
+                if let Some(kurt) = block.add_velocities(k, &u) {
+                    obs.kurtosis[k].push(kurt);
+                }
+            }
+        }
+        let report = obs.report(0.0);
+        // Every kind of curve has data.
+        for curve in [&report.scaled_density, &report.g_dense, &report.f_dense, &report.density_profile, &report.power]
+        {
+            assert!(curve.iter().filter(|v| v.is_finite()).count() > 3, "{curve:?}");
+        }
+        assert!(report.summary.side_wall_flux.is_some() && report.summary.order_parameter.mean > 0.1);
+        let dir = std::env::temp_dir().join(format!("granular-bed-read-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for (name, text) in report.files() {
+            std::fs::write(dir.join(name), text).unwrap();
+        }
+        // Through JSON, as summary.json holds it.
+        let json = serde_json::to_string(&report.summary).unwrap();
+        let summary: BoxSummary = serde_json::from_str(&json).unwrap();
+        let back = BoxReport::read(&dir, &summary).unwrap();
+        assert_eq!(back.files(), report.files());
+        assert_eq!(serde_json::to_string(&back.summary).unwrap(), json);
+        assert_eq!(back.bin.to_bits(), report.bin.to_bits());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -1,0 +1,430 @@
+//! One function per claim: its measurement over replicas, the numbers the report prints, and its verdict by
+//! the criterion stated in [`super::CRITERIA`].
+
+use super::*;
+
+/// Every row of one reading's table.
+pub fn rows(r: &Reading, plan: &Plan) -> Vec<Row> {
+    let reference = r.case(&Kind::Reference).expect("the reference case ran");
+    let mut rows = vec![
+        claim_1(r, reference),
+        claim_2(r, reference),
+        claim_3(reference),
+        claim_4(r, reference),
+        claim_5(reference),
+        claim_6(r, reference),
+        claim_7(reference, plan),
+        claim_8(r),
+        claim_9(reference),
+        claim_10(reference),
+        claim_11(r),
+    ];
+    rows.extend(claim_12(r));
+    rows
+}
+
+/// Claim 1: the transition.
+fn claim_1(r: &Reading, reference: &Done) -> Row {
+    let scan = epsilon_scan(r);
+    let located = transition(r);
+    let lowest = scan.first().map(|s| separates(s.1).0);
+    let ok1 = lowest == Some(Decision::No)
+        && separates(reference).0 == Decision::Yes
+        && located.is_some_and(|(m, _, _)| (0.2..=0.4).contains(&m));
+    Row {
+        number: 1,
+        claim: "uniform below ε ≈ 0.3; above, coexisting dense and dilute regions",
+        measured: format!(
+            "{}; separated fraction crosses ½ at ε = {}",
+            scan.iter()
+                .map(|(e, d)| format!("ε = {e}: {}, order {}", decision_text(d), fmt(&order(d))))
+                .collect::<Vec<_>>()
+                .join("; "),
+            located.map_or("— (no crossing)".into(), |(m, lo, hi)| format!("{m:.3} ({lo:.3}–{hi:.3})"))
+        ),
+        verdict: Verdict::of(ok1),
+    }
+}
+
+/// Claim 2: widths.
+fn claim_2(r: &Reading, reference: &Done) -> Row {
+    let widths = width_scan(r);
+    let smallest_separating = widths
+        .iter()
+        .filter(|(_, d)| separates(d).0 == Decision::Yes)
+        .map(|w| w.0)
+        .find(|&w| widths.iter().filter(|(x, _)| *x >= w).all(|(_, d)| separates(d).0 == Decision::Yes));
+    let (small, large) = (widths.first(), widths.last());
+    let ok2 = match (small, large) {
+        (Some((_, s)), Some((wl, l))) if *wl > PAPER_WIDTH => {
+            let (rl, r0) = (regions(l), regions(reference));
+            let (wl_, w0) = (region_width(l), region_width(reference));
+            separates(s).0 == Decision::No
+                && separates(l).0 == Decision::Yes
+                && rl.mean - r0.mean > 2.0 * rl.stderr.hypot(r0.stderr)
+                && (0.5..=2.0).contains(&(wl_.mean / w0.mean))
+        }
+        _ => false,
+    };
+    Row {
+        number: 2,
+        claim: "changing W changes the number of regions, not their length scale; small widths do not separate",
+        measured: format!(
+            "{}; smallest width that separates (and every wider one): {}",
+            widths
+                .iter()
+                .map(|(w, d)| format!(
+                    "W = {w}: {}, regions per sample {}, width {}σ{}",
+                    decision_text(d),
+                    fmt(&regions(d)),
+                    fmt(&region_width(d)),
+                    if *w >= PAPER_WIDTH {
+                        format!(", change first→last quarter {}", fmt(&coarsening(d)))
+                    } else {
+                        String::new()
+                    }
+                ))
+                .collect::<Vec<_>>()
+                .join("; "),
+            smallest_separating.map_or("none".into(), |w| format!("W = {w}"))
+        ),
+        verdict: if large.is_some_and(|l| l.0 > PAPER_WIDTH) { Verdict::of(ok2) } else { Verdict::Undecided },
+    }
+}
+
+/// Claim 3: the profile.
+fn claim_3(reference: &Done) -> Row {
+    let dense = across(reference.replicas.iter().map(|x| x.report.summary.dense_level.map_or(f64::NAN, |e| e.mean)));
+    let dilute = across(reference.replicas.iter().map(|x| x.report.summary.dilute_level.map_or(f64::NAN, |e| e.mean)));
+    Row {
+        number: 3,
+        claim: "scaled column density Ñ(x) = N_x/N − 1 across the width (time average, space–time map)",
+        measured: format!(
+            "ε = 0.75, W = 624: dense level Ñ {}, dilute level Ñ {}; plots `scaled_density.svg` (two widths), `spacetime.svg`",
+            fmt(&dense),
+            fmt(&dilute)
+        ),
+        verdict: Verdict::Shown,
+    }
+}
+
+/// Claim 4: g(r).
+fn claim_4(r: &Reading, reference: &Done) -> Row {
+    let g = |k: usize| {
+        let rep0 = &reference.replicas[0].report;
+        let curve = |x: &Replica| if k == 0 { x.report.g_dense.clone() } else { x.report.g_dilute.clone() };
+        let est: Vec<Estimate> =
+            (0..rep0.r.len()).map(|b| across(reference.replicas.iter().map(|x| curve(x)[b]))).collect();
+        (
+            rep0.r.clone(),
+            est.iter().map(|e| e.mean).collect::<Vec<_>>(),
+            est.iter().map(|e| e.stderr).collect::<Vec<_>>(),
+        )
+    };
+    let (rr, gd, ed) = g(0);
+    let (_, gl, el) = g(1);
+    let sd = structure(&rr, &gd, &ed);
+    let sl = structure(&rr, &gl, &el);
+    let describe = |s: &Option<Structure>| {
+        s.as_ref().map_or("—".into(), |s| {
+            format!(
+                "min {:.3} ± {:.3} at r = {:.3}, 2nd peak {:.3} ± {:.3} at {:.3}",
+                s.minimum.1, s.minimum.2, s.minimum.0, s.second.1, s.second.2, s.second.0
+            )
+        })
+    };
+    let contact = |g: &[f64], e: &[f64]| {
+        let k = rr.iter().position(|&x| x >= 1.0).unwrap_or(0);
+        format!("{:.2} ± {:.2}", g.get(k).copied().unwrap_or(f64::NAN), e.get(k).copied().unwrap_or(f64::NAN))
+    };
+    let eq_text = r
+        .equilibrium
+        .iter()
+        .zip(["dense", "dilute"])
+        .filter_map(|(e, name)| {
+            e.as_ref().map(|e| {
+                let s = structure(&e.r, &e.g, &e.stderr);
+                format!(
+                    "elastic box at the {name} φ = {:.3}: contact {}, {}",
+                    e.area_fraction,
+                    contact(&e.g, &e.stderr),
+                    describe(&s)
+                )
+            })
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    let liquid = |s: &Option<Structure>| s.as_ref().is_some_and(Structure::liquid_like);
+    Row {
+        number: 4,
+        claim: "g(r): dilute region gas-like, dense region liquid-like",
+        measured: format!(
+            "dense (strip φ = {:.3}): contact {}, {} → {}; dilute (φ = {:.3}): contact {}, {} → {}; {eq_text}; plot `pair_distribution.svg`",
+            mean(reference.replicas.iter().map(|x| x.report.summary.strip_area_fraction_dense)),
+            contact(&gd, &ed),
+            describe(&sd),
+            if liquid(&sd) { "liquid-like" } else { "not liquid-like" },
+            mean(reference.replicas.iter().map(|x| x.report.summary.strip_area_fraction_dilute)),
+            contact(&gl, &el),
+            describe(&sl),
+            if liquid(&sl) { "liquid-like" } else { "not liquid-like" },
+        ),
+        verdict: Verdict::of(liquid(&sd) && !liquid(&sl)),
+    }
+}
+
+/// Claim 5: kurtosis.
+fn claim_5(reference: &Done) -> Row {
+    let kd = across(reference.replicas.iter().map(|x| x.report.summary.kurtosis_dense.map_or(f64::NAN, |e| e.mean)));
+    let kl = across(reference.replicas.iter().map(|x| x.report.summary.kurtosis_dilute.map_or(f64::NAN, |e| e.mean)));
+    let td = across(reference.replicas.iter().map(|x| tail(&x.report.u, &x.report.f_dense)));
+    let tl = across(reference.replicas.iter().map(|x| tail(&x.report.u, &x.report.f_dilute)));
+    let ok5 = (kl.mean - 3.0).abs() < 0.3 && kd.mean - 3.0 > 0.3 && kd.mean - 3.0 > 3.0 * kd.stderr;
+    Row {
+        number: 5,
+        claim: "f(u_x) Gaussian in the dilute region, non-Gaussian tails in the dense region",
+        measured: format!(
+            "kurtosis (Gaussian 3): dilute {}, dense {}; P(|u| > 3) (Gaussian 2.7e-3): dilute {}, dense {}; plot `velocity_distribution.svg`",
+            fmt(&kl),
+            fmt(&kd),
+            fmt(&tl),
+            fmt(&td)
+        ),
+        verdict: Verdict::of(ok5),
+    }
+}
+
+/// Claim 6: bases.
+fn claim_6(r: &Reading, reference: &Done) -> Row {
+    let matched = r.case(&Kind::Matched);
+    let at_ref = r.case(&Kind::Thermal(1.0));
+    let stochastic = r.case(&Kind::Stochastic).expect("the stochastic case ran");
+    let thermal_scan = family(r, |k| if let Kind::Thermal(f) = k { Some(*f) } else { None });
+    let temp = |d: &Done| across(d.replicas.iter().map(|x| x.summary.temperature));
+    let ok6 = matched.is_some_and(|m| separates(m).0 == Decision::No)
+        && at_ref.is_some_and(|m| separates(m).0 == Decision::No)
+        && separates(stochastic).0 == Decision::Yes;
+    Row {
+        number: 6,
+        claim: "a thermal base does not separate; a flux-weighted stochastic base does",
+        measured: format!(
+            "vibrating: T = {}; thermal at the matched T_w = {}: {}, T = {} (calibration {}); {}; stochastic: {}, T = {}",
+            fmt(&temp(reference)),
+            matched.and_then(|m| m.case.wall_temperature).map_or("—".into(), |t| format!("{t:.3}")),
+            matched.map_or("—".into(), decision_text),
+            matched.map_or("—".into(), |m| fmt(&temp(m))),
+            r.calibration.steps.iter().map(|(a, b)| format!("T_w {a:.3} → T {b:.3}")).collect::<Vec<_>>().join(", "),
+            thermal_scan
+                .iter()
+                .map(|(f, d)| format!(
+                    "T_w = {f} T_ref: {}, T = {}, order {}",
+                    decision_text(d),
+                    fmt(&temp(d)),
+                    fmt(&order(d))
+                ))
+                .collect::<Vec<_>>()
+                .join("; "),
+            decision_text(stochastic),
+            fmt(&temp(stochastic))
+        ),
+        verdict: Verdict::of(ok6),
+    }
+}
+
+/// Claim 7: the interface spectrum.
+fn claim_7(reference: &Done, plan: &Plan) -> Row {
+    let spec = spectrum(reference);
+    let tau = across(
+        reference
+            .replicas
+            .iter()
+            .map(|x| x.report.summary.interface.map_or(f64::NAN, |e| e.tau_int * plan.sample_every)),
+    );
+    let (measured7, verdict7) = match &spec.peak {
+        None => ("record too short for a Welch spectrum with a background fit".to_string(), Verdict::Undecided),
+        Some(p) => {
+            let pos = peak_positions(reference, p.bin);
+            let agree = pos.iter().filter(|(xp, xi, sd)| (xp - xi).abs() <= (2.0 * sd).max(20.0)).count();
+            let ok = p.significant() && p.resolved() && (2e-4..=8e-4).contains(&p.omega) && 2 * agree > pos.len();
+            (
+                format!(
+                    "Welch, {} segments of {:.3e} time units: peak at ω = {:.2e} (bin {}, resolution {:.2e}), {:.2} × the background (corner {:.2e}), p = {:.2e}; \
+                     its power largest at the interface in {agree} of {} replicas (peak x vs interface: {}); interface autocorrelation time {}; plots `spectrum.svg`, `welch_map.svg`, `interface.svg`",
+                    spec.segments,
+                    std::f64::consts::TAU / p.resolution,
+                    p.omega,
+                    p.bin,
+                    p.resolution,
+                    p.ratio,
+                    p.background.corner,
+                    p.p_value,
+                    pos.len(),
+                    pos.iter().map(|(a, b, s)| format!("{a:.0}/{b:.0}±{s:.0}")).collect::<Vec<_>>().join(", "),
+                    fmt(&tau),
+                ),
+                if spec.omega.len() < 8 { Verdict::Undecided } else { Verdict::of(ok) },
+            )
+        }
+    };
+    Row {
+        number: 7,
+        claim: "temporal FFT of Ñ has one dominant peak at the interface, radian frequency ≈ 4 × 10⁻⁴",
+        measured: measured7,
+        verdict: verdict7,
+    }
+}
+
+/// Claim 8: side-wall flux against N.
+fn claim_8(r: &Reading) -> Row {
+    let series = flux_series(r);
+    let mut pts = vec![];
+    let mut text8 = vec![];
+    for (n, d) in &series {
+        let f = across(d.replicas.iter().map(|x| x.report.summary.side_wall_flux.map_or(f64::NAN, |e| e.mean)));
+        let tx = across(d.replicas.iter().map(|x| x.report.summary.horizontal_temperature.mean));
+        let dilute = across(
+            d.replicas
+                .iter()
+                .map(|x| n * (x.report.summary.horizontal_temperature.mean / std::f64::consts::TAU).sqrt()),
+        );
+        let eos = across(d.replicas.iter().map(eos_flux));
+        text8.push(format!(
+            "Nσ = {n}: F = {}, T_x = {}, dilute N√(T_x/2π) = {}, hydrostatic + EOS = {}",
+            fmt(&f),
+            fmt(&tx),
+            fmt(&dilute),
+            fmt(&eos)
+        ));
+        pts.push((*n, f, tx));
+    }
+    let fit = |sel: &dyn Fn(&(f64, Estimate, Estimate)) -> Estimate| {
+        let ok: Vec<&(f64, Estimate, Estimate)> =
+            pts.iter().filter(|p| sel(p).mean > 0.0 && sel(p).stderr > 0.0).collect();
+        if ok.len() < 2 {
+            return (f64::NAN, f64::NAN);
+        }
+        let x: Vec<f64> = ok.iter().map(|p| p.0.ln()).collect();
+        let y: Vec<f64> = ok.iter().map(|p| sel(p).mean.ln()).collect();
+        let e: Vec<f64> = ok.iter().map(|p| sel(p).stderr / sel(p).mean).collect();
+        weighted_slope(&x, &y, &e)
+    };
+    let (b, be) = fit(&|p| p.1);
+    let (bt, bte) = fit(&|p| p.2);
+    Row {
+        number: 8,
+        claim: "side-wall flux grows faster than √N at fixed e and wall drive (dilute theory: √N, as T ∝ 1/N)",
+        measured: format!(
+            "W = 52: {}; F ∝ N^({b:.3} ± {be:.3}), T_x ∝ N^({bt:.3} ± {bte:.3}); plot `flux.svg`",
+            text8.join("; ")
+        ),
+        verdict: if b.is_finite() { Verdict::of(b - 0.5 > 3.0 * be) } else { Verdict::Undecided },
+    }
+}
+
+/// Claim 9: the levels stay fixed.
+fn claim_9(reference: &Done) -> Row {
+    let [dw, lw] = levels_in_windows(reference);
+    let (c1, n1, p1) = constant_fit(&dw);
+    let (c2, n2, p2) = constant_fit(&lw);
+    Row {
+        number: 9,
+        claim: "after formation the dense and dilute levels stay fixed",
+        measured: format!(
+            "dense level by quarter: {} (χ² = {c1:.2}/{n1}, p = {p1:.3}); dilute: {} (χ² = {c2:.2}/{n2}, p = {p2:.3})",
+            dw.iter().map(fmt).collect::<Vec<_>>().join(", "),
+            lw.iter().map(fmt).collect::<Vec<_>>().join(", ")
+        ),
+        verdict: if separates(reference).0 != Decision::Yes || !(p1.is_finite() && p2.is_finite()) {
+            Verdict::Undecided
+        } else {
+            Verdict::of(p1 >= 0.01 && p2 >= 0.01)
+        },
+    }
+}
+
+/// Claim 10: zero net flux across vertical lines (the whole column), and its split by height.
+fn claim_10(reference: &Done) -> Row {
+    let flux = net_flux(reference);
+    let chi = |values: &[Estimate]| {
+        let chi2: f64 = values.iter().map(|e| (e.mean / e.stderr).powi(2)).sum();
+        (chi2, values.len(), chi_square_survival(chi2, values.len() as f64))
+    };
+    let totals: Vec<Estimate> = flux
+        .iter()
+        .map(|(_, a, b)| Estimate {
+            mean: a.mean + b.mean,
+            stderr: a.stderr.hypot(b.stderr),
+            tau_int: f64::NAN,
+            samples: 0,
+        })
+        .collect();
+    let split: Vec<Estimate> = flux.iter().flat_map(|(_, a, b)| [*a, *b]).collect();
+    let (chi_t, n_t, p_t) = chi(&totals);
+    let (chi_s, n_s, p_s) = chi(&split);
+    Row {
+        number: 10,
+        claim: "in the separated state the net particle flux across any vertical line is zero",
+        measured: format!(
+            "ε = 0.75, W = 624, discs per unit time across x (whole column): {}; χ² = {chi_t:.1}/{n_t}, p = {p_t:.3}.              Split at y = 4σ (below / above): {}; χ² = {chi_s:.1}/{n_s}, p = {p_s:.3}{}",
+            flux.iter()
+                .zip(&totals)
+                .map(|((x, _, _), t)| format!("x = {x:.0}: {}", fmt(t)))
+                .collect::<Vec<_>>()
+                .join("; "),
+            flux.iter().map(|(x, a, b)| format!("x = {x:.0}: {} / {}", fmt(a), fmt(b))).collect::<Vec<_>>().join("; "),
+            if p_s < 0.01 { " — opposite fluxes below and above: a circulation" } else { "" }
+        ),
+        verdict: if separates(reference).0 == Decision::Yes { Verdict::of(p_t >= 0.01) } else { Verdict::Undecided },
+    }
+}
+
+/// Claim 11: left–right symmetry.
+fn claim_11(r: &Reading) -> Row {
+    let mut signs = vec![];
+    for d in r.done.iter().filter(|d| d.case.width == PAPER_WIDTH && d.case.n_sigma == 1.0) {
+        for (rep, c1) in d.replicas.iter().zip(first_modes(d)) {
+            if replica_separates(rep) {
+                signs.push(c1 > 0.0);
+            }
+        }
+    }
+    let left = signs.iter().filter(|s| **s).count();
+    let p11 = binomial_two_sided(left, signs.len());
+    Row {
+        number: 11,
+        claim: "left–right symmetry: the dense region forms on either side without bias",
+        measured: format!(
+            "of {} separating replicas at W = 624 (every base and ε), {left} denser on the left; two-sided binomial p = {p11:.3}",
+            signs.len()
+        ),
+        verdict: if signs.len() < 4 { Verdict::Undecided } else { Verdict::of(p11 >= 0.01) },
+    }
+}
+
+/// Claim 12: the homogeneous state against kinetic theory.
+fn claim_12(r: &Reading) -> Option<Row> {
+    let t_ref = reference_temperature(1.0, PAPER_NU0);
+    let d = r.case(&Kind::Epsilon(0.2))?;
+    let h = homogeneous(d, t_ref);
+    let within = |e: &Estimate, target: f64| (e.mean / target - 1.0).abs() <= 0.15;
+    let decided = h.nu0.stderr < 0.05 * h.nu0.mean && h.scale_height.stderr < 0.05 * h.scale_height.mean;
+    Some(Row {
+        number: 12,
+        claim: "the homogeneous bed is the dilute isothermal gas ν° e^{−gz/T} of the parameter mapping",
+        measured: format!(
+            "ε = 0.2: fitted base area fraction ν₀ = {} against ν° = 0.077 ({:+.0}%), scale height {}σ against T_ref/g = {t_ref:.2}σ ({:+.0}%); hydrostatic balance with the hard-disc EOS holds to |p/W − 1| ≤ {:.3} over 1 ≤ z ≤ {:.0}σ; {}; plot `homogeneous_profile.svg`",
+            fmt(&h.nu0),
+            100.0 * (h.nu0.mean / 0.077 - 1.0),
+            fmt(&h.scale_height),
+            100.0 * (h.scale_height.mean / t_ref - 1.0),
+            h.balance,
+            3.0 * t_ref,
+            navier_stokes_row12(&d.case, &h, t_ref)
+        ),
+        verdict: if decided {
+            Verdict::of(within(&h.nu0, 0.077) && within(&h.scale_height, t_ref))
+        } else {
+            Verdict::Undecided
+        },
+    })
+}
