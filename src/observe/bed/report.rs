@@ -81,6 +81,49 @@ pub struct BoxReport {
 }
 
 impl BoxObserver {
+    /// Ñ per column over the kept samples: the mean and its standard error over blocks.
+    fn column_profile(&self, keep: &[usize]) -> (Vec<f64>, Vec<f64>) {
+        (0..self.bins)
+            .map(|j| {
+                let series: Vec<f64> = keep.iter().map(|&k| self.spacetime[k][j] as f64).collect();
+                let e = block_average(&series);
+                (e.mean, e.stderr)
+            })
+            .unzip()
+    }
+
+    /// Impacts per unit time on each side wall between kept samples (None without side walls or samples).
+    fn wall_flux(&self, keep: &[usize]) -> Option<Estimate> {
+        let rates: Vec<f64> = keep
+            .windows(2)
+            .map(|w| {
+                let (a, b) = (self.wall_hits[w[0]], self.wall_hits[w[1]]);
+                (b.1 - a.1) as f64 / ((b.0 - a.0) * self.side_walls.len().max(1) as f64)
+            })
+            .collect();
+        (!self.side_walls.is_empty() && rates.len() >= 2).then(|| block_average(&rates))
+    }
+
+    /// Every sample's row of `series.csv` (time, then the columns of [`SERIES_HEADER`]).
+    fn series_rows(&self) -> Vec<[f64; 9]> {
+        (0..self.times.len())
+            .map(|k| {
+                let at = |v: &[f64]| v.get(k).copied().unwrap_or(f64::NAN);
+                [
+                    self.times[k],
+                    at(&self.order),
+                    at(&self.regions),
+                    at(&self.region_width),
+                    at(&self.dense_level),
+                    at(&self.dilute_level),
+                    at(&self.interface),
+                    at(&self.first_mode),
+                    at(&self.horizontal_temperature),
+                ]
+            })
+            .collect()
+    }
+
     /// Averages from samples at or after `from` (time).
     pub fn report(&self, from: f64) -> BoxReport {
         let keep: Vec<usize> = (0..self.times.len()).filter(|&k| self.times[k] >= from).collect();
@@ -90,14 +133,7 @@ impl BoxObserver {
             (f.len() >= 2).then(|| block_average(&f))
         };
         let bw = self.width / self.bins as f64;
-        let mut mean = vec![0.0; self.bins];
-        let mut err = vec![0.0; self.bins];
-        for j in 0..self.bins {
-            let series: Vec<f64> = keep.iter().map(|&k| self.spacetime[k][j] as f64).collect();
-            let e = block_average(&series);
-            mean[j] = e.mean;
-            err[j] = e.stderr;
-        }
+        let (mean, err) = self.column_profile(&keep);
         let dr = GR_MAX / GR_BINS as f64;
         let du = 2.0 * VEL_RANGE / VEL_BINS as f64;
         let blocks: Vec<&Histograms> = self.blocks.iter().filter(|b| b.start >= from && b.samples > 0).collect();
@@ -131,16 +167,7 @@ impl BoxObserver {
         let (temperature_profile, temperature_profile_stderr) = curves(&|b: &Histograms| {
             b.height_count.iter().zip(&b.height_v2).map(|(c, e)| if *c > 0.0 { e / c } else { f64::NAN }).collect()
         });
-        let flux = {
-            let rates: Vec<f64> = keep
-                .windows(2)
-                .map(|w| {
-                    let (a, b) = (self.wall_hits[w[0]], self.wall_hits[w[1]]);
-                    (b.1 - a.1) as f64 / ((b.0 - a.0) * self.side_walls.len().max(1) as f64)
-                })
-                .collect();
-            (!self.side_walls.is_empty() && rates.len() >= 2).then(|| block_average(&rates))
-        };
+        let flux = self.wall_flux(&keep);
         let (frequencies, power, dominant_frequency, dominant_x) = self.spectrum(&keep);
         let contact_dense = contact(&g_dense, &g_dense_stderr);
         let contact_dilute = contact(&g_dilute, &g_dilute_stderr);
@@ -163,35 +190,8 @@ impl BoxObserver {
         let profiles: Vec<&[f32]> = keep.iter().filter_map(|&k| self.spacetime.get(k).map(Vec::as_slice)).collect();
         let structure_factor =
             cosine_structure_factor(&profiles, self.per_width * self.width, self.width, STRUCTURE_Q_MAX);
-        let low: Vec<(f64, f64)> = structure_factor
-            .q
-            .iter()
-            .zip(structure_factor.s.iter().zip(&structure_factor.stderr))
-            .filter(|(q, _)| **q <= STRUCTURE_Q_LOW)
-            .map(|(_, (s, e))| (*s, *e))
-            .collect();
-        let structure_factor_low = (!low.is_empty()).then(|| Estimate {
-            mean: low.iter().map(|l| l.0).sum::<f64>() / low.len() as f64,
-            stderr: low.iter().map(|l| l.1 * l.1).sum::<f64>().sqrt() / low.len() as f64,
-            tau_int: f64::NAN,
-            samples: low.len(),
-        });
-        let series: Vec<[f64; 9]> = (0..self.times.len())
-            .map(|k| {
-                let at = |v: &[f64]| v.get(k).copied().unwrap_or(f64::NAN);
-                [
-                    self.times[k],
-                    at(&self.order),
-                    at(&self.regions),
-                    at(&self.region_width),
-                    at(&self.dense_level),
-                    at(&self.dilute_level),
-                    at(&self.interface),
-                    at(&self.first_mode),
-                    at(&self.horizontal_temperature),
-                ]
-            })
-            .collect();
+        let structure_factor_low = low_q_mean(&structure_factor);
+        let series = self.series_rows();
         BoxReport {
             summary: BoxSummary {
                 samples: keep.len(),
@@ -251,6 +251,23 @@ impl BoxObserver {
             structure_factor,
         }
     }
+}
+
+/// The mean of S(q) over q ≤ [`STRUCTURE_Q_LOW`] with its standard error (None when no q is that low).
+fn low_q_mean(structure_factor: &StructureFactor) -> Option<Estimate> {
+    let low: Vec<(f64, f64)> = structure_factor
+        .q
+        .iter()
+        .zip(structure_factor.s.iter().zip(&structure_factor.stderr))
+        .filter(|(q, _)| **q <= STRUCTURE_Q_LOW)
+        .map(|(_, (s, e))| (*s, *e))
+        .collect();
+    (!low.is_empty()).then(|| Estimate {
+        mean: low.iter().map(|l| l.0).sum::<f64>() / low.len() as f64,
+        stderr: low.iter().map(|l| l.1 * l.1).sum::<f64>().sqrt() / low.len() as f64,
+        tau_int: f64::NAN,
+        samples: low.len(),
+    })
 }
 
 /// The scalar results of the box observer: summary.json's `observables.box`.

@@ -50,6 +50,38 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
     let tables: Vec<Vec<Row>> = readings.iter().map(|r| claims::rows(r, plan)).collect();
     let runs: usize =
         readings.iter().flat_map(|r| &r.done).map(|d| d.replicas.len()).sum::<usize>() + corrected.replicas.len();
+    let mut s = header(plan, runs, wall);
+    s.push_str(&readings_section(readings, corrected, plan, t_ref));
+    let _ = writeln!(s, "## Criteria\n\n{CRITERIA}\n");
+    s.push_str(&tables_section(readings, &tables, plan));
+    let _ = writeln!(s, "\n## Findings\n");
+    for line in findings(readings, &tables) {
+        let _ = writeln!(s, "- {line}");
+    }
+    let _ = writeln!(s, "\n## Why: the lateral equation of state\n");
+    for line in why(readings) {
+        let _ = writeln!(s, "- {line}");
+    }
+    let _ = writeln!(
+        s,
+        "\nEach replica's folder (`<reading>/<case>/r<k>/`) holds summary.json, samples.csv, series.csv (per sample: order \
+         parameter, dense regions, their width, levels, interface, first mode, ⟨v_x²⟩), columns.csv, flux.csv, \
+         pair_distribution.csv, velocity_distribution.csv, profiles.csv, spectrum.csv, welch.csv, welch_map.csv and spacetime.csv. \
+         The default reading's plots are also in this folder."
+    );
+    for r in readings {
+        plots(&out.join(r.reading.name()), out, r)?;
+        if r.reading == WallVelocity::default() {
+            plots(out, out, r)?;
+        }
+    }
+    save(&out.join("report.md"), &s)?;
+    eprintln!("report in {}", out.join("report.md").display());
+    Ok(())
+}
+
+/// The report's title and its paragraph on the mode, commit, replicas and run lengths.
+fn header(plan: &Plan, runs: usize, wall: f64) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -70,6 +102,12 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
         plan.scan.1,
         plan.sample_every,
     );
+    s
+}
+
+/// Each reading's bed temperature against T_ref, and the rms drive with the re-derived e.
+fn readings_section(readings: &[Reading], corrected: &Done, plan: &Plan, t_ref: f64) -> String {
+    let mut s = String::new();
     let _ = writeln!(s, "## The two readings of U₀\n");
     for r in readings {
         let reference = r.case(&Kind::Reference).expect("ran");
@@ -119,7 +157,12 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
         fmt(&across(corrected.replicas.iter().map(|x| x.report.summary.order_parameter.mean))),
         cd
     );
-    let _ = writeln!(s, "## Criteria\n\n{CRITERIA}\n");
+    s
+}
+
+/// The verdicts side by side, then each reading's table of what was measured.
+fn tables_section(readings: &[Reading], tables: &[Vec<Row>], plan: &Plan) -> String {
+    let mut s = String::new();
     let _ = writeln!(s, "## Verdicts, side by side\n");
     let _ = write!(s, "| # | claim (paper) |");
     for r in readings {
@@ -128,12 +171,12 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
     let _ = writeln!(s, "\n|---|---|{}", "---|".repeat(readings.len()));
     for (k, row) in tables[0].iter().enumerate() {
         let _ = write!(s, "| {} | {} |", row.number, row.claim);
-        for t in &tables {
+        for t in tables {
             let _ = write!(s, " {} |", t[k].verdict.text());
         }
         s.push('\n');
     }
-    for (r, rows) in readings.iter().zip(&tables) {
+    for (r, rows) in readings.iter().zip(tables) {
         let _ = writeln!(s, "\n## {}: what was measured\n", reading_title(r.reading));
         let _ = writeln!(s, "| # | claim (paper) | measured here | verdict |\n|---|---|---|---|");
         for row in rows {
@@ -147,30 +190,7 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
             plan.scan.0
         );
     }
-    let _ = writeln!(s, "\n## Findings\n");
-    for line in findings(readings, &tables) {
-        let _ = writeln!(s, "- {line}");
-    }
-    let _ = writeln!(s, "\n## Why: the lateral equation of state\n");
-    for line in why(readings) {
-        let _ = writeln!(s, "- {line}");
-    }
-    let _ = writeln!(
-        s,
-        "\nEach replica's folder (`<reading>/<case>/r<k>/`) holds summary.json, samples.csv, series.csv (per sample: order \
-         parameter, dense regions, their width, levels, interface, first mode, ⟨v_x²⟩), columns.csv, flux.csv, \
-         pair_distribution.csv, velocity_distribution.csv, profiles.csv, spectrum.csv, welch.csv, welch_map.csv and spacetime.csv. \
-         The default reading's plots are also in this folder."
-    );
-    for r in readings {
-        plots(&out.join(r.reading.name()), out, r)?;
-        if r.reading == WallVelocity::default() {
-            plots(out, out, r)?;
-        }
-    }
-    save(&out.join("report.md"), &s)?;
-    eprintln!("report in {}", out.join("report.md").display());
-    Ok(())
+    s
 }
 
 /// The sign of d ln P/d ln N at Nσ = 1 (the criterion, stated before the data: negative or positive by more than
@@ -336,13 +356,33 @@ fn per_bin(d: &Done, curve: impl Fn(&super::Replica) -> &Vec<f64>) -> (Vec<f64>,
         .unzip()
 }
 
+/// One plot: its file stem, the SVG and the CSV of its series.
+type Plot = (&'static str, String, String);
+
+/// A line plot and its CSV.
+fn line_file(name: &'static str, title: &str, xl: &str, yl: &str, series: &[Series], xs: Scale, ys: Scale) -> Plot {
+    (name, line_plot(title, xl, yl, series, xs, ys), series_csv(xl, yl, series))
+}
+
 fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
     std::fs::create_dir_all(dir).map_err(|source| RunError::Write { path: dir.to_path_buf(), source })?;
     let reference = r.case(&Kind::Reference).expect("ran");
-    let mut files: Vec<(&str, String, String)> = vec![];
-    let mut line = |name: &'static str, title: &str, xl: &str, yl: &str, series: &[Series], xs: Scale, ys: Scale| {
-        files.push((name, line_plot(title, xl, yl, series, xs, ys), series_csv(xl, yl, series)));
-    };
+    let mut files = profile_plots(r, reference);
+    files.extend(homogeneous_plots(r));
+    files.extend(distribution_plots(r, reference));
+    files.extend(spectrum_and_flux_plots(r, reference));
+    files.extend(width_plots(r, reference));
+    files.extend(maps(out, r, reference)?);
+    for (name, svg, csv) in files {
+        save(&dir.join(format!("{name}.svg")), &svg)?;
+        save(&dir.join(format!("{name}.csv")), &csv)?;
+    }
+    Ok(())
+}
+
+/// Ñ(x) at two widths (the paper's Fig. 2), and the order parameter and separated fraction against ε.
+fn profile_plots(r: &Reading, reference: &Done) -> Vec<Plot> {
+    let mut files = vec![];
     // Ñ(x) for W = 624 and the widest other width, against x/W (the paper's Fig. 2).
     let widths = claims::width_scan(r);
     let other = widths.iter().rev().find(|(w, _)| *w != PAPER_WIDTH).map(|w| w.1);
@@ -359,7 +399,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
     if let Some((x, m, e)) = &second {
         series.push(Series::with_err(&n1, x, m, e));
     }
-    line(
+    files.push(line_file(
         "scaled_density",
         "Ñ(x), ε = 0.75 (replicas mirrored: denser side left; band ±1 s.e.)",
         "x / W",
@@ -367,7 +407,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         &series,
         Scale::Linear,
         Scale::Linear,
-    );
+    ));
     // Order parameter and separated fraction against ε.
     let scan = claims::epsilon_scan(r);
     let eps: Vec<f64> = scan.iter().map(|s| s.0).collect();
@@ -376,7 +416,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
     };
     let (om, oe) = est(&|x| x.report.summary.order_parameter.mean);
     let (fm, fe) = est(&|x| x.report.summary.separated_fraction.mean);
-    line(
+    files.push(line_file(
         "order_vs_epsilon",
         "Order parameter and separated fraction against ε (W = 624)",
         "ε",
@@ -387,14 +427,20 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         ],
         Scale::Linear,
         Scale::Linear,
-    );
+    ));
+    files
+}
+
+/// The uniform bed (ε = 0.2) against the dilute and hydrostatic profiles (row 12).
+fn homogeneous_plots(r: &Reading) -> Vec<Plot> {
+    let mut files = vec![];
     // The uniform bed against kinetic theory (row 12).
     if let Some(d) = r.case(&Kind::Epsilon(0.2)) {
         let t_ref = reference_temperature(1.0, PAPER_NU0);
         let h = claims::homogeneous(d, t_ref);
         let top = h.z.iter().position(|&z| z > 4.0 * t_ref).unwrap_or(h.z.len());
         let z = &h.z[..top];
-        line(
+        files.push(line_file(
             "homogeneous_profile",
             "Uniform bed (ε = 0.2): area fraction against height",
             "z / σ",
@@ -406,8 +452,8 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
             ],
             Scale::Linear,
             Scale::Log,
-        );
-        line(
+        ));
+        files.push(line_file(
             "homogeneous_temperature",
             "Uniform bed (ε = 0.2): temperature against height",
             "z / σ",
@@ -420,8 +466,14 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
             )],
             Scale::Linear,
             Scale::Linear,
-        );
+        ));
     }
+    files
+}
+
+/// g(r) and f(u) of the dense and dilute regions, with the elastic boxes at their area fractions.
+fn distribution_plots(r: &Reading, reference: &Done) -> Vec<Plot> {
+    let mut files = vec![];
     // g(r).
     let rr = reference.replicas[0].report.r.clone();
     let (gd, ed) = per_bin(reference, |x| &x.report.g_dense);
@@ -438,7 +490,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
             gs.push(Series::with_err(label, &e.r, &e.g, &e.stderr));
         }
     }
-    line(
+    files.push(line_file(
         "pair_distribution",
         "g(r) within 4σ of the base, 0.05σ bins",
         "r / σ",
@@ -446,13 +498,13 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         &gs,
         Scale::Linear,
         Scale::Linear,
-    );
+    ));
     // f(u).
     let u = reference.replicas[0].report.u.clone();
     let (fd, fde) = per_bin(reference, |x| &x.report.f_dense);
     let (fl, fle) = per_bin(reference, |x| &x.report.f_dilute);
     let gauss: Vec<f64> = u.iter().map(|u| (-0.5 * u * u).exp() / std::f64::consts::TAU.sqrt()).collect();
-    line(
+    files.push(line_file(
         "velocity_distribution",
         "f(u), u = u_x / √⟨u_x²⟩",
         "u",
@@ -464,14 +516,20 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         ],
         Scale::Linear,
         Scale::Log,
-    );
+    ));
+    files
+}
+
+/// The Welch spectrum with its fitted background, and the side-wall flux against Nσ.
+fn spectrum_and_flux_plots(r: &Reading, reference: &Done) -> Vec<Plot> {
+    let mut files = vec![];
     // The Welch spectrum with its fitted background.
     let spec = claims::spectrum(reference);
     let k0 = 1.min(spec.omega.len());
     let (w, p, pe) = (&spec.omega[k0..], &spec.power[k0..], &spec.stderr[k0..]);
     let background: Vec<f64> =
         spec.peak.map_or(vec![f64::NAN; w.len()], |pk| w.iter().map(|&x| pk.background.at(x)).collect());
-    line(
+    files.push(line_file(
         "spectrum",
         "Welch spectrum of Ñ(x, t) summed over x (band ±1 s.e. over replicas)",
         "radian frequency",
@@ -479,7 +537,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         &[Series::with_err("power", w, p, pe), Series::new("fitted red-noise background", w, &background)],
         Scale::Log,
         Scale::Log,
-    );
+    ));
     // The flux series.
     let fs = claims::flux_series(r);
     let ns: Vec<f64> = fs.iter().map(|f| f.0).collect();
@@ -489,7 +547,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
     let (fm, fe) = est_f(&|_, x| x.report.summary.side_wall_flux.map_or(f64::NAN, |e| e.mean));
     let (dm, de) = est_f(&|n, x| n * (x.report.summary.horizontal_temperature.mean / std::f64::consts::TAU).sqrt());
     let (em, ee) = est_f(&|_, x| claims::eos_flux(x));
-    line(
+    files.push(line_file(
         "flux",
         "Side-wall collision rate against Nσ (W = 52, fixed e and drive)",
         "Nσ",
@@ -501,7 +559,14 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         ],
         Scale::Log,
         Scale::Log,
-    );
+    ));
+    files
+}
+
+/// Regions per sample and their width against W, the region count over time, and the interface over time.
+fn width_plots(r: &Reading, reference: &Done) -> Vec<Plot> {
+    let widths = claims::width_scan(r);
+    let mut files = vec![];
     // Regions per sample against W.
     let ws: Vec<f64> = widths.iter().map(|w| w.0).collect();
     let (rm, re): (Vec<f64>, Vec<f64>) = widths
@@ -516,7 +581,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         })
         .map(|e| (e.mean, e.stderr))
         .unzip();
-    line(
+    files.push(line_file(
         "regions_vs_width",
         "Dense regions per sample and their mean width against W (ε = 0.75)",
         "W",
@@ -527,7 +592,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         ],
         Scale::Log,
         Scale::Linear,
-    );
+    ));
     // Dense regions per sample over time, first replica of W = 624 and of the widest box.
     let over_time =
         |d: &Done| -> (Vec<f64>, Vec<f64>) { d.replicas[0].report.series.iter().map(|x| (x[0], x[2])).unzip() };
@@ -539,7 +604,7 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
     if widest.is_some() {
         counts.push(Series::new(&widest_name, &t1, &c1));
     }
-    line(
+    files.push(line_file(
         "regions_over_time",
         "Dense regions per sample, first replica (ε = 0.75)",
         "t",
@@ -547,12 +612,12 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         &counts,
         Scale::Linear,
         Scale::Linear,
-    );
+    ));
     // The interface of the first replica over time.
     let first = &reference.replicas[0].report;
     let t: Vec<f64> = first.series.iter().map(|x| x[0]).collect();
     let xi: Vec<f64> = first.series.iter().map(|x| x[6]).collect();
-    line(
+    files.push(line_file(
         "interface",
         "Interface position, first replica (ε = 0.75, W = 624)",
         "t",
@@ -560,8 +625,14 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         &[Series::new("interface", &t, &xi)],
         Scale::Linear,
         Scale::Linear,
-    );
-    // Heat maps: Ñ(x, t) of the first replica, and the Welch power over (x, ω) mirrored and averaged.
+    ));
+    files
+}
+
+/// Heat maps: Ñ(x, t) of the first replica, and the Welch power over (x, ω) mirrored and averaged.
+fn maps(out: &Path, r: &Reading, reference: &Done) -> Result<Vec<Plot>, RunError> {
+    let first = &reference.replicas[0].report;
+    let mut files = vec![];
     let rows: Vec<Vec<f64>> = {
         let path = out.join(r.reading.name()).join(&reference.case.name).join("r0").join("spacetime.csv");
         let text = std::fs::read_to_string(&path).map_err(|source| RunError::Write { path: path.clone(), source })?;
@@ -602,10 +673,5 @@ fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError> {
         ),
         heat_map_csv("x", "radian frequency", (0.0, width), (bottom, top), &wmap),
     ));
-    for (name, svg, csv) in files {
-        save(&dir.join(format!("{name}.svg")), &svg)?;
-        save(&dir.join(format!("{name}.csv")), &csv)?;
-    }
-
-    Ok(())
+    Ok(files)
 }
