@@ -10,6 +10,7 @@
 //! [`Plan::replicas`] seeds. Cases are [`Job`]s: a launch that is interrupted continues where it stopped.
 
 pub(crate) mod claims;
+mod plots;
 mod report;
 
 use super::lateral_eos::{self, LateralEos};
