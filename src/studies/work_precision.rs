@@ -49,48 +49,9 @@ fn configs() -> Vec<Config> {
     v
 }
 
-/// Run every configuration with its replicas and write the report; `print` gets the report.
-pub fn work_precision(out: &Path, quick: bool, print: Print) -> Result<(), RunError> {
-    let (time, equilibrate, replicas) = if quick { (1500.0, 300.0, 2) } else { (20_000.0, 2000.0, 8) };
-    let configs = configs();
-    let mut jobs = vec![];
-    for (c, cfg) in configs.iter().enumerate() {
-        for r in 0..replicas {
-            let scenario = VibratedBox {
-                width: 104.0,
-                frequency_ratio: cfg.ratio,
-                t_c: cfg.t_c,
-                base: base_table(cfg.base, &[]),
-                ..VibratedBox::default()
-            };
-            let run = Run { time: Some(time), equilibrate, sample_every: Some(2.0), ..Run::default() };
-            jobs.push((
-                c,
-                Job {
-                    label: format!("{} replica {r}", cfg.label),
-                    scene: Scene::from_scenario(1000 + r as u64, &scenario, run, &cfg.label)?,
-                    dir: out.join(format!("case{c:02}_replica{r}")),
-                    scene_path: PathBuf::from(&cfg.label),
-                    marker: serde_json::json!({ "configuration": cfg.label, "replica": r }),
-                    checkpointing: Default::default(),
-                },
-            ));
-        }
-    }
-    let (index, jobs): (Vec<usize>, Vec<Job>) = jobs.into_iter().unzip();
-    let mut per: Vec<Vec<(f64, f64, f64)>> = vec![vec![]; configs.len()];
-    for (&c, s) in index.iter().zip(run_jobs(&jobs)?) {
-        let order = s.box_results().map_or(f64::NAN, |b| b.order_parameter.mean);
-        per[c].push((s.temperature, order, s.wall_seconds / time));
-    }
-    let measured: Vec<Measured> = per
-        .iter()
-        .map(|rows| Measured {
-            temperature: independent(&rows.iter().map(|r| r.0).collect::<Vec<_>>()),
-            order: independent(&rows.iter().map(|r| r.1).collect::<Vec<_>>()),
-            cost: rows.iter().map(|r| r.2).sum::<f64>() / rows.len() as f64,
-        })
-        .collect();
+/// `work_precision.md` (its heading and table) and `work_precision.csv`: each configuration against its group's
+/// reference (the exact base at the same frequency ratio, or the smallest t_c), in combined standard errors.
+fn tables(configs: &[Config], measured: &[Measured], replicas: usize, time: f64, equilibrate: f64) -> (String, String) {
     let mut md = format!(
         "# Work–precision of the approximations\n\nBed: the paper's box (Nσ = 1, ε = 0.75, W = 104), {replicas} \
          replicas per row, t = {time} (averages after {equilibrate}). Errors are standard errors over replicas; Δ is \
@@ -153,6 +114,52 @@ pub fn work_precision(out: &Path, quick: bool, print: Print) -> Result<(), RunEr
             m.cost
         );
     }
+    (md, csv)
+}
+
+/// Run every configuration with its replicas and write the report; `print` gets the report.
+pub fn work_precision(out: &Path, quick: bool, print: Print) -> Result<(), RunError> {
+    let (time, equilibrate, replicas) = if quick { (1500.0, 300.0, 2) } else { (20_000.0, 2000.0, 8) };
+    let configs = configs();
+    let mut jobs = vec![];
+    for (c, cfg) in configs.iter().enumerate() {
+        for r in 0..replicas {
+            let scenario = VibratedBox {
+                width: 104.0,
+                frequency_ratio: cfg.ratio,
+                t_c: cfg.t_c,
+                base: base_table(cfg.base, &[]),
+                ..VibratedBox::default()
+            };
+            let run = Run { time: Some(time), equilibrate, sample_every: Some(2.0), ..Run::default() };
+            jobs.push((
+                c,
+                Job {
+                    label: format!("{} replica {r}", cfg.label),
+                    scene: Scene::from_scenario(1000 + r as u64, &scenario, run, &cfg.label)?,
+                    dir: out.join(format!("case{c:02}_replica{r}")),
+                    scene_path: PathBuf::from(&cfg.label),
+                    marker: serde_json::json!({ "configuration": cfg.label, "replica": r }),
+                    checkpointing: Default::default(),
+                },
+            ));
+        }
+    }
+    let (index, jobs): (Vec<usize>, Vec<Job>) = jobs.into_iter().unzip();
+    let mut per: Vec<Vec<(f64, f64, f64)>> = vec![vec![]; configs.len()];
+    for (&c, s) in index.iter().zip(run_jobs(&jobs)?) {
+        let order = s.box_results().map_or(f64::NAN, |b| b.order_parameter.mean);
+        per[c].push((s.temperature, order, s.wall_seconds / time));
+    }
+    let measured: Vec<Measured> = per
+        .iter()
+        .map(|rows| Measured {
+            temperature: independent(&rows.iter().map(|r| r.0).collect::<Vec<_>>()),
+            order: independent(&rows.iter().map(|r| r.1).collect::<Vec<_>>()),
+            cost: rows.iter().map(|r| r.2).sum::<f64>() / rows.len() as f64,
+        })
+        .collect();
+    let (mut md, csv) = tables(&configs, &measured, replicas, time, equilibrate);
     md.push_str(
         "\nRoot finding: the pair, wall and shape contact times are closed forms or safeguarded Newton–bisection \
          to roundoff, and the exact base's search stops at roundoff of the clearance; none has a tolerance a user \

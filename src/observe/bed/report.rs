@@ -331,16 +331,6 @@ pub struct BoxSummary {
 impl BoxReport {
     /// Profiles, distributions and spectra as CSV files (name, contents) beside summary.json.
     pub fn files(&self) -> Vec<(String, String)> {
-        let table = |header: &str, cols: &[&[f64]]| {
-            let mut s = format!("{header}\n");
-            // Columns without data (no samples after `run.equilibrate`) are NaN, not missing.
-            for k in 0..cols.iter().map(|c| c.len()).max().unwrap_or(0) {
-                let row: Vec<String> = cols.iter().map(|c| c.get(k).copied().unwrap_or(f64::NAN).to_string()).collect();
-                s.push_str(&row.join(","));
-                s.push('\n');
-            }
-            s
-        };
         vec![
             (
                 "columns.csv".into(),
@@ -393,15 +383,7 @@ impl BoxReport {
                     ],
                 ),
             ),
-            ("welch_map.csv".into(), {
-                let mut cols: Vec<Vec<f64>> =
-                    vec![self.welch_omega.iter().take(self.welch_map.len()).copied().collect()];
-                for j in 0..self.x.len() {
-                    cols.push(self.welch_map.iter().map(|row| row.get(j).copied().unwrap_or(f64::NAN)).collect());
-                }
-                let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
-                table(&map_header(&self.x), &refs)
-            }),
+            ("welch_map.csv".into(), self.welch_map_csv()),
             (
                 "structure_factor.csv".into(),
                 table(
@@ -417,26 +399,21 @@ impl BoxReport {
         ]
     }
 
+    /// `welch_map.csv`: the frequency, then the Welch power of each column.
+    fn welch_map_csv(&self) -> String {
+        let mut cols: Vec<Vec<f64>> = vec![self.welch_omega.iter().take(self.welch_map.len()).copied().collect()];
+        for j in 0..self.x.len() {
+            cols.push(self.welch_map.iter().map(|row| row.get(j).copied().unwrap_or(f64::NAN)).collect());
+        }
+        let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
+        table(&map_header(&self.x), &refs)
+    }
+
     /// Read a finished run's report back from its folder: the scalars from `summary.json` (through the typed
     /// summary) and the curves from the CSV files [`BoxReport::files`] wrote. Every number comes back bit for bit
     /// (the files hold shortest round-trip decimals).
     pub fn read(dir: &Path, summary: &BoxSummary) -> Result<BoxReport, String> {
-        let columns = |name: &str, header: &str| -> Result<Vec<Vec<f64>>, String> {
-            let path = dir.join(name);
-            let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-            let mut lines = text.lines();
-            if lines.next() != Some(header) {
-                return Err(format!("{}: expected the header {header}", path.display()));
-            }
-            let width = header.split(',').count();
-            let mut cols = vec![vec![]; width];
-            for line in lines {
-                for (c, v) in cols.iter_mut().zip(line.split(',')) {
-                    c.push(v.parse::<f64>().map_err(|e| format!("{}: {v}: {e}", path.display()))?);
-                }
-            }
-            Ok(cols)
-        };
+        let columns = |name: &str, header: &str| read_columns(&dir.join(name), header);
         let mut c = columns("columns.csv", COLUMNS_HEADER)?.into_iter();
         let mut g = columns("pair_distribution.csv", PAIR_HEADER)?.into_iter();
         let mut f = columns("velocity_distribution.csv", VELOCITY_HEADER)?.into_iter();
@@ -508,6 +485,34 @@ const PAIR_HEADER: &str = "r,g_dense,g_dense_stderr,g_dilute,g_dilute_stderr";
 const VELOCITY_HEADER: &str = "u,f_dense,f_dense_stderr,f_dilute,f_dilute_stderr";
 const PROFILES_HEADER: &str = "height,density,density_stderr,temperature,temperature_stderr";
 const SPECTRUM_HEADER: &str = "omega,power";
+
+/// The columns of a CSV that `table` wrote, after checking its header.
+fn read_columns(path: &Path, header: &str) -> Result<Vec<Vec<f64>>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut lines = text.lines();
+    if lines.next() != Some(header) {
+        return Err(format!("{}: expected the header {header}", path.display()));
+    }
+    let mut cols = vec![vec![]; header.split(',').count()];
+    for line in lines {
+        for (c, v) in cols.iter_mut().zip(line.split(',')) {
+            c.push(v.parse::<f64>().map_err(|e| format!("{}: {v}: {e}", path.display()))?);
+        }
+    }
+    Ok(cols)
+}
+
+/// A CSV of `header` and the columns `cols` side by side; a column without data (no samples after
+/// `run.equilibrate`) is NaN, not missing.
+fn table(header: &str, cols: &[&[f64]]) -> String {
+    let mut s = format!("{header}\n");
+    for k in 0..cols.iter().map(|c| c.len()).max().unwrap_or(0) {
+        let row: Vec<String> = cols.iter().map(|c| c.get(k).copied().unwrap_or(f64::NAN).to_string()).collect();
+        s.push_str(&row.join(","));
+        s.push('\n');
+    }
+    s
+}
 
 /// Header of `welch_map.csv`: the frequency, then one column per column centre x.
 fn map_header(x: &[f64]) -> String {

@@ -374,6 +374,58 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
     let corrected = done.pop().expect("the corrected reading's case was pushed last");
     // Phase 2: the thermal base calibrated to each reading's bed temperature, a step per launch of both readings
     // together; and elastic boxes at the measured area fractions.
+    let (eq_jobs, eq_phis) = equilibrium_jobs(out, &plan, &done)?;
+    let calibrations = calibrate(out, &plan, &done, eq_jobs)?;
+    let equilibrium = read_equilibria(out, eq_phis)?;
+    // Phase 3: the thermal base at the calibrated temperature, all replicas.
+    let matched: Vec<Case> = READINGS
+        .iter()
+        .zip(&calibrations)
+        .filter_map(|(r, c)| {
+            c.steps.last().map(|&(t_w, _)| thermal(*r, "thermal_matched".into(), Kind::Matched, t_w, plan.scan))
+        })
+        .collect();
+    done.extend(run_cases(out, matched, &plan)?);
+    let mut readings = vec![];
+    for ((reading, calibration), equilibrium) in READINGS.into_iter().zip(calibrations).zip(equilibrium) {
+        let (mine, rest): (Vec<Done>, Vec<Done>) = done.into_iter().partition(|d| d.case.reading == reading);
+        done = rest;
+        let lateral = lateral(out, &plan, reading, &calibration)?;
+        readings.push(Reading { reading, done: mine, equilibrium, calibration, lateral });
+    }
+    figure(out, &plan)?;
+    report::write(out, &plan, &readings, &corrected, started.elapsed().as_secs_f64())
+}
+
+/// The elastic boxes at each reading's measured dense and dilute strip area fractions (for g(r)): their jobs, and
+/// (reading, name, φ) of every box, run or not (φ not finite: no box).
+#[allow(clippy::type_complexity)]
+fn equilibrium_jobs(
+    out: &Path,
+    plan: &Plan,
+    done: &[Done],
+) -> Result<(Vec<Job>, Vec<(WallVelocity, &'static str, f64)>), RunError> {
+    let mut eq_jobs = vec![];
+    let mut eq_phis = vec![];
+    for reading in READINGS {
+        let reference = done.iter().find(|d| d.case.reading == reading && d.case.kind == Kind::Reference).expect("ran");
+        let phi = |f: fn(&Replica) -> f64| crate::stats::mean(reference.replicas.iter().map(f)).clamp(0.01, 0.72);
+        for (name, p) in [
+            ("equilibrium_dense", phi(|r| r.report.summary.strip_area_fraction_dense)),
+            ("equilibrium_dilute", phi(|r| r.report.summary.strip_area_fraction_dilute)),
+        ] {
+            if p.is_finite() {
+                eq_jobs.push(equilibrium_job(out, reading, name, p, plan)?);
+            }
+            eq_phis.push((reading, name, p));
+        }
+    }
+    Ok((eq_jobs, eq_phis))
+}
+
+/// Phase 2's calibration: up to four steps, both readings side by side, of a thermal base whose T_w is rescaled
+/// until the bed's temperature is within 2% of the reading's own (the elastic boxes `eq_jobs` run with the first).
+fn calibrate(out: &Path, plan: &Plan, done: &[Done], mut eq_jobs: Vec<Job>) -> Result<Vec<Calibration>, RunError> {
     let mut calibrations: Vec<Calibration> = vec![];
     for reading in READINGS {
         let target = crate::stats::mean(
@@ -400,21 +452,6 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
         .map(|(r, c)| claims::interpolate_wall_temperature(&scan_points(*r), c.target))
         .collect();
     let calibration_time = (plan.scan.0 * 0.5, plan.scan.1 * 0.5);
-    let mut eq_jobs = vec![];
-    let mut eq_phis = vec![];
-    for reading in READINGS {
-        let reference = done.iter().find(|d| d.case.reading == reading && d.case.kind == Kind::Reference).expect("ran");
-        let phi = |f: fn(&Replica) -> f64| crate::stats::mean(reference.replicas.iter().map(f)).clamp(0.01, 0.72);
-        for (name, p) in [
-            ("equilibrium_dense", phi(|r| r.report.summary.strip_area_fraction_dense)),
-            ("equilibrium_dilute", phi(|r| r.report.summary.strip_area_fraction_dilute)),
-        ] {
-            if p.is_finite() {
-                eq_jobs.push(equilibrium_job(out, reading, name, p, &plan)?);
-            }
-            eq_phis.push((reading, name, p));
-        }
-    }
     for step in 0..4 {
         let mut jobs = vec![];
         let mut pending = vec![];
@@ -441,6 +478,14 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
             guesses[*i] *= calibrations[*i].target / s.temperature;
         }
     }
+    Ok(calibrations)
+}
+
+/// The elastic boxes' g(r) read back, per reading: [dense, dilute].
+fn read_equilibria(
+    out: &Path,
+    eq_phis: Vec<(WallVelocity, &'static str, f64)>,
+) -> Result<Vec<[Option<Equilibrium>; 2]>, RunError> {
     let mut equilibrium: Vec<[Option<Equilibrium>; 2]> = READINGS.iter().map(|_| [None, None]).collect();
     for (reading, name, p) in eq_phis {
         let i = READINGS.iter().position(|r| *r == reading).expect("a reading");
@@ -449,24 +494,7 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
             equilibrium[i][k] = Some(read_equilibrium(&out.join(reading.name()).join(name), p)?);
         }
     }
-    // Phase 3: the thermal base at the calibrated temperature, all replicas.
-    let matched: Vec<Case> = READINGS
-        .iter()
-        .zip(&calibrations)
-        .filter_map(|(r, c)| {
-            c.steps.last().map(|&(t_w, _)| thermal(*r, "thermal_matched".into(), Kind::Matched, t_w, plan.scan))
-        })
-        .collect();
-    done.extend(run_cases(out, matched, &plan)?);
-    let mut readings = vec![];
-    for ((reading, calibration), equilibrium) in READINGS.into_iter().zip(calibrations).zip(equilibrium) {
-        let (mine, rest): (Vec<Done>, Vec<Done>) = done.into_iter().partition(|d| d.case.reading == reading);
-        done = rest;
-        let lateral = lateral(out, &plan, reading, &calibration)?;
-        readings.push(Reading { reading, done: mine, equilibrium, calibration, lateral });
-    }
-    figure(out, &plan)?;
-    report::write(out, &plan, &readings, &corrected, started.elapsed().as_secs_f64())
+    Ok(equilibrium)
 }
 
 /// Phase 4: the lateral equation of state of `reading` at the paper's point (`<reading>/lateral_eos/`) and on the

@@ -159,30 +159,7 @@ pub fn map_command(
     let cases: Vec<(f64, f64)> = n_sigma.iter().flat_map(|&n| epsilon.iter().map(move |&e| (n, e))).collect();
     let solved: Vec<Result<MapPoint, RunError>> = cases
         .par_iter()
-        .map(|&(n, e)| -> Result<MapPoint, RunError> {
-            let s = VibratedBox { n_sigma: n, epsilon: e, ..reference.clone() };
-            let st = stability(&s, modes)?;
-            let col = column_of(&s)?;
-            let wide = converged_modes(
-                &col,
-                &st.profile,
-                std::f64::consts::PI / (10.0 * s.width),
-                NODES,
-                st.domain.0,
-                Top::Free,
-            )
-            .map_err(RunError::CheckFailed)?;
-            let (lo, hi) = (column_pressure(&s, 0.95 * n)?, column_pressure(&s, 1.05 * n)?);
-            let fastest = st.fastest();
-            Ok(MapPoint {
-                n_sigma: n,
-                epsilon: e,
-                growth: fastest.map_or(f64::NAN, |f| f.1.s.0),
-                growth_wide: wide.first().map_or(f64::NAN, |m| m.s.0),
-                convection: fastest.is_some_and(|f| f.1.kind() == "convection"),
-                log_slope: (hi / lo).ln() / (1.05f64 / 0.95).ln(),
-            })
-        })
+        .map(|&(n, e)| map_point(&VibratedBox { n_sigma: n, epsilon: e, ..reference.clone() }, modes))
         .collect();
     // A point whose base state has no solution (strong dissipation: the dilute μ* approaches κ*) stays in the
     // map as NaN, with the reason printed.
@@ -203,25 +180,13 @@ pub fn map_command(
     std::fs::create_dir_all(out).map_err(|source| RunError::Write { path: out.to_path_buf(), source })?;
     let mut csv = String::from("n_sigma,epsilon,growth_rate,growth_rate_wide,fastest_is_convection,log_slope\n");
     for p in &points {
-        let _ = writeln!(
-            csv,
-            "{},{},{},{},{},{}",
-            p.n_sigma, p.epsilon, p.growth, p.growth_wide, p.convection as u8, p.log_slope
-        );
+        let (n, e, g, w, c, l) = (p.n_sigma, p.epsilon, p.growth, p.growth_wide, p.convection as u8, p.log_slope);
+        let _ = writeln!(csv, "{n},{e},{g},{w},{c},{l}");
     }
     write(&out.join("map.csv"), csv.as_bytes())?;
     // Neutral curves: the first ε (ascending) at each Nσ where the criterion holds, linearly interpolated
     // between the scanned points; "below" when it already holds at the first ε, "none" when at no ε.
-    let first = |n: f64, value: &dyn Fn(&MapPoint) -> f64| -> (f64, &'static str) {
-        let row: Vec<&MapPoint> = points.iter().filter(|p| p.n_sigma == n && value(p).is_finite()).collect();
-        if row.first().is_some_and(|p| value(p) > 0.0) {
-            return (row[0].epsilon, "below");
-        }
-        row.windows(2).find(|w| value(w[0]) <= 0.0 && value(w[1]) > 0.0).map_or((f64::NAN, "none"), |w| {
-            let (a, b) = (value(w[0]), value(w[1]));
-            (w[0].epsilon + (w[1].epsilon - w[0].epsilon) * (-a) / (b - a), "crossing")
-        })
-    };
+    let first = |n: f64, value: &dyn Fn(&MapPoint) -> f64| onset(&points, n, value);
     let mut lines =
         String::from("n_sigma,epsilon_unstable_w,epsilon_unstable_wide,epsilon_spinodal,status_w,status_spinodal\n");
     let (mut a, mut c) = (vec![], vec![]);
@@ -259,6 +224,40 @@ pub fn map_command(
             .as_bytes(),
     )?;
     Ok(points)
+}
+
+/// One point of the map: the scene's fastest converged mode at its width and at W → ∞ (k = π/10W), and the base
+/// state's d ln P/d ln N from N = 0.95 and 1.05 Nσ.
+fn map_point(s: &VibratedBox, modes: usize) -> Result<MapPoint, RunError> {
+    let st = stability(s, modes)?;
+    let col = column_of(s)?;
+    let k_wide = std::f64::consts::PI / (10.0 * s.width);
+    let wide =
+        converged_modes(&col, &st.profile, k_wide, NODES, st.domain.0, Top::Free).map_err(RunError::CheckFailed)?;
+    let n = s.n_sigma;
+    let (lo, hi) = (column_pressure(s, 0.95 * n)?, column_pressure(s, 1.05 * n)?);
+    let fastest = st.fastest();
+    Ok(MapPoint {
+        n_sigma: n,
+        epsilon: s.epsilon,
+        growth: fastest.map_or(f64::NAN, |f| f.1.s.0),
+        growth_wide: wide.first().map_or(f64::NAN, |m| m.s.0),
+        convection: fastest.is_some_and(|f| f.1.kind() == "convection"),
+        log_slope: (hi / lo).ln() / (1.05f64 / 0.95).ln(),
+    })
+}
+
+/// The first ε (ascending) at Nσ = `n` where `value` > 0, linearly interpolated between the scanned points;
+/// "below" when it holds already at the first ε, "none" when at no ε.
+fn onset(points: &[MapPoint], n: f64, value: &dyn Fn(&MapPoint) -> f64) -> (f64, &'static str) {
+    let row: Vec<&MapPoint> = points.iter().filter(|p| p.n_sigma == n && value(p).is_finite()).collect();
+    if row.first().is_some_and(|p| value(p) > 0.0) {
+        return (row[0].epsilon, "below");
+    }
+    row.windows(2).find(|w| value(w[0]) <= 0.0 && value(w[1]) > 0.0).map_or((f64::NAN, "none"), |w| {
+        let (a, b) = (value(w[0]), value(w[1]));
+        (w[0].epsilon + (w[1].epsilon - w[0].epsilon) * (-a) / (b - a), "crossing")
+    })
 }
 
 /// The (Nσ, ε) pairs of a CSV whose first two columns are Nσ and ε after a header (`spinodal_line.csv` of
