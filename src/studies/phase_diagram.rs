@@ -324,7 +324,7 @@ fn transition_plot(reading: WallVelocity, measured: &[(f64, f64, f64)], spinodal
     let sy: Vec<f64> = points.iter().map(|p| p.1).collect();
     let se: Vec<f64> = points.iter().map(|p| 0.5 * (p.3 - p.2)).collect();
     if !points.is_empty() {
-        series.push(svg::Series::with_err("ε_s: lateral-pressure spinodal (d ln P/d ln N = 0, W = 52)", &sx, &sy, &se));
+        series.push(svg::Series::with_err("ε_s: lateral-pressure spinodal (d ln P/d ln N = 0)", &sx, &sy, &se));
     }
     let title = format!("transition line ({} reading)", reading.name());
     let y_label = if points.is_empty() { "ε_c" } else { "ε" };
