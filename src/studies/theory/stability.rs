@@ -184,8 +184,7 @@ pub fn map_command(
         let _ = writeln!(csv, "{n},{e},{g},{w},{c},{l}");
     }
     write(&out.join("map.csv"), csv.as_bytes())?;
-    // Neutral curves: the first ε (ascending) at each Nσ where the criterion holds, linearly interpolated
-    // between the scanned points; "below" when it already holds at the first ε, "none" when at no ε.
+    // Neutral curves: each criterion's onset in ε at every Nσ.
     let first = |n: f64, value: &dyn Fn(&MapPoint) -> f64| onset(&points, n, value);
     let mut lines =
         String::from("n_sigma,epsilon_unstable_w,epsilon_unstable_wide,epsilon_spinodal,status_w,status_spinodal\n");
