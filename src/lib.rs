@@ -49,7 +49,6 @@ pub mod collision;
 pub mod config;
 pub mod driver;
 pub mod engine;
-pub mod extreme;
 pub mod kernels;
 pub mod observe;
 pub mod output;

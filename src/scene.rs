@@ -1,8 +1,9 @@
 //! Build: a validated [`Scene`] becomes a running [`Simulation`] — placement, velocities, free-flight choice.
 
-use crate::config::{ConfigError, Placement, Scene};
+use crate::config::{ConfigError, Particles, Placement, Scene};
 use crate::engine::{Audit, Ballistic, DiscInit, EngineState, FreeFlight, Gravity, Halt, SimRng, SimView, Simulation};
 use crate::output::xyz;
+use crate::types::RestoreError;
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
 use std::collections::HashMap;
@@ -45,8 +46,8 @@ impl AnySimulation {
     }
 
     /// Rebuild a saved engine of `scene` with fresh copies of its plug-ins; the error says why the state does not fit.
-    pub fn restore(scene: &Scene, state: EngineState) -> Result<AnySimulation, String> {
-        let (rule, boundaries) = plugins(scene).map_err(|e| e.to_string())?;
+    pub fn restore(scene: &Scene, state: EngineState) -> Result<AnySimulation, RestoreError> {
+        let (rule, boundaries) = plugins(scene).map_err(Box::new)?;
         let g = scene.domain.gravity;
         Ok(if g == [0.0, 0.0] {
             AnySimulation::Ballistic(Simulation::restore(Ballistic, state, rule, boundaries)?)
@@ -144,135 +145,22 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
     let mut placed: Vec<DiscInit> = Vec::with_capacity(scene.disc_count() as usize);
     let r_max = scene.particles.iter().map(|p| p.radius).fold(0.0, f64::max);
     let mut hash = SpatialHash { cell: 2.0 * r_max, cells: HashMap::new() };
-    let periodic = scene.domain.periodic_axes();
     for (k, group) in scene.particles.iter().enumerate() {
-        let key = |f: &str| format!("particles[{k}].{f}");
-        let explicit_region = group.region.is_some();
-        let [lo, hi] = group.region.unwrap_or([
-            scene.domain.origin,
-            [scene.domain.origin[0] + scene.domain.size[0], scene.domain.origin[1] + scene.domain.size[1]],
-        ]);
+        let region = Region {
+            key: format!("particles[{k}]"),
+            explicit: group.region.is_some(),
+            corners: group.region.unwrap_or([
+                scene.domain.origin,
+                [scene.domain.origin[0] + scene.domain.size[0], scene.domain.origin[1] + scene.domain.size[1]],
+            ]),
+        };
         let start = placed.len();
-        let n = group.count as usize;
         let mut from_file_velocities = false;
         match &group.placement {
-            Placement::Lattice => {
-                let r = group.radius;
-                let w = [hi[0] - lo[0], hi[1] - lo[1]];
-                let most = [(w[0] / (2.0 * r)).floor(), (w[1] / (2.0 * r)).floor()];
-                if most[0] * most[1] < n as f64 {
-                    return Err(ConfigError::invalid(
-                        key("count"),
-                        n,
-                        format!(
-                            "at most {} discs of radius {r} on a lattice in a {} × {} region",
-                            most[0] * most[1],
-                            w[0],
-                            w[1]
-                        ),
-                    ));
-                }
-                let (mx, my) = (most[0] as usize, most[1] as usize);
-                let mut nx = ((n as f64 * w[0] / w[1]).sqrt().ceil() as usize).clamp(1, mx);
-                let mut ny = n.div_ceil(nx);
-                if ny > my {
-                    ny = my;
-                    nx = n.div_ceil(ny);
-                }
-                let a = [w[0] / nx as f64, w[1] / ny as f64];
-                for s in 0..n {
-                    let (ix, iy) = (s % nx, s / nx);
-                    let pos = [lo[0] + (ix as f64 + 0.5) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
-                    placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
-                }
-            }
-            Placement::Hexagonal => {
-                let r = group.radius;
-                let w = [hi[0] - lo[0], hi[1] - lo[1]];
-                // Rows of nx sites, alternate rows shifted by half a spacing; nx from the ideal aspect ratio.
-                let ideal = (n as f64 * w[0] * (3f64.sqrt() / 2.0) / w[1]).sqrt();
-                let nx = (ideal.round() as usize).max(1);
-                let ny = n.div_ceil(nx).next_multiple_of(2);
-                let a = [w[0] / nx as f64, w[1] / ny as f64];
-                let closest = a[0].min((0.25 * a[0] * a[0] + a[1] * a[1]).sqrt());
-                if closest < 2.0 * r * (1.0 - 1e-12) {
-                    return Err(ConfigError::invalid(
-                        key("count"),
-                        n,
-                        format!(
-                            "fewer discs: a hexagonal lattice of {n} discs of radius {r} in a {} × {} region has \
-                             sites {closest:.6} apart (needs {})",
-                            w[0],
-                            w[1],
-                            2.0 * r
-                        ),
-                    ));
-                }
-                for s in 0..n {
-                    let (ix, iy) = (s % nx, s / nx);
-                    let shift = if iy % 2 == 1 { 0.5 } else { 0.0 };
-                    let pos = [lo[0] + (ix as f64 + 0.25 + shift) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
-                    placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
-                }
-            }
-            Placement::Random => {
-                let r = group.radius;
-                let margin = |a: usize| {
-                    if periodic[a] && !explicit_region { 0.0 } else { r }
-                };
-                let span = [(lo[0] + margin(0), hi[0] - margin(0)), (lo[1] + margin(1), hi[1] - margin(1))];
-                if span[0].1 < span[0].0 || span[1].1 < span[1].0 {
-                    return Err(ConfigError::invalid(key("radius"), r, "a radius that fits inside the region"));
-                }
-                for _ in 0..n {
-                    let mut ok = false;
-                    for _ in 0..RANDOM_TRIES {
-                        let pos = [
-                            span[0].0 + rng.random::<f64>() * (span[0].1 - span[0].0),
-                            span[1].0 + rng.random::<f64>() * (span[1].1 - span[1].0),
-                        ];
-                        if hash.is_free(&placed, pos, r, scene) {
-                            hash.add(placed.len(), pos);
-                            placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
-                            ok = true;
-                            break;
-                        }
-                    }
-                    if !ok {
-                        let area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
-                        let phi = n as f64 * std::f64::consts::PI * r * r / area;
-                        return Err(ConfigError::invalid(
-                            key("count"),
-                            n,
-                            format!(
-                                "fewer discs: random placement failed after {RANDOM_TRIES} tries at area fraction \
-                                 {phi:.3} (random addition jams near 0.547); use placement = \"lattice\""
-                            ),
-                        ));
-                    }
-                }
-            }
-            Placement::Xyz(path) => {
-                let full = scene.base_dir.join(path);
-                let frame = xyz::read(&full)
-                    .map_err(|e| ConfigError::invalid(key("placement.xyz"), full.display(), e.to_string()))?;
-                if frame.pos.len() != n {
-                    return Err(ConfigError::invalid(
-                        key("count"),
-                        n,
-                        format!("the number of discs in {} ({})", full.display(), frame.pos.len()),
-                    ));
-                }
-                from_file_velocities = frame.vel.is_some();
-                for s in 0..n {
-                    placed.push(DiscInit {
-                        pos: frame.pos[s],
-                        vel: frame.vel.as_ref().map_or([0.0; 2], |v| v[s]),
-                        radius: frame.radius.as_ref().map_or(group.radius, |r| r[s]),
-                        mass: group.mass,
-                    });
-                }
-            }
+            Placement::Lattice => place_lattice(group, &region, &mut placed)?,
+            Placement::Hexagonal => place_hexagonal(group, &region, &mut placed)?,
+            Placement::Random => place_random(scene, group, &region, &mut hash, &mut rng, &mut placed)?,
+            Placement::Xyz(path) => from_file_velocities = place_from_xyz(scene, group, &region, path, &mut placed)?,
         }
         if !from_file_velocities {
             thermalise(&mut placed[start..], group.temperature, &mut rng);
@@ -284,6 +172,159 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
         }
     }
     Ok(placed)
+}
+
+/// The rectangle a particle group is placed in, and the key its errors name.
+struct Region {
+    /// `particles[k]`.
+    key: String,
+    /// Whether the group gave its own region (otherwise the whole domain).
+    explicit: bool,
+    /// Lower and upper corners.
+    corners: [[f64; 2]; 2],
+}
+
+impl Region {
+    fn key(&self, field: &str) -> String {
+        format!("{}.{field}", self.key)
+    }
+
+    fn width(&self) -> [f64; 2] {
+        let [lo, hi] = self.corners;
+        [hi[0] - lo[0], hi[1] - lo[1]]
+    }
+}
+
+/// A square lattice of `group.count` sites filling the region, its aspect ratio near the region's.
+fn place_lattice(group: &Particles, region: &Region, placed: &mut Vec<DiscInit>) -> Result<(), ConfigError> {
+    let (r, n, lo, w) = (group.radius, group.count as usize, region.corners[0], region.width());
+    let most = [(w[0] / (2.0 * r)).floor(), (w[1] / (2.0 * r)).floor()];
+    if most[0] * most[1] < n as f64 {
+        return Err(ConfigError::invalid(
+            region.key("count"),
+            n,
+            format!("at most {} discs of radius {r} on a lattice in a {} × {} region", most[0] * most[1], w[0], w[1]),
+        ));
+    }
+    let (mx, my) = (most[0] as usize, most[1] as usize);
+    let mut nx = ((n as f64 * w[0] / w[1]).sqrt().ceil() as usize).clamp(1, mx);
+    let mut ny = n.div_ceil(nx);
+    if ny > my {
+        ny = my;
+        nx = n.div_ceil(ny);
+    }
+    let a = [w[0] / nx as f64, w[1] / ny as f64];
+    for s in 0..n {
+        let (ix, iy) = (s % nx, s / nx);
+        let pos = [lo[0] + (ix as f64 + 0.5) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
+        placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
+    }
+    Ok(())
+}
+
+/// Rows of `nx` sites, alternate rows shifted by half a spacing; `nx` from the ideal aspect ratio.
+fn place_hexagonal(group: &Particles, region: &Region, placed: &mut Vec<DiscInit>) -> Result<(), ConfigError> {
+    let (r, n, lo, w) = (group.radius, group.count as usize, region.corners[0], region.width());
+    let ideal = (n as f64 * w[0] * (3f64.sqrt() / 2.0) / w[1]).sqrt();
+    let nx = (ideal.round() as usize).max(1);
+    let ny = n.div_ceil(nx).next_multiple_of(2);
+    let a = [w[0] / nx as f64, w[1] / ny as f64];
+    let closest = a[0].min((0.25 * a[0] * a[0] + a[1] * a[1]).sqrt());
+    if closest < 2.0 * r * (1.0 - 1e-12) {
+        return Err(ConfigError::invalid(
+            region.key("count"),
+            n,
+            format!(
+                "fewer discs: a hexagonal lattice of {n} discs of radius {r} in a {} × {} region has sites \
+                 {closest:.6} apart (needs {})",
+                w[0],
+                w[1],
+                2.0 * r
+            ),
+        ));
+    }
+    for s in 0..n {
+        let (ix, iy) = (s % nx, s / nx);
+        let shift = if iy % 2 == 1 { 0.5 } else { 0.0 };
+        let pos = [lo[0] + (ix as f64 + 0.25 + shift) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
+        placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
+    }
+    Ok(())
+}
+
+/// Random sequential addition: up to [`RANDOM_TRIES`] uniform positions per disc, the first free one kept.
+fn place_random(
+    scene: &Scene,
+    group: &Particles,
+    region: &Region,
+    hash: &mut SpatialHash,
+    rng: &mut SimRng,
+    placed: &mut Vec<DiscInit>,
+) -> Result<(), ConfigError> {
+    let (r, n, [lo, hi]) = (group.radius, group.count as usize, region.corners);
+    let periodic = scene.domain.periodic_axes();
+    let margin = |a: usize| {
+        if periodic[a] && !region.explicit { 0.0 } else { r }
+    };
+    let span = [(lo[0] + margin(0), hi[0] - margin(0)), (lo[1] + margin(1), hi[1] - margin(1))];
+    if span[0].1 < span[0].0 || span[1].1 < span[1].0 {
+        return Err(ConfigError::invalid(region.key("radius"), r, "a radius that fits inside the region"));
+    }
+    for _ in 0..n {
+        let free = (0..RANDOM_TRIES).find_map(|_| {
+            let pos = [
+                span[0].0 + rng.random::<f64>() * (span[0].1 - span[0].0),
+                span[1].0 + rng.random::<f64>() * (span[1].1 - span[1].0),
+            ];
+            hash.is_free(placed, pos, r, scene).then_some(pos)
+        });
+        let Some(pos) = free else {
+            let [w, h] = region.width();
+            let phi = n as f64 * std::f64::consts::PI * r * r / (w * h);
+            return Err(ConfigError::invalid(
+                region.key("count"),
+                n,
+                format!(
+                    "fewer discs: random placement failed after {RANDOM_TRIES} tries at area fraction {phi:.3} \
+                     (random addition jams near 0.547); use placement = \"lattice\""
+                ),
+            ));
+        };
+        hash.add(placed.len(), pos);
+        placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
+    }
+    Ok(())
+}
+
+/// Positions (and velocities and radii where the file has them) from an extended-XYZ file; returns whether the
+/// file gave velocities.
+fn place_from_xyz(
+    scene: &Scene,
+    group: &Particles,
+    region: &Region,
+    path: &std::path::Path,
+    placed: &mut Vec<DiscInit>,
+) -> Result<bool, ConfigError> {
+    let n = group.count as usize;
+    let full = scene.base_dir.join(path);
+    let frame = xyz::read(&full)
+        .map_err(|e| ConfigError::invalid(region.key("placement.xyz"), full.display(), e.to_string()))?;
+    if frame.pos.len() != n {
+        return Err(ConfigError::invalid(
+            region.key("count"),
+            n,
+            format!("the number of discs in {} ({})", full.display(), frame.pos.len()),
+        ));
+    }
+    for s in 0..n {
+        placed.push(DiscInit {
+            pos: frame.pos[s],
+            vel: frame.vel.as_ref().map_or([0.0; 2], |v| v[s]),
+            radius: frame.radius.as_ref().map_or(group.radius, |r| r[s]),
+            mass: group.mass,
+        });
+    }
+    Ok(frame.vel.is_some())
 }
 
 /// Gaussian velocities of variance T/m per component; for two or more discs the mean is removed and the spread

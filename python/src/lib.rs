@@ -59,6 +59,9 @@ fn run_error(e: RunError) -> PyErr {
         RunError::Stalled(m) => StalledError::new_err(m),
         RunError::AuditFailed(m) | RunError::CheckFailed(m) => AuditError::new_err(m),
         RunError::Interrupted { line, .. } => pyo3::exceptions::PyKeyboardInterrupt::new_err(line),
+        RunError::Read(_) => PyOSError::new_err(e.to_string()),
+        RunError::Restore(_) => ConfigError::new_err(e.to_string()),
+        RunError::Theory(_) => PyRuntimeError::new_err(e.to_string()),
     }
 }
 
@@ -425,14 +428,14 @@ fn resume(py: Python<'_>, dir: PathBuf) -> PyResult<Bound<'_, PyAny>> {
 /// A run folder's summary.json, read through the library's typed summary, as a dict.
 #[pyfunction]
 fn read_summary(py: Python<'_>, dir: PathBuf) -> PyResult<Bound<'_, PyAny>> {
-    let s = Summary::read(&dir).map_err(ConfigError::new_err)?;
+    let s = Summary::read(&dir).map_err(|e| ConfigError::new_err(e.to_string()))?;
     to_python(py, &s)
 }
 
 /// A run folder's samples.csv, read by the library, as {column: numpy array} in the file's column order.
 #[pyfunction]
 fn read_samples_columns(py: Python<'_>, dir: PathBuf) -> PyResult<Vec<(String, Bound<'_, PyAny>)>> {
-    let samples = Scalars::read(&dir.join("samples.csv")).map_err(ConfigError::new_err)?;
+    let samples = Scalars::read(&dir.join("samples.csv")).map_err(|e| ConfigError::new_err(e.to_string()))?;
     let rows: Vec<serde_json::Value> =
         samples.iter().map(|s| serde_json::to_value(s).expect("samples serialise")).collect();
     // The columns in samples.csv's order, named by the one header the library writes (a NaN sample, e.g. a₂ of a

@@ -16,9 +16,6 @@ use std::f64::consts::TAU;
 fn up() -> [f64; 2] {
     [0.0, 1.0]
 }
-fn one() -> f64 {
-    1.0
-}
 
 /// Roundoff scale of a contact search near this base.
 fn tolerance(point: [f64; 2], normal: [f64; 2], disc: &DiscState, amplitude: f64) -> f64 {
@@ -51,7 +48,7 @@ pub struct VibratingBase {
     #[serde(default)]
     pub phase: f64,
     /// Restitution of disc–base impacts, e_w.
-    #[serde(default = "one")]
+    #[serde(default = "crate::types::one")]
     pub restitution: f64,
     /// ωt + φ at local time 0 (moves with clock re-basing, kept in [0, 2π)).
     #[serde(skip)]
@@ -288,7 +285,7 @@ pub struct StochasticBase {
     #[serde(default)]
     pub weighting: Weighting,
     /// Restitution e_w of the impact in the base's frame (default 1).
-    #[serde(default = "one")]
+    #[serde(default = "crate::types::one")]
     pub restitution: f64,
 }
 
@@ -449,7 +446,7 @@ pub struct SawtoothBase {
     /// Wall speed V > 0 at impact.
     pub speed: f64,
     /// Restitution e_w of the impact in the base's frame (default 1).
-    #[serde(default = "one")]
+    #[serde(default = "crate::types::one")]
     pub restitution: f64,
 }
 

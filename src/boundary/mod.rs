@@ -13,7 +13,7 @@ pub use crate::types::{DiscState, DomainInfo, Hit};
 pub use bases::{SawtoothBase, StochasticBase, ThermalBase, VibratingBase, VibratingBaseSmallAmplitude, Weighting};
 pub use drive::{BaseModel, Drive, base_model, fill_key, number_or};
 pub use shapes::{BallWall, CompoundWall, CuboidWall, Part, PolylineWall, SegmentWall, Side};
-pub use wall::Wall;
+pub use wall::{SideKey, Wall};
 
 use crate::types::{ConfigError, SimRng};
 
@@ -130,8 +130,23 @@ pub trait Boundary: std::fmt::Debug + Send + Sync {
         None
     }
 
-    /// The inward normal of a static flat wall (`None` for anything else): lets observers find side walls.
+    /// The inward normal of a static flat wall (`None` for anything else).
     fn wall_normal(&self) -> Option<[f64; 2]> {
         None
     }
+
+    /// The side of the box this boundary closes, if it is a side wall: what observers of the side walls (the
+    /// box's side-wall flux, `lateral_pressure`) count. `None` (the default) for anything else.
+    fn side(&self) -> Option<BoxSide> {
+        None
+    }
+}
+
+/// A side of the box: the wall at its left (x = 0, facing +x) or at its right (facing −x).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BoxSide {
+    /// The wall facing +x.
+    Left,
+    /// The wall facing −x.
+    Right,
 }

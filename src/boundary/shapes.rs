@@ -235,10 +235,6 @@ pub enum Side {
     Outside,
 }
 
-fn one() -> f64 {
-    1.0
-}
-
 /// The fields and trait methods every shape shares; `$pieces` turns the shape's parameters into pieces, and
 /// `$wrong_side` tells (for closed shapes) whether a disc centre is on the side the discs may not be.
 macro_rules! shape_wall {
@@ -249,7 +245,7 @@ macro_rules! shape_wall {
         pub struct $ty {
             $($field)*
             /// Restitution e_w of disc–wall impacts.
-            #[serde(default = "one")]
+            #[serde(default = "crate::types::one")]
             pub restitution: f64,
             #[serde(skip)]
             geometry: Geometry,

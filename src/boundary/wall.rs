@@ -1,4 +1,4 @@
-use super::{Boundary, DiscState, DomainInfo, Hit};
+use super::{Boundary, BoxSide, DiscState, DomainInfo, Hit};
 use crate::kernels::outward_crossing;
 use crate::types::{ConfigError, SimRng, check_finite_vector, check_range};
 use serde::{Deserialize, Serialize};
@@ -15,12 +15,24 @@ pub struct Wall {
     /// Normal pointing into the domain (normalised at build; must be non-zero).
     pub normal: [f64; 2],
     /// Wall restitution e_w in [0, 1].
-    #[serde(default = "one")]
+    #[serde(default = "crate::types::one")]
     pub restitution: f64,
+    /// Whether the wall is a side wall of the box (`"left"`, `"right"` or `"none"`); when absent, a wall whose
+    /// inward normal lies within 2.6° of ±x (|n̂_x| > 0.999) is the left (+x) or right (−x) side wall.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub side: Option<SideKey>,
 }
 
-fn one() -> f64 {
-    1.0
+/// The `side` key of a wall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SideKey {
+    /// The left side wall.
+    Left,
+    /// The right side wall.
+    Right,
+    /// Not a side wall, whatever its normal.
+    None,
 }
 
 /// Contact of a disc with the flat face through `point` with unit normal `normal`: the clearance
@@ -110,6 +122,24 @@ impl Boundary for Wall {
         Some(unit(self.normal))
     }
 
+    fn side(&self) -> Option<BoxSide> {
+        match self.side {
+            Some(SideKey::Left) => Some(BoxSide::Left),
+            Some(SideKey::Right) => Some(BoxSide::Right),
+            Some(SideKey::None) => None,
+            None => {
+                let n = unit(self.normal)[0];
+                if n > 0.999 {
+                    Some(BoxSide::Left)
+                } else if n < -0.999 {
+                    Some(BoxSide::Right)
+                } else {
+                    None
+                }
+            }
+        }
+    }
+
     fn label(&self) -> String {
         format!("wall n=({:.3},{:.3})", self.normal[0], self.normal[1])
     }
@@ -121,7 +151,7 @@ mod tests {
     use rand::SeedableRng;
 
     fn floor() -> Wall {
-        let mut w = Wall { point: [0.0, 0.0], normal: [0.0, 2.0], restitution: 0.5 };
+        let mut w = Wall { point: [0.0, 0.0], normal: [0.0, 2.0], restitution: 0.5, side: None };
         w.prepare(&DomainInfo {
             origin: [0.0; 2],
             length: [1.0; 2],
@@ -130,6 +160,25 @@ mod tests {
             cell_size: 0.0,
         });
         w
+    }
+
+    #[test]
+    fn a_wall_is_a_side_wall_when_it_says_so_or_faces_along_x() {
+        let wall = |normal: [f64; 2], side: &str| -> Wall {
+            toml::from_str(&format!("point = [0.0, 0.0]\nnormal = [{}, {}]\n{side}", normal[0], normal[1])).unwrap()
+        };
+        // Without the key: within 2.6° of ±x.
+        assert_eq!(wall([1.0, 0.0], "").side(), Some(BoxSide::Left));
+        assert_eq!(wall([-3.0, 0.1], "").side(), Some(BoxSide::Right));
+        assert_eq!(wall([1.0, 0.1], "").side(), None);
+        assert_eq!(floor().side(), None);
+        // The key decides, whatever the normal.
+        assert_eq!(wall([1.0, 0.0], "side = \"none\"").side(), None);
+        assert_eq!(wall([1.0, 1.0], "side = \"left\"").side(), Some(BoxSide::Left));
+        assert_eq!(wall([0.0, 1.0], "side = \"right\"").side(), Some(BoxSide::Right));
+        assert!(toml::from_str::<Wall>("point = [0.0, 0.0]\nnormal = [1.0, 0.0]\nside = \"up\"").is_err());
+        // Absent, it is not written back: a scene without it round-trips unchanged.
+        assert!(!toml::to_string(&wall([1.0, 0.0], "")).unwrap().contains("side"));
     }
 
     #[test]
@@ -151,7 +200,7 @@ mod tests {
 
     #[test]
     fn zero_normal_is_rejected() {
-        let w = Wall { point: [0.0, 0.0], normal: [0.0, 0.0], restitution: 1.0 };
+        let w = Wall { point: [0.0, 0.0], normal: [0.0, 0.0], restitution: 1.0, side: None };
         let d =
             DomainInfo { origin: [0.0; 2], length: [1.0; 2], periodic: [false; 2], gravity: [0.0; 2], cell_size: 0.0 };
         let err = w.validate("boundary[0]", &d).unwrap_err().to_string();

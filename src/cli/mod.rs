@@ -306,6 +306,15 @@ enum ConfigAction {
     },
 }
 
+/// `render`'s options from its flags.
+fn render_options(colour: &str, window: Option<&str>, top: Option<f64>) -> Result<render::Options, RunError> {
+    Ok(render::Options {
+        colour: render::ColourKey::parse(colour)?,
+        window: window.map(render::Window::parse).transpose()?,
+        top,
+    })
+}
+
 /// Run the command line; returns the process exit code.
 pub fn main() -> i32 {
     let cli = Cli::parse();
@@ -333,9 +342,8 @@ pub fn main() -> i32 {
         Command::Resume { dir } => run::resume(&dir),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),
         Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
-        Command::Render { snapshot, scene, out, color, window, top } => {
-            render::render(&snapshot, scene.as_deref(), &out, &color, window.as_deref(), top, &mut |l| println!("{l}"))
-        }
+        Command::Render { snapshot, scene, out, color, window, top } => render_options(&color, window.as_deref(), top)
+            .and_then(|options| render::render(&snapshot, scene.as_deref(), &out, &options, &mut |l| println!("{l}"))),
         Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard, spinodal, redraw } => {
             phase_reading(&reading).and_then(|r| {
                 let print = &mut |l: &str| println!("{l}");

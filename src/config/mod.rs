@@ -102,14 +102,14 @@ pub struct Particles {
     #[serde(default = "half")]
     pub radius: f64,
     /// Disc mass (default 1).
-    #[serde(default = "one")]
+    #[serde(default = "crate::types::one")]
     pub mass: f64,
     /// `random` (default), `lattice`, `hexagonal`, or `{ xyz = "file.xyz" }`.
     #[serde(default = "random")]
     pub placement: Placement,
     /// Initial temperature T = ⟨v_x²⟩ = ⟨v_y²⟩ (per component, m = 1): velocities are Gaussian, then the group's
     /// mean velocity is removed and the spread rescaled so T is exact (groups of two or more discs).
-    #[serde(default = "one")]
+    #[serde(default = "crate::types::one")]
     pub temperature: f64,
     /// Rectangle [[x0, y0], [x1, y1]] to place the discs in; the whole domain if absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -122,9 +122,6 @@ pub struct Particles {
 
 fn half() -> f64 {
     0.5
-}
-fn one() -> f64 {
-    1.0
 }
 fn random() -> Placement {
     Placement::Random

@@ -69,7 +69,7 @@ pub(super) fn continue_from(
     let stop_at = cp.checkpointing.stop_at.filter(|&t| t > cp.engine.time());
     let checkpointing = Checkpointing { stop_at, ..cp.checkpointing };
     let run = Run { scene, out: dir, scene_path: &cp.scene_path, checkpointing };
-    let sim = AnySimulation::restore(scene, cp.engine).map_err(bad)?;
+    let sim = AnySimulation::restore(scene, cp.engine).map_err(|e| bad(e.to_string()))?;
     sim.drive(Loop { run: &run, progress, resume: Some(cp.driver) })
 }
 
@@ -118,7 +118,7 @@ pub fn load_simulation(path: &Path) -> Result<(Scene, AnySimulation), RunError> 
             (scene, cp.engine)
         }
     };
-    let sim = AnySimulation::restore(&scene, engine).map_err(bad)?;
+    let sim = AnySimulation::restore(&scene, engine).map_err(|e| bad(e.to_string()))?;
     Ok((scene, sim))
 }
 

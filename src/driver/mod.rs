@@ -28,6 +28,7 @@ use crate::observe::{Observer, Scalars};
 use crate::output::{vtk, write_atomic, xyz};
 use crate::scene::{AnySimulation, WithSimulation, build_and};
 use crate::types::OVERLAP_TOLERANCE;
+use crate::types::{ReadError, RestoreError};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -38,6 +39,15 @@ pub enum RunError {
     /// A scene or command-line value that is not allowed.
     #[error(transparent)]
     Config(#[from] ConfigError),
+    /// A result file or saved state that could not be read back.
+    #[error(transparent)]
+    Read(#[from] ReadError),
+    /// A checkpoint's engine state that does not fit its scene.
+    #[error(transparent)]
+    Restore(#[from] RestoreError),
+    /// A theory with no answer for the parameters given.
+    #[error(transparent)]
+    Theory(#[from] crate::theory::TheoryError),
     /// An output file that could not be written.
     #[error("cannot write {path}: {source}")]
     Write {

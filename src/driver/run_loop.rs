@@ -28,9 +28,9 @@ fn observers(
         if states.len() != list.len() + 1 {
             return Err(bad(format!("{} observer states, found {}", list.len() + 1, states.len())).into());
         }
-        scalars.load_state(&states[0]).map_err(bad)?;
+        scalars.load_state(&states[0]).map_err(|e| bad(e.to_string()))?;
         for (o, s) in list.iter_mut().zip(&states[1..]) {
-            o.load_state(s).map_err(bad)?;
+            o.load_state(s).map_err(|e| bad(e.to_string()))?;
         }
     }
     Ok((scalars, list))

@@ -4,6 +4,7 @@
 use crate::observe::bed::BoxSummary;
 use crate::observe::scalars::ScalarReport;
 use crate::stats::nan_if_null;
+use crate::types::ReadError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -156,10 +157,10 @@ impl Summary {
     }
 
     /// Read `DIR/summary.json`.
-    pub fn read(dir: &Path) -> Result<Summary, String> {
+    pub fn read(dir: &Path) -> Result<Summary, ReadError> {
         let path = dir.join("summary.json");
-        let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let mut s: Summary = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = ReadError::read_to_string(&path)?;
+        let mut s: Summary = serde_json::from_str(&text).map_err(|e| ReadError::format(&path, e.to_string()))?;
         // The flattened map saw every key; keep only the observers'.
         let known = serde_json::to_value(s.observables.scalars).expect("a report serialises");
         if let serde_json::Value::Object(known) = known {

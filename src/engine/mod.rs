@@ -22,7 +22,7 @@ pub use watch::Collapse;
 
 use crate::boundary::Boundary;
 use crate::collision::CollisionRule;
-use crate::types::{DiscState, DomainInfo};
+use crate::types::{DiscState, DomainInfo, RestoreError};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 
@@ -458,7 +458,7 @@ impl<F: FreeFlight> Simulation<F> {
         state: EngineState,
         rule: Box<dyn CollisionRule>,
         mut boundaries: Vec<Box<dyn Boundary>>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, RestoreError> {
         let EngineState { core, boundary_states } = state;
         let n = core.discs.len();
         let same = |len: usize| len == n;
@@ -469,15 +469,10 @@ impl<F: FreeFlight> Simulation<F> {
                 && same(core.event_time.len())
                 && same(core.crossing.len()))
         {
-            return Err(format!(
-                "the checkpoint holds {n} discs and {} boundaries; the scene has {} boundaries, or the checkpoint \
-                 is damaged",
-                boundary_states.len(),
-                boundaries.len()
-            ));
+            return Err(RestoreError::Sizes { discs: n, saved: boundary_states.len(), scene: boundaries.len() });
         }
         if flight.gravity() != core.domain.gravity {
-            return Err("the checkpoint's gravity differs from the scene's".into());
+            return Err(RestoreError::Gravity);
         }
         for (b, s) in boundaries.iter_mut().zip(&boundary_states) {
             b.prepare(&core.domain);
@@ -539,7 +534,8 @@ mod tests {
             gravity: [0.0, -1.0],
             cell_size: 0.0,
         };
-        let floor: Box<dyn Boundary> = Box::new(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0 });
+        let floor: Box<dyn Boundary> =
+            Box::new(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0, side: None });
         let discs = [disc([5.0, 2.5], [0.0, 0.0])];
         let mut sim =
             Simulation::new(Gravity { g: [0.0, -1.0] }, dom, &discs, Box::new(Elastic {}), vec![floor], 1).unwrap();
@@ -550,7 +546,8 @@ mod tests {
         assert!((e - 2.5).abs() < 1e-12, "{e}");
         // Flies arbitrarily high without loss: launch at 1e4.
         let discs = [disc([5.0, 2.5], [0.0, 1e4])];
-        let floor: Box<dyn Boundary> = Box::new(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0 });
+        let floor: Box<dyn Boundary> =
+            Box::new(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0, side: None });
         let mut sim =
             Simulation::new(Gravity { g: [0.0, -1.0] }, dom, &discs, Box::new(Elastic {}), vec![floor], 1).unwrap();
         sim.run(1e4, u64::MAX);
@@ -591,7 +588,7 @@ mod tests {
             cell_size: 0.0,
         };
         let floor: Box<dyn Boundary> =
-            Box::new(NanWall(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0 }));
+            Box::new(NanWall(Wall { point: [0.0, 0.0], normal: [0.0, 1.0], restitution: 1.0, side: None }));
         let discs = [disc([5.0, 2.5], [0.0, 0.0])];
         let mut sim =
             Simulation::new(Gravity { g: [0.0, -1.0] }, dom, &discs, Box::new(Elastic {}), vec![floor], 1).unwrap();

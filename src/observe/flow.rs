@@ -11,7 +11,7 @@
 //! changes of C(x) between columns where C differs from 0 by more than [`SIGNIFICANT`] standard errors (0 when no
 //! column does). Without mean flow C(x)/stderr is a standard normal per column: χ²/dof of C against 0 is ≈ 1.
 
-use super::{Observer, load_postcard, save_postcard};
+use super::{Observer, ReadError, load_postcard, save_postcard};
 use crate::engine::SimView;
 use crate::output::svg;
 use crate::stats::{Estimate, independent};
@@ -468,7 +468,7 @@ impl Observer for VelocityField {
         save_postcard(&(&self.grid, &self.blocks, self.block_length))
     }
 
-    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+    fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError> {
         (self.grid, self.blocks, self.block_length) = load_postcard(state)?;
         Ok(())
     }

@@ -7,7 +7,7 @@
 //! Σ_pairs x_ij Δp_x / t, so the collisional part is P less the kinetic one. The mechanical argument for
 //! separation (Argentina, Clerc & Soto, PRL 89, 044301, 2002) is the sign of dP/dN at fixed drive.
 
-use super::{Observer, load_postcard, save_postcard, side_walls};
+use super::{Observer, ReadError, load_postcard, save_postcard, side_walls};
 use crate::engine::SimView;
 use crate::stats::{Estimate, block_average};
 use serde::{Deserialize, Serialize};
@@ -111,7 +111,7 @@ impl Observer for LateralPressure {
         save_postcard(&self.samples)
     }
 
-    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+    fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError> {
         self.samples = load_postcard(state)?;
         Ok(())
     }

@@ -16,6 +16,7 @@ pub mod scalars;
 pub mod wall_clock;
 
 use crate::engine::SimView;
+pub use crate::types::ReadError;
 pub use scalars::Scalars;
 // The analysis floor's modules under their earlier paths (`observe::stats`, `observe::spectral`,
 // `observe::theory`), which scripts and plug-ins outside the crate use.
@@ -49,15 +50,17 @@ pub trait Observer: std::fmt::Debug + Send + Sync {
     fn save_state(&self) -> Vec<u8>;
 
     /// Restore what [`Observer::save_state`] returned.
-    fn load_state(&mut self, state: &[u8]) -> Result<(), String>;
+    fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError>;
 }
 
-/// The side walls among `boundaries`: static flat walls whose inward normal is +x (index 0) or −x (index 1).
+/// The side walls among `boundaries`, as each declares itself ([`crate::boundary::Boundary::side`]): the left
+/// ones (index 0) and the right ones (index 1).
 pub fn side_walls(boundaries: &[Box<dyn crate::boundary::Boundary>]) -> [Vec<usize>; 2] {
-    let facing = |sign: f64| -> Vec<usize> {
-        (0..boundaries.len()).filter(|&b| boundaries[b].wall_normal().is_some_and(|n| sign * n[0] > 0.999)).collect()
+    use crate::boundary::BoxSide;
+    let on = |side: BoxSide| -> Vec<usize> {
+        (0..boundaries.len()).filter(|&b| boundaries[b].side() == Some(side)).collect()
     };
-    [facing(1.0), facing(-1.0)]
+    [on(BoxSide::Left), on(BoxSide::Right)]
 }
 
 /// Save an observer's state with postcard (the checkpoint format).
@@ -66,8 +69,8 @@ pub fn save_postcard<T: serde::Serialize>(state: &T) -> Vec<u8> {
 }
 
 /// Restore an observer's state saved with [`save_postcard`].
-pub fn load_postcard<T: serde::de::DeserializeOwned>(state: &[u8]) -> Result<T, String> {
-    postcard::from_bytes(state).map_err(|e| format!("an observer state written by this version ({e})"))
+pub fn load_postcard<T: serde::de::DeserializeOwned>(state: &[u8]) -> Result<T, ReadError> {
+    postcard::from_bytes(state).map_err(|e| ReadError::State(e.to_string()))
 }
 
 /// One sample of the whole-system state.

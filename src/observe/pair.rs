@@ -2,7 +2,7 @@
 //! box, g(r) = A ⟨pairs in [r, r + dr)⟩ / (½ N (N − 1) · 2π r̄ dr) with r̄ the bin's mean radius
 //! (π(r₂² − r₁²) = 2π r̄ dr exactly), error bars from blocks of samples.
 
-use super::{Observer, load_postcard, save_postcard};
+use super::{Observer, ReadError, load_postcard, save_postcard};
 use crate::engine::SimView;
 use crate::stats::independent;
 use crate::types::minimum_image;
@@ -135,7 +135,7 @@ impl Observer for PairDistribution {
         save_postcard(&(&self.blocks, self.norm, self.r_max))
     }
 
-    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+    fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError> {
         (self.blocks, self.norm, self.r_max) = load_postcard(state)?;
         Ok(())
     }

@@ -2,7 +2,7 @@
 //! averages with error bars — temperature, Sonine a₂, compressibility factor Z (elastic discs in a periodic box
 //! without walls or field), cooling rate per collision (inelastic, free), and collision rate per disc.
 
-use super::{Sample, compressibility_series, cooling_rate_series, load_postcard, sample, save_postcard};
+use super::{ReadError, Sample, compressibility_series, cooling_rate_series, load_postcard, sample, save_postcard};
 use crate::engine::SimView;
 use crate::stats::{Estimate, block_average};
 use serde::{Deserialize, Serialize};
@@ -60,9 +60,9 @@ impl Scalars {
     }
 
     /// Read `samples.csv` back (every number bit for bit: the file holds shortest round-trip decimals).
-    pub fn read(path: &std::path::Path) -> Result<Vec<Sample>, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let bad = |what: &str| format!("{}: {what}", path.display());
+    pub fn read(path: &std::path::Path) -> Result<Vec<Sample>, ReadError> {
+        let text = ReadError::read_to_string(path)?;
+        let bad = |what: &str| ReadError::format(path, what);
         text.lines()
             .skip(1)
             .map(|line| {
@@ -97,7 +97,7 @@ impl Scalars {
     }
 
     /// Restore what [`Scalars::save_state`] returned.
-    pub fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+    pub fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError> {
         self.samples = load_postcard(state)?;
         Ok(())
     }

@@ -2,7 +2,7 @@
 //! segments of a resumed run included), for error-against-run-time studies (`granular convergence`).
 //! Wall time is the one thing in a run that is not reproducible; nothing else reads it.
 
-use super::{Observer, load_postcard, save_postcard};
+use super::{Observer, ReadError, load_postcard, save_postcard};
 use crate::engine::SimView;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -21,13 +21,13 @@ pub struct WallClock {
 
 impl WallClock {
     /// Read `wall_clock.csv` back: (simulated time, wall seconds) per sample.
-    pub fn read(path: &std::path::Path) -> Result<Vec<(f64, f64)>, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    pub fn read(path: &std::path::Path) -> Result<Vec<(f64, f64)>, ReadError> {
+        let text = ReadError::read_to_string(path)?;
         text.lines()
             .skip(1)
             .map(|l| {
-                let (t, w) = l.split_once(',').ok_or_else(|| format!("{}: bad row {l}", path.display()))?;
-                let num = |v: &str| v.parse::<f64>().map_err(|e| format!("{}: {v}: {e}", path.display()));
+                let (t, w) = l.split_once(',').ok_or_else(|| ReadError::format(path, format!("bad row {l}")))?;
+                let num = |v: &str| v.parse::<f64>().map_err(|e| ReadError::format(path, format!("{v}: {e}")));
                 Ok((num(t)?, num(w)?))
             })
             .collect()
@@ -61,7 +61,7 @@ impl Observer for WallClock {
         save_postcard(&self.rows)
     }
 
-    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+    fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError> {
         self.rows = load_postcard(state)?;
         let before = self.rows.last().map_or(0.0, |r| r.1);
         self.since = Some((Instant::now(), before));

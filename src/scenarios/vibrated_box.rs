@@ -9,9 +9,6 @@ use crate::config::{ConfigError, Scenario, check_positive, check_range};
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use serde::{Deserialize, Serialize};
 
-fn one() -> f64 {
-    1.0
-}
 fn epsilon() -> f64 {
     0.75
 }
@@ -112,7 +109,7 @@ const DISCS_PER_BASE_CELL: f64 = 2.0;
 #[serde(deny_unknown_fields)]
 pub struct VibratedBox {
     /// Monolayers at rest, Nσ (N discs per unit width).
-    #[serde(default = "one")]
+    #[serde(default = "crate::types::one")]
     pub n_sigma: f64,
     /// ε = U₀²/T_ref.
     #[serde(default = "epsilon")]
@@ -136,7 +133,7 @@ pub struct VibratedBox {
     #[serde(default = "base")]
     pub base: toml::Table,
     /// Restitution of the side walls.
-    #[serde(default = "one")]
+    #[serde(default = "crate::types::one")]
     pub wall_restitution: f64,
     /// TC-model contact time (Luding & McNamara 1998): a collision within t_c of a disc's previous one is elastic.
     /// Guards the dense region against inelastic collapse at e ≈ 0.57; 0 switches the guard off.
@@ -155,14 +152,14 @@ pub struct VibratedBox {
 impl Default for VibratedBox {
     fn default() -> Self {
         VibratedBox {
-            n_sigma: one(),
+            n_sigma: crate::types::one(),
             epsilon: epsilon(),
             nu0: nu0(),
             frequency_ratio: ratio(),
             width: width(),
             wall_velocity: WallVelocity::default(),
             base: base(),
-            wall_restitution: one(),
+            wall_restitution: crate::types::one(),
             t_c: tc_default(),
             height: None,
             cell_size: None,

@@ -130,29 +130,35 @@ pub fn compare_bases(
     for (s, &(b, index)) in summaries.iter().zip(&base_index) {
         per_base[b].push((s, index));
     }
-    let rows: Vec<Row> = per_base
-        .iter()
-        .enumerate()
-        .map(|(b, runs)| {
-            let col = |f: &dyn Fn(&Summary, usize) -> Option<f64>| {
-                independent(&runs.iter().filter_map(|&(s, i)| f(s, i)).collect::<Vec<_>>())
-            };
-            let order: Vec<f64> =
-                runs.iter().filter_map(|(s, _)| s.box_results().map(|r| r.order_parameter.mean)).collect();
-            Row {
-                base: bases[b].clone(),
-                temperature: col(&|s, _| Some(s.temperature)),
-                order: (!order.is_empty()).then(|| independent(&order)),
-                injected_per_hit: col(&|s, b| {
-                    let e = *s.energy_balance.injected_by_boundaries.get(b)?;
-                    let hits = *s.hits_by_boundaries.get(b)? as f64;
-                    (hits > 0.0).then(|| e / hits)
-                }),
-                events_per_second: col(&|s, _| Some(s.events_per_second)),
-                wall_seconds: col(&|s, _| Some(s.wall_seconds)),
-            }
-        })
-        .collect();
+    let rows: Vec<Row> = per_base.iter().zip(&bases).map(|(runs, base)| row(base, runs)).collect();
+    let table = table(scene, replicas, &rows);
+    print(table.trim_end());
+    let path = out.join("compare.md");
+    crate::driver::write(&path, table.as_bytes())
+}
+
+/// One base's row: each quantity over its replicas.
+fn row(base: &str, runs: &[(&Summary, usize)]) -> Row {
+    let col = |f: &dyn Fn(&Summary, usize) -> Option<f64>| {
+        independent(&runs.iter().filter_map(|&(s, i)| f(s, i)).collect::<Vec<_>>())
+    };
+    let order: Vec<f64> = runs.iter().filter_map(|(s, _)| s.box_results().map(|r| r.order_parameter.mean)).collect();
+    Row {
+        base: base.to_string(),
+        temperature: col(&|s, _| Some(s.temperature)),
+        order: (!order.is_empty()).then(|| independent(&order)),
+        injected_per_hit: col(&|s, b| {
+            let e = *s.energy_balance.injected_by_boundaries.get(b)?;
+            let hits = *s.hits_by_boundaries.get(b)? as f64;
+            (hits > 0.0).then(|| e / hits)
+        }),
+        events_per_second: col(&|s, _| Some(s.events_per_second)),
+        wall_seconds: col(&|s, _| Some(s.wall_seconds)),
+    }
+}
+
+/// `compare.md`: one row per base.
+fn table(scene: &Path, replicas: usize, rows: &[Row]) -> String {
     let pm = |e: &Estimate| {
         if e.stderr.is_finite() { format!("{:.4} ± {:.4}", e.mean, e.stderr) } else { format!("{:.4}", e.mean) }
     };
@@ -161,7 +167,7 @@ pub fn compare_bases(
          | base | temperature | order parameter | energy injected per base impact | events/s | wall s |\n|---|---|---|---|---|---|\n",
         scene.display()
     );
-    for r in &rows {
+    for r in rows {
         let _ = writeln!(
             table,
             "| {} | {} | {} | {} | {:.3e} ± {:.1e} | {} |",
@@ -174,9 +180,7 @@ pub fn compare_bases(
             pm(&r.wall_seconds)
         );
     }
-    print(table.trim_end());
-    let path = out.join("compare.md");
-    crate::driver::write(&path, table.as_bytes())
+    table
 }
 
 #[cfg(test)]

@@ -66,10 +66,10 @@ fn record(mut scene: Scene, path: &Path, out: &Path) -> Result<Sampled, RunError
         checkpointing: Default::default(),
     };
     let summary = run_jobs(std::slice::from_ref(&job))?.remove(0);
-    let samples = Scalars::read(&dir.join("samples.csv")).map_err(RunError::CheckFailed)?;
+    let samples = Scalars::read(&dir.join("samples.csv"))?;
     // The scalars sample the start too; the wall clock starts at 0 there.
     let mut wall = vec![0.0];
-    wall.extend(WallClock::read(&dir.join("wall_clock.csv")).map_err(RunError::CheckFailed)?.into_iter().map(|r| r.1));
+    wall.extend(WallClock::read(&dir.join("wall_clock.csv"))?.into_iter().map(|r| r.1));
     if wall.len() != samples.len() {
         return Err(RunError::CheckFailed(format!(
             "{}: {} samples but {} wall-clock readings",
@@ -121,41 +121,15 @@ pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Res
         "{:<28} {:>8} {:>12} {:>10} {:>14} {:>11} {:>9} {:>8}",
         "observable", "samples", "sim time", "wall s", "mean", "stderr", "rel.", "τ_int"
     );
+    // Each prefix: its samples, simulated span and production wall time.
+    let prefixes: Vec<(usize, f64, f64)> = lengths
+        .iter()
+        .map(|&len| (len, samples[len - 1].time - samples[0].time, rec.wall[first + len - 1] - wall0))
+        .collect();
     let mut plots: Vec<(String, Vec<f64>, Vec<f64>)> = vec![];
     let mut advice = String::new();
     for (name, series) in &obs {
-        let mut xs = vec![];
-        let mut ys = vec![];
-        let mut last: Option<(f64, Estimate)> = None;
-        for &len in &lengths {
-            let part: Vec<f64> = series[..len].iter().copied().filter(|x| x.is_finite()).collect();
-            let e = block_average(&part);
-            let span = samples[len - 1].time - samples[0].time;
-            let wall = rec.wall[first + len - 1] - wall0;
-            let rel = e.stderr / e.mean.abs();
-            let _ = writeln!(csv, "{name},{len},{span},{wall},{},{},{rel},{}", e.mean, e.stderr, e.tau_int);
-            let _ = writeln!(
-                table,
-                "{:<28} {:>8} {:>12.4e} {:>10.3} {:>14.6e} {:>11.3e} {:>9.2e} {:>8.2}",
-                name, len, span, wall, e.mean, e.stderr, rel, e.tau_int
-            );
-            if e.stderr.is_finite() && e.stderr > 0.0 && wall > 0.0 {
-                xs.push(wall);
-                ys.push(rel);
-            }
-            last = Some((wall, e));
-        }
-        if let Some((wall, e)) = last.filter(|(w, e)| *w > 0.0 && e.stderr > 0.0 && e.mean != 0.0) {
-            let rel = e.stderr / e.mean.abs();
-            let need = |target: f64| wall * (rel / target).powi(2);
-            let _ = writeln!(
-                advice,
-                "{name}: relative error {rel:.2e} after {wall:.2} s of production; 1% needs ≈ {:.3} s, 0.1% ≈ {:.1} s \
-                 (error ∝ wall^-1/2)",
-                need(1e-2),
-                need(1e-3)
-            );
-        }
+        let (xs, ys) = over_prefixes(name, series, &prefixes, &mut csv, &mut table, &mut advice);
         plots.push((name.to_string(), xs, ys));
     }
     print(table.trim_end());
@@ -178,4 +152,47 @@ pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Res
     write(&out.join("convergence.svg"), svg.as_bytes())?;
     eprintln!("wrote {} and {}", out.join("convergence.csv").display(), out.join("convergence.svg").display());
     Ok(())
+}
+
+/// One observable's estimate over each prefix: a CSV row and a table row per prefix, a line of advice from the
+/// longest, and the (wall time, relative error) points of its curve.
+fn over_prefixes(
+    name: &str,
+    series: &[f64],
+    prefixes: &[(usize, f64, f64)],
+    csv: &mut String,
+    table: &mut String,
+    advice: &mut String,
+) -> (Vec<f64>, Vec<f64>) {
+    let mut xs = vec![];
+    let mut ys = vec![];
+    let mut last: Option<(f64, Estimate)> = None;
+    for &(len, span, wall) in prefixes {
+        let part: Vec<f64> = series[..len].iter().copied().filter(|x| x.is_finite()).collect();
+        let e = block_average(&part);
+        let rel = e.stderr / e.mean.abs();
+        let _ = writeln!(csv, "{name},{len},{span},{wall},{},{},{rel},{}", e.mean, e.stderr, e.tau_int);
+        let _ = writeln!(
+            table,
+            "{:<28} {:>8} {:>12.4e} {:>10.3} {:>14.6e} {:>11.3e} {:>9.2e} {:>8.2}",
+            name, len, span, wall, e.mean, e.stderr, rel, e.tau_int
+        );
+        if e.stderr.is_finite() && e.stderr > 0.0 && wall > 0.0 {
+            xs.push(wall);
+            ys.push(rel);
+        }
+        last = Some((wall, e));
+    }
+    if let Some((wall, e)) = last.filter(|(w, e)| *w > 0.0 && e.stderr > 0.0 && e.mean != 0.0) {
+        let rel = e.stderr / e.mean.abs();
+        let need = |target: f64| wall * (rel / target).powi(2);
+        let _ = writeln!(
+            advice,
+            "{name}: relative error {rel:.2e} after {wall:.2} s of production; 1% needs ≈ {:.3} s, 0.1% ≈ {:.1} s \
+             (error ∝ wall^-1/2)",
+            need(1e-2),
+            need(1e-3)
+        );
+    }
+    (xs, ys)
 }

@@ -8,7 +8,7 @@
 use super::{Print, box_run, seed_of};
 use crate::config::{Placement, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs, write};
-use crate::observe::bed::BoxReport;
+use crate::observe::bed::{BoxReport, SeriesRow};
 use crate::output::svg::{self, Scale, Series};
 use crate::output::xyz;
 use crate::scenarios::VibratedBox;
@@ -184,8 +184,7 @@ pub fn hysteresis(
         for (r, summary) in summaries[k * plan.replicas..(k + 1) * plan.replicas].iter().enumerate() {
             let dir = out.join(format!("waiting/eps_{e}/r{r}"));
             let no_box = || RunError::CheckFailed(format!("{}: no box entry", dir.display()));
-            let report =
-                BoxReport::read(&dir, &summary.box_results().ok_or_else(no_box)?).map_err(RunError::CheckFailed)?;
+            let report = BoxReport::read(&dir, &summary.box_results().ok_or_else(no_box)?)?;
             times.push(first_separation(&report.series, plan.sample_every));
         }
         waiting.push(Waiting { epsilon: e, times, length: *length });
@@ -204,15 +203,14 @@ const WINDOW: f64 = 2000.0;
 
 /// The waiting time of one run: the start of the first window of [`WINDOW`] time units after [`SETTLING`] in
 /// which at least half the samples hold a dense region (the replica criterion of `reproduce`, applied to a
-/// window), or `None` when no such window ends within the run. `series` rows are `series.csv`'s, whose third
-/// column is the sample's number of dense regions.
-fn first_separation(series: &[[f64; 9]], every: f64) -> Option<f64> {
+/// window), or `None` when no such window ends within the run.
+fn first_separation(series: &[SeriesRow], every: f64) -> Option<f64> {
     let width = (WINDOW / every).round() as usize;
-    let start = series.iter().position(|row| row[0] >= SETTLING)?;
-    let dense: Vec<bool> = series[start..].iter().map(|row| row[2] >= 1.0).collect();
+    let start = series.iter().position(|row| row.time >= SETTLING)?;
+    let dense: Vec<bool> = series[start..].iter().map(|row| row.dense_regions >= 1.0).collect();
     (0..dense.len().saturating_sub(width))
         .find(|&i| 2 * dense[i..i + width].iter().filter(|&&d| d).count() >= width)
-        .map(|i| series[start + i][0])
+        .map(|i| series[start + i].time)
 }
 
 fn step(direction: &'static str, epsilon: f64, runs: &[Summary]) -> Result<Step, RunError> {
@@ -318,10 +316,20 @@ fn write_files(steps: &[Step], waiting: &[Waiting], plan: &Plan, out: &Path) -> 
 mod tests {
     use super::*;
 
-    fn series(dense: impl Fn(f64) -> bool) -> Vec<[f64; 9]> {
+    fn series(dense: impl Fn(f64) -> bool) -> Vec<SeriesRow> {
         (0..1000)
             .map(|k| 10.0 * k as f64)
-            .map(|t| [t, 0.0, if dense(t) { 1.0 } else { 0.0 }, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+            .map(|time| SeriesRow {
+                time,
+                order_parameter: 0.0,
+                dense_regions: if dense(time) { 1.0 } else { 0.0 },
+                region_width: 0.0,
+                dense_level: 0.0,
+                dilute_level: 0.0,
+                interface: 0.0,
+                first_mode: 0.0,
+                horizontal_temperature: 0.0,
+            })
             .collect()
     }
 

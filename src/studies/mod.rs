@@ -7,6 +7,7 @@ pub mod audit;
 pub mod bench;
 pub mod compare;
 pub mod convergence;
+pub mod extreme;
 pub mod hysteresis;
 pub mod lateral_eos;
 pub mod phase_diagram;

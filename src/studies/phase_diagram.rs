@@ -274,7 +274,7 @@ pub fn phase_diagram(
                 missing += 1;
                 continue;
             }
-            let s = Summary::read(&j.dir).map_err(RunError::CheckFailed)?;
+            let s = Summary::read(&j.dir)?;
             let b = s.box_results().ok_or_else(|| RunError::CheckFailed(format!("{}: no box results", j.label)))?;
             let f = s
                 .observer::<FlowSummary>("velocity_field")
@@ -461,7 +461,15 @@ fn report(
     for (p, why) in skipped {
         let _ = writeln!(s, "| {} | {} | — | not run: {why} | | | | | |", p.epsilon, p.n_sigma);
     }
-    s.push_str("\n## Transition line\n\n| Nσ | ε_c | range (± 1 s.e.) |\n|---|---|---|\n");
+    s.push_str(&transition_table(plan, results, line));
+    s.push_str(&paper_statement(plan, results, line));
+    s.push_str(&convection(plan, results));
+    s
+}
+
+/// The report's table of ε_c per Nσ, and why a row has none.
+fn transition_table(plan: &Plan, results: &[PointResult], line: &[(f64, f64, f64, f64)]) -> String {
+    let mut s = String::from("\n## Transition line\n\n| Nσ | ε_c | range (± 1 s.e.) |\n|---|---|---|\n");
     for &n in &plan.n_sigmas {
         match line.iter().find(|l| l.0 == n) {
             Some(l) => {
@@ -484,7 +492,12 @@ fn report(
             }
         }
     }
-    // The paper's statement: separation above ε ≈ 0.3 for Nσ ≤ 5.
+    s
+}
+
+/// The report's verdict on the paper's statement: separation above ε ≈ 0.3 for Nσ ≤ 5.
+fn paper_statement(plan: &Plan, results: &[PointResult], line: &[(f64, f64, f64, f64)]) -> String {
+    let mut s = String::new();
     let low: Vec<&(f64, f64, f64, f64)> = line.iter().filter(|l| l.0 <= 5.0).collect();
     let asked: Vec<f64> = plan.n_sigmas.iter().copied().filter(|&n| n <= 5.0).collect();
     let near = low.iter().filter(|l| l.2 <= 0.4 && l.3 >= 0.2).count();
@@ -510,7 +523,6 @@ fn report(
             None => String::new(),
         }
     );
-    s.push_str(&convection(plan, results));
     s
 }
 

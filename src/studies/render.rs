@@ -81,53 +81,57 @@ fn value(key: ColourKey, f: &xyz::Frame, i: usize) -> Result<f64, ConfigError> {
     })
 }
 
-/// Parse `--window x0,x1` and check it against the horizontal extent `[lo, hi]` of what can be drawn.
-fn window(text: &str, lo: f64, hi: f64) -> Result<(f64, f64), ConfigError> {
-    let bad = |why: String| ConfigError::invalid("--window", text, why);
-    let (a, b) = text.split_once(',').ok_or_else(|| bad("x0,x1: two numbers separated by a comma".into()))?;
-    let (x0, x1): (f64, f64) = (
-        a.trim().parse().map_err(|_| bad("x0,x1: two numbers separated by a comma".into()))?,
-        b.trim().parse().map_err(|_| bad("x0,x1: two numbers separated by a comma".into()))?,
-    );
-    if !(x0.is_finite() && x1.is_finite() && x1 > x0) {
-        return Err(bad("x0,x1 with x1 > x0".into()));
-    }
-    if x0 >= hi || x1 <= lo {
-        return Err(bad(format!("a window that overlaps the box's x range [{lo}, {hi}]")));
-    }
-    Ok((x0.max(lo), x1.min(hi)))
+/// A horizontal window `x0 < x1` to draw, in data units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Window {
+    /// Left edge.
+    pub x0: f64,
+    /// Right edge.
+    pub x1: f64,
 }
 
-/// Render a snapshot file to `out` (`.svg`), or every `*.xyz` of a folder to `out/frame_NNNNN.svg`.
-pub fn render(
-    input: &Path,
-    scene: Option<&Path>,
-    out: &Path,
-    colour: &str,
-    window_text: Option<&str>,
-    top: Option<f64>,
-    print: Print,
-) -> Result<(), RunError> {
-    let key = ColourKey::parse(colour)?;
-    let folder = input.is_dir();
-    let snapshots: Vec<Snapshot> = if folder {
-        let mut files: Vec<PathBuf> = std::fs::read_dir(input)
-            .map_err(|source| ConfigError::Io { path: input.to_path_buf(), source })?
-            .flatten()
-            .map(|e| e.path())
-            .filter(|p| p.extension().is_some_and(|x| x == "xyz"))
-            .collect();
-        files.sort();
-        if files.is_empty() {
-            return Err(ConfigError::invalid(
-                "SNAPSHOT",
-                input.display(),
-                "a snapshot file, or a folder with .xyz snapshots",
-            )
-            .into());
+impl Window {
+    /// The window of `--window x0,x1`.
+    pub fn parse(text: &str) -> Result<Window, ConfigError> {
+        let bad = |why: &str| ConfigError::invalid("--window", text, why);
+        let (a, b) = text.split_once(',').ok_or_else(|| bad("x0,x1: two numbers separated by a comma"))?;
+        let (x0, x1): (f64, f64) = (
+            a.trim().parse().map_err(|_| bad("x0,x1: two numbers separated by a comma"))?,
+            b.trim().parse().map_err(|_| bad("x0,x1: two numbers separated by a comma"))?,
+        );
+        if !(x0.is_finite() && x1.is_finite() && x1 > x0) {
+            return Err(bad("x0,x1 with x1 > x0"));
         }
-        files.iter().map(|p| read(p)).collect::<Result<_, _>>()?
-    } else {
+        Ok(Window { x0, x1 })
+    }
+
+    /// The window cut to the horizontal extent `[lo, hi]` of what can be drawn; an error if they do not overlap.
+    fn within(self, lo: f64, hi: f64) -> Result<(f64, f64), ConfigError> {
+        if self.x0 >= hi || self.x1 <= lo {
+            return Err(ConfigError::invalid(
+                "--window",
+                format!("{},{}", self.x0, self.x1),
+                format!("a window that overlaps the box's x range [{lo}, {hi}]"),
+            ));
+        }
+        Ok((self.x0.max(lo), self.x1.min(hi)))
+    }
+}
+
+/// What `render` draws besides the snapshot itself.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// What sets a disc's colour.
+    pub colour: ColourKey,
+    /// The horizontal window (the whole box, or every disc, if none).
+    pub window: Option<Window>,
+    /// The top of the view (the highest disc if none).
+    pub top: Option<f64>,
+}
+
+/// The snapshots to draw: `input` itself, or every `*.xyz` of the folder `input` in name order.
+fn snapshots(input: &Path, out: &Path) -> Result<Vec<Snapshot>, RunError> {
+    if !input.is_dir() {
         if out.extension().is_none_or(|x| x != "svg") {
             return Err(ConfigError::invalid(
                 "--out",
@@ -136,73 +140,99 @@ pub fn render(
             )
             .into());
         }
-        vec![read(input)?]
-    };
-    let scene = scene.map(|p| Scene::load(p, &[])).transpose()?;
-    let boundaries = match &scene {
-        Some(s) => {
-            let (_, mut b) = crate::scene::plugins(s)?;
-            let domain = s.domain_info();
-            for x in &mut b {
-                x.prepare(&domain);
-            }
-            b
-        }
-        None => vec![],
-    };
-    // The horizontal extent: the scene's box, or the discs'.
-    let extent = |f: &xyz::Frame| {
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        return Ok(vec![read(input)?]);
+    }
+    let mut files: Vec<PathBuf> = std::fs::read_dir(input)
+        .map_err(|source| ConfigError::Io { path: input.to_path_buf(), source })?
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "xyz"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err(ConfigError::invalid(
+            "SNAPSHOT",
+            input.display(),
+            "a snapshot file, or a folder with .xyz snapshots",
+        )
+        .into());
+    }
+    files.iter().map(|p| read(p)).collect()
+}
+
+/// The scene's boundaries, prepared for its domain (none without a scene).
+fn boundaries(scene: Option<&Scene>) -> Result<Vec<Box<dyn crate::boundary::Boundary>>, RunError> {
+    let Some(s) = scene else { return Ok(vec![]) };
+    let (_, mut b) = crate::scene::plugins(s)?;
+    let domain = s.domain_info();
+    for x in &mut b {
+        x.prepare(&domain);
+    }
+    Ok(b)
+}
+
+/// The horizontal extent drawn: the scene's box, or the discs' of every snapshot.
+fn extent(scene: Option<&Scene>, snapshots: &[Snapshot]) -> (f64, f64) {
+    if let Some(s) = scene {
+        return (s.domain.origin[0], s.domain.origin[0] + s.domain.size[0]);
+    }
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for f in snapshots.iter().map(|s| &s.frame) {
         for (i, p) in f.pos.iter().enumerate() {
             lo = lo.min(p[0] - radius(f, i));
             hi = hi.max(p[0] + radius(f, i));
         }
-        (lo, hi)
-    };
-    let (lo, hi) = match &scene {
-        Some(s) => (s.domain.origin[0], s.domain.origin[0] + s.domain.size[0]),
-        None => snapshots
-            .iter()
-            .map(|s| extent(&s.frame))
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |a, b| (a.0.min(b.0), a.1.max(b.1))),
-    };
-    let (x0, x1) = match window_text {
-        Some(w) => window(w, lo, hi)?,
+    }
+    (lo, hi)
+}
+
+/// One colour scale and one view for every frame.
+fn scales(options: &Options, scene: Option<&Scene>, snapshots: &[Snapshot]) -> Result<((f64, f64), View), ConfigError> {
+    let (lo, hi) = extent(scene, snapshots);
+    let (x0, x1) = match options.window {
+        Some(w) => w.within(lo, hi)?,
         None => (lo, hi),
     };
-    // One colour scale and one view height for every frame.
     let (mut vmin, mut vmax, mut ymin, mut ymax) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-    for s in &snapshots {
+    for s in snapshots {
         for i in 0..s.frame.pos.len() {
-            let v = value(key, &s.frame, i)?;
+            let v = value(options.colour, &s.frame, i)?;
             vmin = vmin.min(v);
             vmax = vmax.max(v);
             ymin = ymin.min(s.frame.pos[i][1] - radius(&s.frame, i));
             ymax = ymax.max(s.frame.pos[i][1] + radius(&s.frame, i));
         }
     }
-    let range = match key {
+    let range = match options.colour {
         ColourKey::Speed => (0.0, vmax.max(1e-12)),
         ColourKey::Vx => (-vmax.abs().max(vmin.abs()).max(1e-12), vmax.abs().max(vmin.abs()).max(1e-12)),
         _ if vmax > vmin => (vmin, vmax),
         _ => (vmin - 0.5, vmin + 0.5),
     };
-    if let Some(s) = &scene {
+    if let Some(s) = scene {
         ymin = ymin.min(s.domain.origin[1]);
     }
-    if let Some(t) = top {
+    if let Some(t) = options.top {
         if !(t.is_finite() && t > ymin) {
-            return Err(
-                ConfigError::invalid("--top", t, format!("a height above the lowest drawn point, {ymin}")).into()
-            );
+            return Err(ConfigError::invalid("--top", t, format!("a height above the lowest drawn point, {ymin}")));
         }
         ymax = t;
     }
     let pad = 0.02 * (x1 - x0).max(ymax - ymin);
-    let view = View { min: [x0 - pad, ymin - pad], max: [x1 + pad, ymax + pad] };
+    Ok((range, View { min: [x0 - pad, ymin - pad], max: [x1 + pad, ymax + pad] }))
+}
+
+/// Render a snapshot file to `out` (`.svg`), or every `*.xyz` of a folder to `out/frame_NNNNN.svg`.
+pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options, print: Print) -> Result<(), RunError> {
+    let folder = input.is_dir();
+    let snapshots = snapshots(input, out)?;
+    let scene = scene.map(|p| Scene::load(p, &[])).transpose()?;
+    let boundaries = boundaries(scene.as_ref())?;
+    let (range, view) = scales(options, scene.as_ref(), &snapshots)?;
     if folder {
         std::fs::create_dir_all(out).map_err(|source| RunError::Write { path: out.to_path_buf(), source })?;
     }
+    let key = options.colour;
     let mut frames = vec![];
     for (k, s) in snapshots.iter().enumerate() {
         let discs: Vec<Drawn> = (0..s.frame.pos.len())

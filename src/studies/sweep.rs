@@ -32,7 +32,7 @@ struct SweepFile {
     scene: PathBuf,
     #[serde(default = "one")]
     seed: u64,
-    #[serde(default = "one_replica")]
+    #[serde(default = "one")]
     replicas: u64,
     #[serde(default)]
     set: Vec<String>,
@@ -43,9 +43,6 @@ struct SweepFile {
 }
 
 fn one() -> u64 {
-    1
-}
-fn one_replica() -> u64 {
     1
 }
 
@@ -253,7 +250,7 @@ pub fn collect(dir: &Path) -> Result<(), RunError> {
         };
         let marker: PlannedRun = serde_json::from_str(&marker)
             .map_err(|e| invalid("done.json", run.display(), &format!("valid JSON ({e})")))?;
-        let summary = Summary::read(&run).map_err(|e| invalid("summary.json", run.display(), &e))?;
+        let summary = Summary::read(&run).map_err(|e| invalid("summary.json", run.display(), &e.to_string()))?;
         rows.push((marker, summary));
     }
     rows.sort_by_key(|(m, _)| m.run);

@@ -154,7 +154,7 @@ fn point(epsilon: f64, width: f64, runs: &[Summary], dirs: &[PathBuf]) -> Result
         .collect::<Option<_>>()
         .ok_or_else(|| RunError::CheckFailed(format!("ε = {epsilon}, W = {width}: a run has no box entry")))?;
     for (b, dir) in boxes.iter_mut().zip(dirs) {
-        let report = BoxReport::read(dir, b).map_err(RunError::CheckFailed)?;
+        let report = BoxReport::read(dir, b)?;
         b.ornstein_zernike = ornstein_zernike(&report.structure_factor, STRUCTURE_Q_FIT);
     }
     let of = |f: &dyn Fn(&BoxSummary) -> Option<f64>| across(boxes.iter().filter_map(f).filter(|x| x.is_finite()));

@@ -9,6 +9,7 @@
 //! dT/dm = (q/n − μg/p_n)/(κ − μ p_T/p_n), dq/dm = ζT, dz/dm = −1/n, shot from the top (q = 0 at m = 10⁻⁵ N) on
 //! the top temperature until the base condition holds.
 
+use super::TheoryError;
 use super::eos::area_fraction;
 use super::kinetic::{density_at_pressure, pressure_and_slopes, transport};
 use crate::types::BaseLaw;
@@ -191,16 +192,16 @@ fn residual(col: &Column, rows: &[[f64; 4]]) -> f64 {
 /// asymptote T = A (m/N)^{−β}, β = μ*/(κ* − μ*) at φ → 0, over A ∈ [10⁻³, 10⁵]·gN, to a bracket of 10⁻¹³ in
 /// ln A; a failed integration counts as too cold (it fails where the base would be packed) and is bisected
 /// past. An error names what could not be solved.
-pub fn solve(col: &Column) -> Result<Profile, String> {
+pub fn solve(col: &Column) -> Result<Profile, TheoryError> {
     if !(col.discs_per_width > 0.0 && col.gravity > 0.0 && (0.0..=1.0).contains(&col.restitution)) {
-        return Err(format!("a column needs N > 0, g > 0 and 0 ≤ α ≤ 1 (got {col:?})"));
+        return Err(TheoryError::Domain(format!("a column needs N > 0, g > 0 and 0 ≤ α ≤ 1 (got {col:?})")));
     }
     let dilute = super::kinetic::reduced(col.restitution, 1e-12);
     if dilute.mu >= dilute.conductivity {
-        return Err(format!(
+        return Err(TheoryError::Domain(format!(
             "at α = {} the dilute μ* = {:.3} is not below κ* = {:.3}: the Navier–Stokes column has no top where q → 0",
             col.restitution, dilute.mu, dilute.conductivity
-        ));
+        )));
     }
     let top_factor = TOP.powf(-dilute.mu / (dilute.conductivity - dilute.mu));
     let scale = col.gravity * col.discs_per_width;
@@ -209,11 +210,11 @@ pub fn solve(col: &Column) -> Result<Profile, String> {
     let (mut lo, mut hi) = ((1e-3 * scale).ln(), (1e5 * scale).ln());
     let (mut f_lo, mut f_hi) = (f(lo), f(hi));
     if f_lo.0 >= 0.0 || f_hi.0.is_nan() || f_hi.0 <= 0.0 {
-        return Err(format!(
+        return Err(TheoryError::NoSolution(format!(
             "no top temperature in [{:.3e}, {:.3e}] meets the base condition of {col:?}",
             lo.exp() * top_factor,
             hi.exp() * top_factor
-        ));
+        )));
     }
     let mut side = 0;
     for _ in 0..200 {
@@ -242,7 +243,8 @@ pub fn solve(col: &Column) -> Result<Profile, String> {
             side = 1;
         }
     }
-    let rows = integrate(col, hi.exp() * top_factor).ok_or("the converged column failed to integrate")?;
+    let rows = integrate(col, hi.exp() * top_factor)
+        .ok_or_else(|| TheoryError::NoSolution("the converged column failed to integrate".into()))?;
     Ok(profile_of(col, rows))
 }
 

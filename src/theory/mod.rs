@@ -12,4 +12,18 @@ pub mod mapping;
 pub mod profiles;
 pub mod stability;
 
+/// Why a theory's equations have no answer for the parameters given.
+#[derive(Debug, thiserror::Error)]
+pub enum TheoryError {
+    /// The parameters lie outside the theory's domain (what is needed, and what was given).
+    #[error("{0}")]
+    Domain(String),
+    /// The boundary-value problem has no solution in the bracket searched.
+    #[error("{0}")]
+    NoSolution(String),
+    /// The generalised eigenvalue problem (QZ) did not converge.
+    #[error("the QZ iteration failed: {0}")]
+    Eigen(String),
+}
+
 pub use eos::{area_fraction, contact_value, density_at_pressure, kolafa_rottner, pressure};

@@ -15,6 +15,7 @@
 //! s⊥ = ζ/2 − ηk²/n, and the longitudinal (density, longitudinal velocity, temperature) triple, whose heat mode
 //! goes unstable at small k (clustering).
 
+use super::TheoryError;
 use super::column::{Column, Profile, base_energy_flux};
 use super::eos::area_fraction;
 use super::kinetic::{pressure_and_slopes, transport};
@@ -182,13 +183,13 @@ pub fn column_modes(
     m: usize,
     length: f64,
     top: Top,
-) -> Result<Vec<Mode>, String> {
+) -> Result<Vec<Mode>, TheoryError> {
     let (z, d) = chebyshev(m, length);
     let d2 = matmul(&d, &d);
     let b = base_on(col, profile, &z);
     let size = m + 1;
     let (a, bm) = assemble(col, &b, &d, &d2, k, size, top);
-    let ge = a.generalized_eigen(&bm).map_err(|e| format!("the QZ iteration failed: {e:?}"))?;
+    let ge = a.generalized_eigen(&bm).map_err(|e| TheoryError::Eigen(format!("{e:?}")))?;
     let (sa, sb, u) = (ge.S_a(), ge.S_b(), ge.U());
     let mut modes = vec![];
     for i in 0..4 * size {
@@ -238,7 +239,7 @@ pub fn converged_modes(
     m: usize,
     length: f64,
     top: Top,
-) -> Result<Vec<Mode>, String> {
+) -> Result<Vec<Mode>, TheoryError> {
     let fine = column_modes(col, profile, k, m + m.div_ceil(2), length, top)?;
     let coarse = column_modes(col, profile, k, m, length, top)?;
     Ok(coarse

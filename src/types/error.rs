@@ -138,3 +138,63 @@ pub enum BuildError {
         got: f64,
     },
 }
+
+/// A file the code wrote (a result, a CSV, an observer's saved state) that could not be read back.
+#[derive(Debug, thiserror::Error)]
+pub enum ReadError {
+    /// The file could not be opened or read.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The file does not hold what this version writes.
+    #[error("{}: {what}", path.display())]
+    Format {
+        /// The file.
+        path: PathBuf,
+        /// What was expected, and what was found.
+        what: String,
+    },
+    /// An observer's or a boundary's saved state (inside a checkpoint) does not decode.
+    #[error("an observer state written by this version ({0})")]
+    State(String),
+}
+
+impl ReadError {
+    /// A [`ReadError::Format`] of `path`.
+    pub fn format(path: &std::path::Path, what: impl Into<String>) -> ReadError {
+        ReadError::Format { path: path.to_path_buf(), what: what.into() }
+    }
+
+    /// The text of `path`, or a [`ReadError::Io`].
+    pub fn read_to_string(path: &std::path::Path) -> Result<String, ReadError> {
+        std::fs::read_to_string(path).map_err(|source| ReadError::Io { path: path.to_path_buf(), source })
+    }
+}
+
+/// A saved engine state (a checkpoint's) that does not fit the scene it is restored into.
+#[derive(Debug, thiserror::Error)]
+pub enum RestoreError {
+    /// The state's arrays disagree with each other or with the scene's boundaries.
+    #[error(
+        "the checkpoint holds {discs} discs and {saved} boundaries; the scene has {scene} boundaries, or the \
+         checkpoint is damaged"
+    )]
+    Sizes {
+        /// Discs in the state.
+        discs: usize,
+        /// Boundary states in the state.
+        saved: usize,
+        /// Boundaries the scene builds.
+        scene: usize,
+    },
+    /// The state's gravity is not the scene's.
+    #[error("the checkpoint's gravity differs from the scene's")]
+    Gravity,
+    /// The scene's plug-ins could not be built.
+    #[error(transparent)]
+    Scene(#[from] Box<ConfigError>),
+}

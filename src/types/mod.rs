@@ -6,7 +6,7 @@
 
 mod error;
 
-pub use error::{BuildError, ConfigError, check_finite_vector, check_positive, check_range};
+pub use error::{BuildError, ConfigError, ReadError, RestoreError, check_finite_vector, check_positive, check_range};
 
 /// The engine's random generator: xoshiro256++, the same stream on every platform for a given seed.
 pub type SimRng = rand_xoshiro::Xoshiro256PlusPlus;
@@ -14,6 +14,11 @@ pub type SimRng = rand_xoshiro::Xoshiro256PlusPlus;
 /// Largest overlap of two discs or penetration of a disc into a wall (σ) that counts as roundoff: audits, stress
 /// cases and `granular audit` all judge against it.
 pub const OVERLAP_TOLERANCE: f64 = 1e-9;
+
+/// 1, the serde default of every restitution and scale factor that defaults to one.
+pub fn one() -> f64 {
+    1.0
+}
 
 /// Minimum-image separation `d` along an axis of length `length`: the nearest periodic image when `periodic`.
 ///

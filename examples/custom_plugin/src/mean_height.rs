@@ -2,7 +2,7 @@
 //! bar into summary.json's `observables.mean_height`, and the series in `mean_height.csv`.
 
 use granular::engine::SimView;
-use granular::observe::{Observer, block_average, load_postcard, save_postcard};
+use granular::observe::{Observer, ReadError, block_average, load_postcard, save_postcard};
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Default, Serialize, Deserialize)]
@@ -35,7 +35,7 @@ impl Observer for MeanHeight {
         save_postcard(&self.series)
     }
 
-    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+    fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError> {
         self.series = load_postcard(state)?;
         Ok(())
     }

@@ -9,7 +9,7 @@
 //! smoothed Ñ has a standard deviation of about 1/√42 ≈ 0.15, so +0.4 is 2.6 of them: a uniform bed shows a
 //! spurious region in a few per cent of its samples, a separated bed in nearly all.
 
-use super::{Observer, load_postcard, save_postcard};
+use super::{Observer, ReadError, load_postcard, save_postcard};
 use crate::engine::SimView;
 use crate::stats::structure::{OrnsteinZernike, StructureFactor, cosine_structure_factor, ornstein_zernike};
 use crate::stats::{Estimate, block_average, nan_if_null};
@@ -45,8 +45,12 @@ const GR_STRIP: f64 = 4.0;
 const GR_MAX: f64 = 5.0;
 /// 0.05σ bins: the structure near contact (first minimum, second peak) is resolved.
 const GR_BINS: usize = 100;
+/// Width of a g(r) bin.
+const GR_BIN: f64 = GR_MAX / GR_BINS as f64;
 const VEL_BINS: usize = 60;
 const VEL_RANGE: f64 = 6.0;
+/// Width of an f(u) bin.
+const VEL_BIN: f64 = 2.0 * VEL_RANGE / VEL_BINS as f64;
 const HEIGHT_BIN: f64 = 0.5;
 const HEIGHT_BINS: usize = 160;
 
@@ -161,7 +165,7 @@ mod regions;
 mod report;
 mod spectra;
 
-pub use report::{BoxReport, BoxSummary};
+pub use report::{BoxReport, BoxSummary, SeriesRow};
 
 impl BoxObserver {
     /// An observer for a bed of `discs` over `width`, base mean plane at `floor`; `side_walls` are the indices of
@@ -370,7 +374,7 @@ impl Observer for BoxObservable {
         save_postcard(&self.live)
     }
 
-    fn load_state(&mut self, state: &[u8]) -> Result<(), String> {
+    fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError> {
         self.live = load_postcard(state)?;
         Ok(())
     }

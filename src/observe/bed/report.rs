@@ -73,11 +73,79 @@ pub struct BoxReport {
     pub welch_segments: usize,
     /// Welch power per frequency (the first 128 bins, rows) and column (entries): the paper's Fig. 5.
     pub welch_map: Vec<Vec<f64>>,
-    /// The per-sample record: time, order parameter, dense regions, their mean width, dense and dilute levels,
-    /// interface position, first cosine mode c₁ (positive: denser on the left), ⟨v_x²⟩.
-    pub series: Vec<[f64; 9]>,
+    /// The per-sample record (`series.csv`'s rows).
+    pub series: Vec<SeriesRow>,
     /// The static structure factor of the column counts, q ≤ [`STRUCTURE_Q_MAX`] ([`cosine_structure_factor`]).
     pub structure_factor: StructureFactor,
+}
+
+/// One sample of the box observer's per-sample record: a row of `series.csv`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SeriesRow {
+    /// Time of the sample.
+    pub time: f64,
+    /// The order parameter (rms of the first cosine modes of Ñ(x)).
+    pub order_parameter: f64,
+    /// Number of dense regions.
+    pub dense_regions: f64,
+    /// Their mean width (NaN without one).
+    pub region_width: f64,
+    /// Mean Ñ in the dense columns.
+    pub dense_level: f64,
+    /// Mean Ñ in the dilute columns.
+    pub dilute_level: f64,
+    /// Position of the interface (NaN unless one dense and one dilute side).
+    pub interface: f64,
+    /// First cosine mode c₁ of Ñ(x) (positive: denser on the left).
+    pub first_mode: f64,
+    /// ⟨v_x²⟩ over every disc.
+    pub horizontal_temperature: f64,
+}
+
+impl SeriesRow {
+    /// `series.csv`'s header: the fields in order.
+    const HEADER: &str = "time,order_parameter,dense_regions,region_width,dense_level,dilute_level,interface,first_mode,horizontal_temperature";
+
+    /// The fields in [`SeriesRow::HEADER`]'s order.
+    fn values(&self) -> [f64; 9] {
+        [
+            self.time,
+            self.order_parameter,
+            self.dense_regions,
+            self.region_width,
+            self.dense_level,
+            self.dilute_level,
+            self.interface,
+            self.first_mode,
+            self.horizontal_temperature,
+        ]
+    }
+
+    /// The row of values in [`SeriesRow::HEADER`]'s order.
+    fn from_values(v: [f64; 9]) -> SeriesRow {
+        let [
+            time,
+            order_parameter,
+            dense_regions,
+            region_width,
+            dense_level,
+            dilute_level,
+            interface,
+            first_mode,
+            horizontal_temperature,
+        ] = v;
+        SeriesRow {
+            time,
+            order_parameter,
+            dense_regions,
+            region_width,
+            dense_level,
+            dilute_level,
+            interface,
+            first_mode,
+            horizontal_temperature,
+        }
+    }
 }
 
 impl BoxObserver {
@@ -104,22 +172,22 @@ impl BoxObserver {
         (!self.side_walls.is_empty() && rates.len() >= 2).then(|| block_average(&rates))
     }
 
-    /// Every sample's row of `series.csv` (time, then the columns of [`SERIES_HEADER`]).
-    fn series_rows(&self) -> Vec<[f64; 9]> {
+    /// Every sample's row of `series.csv`.
+    fn series_rows(&self) -> Vec<SeriesRow> {
         (0..self.times.len())
             .map(|k| {
                 let at = |v: &[f64]| v.get(k).copied().unwrap_or(f64::NAN);
-                [
-                    self.times[k],
-                    at(&self.order),
-                    at(&self.regions),
-                    at(&self.region_width),
-                    at(&self.dense_level),
-                    at(&self.dilute_level),
-                    at(&self.interface),
-                    at(&self.first_mode),
-                    at(&self.horizontal_temperature),
-                ]
+                SeriesRow {
+                    time: self.times[k],
+                    order_parameter: at(&self.order),
+                    dense_regions: at(&self.regions),
+                    region_width: at(&self.region_width),
+                    dense_level: at(&self.dense_level),
+                    dilute_level: at(&self.dilute_level),
+                    interface: at(&self.interface),
+                    first_mode: at(&self.first_mode),
+                    horizontal_temperature: at(&self.horizontal_temperature),
+                }
             })
             .collect()
     }
@@ -127,106 +195,35 @@ impl BoxObserver {
     /// Averages from samples at or after `from` (time).
     pub fn report(&self, from: f64) -> BoxReport {
         let keep: Vec<usize> = (0..self.times.len()).filter(|&k| self.times[k] >= from).collect();
-        let pick = |v: &[f64]| keep.iter().filter_map(|&k| v.get(k).copied()).collect::<Vec<f64>>();
-        let finite = |v: Vec<f64>| {
-            let f: Vec<f64> = v.into_iter().filter(|x| x.is_finite()).collect();
-            (f.len() >= 2).then(|| block_average(&f))
-        };
-        let bw = self.width / self.bins as f64;
-        let (mean, err) = self.column_profile(&keep);
-        let dr = GR_MAX / GR_BINS as f64;
-        let du = 2.0 * VEL_RANGE / VEL_BINS as f64;
         let blocks: Vec<&Histograms> = self.blocks.iter().filter(|b| b.start >= from && b.samples > 0).collect();
-        let curves =
-            |f: &dyn Fn(&Histograms) -> Vec<f64>| over_blocks(&blocks.iter().map(|b| f(b)).collect::<Vec<_>>());
-        let g = |k: usize| {
-            curves(&|b: &Histograms| {
-                b.gr_counts[k].iter().zip(&b.gr_norm[k]).map(|(c, n)| if *n > 0.0 { c / n } else { f64::NAN }).collect()
-            })
-        };
-        let ((g_dense, g_dense_stderr), (g_dilute, g_dilute_stderr)) = (g(0), g(1));
-        // First bin at or beyond contact, r ∈ [1, 1.2).
-        let contact_bin = (1.0 / dr).round() as usize;
-        let contact = |g: &[f64], e: &[f64]| Estimate {
-            mean: g.get(contact_bin).copied().unwrap_or(f64::NAN),
-            stderr: e.get(contact_bin).copied().unwrap_or(f64::NAN),
-            tau_int: 0.5 * BLOCK as f64,
-            samples: self.blocks.len(),
-        };
-        let f = |k: usize| {
-            curves(&|b: &Histograms| {
-                let total: f64 = b.velocity[k].iter().sum();
-                b.velocity[k].iter().map(|c| if total > 0.0 { c / (total * du) } else { f64::NAN }).collect()
-            })
-        };
-        let ((f_dense, f_dense_stderr), (f_dilute, f_dilute_stderr)) = (f(0), f(1));
-        let width = self.width;
-        let (density_profile, density_profile_stderr) = curves(&|b: &Histograms| {
-            b.height_count.iter().map(|c| c / (b.samples as f64 * width * HEIGHT_BIN)).collect()
-        });
-        let (temperature_profile, temperature_profile_stderr) = curves(&|b: &Histograms| {
-            b.height_count.iter().zip(&b.height_v2).map(|(c, e)| if *c > 0.0 { e / c } else { f64::NAN }).collect()
-        });
-        let flux = self.wall_flux(&keep);
+        let bw = self.width / self.bins as f64;
+        let (scaled_density, scaled_density_stderr) = self.column_profile(&keep);
+        let c = Curves::over(&blocks, self.width, self.bins);
         let (frequencies, power, dominant_frequency, dominant_x) = self.spectrum(&keep);
-        let contact_dense = contact(&g_dense, &g_dense_stderr);
-        let contact_dilute = contact(&g_dilute, &g_dilute_stderr);
-        let flux_curve = |band: usize| {
-            curves(&|b: &Histograms| {
-                if b.flux[band].is_empty() {
-                    vec![f64::NAN; self.bins]
-                } else {
-                    b.flux[band].iter().map(|f| f / b.samples as f64).collect()
-                }
-            })
-        };
-        let ((flux_low, flux_low_stderr), (flux_high, flux_high_stderr)) = (flux_curve(0), flux_curve(1));
-        let strip_fraction = |k: usize| {
-            let (count, area) = blocks.iter().fold((0.0, 0.0), |(c, a), b| (c + b.strip_count[k], a + b.strip_area[k]));
-            if area > 0.0 { std::f64::consts::FRAC_PI_4 * count / area } else { f64::NAN }
-        };
         let (welch_omega, welch_power, welch_stderr, welch_segments, welch_map) = self.welch(&keep);
-        let with_region: Vec<f64> = pick(&self.regions).iter().map(|&r| f64::from(r >= 1.0)).collect();
         let profiles: Vec<&[f32]> = keep.iter().filter_map(|&k| self.spacetime.get(k).map(Vec::as_slice)).collect();
         let structure_factor =
             cosine_structure_factor(&profiles, self.per_width * self.width, self.width, STRUCTURE_Q_MAX);
-        let structure_factor_low = low_q_mean(&structure_factor);
-        let series = self.series_rows();
+        let summary = self.summary(&keep, &blocks, &c, (dominant_frequency, dominant_x), &structure_factor);
+        let Curves {
+            g: [(g_dense, g_dense_stderr), (g_dilute, g_dilute_stderr)],
+            f: [(f_dense, f_dense_stderr), (f_dilute, f_dilute_stderr)],
+            density: (density_profile, density_profile_stderr),
+            temperature: (temperature_profile, temperature_profile_stderr),
+            flux: [(flux_low, flux_low_stderr), (flux_high, flux_high_stderr)],
+        } = c;
         BoxReport {
-            summary: BoxSummary {
-                samples: keep.len(),
-                order_parameter: block_average(&pick(&self.order)),
-                order_parameter_uniform: (2.0 * MODES as f64 / (self.per_width * self.width)).sqrt(),
-                dense_level: finite(pick(&self.dense_level)),
-                dilute_level: finite(pick(&self.dilute_level)),
-                dense_fraction: block_average(&pick(&self.dense_fraction)),
-                kurtosis_dense: (self.kurtosis[0].len() >= 2).then(|| block_average(&self.kurtosis[0])),
-                kurtosis_dilute: (self.kurtosis[1].len() >= 2).then(|| block_average(&self.kurtosis[1])),
-                g_contact_dense: contact_dense,
-                g_contact_dilute: contact_dilute,
-                side_wall_flux: flux,
-                dominant_frequency,
-                dominant_x,
-                separated_fraction: block_average(&with_region),
-                regions: block_average(&pick(&self.regions)),
-                region_width: finite(pick(&self.region_width)),
-                interface: finite(pick(&self.interface)),
-                horizontal_temperature: block_average(&pick(&self.horizontal_temperature)),
-                strip_area_fraction_dense: strip_fraction(0),
-                strip_area_fraction_dilute: strip_fraction(1),
-                structure_factor_low,
-                ornstein_zernike: ornstein_zernike(&structure_factor, STRUCTURE_Q_FIT),
-            },
+            summary,
             bin: bw,
             x: (0..self.bins).map(|j| (j as f64 + 0.5) * bw).collect(),
-            scaled_density: mean,
-            scaled_density_stderr: err,
-            r: (0..GR_BINS).map(|b| (b as f64 + 0.5) * dr).collect(),
+            scaled_density,
+            scaled_density_stderr,
+            r: (0..GR_BINS).map(|b| (b as f64 + 0.5) * GR_BIN).collect(),
             g_dense,
             g_dense_stderr,
             g_dilute,
             g_dilute_stderr,
-            u: (0..VEL_BINS).map(|b| -VEL_RANGE + (b as f64 + 0.5) * du).collect(),
+            u: (0..VEL_BINS).map(|b| -VEL_RANGE + (b as f64 + 0.5) * VEL_BIN).collect(),
             f_dense,
             f_dense_stderr,
             f_dilute,
@@ -247,8 +244,117 @@ impl BoxObserver {
             welch_stderr,
             welch_segments,
             welch_map,
-            series,
+            series: self.series_rows(),
             structure_factor,
+        }
+    }
+
+    /// The scalar results over the kept samples and blocks.
+    fn summary(
+        &self,
+        keep: &[usize],
+        blocks: &[&Histograms],
+        c: &Curves,
+        (dominant_frequency, dominant_x): (f64, f64),
+        structure_factor: &StructureFactor,
+    ) -> BoxSummary {
+        let pick = |v: &[f64]| keep.iter().filter_map(|&k| v.get(k).copied()).collect::<Vec<f64>>();
+        let finite = |v: Vec<f64>| {
+            let f: Vec<f64> = v.into_iter().filter(|x| x.is_finite()).collect();
+            (f.len() >= 2).then(|| block_average(&f))
+        };
+        // First bin at or beyond contact, r ∈ [1, 1.2).
+        let contact_bin = (1.0 / GR_BIN).round() as usize;
+        let contact = |(g, e): &(Vec<f64>, Vec<f64>)| Estimate {
+            mean: g.get(contact_bin).copied().unwrap_or(f64::NAN),
+            stderr: e.get(contact_bin).copied().unwrap_or(f64::NAN),
+            tau_int: 0.5 * BLOCK as f64,
+            samples: self.blocks.len(),
+        };
+        let strip_fraction = |k: usize| {
+            let (count, area) = blocks.iter().fold((0.0, 0.0), |(c, a), b| (c + b.strip_count[k], a + b.strip_area[k]));
+            if area > 0.0 { std::f64::consts::FRAC_PI_4 * count / area } else { f64::NAN }
+        };
+        let with_region: Vec<f64> = pick(&self.regions).iter().map(|&r| f64::from(r >= 1.0)).collect();
+        BoxSummary {
+            samples: keep.len(),
+            order_parameter: block_average(&pick(&self.order)),
+            order_parameter_uniform: (2.0 * MODES as f64 / (self.per_width * self.width)).sqrt(),
+            dense_level: finite(pick(&self.dense_level)),
+            dilute_level: finite(pick(&self.dilute_level)),
+            dense_fraction: block_average(&pick(&self.dense_fraction)),
+            kurtosis_dense: (self.kurtosis[0].len() >= 2).then(|| block_average(&self.kurtosis[0])),
+            kurtosis_dilute: (self.kurtosis[1].len() >= 2).then(|| block_average(&self.kurtosis[1])),
+            g_contact_dense: contact(&c.g[0]),
+            g_contact_dilute: contact(&c.g[1]),
+            side_wall_flux: self.wall_flux(keep),
+            dominant_frequency,
+            dominant_x,
+            separated_fraction: block_average(&with_region),
+            regions: block_average(&pick(&self.regions)),
+            region_width: finite(pick(&self.region_width)),
+            interface: finite(pick(&self.interface)),
+            horizontal_temperature: block_average(&pick(&self.horizontal_temperature)),
+            strip_area_fraction_dense: strip_fraction(0),
+            strip_area_fraction_dilute: strip_fraction(1),
+            structure_factor_low: low_q_mean(structure_factor),
+            ornstein_zernike: ornstein_zernike(structure_factor, STRUCTURE_Q_FIT),
+        }
+    }
+}
+
+/// A curve and its standard error per bin.
+type Curve = (Vec<f64>, Vec<f64>);
+
+/// The histogram curves of the kept blocks, each the mean over blocks with its standard error; index 0 is the
+/// dense region (or the low band), 1 the dilute (or the high band).
+struct Curves {
+    /// g(r).
+    g: [Curve; 2],
+    /// f(u).
+    f: [Curve; 2],
+    /// Number density against height.
+    density: Curve,
+    /// Temperature against height.
+    temperature: Curve,
+    /// Net horizontal flux per column, below and above the split.
+    flux: [Curve; 2],
+}
+
+impl Curves {
+    fn over(blocks: &[&Histograms], width: f64, bins: usize) -> Curves {
+        let curves =
+            |f: &dyn Fn(&Histograms) -> Vec<f64>| over_blocks(&blocks.iter().map(|b| f(b)).collect::<Vec<_>>());
+        let g = |k: usize| {
+            curves(&|b: &Histograms| {
+                b.gr_counts[k].iter().zip(&b.gr_norm[k]).map(|(c, n)| if *n > 0.0 { c / n } else { f64::NAN }).collect()
+            })
+        };
+        let f = |k: usize| {
+            curves(&|b: &Histograms| {
+                let total: f64 = b.velocity[k].iter().sum();
+                b.velocity[k].iter().map(|c| if total > 0.0 { c / (total * VEL_BIN) } else { f64::NAN }).collect()
+            })
+        };
+        let flux = |band: usize| {
+            curves(&|b: &Histograms| {
+                if b.flux[band].is_empty() {
+                    vec![f64::NAN; bins]
+                } else {
+                    b.flux[band].iter().map(|f| f / b.samples as f64).collect()
+                }
+            })
+        };
+        Curves {
+            g: [g(0), g(1)],
+            f: [f(0), f(1)],
+            density: curves(&|b: &Histograms| {
+                b.height_count.iter().map(|c| c / (b.samples as f64 * width * HEIGHT_BIN)).collect()
+            }),
+            temperature: curves(&|b: &Histograms| {
+                b.height_count.iter().zip(&b.height_v2).map(|(c, e)| if *c > 0.0 { e / c } else { f64::NAN }).collect()
+            }),
+            flux: [flux(0), flux(1)],
         }
     }
 }
@@ -392,9 +498,9 @@ impl BoxReport {
                 ),
             ),
             ("series.csv".into(), {
-                let cols: Vec<Vec<f64>> = (0..9).map(|c| self.series.iter().map(|r| r[c]).collect()).collect();
+                let cols: Vec<Vec<f64>> = (0..9).map(|c| self.series.iter().map(|r| r.values()[c]).collect()).collect();
                 let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
-                table(SERIES_HEADER, &refs)
+                table(SeriesRow::HEADER, &refs)
             }),
         ]
     }
@@ -412,7 +518,7 @@ impl BoxReport {
     /// Read a finished run's report back from its folder: the scalars from `summary.json` (through the typed
     /// summary) and the curves from the CSV files [`BoxReport::files`] wrote. Every number comes back bit for bit
     /// (the files hold shortest round-trip decimals).
-    pub fn read(dir: &Path, summary: &BoxSummary) -> Result<BoxReport, String> {
+    pub fn read(dir: &Path, summary: &BoxSummary) -> Result<BoxReport, ReadError> {
         let columns = |name: &str, header: &str| read_columns(&dir.join(name), header);
         let mut c = columns("columns.csv", COLUMNS_HEADER)?.into_iter();
         let mut g = columns("pair_distribution.csv", PAIR_HEADER)?.into_iter();
@@ -421,7 +527,7 @@ impl BoxReport {
         let mut s = columns("spectrum.csv", SPECTRUM_HEADER)?.into_iter();
         let mut fl = columns("flux.csv", FLUX_HEADER)?.into_iter();
         let mut we = columns("welch.csv", WELCH_HEADER)?.into_iter();
-        let series_cols = columns("series.csv", SERIES_HEADER)?;
+        let series_cols = columns("series.csv", SeriesRow::HEADER)?;
         // Runs written before the structure factor was kept have no file for it.
         let mut sq = if dir.join("structure_factor.csv").exists() {
             columns("structure_factor.csv", STRUCTURE_HEADER)?.into_iter()
@@ -433,8 +539,9 @@ impl BoxReport {
         let map_cols = columns("welch_map.csv", &map_header(&x))?;
         let welch_map: Vec<Vec<f64>> =
             (0..map_cols[0].len()).map(|k| map_cols[1..].iter().map(|c| c[k]).collect()).collect();
-        let series: Vec<[f64; 9]> =
-            (0..series_cols[0].len()).map(|k| std::array::from_fn(|c| series_cols[c][k])).collect();
+        let series: Vec<SeriesRow> = (0..series_cols[0].len())
+            .map(|k| SeriesRow::from_values(std::array::from_fn(|c| series_cols[c][k])))
+            .collect();
         let flux_x = next(&mut fl);
         debug_assert_eq!(flux_x.len(), x.len());
         let welch_omega = next(&mut we);
@@ -487,16 +594,16 @@ const PROFILES_HEADER: &str = "height,density,density_stderr,temperature,tempera
 const SPECTRUM_HEADER: &str = "omega,power";
 
 /// The columns of a CSV that `table` wrote, after checking its header.
-fn read_columns(path: &Path, header: &str) -> Result<Vec<Vec<f64>>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+fn read_columns(path: &Path, header: &str) -> Result<Vec<Vec<f64>>, ReadError> {
+    let text = ReadError::read_to_string(path)?;
     let mut lines = text.lines();
     if lines.next() != Some(header) {
-        return Err(format!("{}: expected the header {header}", path.display()));
+        return Err(ReadError::format(path, format!("expected the header {header}")));
     }
     let mut cols = vec![vec![]; header.split(',').count()];
     for line in lines {
         for (c, v) in cols.iter_mut().zip(line.split(',')) {
-            c.push(v.parse::<f64>().map_err(|e| format!("{}: {v}: {e}", path.display()))?);
+            c.push(v.parse::<f64>().map_err(|e| ReadError::format(path, format!("{v}: {e}")))?);
         }
     }
     Ok(cols)
@@ -525,7 +632,6 @@ fn map_header(x: &[f64]) -> String {
 const FLUX_HEADER: &str = "x,flux_low,flux_low_stderr,flux_high,flux_high_stderr";
 const WELCH_HEADER: &str = "omega,power,stderr,segments";
 const STRUCTURE_HEADER: &str = "q,structure_factor,stderr";
-const SERIES_HEADER: &str = "time,order_parameter,dense_regions,region_width,dense_level,dilute_level,interface,first_mode,horizontal_temperature";
 
 #[cfg(test)]
 mod read_back_tests {

@@ -14,6 +14,7 @@ mod plots;
 mod report;
 
 use super::lateral_eos::{self, LateralEos};
+use super::render::{ColourKey, Options, Window, render};
 use super::width::{self, WidthThreshold};
 use super::{base_table, seed_of};
 use crate::config::{ObserverSpec, Run, Scene};
@@ -259,7 +260,7 @@ fn run_cases(out: &Path, cases: Vec<Case>, plan: &Plan) -> Result<Vec<Done>, Run
         let box_summary = summary
             .box_results()
             .ok_or_else(|| RunError::CheckFailed(format!("{}: no box observer in the summary", dir.display())))?;
-        let report = BoxReport::read(&dir, &box_summary).map_err(RunError::CheckFailed)?;
+        let report = BoxReport::read(&dir, &box_summary)?;
         done[c].replicas.push(Replica { summary, report });
     }
     Ok(done)
@@ -561,9 +562,10 @@ fn figure(out: &Path, plan: &Plan) -> Result<(), RunError> {
         snaps.sort();
         let last = snaps.last().ok_or_else(|| RunError::CheckFailed(format!("{}: no snapshot", j.label)))?;
         let scene = j.dir.join("config.toml");
-        for (name, window) in [("fig1_left.svg", "0,100"), ("fig1_right.svg", "524,624")] {
+        for (name, x0, x1) in [("fig1_left.svg", 0.0, 100.0), ("fig1_right.svg", PAPER_WIDTH - 100.0, PAPER_WIDTH)] {
             let target = out.join(reading.name()).join(name);
-            super::render::render(last, Some(&scene), &target, "speed", Some(window), Some(25.0), &mut |_| {})?;
+            let options = Options { colour: ColourKey::Speed, window: Some(Window { x0, x1 }), top: Some(25.0) };
+            render(last, Some(&scene), &target, &options, &mut |_| {})?;
         }
     }
     Ok(())

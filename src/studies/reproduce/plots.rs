@@ -275,8 +275,9 @@ fn width_plots(r: &Reading, reference: &Done) -> Vec<Plot> {
         Scale::Linear,
     ));
     // Dense regions per sample over time, first replica of W = 624 and of the widest box.
-    let over_time =
-        |d: &Done| -> (Vec<f64>, Vec<f64>) { d.replicas[0].report.series.iter().map(|x| (x[0], x[2])).unzip() };
+    let over_time = |d: &Done| -> (Vec<f64>, Vec<f64>) {
+        d.replicas[0].report.series.iter().map(|x| (x.time, x.dense_regions)).unzip()
+    };
     let (t0, c0) = over_time(reference);
     let widest = widths.last().map(|w| w.1).filter(|d| d.case.width != PAPER_WIDTH);
     let (t1, c1) = widest.map_or((vec![], vec![]), over_time);
@@ -296,8 +297,8 @@ fn width_plots(r: &Reading, reference: &Done) -> Vec<Plot> {
     ));
     // The interface of the first replica over time.
     let first = &reference.replicas[0].report;
-    let t: Vec<f64> = first.series.iter().map(|x| x[0]).collect();
-    let xi: Vec<f64> = first.series.iter().map(|x| x[6]).collect();
+    let t: Vec<f64> = first.series.iter().map(|x| x.time).collect();
+    let xi: Vec<f64> = first.series.iter().map(|x| x.interface).collect();
     files.push(line_file(
         "interface",
         "Interface position, first replica (ε = 0.75, W = 624)",

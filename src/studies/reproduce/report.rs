@@ -1,6 +1,6 @@
 //! The reproduction's report (`report.md`) and its plots, each written beside the CSV of its data.
 
-use super::claims::{self, CRITERIA, Row, Verdict, fmt};
+use super::claims::{self, Row, Verdict, criteria, fmt};
 use super::{Done, Kind, Plan, Reading};
 use crate::driver::RunError;
 use crate::output::write_atomic;
@@ -51,7 +51,7 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
         readings.iter().flat_map(|r| &r.done).map(|d| d.replicas.len()).sum::<usize>() + corrected.replicas.len();
     let mut s = header(plan, runs, wall);
     s.push_str(&readings_section(readings, corrected, plan, t_ref));
-    let _ = writeln!(s, "## Criteria\n\n{CRITERIA}\n");
+    let _ = writeln!(s, "## Criteria\n\n{}\n", criteria());
     s.push_str(&tables_section(readings, &tables, plan));
     let _ = writeln!(s, "\n## Findings\n");
     for line in findings(readings, &tables) {

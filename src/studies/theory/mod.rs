@@ -123,7 +123,7 @@ impl Comparison {
 /// The theory's profile of a scene, written as `profile.csv` in `out`.
 pub fn profile(scenario: &VibratedBox, out: &Path) -> Result<Profile, RunError> {
     let col = column_of(scenario)?;
-    let p = solve(&col).map_err(RunError::CheckFailed)?;
+    let p = solve(&col)?;
     std::fs::create_dir_all(out).map_err(|source| RunError::Write { path: out.to_path_buf(), source })?;
     write(&out.join("profile.csv"), p.csv().as_bytes())?;
     Ok(p)
@@ -159,14 +159,14 @@ fn compare(
 ) -> Result<Comparison, RunError> {
     let box_summary =
         summary.box_results().ok_or_else(|| RunError::CheckFailed(format!("{}: no box observer", dir.display())))?;
-    let r = BoxReport::read(dir, &box_summary).map_err(RunError::CheckFailed)?;
+    let r = BoxReport::read(dir, &box_summary)?;
     let first = (0..r.height.len()).find(|&k| r.height[k] >= 1.0 && r.temperature_profile[k].is_finite());
     let measured = first
         .map(|k| r.temperature_profile[k])
         .ok_or_else(|| RunError::CheckFailed(format!("{}: no temperature above z = 1", dir.display())))?;
     let col =
         Column { base: crate::types::BaseLaw::Thermal { temperature: measured }, jump: false, ..column_of(scenario)? };
-    let fitted = solve(&col).map_err(RunError::CheckFailed)?;
+    let fitted = solve(&col)?;
     let mut bins = vec![];
     for k in 0..r.height.len() {
         let (z, n, dn, t, dt) = (

@@ -30,7 +30,7 @@ impl Stability {
 pub fn stability(scenario: &VibratedBox, modes: usize) -> Result<Stability, RunError> {
     use rayon::prelude::*;
     let col = column_of(scenario)?;
-    let profile = solve(&col).map_err(RunError::CheckFailed)?;
+    let profile = solve(&col)?;
     let length = domain_height(&profile);
     let below = 1.0 - profile.p[profile.z.partition_point(|&z| z < length).min(profile.z.len() - 1)] / profile.p[0];
     let rows = (1..=modes)
@@ -39,8 +39,7 @@ pub fn stability(scenario: &VibratedBox, modes: usize) -> Result<Stability, RunE
             let k = m as f64 * std::f64::consts::PI / scenario.width;
             converged_modes(&col, &profile, k, NODES, length, Top::Free).map(|modes| (m, k, modes))
         })
-        .collect::<Result<Vec<_>, String>>()
-        .map_err(RunError::CheckFailed)?;
+        .collect::<Result<Vec<_>, _>>()?;
     let knudsen = knudsen_mass(&profile);
     Ok(Stability { profile, domain: (length, below, knudsen), rows })
 }
@@ -121,7 +120,7 @@ pub fn stability_command(
 /// `lateral-eos` rescales it), from the base-state profile.
 fn column_pressure(reference: &VibratedBox, n_sigma: f64) -> Result<f64, RunError> {
     let s = at_fixed_drive(reference, n_sigma, reference.width)?;
-    let p = solve(&column_of(&s)?).map_err(RunError::CheckFailed)?;
+    let p = solve(&column_of(&s)?)?;
     Ok((1..p.z.len()).map(|k| 0.5 * (p.p[k] + p.p[k - 1]) * (p.z[k] - p.z[k - 1])).sum())
 }
 
@@ -231,8 +230,7 @@ fn map_point(s: &VibratedBox, modes: usize) -> Result<MapPoint, RunError> {
     let st = stability(s, modes)?;
     let col = column_of(s)?;
     let k_wide = std::f64::consts::PI / (10.0 * s.width);
-    let wide =
-        converged_modes(&col, &st.profile, k_wide, NODES, st.domain.0, Top::Free).map_err(RunError::CheckFailed)?;
+    let wide = converged_modes(&col, &st.profile, k_wide, NODES, st.domain.0, Top::Free)?;
     let n = s.n_sigma;
     let (lo, hi) = (column_pressure(s, 0.95 * n)?, column_pressure(s, 1.05 * n)?);
     let fastest = st.fastest();

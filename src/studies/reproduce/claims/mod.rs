@@ -1,62 +1,18 @@
-//! The claims' measurements over replicas and the criteria that decide them. Every criterion is stated in
-//! [`CRITERIA`] (the report prints it before its tables) and applied here mechanically.
+//! The claims' measurements over replicas and the criteria that decide them. Every threshold is in
+//! [`criteria::THRESHOLDS`], which the verdicts apply and [`criteria::criteria`] prints before the report's tables.
 
 use super::{Done, Kind, Plan, Reading, Replica};
+use crate::observe::bed::SeriesRow;
 use crate::stats::spectral::{Peak, chi_square_survival, test_peak};
 use crate::stats::{Estimate, across, binomial_two_sided, combine, constant_fit, crossing, mean, weighted_slope};
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use crate::theory::{pressure, profiles};
 
+pub mod criteria;
 mod rows;
 
+pub use criteria::{THRESHOLDS, criteria};
 pub use rows::rows;
-
-/// The criteria, as the report states them.
-pub const CRITERIA: &str = "\
-- **Dense region** (one definition throughout): Ñ(x) = N_x/N − 1 in 2σ columns, smoothed by a ±20σ boxcar; a \
-column is dense where the smoothed Ñ exceeds +0.4 (dilute below −0.25), and a dense region is a run of at least \
-10 dense columns (20σ). For uniformly random discs at N = 1 the smoothed Ñ has a standard deviation of ≈ 0.15.
-- **A replica separates** when at least half of its samples after equilibration hold a dense region. **A case \
-separates** (\"yes\") when at least ¾ of its replicas do, does not (\"no\") when at most ¼ do, and is \"mixed\" \
-otherwise.
-- Every number is the mean over replicas ± the standard error across replicas, unless the row says otherwise.
-- **1 (transition):** reproduced when the lowest ε does not separate, ε = 0.75 does, and the ε at which the \
-replica-mean fraction of separated samples crosses ½ (linear interpolation; the range from the mean ± one \
-standard error) lies in [0.2, 0.4].
-- **2 (widths):** reproduced when the smallest width does not separate, the largest does, the number of dense \
-regions per sample at the largest width exceeds that at W = 624 by more than 2 combined standard errors, and \
-the mean region width at the largest W is within a factor 2 of that at W = 624.
-- **4 (g(r), 0.05σ bins, y < 4σ):** liquid-like when g has a first minimum in r ∈ (1.05, 1.9] below 1 and a \
-second peak in the next σ above 1, each by more than 3 standard errors; reproduced when the dense g(r) is \
-liquid-like and the dilute one is not.
-- **5 (f(u_x)):** reproduced when the dilute kurtosis is within 0.3 of the Gaussian 3 and the dense kurtosis \
-exceeds 3 by more than 0.3 and by more than 3 standard errors.
-- **6 (bases):** reproduced when the thermal base at the matched temperature and at T_w = T_ref does not separate \
-and the flux-weighted stochastic base does.
-- **7 (interface spectrum):** the Welch spectra of Ñ(x, t) (Hann window, half-overlapping segments, summed over \
-x) averaged over replicas; the highest peak against a Lorentzian (red-noise) background fitted without it, \
-tested with χ²₂ₘ/(2M) for M segments in all and a Bonferroni factor for the bins searched (ω ≤ 0.01). \
-Reproduced when the peak is significant (p < 0.01), resolved (at least 3 bins from zero), at a radian frequency \
-in [2, 8] × 10⁻⁴, and in more than half of the replicas its power is largest within max(2 s.d., 20σ) of the \
-interface's mean position.
-- **8 (side-wall flux):** N varied at the e and wall drive of Nσ = 1; the exponent of F ∝ N^b from a weighted \
-fit of ln F against ln N; reproduced when b − ½ exceeds 3 standard errors.
-- **9 (levels fixed):** the dense and dilute levels in four successive windows after equilibration (each window \
-the replica mean, error from the replicas' block errors) agree with a constant: χ² p ≥ 0.01 for both.
-- **10 (zero net flux):** the net horizontal particle flux across vertical lines at x = W/8 … 7W/8 (the \
-time average of Σ v_x over the discs in a ±5σ band, replicas combined with their block errors) is consistent \
-with zero: χ² p ≥ 0.01 over the 7 lines. Over a long record continuity forces this (the flux is the change of \
-the discs to one side, over the time); the same flux split below and above y = 4σ is reported beside it, where \
-opposite signs reveal a circulation that the whole-column flux hides.
-- **11 (left–right symmetry):** over every separating replica at W = 624, the sign of the first cosine mode of \
-the time-averaged Ñ (positive: denser on the left); no bias when the two-sided binomial p ≥ 0.01.
-- **12 (homogeneous state):** the uniform bed at ε = 0.2 against the dilute isothermal profile that defines the \
-paper's parameters, ν(z) = ν° e^{−gz/T_ref}: a least-squares fit of ln ν over 1 ≤ z ≤ 2 T_ref/g per replica gives \
-the base area fraction ν₀ and the scale height h; reproduced when ν₀ is within 15% of ν° = 0.077 and h within 15% \
-of T_ref/g (the mapping's own approximation: the bed's temperature is T_ref only to the extent kinetic theory \
-says; the error bars are far smaller). Hydrostatic balance with the hard-disc equation of state, p = n T Z(φ) \
-(Kolafa–Rottner Z) against the weight W(z) = g ∫_z^∞ n above, is reported beside it as the largest |p/W − 1| \
-over 1 ≤ z ≤ 3 T_ref/g.";
 
 /// A row's verdict.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -121,16 +77,16 @@ pub enum Decision {
 
 /// A replica separates when at least half its samples hold a dense region.
 pub fn replica_separates(r: &Replica) -> bool {
-    r.report.summary.separated_fraction.mean >= 0.5
+    r.report.summary.separated_fraction.mean >= THRESHOLDS.replica_fraction
 }
 
 /// The case's decision and how many of its replicas separate.
 pub fn separates(d: &Done) -> (Decision, usize, usize) {
     let n = d.replicas.len();
     let k = d.replicas.iter().filter(|r| replica_separates(r)).count();
-    let decision = if 4 * k >= 3 * n {
+    let decision = if k as f64 >= THRESHOLDS.case_separates * n as f64 {
         Decision::Yes
-    } else if 4 * k <= n {
+    } else if k as f64 <= THRESHOLDS.case_uniform * n as f64 {
         Decision::No
     } else {
         Decision::Mixed
@@ -181,38 +137,35 @@ pub struct Structure {
 }
 
 impl Structure {
-    /// A first minimum below 1 and a second peak above 1, each by more than 3 standard errors.
+    /// A first minimum below 1 and a second peak above 1, each by more than [`criteria::Thresholds::g_sigmas`] standard
+    /// errors.
     pub fn liquid_like(&self) -> bool {
-        1.0 - self.minimum.1 > 3.0 * self.minimum.2 && self.second.1 - 1.0 > 3.0 * self.second.2
+        let k = THRESHOLDS.g_sigmas;
+        1.0 - self.minimum.1 > k * self.minimum.2 && self.second.1 - 1.0 > k * self.second.2
     }
 }
 
-/// The structure of g(r): the minimum over r ∈ (1.05, 1.9], then the maximum over the σ beyond it.
+/// The structure of g(r): the minimum over r ∈ [`criteria::Thresholds::g_minimum_range`], then the maximum over the σ beyond it.
 pub fn structure(r: &[f64], g: &[f64], e: &[f64]) -> Option<Structure> {
     let pick = |lo: f64, hi: f64, better: &dyn Fn(f64, f64) -> bool| {
         (0..r.len())
             .filter(|&k| r[k] > lo && r[k] <= hi && g[k].is_finite())
             .reduce(|a, b| if better(g[b], g[a]) { b } else { a })
     };
-    let m = pick(1.05, 1.9, &|a, b| a < b)?;
+    let [lo, hi] = THRESHOLDS.g_minimum_range;
+    let m = pick(lo, hi, &|a, b| a < b)?;
     let p = pick(r[m], r[m] + 1.0, &|a, b| a > b)?;
     Some(Structure { minimum: (r[m], g[m], e[m]), second: (r[p], g[p], e[p]) })
 }
 
 /// Rows of the per-sample series at or after `from`.
-fn after(r: &Replica, from: f64) -> Vec<[f64; 9]> {
-    r.report.series.iter().copied().filter(|row| row[0] >= from).collect()
+fn after(r: &Replica, from: f64) -> Vec<SeriesRow> {
+    r.report.series.iter().copied().filter(|row| row.time >= from).collect()
 }
 
-/// Column indices of `series.csv`.
-const REGIONS: usize = 2;
-const DENSE: usize = 4;
-const DILUTE: usize = 5;
-const INTERFACE: usize = 6;
-
 /// One replica's mean of a series column over a window (block-averaged, NaNs dropped).
-fn window(rows: &[[f64; 9]], col: usize) -> Estimate {
-    let v: Vec<f64> = rows.iter().map(|r| r[col]).filter(|x| x.is_finite()).collect();
+fn window(rows: &[SeriesRow], col: fn(&SeriesRow) -> f64) -> Estimate {
+    let v: Vec<f64> = rows.iter().map(col).filter(|x| x.is_finite()).collect();
     if v.len() < 2 {
         Estimate { mean: f64::NAN, stderr: f64::NAN, tau_int: f64::NAN, samples: v.len() }
     } else {
@@ -227,13 +180,13 @@ pub fn levels_in_windows(d: &Done) -> [Vec<Estimate>; 2] {
     let mut out = [vec![], vec![]];
     for w in 0..4 {
         let (lo, hi) = (from + w as f64 * span, from + (w + 1) as f64 * span);
-        for (k, col) in [DENSE, DILUTE].into_iter().enumerate() {
+        for (k, col) in [|r: &SeriesRow| r.dense_level, |r: &SeriesRow| r.dilute_level].into_iter().enumerate() {
             let per: Vec<Estimate> = d
                 .replicas
                 .iter()
                 .map(|r| {
                     window(
-                        &r.report.series.iter().copied().filter(|x| x[0] >= lo && x[0] < hi).collect::<Vec<_>>(),
+                        &r.report.series.iter().copied().filter(|x| x.time >= lo && x.time < hi).collect::<Vec<_>>(),
                         col,
                     )
                 })
@@ -359,10 +312,8 @@ fn navier_stokes_row12(case: &super::Case, h: &Homogeneous, t_ref: f64) -> Strin
         base: case.base.clone(),
         ..Default::default()
     };
-    let profile = crate::studies::theory::column_of(&scenario)
-        .map_err(|e| e.to_string())
-        .and_then(|c| crate::theory::column::solve(&c));
-    let Ok(p) = profile else {
+    let profile = crate::studies::theory::column_of(&scenario).ok().and_then(|c| crate::theory::column::solve(&c).ok());
+    let Some(p) = profile else {
         return "the Navier–Stokes base state has no solution here".into();
     };
     let z: Vec<f64> = p.z.iter().map(|z| z + 0.5).collect();
@@ -394,7 +345,7 @@ pub struct Spectrum {
     pub peak: Option<Peak>,
 }
 
-/// Pool the replicas' Welch spectra and test the peak among ω ≤ 0.01 (at least 16 bins).
+/// Pool the replicas' Welch spectra and test the peak among ω ≤ [`criteria::Thresholds::spectrum_search`] (at least 16 bins).
 pub fn spectrum(d: &Done) -> Spectrum {
     let first = &d.replicas[0].report;
     let omega = first.welch_omega.clone();
@@ -405,7 +356,7 @@ pub fn spectrum(d: &Done) -> Spectrum {
         })
         .unzip();
     let segments: usize = d.replicas.iter().map(|r| r.report.welch_segments).sum();
-    let last = omega.iter().rposition(|&w| w <= 0.01).unwrap_or(0).max(16);
+    let last = omega.iter().rposition(|&w| w <= THRESHOLDS.spectrum_search).unwrap_or(0).max(16);
     let peak = test_peak(&omega, &power, segments, last);
     Spectrum { omega, power, stderr, segments, peak }
 }
@@ -421,7 +372,7 @@ pub fn peak_positions(d: &Done, bin: usize) -> Vec<(f64, f64, f64)> {
                 .welch_map
                 .get(bin)
                 .and_then(|row| (0..row.len()).max_by(|&a, &b| row[a].total_cmp(&row[b])).map(|j| rep.x[j]));
-            let xs: Vec<f64> = after(r, d.case.time.1).iter().map(|s| s[INTERFACE]).filter(|x| x.is_finite()).collect();
+            let xs: Vec<f64> = after(r, d.case.time.1).iter().map(|s| s.interface).filter(|x| x.is_finite()).collect();
             let m = mean(xs.iter().copied());
             let sd = (xs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / xs.len().max(1) as f64).sqrt();
             (x_peak.unwrap_or(f64::NAN), m, sd)
@@ -476,7 +427,7 @@ fn coarsening(d: &Done) -> Estimate {
     let span = (d.case.time.0 - from) / 4.0;
     across(d.replicas.iter().map(|r| {
         let rows = after(r, from);
-        let q = |lo: f64, hi: f64| mean(rows.iter().filter(|x| x[0] >= lo && x[0] < hi).map(|x| x[REGIONS]));
+        let q = |lo: f64, hi: f64| mean(rows.iter().filter(|x| x.time >= lo && x.time < hi).map(|x| x.dense_regions));
         q(from + 3.0 * span, from + 4.0 * span + 1.0) - q(from, from + span)
     }))
 }

@@ -1,6 +1,7 @@
 //! One function per claim: its measurement over replicas, the numbers the report prints, and its verdict by
-//! the criterion stated in [`super::CRITERIA`].
+//! the criterion stated in [`super::criteria`], with the thresholds of [`super::THRESHOLDS`] (`T` here).
 
+use super::THRESHOLDS as T;
 use super::*;
 
 /// Every row of one reading's table.
@@ -30,7 +31,7 @@ fn claim_1(r: &Reading, reference: &Done) -> Row {
     let lowest = scan.first().map(|s| separates(s.1).0);
     let ok1 = lowest == Some(Decision::No)
         && separates(reference).0 == Decision::Yes
-        && located.is_some_and(|(m, _, _)| (0.2..=0.4).contains(&m));
+        && located.is_some_and(|(m, _, _)| (T.transition_band[0]..=T.transition_band[1]).contains(&m));
     Row {
         number: 1,
         claim: "uniform below ε ≈ 0.3; above, coexisting dense and dilute regions",
@@ -61,8 +62,8 @@ fn claim_2(r: &Reading, reference: &Done) -> Row {
             let (wl_, w0) = (region_width(l), region_width(reference));
             separates(s).0 == Decision::No
                 && separates(l).0 == Decision::Yes
-                && rl.mean - r0.mean > 2.0 * rl.stderr.hypot(r0.stderr)
-                && (0.5..=2.0).contains(&(wl_.mean / w0.mean))
+                && rl.mean - r0.mean > T.width_regions_sigmas * rl.stderr.hypot(r0.stderr)
+                && (1.0 / T.width_factor..=T.width_factor).contains(&(wl_.mean / w0.mean))
         }
         _ => false,
     };
@@ -179,7 +180,9 @@ fn claim_5(reference: &Done) -> Row {
     let kl = across(reference.replicas.iter().map(|x| x.report.summary.kurtosis_dilute.map_or(f64::NAN, |e| e.mean)));
     let td = across(reference.replicas.iter().map(|x| tail(&x.report.u, &x.report.f_dense)));
     let tl = across(reference.replicas.iter().map(|x| tail(&x.report.u, &x.report.f_dilute)));
-    let ok5 = (kl.mean - 3.0).abs() < 0.3 && kd.mean - 3.0 > 0.3 && kd.mean - 3.0 > 3.0 * kd.stderr;
+    let ok5 = (kl.mean - 3.0).abs() < T.kurtosis_margin
+        && kd.mean - 3.0 > T.kurtosis_margin
+        && kd.mean - 3.0 > T.kurtosis_sigmas * kd.stderr;
     Row {
         number: 5,
         claim: "f(u_x) Gaussian in the dilute region, non-Gaussian tails in the dense region",
@@ -244,8 +247,12 @@ fn claim_7(reference: &Done, plan: &Plan) -> Row {
         None => ("record too short for a Welch spectrum with a background fit".to_string(), Verdict::Undecided),
         Some(p) => {
             let pos = peak_positions(reference, p.bin);
-            let agree = pos.iter().filter(|(xp, xi, sd)| (xp - xi).abs() <= (2.0 * sd).max(20.0)).count();
-            let ok = p.significant() && p.resolved() && (2e-4..=8e-4).contains(&p.omega) && 2 * agree > pos.len();
+            let near = |sd: f64| (T.interface_sds * sd).max(T.interface_floor);
+            let agree = pos.iter().filter(|(xp, xi, sd)| (xp - xi).abs() <= near(*sd)).count();
+            let ok = p.p_value < T.spectrum_p
+                && p.bin >= T.spectrum_bins
+                && T.spectrum_band().contains(&p.omega)
+                && 2 * agree > pos.len();
             (
                 format!(
                     "Welch, {} segments of {:.3e} time units: peak at ω = {:.2e} (bin {}, resolution {:.2e}), {:.2} × the background (corner {:.2e}), p = {:.2e}; \
@@ -317,7 +324,7 @@ fn claim_8(r: &Reading) -> Row {
             "W = 52: {}; F ∝ N^({b:.3} ± {be:.3}), T_x ∝ N^({bt:.3} ± {bte:.3}); plot `flux.svg`",
             text8.join("; ")
         ),
-        verdict: if b.is_finite() { Verdict::of(b - 0.5 > 3.0 * be) } else { Verdict::Undecided },
+        verdict: if b.is_finite() { Verdict::of(b - 0.5 > T.flux_sigmas * be) } else { Verdict::Undecided },
     }
 }
 
@@ -337,7 +344,7 @@ fn claim_9(reference: &Done) -> Row {
         verdict: if separates(reference).0 != Decision::Yes || !(p1.is_finite() && p2.is_finite()) {
             Verdict::Undecided
         } else {
-            Verdict::of(p1 >= 0.01 && p2 >= 0.01)
+            Verdict::of(p1 >= T.consistent_p && p2 >= T.consistent_p)
         },
     }
 }
@@ -374,7 +381,11 @@ fn claim_10(reference: &Done) -> Row {
             flux.iter().map(|(x, a, b)| format!("x = {x:.0}: {} / {}", fmt(a), fmt(b))).collect::<Vec<_>>().join("; "),
             if p_s < 0.01 { " — opposite fluxes below and above: a circulation" } else { "" }
         ),
-        verdict: if separates(reference).0 == Decision::Yes { Verdict::of(p_t >= 0.01) } else { Verdict::Undecided },
+        verdict: if separates(reference).0 == Decision::Yes {
+            Verdict::of(p_t >= T.consistent_p)
+        } else {
+            Verdict::Undecided
+        },
     }
 }
 
@@ -397,7 +408,7 @@ fn claim_11(r: &Reading) -> Row {
             "of {} separating replicas at W = 624 (every base and ε), {left} denser on the left; two-sided binomial p = {p11:.3}",
             signs.len()
         ),
-        verdict: if signs.len() < 4 { Verdict::Undecided } else { Verdict::of(p11 >= 0.01) },
+        verdict: if signs.len() < 4 { Verdict::Undecided } else { Verdict::of(p11 >= T.consistent_p) },
     }
 }
 
@@ -406,8 +417,9 @@ fn claim_12(r: &Reading) -> Option<Row> {
     let t_ref = reference_temperature(1.0, PAPER_NU0);
     let d = r.case(&Kind::Epsilon(0.2))?;
     let h = homogeneous(d, t_ref);
-    let within = |e: &Estimate, target: f64| (e.mean / target - 1.0).abs() <= 0.15;
-    let decided = h.nu0.stderr < 0.05 * h.nu0.mean && h.scale_height.stderr < 0.05 * h.scale_height.mean;
+    let within = |e: &Estimate, target: f64| (e.mean / target - 1.0).abs() <= T.homogeneous_tolerance;
+    let precise = |e: &Estimate| e.stderr < T.homogeneous_decided * e.mean;
+    let decided = precise(&h.nu0) && precise(&h.scale_height);
     Some(Row {
         number: 12,
         claim: "the homogeneous bed is the dilute isothermal gas ν° e^{−gz/T} of the parameter mapping",
@@ -422,7 +434,7 @@ fn claim_12(r: &Reading) -> Option<Row> {
             navier_stokes_row12(&d.case, &h, t_ref)
         ),
         verdict: if decided {
-            Verdict::of(within(&h.nu0, 0.077) && within(&h.scale_height, t_ref))
+            Verdict::of(within(&h.nu0, PAPER_NU0) && within(&h.scale_height, t_ref))
         } else {
             Verdict::Undecided
         },

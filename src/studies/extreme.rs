@@ -27,20 +27,20 @@ pub const ENERGY_TOLERANCE: f64 = 1e-9;
 
 /// The case files, embedded so that `granular stress` runs from anywhere.
 const FILES: [(&str, &str); 14] = [
-    ("collapse_unguarded", include_str!("../scenes/stress/collapse_unguarded.toml")),
-    ("collapse_guarded", include_str!("../scenes/stress/collapse_guarded.toml")),
-    ("bed_at_rest", include_str!("../scenes/stress/bed_at_rest.toml")),
-    ("bed_at_rest_unguarded", include_str!("../scenes/stress/bed_at_rest_unguarded.toml")),
-    ("vibrating_tiny_amplitude", include_str!("../scenes/stress/vibrating_tiny_amplitude.toml")),
-    ("vibrating_huge_acceleration", include_str!("../scenes/stress/vibrating_huge_acceleration.toml")),
-    ("vibrating_fast_base_cold_discs", include_str!("../scenes/stress/vibrating_fast_base_cold_discs.toml")),
-    ("elastic_energy_drift", include_str!("../scenes/stress/elastic_energy_drift.toml")),
-    ("dense_crystal", include_str!("../scenes/stress/dense_crystal.toml")),
-    ("compression", include_str!("../scenes/stress/compression.toml")),
-    ("polydisperse", include_str!("../scenes/stress/polydisperse.toml")),
-    ("single_disc", include_str!("../scenes/stress/single_disc.toml")),
-    ("launched_disc", include_str!("../scenes/stress/launched_disc.toml")),
-    ("long_clock", include_str!("../scenes/stress/long_clock.toml")),
+    ("collapse_unguarded", include_str!("../../scenes/stress/collapse_unguarded.toml")),
+    ("collapse_guarded", include_str!("../../scenes/stress/collapse_guarded.toml")),
+    ("bed_at_rest", include_str!("../../scenes/stress/bed_at_rest.toml")),
+    ("bed_at_rest_unguarded", include_str!("../../scenes/stress/bed_at_rest_unguarded.toml")),
+    ("vibrating_tiny_amplitude", include_str!("../../scenes/stress/vibrating_tiny_amplitude.toml")),
+    ("vibrating_huge_acceleration", include_str!("../../scenes/stress/vibrating_huge_acceleration.toml")),
+    ("vibrating_fast_base_cold_discs", include_str!("../../scenes/stress/vibrating_fast_base_cold_discs.toml")),
+    ("elastic_energy_drift", include_str!("../../scenes/stress/elastic_energy_drift.toml")),
+    ("dense_crystal", include_str!("../../scenes/stress/dense_crystal.toml")),
+    ("compression", include_str!("../../scenes/stress/compression.toml")),
+    ("polydisperse", include_str!("../../scenes/stress/polydisperse.toml")),
+    ("single_disc", include_str!("../../scenes/stress/single_disc.toml")),
+    ("launched_disc", include_str!("../../scenes/stress/launched_disc.toml")),
+    ("long_clock", include_str!("../../scenes/stress/long_clock.toml")),
 ];
 
 /// What a case must do.
@@ -175,7 +175,7 @@ impl Outcome {
 /// The cases; `long` gives the versions of `granular stress` (longer runs, larger systems).
 ///
 /// ```
-/// use granular::extreme::{cases, run_case};
+/// use granular::studies::extreme::{cases, run_case};
 ///
 /// let all = cases(false);
 /// let single = all.iter().find(|c| c.name.contains("single")).expect("a single-disc case");
@@ -307,7 +307,7 @@ fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(),
     if !reached {
         t.failure.push(format!("no events left at t = {}", s.sim_time));
     }
-    let samples = Scalars::read(&job.dir.join("samples.csv")).map_err(RunError::CheckFailed)?;
+    let samples = Scalars::read(&job.dir.join("samples.csv"))?;
     t.detail.push(format!("{} pair, {} boundary, {} cell events", s.events.pair, s.events.boundary, s.events.cell));
     match &case.check {
         Some(Check::ComesToRest { fraction }) => {
