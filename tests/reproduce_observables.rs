@@ -109,15 +109,15 @@ fn an_equilibrium_bed_has_zero_net_flux_and_a_planted_drift_is_measured() {
     let expected = 0.3 * (n as f64 / width) * p_low;
     for j in (5..100).step_by(10) {
         for (f, e, p) in [
-            (still.flux_low[j], still.flux_low_stderr[j], p_low),
-            (still.flux_high[j], still.flux_high_stderr[j], 1.0 - p_low),
+            (still.flux.flux_low[j], still.flux.flux_low_stderr[j], p_low),
+            (still.flux.flux_high[j], still.flux.flux_high_stderr[j], 1.0 - p_low),
         ] {
             // 20 values: some |z| > 4 by chance has p ≈ 1.3 × 10⁻³.
             assert!(f.abs() < 4.0 * exact(p), "column {j}: {f} (exact error {}) in an equilibrium bed", exact(p));
             // The block error (20 blocks: ±16 % by itself) estimates the exact one.
             assert!((e / exact(p) - 1.0).abs() < 0.5, "column {j}: block error {e}, exact {}", exact(p));
         }
-        let f = drifting.flux_low[j];
+        let f = drifting.flux.flux_low[j];
         assert!((f - expected).abs() < 4.0 * exact(p_low), "column {j}: {f}, planted {expected}");
         assert!(f > 10.0 * exact(p_low));
     }

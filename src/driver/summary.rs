@@ -1,6 +1,7 @@
 //! `summary.json`, typed: written from [`Summary`] and read back through it by every command that uses a run's
 //! results (`compare-bases`, `sweep`/`collect`, `reproduce`, `work-precision`).
 
+use crate::observe::SummaryEntry;
 use crate::observe::bed::BoxSummary;
 use crate::observe::scalars::ScalarReport;
 use crate::stats::nan_if_null;
@@ -174,8 +175,13 @@ impl Summary {
         self.observables.observers.get(key).and_then(|v| T::deserialize(v).ok())
     }
 
+    /// The typed entry `T` of the observer that writes it, if the run had that observer.
+    pub fn entry<T: SummaryEntry>(&self) -> Option<T> {
+        self.observer(T::KEY)
+    }
+
     /// The box observer's results, if the run had it.
     pub fn box_results(&self) -> Option<BoxSummary> {
-        self.observer("box")
+        self.entry()
     }
 }

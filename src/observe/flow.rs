@@ -11,7 +11,7 @@
 //! changes of C(x) between columns where C differs from 0 by more than [`SIGNIFICANT`] standard errors (0 when no
 //! column does). Without mean flow C(x)/stderr is a standard normal per column: χ²/dof of C against 0 is ≈ 1.
 
-use super::{Observer, ReadError, load_postcard, save_postcard};
+use super::{Observer, ReadError, SummaryEntry, load_postcard, save_postcard};
 use crate::engine::SimView;
 use crate::output::svg;
 use crate::stats::{Estimate, independent};
@@ -155,6 +155,10 @@ pub struct FlowSummary {
     /// Mean roll width W / rolls (NaN without rolls).
     #[serde(deserialize_with = "crate::stats::nan_if_null")]
     pub roll_width: f64,
+}
+
+impl SummaryEntry for FlowSummary {
+    const KEY: &'static str = "velocity_field";
 }
 
 impl VelocityField {
@@ -442,7 +446,7 @@ impl Observer for VelocityField {
 
     fn summarise(&self, from: f64, _sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
         let r = self.report(from);
-        vec![("velocity_field".into(), serde_json::to_value(r.summary).expect("summary serialises"))]
+        vec![r.summary.entry()]
     }
 
     fn files(&self, from: f64) -> Vec<(String, String)> {

@@ -7,7 +7,7 @@
 //! Σ_pairs x_ij Δp_x / t, so the collisional part is P less the kinetic one. The mechanical argument for
 //! separation (Argentina, Clerc & Soto, PRL 89, 044301, 2002) is the sign of dP/dN at fixed drive.
 
-use super::{Observer, ReadError, load_postcard, save_postcard, side_walls};
+use super::{Observer, ReadError, SummaryEntry, load_postcard, save_postcard, side_walls};
 use crate::engine::SimView;
 use crate::stats::{Estimate, block_average};
 use serde::{Deserialize, Serialize};
@@ -39,6 +39,10 @@ pub struct LateralSummary {
     pub weight_moment: Estimate,
     /// Number of side walls found (0: no pressure).
     pub walls: usize,
+}
+
+impl SummaryEntry for LateralSummary {
+    const KEY: &'static str = "lateral_pressure";
 }
 
 /// The lateral-pressure observer.
@@ -104,7 +108,7 @@ impl Observer for LateralPressure {
     }
 
     fn summarise(&self, from: f64, _sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
-        vec![("lateral_pressure".into(), serde_json::to_value(self.summary(from)).expect("a summary serialises"))]
+        vec![self.summary(from).entry()]
     }
 
     fn save_state(&self) -> Vec<u8> {

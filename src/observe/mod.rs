@@ -63,6 +63,18 @@ pub fn side_walls(boundaries: &[Box<dyn crate::boundary::Boundary>]) -> [Vec<usi
     [on(BoxSide::Left), on(BoxSide::Right)]
 }
 
+/// An observer's typed entry in summary.json's `observables`, and the key it is written under (the observer's
+/// registered name): `Summary::entry::<BoxSummary>()` reads it back without naming the key.
+pub trait SummaryEntry: serde::Serialize + serde::de::DeserializeOwned {
+    /// The key in `observables`.
+    const KEY: &'static str;
+
+    /// The `(key, value)` pair an observer's `summarise` returns.
+    fn entry(&self) -> (String, serde_json::Value) {
+        (Self::KEY.into(), serde_json::to_value(self).expect("a summary serialises"))
+    }
+}
+
 /// Save an observer's state with postcard (the checkpoint format).
 pub fn save_postcard<T: serde::Serialize>(state: &T) -> Vec<u8> {
     postcard::to_stdvec(state).expect("observer state serialises")

@@ -164,11 +164,11 @@ fn curve(summaries: &[Summary], reference: &VibratedBox, plan: &Plan) -> Result<
     let mut points = vec![];
     for (k, &n) in plan.n_sigma.iter().rev().enumerate() {
         let runs = &summaries[k * plan.replicas..(k + 1) * plan.replicas];
-        let lateral: Vec<LateralSummary> =
-            runs.iter()
-                .map(|s| s.observer("lateral_pressure"))
-                .collect::<Option<_>>()
-                .ok_or_else(|| RunError::CheckFailed(format!("n_{n}: a run has no lateral_pressure entry")))?;
+        let lateral: Vec<LateralSummary> = runs
+            .iter()
+            .map(|s| s.entry::<LateralSummary>())
+            .collect::<Option<_>>()
+            .ok_or_else(|| RunError::CheckFailed(format!("n_{n}: a run has no lateral_pressure entry")))?;
         if lateral.iter().any(|l| l.walls != 2) {
             return Err(RunError::CheckFailed(format!("n_{n}: the box needs one wall facing +x and one facing −x")));
         }

@@ -277,7 +277,7 @@ pub fn phase_diagram(
             let s = Summary::read(&j.dir)?;
             let b = s.box_results().ok_or_else(|| RunError::CheckFailed(format!("{}: no box results", j.label)))?;
             let f = s
-                .observer::<FlowSummary>("velocity_field")
+                .entry::<FlowSummary>()
                 .ok_or_else(|| RunError::CheckFailed(format!("{}: no velocity_field results", j.label)))?;
             replicas.push((b, f));
         }

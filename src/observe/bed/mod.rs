@@ -9,7 +9,7 @@
 //! smoothed Ñ has a standard deviation of about 1/√42 ≈ 0.15, so +0.4 is 2.6 of them: a uniform bed shows a
 //! spurious region in a few per cent of its samples, a separated bed in nearly all.
 
-use super::{Observer, ReadError, load_postcard, save_postcard};
+use super::{Observer, ReadError, SummaryEntry, load_postcard, save_postcard};
 use crate::engine::SimView;
 use crate::stats::structure::{OrnsteinZernike, StructureFactor, cosine_structure_factor, ornstein_zernike};
 use crate::stats::{Estimate, block_average, nan_if_null};
@@ -361,7 +361,7 @@ impl Observer for BoxObservable {
 
     fn summarise(&self, from: f64, _sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
         let summary = self.report(from).summary;
-        vec![("box".into(), serde_json::to_value(summary).expect("a summary serialises"))]
+        vec![summary.entry()]
     }
 
     fn files(&self, from: f64) -> Vec<(String, String)> {

@@ -3,74 +3,168 @@
 
 use super::*;
 
-/// What the observer found, with error bars.
+/// A CSV file of equal-length columns beside summary.json, declared once: the struct's fields are the file's
+/// columns in order, and the header is their names.
+macro_rules! csv_table {
+    ($(#[$meta:meta])* $name:ident = $file:literal { $($(#[$fmeta:meta])* $field:ident),+ $(,)? }) => {
+        $(#[$meta])*
+        #[derive(Clone, Debug, Default, PartialEq, Serialize)]
+        pub struct $name {
+            $($(#[$fmeta])* pub $field: Vec<f64>,)+
+        }
+
+        impl $name {
+            /// The file's name.
+            pub const FILE: &'static str = $file;
+
+            /// The header: the field names in order.
+            pub fn header() -> String {
+                [$(stringify!($field)),+].join(",")
+            }
+
+            /// The file's name and text (shortest round-trip decimals; a short column is padded with NaN).
+            pub fn file(&self) -> (String, String) {
+                (Self::FILE.into(), table(&Self::header(), &[$(self.$field.as_slice()),+]))
+            }
+
+            /// The table read back from the run's folder, every number bit for bit.
+            pub fn read(dir: &Path) -> Result<Self, ReadError> {
+                let mut cols = read_columns(&dir.join(Self::FILE), &Self::header())?.into_iter();
+                Ok(Self { $($field: cols.next().unwrap_or_default(),)+ })
+            }
+        }
+    };
+}
+
+csv_table! {
+    /// Time-averaged Ñ(x) per column bin.
+    ColumnTable = "columns.csv" {
+        /// Bin centres.
+        x,
+        /// Ñ.
+        scaled_density,
+        /// Its standard error (block averages).
+        stderr,
+    }
+}
+
+csv_table! {
+    /// g(r) in the strip y < 4σ above the base, per region (reference: the same strip at the previous g(r) sample).
+    PairTable = "pair_distribution.csv" {
+        /// Bin centres r.
+        r,
+        /// g(r) in the dense columns.
+        g_dense,
+        /// Its standard error.
+        g_dense_stderr,
+        /// g(r) in the dilute columns.
+        g_dilute,
+        /// Its standard error.
+        g_dilute_stderr,
+    }
+}
+
+csv_table! {
+    /// f(u) of u = u_x/√⟨u_x²⟩ per region.
+    VelocityTable = "velocity_distribution.csv" {
+        /// Bin centres u.
+        u,
+        /// f(u) in the dense columns.
+        f_dense,
+        /// Its standard error.
+        f_dense_stderr,
+        /// f(u) in the dilute columns.
+        f_dilute,
+        /// Its standard error.
+        f_dilute_stderr,
+    }
+}
+
+csv_table! {
+    /// Number density and temperature against height, each with its standard error over blocks of 200 samples.
+    ProfileTable = "profiles.csv" {
+        /// Bin centres, height above the base's mean plane.
+        height,
+        /// Number density.
+        density,
+        /// Its standard error.
+        density_stderr,
+        /// Temperature.
+        temperature,
+        /// Its standard error.
+        temperature_stderr,
+    }
+}
+
+csv_table! {
+    /// Temporal spectrum of Ñ(x, t), power summed over x.
+    SpectrumTable = "spectrum.csv" {
+        /// Radian frequencies.
+        omega,
+        /// Power.
+        power,
+    }
+}
+
+csv_table! {
+    /// Net horizontal particle flux across the vertical line at each column centre (discs per unit time), below
+    /// and above the height split, with standard errors over blocks.
+    FluxTable = "flux.csv" {
+        /// Column centres.
+        x,
+        /// Below the split.
+        flux_low,
+        /// Its standard error.
+        flux_low_stderr,
+        /// Above the split.
+        flux_high,
+        /// Its standard error.
+        flux_high_stderr,
+    }
+}
+
+csv_table! {
+    /// Welch spectrum of Ñ(x, t) summed over x: mean power over segments and its standard error.
+    WelchTable = "welch.csv" {
+        /// Radian frequencies.
+        omega,
+        /// Mean power.
+        power,
+        /// Its standard error over segments.
+        stderr,
+        /// Segments averaged (the same in every row).
+        segments,
+    }
+}
+
+impl WelchTable {
+    /// Segments averaged.
+    pub fn segment_count(&self) -> usize {
+        self.segments.first().map_or(0, |&m| m as usize)
+    }
+}
+
+/// What the observer found, with error bars: the scalars of summary.json and the curves of the CSV files beside it.
 #[derive(Clone, Debug, Serialize)]
 pub struct BoxReport {
     /// The scalar results (summary.json's `observables.box`).
     pub summary: BoxSummary,
-    /// Column bin width and the x of each bin centre.
+    /// Column bin width.
     pub bin: f64,
-    /// Bin centres.
-    pub x: Vec<f64>,
-    /// Time-averaged Ñ(x) and its standard error per bin.
-    pub scaled_density: Vec<f64>,
-    /// Standard error of `scaled_density` per bin (block averages).
-    pub scaled_density_stderr: Vec<f64>,
-    /// g(r) in the strip y < 4σ above the base, per region (reference: the same strip at the previous g(r)
-    /// sample); peak value near contact.
-    pub r: Vec<f64>,
-    /// g(r) in the dense columns.
-    pub g_dense: Vec<f64>,
-    /// Its standard error.
-    pub g_dense_stderr: Vec<f64>,
-    /// g(r) in the dilute columns.
-    pub g_dilute: Vec<f64>,
-    /// Its standard error.
-    pub g_dilute_stderr: Vec<f64>,
-    /// f(u) of u = u_x/√⟨u_x²⟩ per region.
-    pub u: Vec<f64>,
-    /// f(u) in the dense columns.
-    pub f_dense: Vec<f64>,
-    /// Its standard error.
-    pub f_dense_stderr: Vec<f64>,
-    /// f(u) in the dilute columns.
-    pub f_dilute: Vec<f64>,
-    /// Its standard error.
-    pub f_dilute_stderr: Vec<f64>,
-    /// Number density and temperature against height. Every curve's error bar is the standard error over
-    /// blocks of 200 samples.
-    pub height: Vec<f64>,
-    /// Number density per height bin.
-    pub density_profile: Vec<f64>,
-    /// Its standard error.
-    pub density_profile_stderr: Vec<f64>,
-    /// Temperature per height bin.
-    pub temperature_profile: Vec<f64>,
-    /// Its standard error.
-    pub temperature_profile_stderr: Vec<f64>,
-    /// Temporal spectrum of Ñ(x, t): radian frequencies, power summed over x, the dominant frequency and where
-    /// (the column) its power is largest.
-    pub frequencies: Vec<f64>,
-    /// Power at each frequency, summed over x.
-    pub power: Vec<f64>,
-    /// Net horizontal particle flux across the vertical line at each column centre (discs per unit time), below
-    /// and above the height split, with standard errors over blocks.
-    pub flux_low: Vec<f64>,
-    /// Its standard error.
-    pub flux_low_stderr: Vec<f64>,
-    /// Above the split.
-    pub flux_high: Vec<f64>,
-    /// Its standard error.
-    pub flux_high_stderr: Vec<f64>,
-    /// Welch spectrum of Ñ(x, t) summed over x: radian frequencies, mean power over segments, its standard error,
-    /// and the number of segments (the same in every row).
-    pub welch_omega: Vec<f64>,
-    /// Mean power.
-    pub welch_power: Vec<f64>,
-    /// Its standard error over segments.
-    pub welch_stderr: Vec<f64>,
-    /// Segments averaged.
-    pub welch_segments: usize,
+    /// Ñ(x).
+    pub columns: ColumnTable,
+    /// g(r) per region.
+    pub pair: PairTable,
+    /// f(u) per region.
+    pub velocity: VelocityTable,
+    /// Density and temperature against height.
+    pub profiles: ProfileTable,
+    /// The FFT spectrum.
+    pub spectrum: SpectrumTable,
+    /// The net horizontal flux per column, below and above the split.
+    pub flux: FluxTable,
+    /// The Welch spectrum.
+    pub welch: WelchTable,
     /// Welch power per frequency (the first 128 bins, rows) and column (entries): the paper's Fig. 5.
     pub welch_map: Vec<Vec<f64>>,
     /// The per-sample record (`series.csv`'s rows).
@@ -197,7 +291,8 @@ impl BoxObserver {
         let keep: Vec<usize> = (0..self.times.len()).filter(|&k| self.times[k] >= from).collect();
         let blocks: Vec<&Histograms> = self.blocks.iter().filter(|b| b.start >= from && b.samples > 0).collect();
         let bw = self.width / self.bins as f64;
-        let (scaled_density, scaled_density_stderr) = self.column_profile(&keep);
+        let x: Vec<f64> = (0..self.bins).map(|j| (j as f64 + 0.5) * bw).collect();
+        let (scaled_density, stderr) = self.column_profile(&keep);
         let c = Curves::over(&blocks, self.width, self.bins);
         let (frequencies, power, dominant_frequency, dominant_x) = self.spectrum(&keep);
         let (welch_omega, welch_power, welch_stderr, welch_segments, welch_map) = self.welch(&keep);
@@ -208,41 +303,43 @@ impl BoxObserver {
         let Curves {
             g: [(g_dense, g_dense_stderr), (g_dilute, g_dilute_stderr)],
             f: [(f_dense, f_dense_stderr), (f_dilute, f_dilute_stderr)],
-            density: (density_profile, density_profile_stderr),
-            temperature: (temperature_profile, temperature_profile_stderr),
+            density: (density, density_stderr),
+            temperature: (temperature, temperature_stderr),
             flux: [(flux_low, flux_low_stderr), (flux_high, flux_high_stderr)],
         } = c;
         BoxReport {
             summary,
             bin: bw,
-            x: (0..self.bins).map(|j| (j as f64 + 0.5) * bw).collect(),
-            scaled_density,
-            scaled_density_stderr,
-            r: (0..GR_BINS).map(|b| (b as f64 + 0.5) * GR_BIN).collect(),
-            g_dense,
-            g_dense_stderr,
-            g_dilute,
-            g_dilute_stderr,
-            u: (0..VEL_BINS).map(|b| -VEL_RANGE + (b as f64 + 0.5) * VEL_BIN).collect(),
-            f_dense,
-            f_dense_stderr,
-            f_dilute,
-            f_dilute_stderr,
-            height: (0..HEIGHT_BINS).map(|b| (b as f64 + 0.5) * HEIGHT_BIN).collect(),
-            density_profile,
-            density_profile_stderr,
-            temperature_profile,
-            temperature_profile_stderr,
-            frequencies,
-            power,
-            flux_low,
-            flux_low_stderr,
-            flux_high,
-            flux_high_stderr,
-            welch_omega,
-            welch_power,
-            welch_stderr,
-            welch_segments,
+            columns: ColumnTable { x: x.clone(), scaled_density, stderr },
+            pair: PairTable {
+                r: (0..GR_BINS).map(|b| (b as f64 + 0.5) * GR_BIN).collect(),
+                g_dense,
+                g_dense_stderr,
+                g_dilute,
+                g_dilute_stderr,
+            },
+            velocity: VelocityTable {
+                u: (0..VEL_BINS).map(|b| -VEL_RANGE + (b as f64 + 0.5) * VEL_BIN).collect(),
+                f_dense,
+                f_dense_stderr,
+                f_dilute,
+                f_dilute_stderr,
+            },
+            profiles: ProfileTable {
+                height: (0..HEIGHT_BINS).map(|b| (b as f64 + 0.5) * HEIGHT_BIN).collect(),
+                density,
+                density_stderr,
+                temperature,
+                temperature_stderr,
+            },
+            spectrum: SpectrumTable { omega: frequencies, power },
+            flux: FluxTable { x, flux_low, flux_low_stderr, flux_high, flux_high_stderr },
+            welch: WelchTable {
+                segments: vec![welch_segments as f64; welch_omega.len()],
+                omega: welch_omega,
+                power: welch_power,
+                stderr: welch_stderr,
+            },
             welch_map,
             series: self.series_rows(),
             structure_factor,
@@ -434,164 +531,79 @@ pub struct BoxSummary {
     pub ornstein_zernike: Option<OrnsteinZernike>,
 }
 
+impl SummaryEntry for BoxSummary {
+    const KEY: &'static str = "box";
+}
+
 impl BoxReport {
     /// Profiles, distributions and spectra as CSV files (name, contents) beside summary.json.
     pub fn files(&self) -> Vec<(String, String)> {
+        let sq = &self.structure_factor;
+        let series: Vec<Vec<f64>> = (0..9).map(|c| self.series.iter().map(|r| r.values()[c]).collect()).collect();
+        let series: Vec<&[f64]> = series.iter().map(Vec::as_slice).collect();
         vec![
-            (
-                "columns.csv".into(),
-                table(COLUMNS_HEADER, &[&self.x, &self.scaled_density, &self.scaled_density_stderr]),
-            ),
-            (
-                "pair_distribution.csv".into(),
-                table(
-                    PAIR_HEADER,
-                    &[&self.r, &self.g_dense, &self.g_dense_stderr, &self.g_dilute, &self.g_dilute_stderr],
-                ),
-            ),
-            (
-                "velocity_distribution.csv".into(),
-                table(
-                    VELOCITY_HEADER,
-                    &[&self.u, &self.f_dense, &self.f_dense_stderr, &self.f_dilute, &self.f_dilute_stderr],
-                ),
-            ),
-            (
-                "profiles.csv".into(),
-                table(
-                    PROFILES_HEADER,
-                    &[
-                        &self.height,
-                        &self.density_profile,
-                        &self.density_profile_stderr,
-                        &self.temperature_profile,
-                        &self.temperature_profile_stderr,
-                    ],
-                ),
-            ),
-            ("spectrum.csv".into(), table(SPECTRUM_HEADER, &[&self.frequencies, &self.power])),
-            (
-                "flux.csv".into(),
-                table(
-                    FLUX_HEADER,
-                    &[&self.x, &self.flux_low, &self.flux_low_stderr, &self.flux_high, &self.flux_high_stderr],
-                ),
-            ),
-            (
-                "welch.csv".into(),
-                table(
-                    WELCH_HEADER,
-                    &[
-                        &self.welch_omega,
-                        &self.welch_power,
-                        &self.welch_stderr,
-                        &vec![self.welch_segments as f64; self.welch_omega.len()],
-                    ],
-                ),
-            ),
-            ("welch_map.csv".into(), self.welch_map_csv()),
-            (
-                "structure_factor.csv".into(),
-                table(
-                    STRUCTURE_HEADER,
-                    &[&self.structure_factor.q, &self.structure_factor.s, &self.structure_factor.stderr],
-                ),
-            ),
-            ("series.csv".into(), {
-                let cols: Vec<Vec<f64>> = (0..9).map(|c| self.series.iter().map(|r| r.values()[c]).collect()).collect();
-                let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
-                table(SeriesRow::HEADER, &refs)
-            }),
+            self.columns.file(),
+            self.pair.file(),
+            self.velocity.file(),
+            self.profiles.file(),
+            self.spectrum.file(),
+            self.flux.file(),
+            self.welch.file(),
+            (WELCH_MAP_FILE.into(), self.welch_map_csv()),
+            (STRUCTURE_FILE.into(), table(STRUCTURE_HEADER, &[&sq.q, &sq.s, &sq.stderr])),
+            (SERIES_FILE.into(), table(SeriesRow::HEADER, &series)),
         ]
     }
 
     /// `welch_map.csv`: the frequency, then the Welch power of each column.
     fn welch_map_csv(&self) -> String {
-        let mut cols: Vec<Vec<f64>> = vec![self.welch_omega.iter().take(self.welch_map.len()).copied().collect()];
-        for j in 0..self.x.len() {
+        let mut cols: Vec<Vec<f64>> = vec![self.welch.omega.iter().take(self.welch_map.len()).copied().collect()];
+        for j in 0..self.columns.x.len() {
             cols.push(self.welch_map.iter().map(|row| row.get(j).copied().unwrap_or(f64::NAN)).collect());
         }
         let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
-        table(&map_header(&self.x), &refs)
+        table(&map_header(&self.columns.x), &refs)
     }
 
     /// Read a finished run's report back from its folder: the scalars from `summary.json` (through the typed
     /// summary) and the curves from the CSV files [`BoxReport::files`] wrote. Every number comes back bit for bit
     /// (the files hold shortest round-trip decimals).
     pub fn read(dir: &Path, summary: &BoxSummary) -> Result<BoxReport, ReadError> {
-        let columns = |name: &str, header: &str| read_columns(&dir.join(name), header);
-        let mut c = columns("columns.csv", COLUMNS_HEADER)?.into_iter();
-        let mut g = columns("pair_distribution.csv", PAIR_HEADER)?.into_iter();
-        let mut f = columns("velocity_distribution.csv", VELOCITY_HEADER)?.into_iter();
-        let mut p = columns("profiles.csv", PROFILES_HEADER)?.into_iter();
-        let mut s = columns("spectrum.csv", SPECTRUM_HEADER)?.into_iter();
-        let mut fl = columns("flux.csv", FLUX_HEADER)?.into_iter();
-        let mut we = columns("welch.csv", WELCH_HEADER)?.into_iter();
-        let series_cols = columns("series.csv", SeriesRow::HEADER)?;
+        let columns = ColumnTable::read(dir)?;
+        let map = read_columns(&dir.join(WELCH_MAP_FILE), &map_header(&columns.x))?;
+        let welch_map: Vec<Vec<f64>> = (0..map[0].len()).map(|k| map[1..].iter().map(|c| c[k]).collect()).collect();
+        let series = read_columns(&dir.join(SERIES_FILE), SeriesRow::HEADER)?;
+        let series: Vec<SeriesRow> =
+            (0..series[0].len()).map(|k| SeriesRow::from_values(std::array::from_fn(|c| series[c][k]))).collect();
         // Runs written before the structure factor was kept have no file for it.
-        let mut sq = if dir.join("structure_factor.csv").exists() {
-            columns("structure_factor.csv", STRUCTURE_HEADER)?.into_iter()
+        let structure_factor = if dir.join(STRUCTURE_FILE).exists() {
+            let mut sq = read_columns(&dir.join(STRUCTURE_FILE), STRUCTURE_HEADER)?.into_iter();
+            let mut next = || sq.next().unwrap_or_default();
+            StructureFactor { q: next(), s: next(), stderr: next() }
         } else {
-            Vec::new().into_iter()
+            StructureFactor { q: vec![], s: vec![], stderr: vec![] }
         };
-        let next = |it: &mut std::vec::IntoIter<Vec<f64>>| it.next().unwrap_or_default();
-        let x = next(&mut c);
-        let map_cols = columns("welch_map.csv", &map_header(&x))?;
-        let welch_map: Vec<Vec<f64>> =
-            (0..map_cols[0].len()).map(|k| map_cols[1..].iter().map(|c| c[k]).collect()).collect();
-        let series: Vec<SeriesRow> = (0..series_cols[0].len())
-            .map(|k| SeriesRow::from_values(std::array::from_fn(|c| series_cols[c][k])))
-            .collect();
-        let flux_x = next(&mut fl);
-        debug_assert_eq!(flux_x.len(), x.len());
-        let welch_omega = next(&mut we);
-        let welch_power = next(&mut we);
-        let welch_stderr = next(&mut we);
-        let welch_segments = next(&mut we).first().map_or(0, |&m| m as usize);
         Ok(BoxReport {
             summary: *summary,
             // Bin centres are (j + ½) × bin.
-            bin: x.first().map_or(f64::NAN, |x0| 2.0 * x0),
-            x,
-            scaled_density: next(&mut c),
-            scaled_density_stderr: next(&mut c),
-            r: next(&mut g),
-            g_dense: next(&mut g),
-            g_dense_stderr: next(&mut g),
-            g_dilute: next(&mut g),
-            g_dilute_stderr: next(&mut g),
-            u: next(&mut f),
-            f_dense: next(&mut f),
-            f_dense_stderr: next(&mut f),
-            f_dilute: next(&mut f),
-            f_dilute_stderr: next(&mut f),
-            height: next(&mut p),
-            density_profile: next(&mut p),
-            density_profile_stderr: next(&mut p),
-            temperature_profile: next(&mut p),
-            temperature_profile_stderr: next(&mut p),
-            frequencies: next(&mut s),
-            power: next(&mut s),
-            flux_low: next(&mut fl),
-            flux_low_stderr: next(&mut fl),
-            flux_high: next(&mut fl),
-            flux_high_stderr: next(&mut fl),
-            welch_omega,
-            welch_power,
-            welch_stderr,
-            welch_segments,
+            bin: columns.x.first().map_or(f64::NAN, |x0| 2.0 * x0),
+            columns,
+            pair: PairTable::read(dir)?,
+            velocity: VelocityTable::read(dir)?,
+            profiles: ProfileTable::read(dir)?,
+            spectrum: SpectrumTable::read(dir)?,
+            flux: FluxTable::read(dir)?,
+            welch: WelchTable::read(dir)?,
             welch_map,
             series,
-            structure_factor: StructureFactor { q: next(&mut sq), s: next(&mut sq), stderr: next(&mut sq) },
+            structure_factor,
         })
     }
 }
 
-const COLUMNS_HEADER: &str = "x,scaled_density,stderr";
-const PAIR_HEADER: &str = "r,g_dense,g_dense_stderr,g_dilute,g_dilute_stderr";
-const VELOCITY_HEADER: &str = "u,f_dense,f_dense_stderr,f_dilute,f_dilute_stderr";
-const PROFILES_HEADER: &str = "height,density,density_stderr,temperature,temperature_stderr";
-const SPECTRUM_HEADER: &str = "omega,power";
+const WELCH_MAP_FILE: &str = "welch_map.csv";
+const STRUCTURE_FILE: &str = "structure_factor.csv";
+const SERIES_FILE: &str = "series.csv";
 
 /// The columns of a CSV that `table` wrote, after checking its header.
 fn read_columns(path: &Path, header: &str) -> Result<Vec<Vec<f64>>, ReadError> {
@@ -629,8 +641,6 @@ fn map_header(x: &[f64]) -> String {
     }
     h
 }
-const FLUX_HEADER: &str = "x,flux_low,flux_low_stderr,flux_high,flux_high_stderr";
-const WELCH_HEADER: &str = "omega,power,stderr,segments";
 const STRUCTURE_HEADER: &str = "q,structure_factor,stderr";
 
 #[cfg(test)]
@@ -675,8 +685,13 @@ mod read_back_tests {
         }
         let report = obs.report(0.0);
         // Every kind of curve has data.
-        for curve in [&report.scaled_density, &report.g_dense, &report.f_dense, &report.density_profile, &report.power]
-        {
+        for curve in [
+            &report.columns.scaled_density,
+            &report.pair.g_dense,
+            &report.velocity.f_dense,
+            &report.profiles.density,
+            &report.spectrum.power,
+        ] {
             assert!(curve.iter().filter(|v| v.is_finite()).count() > 3, "{curve:?}");
         }
         assert!(report.summary.side_wall_flux.is_some() && report.summary.order_parameter.mean > 0.1);

@@ -68,8 +68,8 @@ fn profile_plots(r: &Reading, reference: &Done) -> Vec<Plot> {
     let widths = claims::width_scan(r);
     let other = widths.iter().rev().find(|(w, _)| *w != PAPER_WIDTH).map(|w| w.1);
     let profile = |d: &Done| {
-        let (m, e) = mirrored(d, |x| x.report.scaled_density.clone());
-        let x: Vec<f64> = d.replicas[0].report.x.iter().map(|x| x / d.case.width).collect();
+        let (m, e) = mirrored(d, |x| x.report.columns.scaled_density.clone());
+        let x: Vec<f64> = d.replicas[0].report.columns.x.iter().map(|x| x / d.case.width).collect();
         (x, m, e)
     };
     let (x0, m0, e0) = profile(reference);
@@ -156,9 +156,9 @@ fn homogeneous_plots(r: &Reading) -> Vec<Plot> {
 fn distribution_plots(r: &Reading, reference: &Done) -> Vec<Plot> {
     let mut files = vec![];
     // g(r).
-    let rr = reference.replicas[0].report.r.clone();
-    let (gd, ed) = per_bin(reference, |x| &x.report.g_dense);
-    let (gl, el) = per_bin(reference, |x| &x.report.g_dilute);
+    let rr = reference.replicas[0].report.pair.r.clone();
+    let (gd, ed) = per_bin(reference, |x| &x.report.pair.g_dense);
+    let (gl, el) = per_bin(reference, |x| &x.report.pair.g_dilute);
     let mut gs = vec![Series::with_err("dense", &rr, &gd, &ed), Series::with_err("dilute", &rr, &gl, &el)];
     let labels: Vec<String> = r
         .equilibrium
@@ -181,9 +181,9 @@ fn distribution_plots(r: &Reading, reference: &Done) -> Vec<Plot> {
         Scale::Linear,
     ));
     // f(u).
-    let u = reference.replicas[0].report.u.clone();
-    let (fd, fde) = per_bin(reference, |x| &x.report.f_dense);
-    let (fl, fle) = per_bin(reference, |x| &x.report.f_dilute);
+    let u = reference.replicas[0].report.velocity.u.clone();
+    let (fd, fde) = per_bin(reference, |x| &x.report.velocity.f_dense);
+    let (fl, fle) = per_bin(reference, |x| &x.report.velocity.f_dilute);
     let gauss: Vec<f64> = u.iter().map(|u| (-0.5 * u * u).exp() / std::f64::consts::TAU.sqrt()).collect();
     files.push(line_file(
         "velocity_distribution",
@@ -341,8 +341,8 @@ fn maps(out: &Path, r: &Reading, reference: &Done) -> Result<Vec<Plot>, RunError
             m
         })
         .collect();
-    let top = first.welch_omega.get(bins.saturating_sub(1)).copied().unwrap_or(1.0);
-    let bottom = first.welch_omega.get(1).copied().unwrap_or(0.0);
+    let top = first.welch.omega.get(bins.saturating_sub(1)).copied().unwrap_or(1.0);
+    let bottom = first.welch.omega.get(1).copied().unwrap_or(0.0);
     files.push((
         "welch_map",
         power_map(

@@ -160,27 +160,30 @@ fn compare(
     let box_summary =
         summary.box_results().ok_or_else(|| RunError::CheckFailed(format!("{}: no box observer", dir.display())))?;
     let r = BoxReport::read(dir, &box_summary)?;
-    let first = (0..r.height.len()).find(|&k| r.height[k] >= 1.0 && r.temperature_profile[k].is_finite());
+    let first =
+        (0..r.profiles.height.len()).find(|&k| r.profiles.height[k] >= 1.0 && r.profiles.temperature[k].is_finite());
     let measured = first
-        .map(|k| r.temperature_profile[k])
+        .map(|k| r.profiles.temperature[k])
         .ok_or_else(|| RunError::CheckFailed(format!("{}: no temperature above z = 1", dir.display())))?;
     let col =
         Column { base: crate::types::BaseLaw::Thermal { temperature: measured }, jump: false, ..column_of(scenario)? };
     let fitted = solve(&col)?;
     let mut bins = vec![];
-    for k in 0..r.height.len() {
+    for k in 0..r.profiles.height.len() {
         let (z, n, dn, t, dt) = (
-            r.height[k],
-            r.density_profile[k],
-            r.density_profile_stderr[k],
-            r.temperature_profile[k],
-            r.temperature_profile_stderr[k],
+            r.profiles.height[k],
+            r.profiles.density[k],
+            r.profiles.density_stderr[k],
+            r.profiles.temperature[k],
+            r.profiles.temperature_stderr[k],
         );
         if z < 1.0 || !(n > 0.0 && dn < 0.1 * n && t.is_finite()) {
             continue;
         }
         // Disc centres touch the base 0.5σ above it: the continuum's wall is there.
-        if let (Some(theory), Some(measured_base)) = (p.at(z - CONTACT), fitted.at(z - r.height[first.unwrap_or(0)])) {
+        if let (Some(theory), Some(measured_base)) =
+            (p.at(z - CONTACT), fitted.at(z - r.profiles.height[first.unwrap_or(0)]))
+        {
             bins.push(Bin {
                 z,
                 n_sim: (n, dn),

@@ -201,15 +201,15 @@ pub fn levels_in_windows(d: &Done) -> [Vec<Estimate>; 2] {
 /// replicas combined with their block errors.
 pub fn net_flux(d: &Done) -> Vec<(f64, Estimate, Estimate)> {
     let first = &d.replicas[0].report;
-    let bins = first.x.len();
+    let bins = first.columns.x.len();
     (1..8)
         .map(|k| {
             let j = (k * bins / 8).min(bins.saturating_sub(1));
             let band = |r: &Replica, low: bool| {
                 let (v, e) = if low {
-                    (&r.report.flux_low, &r.report.flux_low_stderr)
+                    (&r.report.flux.flux_low, &r.report.flux.flux_low_stderr)
                 } else {
-                    (&r.report.flux_high, &r.report.flux_high_stderr)
+                    (&r.report.flux.flux_high, &r.report.flux.flux_high_stderr)
                 };
                 let cols: Vec<usize> = (j.saturating_sub(2)..=(j + 2).min(bins - 1)).collect();
                 let n = cols.len() as f64;
@@ -223,7 +223,7 @@ pub fn net_flux(d: &Done) -> Vec<(f64, Estimate, Estimate)> {
             };
             let low: Vec<Estimate> = d.replicas.iter().map(|r| band(r, true)).collect();
             let high: Vec<Estimate> = d.replicas.iter().map(|r| band(r, false)).collect();
-            (first.x[j], combine(&low), combine(&high))
+            (first.columns.x[j], combine(&low), combine(&high))
         })
         .collect()
 }
@@ -233,8 +233,8 @@ pub fn net_flux(d: &Done) -> Vec<(f64, Estimate, Estimate)> {
 /// F = ∫ n(y) Z(φ(y)) √(T(y)/2π) dy.
 pub fn eos_flux(r: &Replica) -> f64 {
     let rep = &r.report;
-    let dy = rep.height.get(1).zip(rep.height.first()).map_or(f64::NAN, |(a, b)| a - b);
-    profiles::side_wall_rate(&rep.density_profile, &rep.temperature_profile, dy)
+    let dy = rep.profiles.height.get(1).zip(rep.profiles.height.first()).map_or(f64::NAN, |(a, b)| a - b);
+    profiles::side_wall_rate(&rep.profiles.density, &rep.profiles.temperature, dy)
 }
 
 /// The uniform bed against kinetic theory (criterion 12): replica-mean profiles, the dilute and hydrostatic
@@ -261,7 +261,7 @@ pub struct Homogeneous {
 /// Criterion 12 on the case `d` (the ε = 0.2 bed) with the paper's T_ref.
 pub fn homogeneous(d: &Done, t_ref: f64) -> Homogeneous {
     let first = &d.replicas[0].report;
-    let z = first.height.clone();
+    let z = first.profiles.height.clone();
     let dz = z.get(1).map_or(0.5, |z1| z1 - z[0]);
     let quarter = std::f64::consts::FRAC_PI_4;
     let bin = |pick: &dyn Fn(&Replica) -> &Vec<f64>| -> (Vec<f64>, Vec<f64>) {
@@ -270,8 +270,8 @@ pub fn homogeneous(d: &Done, t_ref: f64) -> Homogeneous {
             .map(|e| (e.mean, e.stderr))
             .unzip()
     };
-    let (n, n_err) = bin(&|r| &r.report.density_profile);
-    let temperature = bin(&|r| &r.report.temperature_profile);
+    let (n, n_err) = bin(&|r| &r.report.profiles.density);
+    let temperature = bin(&|r| &r.report.profiles.temperature);
     let nu = (n.iter().map(|x| quarter * x).collect(), n_err.iter().map(|x| quarter * x).collect());
     let dilute = z.iter().map(|&z| profiles::dilute_area_fraction(z, PAPER_NU0, t_ref)).collect();
     let above = profiles::weight_above(&n, dz);
@@ -284,8 +284,8 @@ pub fn homogeneous(d: &Done, t_ref: f64) -> Homogeneous {
         .replicas
         .iter()
         .map(|r| {
-            let nu: Vec<f64> = r.report.density_profile.iter().map(|n| quarter * n).collect();
-            crate::stats::fit::exponential_fit(&r.report.height, &nu, 1.0, 2.0 * t_ref)
+            let nu: Vec<f64> = r.report.profiles.density.iter().map(|n| quarter * n).collect();
+            crate::stats::fit::exponential_fit(&r.report.profiles.height, &nu, 1.0, 2.0 * t_ref)
         })
         .collect();
     Homogeneous {
@@ -348,14 +348,14 @@ pub struct Spectrum {
 /// Pool the replicas' Welch spectra and test the peak among ω ≤ [`criteria::Thresholds::spectrum_search`] (at least 16 bins).
 pub fn spectrum(d: &Done) -> Spectrum {
     let first = &d.replicas[0].report;
-    let omega = first.welch_omega.clone();
+    let omega = first.welch.omega.clone();
     let (power, stderr): (Vec<f64>, Vec<f64>) = (0..omega.len())
         .map(|k| {
-            let e = across(d.replicas.iter().map(|r| r.report.welch_power.get(k).copied().unwrap_or(f64::NAN)));
+            let e = across(d.replicas.iter().map(|r| r.report.welch.power.get(k).copied().unwrap_or(f64::NAN)));
             (e.mean, e.stderr)
         })
         .unzip();
-    let segments: usize = d.replicas.iter().map(|r| r.report.welch_segments).sum();
+    let segments: usize = d.replicas.iter().map(|r| r.report.welch.segment_count()).sum();
     let last = omega.iter().rposition(|&w| w <= THRESHOLDS.spectrum_search).unwrap_or(0).max(16);
     let peak = test_peak(&omega, &power, segments, last);
     Spectrum { omega, power, stderr, segments, peak }
@@ -371,7 +371,7 @@ pub fn peak_positions(d: &Done, bin: usize) -> Vec<(f64, f64, f64)> {
             let x_peak = rep
                 .welch_map
                 .get(bin)
-                .and_then(|row| (0..row.len()).max_by(|&a, &b| row[a].total_cmp(&row[b])).map(|j| rep.x[j]));
+                .and_then(|row| (0..row.len()).max_by(|&a, &b| row[a].total_cmp(&row[b])).map(|j| rep.columns.x[j]));
             let xs: Vec<f64> = after(r, d.case.time.1).iter().map(|s| s.interface).filter(|x| x.is_finite()).collect();
             let m = mean(xs.iter().copied());
             let sd = (xs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / xs.len().max(1) as f64).sqrt();
@@ -382,7 +382,7 @@ pub fn peak_positions(d: &Done, bin: usize) -> Vec<(f64, f64, f64)> {
 
 /// Time-averaged first cosine mode per replica (positive: denser on the left).
 pub fn first_modes(d: &Done) -> Vec<f64> {
-    d.replicas.iter().map(|r| crate::observe::bed::BoxObserver::first_mode(&r.report.scaled_density)).collect()
+    d.replicas.iter().map(|r| crate::observe::bed::BoxObserver::first_mode(&r.report.columns.scaled_density)).collect()
 }
 
 /// P(|u| > 3) from a histogram f(u) over bin centres u.

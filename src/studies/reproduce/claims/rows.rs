@@ -113,11 +113,11 @@ fn claim_3(reference: &Done) -> Row {
 fn claim_4(r: &Reading, reference: &Done) -> Row {
     let g = |k: usize| {
         let rep0 = &reference.replicas[0].report;
-        let curve = |x: &Replica| if k == 0 { x.report.g_dense.clone() } else { x.report.g_dilute.clone() };
+        let curve = |x: &Replica| if k == 0 { x.report.pair.g_dense.clone() } else { x.report.pair.g_dilute.clone() };
         let est: Vec<Estimate> =
-            (0..rep0.r.len()).map(|b| across(reference.replicas.iter().map(|x| curve(x)[b]))).collect();
+            (0..rep0.pair.r.len()).map(|b| across(reference.replicas.iter().map(|x| curve(x)[b]))).collect();
         (
-            rep0.r.clone(),
+            rep0.pair.r.clone(),
             est.iter().map(|e| e.mean).collect::<Vec<_>>(),
             est.iter().map(|e| e.stderr).collect::<Vec<_>>(),
         )
@@ -178,8 +178,8 @@ fn claim_4(r: &Reading, reference: &Done) -> Row {
 fn claim_5(reference: &Done) -> Row {
     let kd = across(reference.replicas.iter().map(|x| x.report.summary.kurtosis_dense.map_or(f64::NAN, |e| e.mean)));
     let kl = across(reference.replicas.iter().map(|x| x.report.summary.kurtosis_dilute.map_or(f64::NAN, |e| e.mean)));
-    let td = across(reference.replicas.iter().map(|x| tail(&x.report.u, &x.report.f_dense)));
-    let tl = across(reference.replicas.iter().map(|x| tail(&x.report.u, &x.report.f_dilute)));
+    let td = across(reference.replicas.iter().map(|x| tail(&x.report.velocity.u, &x.report.velocity.f_dense)));
+    let tl = across(reference.replicas.iter().map(|x| tail(&x.report.velocity.u, &x.report.velocity.f_dilute)));
     let ok5 = (kl.mean - 3.0).abs() < T.kurtosis_margin
         && kd.mean - 3.0 > T.kurtosis_margin
         && kd.mean - 3.0 > T.kurtosis_sigmas * kd.stderr;

@@ -1,0 +1,81 @@
+//! docs/results.md quotes files the code wrote: the phase map and its transition line from docs/phase_diagram/
+//! (`granular phase-diagram`), and the reproduction's tables from docs/results/report.md (the last full
+//! `granular reproduce`, copied there by docs/results/make.sh). Each is compared here, so the page cannot drift
+//! from the runs it names. `GRANULAR_BLESS=1` makes the reproduction's test rewrite the page's block from the
+//! report instead of comparing (what docs/results/make.sh does after a new full run).
+
+use std::collections::HashMap;
+use std::path::Path;
+
+fn path(p: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
+}
+
+fn read(p: &str) -> String {
+    std::fs::read_to_string(path(p)).unwrap_or_else(|e| panic!("{p}: {e}"))
+}
+
+/// The cells of the first table after the line that starts with `header` (the rule line skipped).
+fn table_after(page: &str, header: &str) -> Vec<Vec<String>> {
+    let start = page.find(header).unwrap_or_else(|| panic!("no table {header:?}"));
+    page[start..]
+        .lines()
+        .skip(2)
+        .take_while(|l| l.starts_with('|'))
+        .map(|l| l.trim_matches('|').split('|').map(|c| c.trim().to_string()).collect())
+        .collect()
+}
+
+#[test]
+fn the_phase_map_is_the_committed_diagram() {
+    let page = read("docs/results.md");
+    let csv = read("docs/phase_diagram/phase_diagram.csv");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (e, n, f, phase) = (col("epsilon"), col("n_sigma"), col("separated_fraction"), col("phase"));
+    let mut cells: HashMap<(String, String), String> = HashMap::new();
+    for line in lines {
+        let v: Vec<&str> = line.split(',').collect();
+        let letter = match v[phase] {
+            "uniform" => "U",
+            "separated" => "S",
+            "convecting" => "C",
+            other => panic!("phase {other}"),
+        };
+        let fraction: f64 = v[f].parse().unwrap();
+        cells.insert((v[n].to_string(), v[e].to_string()), format!("{letter} {fraction:.2}"));
+    }
+    let map_header = "| Nσ \\ ε |";
+    let epsilons: Vec<String> = page[page.find(map_header).expect("the map")..]
+        .lines()
+        .next()
+        .unwrap()
+        .trim_matches('|')
+        .split('|')
+        .skip(1)
+        .map(|c| c.trim().to_string())
+        .collect();
+    let rows = table_after(&page, map_header);
+    assert_eq!(rows.len(), 7, "one row per Nσ");
+    let mut compared = 0;
+    for row in &rows {
+        for (eps, cell) in epsilons.iter().zip(&row[1..]) {
+            let want = cells.get(&(row[0].clone(), eps.clone())).unwrap_or_else(|| panic!("no point {} {eps}", row[0]));
+            assert_eq!(cell, want, "Nσ = {}, ε = {eps}", row[0]);
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, cells.len(), "every point of the diagram is on the page");
+    // The transition line: ε_c (range) per Nσ, as the diagram's own report gives it.
+    let report = read("docs/phase_diagram/report.md");
+    let line: HashMap<String, String> = table_after(&report, "| Nσ | ε_c | range")
+        .into_iter()
+        .map(|r| (r[0].clone(), if r[1] == "—" { "none".to_string() } else { format!("{} ({})", r[1], r[2]) }))
+        .collect();
+    let on_page = table_after(&page, "| Nσ | 1 | 2 | 3 | 4 | 5 | 6 | 8 |");
+    let names = ["1", "2", "3", "4", "5", "6", "8"];
+    for (n, cell) in names.iter().zip(&on_page[0][1..]) {
+        assert_eq!(cell, &line[*n], "ε_c at Nσ = {n}");
+    }
+}
