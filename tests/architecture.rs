@@ -173,3 +173,67 @@ fn a_planted_circle_and_its_edges_are_found() {
         [("a".to_string(), ["b".to_string()].into()), ("b".to_string(), ["c".to_string()].into())].into();
     assert!(circles(&acyclic).is_empty());
 }
+
+/// Every `.rs` file under `dir`, sorted.
+fn rust_files(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut out = vec![];
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let p = entry.unwrap().path();
+        if p.is_dir() {
+            out.extend(rust_files(&p));
+        } else if p.extension().is_some_and(|e| e == "rs") {
+            out.push(p);
+        }
+    }
+    out.sort();
+    out
+}
+
+/// The functions of a rustfmt-formatted file longer than `limit` lines: (name, lines), a function running from its
+/// `fn` line to the first line that closes it at the same indentation.
+fn long_functions(text: &str, limit: usize) -> Vec<(String, usize)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = vec![];
+    for (i, l) in lines.iter().enumerate() {
+        let body = l.trim_start();
+        let indent = &l[..l.len() - body.len()];
+        let rest = ["pub ", "pub(crate) ", "pub(super) ", "const ", "async ", "unsafe "]
+            .iter()
+            .fold(body, |b, p| b.strip_prefix(p).unwrap_or(b));
+        let Some(sig) = rest.strip_prefix("fn ") else { continue };
+        if l.trim_end().ends_with(';') {
+            continue;
+        }
+        let close = format!("{indent}}}");
+        if let Some(end) = lines[i + 1..].iter().position(|m| *m == close) {
+            let len = end + 2;
+            if len > limit {
+                out.push((sig.split(['(', '<']).next().unwrap_or("").to_string(), len));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn files_and_functions_stay_short() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut long = vec![];
+    for p in rust_files(&root.join("src")) {
+        let text = std::fs::read_to_string(&p).unwrap();
+        let rel = p.strip_prefix(root).unwrap().display().to_string();
+        let n = text.lines().count();
+        assert!(n <= 650, "{rel} has {n} lines; at most 650 (split it by role)");
+        long.extend(long_functions(&text, 80).into_iter().map(|(f, n)| format!("{rel}: {f} ({n} lines)")));
+    }
+    assert!(long.len() <= 6, "{} functions over 80 lines, at most 6:\n{}", long.len(), long.join("\n"));
+}
+
+#[test]
+fn a_long_function_is_counted_and_a_short_one_is_not() {
+    let short = "fn a() {\n    let x = 1;\n}\n";
+    let body: String = (0..81).map(|k| format!("    let x{k} = {k};\n")).collect();
+    let long = format!("impl S {{\n    pub fn long(&self) -> u8 {{\n{body}    }}\n}}\nfn decl();\n");
+    assert!(long_functions(short, 80).is_empty());
+    assert_eq!(long_functions(&long, 80), [("long".to_string(), 83)]);
+}

@@ -164,8 +164,10 @@ fn over_blocks(curves: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
 mod regions;
 mod report;
 mod spectra;
+mod tables;
 
 pub use report::{BoxReport, BoxSummary, SeriesRow};
+pub use tables::{ColumnTable, FluxTable, PairTable, ProfileTable, SpectrumTable, VelocityTable, WelchTable};
 
 impl BoxObserver {
     /// An observer for a bed of `discs` over `width`, base mean plane at `floor`; `side_walls` are the indices of

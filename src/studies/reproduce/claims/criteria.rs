@@ -91,11 +91,16 @@ fn fraction(x: f64) -> String {
     }
 }
 
-/// The criteria as the report states them, every threshold from [`THRESHOLDS`].
+/// The criteria as the report states them, every threshold from [`THRESHOLDS`]: the definitions, then one line
+/// per claim.
 pub fn criteria() -> String {
+    definitions() + "\n" + &claims()
+}
+
+/// What a dense region is, when a replica and a case separate, and what the numbers are.
+fn definitions() -> String {
     let t = THRESHOLDS;
     let replica = if t.replica_fraction == 0.5 { "half".to_string() } else { fraction(t.replica_fraction) };
-    let percent = |x: f64| format!("{}%", (100.0 * x).round());
     format!(
         "\
 - **Dense region** (one definition throughout): Ñ(x) = N_x/N − 1 in {col}σ columns, smoothed by a ±{smooth}σ \
@@ -105,7 +110,24 @@ deviation of ≈ 0.15.
 - **A replica separates** when at least {replica} of its samples after equilibration hold a dense region. **A case \
 separates** (\"yes\") when at least {yes} of its replicas do, does not (\"no\") when at most {no} do, and is \"mixed\" \
 otherwise.
-- Every number is the mean over replicas ± the standard error across replicas, unless the row says otherwise.
+- Every number is the mean over replicas ± the standard error across replicas, unless the row says otherwise.",
+        col = COLUMN_BIN,
+        smooth = SMOOTH_BINS as f64 * COLUMN_BIN,
+        dense = DENSE_THRESHOLD,
+        dilute = DILUTE_THRESHOLD,
+        run = MIN_REGION_BINS,
+        run_width = MIN_REGION_BINS as f64 * COLUMN_BIN,
+        yes = fraction(t.case_separates),
+        no = fraction(t.case_uniform),
+    )
+}
+
+/// Each claim's criterion.
+fn claims() -> String {
+    let t = THRESHOLDS;
+    let percent = |x: f64| format!("{}%", (100.0 * x).round());
+    format!(
+        "\
 - **1 (transition):** reproduced when the lowest ε does not separate, ε = 0.75 does, and the ε at which the \
 replica-mean fraction of separated samples crosses ½ (linear interpolation; the range from the mean ± one \
 standard error) lies in [{t1a}, {t1b}].
@@ -143,14 +165,6 @@ the base area fraction ν₀ and the scale height h; reproduced when ν₀ is wi
 theory says), decided when both relative standard errors are below {h_dec}. Hydrostatic balance with the \
 hard-disc equation of state, p = n T Z(φ) (Kolafa–Rottner Z) against the weight W(z) = g ∫_z^∞ n above, is \
 reported beside it as the largest |p/W − 1| over 1 ≤ z ≤ 3 T_ref/g.",
-        col = COLUMN_BIN,
-        smooth = SMOOTH_BINS as f64 * COLUMN_BIN,
-        dense = DENSE_THRESHOLD,
-        dilute = DILUTE_THRESHOLD,
-        run = MIN_REGION_BINS,
-        run_width = MIN_REGION_BINS as f64 * COLUMN_BIN,
-        yes = fraction(t.case_separates),
-        no = fraction(t.case_uniform),
         t1a = t.transition_band[0],
         t1b = t.transition_band[1],
         w_sig = t.width_regions_sigmas,
