@@ -6,16 +6,12 @@ use granular::boundary::{DiscState, DomainInfo, Hit};
 use granular::collision::kernels::{pair_contact_time, resolve_pair};
 use granular::config::Scene;
 use granular::engine::{CellGrid, EventQueue, Member, NIL, outward_crossing};
+use granular::types::SimRng;
 use std::hint::black_box;
 
 fn pairs(n: usize) -> Vec<([f64; 2], [f64; 2])> {
-    let mut s = 0x9E3779B97F4A7C15u64;
-    let mut u = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
+    let mut s = <SimRng as rand::SeedableRng>::seed_from_u64(0x9E3779B97F4A7C15);
+    let mut u = move || rand::RngExt::random::<f64>(&mut s) - 0.5;
     (0..n).map(|_| ([3.0 * u(), 3.0 * u()], [2.0 * u(), 2.0 * u()])).collect()
 }
 
@@ -151,13 +147,8 @@ fn queue_operations(c: &mut Criterion) {
     group.throughput(Throughput::Elements(1));
     for n in [1_000usize, 10_000, 1_000_000] {
         let mut q = EventQueue::new(n);
-        let mut s = 0x2545F4914F6CDD1Du64;
-        let mut u = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut s = <SimRng as rand::SeedableRng>::seed_from_u64(0x2545F4914F6CDD1D);
+        let mut u = move || rand::RngExt::random::<f64>(&mut s);
         for i in 0..n {
             q.update(i, u());
         }

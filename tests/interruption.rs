@@ -46,15 +46,11 @@ fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
     all
 }
 
-/// A small portable generator for the kill moments (SplitMix64).
-struct Moments(u64);
+/// The kill moments, from the crate's seeded generator.
+struct Moments(granular::types::SimRng);
 impl Moments {
     fn next_fraction(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        rand::RngExt::random(&mut self.0)
     }
 }
 
@@ -109,7 +105,7 @@ fn a_run_killed_at_random_moments_and_resumed_writes_the_uninterrupted_files() {
         .and_then(|s| s.parse().ok())
         .unwrap_or_else(|| SystemTime::now().duration_since(UNIX_EPOCH).unwrap().as_nanos() as u64);
     eprintln!("kill moments from GRANULAR_KILL_SEED={seed}");
-    let mut moments = Moments(seed);
+    let mut moments = Moments(rand::SeedableRng::seed_from_u64(seed));
 
     let (a, b) = (scratch("reference"), scratch("killed"));
     let started = Instant::now();
@@ -235,7 +231,7 @@ fn a_stop_at_time_outlives_a_signal_that_came_before_it() {
     let mut args = run_args(&dir);
     args.extend(["--stop-at".into(), "6000".into()]);
     let mut child = granular().args(&args).spawn().unwrap();
-    let mut moments = Moments(1);
+    let mut moments = Moments(rand::SeedableRng::seed_from_u64(1));
     assert!(kill_later(&mut child, &dir, Duration::from_millis(200), &mut moments, "-TERM"), "the run ended first");
     let o = child.wait_with_output().unwrap();
     assert_eq!(o.status.code(), Some(143), "{}", String::from_utf8_lossy(&o.stderr));

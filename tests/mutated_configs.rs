@@ -19,13 +19,8 @@ const REPLACEMENTS: [&str; 14] =
 const MUTANTS_PER_SCENE: usize = 60;
 const TIME_LIMIT: Duration = Duration::from_secs(30);
 
-fn mutate(text: &str, rng: &mut u64) -> String {
-    let mut next = move || {
-        *rng ^= *rng << 13;
-        *rng ^= *rng >> 7;
-        *rng ^= *rng << 17;
-        *rng
-    };
+fn mutate(text: &str, rng: &mut granular::types::SimRng) -> String {
+    let mut next = move || rand::RngExt::random::<u64>(rng);
     let mut lines: Vec<String> = text.lines().map(String::from).collect();
     for _ in 0..1 + next() % 3 {
         let k = (next() % lines.len() as u64) as usize;
@@ -65,7 +60,7 @@ fn mutated_scenes_end_in_a_clean_error_or_a_finite_run() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let dir = std::env::temp_dir().join(format!("granular-mutants-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let mut rng = 0x2545_F491_4F6C_DD1Du64;
+    let mut rng: granular::types::SimRng = rand::SeedableRng::seed_from_u64(0x2545_F491_4F6C_DD1D);
     let (mut errors, mut runs) = (0, 0);
     for scene in SCENES {
         let text = std::fs::read_to_string(root.join(scene)).unwrap();

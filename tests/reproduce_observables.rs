@@ -4,15 +4,20 @@
 
 use granular::observe::bed::{BoxObserver, MIN_REGION_BINS, SMOOTH_BINS};
 use granular::theory::kolafa_rottner;
+use granular::types::SimRng;
+use rand::{RngExt, SeedableRng};
 use std::path::Path;
 use std::process::Command;
 
-/// A portable LCG, so the synthetic data do not depend on the crate's generator.
-struct Lcg(u64);
-impl Lcg {
+/// The synthetic data's draws, from the crate's seeded generator.
+struct Draws(SimRng);
+impl Draws {
+    fn new(seed: u64) -> Draws {
+        Draws(SimRng::seed_from_u64(seed))
+    }
+    /// Uniform in (0, 1).
     fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+        (self.0.random::<f64>() * (1u64 << 53) as f64 + 0.5) / (1u64 << 53) as f64
     }
     fn normal(&mut self) -> f64 {
         (-2.0 * self.uniform().ln()).sqrt() * (std::f64::consts::TAU * self.uniform()).cos()
@@ -21,7 +26,7 @@ impl Lcg {
 
 /// `n` discs with x drawn from a density ∝ 1 + Ñ(x) (piecewise constant over `profile`'s columns), barometric
 /// heights, Gaussian velocities of unit variance plus `drift` in x below y = 4.
-fn bed(rng: &mut Lcg, width: f64, n: usize, profile: &[f64], drift: f64) -> Vec<([f64; 2], [f64; 2])> {
+fn bed(rng: &mut Draws, width: f64, n: usize, profile: &[f64], drift: f64) -> Vec<([f64; 2], [f64; 2])> {
     let weights: Vec<f64> = profile.iter().map(|v| 1.0 + v).collect();
     let total: f64 = weights.iter().sum();
     let bw = width / profile.len() as f64;
@@ -65,7 +70,7 @@ fn two_planted_regions_are_found_with_their_edges() {
 #[test]
 fn sampled_beds_count_their_planted_regions_and_uniform_beds_rarely_show_one() {
     let (width, n) = (624.0, 624);
-    let mut rng = Lcg(3);
+    let mut rng = Draws::new(3);
     let mut two = BoxObserver::new(width, n, 0.0, vec![]);
     let mut uniform = BoxObserver::new(width, n, 0.0, vec![]);
     let profile = planted(312, &[(40, 90), (200, 250)]);
@@ -95,7 +100,7 @@ fn the_interface_is_the_inner_edge_of_a_region_at_a_wall() {
 #[test]
 fn an_equilibrium_bed_has_zero_net_flux_and_a_planted_drift_is_measured() {
     let (width, n) = (200.0, 400);
-    let mut rng = Lcg(11);
+    let mut rng = Draws::new(11);
     let (mut still, mut drifting) = (BoxObserver::new(width, n, 0.0, vec![]), BoxObserver::new(width, n, 0.0, vec![]));
     for k in 0..4000 {
         still.record(k as f64, &bed(&mut rng, width, n, &vec![0.0; 100], 0.0), 0);

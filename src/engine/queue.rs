@@ -348,6 +348,8 @@ impl EventQueue {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::types::SimRng;
+    use rand::{RngExt, SeedableRng};
 
     fn brute_min(times: &[f64]) -> usize {
         let mut best = 0;
@@ -367,11 +369,8 @@ mod tests {
             for width in [1e-3, 0.37, 1.0, 50.0] {
                 let mut q = EventQueue::new(n);
                 let mut times = vec![f64::INFINITY; n];
-                let mut s = 12345u64 + n as u64;
-                let mut rand = move || {
-                    s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                    s >> 11
-                };
+                let mut s = SimRng::seed_from_u64(12345 + n as u64);
+                let mut rand = move || s.random::<u64>() >> 11;
                 for (i, t) in times.iter_mut().enumerate() {
                     *t = (rand() % 50) as f64;
                     q.update(i, *t);

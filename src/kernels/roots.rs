@@ -254,12 +254,11 @@ impl SinusoidContact {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::types::SimRng;
+    use rand::{RngExt, SeedableRng};
 
-    fn rng(seed: &mut u64) -> f64 {
-        *seed ^= *seed << 13;
-        *seed ^= *seed >> 7;
-        *seed ^= *seed << 17;
-        (*seed >> 11) as f64 / (1u64 << 53) as f64
+    fn rng(seed: &mut SimRng) -> f64 {
+        seed.random()
     }
 
     #[test]
@@ -288,7 +287,7 @@ mod tests {
 
     #[test]
     fn descending_root_is_earliest_against_fine_sampling() {
-        let mut s = 99u64;
+        let mut s = SimRng::seed_from_u64(99);
         for _ in 0..3000 {
             let h: Vec<f64> = (0..5).map(|k| (rng(&mut s) - 0.5) * 4.0 / (1 + k) as f64).collect();
             let h0 = h[0].abs();
@@ -309,7 +308,7 @@ mod tests {
 
     #[test]
     fn sinusoid_search_finds_the_earliest_contact_against_fine_sampling() {
-        let mut s = 7u64;
+        let mut s = SimRng::seed_from_u64(7);
         let mut hits = 0;
         for case in 0..3000 {
             // Amplitudes from 1e-6 to 1, wall frequencies up to 10⁴, discs falling, rising, grazing, resting.

@@ -213,17 +213,16 @@ pub fn local_log_slope(x: &[f64], y: &[f64], e: &[f64], at: f64, window: f64) ->
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::types::SimRng;
+    use rand::{RngExt, SeedableRng};
 
     /// A planted van der Waals-like curve with 2% Gaussian noise: the slope estimate at five points lies within
     /// 3 of its own standard errors of the exact slope, and the error is of the size the noise implies.
     #[test]
     fn the_log_slope_recovers_a_planted_curve_within_its_error() {
-        let mut s = 11u64;
+        let mut s = SimRng::seed_from_u64(11);
         let mut gauss = || {
-            let mut u = || {
-                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                (s >> 11) as f64 / (1u64 << 53) as f64
-            };
+            let mut u = || s.random::<f64>();
             (-2.0 * u().max(1e-300).ln()).sqrt() * (std::f64::consts::TAU * u()).cos()
         };
         // P(N) = N e^{−N/2} + 0.1 N²: d ln P/d ln N changes sign twice between N = 1 and N = 8.

@@ -143,10 +143,11 @@ pub fn erfc(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::types::SimRng;
+    use rand::{RngExt, SeedableRng};
 
-    fn lcg(seed: &mut u64) -> f64 {
-        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (*seed >> 11) as f64 / (1u64 << 53) as f64
+    fn lcg(rng: &mut SimRng) -> f64 {
+        rng.random()
     }
 
     #[test]
@@ -154,7 +155,7 @@ mod tests {
         // AR(1) with ρ = 0.9: τ_int = ½ (1 + ρ)/(1 − ρ) = 9.5; var of x = 1/(1 − ρ²) for unit noise variance.
         let rho: f64 = 0.9;
         let n = 1 << 17;
-        let mut s = 7u64;
+        let mut s = SimRng::seed_from_u64(7);
         let mut x = Vec::with_capacity(n);
         let mut v = 0.0;
         for _ in 0..n {
@@ -170,7 +171,7 @@ mod tests {
 
     #[test]
     fn ks_accepts_normal_and_rejects_uniform() {
-        let mut s = 3u64;
+        let mut s = SimRng::seed_from_u64(3);
         let mut normal: Vec<f64> = (0..5000)
             .map(|_| {
                 let (u1, u2) = (lcg(&mut s).max(1e-300), lcg(&mut s));

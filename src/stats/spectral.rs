@@ -41,15 +41,12 @@ pub fn segment_length(n: usize) -> usize {
 ///
 /// ```
 /// use granular::stats::spectral::welch;
+/// use granular::types::SimRng;
+/// use rand::{RngExt, SeedableRng};
 ///
 /// // White noise of variance 1: the density is flat at dt (the one-sided PSD in radian frequency is var·dt/π·π).
-/// let mut s = 1u64;
-/// let x: Vec<f64> = (0..4096)
-///     .map(|_| {
-///         s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-///         ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 12f64.sqrt()
-///     })
-///     .collect();
+/// let mut s = SimRng::seed_from_u64(1);
+/// let x: Vec<f64> = (0..4096).map(|_| (s.random::<f64>() - 0.5) * 12f64.sqrt()).collect();
 /// let w = welch(&x, 1.0, 256);
 /// assert_eq!(w.segments.len(), 31);
 /// let mean = w.mean();
@@ -195,19 +192,21 @@ pub fn test_peak(omega: &[f64], power: &[f64], segments: usize, last: usize) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::types::SimRng;
+    use rand::{RngExt, SeedableRng};
 
-    fn uniform(s: &mut u64) -> f64 {
-        *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        ((*s >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    /// Uniform in (0, 1).
+    fn uniform(s: &mut SimRng) -> f64 {
+        (s.random::<f64>() * (1u64 << 53) as f64 + 0.5) / (1u64 << 53) as f64
     }
 
-    fn normal(s: &mut u64) -> f64 {
+    fn normal(s: &mut SimRng) -> f64 {
         (-2.0 * uniform(s).ln()).sqrt() * (std::f64::consts::TAU * uniform(s)).cos()
     }
 
     /// AR(1) red noise x_{n+1} = φ x_n + ξ, and optionally a sinusoid of radian frequency `w` (per sample).
     fn series(n: usize, phi: f64, planted: Option<(f64, f64)>, seed: u64) -> Vec<f64> {
-        let mut s = seed;
+        let mut s = SimRng::seed_from_u64(seed);
         let mut x = 0.0;
         (0..n)
             .map(|k| {

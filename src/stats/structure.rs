@@ -31,10 +31,12 @@ const GROUP: usize = 16;
 ///
 /// ```
 /// use granular::stats::structure::cosine_structure_factor;
+/// use granular::types::SimRng;
+/// use rand::{RngExt, SeedableRng};
 ///
 /// // Independent Poisson-like columns (2 discs per column on average, 256 columns): S = 1 at every q.
-/// let mut s = 7u64;
-/// let mut next = || { s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407); (s >> 11) as f64 / (1u64 << 53) as f64 };
+/// let mut s = SimRng::seed_from_u64(7);
+/// let mut next = || s.random::<f64>();
 /// let rows: Vec<Vec<f32>> = (0..2000)
 ///     .map(|_| {
 ///         let mut counts = vec![0.0f32; 256];

@@ -385,17 +385,16 @@ impl Observer for BoxObservable {
 #[cfg(test)]
 mod pair_tests {
     use super::*;
+    use crate::types::SimRng;
+    use rand::{RngExt, SeedableRng};
 
     #[test]
     fn ideal_gas_with_a_height_gradient_has_g_equal_to_one() {
         // Uncorrelated points with a barometric-like density in the strip, all in one "dense" region: g(r) = 1.
         let mut obs = BoxObserver::new(200.0, 400, 0.0, vec![]);
         let regions = vec![Region::Dense; obs.bins];
-        let mut s = 99u64;
-        let mut u = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut s = SimRng::seed_from_u64(99);
+        let mut u = || s.random::<f64>();
         for _ in 0..200 {
             let states: Vec<([f64; 2], [f64; 2])> =
                 (0..400).map(|_| ([200.0 * u(), -(1.0 - u()).ln().min(3.99)], [0.0, 0.0])).collect();
@@ -413,15 +412,14 @@ mod pair_tests {
 #[cfg(test)]
 mod velocity_tests {
     use super::*;
+    use crate::types::SimRng;
+    use rand::{RngExt, SeedableRng};
 
     #[test]
     fn gaussian_velocities_have_kurtosis_three_and_the_normal_density() {
         let mut h = Histograms::new(0.0);
-        let mut s = 2024u64;
-        let mut u = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            ((s >> 11) as f64 / (1u64 << 53) as f64).max(1e-300)
-        };
+        let mut s = SimRng::seed_from_u64(2024);
+        let mut u = || s.random::<f64>().max(1e-300);
         let mut kurt = vec![];
         for _ in 0..100 {
             let v: Vec<f64> =

@@ -108,6 +108,8 @@ impl BoxObserver {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::types::SimRng;
+    use rand::{RngExt, SeedableRng};
 
     #[test]
     fn uniform_columns_have_zero_fluctuation_and_order() {
@@ -135,16 +137,11 @@ mod tests {
         // Uniformly random x: E[order²] = 2·MODES/N.
         let (w, n) = (600.0, 600);
         let obs = BoxObserver::new(w, n, 0.0, vec![]);
-        let mut s = 12345u64;
+        let mut s = SimRng::seed_from_u64(12345);
         let mut sum = 0.0;
         let trials = 2000;
         for _ in 0..trials {
-            let xs: Vec<f64> = (0..n)
-                .map(|_| {
-                    s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                    (s >> 11) as f64 / (1u64 << 53) as f64 * w
-                })
-                .collect();
+            let xs: Vec<f64> = (0..n).map(|_| s.random::<f64>() * w).collect();
             sum += BoxObserver::order_of(&obs.scaled_columns(xs.into_iter())).powi(2);
         }
         let mean = sum / trials as f64;

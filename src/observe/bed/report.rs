@@ -479,16 +479,15 @@ const STRUCTURE_HEADER: &str = "q,structure_factor,stderr";
 #[cfg(test)]
 mod read_back_tests {
     use super::*;
+    use crate::types::SimRng;
+    use rand::{RngExt, SeedableRng};
 
     #[test]
     fn a_report_read_back_from_its_files_equals_the_one_in_memory() {
         // A synthetic bed: columns filled with a dense left half and a dilute right half, drifting velocities.
         let mut obs = BoxObserver::new(100.0, 400, 0.0, vec![]);
-        let mut s = 7u64;
-        let mut u = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut s = SimRng::seed_from_u64(7);
+        let mut u = || s.random::<f64>();
         let regions = vec![Region::Dense; obs.bins];
         for k in 0..300 {
             let states: Vec<([f64; 2], [f64; 2])> = (0..400)
