@@ -40,7 +40,7 @@
 //! let (before, after, collisions) = build_and(&scene, Energies)?;
 //! assert!(collisions > 1000);
 //! assert!(((after - before) / before).abs() < 1e-12);
-//! # Ok::<(), granular::config::ConfigError>(())
+//! # Ok::<(), granular::types::ConfigError>(())
 //! ```
 
 pub mod boundary;

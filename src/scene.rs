@@ -1,8 +1,9 @@
 //! Build: a validated [`Scene`] becomes a running [`Simulation`] — placement, velocities, free-flight choice.
 
-use crate::config::{ConfigError, Particles, Placement, Scene};
+use crate::config::{Particles, Placement, Scene};
 use crate::engine::{Audit, Ballistic, DiscInit, EngineState, FreeFlight, Gravity, Halt, SimRng, SimView, Simulation};
 use crate::output::xyz;
+use crate::types::ConfigError;
 use crate::types::RestoreError;
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};

@@ -393,10 +393,10 @@ pub fn main() -> i32 {
             lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
                 check_lateral(&[], replicas, None)?;
                 for w in &widths {
-                    crate::config::check_positive("--widths", *w)?;
+                    crate::types::check_positive("--widths", *w)?;
                 }
                 for e in &epsilon {
-                    crate::config::check_range("--epsilon", *e, 0.0, f64::MAX)?;
+                    crate::types::check_range("--epsilon", *e, 0.0, f64::MAX)?;
                 }
                 let plan = width::Plan::new(quick, epsilon, widths, replicas);
                 width::width_threshold(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
@@ -427,14 +427,14 @@ fn phase_reading(text: &str) -> Result<crate::scenarios::WallVelocity, RunError>
         "amplitude" => Ok(WallVelocity::Amplitude),
         "rms" => Ok(WallVelocity::Rms),
         other => {
-            Err(crate::config::ConfigError::invalid("--reading", format!("\"{other}\""), "amplitude or rms").into())
+            Err(crate::types::ConfigError::invalid("--reading", format!("\"{other}\""), "amplitude or rms").into())
         }
     }
 }
 
 /// `lateral-eos`'s own values: positive Nσ, at least two replicas (an error across replicas), a positive width.
 fn check_lateral(n_sigma: &[f64], replicas: Option<usize>, width: Option<f64>) -> Result<(), RunError> {
-    use crate::config::{ConfigError, check_positive};
+    use crate::types::{ConfigError, check_positive};
     for n in n_sigma {
         check_positive("--n-sigma", *n)?;
     }

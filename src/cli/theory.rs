@@ -86,7 +86,7 @@ pub enum TheoryCommand {
 /// `--modes`: at least one lateral mode.
 fn check_modes(modes: usize) -> Result<(), RunError> {
     if modes == 0 {
-        return Err(crate::config::ConfigError::invalid("--modes", modes, "1 or more lateral mode numbers").into());
+        return Err(crate::types::ConfigError::invalid("--modes", modes, "1 or more lateral mode numbers").into());
     }
     Ok(())
 }
@@ -98,7 +98,7 @@ pub fn run(command: TheoryCommand) -> Result<(), RunError> {
         TheoryCommand::Profile { scene, out, simulate, grid, quick, width, set } => {
             let scenario = lateral_eos::scenario_of(&scene, &set)?;
             if let Some(w) = width {
-                crate::config::check_positive("--width", w)?;
+                crate::types::check_positive("--width", w)?;
             }
             let plan = theory::SimulationPlan::new(quick, width);
             if grid {
@@ -115,13 +115,13 @@ pub fn run(command: TheoryCommand) -> Result<(), RunError> {
         TheoryCommand::Map { scene, n_sigma, epsilon, modes, transition, spinodal, out, set } => {
             check_modes(modes)?;
             for n in &n_sigma {
-                crate::config::check_positive("--n-sigma", *n)?;
+                crate::types::check_positive("--n-sigma", *n)?;
             }
             for e in &epsilon {
-                crate::config::check_positive("--epsilon", *e)?;
+                crate::types::check_positive("--epsilon", *e)?;
             }
             if epsilon.windows(2).any(|w| w[1] <= w[0]) {
-                return Err(crate::config::ConfigError::invalid(
+                return Err(crate::types::ConfigError::invalid(
                     "--epsilon",
                     format!("{epsilon:?}"),
                     "ascending values",

@@ -293,7 +293,7 @@ impl Scene {
     /// let built = Scene::from_scenario(3, &VibratedBox { width: 52.0, ..VibratedBox::default() }, run, "box")?;
     /// let text = "seed = 3\n[scenario]\ntype = \"vibrated_box\"\nwidth = 52.0\n[run]\ntime = 10.0\n";
     /// assert_eq!(built.to_toml(), Scene::parse(text, "box", &[])?.to_toml());
-    /// # Ok::<(), granular::config::ConfigError>(())
+    /// # Ok::<(), granular::types::ConfigError>(())
     /// ```
     pub fn from_scenario(seed: u64, scenario: &dyn Scenario, run: Run, origin: &str) -> Result<Scene, ConfigError> {
         let mut table = toml::Table::new();

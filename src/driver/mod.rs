@@ -22,11 +22,12 @@ use checkpoint::{continue_from, load_checkpoint};
 use run_loop::Loop;
 pub use summary::{AuditRecord, EnergyBalance, EventTotals, Observables, Summary};
 
-use crate::config::{ConfigError, Scene};
+use crate::config::Scene;
 use crate::engine::{EngineState, FreeFlight, Halt, SimView, Simulation};
 use crate::observe::{Observer, Scalars};
 use crate::output::{vtk, write_atomic, xyz};
 use crate::scene::{AnySimulation, WithSimulation, build_and};
+use crate::types::ConfigError;
 use crate::types::OVERLAP_TOLERANCE;
 use crate::types::{ReadError, RestoreError};
 use serde::{Deserialize, Serialize};

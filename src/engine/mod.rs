@@ -570,7 +570,7 @@ mod tests {
         fn clearance(&self, pos: [f64; 2], radius: f64, now: f64) -> f64 {
             self.0.clearance(pos, radius, now)
         }
-        fn validate(&self, _key: &str, _domain: &DomainInfo) -> Result<(), crate::config::ConfigError> {
+        fn validate(&self, _key: &str, _domain: &DomainInfo) -> Result<(), crate::types::ConfigError> {
             Ok(())
         }
         fn label(&self) -> String {

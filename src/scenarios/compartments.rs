@@ -1,7 +1,8 @@
 //! Eggers' two vibrated compartments joined by a slit (`[scenario] type = "compartments"`).
 
 use super::parse;
-use crate::config::{ConfigError, Scenario, check_positive, check_range};
+use crate::config::Scenario;
+use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 
 /// Eggers' compartments (Phys. Rev. Lett. 83, 5322, 1999): a vibrated box of two chambers of width

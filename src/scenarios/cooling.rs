@@ -1,7 +1,8 @@
 //! Homogeneous cooling at constant restitution (`[scenario] type = "cooling"`).
 
 use super::{periodic_box, unit};
-use crate::config::{ConfigError, Scenario, check_range};
+use crate::config::Scenario;
+use crate::types::{ConfigError, check_range};
 use serde::{Deserialize, Serialize};
 
 /// Homogeneous cooling of discs with constant restitution in a periodic square box.

@@ -1,7 +1,8 @@
 //! A periodic hexagonal crystal at a given area fraction (`[scenario] type = "crystal"`): the start of a
 //! compression towards close packing, φ_cp = π/(2√3).
 
-use crate::config::{ConfigError, Scenario, check_range};
+use crate::config::Scenario;
+use crate::types::{ConfigError, check_range};
 use serde::{Deserialize, Serialize};
 
 fn twenty() -> u64 {

@@ -1,7 +1,8 @@
 //! The elastic hard-disc gas in a periodic square box (`[scenario] type = "equilibrium"`).
 
 use super::{periodic_box, unit};
-use crate::config::{ConfigError, Scenario};
+use crate::config::Scenario;
+use crate::types::ConfigError;
 use serde::{Deserialize, Serialize};
 
 /// Elastic hard-disc gas in a periodic square box, from a square lattice.

@@ -16,7 +16,8 @@ pub use equilibrium::Equilibrium;
 pub use thermal_strip::ThermalStrip;
 pub use vibrated_box::{Derived, VibratedBox, WallVelocity};
 
-use crate::config::{ConfigError, Scenario, Scene, check_range};
+use crate::config::{Scenario, Scene};
+use crate::types::{ConfigError, check_range};
 
 fn parse(text: String) -> toml::Table {
     toml::from_str(&text).expect("generated scene parses")

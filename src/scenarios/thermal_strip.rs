@@ -1,7 +1,8 @@
 //! A strip between a thermal wall and an elastic wall (`[scenario] type = "thermal_strip"`).
 
 use super::{parse, unit};
-use crate::config::{ConfigError, Scenario, check_positive, check_range};
+use crate::config::Scenario;
+use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 
 /// Discs between a thermal wall (bottom, T_w) and an elastic wall (top), periodic along x, no gravity.

@@ -5,8 +5,9 @@
 //! and the base's velocity amplitude aω from U₀ by one of the readings of [`WallVelocity`] (σ = m = g = 1).
 
 use crate::boundary::{Drive, base_model};
-use crate::config::{ConfigError, Scenario, check_positive, check_range};
+use crate::config::Scenario;
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
+use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 
 fn epsilon() -> f64 {
@@ -209,7 +210,7 @@ impl VibratedBox {
     /// assert!((d.t_ref - 10.199976).abs() < 1e-6);
     /// // The default reading: the base's velocity amplitude is U₀.
     /// assert!((d.wall_speed - d.u0).abs() < 1e-12);
-    /// # Ok::<(), granular::config::ConfigError>(())
+    /// # Ok::<(), granular::types::ConfigError>(())
     /// ```
     pub fn derive(&self) -> Result<Derived, ConfigError> {
         check_positive("scenario.n_sigma", self.n_sigma)?;

@@ -1,9 +1,10 @@
 //! `granular audit FILE.xyz [--scene SCENE.toml]`: overlaps and discs outside walls in a snapshot.
 
 use super::Print;
-use crate::config::{ConfigError, Scene};
+use crate::config::Scene;
 use crate::driver::RunError;
 use crate::output::xyz;
+use crate::types::ConfigError;
 use crate::types::OVERLAP_TOLERANCE;
 use std::collections::HashMap;
 use std::path::Path;

@@ -1,12 +1,13 @@
 //! `granular bench`: fixed workloads, each warmed up and then timed on one thread; a table and JSON.
 
 use super::{Print, base_table};
-use crate::config::{ConfigError, Run, Scene};
+use crate::config::{Run, Scene};
 use crate::driver::RunError;
 use crate::engine::{FreeFlight, Simulation};
 use crate::output::write_atomic;
 use crate::scenarios::{VibratedBox, WallVelocity, cooling, equilibrium};
 use crate::scene::{WithSimulation, build_and};
+use crate::types::ConfigError;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;

@@ -3,9 +3,10 @@
 
 use super::Print;
 use crate::boundary::{Boundary, base_model};
-use crate::config::{ConfigError, Scene};
+use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::stats::{Estimate, independent};
+use crate::types::ConfigError;
 use serde::Deserialize;
 use std::fmt::Write as _;
 use std::path::Path;

@@ -85,7 +85,7 @@ fn record(mut scene: Scene, path: &Path, out: &Path) -> Result<Sampled, RunError
 pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Result<(), RunError> {
     let scene = Scene::load(path, set)?;
     if scene.run.time.is_none() {
-        return Err(crate::config::ConfigError::invalid(
+        return Err(crate::types::ConfigError::invalid(
             "run.time",
             "(none)",
             "a finite run time for `granular convergence` (it samples on a time schedule)",
@@ -98,7 +98,7 @@ pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Res
     let samples = &rec.samples[first..];
     let wall0 = rec.wall.get(first).copied().unwrap_or(0.0);
     if samples.len() < 2 * MIN_SAMPLES {
-        return Err(crate::config::ConfigError::invalid(
+        return Err(crate::types::ConfigError::invalid(
             "run.sample_every",
             format!("{} production samples", samples.len()),
             format!("at least {} samples after run.equilibrate (sample more often or run longer)", 2 * MIN_SAMPLES),

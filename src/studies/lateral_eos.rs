@@ -13,13 +13,14 @@
 
 use super::{Print, seed_of};
 use crate::boundary::base_model;
-use crate::config::{ConfigError, ObserverSpec, Run, Scene, apply_override};
+use crate::config::{ObserverSpec, Run, Scene, apply_override};
 use crate::driver::{Job, RunError, Summary, run_jobs, write};
 use crate::observe::lateral::LateralSummary;
 use crate::output::svg::{self, Scale, Series};
 use crate::scenarios::VibratedBox;
 use crate::stats::fit::level_crossing;
 use crate::stats::{Estimate, across, combine, local_log_slope};
+use crate::types::ConfigError;
 use serde::Deserialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

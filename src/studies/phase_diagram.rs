@@ -15,7 +15,7 @@ use super::lateral_eos::SpinodalRow;
 use super::seed_of;
 use super::sweep::shard;
 use super::{Print, base_table};
-use crate::config::{ConfigError, ObserverSpec, Run, Scene};
+use crate::config::{ObserverSpec, Run, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs, write};
 use crate::observe::bed::BoxSummary;
 use crate::observe::flow::FlowSummary;
@@ -23,6 +23,7 @@ use crate::output::svg;
 use crate::scenarios::{VibratedBox, WallVelocity};
 use crate::stats::{Estimate, across, crossing};
 use crate::theory::mapping::PAPER_WIDTH;
+use crate::types::ConfigError;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 

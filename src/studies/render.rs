@@ -5,10 +5,11 @@
 //! the frames as a looping animation.
 
 use super::Print;
-use crate::config::{ConfigError, Scene};
+use crate::config::Scene;
 use crate::driver::{RunError, write};
 use crate::output::render::{self, Drawn, View};
 use crate::output::xyz;
+use crate::types::ConfigError;
 use std::path::{Path, PathBuf};
 
 /// What sets a disc's colour.

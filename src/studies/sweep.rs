@@ -18,9 +18,10 @@
 //! the Slurm array variables pick the shard when set.
 
 use super::Print;
-use crate::config::{ConfigError, Scene};
+use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, interrupt, run_jobs};
 use crate::output::write_atomic;
+use crate::types::ConfigError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;

@@ -6,13 +6,14 @@
 use super::lateral_eos::at_fixed_drive;
 use super::{Print, seed_of};
 use crate::boundary::base_model;
-use crate::config::{ConfigError, ObserverSpec, Run, Scene};
+use crate::config::{ObserverSpec, Run, Scene};
 use crate::driver::{Job, RunError, run_jobs, write};
 use crate::observe::bed::BoxReport;
 use crate::output::svg::{self, Scale, Series};
 use crate::scenarios::VibratedBox;
 use crate::theory::column::{Column, Profile, solve};
 use crate::theory::stability::{Mode, Top, converged_modes, domain_height, knudsen_mass};
+use crate::types::ConfigError;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
