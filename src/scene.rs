@@ -1,13 +1,15 @@
 //! Build: a validated [`Scene`] becomes a running [`Simulation`] — placement, velocities, free-flight choice.
 
 use crate::config::{Particles, Placement, Scene};
-use crate::engine::{Audit, Ballistic, DiscInit, EngineState, FreeFlight, Gravity, Halt, SimRng, SimView, Simulation};
+use crate::engine::{
+    Audit, Ballistic, CellGrid, DiscInit, EngineState, FreeFlight, Gravity, Halt, Member, NIL, SimRng, SimView,
+    Simulation,
+};
 use crate::output::xyz;
 use crate::types::ConfigError;
 use crate::types::RestoreError;
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
-use std::collections::HashMap;
 
 /// Attempts per disc before random placement gives up.
 const RANDOM_TRIES: usize = 10_000;
@@ -145,7 +147,7 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
     let mut rng = SimRng::seed_from_u64(scene.seed ^ 0x5DEE_CE66_D1CE_5EED);
     let mut placed: Vec<DiscInit> = Vec::with_capacity(scene.disc_count() as usize);
     let r_max = scene.particles.iter().map(|p| p.radius).fold(0.0, f64::max);
-    let mut hash = SpatialHash { cell: 2.0 * r_max, cells: HashMap::new() };
+    let mut hash = Placed::new(scene, r_max);
     for (k, group) in scene.particles.iter().enumerate() {
         let region = Region {
             key: format!("particles[{k}]"),
@@ -258,7 +260,7 @@ fn place_random(
     scene: &Scene,
     group: &Particles,
     region: &Region,
-    hash: &mut SpatialHash,
+    hash: &mut Placed,
     rng: &mut SimRng,
     placed: &mut Vec<DiscInit>,
 ) -> Result<(), ConfigError> {
@@ -291,7 +293,7 @@ fn place_random(
                 ),
             ));
         };
-        hash.add(placed.len(), pos);
+        hash.add(placed.len(), pos, scene);
         placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
     }
     Ok(())
@@ -362,55 +364,61 @@ fn thermalise(discs: &mut [DiscInit], temperature: f64, rng: &mut SimRng) {
     }
 }
 
-/// Coarse hash of placed discs for overlap checks during random placement.
-struct SpatialHash {
-    cell: f64,
-    cells: HashMap<(i64, i64), Vec<usize>>,
+/// The randomly placed discs in the engine's cell grid (cells no narrower than the largest diameter), for the
+/// overlap checks of random placement.
+struct Placed {
+    grid: CellGrid,
+    links: Vec<Link>,
 }
 
-impl SpatialHash {
-    fn key(&self, pos: [f64; 2]) -> (i64, i64) {
-        ((pos[0] / self.cell).floor() as i64, (pos[1] / self.cell).floor() as i64)
+/// A placed disc's link in its cell's list.
+#[derive(Clone, Copy)]
+struct Link(u32);
+
+impl Member for Link {
+    fn link(&self) -> u32 {
+        self.0
+    }
+    fn set_link(&mut self, next: u32) {
+        self.0 = next;
+    }
+}
+
+impl Placed {
+    fn new(scene: &Scene, r_max: f64) -> Placed {
+        let n = scene.disc_count() as usize;
+        let [w, h] = scene.domain.size;
+        // No narrower than a diameter (every overlap within the 3 × 3 cells), and at most about 4 cells per disc
+        // plus 10⁶ however small the discs or large the box.
+        let width = (2.0 * r_max).max((w * h / (4 * n + 1_000_000) as f64).sqrt());
+        let grid = CellGrid::new(scene.domain.origin, scene.domain.size, scene.domain.periodic_axes(), width, n);
+        Placed { grid, links: vec![Link(NIL); n] }
     }
 
-    fn add(&mut self, i: usize, pos: [f64; 2]) {
-        let k = self.key(pos);
-        self.cells.entry(k).or_default().push(i);
+    /// The cell of `pos`, wrapped into the box along periodic axes (beyond the box otherwise: the edge cell).
+    fn cell(&self, pos: [f64; 2], scene: &Scene) -> crate::engine::Cell {
+        let (o, l, periodic) = (scene.domain.origin, scene.domain.size, scene.domain.periodic_axes());
+        let wrap = |a: usize| if periodic[a] { o[a] + (pos[a] - o[a]).rem_euclid(l[a]) } else { pos[a] };
+        self.grid.locate([wrap(0), wrap(1)])
     }
 
+    fn add(&mut self, i: usize, pos: [f64; 2], scene: &Scene) {
+        let cell = self.cell(pos, scene);
+        self.grid.insert(&mut self.links, i, cell);
+    }
+
+    /// Whether a disc of radius `r` at `pos` overlaps none of the placed discs (minimum-image distances).
     fn is_free(&self, placed: &[DiscInit], pos: [f64; 2], r: f64, scene: &Scene) -> bool {
-        let periodic = scene.domain.periodic_axes();
-        let size = scene.domain.size;
+        let (periodic, size) = (scene.domain.periodic_axes(), scene.domain.size);
         let image = |a: usize, d: f64| crate::types::minimum_image(d, size[a], periodic[a]);
-        let check = |p: [f64; 2]| {
-            let (kx, ky) = self.key(p);
-            for dx in -1..=1 {
-                for dy in -1..=1 {
-                    for &j in self.cells.get(&(kx + dx, ky + dy)).map_or(&[][..], |v| v.as_slice()) {
-                        let q = placed[j];
-                        let d = [image(0, pos[0] - q.pos[0]), image(1, pos[1] - q.pos[1])];
-                        if d[0].hypot(d[1]) < r + q.radius {
-                            return false;
-                        }
-                    }
-                }
-            }
-            true
-        };
-        // Near a periodic edge, also look around the wrapped images of the trial position.
-        let mut images = vec![pos];
-        for a in 0..2 {
-            if periodic[a] {
-                for img in images.clone() {
-                    let mut up = img;
-                    up[a] += size[a];
-                    let mut down = img;
-                    down[a] -= size[a];
-                    images.push(up);
-                    images.push(down);
-                }
-            }
-        }
-        images.into_iter().all(check)
+        let mut free = true;
+        self.grid.stencil(self.cell(pos, scene)).for_each(|flat, _| {
+            self.grid.for_each_member(flat, &self.links, |j, _| {
+                let q = placed[j];
+                let d = [image(0, pos[0] - q.pos[0]), image(1, pos[1] - q.pos[1])];
+                free &= d[0].hypot(d[1]) >= r + q.radius;
+            });
+        });
+        free
     }
 }
