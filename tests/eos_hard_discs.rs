@@ -2,9 +2,10 @@
 //! 3435, 2006), within 3 standard errors and within 1 %.
 
 use granular::engine::Ballistic;
-use granular::observe::{Sample, block_average, compressibility_series, sample};
+use granular::observe::{Sample, compressibility_series, sample};
 use granular::scenarios::equilibrium;
 use granular::scene::build;
+use granular::stats::block_average;
 use granular::theory::kolafa_rottner;
 
 fn measure(phi: f64, seed: u64) -> (f64, f64) {

@@ -3,9 +3,11 @@
 //! shear-instability size 6.5σ/φ = 65σ.
 
 use granular::engine::Ballistic;
-use granular::observe::{independent, sample, slope};
+use granular::observe::sample;
 use granular::scenarios::cooling;
 use granular::scene::build;
+use granular::stats::fit::slope;
+use granular::stats::independent;
 
 const ALPHA: f64 = 0.9;
 

@@ -79,3 +79,21 @@ fn the_phase_map_is_the_committed_diagram() {
         assert_eq!(cell, &line[*n], "ε_c at Nσ = {n}");
     }
 }
+
+/// The text between `<!-- NAME:begin -->` and `<!-- NAME:end -->` of the page, trimmed.
+fn block<'a>(page: &'a str, name: &str) -> &'a str {
+    let (begin, end) = (format!("<!-- {name}:begin -->"), format!("<!-- {name}:end -->"));
+    let start = page.find(&begin).unwrap_or_else(|| panic!("no {begin}")) + begin.len();
+    let stop = page.find(&end).unwrap_or_else(|| panic!("no {end}"));
+    page[start..stop].trim()
+}
+
+#[test]
+fn the_base_comparison_is_the_committed_run() {
+    // docs/results/compare/compare.md is what `granular compare-bases examples/vibrated_bed.toml --out
+    // docs/results/compare` wrote (4 replicas per base); the page carries it whole.
+    let page = read("docs/results.md");
+    let written = read("docs/results/compare/compare.md");
+    assert_eq!(block(&page, "compare"), written.trim(), "docs/results.md's base table is not compare.md");
+    assert!(written.starts_with("Scene examples/vibrated_bed.toml, 4 replica(s) per base"), "{written}");
+}

@@ -4,8 +4,8 @@
 
 use granular::config::Scene;
 use granular::engine::Gravity;
-use granular::observe::{Estimate, block_average, independent};
 use granular::scene::build;
+use granular::stats::{Estimate, block_average, independent};
 
 fn bed(base: &str, seed: u64) -> Scene {
     let text = format!(

@@ -11,9 +11,10 @@ use super::Print;
 use crate::config::{ObserverSpec, Scene};
 use crate::driver::{Job, RunError, run_jobs};
 use crate::observe::wall_clock::WallClock;
-use crate::observe::{self, Estimate, Sample, Scalars, block_average};
+use crate::observe::{self, Sample, Scalars};
 use crate::output::svg::{Scale, Series, line_plot};
 use crate::output::write_atomic;
+use crate::stats::{Estimate, block_average};
 use std::fmt::Write as _;
 use std::path::Path;
 

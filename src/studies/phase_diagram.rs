@@ -22,7 +22,7 @@ use crate::observe::flow::FlowSummary;
 use crate::output::svg;
 use crate::scenarios::{VibratedBox, WallVelocity};
 use crate::stats::{Estimate, across, crossing};
-use crate::theory::mapping::PAPER_WIDTH;
+use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH};
 use crate::types::ConfigError;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -427,7 +427,7 @@ fn report(
 ) -> String {
     let mut s = format!(
         "# Phase diagram of the vibrated bed ({} reading)\n\n\
-         W = 624, exact vibrating base, ν° = 0.077, (g/√T)/ω = 0.01; {} replicas per point, {} time units each \
+         W = {PAPER_WIDTH}, exact vibrating base, ν° = {PAPER_NU0}, (g/√T)/ω = 0.01; {} replicas per point, {} time units each \
          ({} of equilibration), sampled every {}.\n\n\
          **Criteria.** Separated: replica-mean fraction of samples with a dense region ≥ ½. Convecting (when not \
          separated): in most replicas the column circulation C(x) of the mean flow has χ²/column ≥ {ROLL_CHI2} \

@@ -27,6 +27,7 @@ use crate::output::svg::{self, Scale, Series};
 use crate::scenarios::VibratedBox;
 use crate::stats::structure::ornstein_zernike;
 use crate::stats::{Estimate, across};
+use crate::theory::mapping::PAPER_WIDTH;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -61,9 +62,12 @@ impl Plan {
             v
         };
         let (eps, w): (&[f64], &[f64]) = if quick {
-            (&[0.75], &[156.0, 624.0])
+            (&[0.75], &[156.0, PAPER_WIDTH])
         } else {
-            (&[0.5, 0.6, 0.75, 1.0], &[156.0, 312.0, 624.0, 1248.0, 2496.0, 4992.0])
+            (
+                &[0.5, 0.6, 0.75, 1.0],
+                &[156.0, 312.0, PAPER_WIDTH, 2.0 * PAPER_WIDTH, 4.0 * PAPER_WIDTH, 8.0 * PAPER_WIDTH],
+            )
         };
         Plan {
             epsilon: sorted(if epsilon.is_empty() { eps.to_vec() } else { epsilon }),

@@ -2,7 +2,8 @@
 //! bar into summary.json's `observables.mean_height`, and the series in `mean_height.csv`.
 
 use granular::engine::SimView;
-use granular::observe::{Observer, ReadError, block_average, load_postcard, save_postcard};
+use granular::observe::{Observer, ReadError, load_postcard, save_postcard};
+use granular::stats::block_average;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Default, Serialize, Deserialize)]

@@ -64,9 +64,37 @@ enum Region {
 
 /// Records the bed at every sample.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[serde(from = "SavedObserver", into = "SavedObserver")]
 pub struct BoxObserver {
     width: f64,
     /// Discs per unit width N.
+    per_width: f64,
+    floor: f64,
+    bins: usize,
+    side_walls: Vec<usize>,
+    /// Every sample's scalars.
+    samples: Vec<BedSample>,
+    spacetime: Vec<Vec<f32>>,
+    kurtosis: [Vec<f64>; 2],
+    /// Histograms, one set per block of [`BLOCK`] samples: their spread gives the error bars.
+    blocks: Vec<Histograms>,
+    /// The strip at the previous g(r) sample, sorted by x: the uncorrelated reference.
+    gr_previous: Vec<[f64; 2]>,
+    wall_hits: Vec<(f64, u64)>,
+}
+
+/// One sample's scalars: its row of `series.csv` and the fraction of columns that are dense.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct BedSample {
+    row: SeriesRow,
+    dense_fraction: f64,
+}
+
+/// The box observer as checkpoints hold it: one series per scalar, in the field order every version has written
+/// (postcard is positional), so a checkpoint of an earlier version resumes.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct SavedObserver {
+    width: f64,
     per_width: f64,
     floor: f64,
     bins: usize,
@@ -78,17 +106,77 @@ pub struct BoxObserver {
     dilute_level: Vec<f64>,
     dense_fraction: Vec<f64>,
     kurtosis: [Vec<f64>; 2],
-    /// Per sample: dense regions, their mean width, the interface position, the first cosine mode, ⟨v_x²⟩.
     regions: Vec<f64>,
     region_width: Vec<f64>,
     interface: Vec<f64>,
     first_mode: Vec<f64>,
     horizontal_temperature: Vec<f64>,
-    /// Histograms, one set per block of [`BLOCK`] samples: their spread gives the error bars.
     blocks: Vec<Histograms>,
-    /// The strip at the previous g(r) sample, sorted by x: the uncorrelated reference.
     gr_previous: Vec<[f64; 2]>,
     wall_hits: Vec<(f64, u64)>,
+}
+
+impl From<SavedObserver> for BoxObserver {
+    fn from(s: SavedObserver) -> BoxObserver {
+        let at = |v: &[f64], k: usize| v.get(k).copied().unwrap_or(f64::NAN);
+        let samples = (0..s.times.len())
+            .map(|k| BedSample {
+                row: SeriesRow {
+                    time: s.times[k],
+                    order_parameter: at(&s.order, k),
+                    dense_regions: at(&s.regions, k),
+                    region_width: at(&s.region_width, k),
+                    dense_level: at(&s.dense_level, k),
+                    dilute_level: at(&s.dilute_level, k),
+                    interface: at(&s.interface, k),
+                    first_mode: at(&s.first_mode, k),
+                    horizontal_temperature: at(&s.horizontal_temperature, k),
+                },
+                dense_fraction: at(&s.dense_fraction, k),
+            })
+            .collect();
+        BoxObserver {
+            width: s.width,
+            per_width: s.per_width,
+            floor: s.floor,
+            bins: s.bins,
+            side_walls: s.side_walls,
+            samples,
+            spacetime: s.spacetime,
+            kurtosis: s.kurtosis,
+            blocks: s.blocks,
+            gr_previous: s.gr_previous,
+            wall_hits: s.wall_hits,
+        }
+    }
+}
+
+impl From<BoxObserver> for SavedObserver {
+    fn from(o: BoxObserver) -> SavedObserver {
+        let series = |f: fn(&BedSample) -> f64| o.samples.iter().map(f).collect::<Vec<f64>>();
+        SavedObserver {
+            times: series(|s| s.row.time),
+            order: series(|s| s.row.order_parameter),
+            dense_level: series(|s| s.row.dense_level),
+            dilute_level: series(|s| s.row.dilute_level),
+            dense_fraction: series(|s| s.dense_fraction),
+            regions: series(|s| s.row.dense_regions),
+            region_width: series(|s| s.row.region_width),
+            interface: series(|s| s.row.interface),
+            first_mode: series(|s| s.row.first_mode),
+            horizontal_temperature: series(|s| s.row.horizontal_temperature),
+            width: o.width,
+            per_width: o.per_width,
+            floor: o.floor,
+            bins: o.bins,
+            side_walls: o.side_walls,
+            spacetime: o.spacetime,
+            kurtosis: o.kurtosis,
+            blocks: o.blocks,
+            gr_previous: o.gr_previous,
+            wall_hits: o.wall_hits,
+        }
+    }
 }
 
 /// Samples per block of histograms.
@@ -180,18 +268,9 @@ impl BoxObserver {
             floor,
             bins,
             side_walls,
-            times: vec![],
+            samples: vec![],
             spacetime: vec![],
-            order: vec![],
-            dense_level: vec![],
-            dilute_level: vec![],
-            dense_fraction: vec![],
             kurtosis: [vec![], vec![]],
-            regions: vec![],
-            region_width: vec![],
-            interface: vec![],
-            first_mode: vec![],
-            horizontal_temperature: vec![],
             blocks: vec![],
             gr_previous: vec![],
             wall_hits: vec![],
@@ -214,27 +293,31 @@ impl BoxObserver {
     pub fn record(&mut self, time: f64, states: &[([f64; 2], [f64; 2])], hits: u64) {
         let n_tilde = self.scaled_columns(states.iter().map(|s| s.0[0]));
         let regions = self.regions(&n_tilde);
-        self.times.push(time);
-        self.order.push(Self::order_of(&n_tilde));
         let level = |r: Region| {
             let v: Vec<f64> = n_tilde.iter().zip(&regions).filter(|(_, g)| **g == r).map(|(x, _)| *x).collect();
             if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 }
         };
-        self.dense_level.push(level(Region::Dense));
-        self.dilute_level.push(level(Region::Dilute));
-        self.dense_fraction.push(regions.iter().filter(|r| **r == Region::Dense).count() as f64 / self.bins as f64);
         let dense = Self::dense_regions(&n_tilde);
         let bw = self.width / self.bins as f64;
-        self.regions.push(dense.len() as f64);
-        self.region_width.push(if dense.is_empty() {
-            f64::NAN
-        } else {
-            dense.iter().map(|(a, b)| (b + 1 - a) as f64 * bw).sum::<f64>() / dense.len() as f64
+        self.samples.push(BedSample {
+            row: SeriesRow {
+                time,
+                order_parameter: Self::order_of(&n_tilde),
+                dense_regions: dense.len() as f64,
+                region_width: if dense.is_empty() {
+                    f64::NAN
+                } else {
+                    dense.iter().map(|(a, b)| (b + 1 - a) as f64 * bw).sum::<f64>() / dense.len() as f64
+                },
+                dense_level: level(Region::Dense),
+                dilute_level: level(Region::Dilute),
+                interface: Self::interface_of(&dense, self.bins, bw),
+                first_mode: Self::first_mode(&n_tilde),
+                horizontal_temperature: states.iter().map(|s| s.1[0] * s.1[0]).sum::<f64>()
+                    / states.len().max(1) as f64,
+            },
+            dense_fraction: regions.iter().filter(|r| **r == Region::Dense).count() as f64 / self.bins as f64,
         });
-        self.interface.push(Self::interface_of(&dense, self.bins, bw));
-        self.first_mode.push(Self::first_mode(&n_tilde));
-        self.horizontal_temperature
-            .push(states.iter().map(|s| s.1[0] * s.1[0]).sum::<f64>() / states.len().max(1) as f64);
         if self.blocks.last().is_none_or(|b| b.samples == BLOCK) {
             self.blocks.push(Histograms::new(time));
         }

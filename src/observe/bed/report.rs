@@ -129,27 +129,12 @@ impl BoxObserver {
 
     /// Every sample's row of `series.csv`.
     fn series_rows(&self) -> Vec<SeriesRow> {
-        (0..self.times.len())
-            .map(|k| {
-                let at = |v: &[f64]| v.get(k).copied().unwrap_or(f64::NAN);
-                SeriesRow {
-                    time: self.times[k],
-                    order_parameter: at(&self.order),
-                    dense_regions: at(&self.regions),
-                    region_width: at(&self.region_width),
-                    dense_level: at(&self.dense_level),
-                    dilute_level: at(&self.dilute_level),
-                    interface: at(&self.interface),
-                    first_mode: at(&self.first_mode),
-                    horizontal_temperature: at(&self.horizontal_temperature),
-                }
-            })
-            .collect()
+        self.samples.iter().map(|s| s.row).collect()
     }
 
     /// Averages from samples at or after `from` (time).
     pub fn report(&self, from: f64) -> BoxReport {
-        let keep: Vec<usize> = (0..self.times.len()).filter(|&k| self.times[k] >= from).collect();
+        let keep: Vec<usize> = (0..self.samples.len()).filter(|&k| self.samples[k].row.time >= from).collect();
         let blocks: Vec<&Histograms> = self.blocks.iter().filter(|b| b.start >= from && b.samples > 0).collect();
         let bw = self.width / self.bins as f64;
         let x: Vec<f64> = (0..self.bins).map(|j| (j as f64 + 0.5) * bw).collect();
@@ -216,7 +201,7 @@ impl BoxObserver {
         (dominant_frequency, dominant_x): (f64, f64),
         structure_factor: &StructureFactor,
     ) -> BoxSummary {
-        let pick = |v: &[f64]| keep.iter().filter_map(|&k| v.get(k).copied()).collect::<Vec<f64>>();
+        let pick = |f: fn(&BedSample) -> f64| keep.iter().map(|&k| f(&self.samples[k])).collect::<Vec<f64>>();
         let finite = |v: Vec<f64>| {
             let f: Vec<f64> = v.into_iter().filter(|x| x.is_finite()).collect();
             (f.len() >= 2).then(|| block_average(&f))
@@ -233,14 +218,14 @@ impl BoxObserver {
             let (count, area) = blocks.iter().fold((0.0, 0.0), |(c, a), b| (c + b.strip_count[k], a + b.strip_area[k]));
             if area > 0.0 { std::f64::consts::FRAC_PI_4 * count / area } else { f64::NAN }
         };
-        let with_region: Vec<f64> = pick(&self.regions).iter().map(|&r| f64::from(r >= 1.0)).collect();
+        let with_region: Vec<f64> = pick(|s| s.row.dense_regions).iter().map(|&r| f64::from(r >= 1.0)).collect();
         BoxSummary {
             samples: keep.len(),
-            order_parameter: block_average(&pick(&self.order)),
+            order_parameter: block_average(&pick(|s| s.row.order_parameter)),
             order_parameter_uniform: (2.0 * MODES as f64 / (self.per_width * self.width)).sqrt(),
-            dense_level: finite(pick(&self.dense_level)),
-            dilute_level: finite(pick(&self.dilute_level)),
-            dense_fraction: block_average(&pick(&self.dense_fraction)),
+            dense_level: finite(pick(|s| s.row.dense_level)),
+            dilute_level: finite(pick(|s| s.row.dilute_level)),
+            dense_fraction: block_average(&pick(|s| s.dense_fraction)),
             kurtosis_dense: (self.kurtosis[0].len() >= 2).then(|| block_average(&self.kurtosis[0])),
             kurtosis_dilute: (self.kurtosis[1].len() >= 2).then(|| block_average(&self.kurtosis[1])),
             g_contact_dense: contact(&c.g[0]),
@@ -249,10 +234,10 @@ impl BoxObserver {
             dominant_frequency,
             dominant_x,
             separated_fraction: block_average(&with_region),
-            regions: block_average(&pick(&self.regions)),
-            region_width: finite(pick(&self.region_width)),
-            interface: finite(pick(&self.interface)),
-            horizontal_temperature: block_average(&pick(&self.horizontal_temperature)),
+            regions: block_average(&pick(|s| s.row.dense_regions)),
+            region_width: finite(pick(|s| s.row.region_width)),
+            interface: finite(pick(|s| s.row.interface)),
+            horizontal_temperature: block_average(&pick(|s| s.row.horizontal_temperature)),
             strip_area_fraction_dense: strip_fraction(0),
             strip_area_fraction_dilute: strip_fraction(1),
             structure_factor_low: low_q_mean(structure_factor),
@@ -496,13 +481,22 @@ mod read_back_tests {
                     ([x, 3.0 * u()], [u() - 0.5, u() - 0.5])
                 })
                 .collect();
-            obs.times.push(k as f64);
             let n_tilde = obs.scaled_columns(states.iter().map(|s| s.0[0]));
-            obs.order.push(BoxObserver::order_of(&n_tilde));
+            obs.samples.push(BedSample {
+                row: SeriesRow {
+                    time: k as f64,
+                    order_parameter: BoxObserver::order_of(&n_tilde),
+                    dense_regions: f64::NAN,
+                    region_width: f64::NAN,
+                    dense_level: n_tilde[..obs.bins / 2].iter().sum::<f64>() / (obs.bins / 2) as f64,
+                    dilute_level: n_tilde[obs.bins / 2..].iter().sum::<f64>() / (obs.bins / 2) as f64,
+                    interface: f64::NAN,
+                    first_mode: f64::NAN,
+                    horizontal_temperature: f64::NAN,
+                },
+                dense_fraction: 0.5,
+            });
             obs.spacetime.push(n_tilde.iter().map(|&v| v as f32).collect());
-            obs.dense_level.push(n_tilde[..obs.bins / 2].iter().sum::<f64>() / (obs.bins / 2) as f64);
-            obs.dilute_level.push(n_tilde[obs.bins / 2..].iter().sum::<f64>() / (obs.bins / 2) as f64);
-            obs.dense_fraction.push(0.5);
             obs.wall_hits.push((k as f64, 3 * k));
             obs.side_walls = vec![0];
             obs.accumulate_gr(&states, &regions);

@@ -12,7 +12,7 @@ impl BoxObserver {
         if n < 20 {
             return (vec![], vec![], vec![], 0, vec![]);
         }
-        let dt = (self.times[keep[n - 1]] - self.times[keep[0]]) / (n - 1) as f64;
+        let dt = (self.samples[keep[n - 1]].row.time - self.samples[keep[0]].row.time) / (n - 1) as f64;
         let l = crate::stats::spectral::segment_length(n);
         let mut omega = vec![];
         let mut totals: Vec<Vec<f64>> = vec![];
@@ -51,7 +51,7 @@ impl BoxObserver {
         if n < 8 {
             return (vec![], vec![], f64::NAN, f64::NAN);
         }
-        let dt = (self.times[keep[n - 1]] - self.times[keep[0]]) / (n - 1) as f64;
+        let dt = (self.samples[keep[n - 1]].row.time - self.samples[keep[0]].row.time) / (n - 1) as f64;
         let fft = FftPlanner::<f64>::new().plan_fft_forward(n);
         let half = n / 2;
         let mut total = vec![0.0; half];
@@ -75,14 +75,14 @@ impl BoxObserver {
 
     /// The space–time record Ñ(x, t) as CSV, at most `rows` rows (evenly thinned).
     pub fn spacetime_csv(&self, rows: usize) -> String {
-        let step = self.times.len().div_ceil(rows.max(1)).max(1);
+        let step = self.samples.len().div_ceil(rows.max(1)).max(1);
         let mut s = String::from("time");
         for j in 0..self.bins {
             let _ = write!(s, ",x{:.1}", (j as f64 + 0.5) * self.width / self.bins as f64);
         }
         s.push('\n');
-        for k in (0..self.times.len()).step_by(step) {
-            let _ = write!(s, "{}", self.times[k]);
+        for k in (0..self.samples.len()).step_by(step) {
+            let _ = write!(s, "{}", self.samples[k].row.time);
             for v in &self.spacetime[k] {
                 let _ = write!(s, ",{v:.4}");
             }

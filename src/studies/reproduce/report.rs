@@ -113,7 +113,7 @@ fn readings_section(readings: &[Reading], corrected: &Done, plan: &Plan, t_ref: 
         let t = across(reference.replicas.iter().map(|x| x.summary.temperature));
         let _ = writeln!(
             s,
-            "- **{}**: the bed's temperature T = {} = {:.3} T_ref (T_ref = {t_ref:.3} from the paper's ν° = 0.077), so its own base \
+            "- **{}**: the bed's temperature T = {} = {:.3} T_ref (T_ref = {t_ref:.3} from the paper's ν° = {PAPER_NU0}), so its own base \
              area fraction πNg/(4T) is {:.3} and its own ε = U₀²/T is {:.3}.",
             reading_title(r.reading),
             fmt(&t),

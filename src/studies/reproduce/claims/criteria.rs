@@ -2,6 +2,7 @@
 //! report prints before its tables ([`criteria`]), written from that table so the two cannot disagree.
 
 use crate::observe::bed::{COLUMN_BIN, DENSE_THRESHOLD, DILUTE_THRESHOLD, MIN_REGION_BINS, SMOOTH_BINS};
+use crate::theory::mapping::PAPER_NU0;
 
 /// Every number a verdict compares against.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -160,7 +161,7 @@ opposite signs reveal a circulation that the whole-column flux hides.
 the time-averaged Ñ (positive: denser on the left); no bias when the two-sided binomial p ≥ {p}.
 - **12 (homogeneous state):** the uniform bed at ε = 0.2 against the dilute isothermal profile that defines the \
 paper's parameters, ν(z) = ν° e^{{−gz/T_ref}}: a least-squares fit of ln ν over 1 ≤ z ≤ 2 T_ref/g per replica gives \
-the base area fraction ν₀ and the scale height h; reproduced when ν₀ is within {h_tol} of ν° = 0.077 and h within \
+the base area fraction ν₀ and the scale height h; reproduced when ν₀ is within {h_tol} of ν° = {nu0} and h within \
 {h_tol} of T_ref/g (the mapping's own approximation: the bed's temperature is T_ref only to the extent kinetic \
 theory says), decided when both relative standard errors are below {h_dec}. Hydrostatic balance with the \
 hard-disc equation of state, p = n T Z(φ) (Kolafa–Rottner Z) against the weight W(z) = g ∫_z^∞ n above, is \
@@ -183,6 +184,7 @@ reported beside it as the largest |p/W − 1| over 1 ≤ z ≤ 3 T_ref/g.",
         i_floor = t.interface_floor,
         f_sig = t.flux_sigmas,
         p = t.consistent_p,
+        nu0 = PAPER_NU0,
         h_tol = percent(t.homogeneous_tolerance),
         h_dec = percent(t.homogeneous_decided),
     )

@@ -424,9 +424,9 @@ fn claim_12(r: &Reading) -> Option<Row> {
         number: 12,
         claim: "the homogeneous bed is the dilute isothermal gas ν° e^{−gz/T} of the parameter mapping",
         measured: format!(
-            "ε = 0.2: fitted base area fraction ν₀ = {} against ν° = 0.077 ({:+.0}%), scale height {}σ against T_ref/g = {t_ref:.2}σ ({:+.0}%); hydrostatic balance with the hard-disc EOS holds to |p/W − 1| ≤ {:.3} over 1 ≤ z ≤ {:.0}σ; {}; plot `homogeneous_profile.svg`",
+            "ε = 0.2: fitted base area fraction ν₀ = {} against ν° = {PAPER_NU0} ({:+.0}%), scale height {}σ against T_ref/g = {t_ref:.2}σ ({:+.0}%); hydrostatic balance with the hard-disc EOS holds to |p/W − 1| ≤ {:.3} over 1 ≤ z ≤ {:.0}σ; {}; plot `homogeneous_profile.svg`",
             fmt(&h.nu0),
-            100.0 * (h.nu0.mean / 0.077 - 1.0),
+            100.0 * (h.nu0.mean / PAPER_NU0 - 1.0),
             fmt(&h.scale_height),
             100.0 * (h.scale_height.mean / t_ref - 1.0),
             h.balance,
