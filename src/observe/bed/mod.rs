@@ -250,9 +250,11 @@ fn over_blocks(curves: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
 }
 
 mod regions;
+// Before `report`, which uses its `csv_row!`.
+#[macro_use]
+mod tables;
 mod report;
 mod spectra;
-mod tables;
 
 pub use report::{BoxReport, BoxSummary, SeriesRow};
 pub use tables::{ColumnTable, FluxTable, PairTable, ProfileTable, SpectrumTable, VelocityTable, WelchTable};

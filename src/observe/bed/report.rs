@@ -34,72 +34,27 @@ pub struct BoxReport {
     pub structure_factor: StructureFactor,
 }
 
-/// One sample of the box observer's per-sample record: a row of `series.csv`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct SeriesRow {
-    /// Time of the sample.
-    pub time: f64,
-    /// The order parameter (rms of the first cosine modes of Ñ(x)).
-    pub order_parameter: f64,
-    /// Number of dense regions.
-    pub dense_regions: f64,
-    /// Their mean width (NaN without one).
-    pub region_width: f64,
-    /// Mean Ñ in the dense columns.
-    pub dense_level: f64,
-    /// Mean Ñ in the dilute columns.
-    pub dilute_level: f64,
-    /// Position of the interface (NaN unless one dense and one dilute side).
-    pub interface: f64,
-    /// First cosine mode c₁ of Ñ(x) (positive: denser on the left).
-    pub first_mode: f64,
-    /// ⟨v_x²⟩ over every disc.
-    pub horizontal_temperature: f64,
-}
-
-impl SeriesRow {
-    /// `series.csv`'s header: the fields in order.
-    const HEADER: &str = "time,order_parameter,dense_regions,region_width,dense_level,dilute_level,interface,first_mode,horizontal_temperature";
-
-    /// The fields in [`SeriesRow::HEADER`]'s order.
-    fn values(&self) -> [f64; 9] {
-        [
-            self.time,
-            self.order_parameter,
-            self.dense_regions,
-            self.region_width,
-            self.dense_level,
-            self.dilute_level,
-            self.interface,
-            self.first_mode,
-            self.horizontal_temperature,
-        ]
-    }
-
-    /// The row of values in [`SeriesRow::HEADER`]'s order.
-    fn from_values(v: [f64; 9]) -> SeriesRow {
-        let [
-            time,
-            order_parameter,
-            dense_regions,
-            region_width,
-            dense_level,
-            dilute_level,
-            interface,
-            first_mode,
-            horizontal_temperature,
-        ] = v;
-        SeriesRow {
-            time,
-            order_parameter,
-            dense_regions,
-            region_width,
-            dense_level,
-            dilute_level,
-            interface,
-            first_mode,
-            horizontal_temperature,
-        }
+csv_row! {
+    /// One sample of the box observer's per-sample record: a row of `series.csv`.
+    SeriesRow {
+        /// Time of the sample.
+        time,
+        /// The order parameter (rms of the first cosine modes of Ñ(x)).
+        order_parameter,
+        /// Number of dense regions.
+        dense_regions,
+        /// Their mean width (NaN without one).
+        region_width,
+        /// Mean Ñ in the dense columns.
+        dense_level,
+        /// Mean Ñ in the dilute columns.
+        dilute_level,
+        /// Position of the interface (NaN unless one dense and one dilute side).
+        interface,
+        /// First cosine mode c₁ of Ñ(x) (positive: denser on the left).
+        first_mode,
+        /// ⟨v_x²⟩ over every disc.
+        horizontal_temperature,
     }
 }
 
@@ -385,7 +340,13 @@ impl BoxReport {
     /// Profiles, distributions and spectra as CSV files (name, contents) beside summary.json.
     pub fn files(&self) -> Vec<(String, String)> {
         let sq = &self.structure_factor;
-        let series: Vec<Vec<f64>> = (0..9).map(|c| self.series.iter().map(|r| r.values()[c]).collect()).collect();
+        let header = SeriesRow::header();
+        let mut series: Vec<Vec<f64>> = vec![Vec::with_capacity(self.series.len()); header.split(',').count()];
+        for row in &self.series {
+            for (column, v) in series.iter_mut().zip(row.values()) {
+                column.push(v);
+            }
+        }
         let series: Vec<&[f64]> = series.iter().map(Vec::as_slice).collect();
         vec![
             self.columns.file(),
@@ -397,7 +358,7 @@ impl BoxReport {
             self.welch.file(),
             (WELCH_MAP_FILE.into(), self.welch_map_csv()),
             (STRUCTURE_FILE.into(), table(STRUCTURE_HEADER, &[&sq.q, &sq.s, &sq.stderr])),
-            (SERIES_FILE.into(), table(SeriesRow::HEADER, &series)),
+            (SERIES_FILE.into(), table(&header, &series)),
         ]
     }
 
@@ -418,9 +379,10 @@ impl BoxReport {
         let columns = ColumnTable::read(dir)?;
         let map = read_columns(&dir.join(WELCH_MAP_FILE), &map_header(&columns.x))?;
         let welch_map: Vec<Vec<f64>> = (0..map[0].len()).map(|k| map[1..].iter().map(|c| c[k]).collect()).collect();
-        let series = read_columns(&dir.join(SERIES_FILE), SeriesRow::HEADER)?;
-        let series: Vec<SeriesRow> =
-            (0..series[0].len()).map(|k| SeriesRow::from_values(std::array::from_fn(|c| series[c][k]))).collect();
+        let series = read_columns(&dir.join(SERIES_FILE), &SeriesRow::header())?;
+        let series: Vec<SeriesRow> = (0..series[0].len())
+            .map(|k| SeriesRow::from_values(&series.iter().map(|c| c[k]).collect::<Vec<_>>()))
+            .collect();
         // Runs written before the structure factor was kept have no file for it.
         let structure_factor = if dir.join(STRUCTURE_FILE).exists() {
             let mut sq = read_columns(&dir.join(STRUCTURE_FILE), STRUCTURE_HEADER)?.into_iter();

@@ -36,6 +36,36 @@ macro_rules! csv_table {
     };
 }
 
+/// A struct of numbers that is one row of a CSV file, declared once: its fields are the columns in order, and the
+/// header is their names.
+macro_rules! csv_row {
+    ($(#[$meta:meta])* $name:ident { $($(#[$fmeta:meta])* $field:ident),+ $(,)? }) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+        pub struct $name {
+            $($(#[$fmeta])* pub $field: f64,)+
+        }
+
+        impl $name {
+            /// The header: the field names in order.
+            pub fn header() -> String {
+                [$(stringify!($field)),+].join(",")
+            }
+
+            /// The fields in the header's order.
+            pub fn values(&self) -> Vec<f64> {
+                vec![$(self.$field),+]
+            }
+
+            /// The row of `values` in the header's order (NaN for any missing).
+            pub fn from_values(values: &[f64]) -> Self {
+                let mut v = values.iter().copied();
+                Self { $($field: v.next().unwrap_or(f64::NAN),)+ }
+            }
+        }
+    };
+}
+
 csv_table! {
     /// Time-averaged Ñ(x) per column bin.
     ColumnTable = "columns.csv" {
