@@ -16,23 +16,10 @@ pub(super) fn save(path: &Path, text: &str) -> Result<(), RunError> {
     write_atomic(path, text.as_bytes()).map_err(|source| RunError::Write { path: path.to_path_buf(), source })
 }
 
-/// The commit the binary runs from, if the working folder is a git checkout (with "+changes" when it differs).
+/// The commit the binary was built from (with "+changes" when its tracked files differed from it), stamped by
+/// build.rs.
 fn commit() -> String {
-    let git = |args: &[&str]| {
-        std::process::Command::new("git")
-            .args(args)
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
-    match git(&["rev-parse", "--short=12", "HEAD"]) {
-        Some(c) => {
-            let dirty = git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
-            format!("{c}{}", if dirty { "+changes" } else { "" })
-        }
-        None => "unknown (not a git checkout)".into(),
-    }
+    env!("GRANULAR_COMMIT").to_string()
 }
 
 fn reading_title(r: WallVelocity) -> &'static str {
