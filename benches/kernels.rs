@@ -5,7 +5,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use granular::boundary::{DiscState, DomainInfo, Hit};
 use granular::collision::kernels::{pair_contact_time, resolve_pair};
 use granular::config::Scene;
-use granular::engine::{CellGrid, EventQueue, Member, NIL, outward_crossing};
+use granular::engine::{CellGrid, EventQueue, NIL, outward_crossing};
 use granular::types::SimRng;
 use std::hint::black_box;
 
@@ -94,23 +94,12 @@ fn base_predictions(c: &mut Criterion) {
     group.finish();
 }
 
-#[derive(Clone, Copy)]
-struct Rec(u32);
-impl Member for Rec {
-    fn link(&self) -> u32 {
-        self.0
-    }
-    fn set_link(&mut self, next: u32) {
-        self.0 = next;
-    }
-}
-
 fn cell_crossing(c: &mut Criterion) {
     // 10⁴ discs on a 100 × 100 periodic grid; each crossing moves one disc to the next cell and lists the cells
     // that entered its stencil, as the engine does.
     let n = 10_000;
     let mut grid = CellGrid::new([0.0, 0.0], [100.0, 100.0], [true, true], 1.0, n);
-    let mut recs = vec![Rec(NIL); n];
+    let mut recs = vec![NIL; n];
     for i in 0..n {
         let cell = grid.locate([(i % 100) as f64 + 0.5, (i / 100) as f64 + 0.5]);
         grid.insert(&mut recs, i, cell);

@@ -2,8 +2,7 @@
 
 use crate::config::{Particles, Placement, Scene};
 use crate::engine::{
-    Audit, Ballistic, CellGrid, DiscInit, EngineState, FreeFlight, Gravity, Halt, Member, NIL, SimRng, SimView,
-    Simulation,
+    Audit, Ballistic, CellGrid, DiscInit, EngineState, FreeFlight, Gravity, Halt, NIL, SimRng, SimView, Simulation,
 };
 use crate::output::xyz;
 use crate::types::ConfigError;
@@ -368,20 +367,8 @@ fn thermalise(discs: &mut [DiscInit], temperature: f64, rng: &mut SimRng) {
 /// overlap checks of random placement.
 struct Placed {
     grid: CellGrid,
-    links: Vec<Link>,
-}
-
-/// A placed disc's link in its cell's list.
-#[derive(Clone, Copy)]
-struct Link(u32);
-
-impl Member for Link {
-    fn link(&self) -> u32 {
-        self.0
-    }
-    fn set_link(&mut self, next: u32) {
-        self.0 = next;
-    }
+    /// Each placed disc's link in its cell's list.
+    links: Vec<u32>,
 }
 
 impl Placed {
@@ -392,7 +379,7 @@ impl Placed {
         // plus 10⁶ however small the discs or large the box.
         let width = (2.0 * r_max).max((w * h / (4 * n + 1_000_000) as f64).sqrt());
         let grid = CellGrid::new(scene.domain.origin, scene.domain.size, scene.domain.periodic_axes(), width, n);
-        Placed { grid, links: vec![Link(NIL); n] }
+        Placed { grid, links: vec![NIL; n] }
     }
 
     /// The cell of `pos`, wrapped into the box along periodic axes (beyond the box otherwise: the edge cell).

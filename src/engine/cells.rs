@@ -19,6 +19,16 @@ pub trait Member {
     fn set_link(&mut self, next: u32);
 }
 
+/// A bare link, for member lists kept apart from the records they index (random placement keeps one per disc).
+impl Member for u32 {
+    fn link(&self) -> u32 {
+        *self
+    }
+    fn set_link(&mut self, next: u32) {
+        *self = next;
+    }
+}
+
 /// Cell coordinates (column, row).
 pub type Cell = [u32; 2];
 
@@ -326,18 +336,7 @@ impl CellGrid {
 mod tests {
     use super::*;
 
-    #[derive(Clone, Copy)]
-    struct Rec(u32);
-    impl Member for Rec {
-        fn link(&self) -> u32 {
-            self.0
-        }
-        fn set_link(&mut self, next: u32) {
-            self.0 = next;
-        }
-    }
-
-    fn members(g: &CellGrid, recs: &[Rec], cell: Cell) -> Vec<usize> {
+    fn members(g: &CellGrid, recs: &[u32], cell: Cell) -> Vec<usize> {
         let mut out = vec![];
         g.for_each_member(g.flat(cell) as u32, recs, |j, _| out.push(j));
         out.sort();
@@ -422,7 +421,7 @@ mod tests {
     #[test]
     fn crossing_moves_membership_and_wraps() {
         let mut g = CellGrid::new([0.0, 0.0], [3.0, 3.0], [true, true], 1.0, 3);
-        let mut recs = vec![Rec(NIL); 3];
+        let mut recs = vec![NIL; 3];
         for i in 0..3 {
             let c = g.locate([2.5, 0.5]);
             g.insert(&mut recs, i, c);
