@@ -163,7 +163,7 @@ fn config_show_prints_the_vibrated_box_derivation() {
 #[test]
 fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
     let out = scratch("reproduce");
-    let o = granular(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
+    let o = granular(&["reproduce", "--quick", "--format", "png", "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     // A row per claim in the side-by-side table and in each reading's table, every verdict one of four words.
@@ -186,7 +186,19 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
         for side in ["left", "right"] {
             let svg = std::fs::read_to_string(out.join(reading).join(format!("fig1_{side}.svg"))).unwrap();
             assert!(svg.matches("<circle").count() > 10, "{reading} {side}");
+            // --format png: the same picture as a PNG beside it (decoded in tests/render.rs).
+            let png = std::fs::read(out.join(reading).join(format!("fig1_{side}.png"))).unwrap();
+            assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"), "{reading} {side}");
         }
+        // The bed over the reference run as a looping GIF, decoded frame by frame: nine snapshots.
+        let file = std::fs::File::open(out.join(reading).join("bed_movie.gif")).unwrap();
+        let mut decoder = gif::DecodeOptions::new().read_info(file).unwrap();
+        let mut frames = 0;
+        while let Some(frame) = decoder.read_next_frame().unwrap() {
+            assert_eq!(frame.delay, 50, "2 frames per second");
+            frames += 1;
+        }
+        assert_eq!(frames, 9, "{reading}: one frame per snapshot, t = 0 … the run's end in eighths");
     }
     // Every plot comes with its data: a CSV of the same name with a header and a row per plotted value, for
     // each reading (and the default reading's at the top).

@@ -1,5 +1,8 @@
 //! `granular render` and `granular phase-diagram` from the command line: every example scene's snapshot drawn with
-//! every disc, to scale; bad input refused with exit code 2 and the key named; the quick phase diagram's files.
+//! every disc, to scale; PNG and PDF pictures and the movies (GIF, animated PNG), each decoded by a real decoder (the
+//! `png` and `gif` crates'; each PDF checked for one page and an embedded font here, and rasterised by poppler's
+//! pdftoppm in CI: tests/python/check_pictures.py); bad input refused with exit code 2 and the key named; the quick
+//! phase diagram's files, and its PNG and PDF maps with `--format png,pdf`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -16,6 +19,14 @@ fn scratch(name: &str) -> PathBuf {
 
 fn root(rel: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel).display().to_string()
+}
+
+/// `granular run SCENE --out OUT` for `time` with a snapshot every `every` and no observers.
+fn run(scene: &str, out: &Path, time: &str, every: &str) {
+    let (time, every) = (format!("run.time={time}"), format!("run.snapshot_every={every}"));
+    let args = ["run", scene, "--out", out.to_str().unwrap(), "--set", &time, "--set", &every];
+    let o = granular(&[&args[..], &["--set", "run.equilibrate=0", "--set", "run.observables=[]"]].concat());
+    assert!(o.status.success(), "{scene}: {}", String::from_utf8_lossy(&o.stderr));
 }
 
 /// The number in `name="…"` of the first tag that has it.
@@ -37,21 +48,7 @@ fn every_example_scene_renders_every_disc_to_scale() {
     ] {
         // (examples/custom_plugin/scene.toml names a base registered by its own crate, not by this binary.)
         let out = scratch(&scene.replace('/', "_"));
-        let o = granular(&[
-            "run",
-            &root(scene),
-            "--out",
-            out.to_str().unwrap(),
-            "--set",
-            "run.time=2",
-            "--set",
-            "run.equilibrate=0",
-            "--set",
-            "run.snapshot_every=1",
-            "--set",
-            "run.observables=[]",
-        ]);
-        assert!(o.status.success(), "{scene}: {}", String::from_utf8_lossy(&o.stderr));
+        run(&root(scene), &out, "2", "1");
         let snapshot = out.join("snapshots").join("snap_000002.xyz");
         let text = std::fs::read_to_string(&snapshot).unwrap();
         let n: usize = text.lines().next().unwrap().trim().parse().unwrap();
@@ -81,25 +78,103 @@ fn every_example_scene_renders_every_disc_to_scale() {
     }
 }
 
+/// A decoded 8-bit RGBA PNG: width, height, pixels per metre, bytes.
+#[cfg(feature = "pictures")]
+fn decode(path: &Path) -> (usize, usize, u32, Vec<u8>) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!((info.color_type, info.bit_depth), (png::ColorType::Rgba, png::BitDepth::Eight), "{path:?}");
+    let dims = reader.info().pixel_dims.expect("the resolution is recorded");
+    assert_eq!(dims.unit, png::Unit::Meter);
+    buf.truncate(info.buffer_size());
+    (info.width as usize, info.height as usize, dims.xppu, buf)
+}
+
+#[test]
+#[cfg(feature = "pictures")]
+fn a_snapshot_renders_as_png_at_its_resolution_and_as_a_one_page_pdf_with_its_font() {
+    let out = scratch("render");
+    let scene = root("scenes/paper.toml");
+    run(&scene, &out, "2", "2");
+    let snap = out.join("snapshots").join("snap_000001.xyz");
+    let draw = |file: &str, extra: &[&str]| {
+        let target = out.join(file);
+        let mut args =
+            vec!["render", snap.to_str().unwrap(), "--scene", &scene, "--out", target.to_str().unwrap(), "--window"];
+        args.extend(["0,100", "--top", "25"]);
+        args.extend(extra);
+        let o = granular(&args);
+        assert!(o.status.success(), "{file}: {}", String::from_utf8_lossy(&o.stderr));
+        target
+    };
+    let svg = std::fs::read_to_string(draw("bed.svg", &[])).unwrap();
+    let (sw, sh) = (attribute(&svg, "width"), attribute(&svg, "height"));
+    // 192 dpi: two pixels per SVG unit, and 192 / 0.0254 = 7559 pixels per metre recorded.
+    let (w, h, ppm, rgba) = decode(&draw("bed.png", &["--dpi", "192"]));
+    assert_eq!((w, h), ((2.0 * sw).round() as usize, (2.0 * sh).round() as usize));
+    assert_eq!(ppm, 7559);
+    let px = |x: usize, y: usize| &rgba[4 * (y * w + x)..4 * (y * w + x) + 4];
+    assert!(rgba.chunks(4).all(|p| p[3] == 255), "opaque");
+    let coloured = (0..w * h).filter(|&k| px(k % w, k / w)[..3] != [255, 255, 255]).count();
+    assert!(coloured > w * h / 50, "not blank: {coloured} of {} pixels coloured", w * h);
+    // The colour bar right of the drawn area: yellow at its top, dark blue at its bottom.
+    let bar = (w * 3 / 4..w).find(|&x| {
+        let column: Vec<&[u8]> = (0..h).map(|y| px(x, y)).filter(|p| p[..3] != [255, 255, 255]).collect();
+        let n = column.len();
+        n > h / 2 && column[3][0] > 200 && column[3][2] < 80 && column[n - 4][0] < 100 && column[n - 4][2] > 60
+    });
+    assert!(bar.is_some(), "a colour bar");
+    // The caption: dark glyphs (the embedded font's, whatever fonts the machine has) above the drawn area.
+    let frame = svg.lines().find(|l| l.contains("stroke=\"#bbb\"")).unwrap();
+    let band = (2.0 * attribute(frame, "y")) as usize;
+    let dark = (0..band).flat_map(|y| (0..w / 2).map(move |x| (x, y))).filter(|&(x, y)| px(x, y)[0] < 80).count();
+    assert!(dark > 500, "caption: {dark} dark pixels above the drawn area");
+    // --width sets the width in pixels, the height follows.
+    let (w2, h2, _, _) = decode(&draw("narrow.png", &["--width", "600"]));
+    assert_eq!((w2, h2), (600, (600.0 * sh / sw).round() as usize));
+    // The PDF: one page the picture's size at 96 units to the inch (72 pt per inch), its font embedded.
+    let pdf = std::fs::read(draw("bed.pdf", &[])).unwrap();
+    let text = String::from_utf8_lossy(&pdf);
+    assert!(pdf.starts_with(b"%PDF-") && text.trim_end().ends_with("%%EOF"));
+    assert_eq!(text.matches("/Type /Page\n").count() + text.matches("/Type /Page/").count(), 1, "one page");
+    assert!(text.contains("/FontFile2") && text.contains("DejaVuSans"), "the font is embedded");
+    let media = format!("/MediaBox [0 0 {} {}]", 0.75 * sw, 0.75 * sh);
+    assert!(text.contains(&media), "{media}");
+    // A folder of snapshots to FILE.png: an animated PNG, full colour, one frame per snapshot (t = 0 and 2), looping
+    // forever, each frame shown for 1/fps seconds.
+    let movie = out.join("movie.png");
+    let o = granular(&[
+        "render",
+        out.join("snapshots").to_str().unwrap(),
+        "--scene",
+        &scene,
+        "--out",
+        movie.to_str().unwrap(),
+        "--fps",
+        "4",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&movie).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let control = reader.info().animation_control.expect("an animated PNG");
+    assert_eq!((control.num_frames, control.num_plays), (2, 0));
+    let mut buf = vec![0; reader.output_buffer_size()];
+    for k in 0..2 {
+        reader.next_frame(&mut buf).unwrap();
+        let fc = reader.info().frame_control.expect("a frame control chunk");
+        assert_eq!(f64::from(fc.delay_num) / f64::from(fc.delay_den), 0.25, "frame {k}: 4 frames per second");
+        assert!(buf.chunks(4).filter(|p| p[..3] != [255, 255, 255]).count() > 1000, "frame {k} is drawn");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
 #[test]
 fn a_window_shows_only_its_part_and_a_folder_gives_one_frame_per_snapshot_and_a_gif() {
     let out = scratch("window");
     let scene = root("scenes/paper.toml");
-    let o = granular(&[
-        "run",
-        &scene,
-        "--out",
-        out.to_str().unwrap(),
-        "--set",
-        "run.time=4",
-        "--set",
-        "run.equilibrate=0",
-        "--set",
-        "run.snapshot_every=2",
-        "--set",
-        "run.observables=[]",
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    run(&scene, &out, "4", "2");
     let snap = out.join("snapshots").join("snap_000002.xyz");
     let text = std::fs::read_to_string(&snap).unwrap();
     let inside =
@@ -163,13 +238,18 @@ fn a_window_shows_only_its_part_and_a_folder_gives_one_frame_per_snapshot_and_a_
         let px = |x: usize, y: usize| &frame.buffer[4 * (y * w + x)..4 * (y * w + x) + 3];
         let coloured = (0..w * h).filter(|&k| px(k % w, k / w) != [255, 255, 255]).count();
         assert!(coloured > 100, "frame {decoded} is blank");
-        // The colour bar: a column right of the drawn area running from the ramp's dark blue to its yellow.
-        let column: Vec<&[u8]> = (0..h).map(|y| px(w - 26, y)).filter(|p| *p != [255, 255, 255]).collect();
-        assert!(column.len() > h / 2, "frame {decoded}: no colour bar");
-        // (Yellow at the top, dark blue at the bottom, as the GIF's 256-colour palette keeps them; the last pixel is
-        // the bar's anti-aliased edge.)
-        let (top, bottom) = (column[0], column[column.len() - 3]);
-        assert!(top[0] > 180 && top[2] < 100 && bottom[0] < 100 && bottom[2] > 80, "frame {decoded}: bar {column:?}");
+        // The colour bar: a column right of the drawn area running from the ramp's yellow at the top to its dark
+        // blue at the bottom, as the GIF's 256-colour palette keeps them (the bar's anti-aliased ends skipped).
+        let bar = (w * 3 / 4..w).find(|&x| {
+            let column: Vec<&[u8]> = (0..h).map(|y| px(x, y)).filter(|p| *p != [255, 255, 255]).collect();
+            let n = column.len();
+            let (top, bottom) = (&column[..n / 4], &column[n - n / 4..]);
+            n > h / 2 && top.iter().any(|p| p[0] > 180 && p[2] < 100) && bottom.iter().any(|p| p[0] < 100 && p[2] > 60)
+        });
+        assert!(bar.is_some(), "frame {decoded}: no colour bar");
+        // The caption above the drawn area: dark text in the top band, left of the colour bar.
+        let caption = (0..h / 6).flat_map(|y| (0..w / 2).map(move |x| (x, y))).filter(|&(x, y)| px(x, y)[0] < 100);
+        assert!(caption.count() > 100, "frame {decoded}: no caption");
         decoded += 1;
     }
     assert_eq!(decoded, 3, "snapshots at t = 0, 2, 4");
@@ -182,101 +262,26 @@ fn bad_render_and_phase_diagram_input_is_refused_naming_the_key() {
     let not_xyz = root("scenes/paper.toml");
     let good = out.join("one.xyz");
     std::fs::write(&good, "1\nProperties=pos:R:2:velo:R:2 Time=0\n5 5 0 0\n").unwrap();
-    let svg = out.join("x.svg");
-    let cases: Vec<(Vec<String>, &str)> = vec![
-        (vec!["render".into(), not_xyz.clone(), "--out".into(), svg.display().to_string()], "SNAPSHOT"),
-        (
-            vec![
-                "render".into(),
-                good.display().to_string(),
-                "--out".into(),
-                svg.display().to_string(),
-                "--color".into(),
-                "pressure".into(),
-            ],
-            "--color",
-        ),
-        (
-            vec![
-                "render".into(),
-                good.display().to_string(),
-                "--scene".into(),
-                not_xyz.clone(),
-                "--out".into(),
-                svg.display().to_string(),
-                "--window".into(),
-                "700,800".into(),
-            ],
-            "--window",
-        ),
-        (
-            vec![
-                "render".into(),
-                good.display().to_string(),
-                "--out".into(),
-                svg.display().to_string(),
-                "--window".into(),
-                "9,1".into(),
-            ],
-            "--window",
-        ),
-        (
-            vec!["render".into(), good.display().to_string(), "--out".into(), out.join("x.png").display().to_string()],
-            "--out",
-        ),
-        (
-            vec!["render".into(), good.display().to_string(), "--out".into(), out.join("x.gif").display().to_string()],
-            "a .gif movie is made from a folder",
-        ),
-        (
-            vec![
-                "render".into(),
-                out.display().to_string(),
-                "--out".into(),
-                out.join("m.gif").display().to_string(),
-                "--fps".into(),
-                "0".into(),
-            ],
-            "--fps",
-        ),
-        (
-            vec![
-                "render".into(),
-                out.display().to_string(),
-                "--out".into(),
-                out.join("m.gif").display().to_string(),
-                "--pixels".into(),
-                "5".into(),
-            ],
-            "--pixels",
-        ),
-        (
-            vec![
-                "phase-diagram".into(),
-                "--quick".into(),
-                "--epsilon".into(),
-                "2".into(),
-                "--n-sigma".into(),
-                "1".into(),
-                "--out".into(),
-                out.display().to_string(),
-            ],
-            "e²",
-        ),
-        (
-            vec![
-                "phase-diagram".into(),
-                "--quick".into(),
-                "--reading".into(),
-                "peak".into(),
-                "--out".into(),
-                out.display().to_string(),
-            ],
-            "--reading",
-        ),
+    let at = |name: &str| out.join(name).display().to_string();
+    let (dir, one, svg, png, gif) = (at(""), at("one.xyz"), at("x.svg"), at("x.png"), at("m.gif"));
+    let (jpg, pdf, one_gif) = (at("x.jpg"), at("m.pdf"), at("x.gif"));
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["render", &not_xyz, "--out", &svg], "SNAPSHOT"),
+        (vec!["render", &one, "--out", &svg, "--color", "pressure"], "--color"),
+        (vec!["render", &one, "--scene", &not_xyz, "--out", &svg, "--window", "700,800"], "--window"),
+        (vec!["render", &one, "--out", &svg, "--window", "9,1"], "--window"),
+        (vec!["render", &one, "--out", &jpg], "--out"),
+        (vec!["render", &dir, "--out", &pdf], "a folder (one SVG frame each), FILE.gif or FILE.png"),
+        (vec!["render", &one, "--out", &png, "--dpi", "3"], "--dpi"),
+        (vec!["render", &one, "--out", &png, "--width", "20000"], "--width"),
+        (vec!["render", &one, "--out", &one_gif], "a .gif movie is made from a folder"),
+        (vec!["render", &dir, "--out", &gif, "--fps", "0"], "--fps"),
+        (vec!["render", &dir, "--out", &gif, "--pixels", "5"], "--pixels"),
+        (vec!["phase-diagram", "--quick", "--format", "png,tiff", "--out", &dir], "--format"),
+        (vec!["phase-diagram", "--quick", "--epsilon", "2", "--n-sigma", "1", "--out", &dir], "e²"),
+        (vec!["phase-diagram", "--quick", "--reading", "peak", "--out", &dir], "--reading"),
     ];
     for (args, needle) in cases {
-        let args: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
         let o = granular(&args);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
@@ -300,11 +305,15 @@ fn quick_phase_diagram_writes_its_table_maps_and_report() {
     // The uniform corner: ε = 0.1 at Nσ = 1 hardly ever shows a dense region.
     let low = csv.lines().find(|l| l.starts_with("0.1,1,")).unwrap();
     assert!(low.ends_with("uniform"), "{low}");
-    // A second launch finds every run done and only writes the report again.
-    let o = granular(&["phase-diagram", "--quick", "--out", out.to_str().unwrap()]);
-    assert!(
-        String::from_utf8_lossy(&o.stdout).contains("18 runs, 18 already done"),
-        "{}",
-        String::from_utf8_lossy(&o.stdout)
-    );
+    // A second launch finds every run done and only writes the report again, here with PNG and PDF pictures beside
+    // the SVGs.
+    let o = granular(&["phase-diagram", "--quick", "--format", "png,pdf", "--out", out.to_str().unwrap()]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("18 runs, 18 already done") && stdout.contains("as png and pdf"), "{stdout}");
+    for name in ["phase_diagram", "transition"] {
+        let png = std::fs::read(dir.join(format!("{name}.png"))).unwrap();
+        assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"), "{name}.png");
+        let pdf = std::fs::read(dir.join(format!("{name}.pdf"))).unwrap();
+        assert!(pdf.starts_with(b"%PDF-"), "{name}.pdf");
+    }
 }

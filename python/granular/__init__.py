@@ -31,7 +31,9 @@ from ._native import (
 )
 from ._native import compare_bases_rows as _compare_bases_rows
 from ._native import compare_rough_rows as _compare_rough_rows
+from ._native import phase_diagram_rows as _phase_diagram_rows
 from ._native import read_samples_columns as _read_samples_columns
+from ._native import sweep_rows as _sweep_rows
 
 __all__ = [
     "AuditError",
@@ -41,12 +43,23 @@ __all__ = [
     "StalledError",
     "compare_bases",
     "compare_rough",
+    "phase_diagram",
     "read_samples",
     "read_summary",
     "resume",
     "run",
     "scenarios",
+    "sweep",
 ]
+
+
+def _frame(rows: list[dict[str, Any]], index: Any) -> Any:
+    """A pandas DataFrame of ``rows`` indexed by ``index`` when pandas is installed, otherwise the list itself."""
+    try:
+        import pandas  # type: ignore[import-untyped,unused-ignore]
+    except ImportError:
+        return rows
+    return pandas.DataFrame(rows).set_index(index)
 
 
 def read_samples(dir: Union[str, "os.PathLike[str]"]) -> Any:
@@ -82,11 +95,7 @@ def compare_bases(
             row[key] = value.get("mean", float("nan"))
             row[f"{key}_stderr"] = value.get("stderr", float("nan"))
         rows.append(row)
-    try:
-        import pandas  # type: ignore[import-untyped,unused-ignore]
-    except ImportError:
-        return rows
-    return pandas.DataFrame(rows).set_index("base")
+    return _frame(rows, "base")
 
 
 def compare_rough(
@@ -112,8 +121,36 @@ def compare_rough(
             row[f"{key}_stderr"] = value.get("stderr", float("nan"))
         row.update(separating=r["separating"], replicas=r["replicas"], verdict=r["verdict"])
         rows.append(row)
-    try:
-        import pandas  # type: ignore[import-untyped,unused-ignore]
-    except ImportError:
-        return rows
-    return pandas.DataFrame(rows).set_index("variant")
+    return _frame(rows, "variant")
+
+
+def sweep(
+    sweep: Union[str, "os.PathLike[str]"],
+    out: Optional[Union[str, "os.PathLike[str]"]] = None,
+    threads: int = 0,
+) -> Any:
+    """``granular sweep SWEEP --out OUT`` then ``granular collect OUT``: every run of the sweep file (finished runs
+    skipped, checkpointed ones continued; ``threads`` = 0 uses every core) into ``out`` (default out/<sweep stem>),
+    and the collected table: one row per completed run with ``point``, ``replica``, ``seed``, ``overrides``,
+    ``wall_seconds``, ``temperature`` (+ ``_stderr``, ``_tau_int``), ``order_parameter`` (+ ``_stderr``),
+    ``compressibility`` (+ ``_stderr``), ``events``, ``sim_time`` (as collected.csv). A pandas DataFrame indexed by
+    run when pandas is installed, otherwise a list of dicts.
+    """
+    return _frame(_sweep_rows(sweep, out, threads), "run")
+
+
+def phase_diagram(
+    out: Union[str, "os.PathLike[str]"],
+    quick: bool = False,
+    reading: str = "amplitude",
+    epsilon: Optional[list[float]] = None,
+    n_sigma: Optional[list[float]] = None,
+) -> Any:
+    """``granular phase-diagram``: the paper's bed (W = 624) over ε × Nσ (``epsilon``, ``n_sigma`` replace the
+    grid's axes; ``quick`` the 3 × 3 subgrid with short runs), 2 replicas per point, in ``out`` (the report, maps and
+    phase_diagram.csv under ``out/<reading>``). One row per point, phase_diagram.csv's columns: ``restitution``,
+    ``replicas``, ``separated_fraction``, ``regions``, ``order_parameter``, ``rolls`` (each with ``_stderr``),
+    ``circulation_chi2``, ``net_flux_chi2``, ``phase``. A pandas DataFrame indexed by (epsilon, n_sigma) when pandas
+    is installed, otherwise a list of dicts.
+    """
+    return _frame(_phase_diagram_rows(out, quick, reading, epsilon, n_sigma), ["epsilon", "n_sigma"])

@@ -107,6 +107,14 @@ def compare_bases_rows(
     replicas: int = 4,
     set: _Overrides = None,
 ) -> list[dict[str, Any]]: ...
+def sweep_rows(sweep: _Path, out: _Path | None = None, threads: int = 0) -> list[dict[str, Any]]: ...
+def phase_diagram_rows(
+    out: _Path,
+    quick: bool = False,
+    reading: str = "amplitude",
+    epsilon: list[float] | None = None,
+    n_sigma: list[float] | None = None,
+) -> list[dict[str, Any]]: ...
 def compare_rough_rows(
     scene: _Path,
     out: _Path,

@@ -62,6 +62,7 @@ fn run_error(e: RunError) -> PyErr {
         RunError::Read(_) => PyOSError::new_err(e.to_string()),
         RunError::Restore(_) => ConfigError::new_err(e.to_string()),
         RunError::Theory(_) => PyRuntimeError::new_err(e.to_string()),
+        RunError::Picture(_) => PyOSError::new_err(e.to_string()),
     }
 }
 
@@ -530,6 +531,47 @@ fn read_samples_columns(py: Python<'_>, dir: PathBuf) -> PyResult<Vec<(String, B
         .collect()
 }
 
+/// `granular sweep SWEEP [--out OUT]` then `granular collect OUT`: the sweep's runs (finished ones skipped,
+/// checkpointed ones continued) and its collected table, one dict per completed run. The GIL is released while
+/// the runs go on.
+#[pyfunction]
+#[pyo3(signature = (sweep, out=None, threads=0))]
+fn sweep_rows<'py>(
+    py: Python<'py>,
+    sweep: PathBuf,
+    out: Option<PathBuf>,
+    threads: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    let out = out.unwrap_or_else(|| granular::studies::sweep::default_out(&sweep));
+    let rows = py
+        .detach(|| {
+            granular::studies::sweep::sweep(&sweep, Some(out.clone()), None, threads, false, &mut |_| {})?;
+            granular::studies::sweep::collect(&out)
+        })
+        .map_err(run_error)?;
+    to_python(py, &rows)
+}
+
+/// `granular phase-diagram`'s table (phase_diagram.csv's rows, the report and maps written in `out`), one dict per
+/// point. The GIL is released while the runs go on.
+#[pyfunction]
+#[pyo3(signature = (out, quick=false, reading="amplitude", epsilon=None, n_sigma=None))]
+fn phase_diagram_rows<'py>(
+    py: Python<'py>,
+    out: PathBuf,
+    quick: bool,
+    reading: &str,
+    epsilon: Option<Vec<f64>>,
+    n_sigma: Option<Vec<f64>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    use granular::studies::phase_diagram;
+    let reading = phase_diagram::reading(reading).map_err(|e| config_error(&e))?;
+    let plan = phase_diagram::Plan::new(quick, epsilon.unwrap_or_default(), n_sigma.unwrap_or_default());
+    let rows =
+        py.detach(|| phase_diagram::phase_diagram(&out, &plan, reading, None, &[], &mut |_| {})).map_err(run_error)?;
+    to_python(py, &rows)
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
@@ -544,6 +586,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(read_samples_columns, m)?)?;
     m.add_function(wrap_pyfunction!(compare_bases_rows, m)?)?;
     m.add_function(wrap_pyfunction!(compare_rough_rows, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep_rows, m)?)?;
+    m.add_function(wrap_pyfunction!(phase_diagram_rows, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -9,6 +9,7 @@ import time
 from typing import Any, Callable, Iterator, Union
 
 import numpy as np
+import pandas  # type: ignore[import-untyped,unused-ignore]
 import numpy.typing as npt
 import pytest
 
@@ -401,3 +402,35 @@ def test_compare_rough_is_the_command_line_comparison(root: pathlib.Path, cli: C
     assert list(samples.columns)[-1] == "rotational_temperature" and samples["rotational_temperature"].iloc[-1] > 0
     smooth = granular.read_samples(tmp_path / "py" / "smooth" / "replica_0")
     assert "rotational_temperature" not in smooth.columns
+
+
+def test_sweep_is_the_command_line_sweep_and_collect(root: pathlib.Path, cli: Cli, tmp_path: pathlib.Path) -> None:
+    """granular.sweep runs the library's sweep and returns its collected table: the same runs, seeds and
+    temperatures, bit for bit, as `granular sweep` followed by `granular collect` (collected.csv)."""
+    table = granular.sweep(root / "examples" / "sweep.toml", out=tmp_path / "py", threads=2)
+    cli("sweep", root / "examples" / "sweep.toml", "--out", tmp_path / "cli")
+    cli("collect", tmp_path / "cli")
+    csv = pandas.read_csv(tmp_path / "cli" / "collected.csv").set_index("run")
+    assert list(table.index) == list(csv.index) == list(range(8))
+    assert list(table["seed"]) == list(csv["seed"])
+    assert (table["temperature"] == csv["temperature"]).all(), (table["temperature"], csv["temperature"])
+    assert (table["events"] == csv["events"]).all()
+    # A second call finds every run done and only collects.
+    again = granular.sweep(root / "examples" / "sweep.toml", out=tmp_path / "py")
+    assert (again["wall_seconds"] == table["wall_seconds"]).all()
+
+
+def test_phase_diagram_is_the_command_lines_table(cli: Cli, tmp_path: pathlib.Path) -> None:
+    """granular.phase_diagram calls the library's phase diagram: its rows are phase_diagram.csv's, and the
+    command line on the same folder finds the runs done and writes the same table."""
+    table = granular.phase_diagram(tmp_path, quick=True, epsilon=[0.1, 1.0], n_sigma=[1.0])
+    assert list(table.index) == [(0.1, 1.0), (1.0, 1.0)]
+    assert set(table["phase"]) <= {"separated", "convecting", "uniform"}
+    done = cli("phase-diagram", "--quick", "--epsilon", "0.1,1", "--n-sigma", "1", "--out", tmp_path)
+    assert "4 runs, 4 already done" in done.stdout, done.stdout
+    csv = pandas.read_csv(tmp_path / "amplitude" / "phase_diagram.csv").set_index(["epsilon", "n_sigma"])
+    for column in ["separated_fraction", "order_parameter", "regions", "replicas"]:
+        assert (table[column] == csv[column]).all(), column
+    assert list(table["phase"]) == list(csv["phase"])
+    with pytest.raises(granular.ConfigError, match="--reading"):
+        granular.phase_diagram(tmp_path, quick=True, reading="peak")

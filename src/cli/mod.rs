@@ -1,5 +1,6 @@
 //! The `granular` command line.
 
+mod figures;
 mod run;
 mod stress;
 mod theory;
@@ -11,6 +12,7 @@ use crate::studies::{
     reproduce, sweep, width, work_precision,
 };
 use clap::{Parser, Subcommand};
+use figures::Figures;
 use std::path::PathBuf;
 
 /// The parsed command line (`granular --help` lists the commands).
@@ -43,6 +45,8 @@ enum Command {
         /// stops the run with the event count and time.
         #[arg(long, value_name = "N")]
         audit_every: Option<u64>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// Check a snapshot for overlapping discs and (with --scene) discs outside the scene's walls.
     Audit {
@@ -52,7 +56,11 @@ enum Command {
         scene: Option<PathBuf>,
     },
     /// Continue a run from OUT/checkpoint.bin; the trajectory is bit-identical to the uninterrupted run.
-    Resume { dir: PathBuf },
+    Resume {
+        dir: PathBuf,
+        #[command(flatten)]
+        figures: Figures,
+    },
     /// Run the paper's cases (ε below and above 0.3, thermal and stochastic bases, two widths, flux against N)
     /// and write report.md with one row per claim, and its plots.
     Reproduce {
@@ -62,16 +70,20 @@ enum Command {
         /// Output folder.
         #[arg(long, default_value = "out/reproduce")]
         out: PathBuf,
+        #[command(flatten)]
+        figures: Figures,
     },
-    /// Draw a snapshot to scale (discs coloured by a value, the scene's walls and base, a colour bar) as SVG; a
-    /// folder of snapshots gives one frame per snapshot in the --out folder.
+    /// Draw a snapshot to scale (discs coloured by a value, the scene's walls and base, a caption, a colour bar) as
+    /// SVG, PNG or PDF (by --out's extension; text in an embedded DejaVu Sans); a folder of snapshots gives one
+    /// frame per snapshot in the --out folder, or a looping movie (--out FILE.gif or FILE.png).
     Render {
         /// An extended-XYZ snapshot, or a folder of them (e.g. OUT/snapshots).
         snapshot: PathBuf,
         /// The scene the snapshot belongs to: its boundaries are drawn and its box sets the horizontal extent.
         #[arg(long)]
         scene: Option<PathBuf>,
-        /// The image (FILE.svg); for a folder of snapshots the frames' folder, or a looping movie (FILE.gif).
+        /// The image (FILE.svg, FILE.png or FILE.pdf); for a folder of snapshots the frames' folder, or a looping
+        /// movie (FILE.gif, or FILE.png for a full-colour animated PNG).
         #[arg(long)]
         out: PathBuf,
         /// Colour by speed, vx, height or id.
@@ -89,6 +101,11 @@ enum Command {
         /// A GIF movie's width in pixels (of the drawn area; its height follows the view).
         #[arg(long, default_value_t = 800)]
         pixels: u32,
+        /// A PNG's width in pixels (instead of --dpi; the height keeps the picture's aspect ratio).
+        #[arg(long, value_name = "PX")]
+        width: Option<u32>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// Map the paper's bed (W = 624) over ε × Nσ: separated, convecting or uniform per point, the transition line
     /// ε_c(Nσ), phase_diagram.csv, maps and report.md; resumable and shardable like `sweep`.
@@ -119,6 +136,8 @@ enum Command {
         /// FOLDER and the --spinodal files.
         #[arg(long, value_name = "FOLDER", conflicts_with_all = ["quick", "epsilon", "n_sigma", "shard"])]
         redraw: Option<PathBuf>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// The lateral equation of state of a `vibrated_box` scene: the side walls' x-impulse per unit time P (the
     /// column's integrated lateral pressure) against discs per unit width N at the scene's own e and drive, in a
@@ -155,6 +174,8 @@ enum Command {
         /// A phase diagram's transition.csv, drawn beside the spinodal line.
         #[arg(long)]
         transition: Option<PathBuf>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// The lateral relaxation length of a `vibrated_box` scene's uniform bed: a strip at W/2 heated steadily (its
     /// discs' kinetic energy multiplied by F at fixed intervals) beside a control bed; the decay length ℓ of the
@@ -186,6 +207,8 @@ enum Command {
         /// Override a value of the scene file by dotted path.
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// The hydrodynamic theory of a `vibrated_box` scene beside its simulation: Navier–Stokes equations of
     /// smooth inelastic discs at the Enskog level from Garzó & Dufty, Phys. Rev. E 59, 5895 (1999), in d = 2.
@@ -210,6 +233,8 @@ enum Command {
         /// Override a value of the scene file by dotted path.
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// The smallest box width at which a `vibrated_box` scene's bed separates, at several ε, judged against the
     /// uniform bed (ε = 0.1) at every width; with the lateral correlation length of the bed's density
@@ -234,6 +259,8 @@ enum Command {
         /// Override a value of the scene file by dotted path.
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// Run one scene with each base model (independent replicas in parallel) and tabulate temperature, order
     /// parameter, energy injected per boundary impact, events/s and wall time, with error bars.
@@ -283,6 +310,8 @@ enum Command {
         /// Override a config value by dotted path (repeatable).
         #[arg(long)]
         set: Vec<String>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// The approximations (small-amplitude and stochastic bases across wall frequencies, the TC guard across
     /// t_c) against the exact reference on one bed: error of T and of the order parameter against wall time.
@@ -370,6 +399,7 @@ fn render_options(
     top: Option<f64>,
     fps: f64,
     pixels: u32,
+    raster: crate::output::picture::Raster,
 ) -> Result<render::Options, RunError> {
     Ok(render::Options {
         colour: render::ColourKey::parse(colour)?,
@@ -377,6 +407,7 @@ fn render_options(
         top,
         fps,
         pixels,
+        raster,
     })
 }
 
@@ -398,38 +429,42 @@ pub fn main() -> i32 {
         return 2;
     }
     let result = match cli.command {
-        Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every } => run::run_scene(
-            &scene,
-            out,
-            &set,
-            Checkpointing { every: checkpoint_every, stop_at, audit_every, audit_at_samples: false },
-        ),
-        Command::Resume { dir } => run::resume(&dir),
+        Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every, figures } => {
+            let out = out.unwrap_or_else(|| run::default_out(&scene));
+            let checkpointing =
+                Checkpointing { every: checkpoint_every, stop_at, audit_every, audit_at_samples: false };
+            figures.around(&out.clone(), || run::run_scene(&scene, Some(out), &set, checkpointing))
+        }
+        Command::Resume { dir, figures } => figures.around(&dir, || run::resume(&dir)),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),
-        Command::Reproduce { quick, out } => reproduce::reproduce(&out, quick),
-        Command::Render { snapshot, scene, out, color, window, top, fps, pixels } => {
-            render_options(&color, window.as_deref(), top, fps, pixels).and_then(|options| {
-                render::render(&snapshot, scene.as_deref(), &out, &options, &mut |l| println!("{l}"))
+        Command::Reproduce { quick, out, figures } => figures.around(&out, || reproduce::reproduce(&out, quick)),
+        Command::Render { snapshot, scene, out, color, window, top, fps, pixels, width, figures } => {
+            let raster = figures.raster(width);
+            render_options(&color, window.as_deref(), top, fps, pixels, raster).and_then(|options| {
+                let draw = || render::render(&snapshot, scene.as_deref(), &out, &options, &mut |l| println!("{l}"));
+                if out.extension().is_none() { figures.around(&out, draw) } else { draw() }
             })
         }
-        Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard, spinodal, redraw } => {
-            phase_reading(&reading).and_then(|r| {
+        Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard, spinodal, redraw, figures } => {
+            phase_diagram::reading(&reading).map_err(RunError::from).and_then(|r| {
                 let print = &mut |l: &str| println!("{l}");
                 if let Some(folder) = redraw {
-                    return phase_diagram::redraw(&folder, r, &spinodal, print);
+                    return figures.around(&folder, || phase_diagram::redraw(&folder, r, &spinodal, print));
                 }
                 let plan = phase_diagram::Plan::new(quick, epsilon, n_sigma);
-                phase_diagram::phase_diagram(&out, &plan, r, shard.as_deref(), &spinodal, print)
+                figures.around(&out, || {
+                    phase_diagram::phase_diagram(&out, &plan, r, shard.as_deref(), &spinodal, print).map(|_| ())
+                })
             })
         }
-        Command::Convergence { scene, out, set } => {
-            convergence::convergence(&scene, &out, &set, &mut |l| println!("{l}"))
+        Command::Convergence { scene, out, set, figures } => {
+            figures.around(&out, || convergence::convergence(&scene, &out, &set, &mut |l| println!("{l}")))
         }
         Command::WorkPrecision { quick, out } => work_precision::work_precision(&out, quick, &mut |l| println!("{l}")),
         Command::Sweep { sweep, out, shard, threads, list } => {
             sweep::sweep(&sweep, out, shard.as_deref(), threads, list, &mut |l| println!("{l}"))
         }
-        Command::Collect { dir } => sweep::collect(&dir),
+        Command::Collect { dir } => sweep::collect(&dir).map(|_| ()),
         Command::Stress { quick, filter, json, out } => stress::stress(quick, filter.as_deref(), json.as_deref(), &out),
         Command::Bench { json, quick, filter, events } => {
             bench::bench(json.as_deref(), quick, filter.as_deref(), events, &mut |l| println!("{l}"))
@@ -449,7 +484,19 @@ pub fn main() -> i32 {
             )
             .map(|_| ())
         }
-        Command::LateralEos { scene, n_sigma, replicas, width, quick, out, set, spinodal, epsilon, transition } => {
+        Command::LateralEos {
+            scene,
+            n_sigma,
+            replicas,
+            width,
+            quick,
+            out,
+            set,
+            spinodal,
+            epsilon,
+            transition,
+            figures,
+        } => figures.around(&out, || {
             lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|reference| {
                 check_lateral(&n_sigma, replicas, width)?;
                 let print = &mut |l: &str| println!("{l}");
@@ -461,34 +508,37 @@ pub fn main() -> i32 {
                     lateral_eos::lateral_eos(&scene, &set, &plan, &out, print).map(|_| ())
                 }
             })
-        }
-        Command::Hysteresis { scene, quick, replicas, out, set } => {
+        }),
+        Command::Hysteresis { scene, quick, replicas, out, set, figures } => figures.around(&out, || {
             lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
                 check_lateral(&[], replicas, None)?;
                 let plan = hysteresis::Plan::new(quick, replicas);
                 hysteresis::hysteresis(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
             })
-        }
-        Command::WidthThreshold { scene, quick, epsilon, widths, replicas, out, set } => {
-            lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
-                check_lateral(&[], replicas, None)?;
-                for w in &widths {
-                    crate::types::check_positive("--widths", *w)?;
-                }
-                for e in &epsilon {
-                    crate::types::check_range("--epsilon", *e, 0.0, f64::MAX)?;
-                }
-                let plan = width::Plan::new(quick, epsilon, widths, replicas);
-                width::width_threshold(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
+        }),
+        Command::WidthThreshold { scene, quick, epsilon, widths, replicas, out, set, figures } => {
+            figures.around(&out, || {
+                lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
+                    check_lateral(&[], replicas, None)?;
+                    for w in &widths {
+                        crate::types::check_positive("--widths", *w)?;
+                    }
+                    for e in &epsilon {
+                        crate::types::check_range("--epsilon", *e, 0.0, f64::MAX)?;
+                    }
+                    let plan = width::Plan::new(quick, epsilon, widths, replicas);
+                    width::width_threshold(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
+                })
             })
         }
-        Command::HeatedStrip { scene, width, strip, factor, time, replicas, quick, out, set } => {
-            lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
-                let mut plan = heated_strip::Plan::new(quick, width, strip, time, replicas);
-                plan.factor = factor.unwrap_or(plan.factor);
-                heated_strip::heated_strip(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
-            })
-        }
+        Command::HeatedStrip { scene, width, strip, factor, time, replicas, quick, out, set, figures } => figures
+            .around(&out, || {
+                lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
+                    let mut plan = heated_strip::Plan::new(quick, width, strip, time, replicas);
+                    plan.factor = factor.unwrap_or(plan.factor);
+                    heated_strip::heated_strip(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
+                })
+            }),
         Command::Theory { what } => theory::run(what),
         Command::Config { action: ConfigAction::Show { scene, set } } => {
             Scene::load(&scene, &set).map(|s| print!("{}", s.to_toml())).map_err(|e| e.into())
@@ -503,18 +553,6 @@ pub fn main() -> i32 {
         Err(e) => {
             eprintln!("error: {e}");
             2
-        }
-    }
-}
-
-/// `--reading` of `phase-diagram`.
-fn phase_reading(text: &str) -> Result<crate::scenarios::WallVelocity, RunError> {
-    use crate::scenarios::WallVelocity;
-    match text {
-        "amplitude" => Ok(WallVelocity::Amplitude),
-        "rms" => Ok(WallVelocity::Rms),
-        other => {
-            Err(crate::types::ConfigError::invalid("--reading", format!("\"{other}\""), "amplitude or rms").into())
         }
     }
 }

@@ -47,13 +47,16 @@ pub fn run_scene(
     checkpointing: Checkpointing,
 ) -> Result<(), RunError> {
     let scene = Scene::load(path, set)?;
-    let out = out.unwrap_or_else(|| {
-        PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("run".into()))
-    });
+    let out = out.unwrap_or_else(|| default_out(path));
     let run = driver::Run { scene: &scene, out: &out, scene_path: path, checkpointing };
     let outcome = run.start(progress(&scene, &out).as_mut())?;
     eprintln!("{}", outcome.line);
     Ok(())
+}
+
+/// A run's output folder when `--out` is not given: out/<scene file stem>.
+pub fn default_out(path: &Path) -> PathBuf {
+    PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("run".into()))
 }
 
 /// `granular resume DIR`.

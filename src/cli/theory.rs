@@ -1,5 +1,6 @@
 //! `granular theory …`: the hydrodynamic theory of a `vibrated_box` scene beside its simulation.
 
+use super::figures::Figures;
 use crate::driver::RunError;
 use crate::studies::{lateral_eos, theory};
 use clap::Subcommand;
@@ -34,6 +35,8 @@ pub enum TheoryCommand {
         /// Override a value of the scene file by dotted path.
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// Linear stability of the scene's base state: perturbations ∝ cos(kx) e^{st}, k = mπ/W for m = 1..=M, of
     /// the full linearised GD99 equations (Phys. Rev. E 59, 5895, 1999; d = 2) on a Chebyshev grid in z, solved
@@ -51,6 +54,8 @@ pub enum TheoryCommand {
         /// Override a value of the scene file by dotted path.
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
+        #[command(flatten)]
+        figures: Figures,
     },
     /// The predicted map over Nσ × ε at the scene's reading and base (GD99, Phys. Rev. E 59, 5895, 1999; d = 2):
     /// the neutral curve of linear instability at the scene's W and as W → ∞, the convection onset where the
@@ -80,6 +85,8 @@ pub enum TheoryCommand {
         /// Override a value of the scene file by dotted path.
         #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
         set: Vec<String>,
+        #[command(flatten)]
+        figures: Figures,
     },
 }
 
@@ -95,55 +102,60 @@ fn check_modes(modes: usize) -> Result<(), RunError> {
 pub fn run(command: TheoryCommand) -> Result<(), RunError> {
     let print = &mut |l: &str| println!("{l}");
     match command {
-        TheoryCommand::Profile { scene, out, simulate, grid, quick, width, set } => {
-            let scenario = lateral_eos::scenario_of(&scene, &set)?;
-            if let Some(w) = width {
-                crate::types::check_positive("--width", w)?;
-            }
-            let plan = theory::SimulationPlan::new(quick, width);
-            if grid {
-                theory::grid_command(&scenario, plan, &out, print).map(|_| ())
-            } else {
-                theory::profile_command(&scenario, &out, simulate.then_some(plan), print).map(|_| ())
-            }
+        TheoryCommand::Profile { scene, out, simulate, grid, quick, width, set, figures } => {
+            figures.around(&out, || {
+                let scenario = lateral_eos::scenario_of(&scene, &set)?;
+                if let Some(w) = width {
+                    crate::types::check_positive("--width", w)?;
+                }
+                let plan = theory::SimulationPlan::new(quick, width);
+                if grid {
+                    theory::grid_command(&scenario, plan, &out, print).map(|_| ())
+                } else {
+                    theory::profile_command(&scenario, &out, simulate.then_some(plan), print).map(|_| ())
+                }
+            })
         }
-        TheoryCommand::Stability { scene, modes, out, set } => {
+        TheoryCommand::Stability { scene, modes, out, set, figures } => figures.around(&out, || {
             check_modes(modes)?;
             let scenario = lateral_eos::scenario_of(&scene, &set)?;
             theory::stability_command(&scenario, modes, &out, print).map(|_| ())
-        }
-        TheoryCommand::Map { scene, n_sigma, epsilon, modes, transition, spinodal, out, set } => {
-            check_modes(modes)?;
-            for n in &n_sigma {
-                crate::types::check_positive("--n-sigma", *n)?;
-            }
-            for e in &epsilon {
-                crate::types::check_positive("--epsilon", *e)?;
-            }
-            if epsilon.windows(2).any(|w| w[1] <= w[0]) {
-                return Err(crate::types::ConfigError::invalid(
-                    "--epsilon",
-                    format!("{epsilon:?}"),
-                    "ascending values",
-                )
-                .into());
-            }
-            let scenario = lateral_eos::scenario_of(&scene, &set)?;
-            let mut overlays = vec![];
-            if let Some(path) = transition {
-                let rows = lateral_eos::read_transition(&path)?;
-                overlays.push((
-                    "ε_c: measured transition (phase diagram)".to_string(),
-                    rows.iter().map(|r| (r.0, r.1)).collect(),
-                ));
-            }
-            if let Some(path) = spinodal {
-                overlays.push((
-                    "ε_s: measured lateral-pressure spinodal".to_string(),
-                    theory::read_line("--spinodal", &path)?,
-                ));
-            }
-            theory::map_command(&scenario, (&n_sigma, &epsilon), modes, &overlays, &out, print).map(|_| ())
+        }),
+        TheoryCommand::Map { scene, n_sigma, epsilon, modes, transition, spinodal, out, set, figures } => {
+            figures.around(&out.clone(), || map(scene, (n_sigma, epsilon), modes, (transition, spinodal), out, set))
         }
     }
+}
+
+/// `granular theory map`.
+fn map(
+    scene: PathBuf,
+    (n_sigma, epsilon): (Vec<f64>, Vec<f64>),
+    modes: usize,
+    (transition, spinodal): (Option<PathBuf>, Option<PathBuf>),
+    out: PathBuf,
+    set: Vec<String>,
+) -> Result<(), RunError> {
+    let print = &mut |l: &str| println!("{l}");
+    check_modes(modes)?;
+    for n in &n_sigma {
+        crate::types::check_positive("--n-sigma", *n)?;
+    }
+    for e in &epsilon {
+        crate::types::check_positive("--epsilon", *e)?;
+    }
+    if epsilon.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(crate::types::ConfigError::invalid("--epsilon", format!("{epsilon:?}"), "ascending values").into());
+    }
+    let scenario = lateral_eos::scenario_of(&scene, &set)?;
+    let mut overlays = vec![];
+    if let Some(path) = transition {
+        let rows = lateral_eos::read_transition(&path)?;
+        overlays
+            .push(("ε_c: measured transition (phase diagram)".to_string(), rows.iter().map(|r| (r.0, r.1)).collect()));
+    }
+    if let Some(path) = spinodal {
+        overlays.push(("ε_s: measured lateral-pressure spinodal".to_string(), theory::read_line("--spinodal", &path)?));
+    }
+    theory::map_command(&scenario, (&n_sigma, &epsilon), modes, &overlays, &out, print).map(|_| ())
 }

@@ -49,6 +49,9 @@ pub enum RunError {
     /// A theory with no answer for the parameters given.
     #[error(transparent)]
     Theory(#[from] crate::theory::TheoryError),
+    /// A picture (PNG, PDF, GIF frame) that could not be made or written.
+    #[error(transparent)]
+    Picture(#[from] crate::output::picture::PictureError),
     /// An output file that could not be written.
     #[error("cannot write {path}: {source}")]
     Write {

@@ -2,6 +2,7 @@
 //! a truncated output behind.
 
 pub mod movie;
+pub mod picture;
 pub mod render;
 pub mod svg;
 pub mod vtk;

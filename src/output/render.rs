@@ -1,5 +1,7 @@
 //! A picture of the bed: discs to scale (equal scale along x and y), boundaries as line segments, discs coloured by
-//! a value with a colour bar; plain SVG, no fonts or system libraries.
+//! a value with a colour bar; plain SVG (PNG, PDF and GIF frames are made from it by [`super::picture`]). Its text
+//! grows with the drawn width (up to twice its size for the full 1600-pixel width), so that a picture shrunk onto a
+//! slide or into a GIF keeps a legible caption and colour-bar label.
 
 use super::svg::escape;
 use std::fmt::Write as _;
@@ -29,13 +31,20 @@ pub const WIDTH: f64 = 1600.0;
 /// Tallest drawn area in pixels: a tall view keeps its aspect ratio and gets narrower.
 const MAX_HEIGHT: f64 = 1200.0;
 const MARGIN: f64 = 30.0;
-const BAR: f64 = 110.0;
+const BAR: f64 = 100.0;
 
 /// Pixels per data unit, and the drawn area's width and height, for `view`.
 pub fn scale(view: &View) -> (f64, f64, f64) {
     let (w, h) = (view.max[0] - view.min[0], view.max[1] - view.min[1]);
     let s = (WIDTH / w).min(MAX_HEIGHT / h);
     (s, w * s, h * s)
+}
+
+/// The picture's layout for a drawn area `pw` × `ph` pixels: the text's scale factor (1 for a drawn width up to 800
+/// pixels, growing to 2 at 1600), the total width and the total height.
+pub fn layout(pw: f64, ph: f64) -> (f64, f64, f64) {
+    let f = (pw / 800.0).clamp(1.0, 2.0);
+    (f, pw + 2.0 * MARGIN + BAR * f, ph + 2.0 * MARGIN + 20.0 * f)
 }
 
 /// Viridis-like ramp from dark blue (0) through green to yellow (1).
@@ -61,16 +70,19 @@ pub fn svg(
     label: &str,
 ) -> String {
     let (s, pw, ph) = scale(view);
-    let (width, height) = (pw + 2.0 * MARGIN + BAR, ph + 2.0 * MARGIN + 20.0);
+    let (f, width, height) = layout(pw, ph);
+    let top = MARGIN + 20.0 * f;
     let px = |x: f64| MARGIN + (x - view.min[0]) * s;
-    let py = |y: f64| MARGIN + 20.0 + ph - (y - view.min[1]) * s;
+    let py = |y: f64| top + ph - (y - view.min[1]) * s;
     let mut out = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" font-family=\"sans-serif\" \
-         font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
-         <text x=\"{MARGIN}\" y=\"18\" font-size=\"14\">{}</text>\n\
-         <rect x=\"{MARGIN}\" y=\"{}\" width=\"{pw:.1}\" height=\"{ph:.1}\" fill=\"none\" stroke=\"#bbb\"/>\n",
+         font-size=\"{:.1}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
+         <text x=\"{MARGIN}\" y=\"{:.1}\" font-size=\"{:.1}\">{}</text>\n\
+         <rect x=\"{MARGIN}\" y=\"{top:.1}\" width=\"{pw:.1}\" height=\"{ph:.1}\" fill=\"none\" stroke=\"#bbb\"/>\n",
+        12.0 * f,
+        10.0 + 14.0 * f,
+        14.0 * f,
         escape(title),
-        MARGIN + 20.0
     );
     let span = if range.1 > range.0 { range.1 - range.0 } else { 1.0 };
     let _ = writeln!(out, "<g stroke=\"none\">");
@@ -101,22 +113,23 @@ pub fn svg(
     }
     out.push_str("</g>\n");
     // Colour bar.
-    let (bx, top, bh) = (MARGIN + pw + 16.0, MARGIN + 20.0, ph.max(60.0));
+    let (bx, bh) = (MARGIN + pw + 16.0 * f, ph.max(60.0));
     const STEPS: usize = 32;
     for k in 0..STEPS {
         let (r, g, b) = ramp((k as f64 + 0.5) / STEPS as f64);
         let _ = writeln!(
             out,
-            "<rect x=\"{bx:.1}\" y=\"{:.2}\" width=\"14\" height=\"{:.2}\" fill=\"rgb({r:.0},{g:.0},{b:.0})\"/>",
+            "<rect x=\"{bx:.1}\" y=\"{:.2}\" width=\"{:.1}\" height=\"{:.2}\" fill=\"rgb({r:.0},{g:.0},{b:.0})\"/>",
             top + bh - (k + 1) as f64 / STEPS as f64 * bh,
+            14.0 * f,
             bh / STEPS as f64 + 0.3
         );
     }
     for (v, text) in super::svg::ticks(range, super::svg::Scale::Linear) {
         let y = top + bh - (v - range.0) / span * bh;
-        let _ = writeln!(out, "<text x=\"{:.1}\" y=\"{:.1}\">{text}</text>", bx + 18.0, y + 4.0);
+        let _ = writeln!(out, "<text x=\"{:.1}\" y=\"{:.1}\">{text}</text>", bx + 18.0 * f, y + 4.0 * f);
     }
-    let lx = bx + BAR - 14.0;
+    let lx = bx + 78.0 * f;
     let _ = writeln!(
         out,
         "<text x=\"{lx:.1}\" y=\"{:.1}\" text-anchor=\"middle\" transform=\"rotate(-90 {lx:.1} {:.1})\">{}</text>",

@@ -1,12 +1,15 @@
-//! `granular render SNAPSHOT.xyz [--scene SCENE.toml] --out FILE.svg [--color speed|vx|height|id] [--window x0,x1]
-//! [--top Y] [--fps F] [--pixels P]`:
+//! `granular render SNAPSHOT.xyz [--scene SCENE.toml] --out FILE.svg|FILE.png|FILE.pdf [--color speed|vx|height|id]
+//! [--window x0,x1] [--top Y] [--dpi D] [--width PX] [--fps F] [--pixels P]`:
 //! a snapshot drawn to scale, its scene's boundaries (the zero level of each boundary's clearance at the snapshot's
-//! time) and a colour bar; a folder of snapshots gives one frame per snapshot, on one colour scale, and `movie.svg`,
-//! the frames as a looping animation, or with `--out FILE.gif` one looping GIF that slide software plays.
+//! time), a caption and a colour bar; a folder of snapshots gives one frame per snapshot, on one colour scale, and
+//! `movie.svg`, the frames as a looping animation, or with `--out FILE.gif` one looping GIF that slide software
+//! plays (each frame the SVG picture rasterised, caption included), or with `--out FILE.png` the same movie as a
+//! full-colour animated PNG (APNG).
 
 use super::Print;
 use crate::config::Scene;
 use crate::driver::{RunError, write};
+use crate::output::picture::{self, Raster};
 use crate::output::render::{self, Drawn, View};
 use crate::output::{movie, xyz};
 use crate::types::ConfigError;
@@ -131,24 +134,39 @@ pub struct Options {
     pub fps: f64,
     /// A GIF movie's width in pixels of the drawn area.
     pub pixels: u32,
+    /// A PNG's resolution or width.
+    pub raster: Raster,
 }
 
 impl Default for Options {
-    /// Coloured by speed, the whole box, up to the highest disc; a movie at 2 frames per second, 800 pixels wide.
+    /// Coloured by speed, the whole box, up to the highest disc; a movie at 2 frames per second, 800 pixels wide; a
+    /// PNG at 150 dpi.
     fn default() -> Options {
-        Options { colour: ColourKey::Speed, window: None, top: None, fps: 2.0, pixels: 800 }
+        Options { colour: ColourKey::Speed, window: None, top: None, fps: 2.0, pixels: 800, raster: Raster::default() }
     }
 }
 
 impl Options {
-    /// `--fps` (finite, > 0, at most 50: GIF counts delays in hundredths of a second) and `--pixels` (16 … 4096).
+    /// `--fps` (finite, > 0, at most 50: GIF counts delays in hundredths of a second), `--pixels` (16 … 4096),
+    /// `--dpi` and `--width` ([`check_raster`]).
     pub fn check(&self) -> Result<(), ConfigError> {
         crate::types::check_range("--fps", self.fps, 0.01, 50.0)?;
+        check_raster(&self.raster)?;
         if !(16..=4096).contains(&self.pixels) {
             return Err(ConfigError::invalid("--pixels", self.pixels, "a width from 16 to 4096 pixels"));
         }
         Ok(())
     }
+}
+
+/// `--dpi` within [`Raster::DPI`] and `--width` within [`Raster::WIDTH`].
+pub fn check_raster(raster: &Raster) -> Result<(), ConfigError> {
+    crate::types::check_range("--dpi", raster.dpi, Raster::DPI.0, Raster::DPI.1)?;
+    let (lo, hi) = Raster::WIDTH;
+    if let Some(w) = raster.width.filter(|w| !(lo..=hi).contains(w)) {
+        return Err(ConfigError::invalid("--width", w, format!("a width from {lo} to {hi} pixels")));
+    }
+    Ok(())
 }
 
 /// The snapshots to draw: `input` itself, or every `*.xyz` of the folder `input` in name order.
@@ -157,18 +175,21 @@ fn snapshots(input: &Path, out: &Path) -> Result<Vec<Snapshot>, RunError> {
         return Err(ConfigError::invalid(
             "--out",
             out.display(),
-            "a .svg file for one snapshot (a .gif movie is made from a folder of snapshots)",
+            "a .svg, .png or .pdf file for one snapshot (a .gif movie is made from a folder of snapshots)",
+        )
+        .into());
+    }
+    if input.is_dir() && out.extension().is_some_and(|x| x == "svg" || x == "pdf") {
+        return Err(ConfigError::invalid(
+            "--out",
+            out.display(),
+            "for a folder of snapshots: a folder (one SVG frame each), FILE.gif or FILE.png (a movie)",
         )
         .into());
     }
     if !input.is_dir() {
-        if out.extension().is_none_or(|x| x != "svg") {
-            return Err(ConfigError::invalid(
-                "--out",
-                out.display(),
-                "a file ending in .svg (PNG output is not built in: convert the SVG, e.g. with rsvg-convert)",
-            )
-            .into());
+        if picture::Format::of(out).is_none() {
+            return Err(ConfigError::invalid("--out", out.display(), "a file ending in .svg, .png or .pdf").into());
         }
         return Ok(vec![read(input)?]);
     }
@@ -282,12 +303,14 @@ fn caption(time: f64, view: &View, drawn: usize, total: usize, key: ColourKey) -
     )
 }
 
-/// Render a snapshot file to `out` (`.svg`), every `*.xyz` of a folder to `out/frame_NNNNN.svg` and `movie.svg`, or
-/// a folder to one looping GIF when `out` ends in `.gif` (`options.fps`, `options.pixels`).
+/// Render a snapshot file to `out` (`.svg`, `.png` at `options.raster`, or `.pdf`), every `*.xyz` of a folder to
+/// `out/frame_NNNNN.svg` and `movie.svg`, or a folder to one looping movie when `out` ends in `.gif` or `.png` (an
+/// animated PNG; `options.fps`, `options.pixels`), with a progress bar on a terminal.
 pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options, print: Print) -> Result<(), RunError> {
     options.check()?;
     let folder = input.is_dir();
-    let gif = folder && out.extension().is_some_and(|x| x == "gif");
+    // A folder drawn to FILE.gif or FILE.png is one movie; to a folder, one SVG frame per snapshot.
+    let gif = folder && out.extension().is_some_and(|x| x == "gif" || x == "png");
     let snapshots = snapshots(input, out)?;
     let scene = scene.map(|p| Scene::load(p, &[])).transpose()?;
     let boundaries = boundaries(scene.as_ref())?;
@@ -297,7 +320,18 @@ pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options,
     }
     let key = options.colour;
     let (mut frames, mut pictures) = (vec![], vec![]);
+    let progress = indicatif::ProgressBar::new(snapshots.len() as u64);
+    if !folder {
+        progress.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    // A GIF frame's width: `--pixels` across the drawn area, the caption and colour bar beside it to scale.
+    let (_, pw, ph) = render::scale(&view);
+    let gif_raster = Raster {
+        width: Some((f64::from(options.pixels) * render::layout(pw, ph).1 / pw).round() as u32),
+        ..options.raster
+    };
     for (k, s) in snapshots.iter().enumerate() {
+        progress.inc(1);
         let discs: Vec<Drawn> = (0..s.frame.pos.len())
             .map(|i| Ok(Drawn { pos: s.frame.pos[i], radius: radius(&s.frame, i), value: value(key, &s.frame, i)? }))
             .collect::<Result<_, ConfigError>>()?;
@@ -305,23 +339,36 @@ pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options,
         for b in &boundaries {
             segments.extend(render::zero_contour(&view, 400, |p| b.clearance(p, 0.0, s.time)));
         }
-        if gif {
-            pictures.push(movie::frame(&view, &discs, &segments, range, options.pixels));
-            continue;
-        }
         let drawn = discs.iter().filter(|d| (0..2).all(|a| d.pos[a] >= view.min[a] && d.pos[a] <= view.max[a])).count();
         let title = caption(s.time, &view, drawn, s.frame.pos.len(), key);
         let text = render::svg(&title, &view, &discs, &segments, range, key.label());
+        if gif {
+            let frame = picture::rgba(&text, &gif_raster).map_err(|e| {
+                ConfigError::invalid("--out", out.display(), format!("a GIF whose frames can be drawn ({e})"))
+            })?;
+            pictures.push(frame);
+            continue;
+        }
         let target = if folder { out.join(format!("frame_{k:05}.svg")) } else { out.to_path_buf() };
-        write(&target, text.as_bytes())?;
+        if folder {
+            write(&target, text.as_bytes())?;
+        } else {
+            picture::save(&target, &text, &options.raster)?;
+        }
         frames.push(text);
         if !folder {
             print(&format!("{}: {drawn} discs drawn", target.display()));
         }
     }
+    progress.finish_and_clear();
     if gif {
-        let bytes = movie::gif(&pictures, options.fps)
-            .map_err(|e| ConfigError::invalid("--out", out.display(), format!("a GIF the encoder can write ({e})")))?;
+        let bytes = if out.extension().is_some_and(|x| x == "png") {
+            picture::apng(&pictures, options.fps)?
+        } else {
+            movie::gif(&pictures, options.fps).map_err(|e| {
+                ConfigError::invalid("--out", out.display(), format!("a GIF the encoder can write ({e})"))
+            })?
+        };
         write(out, &bytes)?;
         let (t0, t1) = (snapshots[0].time, snapshots[snapshots.len() - 1].time);
         print(&format!(

@@ -158,6 +158,11 @@ fn run_dir(out: &Path, run: usize) -> PathBuf {
     out.join(format!("run_{run:05}"))
 }
 
+/// A sweep's output folder when none is given: `out/<sweep file stem>`.
+pub fn default_out(path: &Path) -> PathBuf {
+    PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("sweep".into()))
+}
+
 /// Run (or, with `list`, print) this shard's runs of the sweep into `out`, on `threads` threads (0: all cores).
 pub fn sweep(
     path: &Path,
@@ -168,9 +173,7 @@ pub fn sweep(
     print: Print,
 ) -> Result<(), RunError> {
     let (sweep, scene_path) = load(path)?;
-    let out = out.unwrap_or_else(|| {
-        PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("sweep".into()))
-    });
+    let out = out.unwrap_or_else(|| default_out(path));
     let (i, n) = shard(shard_flag)?;
     let runs: Vec<PlannedRun> = plan(&sweep).into_iter().filter(|r| r.run % n == i).collect();
     // Every run's scene must load before any starts.
@@ -240,8 +243,9 @@ const COLUMNS: [Column; 9] = [
     ("sim_time", |s| Some(s.sim_time)),
 ];
 
-/// `granular collect DIR`: every completed run's marker and summary in one CSV and one JSON table.
-pub fn collect(dir: &Path) -> Result<(), RunError> {
+/// `granular collect DIR`: every completed run's marker and summary in one CSV and one JSON table; returns the
+/// table (one JSON object per run, as collected.json holds them).
+pub fn collect(dir: &Path) -> Result<Vec<serde_json::Value>, RunError> {
     let mut rows: Vec<(PlannedRun, Summary)> = vec![];
     let entries = std::fs::read_dir(dir).map_err(|source| ConfigError::Io { path: dir.to_path_buf(), source })?;
     for e in entries.flatten() {
@@ -288,7 +292,7 @@ pub fn collect(dir: &Path) -> Result<(), RunError> {
     write(dir.join("collected.csv"), csv.as_bytes())?;
     write(dir.join("collected.json"), serde_json::to_string_pretty(&table).expect("table serialises").as_bytes())?;
     eprintln!("{} completed run(s) collected into {}", rows.len(), dir.join("collected.csv").display());
-    Ok(())
+    Ok(table)
 }
 
 #[cfg(test)]

@@ -528,7 +528,9 @@ fn lateral(out: &Path, plan: &Plan, reading: WallVelocity, calibration: &Calibra
 }
 
 /// The paper's Fig. 1, per reading: the reference bed (ε = 0.75, W = 624) after a scan's length, drawn near the
-/// left and the right wall (`fig1_left.svg`, `fig1_right.svg`), up to 25σ above the base, discs coloured by speed.
+/// left and the right wall (`fig1_left.svg`, `fig1_right.svg`), up to 25σ above the base, discs coloured by speed;
+/// and the bed near the left wall over that time as a looping GIF (`bed_movie.gif`, nine frames, where the build
+/// has pictures).
 fn figure(out: &Path, plan: &Plan) -> Result<(), RunError> {
     let time = plan.scan.0;
     let mut jobs = vec![];
@@ -539,7 +541,7 @@ fn figure(out: &Path, plan: &Plan) -> Result<(), RunError> {
             time: Some(time),
             equilibrate: 0.0,
             sample_every: Some(time),
-            snapshot_every: Some(time),
+            snapshot_every: Some(time / 8.0),
             ..Run::default()
         };
         jobs.push(Job {
@@ -566,6 +568,16 @@ fn figure(out: &Path, plan: &Plan) -> Result<(), RunError> {
             let target = out.join(reading.name()).join(name);
             let options = Options { window: Some(Window { x0, x1 }), top: Some(25.0), ..Options::default() };
             render(last, Some(&scene), &target, &options, &mut |_| {})?;
+        }
+        if crate::output::picture::AVAILABLE {
+            let target = out.join(reading.name()).join("bed_movie.gif");
+            let options = Options {
+                window: Some(Window { x0: 0.0, x1: 150.0 }),
+                top: Some(25.0),
+                fps: 2.0,
+                ..Options::default()
+            };
+            render(&j.dir.join("snapshots"), Some(&scene), &target, &options, &mut |_| {})?;
         }
     }
     Ok(())

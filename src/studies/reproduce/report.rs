@@ -171,7 +171,8 @@ fn tables_section(readings: &[Reading], tables: &[Vec<Row>], plan: &Plan) -> Str
         let _ = writeln!(
             s,
             "\nPlots and their data: `{0}/`; the paper's Fig. 1 (the bed near each side wall after {1} time units, \
-             discs coloured by speed): `{0}/fig1_left.svg`, `{0}/fig1_right.svg`.",
+             discs coloured by speed): `{0}/fig1_left.svg`, `{0}/fig1_right.svg`; the bed near the left wall over that \
+             time as a movie: `{0}/bed_movie.gif`.",
             r.reading.name(),
             plan.scan.0
         );

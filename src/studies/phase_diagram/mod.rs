@@ -11,6 +11,11 @@
 //! standard error). Runs are [`Job`]s: a launch skips finished runs, continues checkpointed ones, and `--shard i/n`
 //! (or the Slurm array variables) runs every n-th of them.
 
+mod table;
+
+pub use table::PhaseRow;
+use table::table;
+
 use super::lateral_eos::SpinodalRow;
 use super::seed_of;
 use super::sweep::shard;
@@ -238,7 +243,16 @@ fn points(plan: &Plan, reading: WallVelocity) -> Result<(Vec<Point>, Skipped), R
     Ok((run, skipped))
 }
 
-/// Run the map (this shard of it) into `out` and, when every point has finished, write its report.
+/// The reading of U₀ named by `--reading`: amplitude or rms.
+pub fn reading(text: &str) -> Result<WallVelocity, ConfigError> {
+    [WallVelocity::Amplitude, WallVelocity::Rms]
+        .into_iter()
+        .find(|w| w.name() == text)
+        .ok_or_else(|| ConfigError::invalid("--reading", format!("\"{text}\""), "amplitude or rms"))
+}
+
+/// Run the map (this shard of it) into `out` and, when every point has finished, write its report and return its
+/// table's rows (none while other shards' runs are still to finish).
 pub fn phase_diagram(
     out: &Path,
     plan: &Plan,
@@ -246,7 +260,7 @@ pub fn phase_diagram(
     shard_flag: Option<&str>,
     spinodal: &[PathBuf],
     print: Print,
-) -> Result<(), RunError> {
+) -> Result<Vec<PhaseRow>, RunError> {
     let spinodal_lines = read_spinodals(spinodal)?;
     let (run, skipped) = points(plan, reading)?;
     let (i, n) = shard(shard_flag)?;
@@ -286,10 +300,11 @@ pub fn phase_diagram(
     }
     if missing > 0 {
         print(&format!("{missing} run(s) of other shards still to finish; the report is written once all have"));
-        return Ok(());
+        return Ok(vec![]);
     }
     let dir = out.join(reading.name());
-    write(&dir.join("phase_diagram.csv"), table(&results).as_bytes())?;
+    let rows: Vec<PhaseRow> = results.iter().map(PointResult::row).collect();
+    write(&dir.join("phase_diagram.csv"), table(&rows).as_bytes())?;
     write(&dir.join("phase_diagram.svg"), map(plan, &results, reading).as_bytes())?;
     let line = transition_line(plan, &results);
     let x: Vec<f64> = line.iter().map(|l| l.0).collect();
@@ -303,7 +318,7 @@ pub fn phase_diagram(
     write(&dir.join("report.md"), text.as_bytes())?;
     print(&text);
     print(&format!("wrote {}", dir.join("report.md").display()));
-    Ok(())
+    Ok(rows)
 }
 
 /// Name of the measured transition's series in `transition.csv`.
@@ -345,36 +360,6 @@ pub fn redraw(folder: &Path, reading: WallVelocity, spinodal: &[PathBuf], print:
         lines.iter().map(Vec::len).sum::<usize>()
     ));
     Ok(())
-}
-
-fn table(results: &[PointResult]) -> String {
-    let mut s = String::from(
-        "epsilon,n_sigma,restitution,replicas,separated_fraction,separated_fraction_stderr,regions,regions_stderr,\
-         order_parameter,order_parameter_stderr,rolls,rolls_stderr,circulation_chi2,net_flux_chi2,phase\n",
-    );
-    for r in results {
-        let (f, g, o, k) = (r.separated(), r.regions(), r.order(), r.roll_count());
-        let _ = writeln!(
-            s,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            r.point.epsilon,
-            r.point.n_sigma,
-            r.restitution,
-            r.replicas.len(),
-            f.mean,
-            f.stderr,
-            g.mean,
-            g.stderr,
-            o.mean,
-            o.stderr,
-            k.mean,
-            k.stderr,
-            r.circulation_chi2().mean,
-            r.net_flux_chi2().mean,
-            r.phase().name()
-        );
-    }
-    s
 }
 
 fn map(plan: &Plan, results: &[PointResult], reading: WallVelocity) -> String {
