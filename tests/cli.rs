@@ -181,6 +181,8 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
         }
     }
     assert!(report.contains("## Criteria") && report.find("## Criteria") < report.find("## Verdicts"));
+    // Claim 6's why, per reading: the thermal base's low-q structure factor beside the uniform and separated beds'.
+    assert_eq!(report.matches("claim 6, what the detector counts").count(), 2, "{report}");
     // The paper's Fig. 1: the bed near each wall, discs drawn.
     for reading in ["amplitude", "rms"] {
         for side in ["left", "right"] {

@@ -202,6 +202,9 @@ fn why(readings: &[Reading]) -> Vec<String> {
             sign(r.lateral.vibrating.slope)
         ));
         lines.push(width_line(r));
+        if let Some(line) = fluctuation_line(r) {
+            lines.push(line);
+        }
         if let Some((t_w, thermal)) = &r.lateral.thermal {
             let meaning = match thermal.slope {
                 Some(e) if e.mean + 2.0 * e.stderr < 0.0 => {
@@ -222,6 +225,49 @@ fn why(readings: &[Reading]) -> Vec<String> {
         }
     }
     lines
+}
+
+/// Claim 6, what the region detector counts under the thermal base: the low-q structure factor S of the column
+/// counts (1 for independent columns; finite for a stable bed, growing with W for coexisting phases) of the thermal
+/// cases, beside the separated reference bed's and the uniform ε-scan bed's (the lowest ε) of the same reading.
+/// Numbers only: one width cannot tell a soft stable bed from coexistence; the sign of d ln P/d ln N (the line
+/// before) does.
+fn fluctuation_line(r: &Reading) -> Option<String> {
+    let s_low =
+        |d: &Done| across(d.replicas.iter().filter_map(|x| x.report.summary.structure_factor_low.map(|s| s.mean)));
+    let separated = s_low(r.case(&Kind::Reference)?);
+    let uniform_case = r
+        .done
+        .iter()
+        .filter(|d| matches!(d.case.kind, Kind::Epsilon(_)))
+        .min_by(|a, b| a.case.epsilon.total_cmp(&b.case.epsilon))?;
+    let uniform = s_low(uniform_case);
+    let thermal: Vec<(String, Estimate)> = r
+        .done
+        .iter()
+        .filter_map(|d| match d.case.kind {
+            Kind::Thermal(f) => Some((format!("T_w = {f} T_ref"), s_low(d))),
+            Kind::Matched => Some(("the matched T_w".to_string(), s_low(d))),
+            _ => None,
+        })
+        .collect();
+    let ratios: Vec<f64> = thermal.iter().map(|(_, s)| s.mean / uniform.mean).collect();
+    let (lo, hi) = ratios.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let cells: Vec<String> = thermal.iter().map(|(label, s)| format!("{} at {label}", fmt(s))).collect();
+    (!cells.is_empty()).then(|| {
+        format!(
+            "**{}**, claim 6, what the detector counts: the low-q structure factor of the column counts (1 for \
+             independent columns) is {} under the thermal base, against {} for the uniform vibrated bed at ε = {} and \
+             {} for the separated reference bed: the thermal base's bed carries long-wavelength density fluctuations \
+             {lo:.1}–{hi:.1} times the uniform bed's, which a fixed-threshold region detector can count as dense \
+             regions.",
+            r.reading.name(),
+            cells.join(", "),
+            fmt(&uniform),
+            uniform_case.case.epsilon,
+            fmt(&separated),
+        )
+    })
 }
 
 /// Claims 1 and 2 against the width threshold at the paper's ε (the criterion is [`crate::studies::width`]'s,
