@@ -177,11 +177,20 @@ fn label(reading: WallVelocity, p: Point) -> String {
     format!("{}/eps_{}_n_{}", reading.name(), p.epsilon, p.n_sigma)
 }
 
+/// The `velocity_field` observer of a bed whose scale height is `t_ref` (T_ref/g with g = 1): its grid reaches 4
+/// scale heights, in 20 rows.
+pub fn flow_observer(t_ref: f64) -> ObserverSpec {
+    let mut flow = toml::Table::new();
+    flow.insert("type".into(), toml::Value::String("velocity_field".into()));
+    flow.insert("height".into(), toml::Value::Float(4.0 * t_ref));
+    flow.insert("height_bin".into(), toml::Value::Float(0.2 * t_ref));
+    ObserverSpec::Table(flow)
+}
+
 fn job(out: &Path, reading: WallVelocity, p: Point, k: usize, plan: &Plan) -> Result<Job, RunError> {
     let (_, _, t_ref) = scenario(reading, p)?;
     let name = format!("{}/r{k}", label(reading, p));
     let (time, equilibrate, every) = plan.time;
-    // The bed's scale height is T_ref/g: the flow grid reaches 4 of them, in 20 rows.
     let scenario = VibratedBox {
         wall_velocity: reading,
         n_sigma: p.n_sigma,
@@ -190,15 +199,11 @@ fn job(out: &Path, reading: WallVelocity, p: Point, k: usize, plan: &Plan) -> Re
         base: base_table("vibrating_base", &[]),
         ..VibratedBox::default()
     };
-    let mut flow = toml::Table::new();
-    flow.insert("type".into(), toml::Value::String("velocity_field".into()));
-    flow.insert("height".into(), toml::Value::Float(4.0 * t_ref));
-    flow.insert("height_bin".into(), toml::Value::Float(0.2 * t_ref));
     let run = Run {
         time: Some(time),
         equilibrate,
         sample_every: Some(every),
-        observables: vec![ObserverSpec::Name("box".into()), ObserverSpec::Table(flow)],
+        observables: vec![ObserverSpec::Name("box".into()), flow_observer(t_ref)],
         ..Run::default()
     };
     Ok(Job {

@@ -214,7 +214,7 @@ fn replica_dir(out: &Path, case: &Case, k: usize) -> PathBuf {
 }
 
 /// Version of the case folders' contents: a folder written by another version runs again.
-const LAYOUT: u32 = 2;
+const LAYOUT: u32 = 3;
 
 fn job(out: &Path, case: &Case, k: usize, sample_every: f64) -> Result<Job, RunError> {
     let dir = replica_dir(out, case, k);
@@ -227,8 +227,20 @@ fn job(out: &Path, case: &Case, k: usize, sample_every: f64) -> Result<Job, RunE
         base: case.base.clone(),
         ..VibratedBox::default()
     };
-    let run =
-        Run { time: Some(case.time.0), equilibrate: case.time.1, sample_every: Some(sample_every), ..Run::default() };
+    // The mean flow where claim 6 needs it (is what the detector counts under the thermal base a flow structure?):
+    // the thermal cases and the separated reference bed.
+    let observables = if matches!(case.kind, Kind::Reference | Kind::Thermal(_) | Kind::Matched) {
+        vec![ObserverSpec::Name("box".into()), super::phase_diagram::flow_observer(scenario.derive()?.t_ref)]
+    } else {
+        Run::default().observables
+    };
+    let run = Run {
+        time: Some(case.time.0),
+        equilibrate: case.time.1,
+        sample_every: Some(sample_every),
+        observables,
+        ..Run::default()
+    };
     Ok(Job {
         scene: Scene::from_scenario(seed_of(&label), &scenario, run, &label)?,
         scene_path: PathBuf::from(&label),

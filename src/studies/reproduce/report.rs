@@ -251,6 +251,12 @@ fn fluctuation_line(r: &Reading) -> Option<String> {
             _ => None,
         })
         .collect();
+    let flows: Vec<String> = r
+        .done
+        .iter()
+        .filter(|d| matches!(d.case.kind, Kind::Thermal(_) | Kind::Matched | Kind::Reference))
+        .filter_map(|d| mean_flow(d).map(|f| format!("{f} in `{}`", d.case.name)))
+        .collect();
     let ratios: Vec<f64> = thermal.iter().map(|(_, s)| s.mean / uniform.mean).collect();
     let (lo, hi) = ratios.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
     let cells: Vec<String> = thermal.iter().map(|(label, s)| format!("{} at {label}", fmt(s))).collect();
@@ -260,14 +266,29 @@ fn fluctuation_line(r: &Reading) -> Option<String> {
              independent columns) is {} under the thermal base, against {} for the uniform vibrated bed at ε = {} and \
              {} for the separated reference bed: the thermal base's bed carries long-wavelength density fluctuations \
              {lo:.1}–{hi:.1} times the uniform bed's, which a fixed-threshold region detector can count as dense \
-             regions.",
+             regions. The mean flow (`velocity_field`; a replica rolls by the phase diagram's criterion, χ²/column of \
+             the circulation ≥ {}, about 1 without mean flow): {}.",
             r.reading.name(),
             cells.join(", "),
             fmt(&uniform),
             uniform_case.case.epsilon,
             fmt(&separated),
+            super::super::phase_diagram::ROLL_CHI2,
+            if flows.is_empty() { "not measured in these runs".to_string() } else { flows.join("; ") },
         )
     })
+}
+
+/// A case's mean flow over its replicas: the circulation's χ²/column and how many replicas roll.
+fn mean_flow(d: &Done) -> Option<String> {
+    use crate::observe::flow::FlowSummary;
+    let flows: Vec<FlowSummary> = d.replicas.iter().filter_map(|x| x.summary.entry::<FlowSummary>()).collect();
+    if flows.is_empty() {
+        return None;
+    }
+    let chi2 = across(flows.iter().map(|f| f.circulation_chi2));
+    let rolling = flows.iter().filter(|f| super::super::phase_diagram::rolls(f)).count();
+    Some(format!("circulation χ²/column {}, {rolling} of {} replicas roll", fmt(&chi2), flows.len()))
 }
 
 /// Claims 1 and 2 against the width threshold at the paper's ε (the criterion is [`crate::studies::width`]'s,
