@@ -21,12 +21,18 @@ fn root(rel: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel).display().to_string()
 }
 
+/// `granular ARGS`, which must succeed.
+fn ok(args: &[&str]) -> std::process::Output {
+    let o = granular(args);
+    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    o
+}
+
 /// `granular run SCENE --out OUT` for `time` with a snapshot every `every` and no observers.
 fn run(scene: &str, out: &Path, time: &str, every: &str) {
     let (time, every) = (format!("run.time={time}"), format!("run.snapshot_every={every}"));
     let args = ["run", scene, "--out", out.to_str().unwrap(), "--set", &time, "--set", &every];
-    let o = granular(&[&args[..], &["--set", "run.equilibrate=0", "--set", "run.observables=[]"]].concat());
-    assert!(o.status.success(), "{scene}: {}", String::from_utf8_lossy(&o.stderr));
+    ok(&[&args[..], &["--set", "run.equilibrate=0", "--set", "run.observables=[]"]].concat());
 }
 
 /// The number in `name="…"` of the first tag that has it.
@@ -53,17 +59,8 @@ fn every_example_scene_renders_every_disc_to_scale() {
         let text = std::fs::read_to_string(&snapshot).unwrap();
         let n: usize = text.lines().next().unwrap().trim().parse().unwrap();
         let image = out.join("bed.svg");
-        let o = granular(&[
-            "render",
-            snapshot.to_str().unwrap(),
-            "--scene",
-            &root(scene),
-            "--out",
-            image.to_str().unwrap(),
-            "--color",
-            "speed",
-        ]);
-        assert!(o.status.success(), "{scene}: {}", String::from_utf8_lossy(&o.stderr));
+        let scene_path = root(scene);
+        ok(&["render", snapshot.to_str().unwrap(), "--scene", &scene_path, "--out", image.to_str().unwrap()]);
         let svg = std::fs::read_to_string(&image).unwrap();
         assert_eq!(svg.matches("<circle").count(), n, "{scene}: every disc is drawn");
         let (w, h) = (attribute(&svg, "width"), attribute(&svg, "height"));
@@ -105,8 +102,7 @@ fn a_snapshot_renders_as_png_at_its_resolution_and_as_a_one_page_pdf_with_its_fo
             vec!["render", snap.to_str().unwrap(), "--scene", &scene, "--out", target.to_str().unwrap(), "--window"];
         args.extend(["0,100", "--top", "25"]);
         args.extend(extra);
-        let o = granular(&args);
-        assert!(o.status.success(), "{file}: {}", String::from_utf8_lossy(&o.stderr));
+        ok(&args);
         target
     };
     let svg = std::fs::read_to_string(draw("bed.svg", &[])).unwrap();
@@ -145,7 +141,7 @@ fn a_snapshot_renders_as_png_at_its_resolution_and_as_a_one_page_pdf_with_its_fo
     // A folder of snapshots to FILE.png: an animated PNG, full colour, one frame per snapshot (t = 0 and 2), looping
     // forever, each frame shown for 1/fps seconds.
     let movie = out.join("movie.png");
-    let o = granular(&[
+    ok(&[
         "render",
         out.join("snapshots").to_str().unwrap(),
         "--scene",
@@ -155,7 +151,6 @@ fn a_snapshot_renders_as_png_at_its_resolution_and_as_a_one_page_pdf_with_its_fo
         "--fps",
         "4",
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&movie).unwrap()));
     let mut reader = decoder.read_info().unwrap();
     let control = reader.info().animation_control.expect("an animated PNG");
@@ -180,30 +175,12 @@ fn a_window_shows_only_its_part_and_a_folder_gives_one_frame_per_snapshot_and_a_
     let inside =
         text.lines().skip(2).filter(|l| l.split_whitespace().nth(1).unwrap().parse::<f64>().unwrap() <= 100.0).count();
     let image = out.join("left.svg");
-    let o = granular(&[
-        "render",
-        snap.to_str().unwrap(),
-        "--scene",
-        &scene,
-        "--out",
-        image.to_str().unwrap(),
-        "--window",
-        "0,100",
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&["render", snap.to_str().unwrap(), "--scene", &scene, "--out", image.to_str().unwrap(), "--window", "0,100"]);
     let drawn = std::fs::read_to_string(&image).unwrap().matches("<circle").count();
     // The view is padded by 2% of its size: a disc or two beyond x = 100 may show.
     assert!(drawn >= inside && drawn <= inside + 8, "{drawn} drawn, {inside} with x ≤ 100");
     let movie = out.join("movie");
-    let o = granular(&[
-        "render",
-        out.join("snapshots").to_str().unwrap(),
-        "--out",
-        movie.to_str().unwrap(),
-        "--color",
-        "height",
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&["render", out.join("snapshots").to_str().unwrap(), "--out", movie.to_str().unwrap(), "--color", "height"]);
     let frames = std::fs::read_dir(&movie)
         .unwrap()
         .filter(|e| e.as_ref().unwrap().file_name().to_string_lossy().starts_with("frame_"))
@@ -214,7 +191,7 @@ fn a_window_shows_only_its_part_and_a_folder_gives_one_frame_per_snapshot_and_a_
     // The same snapshots as a GIF a slide plays: decoded by the gif crate's decoder, one frame per snapshot, the
     // discs and the colour bar drawn.
     let gif_path = out.join("movie.gif");
-    let o = granular(&[
+    ok(&[
         "render",
         out.join("snapshots").to_str().unwrap(),
         "--scene",
@@ -226,7 +203,6 @@ fn a_window_shows_only_its_part_and_a_folder_gives_one_frame_per_snapshot_and_a_
         "--pixels",
         "400",
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut options = gif::DecodeOptions::new();
     options.set_color_output(gif::ColorOutput::RGBA);
     let mut decoder = options.read_info(std::fs::File::open(&gif_path).unwrap()).unwrap();
@@ -274,6 +250,7 @@ fn bad_render_and_phase_diagram_input_is_refused_naming_the_key() {
         (vec!["render", &dir, "--out", &pdf], "a folder (one SVG frame each), FILE.gif or FILE.png"),
         (vec!["render", &one, "--out", &png, "--dpi", "3"], "--dpi"),
         (vec!["render", &one, "--out", &png, "--width", "20000"], "--width"),
+        (vec!["render", &one, "--out", &png, "--format", "pdf"], "--format"),
         (vec!["render", &one, "--out", &one_gif], "a .gif movie is made from a folder"),
         (vec!["render", &dir, "--out", &gif, "--fps", "0"], "--fps"),
         (vec!["render", &dir, "--out", &gif, "--pixels", "5"], "--pixels"),
@@ -292,8 +269,7 @@ fn bad_render_and_phase_diagram_input_is_refused_naming_the_key() {
 #[test]
 fn quick_phase_diagram_writes_its_table_maps_and_report() {
     let out = scratch("phase");
-    let o = granular(&["phase-diagram", "--quick", "--out", out.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&["phase-diagram", "--quick", "--out", out.to_str().unwrap()]);
     let dir = out.join("amplitude");
     let csv = std::fs::read_to_string(dir.join("phase_diagram.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 9, "{csv}");
@@ -307,7 +283,7 @@ fn quick_phase_diagram_writes_its_table_maps_and_report() {
     assert!(low.ends_with("uniform"), "{low}");
     // A second launch finds every run done and only writes the report again, here with PNG and PDF pictures beside
     // the SVGs.
-    let o = granular(&["phase-diagram", "--quick", "--format", "png,pdf", "--out", out.to_str().unwrap()]);
+    let o = ok(&["phase-diagram", "--quick", "--format", "png,pdf", "--out", out.to_str().unwrap()]);
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(stdout.contains("18 runs, 18 already done") && stdout.contains("as png and pdf"), "{stdout}");
     for name in ["phase_diagram", "transition"] {

@@ -33,6 +33,18 @@ impl Figures {
         Ok((formats, raster))
     }
 
+    /// Refuse `--format` beside a one-file `--out` (one picture or a movie), whose extension names its format.
+    pub fn only_for_folders(&self, out: &Path) -> Result<(), ConfigError> {
+        if out.extension().is_some() && self.format != "svg" {
+            return Err(ConfigError::invalid(
+                "--format",
+                format!("\"{}\"", self.format),
+                "svg (with --out FILE, the file's extension names its format; --format is for a folder of frames)",
+            ));
+        }
+        Ok(())
+    }
+
     /// The PNG settings: `--dpi`, or `width` pixels across when given.
     pub fn raster(&self, width: Option<u32>) -> Raster {
         Raster { dpi: self.dpi, width }

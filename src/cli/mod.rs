@@ -438,13 +438,12 @@ pub fn main() -> i32 {
         Command::Resume { dir, figures } => figures.around(&dir, || run::resume(&dir)),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),
         Command::Reproduce { quick, out, figures } => figures.around(&out, || reproduce::reproduce(&out, quick)),
-        Command::Render { snapshot, scene, out, color, window, top, fps, pixels, width, figures } => {
-            let raster = figures.raster(width);
-            render_options(&color, window.as_deref(), top, fps, pixels, raster).and_then(|options| {
-                let draw = || render::render(&snapshot, scene.as_deref(), &out, &options, &mut |l| println!("{l}"));
-                if out.extension().is_none() { figures.around(&out, draw) } else { draw() }
-            })
-        }
+        Command::Render { snapshot, scene, out, color, window, top, fps, pixels, width, figures } => (|| {
+            figures.only_for_folders(&out)?;
+            let options = render_options(&color, window.as_deref(), top, fps, pixels, figures.raster(width))?;
+            let draw = || render::render(&snapshot, scene.as_deref(), &out, &options, &mut |l| println!("{l}"));
+            if out.extension().is_none() { figures.around(&out, draw) } else { draw() }
+        })(),
         Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard, spinodal, redraw, figures } => {
             phase_diagram::reading(&reading).map_err(RunError::from).and_then(|r| {
                 let print = &mut |l: &str| println!("{l}");

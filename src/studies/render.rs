@@ -310,12 +310,12 @@ pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options,
     options.check()?;
     let folder = input.is_dir();
     // A folder drawn to FILE.gif or FILE.png is one movie; to a folder, one SVG frame per snapshot.
-    let gif = folder && out.extension().is_some_and(|x| x == "gif" || x == "png");
+    let one_movie = folder && out.extension().is_some_and(|x| x == "gif" || x == "png");
     let snapshots = snapshots(input, out)?;
     let scene = scene.map(|p| Scene::load(p, &[])).transpose()?;
     let boundaries = boundaries(scene.as_ref())?;
     let (range, view) = scales(options, scene.as_ref(), &snapshots)?;
-    if folder && !gif {
+    if folder && !one_movie {
         std::fs::create_dir_all(out).map_err(|source| RunError::Write { path: out.to_path_buf(), source })?;
     }
     let key = options.colour;
@@ -326,7 +326,7 @@ pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options,
     }
     // A GIF frame's width: `--pixels` across the drawn area, the caption and colour bar beside it to scale.
     let (_, pw, ph) = render::scale(&view);
-    let gif_raster = Raster {
+    let frame_raster = Raster {
         width: Some((f64::from(options.pixels) * render::layout(pw, ph).1 / pw).round() as u32),
         ..options.raster
     };
@@ -342,9 +342,9 @@ pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options,
         let drawn = discs.iter().filter(|d| (0..2).all(|a| d.pos[a] >= view.min[a] && d.pos[a] <= view.max[a])).count();
         let title = caption(s.time, &view, drawn, s.frame.pos.len(), key);
         let text = render::svg(&title, &view, &discs, &segments, range, key.label());
-        if gif {
-            let frame = picture::rgba(&text, &gif_raster).map_err(|e| {
-                ConfigError::invalid("--out", out.display(), format!("a GIF whose frames can be drawn ({e})"))
+        if one_movie {
+            let frame = picture::rgba(&text, &frame_raster).map_err(|e| {
+                ConfigError::invalid("--out", out.display(), format!("a movie whose frames can be drawn ({e})"))
             })?;
             pictures.push(frame);
             continue;
@@ -361,7 +361,7 @@ pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options,
         }
     }
     progress.finish_and_clear();
-    if gif {
+    if one_movie {
         let bytes = if out.extension().is_some_and(|x| x == "png") {
             picture::apng(&pictures, options.fps)?
         } else {
