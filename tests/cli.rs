@@ -183,6 +183,11 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
     assert!(report.contains("## Criteria") && report.find("## Criteria") < report.find("## Verdicts"));
     // Claim 6's why, per reading: the thermal base's low-q structure factor beside the uniform and separated beds'.
     assert_eq!(report.matches("claim 6, what the detector counts").count(), 2, "{report}");
+    // Claim 1's run-length why, per reading: the ramps down and up at each ε and the waiting times.
+    assert_eq!(report.matches("claim 1, run length").count(), 2, "{report}");
+    assert!(
+        out.join("amplitude/hysteresis/hysteresis.csv").exists() && out.join("rms/hysteresis/waiting.csv").exists()
+    );
     // The paper's Fig. 1: the bed near each wall, discs drawn.
     for reading in ["amplitude", "rms"] {
         for side in ["left", "right"] {

@@ -13,6 +13,7 @@ pub(crate) mod claims;
 mod plots;
 mod report;
 
+use super::hysteresis;
 use super::lateral_eos::{self, LateralEos};
 use super::render::{Options, Window, render};
 use super::width::{self, WidthThreshold};
@@ -358,6 +359,8 @@ pub struct Lateral {
     pub thermal: Option<(f64, LateralEos)>,
     /// The width threshold at the paper's ε ([`width`]: W = 156 … 624, each width's uniform bed beside it).
     pub width: WidthThreshold,
+    /// The ε ramps down and up and the waiting times ([`hysteresis`], a cut of its plan).
+    pub hysteresis: (Vec<hysteresis::Step>, Vec<hysteresis::Waiting>),
 }
 
 impl Reading {
@@ -536,7 +539,22 @@ fn lateral(out: &Path, plan: &Plan, reading: WallVelocity, calibration: &Calibra
         time: if plan.quick { (2000.0, 500.0, 2.0) } else { (20_000.0, 5000.0, 2.0) },
     };
     let width = width::width_threshold(&paper, &widths, &dir.join("width_threshold"), &mut |_| {})?;
-    Ok(Lateral { vibrating, thermal, width })
+    // Claim 1's run-length question: ε ramps down from a separated bed and up from a uniform one, the bed carried
+    // from step to step, and a uniform bed's waiting time. A cut of `granular hysteresis`'s full plan (ten steps, four
+    // chains, 2 × 10⁴ per step: about 25 minutes per reading on 2 cores), which the two-hour budget cannot take.
+    let ramps = if plan.quick {
+        hysteresis::Plan::new(true, None)
+    } else {
+        hysteresis::Plan {
+            ramp: vec![0.75, 0.65, 0.6, 0.55, 0.5],
+            step: (10_000.0, 2500.0),
+            waiting: (vec![0.55, 0.6], 20_000.0),
+            replicas: 2,
+            sample_every: 10.0,
+        }
+    };
+    let hysteresis = hysteresis::hysteresis(&paper, &ramps, &dir.join("hysteresis"), &mut |_| {})?;
+    Ok(Lateral { vibrating, thermal, width, hysteresis })
 }
 
 /// The paper's Fig. 1, per reading: the reference bed (ε = 0.75, W = 624) after a scan's length, drawn near the

@@ -202,6 +202,7 @@ fn why(readings: &[Reading]) -> Vec<String> {
             sign(r.lateral.vibrating.slope)
         ));
         lines.push(width_line(r));
+        lines.push(run_length_line(r));
         if let Some(line) = fluctuation_line(r) {
             lines.push(line);
         }
@@ -225,6 +226,49 @@ fn why(readings: &[Reading]) -> Vec<String> {
         }
     }
     lines
+}
+
+/// Claim 1 against the run length: the ramps' fraction of samples with a dense region, down minus up, at each ε
+/// (a metastable window where they differ by more than 3 combined standard errors, the threshold of
+/// docs/separation.md's full ramps), and the waiting times of a uniform bed.
+fn run_length_line(r: &Reading) -> String {
+    let name = r.reading.name();
+    let (steps, waiting) = &r.lateral.hysteresis;
+    let (mut cells, mut worst) = (vec![], 0.0_f64);
+    for down in steps.iter().filter(|s| s.direction == "down") {
+        let Some(up) = steps.iter().find(|s| s.direction == "up" && s.epsilon == down.epsilon) else { continue };
+        let (diff, se) = (down.separated.mean - up.separated.mean, down.separated.stderr.hypot(up.separated.stderr));
+        worst = worst.max(if se > 0.0 {
+            diff.abs() / se
+        } else if diff == 0.0 {
+            0.0
+        } else {
+            f64::INFINITY
+        });
+        cells.push(format!("ε = {}: {diff:+.3} ± {se:.3}", down.epsilon));
+    }
+    let verdict = if worst > 3.0 {
+        "they differ by more than 3 combined standard errors somewhere: a metastable window, so where the bed is \
+         found depends on its history and on the run length"
+    } else {
+        "they agree within 3 combined standard errors at every ε: no metastable window, so the transition is not \
+         set by the run's history or length"
+    };
+    let waits: Vec<String> = waiting
+        .iter()
+        .map(|w| {
+            let times: Vec<String> =
+                w.times.iter().map(|t| t.map_or(format!("> {}", w.length), |t| format!("{t:.0}"))).collect();
+            format!("ε = {}: {}", w.epsilon, times.join(", "))
+        })
+        .collect();
+    format!(
+        "**{name}**, claim 1, run length (`{name}/hysteresis/`, ε ramps with the bed carried from step to step): down \
+         minus up, fraction of samples with a dense region: {}; {verdict}. Waiting time of a uniform bed for its \
+         first dense region: {}.",
+        cells.join(", "),
+        waits.join("; ")
+    )
 }
 
 /// Claim 6, what the region detector counts under the thermal base: the low-q structure factor S of the column
