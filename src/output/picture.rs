@@ -12,9 +12,6 @@ pub const FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans-subset.ttf
 /// Whether this build writes PNG, PDF and GIF (the `pictures` feature); without it [`encode`] refuses them.
 pub const AVAILABLE: bool = cfg!(feature = "pictures");
 
-/// Largest side of a PNG, in pixels.
-const MAX_SIDE: f64 = 16_384.0;
-
 /// A picture's file format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
@@ -81,11 +78,6 @@ impl Raster {
     pub const DPI: (f64, f64) = (10.0, 2400.0);
     /// The widths allowed, pixels.
     pub const WIDTH: (u32, u32) = (16, 16_384);
-
-    /// Pixels per SVG unit for a picture `width` units wide.
-    fn scale(&self, width: f64) -> f64 {
-        self.width.map_or(self.dpi / 96.0, |w| f64::from(w) / width)
-    }
 }
 
 /// Why a picture could not be made.
@@ -217,10 +209,18 @@ pub fn convert_folder(dir: &Path, formats: &[Format], raster: &Raster) -> Result
 
 #[cfg(feature = "pictures")]
 mod engine {
-    use super::{FONT, MAX_SIDE, PictureError, Raster};
+    use super::{FONT, PictureError, Raster};
     use resvg::tiny_skia::{Pixmap, Transform};
     use resvg::usvg;
     use std::sync::{Arc, OnceLock};
+
+    /// Largest side of a PNG, in pixels.
+    const MAX_SIDE: f64 = 16_384.0;
+
+    /// Pixels per SVG unit for a picture `width` units wide: `--width` pixels across, else `--dpi`/96.
+    fn scale(raster: &Raster, width: f64) -> f64 {
+        raster.width.map_or(raster.dpi / 96.0, |w| f64::from(w) / width)
+    }
 
     /// The parser's options: only the embedded font, under every generic family name.
     fn options() -> &'static usvg::Options<'static> {
@@ -244,7 +244,7 @@ mod engine {
         let tree = tree(svg)?;
         let size = tree.size();
         let (w, h) = (f64::from(size.width()), f64::from(size.height()));
-        let s = raster.scale(w);
+        let s = scale(raster, w);
         let (pw, ph) = ((w * s).round(), (h * s).round());
         if !(pw >= 1.0 && ph >= 1.0 && pw <= MAX_SIDE && ph <= MAX_SIDE) {
             return Err(PictureError::Size { width: pw, height: ph, why: "each side from 1 to 16384 pixels" });
