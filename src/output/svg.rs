@@ -178,10 +178,15 @@ pub fn ticks(r: (f64, f64), scale: Scale) -> Vec<(f64, String)> {
     let magnitude = 10f64.powf(raw.log10().floor());
     let step = [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * magnitude).find(|s| *s >= raw).unwrap_or(10.0 * magnitude);
     let decimals = (-step.log10().floor()).max(0.0) as usize;
+    // In scientific notation, as many mantissa digits as the step needs for the labels to differ (−7.2190e-2,
+    // −7.2200e-2 on a narrow range near −0.0722, not −7.2e-2 twice).
+    let largest = r.0.abs().max(r.1.abs());
+    let mantissa = (largest.log10().floor() - step.log10().floor()).max(1.0) as usize;
     let mut v = (r.0 / step).ceil() * step;
     let mut out = vec![];
     while v <= r.1 + 1e-9 * step {
-        let label = if !(1e-3..1e5).contains(&step) { format!("{v:.1e}") } else { format!("{:.*}", decimals, v + 0.0) };
+        let label =
+            if !(1e-3..1e5).contains(&step) { format!("{v:.mantissa$e}") } else { format!("{:.*}", decimals, v + 0.0) };
         out.push((v, label));
         v += step;
     }
@@ -565,6 +570,15 @@ mod tests {
         assert!(band.contains("fill-opacity=\"0.2\"") && band.contains("Z\""));
         let csv = series_csv("x", "y", &[Series::with_err("s", &x, &[1.0, 2.0, 3.0], &e)]);
         assert!(csv.starts_with("series,x,y,stderr\ns,1,1,0.5\n"), "{csv}");
+    }
+
+    #[test]
+    fn ticks_on_a_narrow_range_far_from_zero_have_distinct_labels() {
+        let t = ticks((-0.07221, -0.07219), Scale::Linear);
+        assert!(t.len() >= 3, "{t:?}");
+        let labels: Vec<&String> = t.iter().map(|x| &x.1).collect();
+        assert!(labels.windows(2).all(|w| w[0] != w[1]), "{labels:?}");
+        assert_eq!(ticks((0.0, 2e-4), Scale::Linear)[1].1, "5.0e-5", "one digit where one suffices, as before");
     }
 
     #[test]
