@@ -542,7 +542,7 @@ fn sweep_rows<'py>(
     out: Option<PathBuf>,
     threads: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let out = out.unwrap_or_else(|| granular::studies::sweep::default_out(&sweep));
+    let out = out.unwrap_or_else(|| granular::driver::default_out(&sweep, "sweep"));
     let rows = py
         .detach(|| {
             granular::studies::sweep::sweep(&sweep, Some(out.clone()), None, threads, false, &mut |_| {})?;

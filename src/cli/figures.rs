@@ -28,7 +28,7 @@ impl Figures {
                 "svg, png or pdf (or a comma-separated list of them)",
             )
         })?;
-        let raster = Raster { dpi: self.dpi, width: None };
+        let raster = self.raster(None);
         crate::studies::render::check_raster(&raster)?;
         Ok((formats, raster))
     }

@@ -430,10 +430,10 @@ pub fn main() -> i32 {
     }
     let result = match cli.command {
         Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every, figures } => {
-            let out = out.unwrap_or_else(|| run::default_out(&scene));
+            let out = out.unwrap_or_else(|| crate::driver::default_out(&scene, "run"));
             let checkpointing =
                 Checkpointing { every: checkpoint_every, stop_at, audit_every, audit_at_samples: false };
-            figures.around(&out.clone(), || run::run_scene(&scene, Some(out), &set, checkpointing))
+            figures.around(&out.clone(), || run::run_scene(&scene, out, &set, checkpointing))
         }
         Command::Resume { dir, figures } => figures.around(&dir, || run::resume(&dir)),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),

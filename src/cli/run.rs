@@ -40,23 +40,12 @@ fn progress(scene: &Scene, out: &Path) -> Box<dyn Progress> {
 }
 
 /// `granular run SCENE [--out DIR] [--set K=V]… [--checkpoint-every T] [--stop-at T] [--audit-every N]`.
-pub fn run_scene(
-    path: &Path,
-    out: Option<PathBuf>,
-    set: &[String],
-    checkpointing: Checkpointing,
-) -> Result<(), RunError> {
+pub fn run_scene(path: &Path, out: PathBuf, set: &[String], checkpointing: Checkpointing) -> Result<(), RunError> {
     let scene = Scene::load(path, set)?;
-    let out = out.unwrap_or_else(|| default_out(path));
     let run = driver::Run { scene: &scene, out: &out, scene_path: path, checkpointing };
     let outcome = run.start(progress(&scene, &out).as_mut())?;
     eprintln!("{}", outcome.line);
     Ok(())
-}
-
-/// A run's output folder when `--out` is not given: out/<scene file stem>.
-pub fn default_out(path: &Path) -> PathBuf {
-    PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("run".into()))
 }
 
 /// `granular resume DIR`.

@@ -80,6 +80,11 @@ pub enum RunError {
     },
 }
 
+/// The output folder of a run or sweep file when none is given: `out/<file stem>` (`out/<fallback>` without one).
+pub fn default_out(path: &Path, fallback: &str) -> PathBuf {
+    PathBuf::from("out").join(path.file_stem().map_or(fallback.into(), |s| s.to_string_lossy().into_owned()))
+}
+
 /// Write `bytes` to `path` atomically, as a [`RunError`] on failure.
 pub fn write(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
     write_atomic(path, bytes).map_err(|source| RunError::Write { path: path.to_path_buf(), source })

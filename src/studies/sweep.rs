@@ -158,11 +158,6 @@ fn run_dir(out: &Path, run: usize) -> PathBuf {
     out.join(format!("run_{run:05}"))
 }
 
-/// A sweep's output folder when none is given: `out/<sweep file stem>`.
-pub fn default_out(path: &Path) -> PathBuf {
-    PathBuf::from("out").join(path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or("sweep".into()))
-}
-
 /// Run (or, with `list`, print) this shard's runs of the sweep into `out`, on `threads` threads (0: all cores).
 pub fn sweep(
     path: &Path,
@@ -173,7 +168,7 @@ pub fn sweep(
     print: Print,
 ) -> Result<(), RunError> {
     let (sweep, scene_path) = load(path)?;
-    let out = out.unwrap_or_else(|| default_out(path));
+    let out = out.unwrap_or_else(|| crate::driver::default_out(path, "sweep"));
     let (i, n) = shard(shard_flag)?;
     let runs: Vec<PlannedRun> = plan(&sweep).into_iter().filter(|r| r.run % n == i).collect();
     // Every run's scene must load before any starts.
