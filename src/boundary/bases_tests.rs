@@ -72,6 +72,7 @@ fn sawtooth_and_vibrating_impacts_in_the_wall_frame() {
         periodic: [false; 2],
         gravity: [0.0; 2],
         cell_size: 0.0,
+        cell_rows: None,
     });
     let mut d = falling(-1.0);
     vib.collide(&mut d, 0.0, &mut SimRng::seed_from_u64(0));
@@ -109,8 +110,14 @@ fn a_base_that_ignores_the_horizon_predicts_the_same_contact_with_any_horizon() 
         "type = \"thermal_base\"\ntemperature = 2.0",
         "type = \"sawtooth_base\"\nspeed = 1.0",
     ];
-    let domain =
-        DomainInfo { origin: [0.0; 2], length: [10.0; 2], periodic: [false; 2], gravity: [0.0, -1.0], cell_size: 0.0 };
+    let domain = DomainInfo {
+        origin: [0.0; 2],
+        length: [10.0; 2],
+        periodic: [false; 2],
+        gravity: [0.0, -1.0],
+        cell_size: 0.0,
+        cell_rows: None,
+    };
     for text in bases {
         let mut base: Box<dyn Boundary> = toml::from_str(text).unwrap();
         base.prepare(&domain);

@@ -118,6 +118,7 @@ mod tests {
             periodic: [true, false],
             gravity: [0.0, -1.0],
             cell_size: 0.0,
+            cell_rows: None,
         };
         for kind in ["vibrating_base", "vibrating_base_small_amplitude"] {
             let table: toml::Table =

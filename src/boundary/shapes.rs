@@ -467,7 +467,14 @@ mod tests {
     use super::*;
 
     fn domain() -> DomainInfo {
-        DomainInfo { origin: [0.0; 2], length: [10.0; 2], periodic: [false; 2], gravity: [0.0, -1.0], cell_size: 0.0 }
+        DomainInfo {
+            origin: [0.0; 2],
+            length: [10.0; 2],
+            periodic: [false; 2],
+            gravity: [0.0, -1.0],
+            cell_size: 0.0,
+            cell_rows: None,
+        }
     }
 
     fn disc(pos: [f64; 2], vel: [f64; 2]) -> DiscState {

@@ -185,6 +185,7 @@ mod tests {
             periodic: [false; 2],
             gravity: [0.0; 2],
             cell_size: 0.0,
+            cell_rows: None,
         });
         w
     }
@@ -229,8 +230,14 @@ mod tests {
     fn zero_normal_is_rejected() {
         let w =
             Wall { point: [0.0, 0.0], normal: [0.0, 0.0], restitution: 1.0, side: None, tangential_restitution: None };
-        let d =
-            DomainInfo { origin: [0.0; 2], length: [1.0; 2], periodic: [false; 2], gravity: [0.0; 2], cell_size: 0.0 };
+        let d = DomainInfo {
+            origin: [0.0; 2],
+            length: [1.0; 2],
+            periodic: [false; 2],
+            gravity: [0.0; 2],
+            cell_size: 0.0,
+            cell_rows: None,
+        };
         let err = w.validate("boundary[0]", &d).unwrap_err().to_string();
         assert!(err.contains("boundary[0].normal"), "{err}");
     }

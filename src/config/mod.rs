@@ -68,6 +68,11 @@ pub struct Domain {
     /// trade cell crossings for neighbour tests, which pays in dilute, fast beds.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cell_size: Option<f64>,
+    /// Rows of the neighbour grid that grow with height, `{ base = 1.2, growth = 1.25 }`: the lowest row `base`
+    /// high, each next `growth` times the one below, up to the cell width. Under gravity a dense layer at the
+    /// floor then tests few neighbours while a disc aloft crosses few rows. Needs a non-periodic y.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cell_rows: Option<crate::types::CellRows>,
 }
 
 impl Domain {
@@ -332,6 +337,17 @@ impl Scene {
         if let Some(c) = d.cell_size {
             check_positive("domain.cell_size", c)?;
         }
+        if let Some(rows) = d.cell_rows {
+            check_positive("domain.cell_rows.base", rows.base)?;
+            check_range("domain.cell_rows.growth", rows.growth, 1.0, 10.0)?;
+            if d.periodic_axes()[1] {
+                return Err(ConfigError::invalid(
+                    "domain.cell_rows",
+                    format!("{{ base = {}, growth = {} }}", rows.base, rows.growth),
+                    "graded rows only along a non-periodic y: drop \"y\" from domain.periodic or drop cell_rows",
+                ));
+            }
+        }
         if self.particles.is_empty() {
             return Err(ConfigError::invalid("particles", "[]", "at least one [[particles]] group"));
         }
@@ -465,6 +481,7 @@ impl Scene {
             periodic: self.domain.periodic_axes(),
             gravity: self.domain.gravity,
             cell_size: self.domain.cell_size.unwrap_or(0.0),
+            cell_rows: self.domain.cell_rows,
         }
     }
 

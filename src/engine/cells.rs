@@ -1,4 +1,5 @@
-//! Uniform cell grid with cell-crossing events.
+//! Cell grid with cell-crossing events: uniform columns, and rows that are uniform or graded (low rows thin,
+//! rows above growing geometrically up to the column width; [`CellGrid::graded`]).
 //!
 //! Cells are at least one largest diameter wide, so touching discs always sit in the same or adjacent cells.
 //! Along a non-periodic axis the first and last cells extend to ±∞: a disc that flies arbitrarily high (an open
@@ -40,6 +41,10 @@ pub struct CellGrid {
     count: [usize; 2],
     width: [f64; 2],
     periodic: [bool; 2],
+    /// Faces along each axis: `count + 1` positions, `origin + k × width` on a uniform axis.
+    edges: [Vec<f64>; 2],
+    /// Whether the rows are graded (their faces found by search in `edges`, not by division).
+    graded: bool,
     head: Vec<u32>,
     cell_of: Vec<Cell>,
 }
@@ -115,15 +120,45 @@ impl CellGrid {
             count[a] = ((length[a] / min_width).floor() as usize).max(1);
             width[a] = length[a] / count[a] as f64;
         }
+        let edges = [0, 1].map(|a| (0..=count[a]).map(|k| origin[a] + k as f64 * width[a]).collect());
         CellGrid {
             origin,
             length,
             count,
             width,
             periodic,
+            edges,
+            graded: false,
             head: vec![NIL; count[0] * count[1]],
             cell_of: vec![[u32::MAX; 2]; discs],
         }
+    }
+
+    /// The same grid with graded rows along a non-periodic y: the lowest row `base` high (at least `min_height`,
+    /// the largest diameter), each next one `growth` times the one below, capped at the column width and uniform
+    /// from there up. A dense layer at the floor then tests fewer neighbours. A grid whose rows would all be the
+    /// column width (`base` at least that), a periodic y or a grid that already holds discs is returned unchanged.
+    pub fn graded(mut self, base: f64, growth: f64, min_height: f64) -> Self {
+        let cap = self.width[0];
+        let base = base.max(min_height);
+        if self.periodic[1] || base >= cap || self.cell_of.iter().any(|c| c[0] != u32::MAX) {
+            return self;
+        }
+        let (lo, top) = (self.origin[1], self.origin[1] + self.length[1]);
+        let mut edges = vec![lo];
+        let (mut y, mut h) = (lo, base);
+        while y + h < top {
+            y += h;
+            edges.push(y);
+            h = (h * growth).min(cap);
+        }
+        // The top row runs to +∞ (an open axis): its nominal upper face is the domain's top.
+        edges.push(top);
+        self.count[1] = edges.len() - 1;
+        self.edges[1] = edges;
+        self.graded = true;
+        self.head = vec![NIL; self.count[0] * self.count[1]];
+        self
     }
 
     /// Cells along each axis.
@@ -133,6 +168,11 @@ impl CellGrid {
 
     /// Cell coordinate holding `p` along `axis` (clamped to the grid).
     fn coordinate(&self, axis: usize, p: f64) -> u32 {
+        if axis == 1 && self.graded {
+            // The last face not above p: below the floor, row 0; above the top, the top row.
+            let k = self.edges[1].partition_point(|&e| e <= p);
+            return k.saturating_sub(1).min(self.count[1] - 1) as u32;
+        }
         let k = ((p - self.origin[axis]) / self.width[axis]).floor();
         if k < 0.0 { 0 } else { (k as usize).min(self.count[axis] - 1) as u32 }
     }
@@ -201,8 +241,7 @@ impl CellGrid {
     #[inline(always)]
     pub fn faces(&self, cell: Cell, axis: usize) -> (f64, f64) {
         let k = cell[axis] as usize;
-        let lo = self.origin[axis] + k as f64 * self.width[axis];
-        let hi = self.origin[axis] + (k + 1) as f64 * self.width[axis];
+        let (lo, hi) = (self.edges[axis][k], self.edges[axis][k + 1]);
         if self.periodic[axis] {
             (lo, hi)
         } else {
@@ -328,7 +367,9 @@ impl CellGrid {
 
     /// Heap bytes held (for memory accounting; the links live in the disc records).
     pub fn bytes(&self) -> usize {
-        self.head.capacity() * 4 + self.cell_of.capacity() * std::mem::size_of::<Cell>()
+        self.head.capacity() * 4
+            + self.cell_of.capacity() * std::mem::size_of::<Cell>()
+            + (self.edges[0].capacity() + self.edges[1].capacity()) * 8
     }
 }
 
@@ -416,6 +457,28 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn graded_rows_grow_to_the_column_width_and_locate_agrees_with_faces() {
+        let g = CellGrid::new([0.0, -0.5], [12.0, 40.0], [true, false], 4.0, 0).graded(0.5, 1.5, 1.0);
+        // Rows from y = -0.5: 1 (raised to the diameter), 1.5, 2.25, 3.375, then 4 up to the top (40 − 8.125 =
+        // 31.875 = 7 × 4 + 3.875: seven more faces, the last row open above).
+        let faces: Vec<f64> = (0..g.count()[1] as u32).map(|r| g.faces([0, r], 1).1).collect();
+        assert_eq!(g.count(), [3, 12]);
+        assert_eq!(&faces[..4], &[0.5, 2.0, 4.25, 7.625]);
+        assert_eq!(faces[4], 11.625);
+        assert_eq!(*faces.last().unwrap(), f64::INFINITY);
+        for k in 0..2000 {
+            let p = [0.006 * k as f64, -3.0 + 0.0231 * k as f64];
+            let cell = g.locate(p);
+            let (lo, hi) = g.faces(cell, 1);
+            assert!(lo <= p[1] && p[1] < hi, "y = {} in row {} of faces ({lo}, {hi})", p[1], cell[1]);
+        }
+        // Unchanged: rows that would all be the column width, a periodic y.
+        let uniform = CellGrid::new([0.0, 0.0], [12.0, 40.0], [false, false], 4.0, 0);
+        assert_eq!(uniform.clone().graded(4.0, 1.5, 1.0).count(), uniform.count());
+        assert_eq!(CellGrid::new([0.0; 2], [12.0; 2], [true, true], 4.0, 0).graded(1.0, 1.5, 1.0).count(), [3, 3]);
     }
 
     #[test]

@@ -241,7 +241,7 @@ impl<F: FreeFlight> Simulation<F> {
     /// use granular::engine::{Ballistic, DiscInit, Simulation};
     ///
     /// let domain =
-    ///     DomainInfo { origin: [0.0; 2], length: [10.0; 2], periodic: [false; 2], gravity: [0.0; 2], cell_size: 0.0 };
+    ///     DomainInfo { origin: [0.0; 2], length: [10.0; 2], periodic: [false; 2], gravity: [0.0; 2], cell_size: 0.0, cell_rows: None };
     /// let disc = |x: f64, vx: f64| DiscInit { pos: [x, 5.0], vel: [vx, 0.0], radius: 0.5, mass: 1.0 };
     /// let discs = [disc(3.0, 1.0), disc(7.0, -1.0)];
     /// let mut sim = Simulation::new(Ballistic, domain, &discs, Box::new(Elastic {}), vec![], 1)?;
@@ -301,6 +301,9 @@ impl<F: FreeFlight> Simulation<F> {
         }
         let width = max_diameter.max(domain.cell_size).max(1e-300);
         let mut grid = CellGrid::new(domain.origin, domain.length, domain.periodic, width, n);
+        if let Some(rows) = domain.cell_rows {
+            grid = grid.graded(rows.base, rows.growth, max_diameter);
+        }
         for i in 0..n {
             // Periodic axes: bring every disc into the primary box.
             for a in 0..2 {
@@ -508,7 +511,14 @@ mod tests {
     use crate::types::Hit;
 
     fn periodic(l: f64) -> DomainInfo {
-        DomainInfo { origin: [0.0; 2], length: [l, l], periodic: [true, true], gravity: [0.0; 2], cell_size: 0.0 }
+        DomainInfo {
+            origin: [0.0; 2],
+            length: [l, l],
+            periodic: [true, true],
+            gravity: [0.0; 2],
+            cell_size: 0.0,
+            cell_rows: None,
+        }
     }
 
     fn disc(pos: [f64; 2], vel: [f64; 2]) -> DiscInit {
@@ -560,6 +570,7 @@ mod tests {
             periodic: [true, false],
             gravity: [0.0, -1.0],
             cell_size: 0.0,
+            cell_rows: None,
         };
         let floor = elastic_floor();
         let discs = [disc([5.0, 2.5], [0.0, 0.0])];
@@ -611,6 +622,7 @@ mod tests {
             periodic: [true, false],
             gravity: [0.0, -1.0],
             cell_size: 0.0,
+            cell_rows: None,
         };
         let floor: Box<dyn Boundary> = Box::new(NanWall(Wall {
             point: [0.0, 0.0],

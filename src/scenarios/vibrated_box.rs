@@ -148,6 +148,11 @@ pub struct VibratedBox {
     /// events are mostly cell crossings when cells are one diameter wide.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cell_size: Option<f64>,
+    /// Graded rows of the neighbour grid (`domain.cell_rows`): thin rows at the base growing to the cell size
+    /// aloft. Off by default: it pays in a separated bed's dense cluster and costs in a uniform bed
+    /// (docs/scenes.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cell_rows: Option<crate::types::CellRows>,
     /// Rough discs in place of smooth ones: the pair rule becomes `rough` (inside the TC guard) with this
     /// tangential restitution and inertia, and the base and side walls get the walls' tangential restitution.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -187,6 +192,7 @@ impl Default for VibratedBox {
             t_c: tc_default(),
             height: None,
             cell_size: None,
+            cell_rows: None,
             rough: None,
         }
     }
@@ -337,6 +343,10 @@ impl Scenario for VibratedBox {
             tc = self.t_c,
         );
         let mut table: toml::Table = toml::from_str(&text).expect("generated scene parses");
+        if let (Some(rows), Some(toml::Value::Table(domain))) = (self.cell_rows, table.get_mut("domain")) {
+            let rows = toml::Value::try_from(rows).expect("two numbers serialise");
+            domain.insert("cell_rows".into(), rows);
+        }
         let mut base = base;
         if let Some(r) = &self.rough {
             let mut inner = toml::Table::new();

@@ -163,6 +163,19 @@ pub struct DomainInfo {
     pub gravity: [f64; 2],
     /// Requested smallest cell width (0: the largest disc diameter).
     pub cell_size: f64,
+    /// Graded rows of the cell grid along a non-periodic y (`None`: uniform rows).
+    pub cell_rows: Option<CellRows>,
+}
+
+/// Rows of the cell grid that grow with height: the lowest `base` high, each next `growth` times the one below,
+/// up to the cell width and uniform above (`domain.cell_rows`).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CellRows {
+    /// Height of the lowest row (raised to the largest disc diameter if below it).
+    pub base: f64,
+    /// Ratio of each row's height to the one below (≥ 1).
+    pub growth: f64,
 }
 
 /// What a boundary predicts for one disc.
