@@ -5,7 +5,7 @@ use super::run_loop::Loop;
 use super::*;
 
 /// Bumped whenever the checkpoint layout changes.
-const CHECKPOINT_VERSION: u32 = 3;
+const CHECKPOINT_VERSION: u32 = 4;
 /// The checkpoint's file name in a run's folder.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 
