@@ -59,8 +59,7 @@ fn base_predictions(c: &mut Criterion) {
         length: [20.0, 30.0],
         periodic: [true, false],
         gravity: [0.0, -1.0],
-        cell_size: 0.0,
-        cell_rows: None,
+        ..Default::default()
     };
     let mut group = c.benchmark_group("base prediction (1024 discs, horizon 2)");
     group.throughput(Throughput::Elements(discs.len() as u64));

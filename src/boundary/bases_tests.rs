@@ -71,8 +71,7 @@ fn sawtooth_and_vibrating_impacts_in_the_wall_frame() {
         length: [1.0; 2],
         periodic: [false; 2],
         gravity: [0.0; 2],
-        cell_size: 0.0,
-        cell_rows: None,
+        ..Default::default()
     });
     let mut d = falling(-1.0);
     vib.collide(&mut d, 0.0, &mut SimRng::seed_from_u64(0));
@@ -115,8 +114,7 @@ fn a_base_that_ignores_the_horizon_predicts_the_same_contact_with_any_horizon() 
         length: [10.0; 2],
         periodic: [false; 2],
         gravity: [0.0, -1.0],
-        cell_size: 0.0,
-        cell_rows: None,
+        ..Default::default()
     };
     for text in bases {
         let mut base: Box<dyn Boundary> = toml::from_str(text).unwrap();

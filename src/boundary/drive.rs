@@ -117,8 +117,7 @@ mod tests {
             length: [10.0, 10.0],
             periodic: [true, false],
             gravity: [0.0, -1.0],
-            cell_size: 0.0,
-            cell_rows: None,
+            ..Default::default()
         };
         for kind in ["vibrating_base", "vibrating_base_small_amplitude"] {
             let table: toml::Table =

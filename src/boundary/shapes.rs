@@ -472,8 +472,7 @@ mod tests {
             length: [10.0; 2],
             periodic: [false; 2],
             gravity: [0.0, -1.0],
-            cell_size: 0.0,
-            cell_rows: None,
+            ..Default::default()
         }
     }
 

@@ -184,8 +184,7 @@ mod tests {
             length: [1.0; 2],
             periodic: [false; 2],
             gravity: [0.0; 2],
-            cell_size: 0.0,
-            cell_rows: None,
+            ..Default::default()
         });
         w
     }
@@ -235,8 +234,7 @@ mod tests {
             length: [1.0; 2],
             periodic: [false; 2],
             gravity: [0.0; 2],
-            cell_size: 0.0,
-            cell_rows: None,
+            ..Default::default()
         };
         let err = w.validate("boundary[0]", &d).unwrap_err().to_string();
         assert!(err.contains("boundary[0].normal"), "{err}");

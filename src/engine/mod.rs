@@ -240,8 +240,7 @@ impl<F: FreeFlight> Simulation<F> {
     /// use granular::collision::Elastic;
     /// use granular::engine::{Ballistic, DiscInit, Simulation};
     ///
-    /// let domain =
-    ///     DomainInfo { origin: [0.0; 2], length: [10.0; 2], periodic: [false; 2], gravity: [0.0; 2], cell_size: 0.0, cell_rows: None };
+    /// let domain = DomainInfo { length: [10.0; 2], ..Default::default() };
     /// let disc = |x: f64, vx: f64| DiscInit { pos: [x, 5.0], vel: [vx, 0.0], radius: 0.5, mass: 1.0 };
     /// let discs = [disc(3.0, 1.0), disc(7.0, -1.0)];
     /// let mut sim = Simulation::new(Ballistic, domain, &discs, Box::new(Elastic {}), vec![], 1)?;
@@ -511,14 +510,7 @@ mod tests {
     use crate::types::Hit;
 
     fn periodic(l: f64) -> DomainInfo {
-        DomainInfo {
-            origin: [0.0; 2],
-            length: [l, l],
-            periodic: [true, true],
-            gravity: [0.0; 2],
-            cell_size: 0.0,
-            cell_rows: None,
-        }
+        DomainInfo { length: [l, l], periodic: [true, true], ..Default::default() }
     }
 
     fn disc(pos: [f64; 2], vel: [f64; 2]) -> DiscInit {
@@ -569,8 +561,7 @@ mod tests {
             length: [10.0, 10.0],
             periodic: [true, false],
             gravity: [0.0, -1.0],
-            cell_size: 0.0,
-            cell_rows: None,
+            ..Default::default()
         };
         let floor = elastic_floor();
         let discs = [disc([5.0, 2.5], [0.0, 0.0])];
@@ -621,8 +612,7 @@ mod tests {
             length: [10.0, 10.0],
             periodic: [true, false],
             gravity: [0.0, -1.0],
-            cell_size: 0.0,
-            cell_rows: None,
+            ..Default::default()
         };
         let floor: Box<dyn Boundary> = Box::new(NanWall(Wall {
             point: [0.0, 0.0],

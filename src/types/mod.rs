@@ -150,8 +150,9 @@ impl DiscState {
     }
 }
 
-/// Geometry of the domain, for boundaries that check where they sit.
-#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
+/// Geometry of the domain, for boundaries that check where they sit. `Default` is an empty domain at the origin
+/// with no gravity, cells of one diameter and uniform rows: give `length` (and what else differs) beside it.
+#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct DomainInfo {
     /// Lower-left corner of the domain.
     pub origin: [f64; 2],
