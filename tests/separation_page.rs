@@ -116,11 +116,14 @@ fn the_hysteresis_table_quotes_the_ramps() {
 #[test]
 fn the_width_threshold_tables_are_the_generated_ones() {
     let page = read("docs/separation.md");
-    let generated = read("docs/separation/width_threshold/width_threshold.md");
-    let lines: Vec<&str> = generated.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| ε | W |")).collect();
-    assert!(lines.len() > 10);
-    for line in lines {
-        assert!(page.contains(line), "docs/separation.md lacks the generated row {line}");
+    for (file, least) in [("width_threshold", 10), ("width_threshold_045", 3)] {
+        let generated = read(&format!("docs/separation/{file}/width_threshold.md"));
+        let lines: Vec<&str> =
+            generated.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| ε | W |")).collect();
+        assert!(lines.len() > least, "{file}: {} rows", lines.len());
+        for line in lines {
+            assert!(page.contains(line), "docs/separation.md lacks the generated row {line} of {file}");
+        }
     }
 }
 

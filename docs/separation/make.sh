@@ -81,6 +81,10 @@ keep hysteresis hysteresis
 $bin width-threshold scenes/paper.toml --out "$work/width_threshold" | grep -v '^\[' | grep -v '^eps_' |
     tee "$work/width_threshold.txt"
 keep width_threshold width_threshold
+# Does the wide boxes' transition reach the spinodal ε_s = 0.44? ε = 0.45, inside its band, in the widest boxes.
+$bin width-threshold scenes/paper.toml --epsilon 0.45 --widths 2496,4992 --out "$work/width_threshold_045" |
+    grep -v '^\[' | grep -v '^eps_' | tee "$work/width_threshold_045.txt"
+keep width_threshold_045 width_threshold_045
 # A strip at W/2 heated steadily in the uniform bed (W = 156, 312, 468 at the paper's point), and a weaker heating
 # at W = 312 (F = 1.03 against 1.1) for the linear-response check; about 10 minutes in all.
 for w in 156 312 468; do
