@@ -33,3 +33,19 @@ fn the_instruction_table_quotes_the_script_outputs() {
         assert!(page.contains(&row), "docs/performance.md lacks the row {row}");
     }
 }
+
+#[test]
+fn the_cell_rows_table_quotes_its_script_output() {
+    let page = read("docs/performance.md");
+    let lines: Vec<String> = read("docs/performance/cell_rows.txt").lines().map(str::to_string).collect();
+    assert!(lines.len() >= 32, "four beds × eight grids");
+    for line in lines {
+        let (bed, rest) = line.split_once(" | ").expect("bed | grid: …");
+        let (grid, rest) = rest.split_once(": ").expect("grid: count");
+        let count = rest.split(' ').next().unwrap();
+        let events: f64 = rest.split('(').nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+        let crossings: f64 = rest.split(", ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+        let row = format!("| {bed} | `{grid}` | {count} | {:.2} |", crossings / events);
+        assert!(page.contains(&row), "docs/performance.md lacks the row {row}");
+    }
+}

@@ -202,6 +202,9 @@ fn why(readings: &[Reading]) -> Vec<String> {
             sign(r.lateral.vibrating.slope)
         ));
         lines.push(width_line(r));
+        if let Some(line) = lever_line(r) {
+            lines.push(line);
+        }
         lines.push(run_length_line(r));
         if let Some(line) = fluctuation_line(r) {
             lines.push(line);
@@ -337,6 +340,56 @@ fn mean_flow(d: &Done) -> Option<String> {
 
 /// Claims 1 and 2 against the width threshold at the paper's ε (the criterion is [`crate::studies::width`]'s,
 /// stated there before its runs).
+/// Claim 2's why: the separated beds of the W scan at ε = 0.75 beside the lever rule of two coexisting phases.
+/// Ñ averages to zero over the columns, so phases at the levels Ñ_d and Ñ_g fill the fraction
+/// f = −Ñ_g/(Ñ_d − Ñ_g) of the width with the dense one, whatever W; the measured fraction of dense columns and
+/// the mean width covered by dense regions per unit W stand beside it (numbers only: no verdict rule).
+fn lever_line(r: &Reading) -> Option<String> {
+    let mut cases: Vec<&Done> = r
+        .done
+        .iter()
+        .filter(|d| matches!(d.case.kind, Kind::Reference | Kind::Width(_)))
+        .filter(|d| claims::separates(d).0 == claims::Decision::Yes)
+        .collect();
+    cases.sort_by(|a, b| a.case.width.total_cmp(&b.case.width));
+    if cases.is_empty() {
+        return None;
+    }
+    let cells: Vec<String> = cases
+        .iter()
+        .map(|d| {
+            let lever = across(d.replicas.iter().map(|x| {
+                let s = &x.report.summary;
+                match (s.dense_level, s.dilute_level) {
+                    (Some(dense), Some(dilute)) => -dilute.mean / (dense.mean - dilute.mean),
+                    _ => f64::NAN,
+                }
+            }));
+            let fraction = across(d.replicas.iter().map(|x| x.report.summary.dense_fraction.mean));
+            let covered = across(d.replicas.iter().map(|x| {
+                let s = &x.report.summary;
+                s.regions.mean * s.region_width.map_or(f64::NAN, |w| w.mean) / d.case.width
+            }));
+            format!(
+                "W = {}: two-level bound {}, dense columns {}, dense regions' width × number / W {}",
+                d.case.width,
+                fmt(&lever),
+                fmt(&fraction),
+                fmt(&covered)
+            )
+        })
+        .collect();
+    Some(format!(
+        "**{}**, claim 2 (lever rule): two coexisting phases at fixed levels Ñ_d and Ñ_g fill a fixed fraction of \
+         the width with the dense one at any W, so a wider box holds a wider region, not more of them; the fraction \
+         is −Ñ_g/(Ñ_d − Ñ_g) if every column sat at one of the two levels, an upper bound, since the interface's \
+         columns (neither dense nor dilute) hold part of the excess. What decides claim 2 is whether the measured \
+         fraction stays fixed as W grows. Separated beds at ε = 0.75: {}.",
+        r.reading.name(),
+        cells.join("; ")
+    ))
+}
+
 fn width_line(r: &Reading) -> String {
     let name = r.reading.name();
     let w = &r.lateral.width;
