@@ -5,11 +5,12 @@ use std::path::Path;
 use std::process::Command;
 
 /// Every bad scene, by file stem: a file added or lost shows here.
-const BAD_SCENES: [&str; 60] = [
+const BAD_SCENES: [&str; 61] = [
     "absurd_count",
     "absurd_domain",
     "ball_negative_radius",
     "base_zero_normal",
+    "cell_rows_absurd",
     "cell_rows_growth_below_one",
     "cell_rows_periodic_y",
     "compound_unknown_part",

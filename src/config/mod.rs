@@ -391,15 +391,19 @@ impl Scene {
             return Err(ConfigError::invalid("particles[*].count (sum)", total, format!("at most {MAX_DISCS}")));
         }
         // The cell grid is allocated from the domain: refuse absurd sizes before any allocation.
-        let width = self.particles.iter().map(|p| 2.0 * p.radius).fold(d.cell_size.unwrap_or(0.0), f64::max);
-        let cells = (d.size[0] / width).floor().max(1.0) * (d.size[1] / width).floor().max(1.0);
+        let diameter = self.particles.iter().map(|p| 2.0 * p.radius).fold(0.0, f64::max);
+        let width = diameter.max(d.cell_size.unwrap_or(0.0));
+        // Graded rows are no thinner than their base (at least a diameter): at most that many more rows.
+        let row = d.cell_rows.map_or(width, |r| r.base.max(diameter).min(width));
+        let cells = (d.size[0] / width).floor().max(1.0) * (d.size[1] / row).floor().max(1.0);
         if cells > MAX_CELLS {
             return Err(ConfigError::invalid(
                 "domain.size",
                 format!("[{:?}, {:?}]", d.size[0], d.size[1]),
                 format!(
-                    "a domain of at most {MAX_CELLS:e} cells of width {width} (this one needs {cells:.3e}); \
-                     shrink it or set a larger domain.cell_size"
+                    "a domain of at most {MAX_CELLS:e} cells of width {width}{} (this one needs {cells:.3e}); \
+                     shrink it or set a larger domain.cell_size",
+                    if row < width { format!(" and rows from {row} high (domain.cell_rows)") } else { String::new() }
                 ),
             ));
         }

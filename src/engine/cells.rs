@@ -137,11 +137,12 @@ impl CellGrid {
     /// The same grid with graded rows along a non-periodic y: the lowest row `base` high (at least `min_height`,
     /// the largest diameter), each next one `growth` times the one below, capped at the column width and uniform
     /// from there up. A dense layer at the floor then tests fewer neighbours. A grid whose rows would all be the
-    /// column width (`base` at least that), a periodic y or a grid that already holds discs is returned unchanged.
+    /// column width (`base` at least that) or a periodic y is returned unchanged. Call it before inserting discs.
     pub fn graded(mut self, base: f64, growth: f64, min_height: f64) -> Self {
+        debug_assert!(self.head.iter().all(|&h| h == NIL), "rows are graded before any disc is inserted");
         let cap = self.width[0];
         let base = base.max(min_height);
-        if self.periodic[1] || base >= cap || self.cell_of.iter().any(|c| c[0] != u32::MAX) {
+        if self.periodic[1] || base >= cap {
             return self;
         }
         let (lo, top) = (self.origin[1], self.origin[1] + self.length[1]);
