@@ -169,3 +169,24 @@ fn the_friction_table_is_the_generated_one() {
     assert_eq!(table, want, "the page's table is compare_rough.md's");
     assert_eq!(table.len(), 3, "smooth and two tangential restitutions");
 }
+
+#[test]
+fn the_coarsening_table_quotes_its_windows() {
+    let page = read("docs/separation.md");
+    let windows = csv("docs/separation/coarsening/coarsening.csv");
+    assert_eq!(windows.len(), 8, "two runs × four windows");
+    for w in windows {
+        let row = format!(
+            "| {} | {} | {}–{} | {} ± {} | {} ± {} |",
+            w["run"],
+            w["window"],
+            w["t_start"],
+            w["t_end"],
+            w["regions"],
+            w["regions_stderr"],
+            w["width"],
+            w["width_stderr"]
+        );
+        assert!(page.contains(&row), "docs/separation.md lacks the row {row}");
+    }
+}

@@ -3,7 +3,7 @@
 # them): the lateral equation of state P(N) of the paper's bed at its own drive under each reading and base, the
 # spinodal scan beside the measured transition (also drawn into docs/phase_diagram/transition.svg), the separated
 # bed's own lateral pressure, the ramps in ε, the width threshold with each width's uniform bed, and the heated
-# strip. Resumable (the run folders stay in $WORK); about two hours on 2 cores.
+# strip. Resumable (the run folders stay in $WORK); about two and a half hours on 2 cores.
 #
 #   docs/separation/make.sh [WORK_DIR]
 set -euo pipefail
@@ -85,6 +85,15 @@ keep width_threshold width_threshold
 $bin width-threshold scenes/paper.toml --epsilon 0.45 --widths 2496,4992 --out "$work/width_threshold_045" |
     grep -v '^\[' | grep -v '^eps_' | tee "$work/width_threshold_045.txt"
 keep width_threshold_045 width_threshold_045
+# Coarsening or a fixed number of regions at ε = 0.5, W = 4992 (several regions within 4 × 10⁴): two runs of
+# 1.6 × 10⁵ time units, the regions per sample in four windows after 10⁴.
+for k in 1 2; do
+    [ -e "$work/coarsening_$k/summary.json" ] ||
+        $bin run scenes/paper.toml --out "$work/coarsening_$k" --set seed=$k --set scenario.epsilon=0.5 \
+            --set scenario.width=4992 --set run.time=160000 --set run.equilibrate=10000 >/dev/null 2>&1
+done
+mkdir -p "$docs/coarsening"
+python3 docs/separation/coarsening.py 10000 "$work/coarsening_1" "$work/coarsening_2" >"$docs/coarsening/coarsening.csv"
 # A strip at W/2 heated steadily in the uniform bed (W = 156, 312, 468 at the paper's point), and a weaker heating
 # at W = 312 (F = 1.03 against 1.1) for the linear-response check; about 10 minutes in all.
 for w in 156 312 468; do

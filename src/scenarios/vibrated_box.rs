@@ -150,7 +150,7 @@ pub struct VibratedBox {
     pub cell_size: Option<f64>,
     /// Graded rows of the neighbour grid (`domain.cell_rows`): thin rows at the base growing to the cell size
     /// aloft. Off by default: it pays in a separated bed's dense cluster and costs in a uniform bed
-    /// (docs/scenes.md).
+    /// (docs/performance.md, "Cells that follow the gas").
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cell_rows: Option<crate::types::CellRows>,
     /// Rough discs in place of smooth ones: the pair rule becomes `rough` (inside the TC guard) with this
