@@ -72,7 +72,7 @@ fn run(alpha: f64, phi: f64, side: f64, collisions: u64) -> (f64, f64, usize) {
 #[test]
 fn homogeneous_cooling_is_unstable_only_above_the_critical_size() {
     for (alpha, phi) in [(0.9, 0.1), (0.7, 0.05)] {
-        let (shear, heat) = homogeneous_critical_wavenumbers(alpha, phi);
+        let (shear, heat) = homogeneous_critical_wavenumbers(alpha, phi).expect("the stability feature is on in tests");
         let l_c = std::f64::consts::TAU / shear;
         let (small, large) = (run(alpha, phi, 0.6 * l_c, 200), run(alpha, phi, 1.6 * l_c, 200));
         eprintln!(

@@ -7,6 +7,7 @@
 //! the engine.
 
 pub mod column;
+pub mod eigen;
 pub mod eos;
 pub mod kinetic;
 pub mod mapping;
@@ -26,6 +27,9 @@ pub enum TheoryError {
     /// The generalised eigenvalue problem (QZ) did not converge.
     #[error("the QZ iteration failed: {0}")]
     Eigen(String),
+    /// The library was built without the feature this needs.
+    #[error("{0}")]
+    Unavailable(String),
 }
 
 pub use eos::{area_fraction, contact_value, density_at_pressure, kolafa_rottner, pressure};

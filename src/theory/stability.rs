@@ -5,7 +5,7 @@
 //! full linearised equations (mass, both momentum components with the Navier–Stokes stress, energy with
 //! q = −κ∇T − μ∇n and the local cooling rate) about the z-dependent base state; elastic side walls at x = 0, W
 //! select k = mπ/W. Chebyshev collocation on z ∈ [0, L] gives A x = s B x, solved by QZ (faer's generalised
-//! eigen-solver); boundary rows have B = 0, so their eigenvalues are infinite and are dropped. Conditions: at
+//! eigen-solver, [`eigen`](super::eigen)); boundary rows have B = 0, so their eigenvalues are infinite and are dropped. Conditions: at
 //! the base W = 0, no shear stress (U′ − kW = 0) and the base law perturbed (δq_z = ∂Q/∂n N + ∂Q/∂T Θ, or Θ = 0);
 //! at the top z = L a free surface: no shear stress, no normal stress (δP_zz = 0), no heat flux (δq_z = 0).
 //! The first-order cooling rate ζ_U ∇·u of GD99 is not included (it vanishes as φ → 0).
@@ -17,10 +17,10 @@
 
 use super::TheoryError;
 use super::column::{Column, Profile, base_energy_flux};
+use super::eigen::{Complex64, Dense, eigenvalues, generalized};
 use super::eos::area_fraction;
 use super::kinetic::{pressure_and_slopes, transport};
 use crate::types::BaseLaw;
-use faer::Mat;
 
 /// The condition at the top of the domain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -189,18 +189,8 @@ pub fn column_modes(
     let b = base_on(col, profile, &z);
     let size = m + 1;
     let (a, bm) = assemble(col, &b, &d, &d2, k, size, top);
-    let ge = a.generalized_eigen(&bm).map_err(|e| TheoryError::Eigen(format!("{e:?}")))?;
-    let (sa, sb, u) = (ge.S_a(), ge.S_b(), ge.U());
-    let mut modes = vec![];
-    for i in 0..4 * size {
-        let (x, y) = (sa.column_vector()[i], sb.column_vector()[i]);
-        if y.norm() <= 1e-10 * x.norm() || y.norm() == 0.0 {
-            continue;
-        }
-        let s = x / y;
-        let vector: Vec<faer::c64> = (0..4 * size).map(|r| u[(r, i)]).collect();
-        modes.push(mode_of((s.re, s.im), &z, &b, &vector, size));
-    }
+    let mut modes: Vec<Mode> =
+        generalized(&a, &bm)?.into_iter().map(|p| mode_of(p.value, &z, &b, &p.vector, size)).collect();
     modes.sort_by(|p, q| q.s.0.total_cmp(&p.s.0));
     Ok(modes)
 }
@@ -252,18 +242,10 @@ pub fn converged_modes(
 }
 
 /// A x = s B x with unknowns (N, U, W, Θ) stacked node by node in blocks.
-fn assemble(
-    col: &Column,
-    b: &Base,
-    d: &[Vec<f64>],
-    d2: &[Vec<f64>],
-    k: f64,
-    size: usize,
-    top: Top,
-) -> (Mat<f64>, Mat<f64>) {
+fn assemble(col: &Column, b: &Base, d: &[Vec<f64>], d2: &[Vec<f64>], k: f64, size: usize, top: Top) -> (Dense, Dense) {
     let g = col.gravity;
-    let mut a = Mat::<f64>::zeros(4 * size, 4 * size);
-    let mut bm = Mat::<f64>::zeros(4 * size, 4 * size);
+    let mut a = Dense::zeros(4 * size, 4 * size);
+    let mut bm = Dense::zeros(4 * size, 4 * size);
     let (nn, uu, ww, tt) = (0, size, 2 * size, 3 * size);
     let column = |i: usize| b.coefficient.iter().map(|c| c[i]).collect::<Vec<f64>>();
     let (eta_z, lambda_z, kappa_z, mu_z) =
@@ -316,16 +298,7 @@ fn assemble(
 
 /// Replace the U, W, Θ rows at the base (node 0) and the top (node `size − 1`) by the boundary conditions.
 #[allow(clippy::too_many_arguments)]
-fn boundary_rows(
-    col: &Column,
-    b: &Base,
-    d: &[Vec<f64>],
-    k: f64,
-    size: usize,
-    top: Top,
-    a: &mut Mat<f64>,
-    bm: &mut Mat<f64>,
-) {
+fn boundary_rows(col: &Column, b: &Base, d: &[Vec<f64>], k: f64, size: usize, top: Top, a: &mut Dense, bm: &mut Dense) {
     let (nn, uu, ww, tt) = (0, size, 2 * size, 3 * size);
     for i in [0, size - 1] {
         for row in [uu + i, ww + i, tt + i] {
@@ -341,7 +314,7 @@ fn boundary_rows(
         }
         a[(uu + i, ww + i)] -= k;
         // δq_z = −κΘ′ − μN′ − cN − dΘ.
-        let flux_row = |a: &mut Mat<f64>| {
+        let flux_row = |a: &mut Dense| {
             for j in 0..size {
                 a[(tt + i, tt + j)] -= c[KAPPA] * d[i][j];
                 a[(tt + i, nn + j)] -= c[MU] * d[i][j];
@@ -379,10 +352,10 @@ fn boundary_rows(
     }
 }
 
-fn mode_of(s: (f64, f64), z: &[f64], b: &Base, v: &[faer::c64], size: usize) -> Mode {
+fn mode_of(s: (f64, f64), z: &[f64], b: &Base, v: &[Complex64], size: usize) -> Mode {
     // Rotate so that N's largest entry is real.
     let (imax, _) = (0..size).map(|i| (i, v[i].norm())).fold((0, 0.0), |acc, x| if x.1 > acc.1 { x } else { acc });
-    let phase = if v[imax].norm() > 0.0 { v[imax].conj() / v[imax].norm() } else { faer::c64::new(1.0, 0.0) };
+    let phase = if v[imax].norm() > 0.0 { v[imax].conj() / v[imax].norm() } else { Complex64::new(1.0, 0.0) };
     let part = |o: usize| (0..size).map(|i| (v[o + i] * phase).re).collect::<Vec<f64>>();
     let (dn, du, dw, dt) = (part(0), part(size), part(2 * size), part(3 * size));
     let abs = |o: usize, i: usize| v[o + i].norm_sqr();
@@ -417,7 +390,7 @@ fn mode_of(s: (f64, f64), z: &[f64], b: &Base, v: &[faer::c64], size: usize) -> 
 /// The modes of a uniform gas at rest (density n, temperature T, restitution α, no gravity) at wavevector K in
 /// the thermal scaling of the homogeneous cooling state (time dτ = √T dt; for α = 1 this is plain time at T = 1
 /// units): the shear mode and the three longitudinal modes, as growth rates in units of √T/σ.
-pub fn homogeneous_modes(alpha: f64, n: f64, wavenumber: f64) -> (f64, [(f64, f64); 3]) {
+pub fn homogeneous_modes(alpha: f64, n: f64, wavenumber: f64) -> Result<(f64, [(f64, f64); 3]), TheoryError> {
     let t = 1.0;
     let tr = transport(alpha, n, t);
     let (_, pn, pt) = pressure_and_slopes(alpha, n, t);
@@ -437,35 +410,33 @@ pub fn homogeneous_modes(alpha: f64, n: f64, wavenumber: f64) -> (f64, [(f64, f6
             (-tr.conductivity * k * k * t - c[LOSS_T] * t) / (n * t) + zeta,
         ],
     ];
-    (shear, eigenvalues3(m))
+    Ok((shear, eigenvalues3(m)?))
 }
 
-/// Eigenvalues of a real 3×3 matrix (faer's dense eigen-solver), largest real part first.
-fn eigenvalues3(m: [[f64; 3]; 3]) -> [(f64, f64); 3] {
-    let a = Mat::<f64>::from_fn(3, 3, |i, j| m[i][j]);
-    let mut s: Vec<(f64, f64)> =
-        a.eigenvalues().map_or(vec![(f64::NAN, f64::NAN); 3], |v| v.iter().map(|c| (c.re, c.im)).collect());
+/// Eigenvalues of a real 3×3 matrix ([`eigen`](super::eigen)), largest real part first.
+fn eigenvalues3(m: [[f64; 3]; 3]) -> Result<[(f64, f64); 3], TheoryError> {
+    let mut s = eigenvalues(&Dense::from_fn(3, 3, |i, j| m[i][j]))?;
     s.sort_by(|p, q| q.0.total_cmp(&p.0));
-    [s[0], s[1], s[2]]
+    Ok([s[0], s[1], s[2]])
 }
 
 /// The critical wavenumbers of the homogeneous cooling state at restitution α and area fraction φ: the shear
 /// mode's, k⊥ = √(ζn/2η), and the heat (clustering) mode's, where the largest real longitudinal growth rate
 /// crosses zero (bisection on k ∈ (0, k⊥·4)). The periodic box of side L is unstable once 2π/L < k.
-pub fn homogeneous_critical_wavenumbers(alpha: f64, phi: f64) -> (f64, f64) {
+pub fn homogeneous_critical_wavenumbers(alpha: f64, phi: f64) -> Result<(f64, f64), TheoryError> {
     let n = phi / area_fraction(1.0);
     let tr = transport(alpha, n, 1.0);
     let shear = (tr.cooling * n / (2.0 * tr.shear)).sqrt();
-    let growth = |k: f64| homogeneous_modes(alpha, n, k).1[0].0;
+    let growth = |k: f64| homogeneous_modes(alpha, n, k).map(|m| m.1[0].0);
     let (mut lo, mut hi) = (1e-6 * shear, 4.0 * shear);
-    if growth(hi) > 0.0 || growth(lo) <= 0.0 {
-        return (shear, f64::NAN);
+    if growth(hi)? > 0.0 || growth(lo)? <= 0.0 {
+        return Ok((shear, f64::NAN));
     }
     for _ in 0..100 {
         let mid = 0.5 * (lo + hi);
-        if growth(mid) > 0.0 { lo = mid } else { hi = mid }
+        if growth(mid)? > 0.0 { lo = mid } else { hi = mid }
     }
-    (shear, 0.5 * (lo + hi))
+    Ok((shear, 0.5 * (lo + hi)))
 }
 
 #[cfg(test)]
@@ -493,7 +464,7 @@ mod tests {
         let n = 1e-3;
         let k = 1e-5;
         let tr = transport(1.0, n, 1.0);
-        let (shear, longitudinal) = homogeneous_modes(1.0, n, k);
+        let (shear, longitudinal) = homogeneous_modes(1.0, n, k).unwrap();
         assert!((shear / (-tr.shear / n * k * k) - 1.0).abs() < 1e-9);
         let d_t = tr.conductivity / (2.0 * n);
         let gamma = 0.5 * ((tr.shear + tr.bulk) / n + d_t);
@@ -511,7 +482,7 @@ mod tests {
     #[test]
     fn homogeneous_cooling_goes_unstable_at_the_shear_and_heat_wavenumbers() {
         let phi = 1e-3;
-        let (shear, heat) = homogeneous_critical_wavenumbers(0.9, phi);
+        let (shear, heat) = homogeneous_critical_wavenumbers(0.9, phi).unwrap();
         assert!((std::f64::consts::TAU / shear * phi - 6.53).abs() < 0.01, "{}", std::f64::consts::TAU / shear * phi);
         assert!(heat > 0.0 && heat < shear, "k_heat {heat} vs k_shear {shear}");
     }
@@ -541,7 +512,7 @@ mod tests {
         let modes = column_modes(&col, &profile, k, 40, length, Top::Wall).unwrap();
         for l in 0..4 {
             let big_k = (k * k + (l as f64 * std::f64::consts::PI / length).powi(2)).sqrt();
-            let (shear, longitudinal) = homogeneous_modes(1.0, n, big_k);
+            let (shear, longitudinal) = homogeneous_modes(1.0, n, big_k).unwrap();
             let mut expected = longitudinal.to_vec();
             if l > 0 {
                 expected.push((shear, 0.0));
