@@ -45,7 +45,7 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
         let _ = writeln!(s, "- {line}");
     }
     let _ = writeln!(s, "\n## Why: the lateral equation of state\n");
-    for line in why(readings) {
+    for line in why(readings, plan) {
         let _ = writeln!(s, "- {line}");
     }
     let _ = writeln!(
@@ -183,7 +183,7 @@ fn tables_section(readings: &[Reading], tables: &[Vec<Row>], plan: &Plan) -> Str
 /// The sign of d ln P/d ln N at Nσ = 1 (the criterion, stated before the data: negative or positive by more than
 /// two standard errors, else undecided) under each reading, on the vibrating and the matched thermal base, and
 /// what it says about claims 1, 6 and 8.
-fn why(readings: &[Reading]) -> Vec<String> {
+fn why(readings: &[Reading], plan: &Plan) -> Vec<String> {
     let sign = |e: Option<Estimate>| match e {
         Some(e) if e.mean + 2.0 * e.stderr < 0.0 => format!("{} (negative: laterally unstable)", fmt(&e)),
         Some(e) if e.mean - 2.0 * e.stderr > 0.0 => format!("{} (positive: laterally stable)", fmt(&e)),
@@ -209,6 +209,12 @@ fn why(readings: &[Reading]) -> Vec<String> {
         if let Some(line) = fluctuation_line(r) {
             lines.push(line);
         }
+        if let Some(line) = interface_line(r, plan) {
+            lines.push(line);
+        }
+        if let Some(line) = homogeneous_line(r) {
+            lines.push(line);
+        }
         if let Some((t_w, thermal)) = &r.lateral.thermal {
             let meaning = match thermal.slope {
                 Some(e) if e.mean + 2.0 * e.stderr < 0.0 => {
@@ -229,6 +235,75 @@ fn why(readings: &[Reading]) -> Vec<String> {
         }
     }
     lines
+}
+
+/// Claim 7: how far and how slowly the reference bed's interface moves. A position that wanders with correlation
+/// time τ has a red-noise spectrum, flat below ω ≈ 1/τ; a peak at the paper's ω needs a motion on the scale 2π/ω.
+/// Numbers only, no verdict.
+fn interface_line(r: &Reading, plan: &Plan) -> Option<String> {
+    let d = r.case(&Kind::Reference)?;
+    let spread = across(claims::interface_positions(d).into_iter().map(|p| p.1));
+    let tau = across(
+        d.replicas.iter().map(|x| x.report.summary.interface.map_or(f64::NAN, |e| e.tau_int * plan.sample_every)),
+    );
+    let paper = 4e-4;
+    Some(format!(
+        "**{}**, claim 7, the interface: in the reference bed (W = {:.0}) the dense region's edge moves by ± {}σ \
+         (its standard deviation over the run) = {:.1}% of W, and its position decorrelates in τ = {} time units. A \
+         position that wanders with correlation time τ has a spectrum flat below ω ≈ 1/τ = {:.2e}; the paper's peak \
+         at ω ≈ {paper:.0e} (period {:.2e}) asks for an interface motion over {:.0} τ.",
+        r.reading.name(),
+        d.case.width,
+        fmt(&spread),
+        100.0 * spread.mean / d.case.width,
+        fmt(&tau),
+        1.0 / tau.mean,
+        std::f64::consts::TAU / paper,
+        std::f64::consts::TAU / paper / tau.mean,
+    ))
+}
+
+/// Claim 12: the uniform bed at ε = 0.2 against the isothermal gas at its own temperature, which separates the
+/// profile's form from the parameter mapping's T_ref. Criterion (row 12's tolerance): the form holds when the fitted
+/// scale height is within that tolerance of T/g with T the bed's measured temperature.
+fn homogeneous_line(r: &Reading) -> Option<String> {
+    let t_ref = reference_temperature(1.0, PAPER_NU0);
+    let d = r.case(&Kind::Epsilon(0.2))?;
+    let h = claims::homogeneous(d, t_ref);
+    let t = across(d.replicas.iter().map(|x| x.summary.temperature));
+    let ratio = h.scale_height.mean / t.mean;
+    let tolerance = claims::THRESHOLDS.homogeneous_tolerance;
+    // T(z) over the barometric fit's range, 1 ≤ z ≤ 2 T_ref (numbers beside the criterion, not part of it).
+    let fitted: Vec<f64> = (0..h.z.len())
+        .filter(|&k| h.z[k] >= 1.0 && h.z[k] <= 2.0 * t_ref && h.temperature.0[k].is_finite())
+        .map(|k| h.temperature.0[k])
+        .collect();
+    let (first, last) = (fitted.first().copied().unwrap_or(f64::NAN), fitted.last().copied().unwrap_or(f64::NAN));
+    let range_mean = fitted.iter().sum::<f64>() / fitted.len().max(1) as f64;
+    let meaning = if (ratio - 1.0).abs() <= tolerance {
+        format!(
+            "the profile has the isothermal form at the bed's own temperature, so what fails is the mapping's \
+             temperature: its e is chosen to hold the bed at T_ref, and the bed at ε = 0.2 sits at {:.2} T_ref",
+            t.mean / t_ref
+        )
+    } else {
+        "the profile is not the isothermal gas at the bed's own temperature either: its form fails, not only the \
+         mapping's temperature"
+            .to_string()
+    };
+    Some(format!(
+        "**{}**, claim 12: the uniform bed at ε = 0.2 has T = {} = {:.2} T_ref; the isothermal gas at that T has \
+         scale height T/g = {:.2}σ against the fitted {}σ (ratio {ratio:.3}, tolerance {:.0}%): {meaning}. Over \
+         the fit's range 1 ≤ z ≤ {:.1}σ the local T(z) goes from {first:.2} to {last:.2} (mean over its bins \
+         {range_mean:.2}; plot `homogeneous_temperature.svg`).",
+        r.reading.name(),
+        fmt(&t),
+        t.mean / t_ref,
+        t.mean,
+        fmt(&h.scale_height),
+        100.0 * tolerance,
+        2.0 * t_ref,
+    ))
 }
 
 /// Claim 1 against the run length: the ramps' fraction of samples with a dense region, down minus up, at each ε

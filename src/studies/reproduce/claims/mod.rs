@@ -366,16 +366,26 @@ pub fn spectrum(d: &Done) -> Spectrum {
 pub fn peak_positions(d: &Done, bin: usize) -> Vec<(f64, f64, f64)> {
     d.replicas
         .iter()
-        .map(|r| {
+        .zip(interface_positions(d))
+        .map(|(r, (m, sd))| {
             let rep = &r.report;
             let x_peak = rep
                 .welch_map
                 .get(bin)
                 .and_then(|row| (0..row.len()).max_by(|&a, &b| row[a].total_cmp(&row[b])).map(|j| rep.columns.x[j]));
+            (x_peak.unwrap_or(f64::NAN), m, sd)
+        })
+        .collect()
+}
+
+/// Per replica, the interface's mean position and its standard deviation over the samples after equilibration.
+pub fn interface_positions(d: &Done) -> Vec<(f64, f64)> {
+    d.replicas
+        .iter()
+        .map(|r| {
             let xs: Vec<f64> = after(r, d.case.time.1).iter().map(|s| s.interface).filter(|x| x.is_finite()).collect();
             let m = mean(xs.iter().copied());
-            let sd = (xs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / xs.len().max(1) as f64).sqrt();
-            (x_peak.unwrap_or(f64::NAN), m, sd)
+            (m, (xs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / xs.len().max(1) as f64).sqrt())
         })
         .collect()
 }
