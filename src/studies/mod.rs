@@ -23,14 +23,29 @@ pub mod work_precision;
 /// Where a study's report lines go (one line or block per call, without the final newline).
 pub type Print<'a> = &'a mut dyn FnMut(&str);
 
-/// The one seed derivation of the studies: a stable seed from a run's folder name, FNV-1a of the path (adding
-/// runs never reseeds the others).
+/// The studies' seeds, in one place: [`seed_of`] for a run named by its folder (every study but the sweep), and
+/// [`derive_seed`] for a sweep's (master seed, point, replica). Two functions on purpose: each fixes every
+/// trajectory its commands have published, and changing either would move them all.
+///
+/// A stable seed from a run's folder name, FNV-1a of the path (adding runs never reseeds the others).
 pub fn seed_of(path: &str) -> u64 {
     let mut h: u64 = 0xcbf29ce484222325;
     for b in path.bytes() {
         h = (h ^ b as u64).wrapping_mul(0x100000001b3);
     }
     1 + (h >> 34)
+}
+
+/// A run's seed: SplitMix64 of the master seed, the point and the replica (independent streams per run, and the
+/// same seed for the same run whatever the shard or thread count), kept to 63 bits so that it is a TOML integer.
+pub fn derive_seed(master: u64, point: usize, replica: u64) -> u64 {
+    let mut z =
+        master ^ (point as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ replica.wrapping_mul(0xD1B5_4A32_D192_ED03);
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    // 63 bits: a TOML integer is signed.
+    (z ^ (z >> 31)) >> 1
 }
 
 /// A scenario's `base` table: the model's `type` and its numeric keys.

@@ -18,6 +18,7 @@
 //! the Slurm array variables pick the shard when set.
 
 use super::Print;
+pub use super::derive_seed;
 use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, interrupt, run_jobs};
 use crate::output::write_atomic;
@@ -60,18 +61,6 @@ pub struct PlannedRun {
     pub seed: u64,
     /// The point's overrides (the sweep-wide ones come first when the run is loaded).
     pub overrides: Vec<String>,
-}
-
-/// A run's seed: SplitMix64 of the master seed, the point and the replica (independent streams per run, and the
-/// same seed for the same run whatever the shard or thread count), kept to 63 bits so that it is a TOML integer.
-pub fn derive_seed(master: u64, point: usize, replica: u64) -> u64 {
-    let mut z =
-        master ^ (point as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ replica.wrapping_mul(0xD1B5_4A32_D192_ED03);
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    // 63 bits: a TOML integer is signed.
-    (z ^ (z >> 31)) >> 1
 }
 
 fn invalid(key: &str, value: impl std::fmt::Display, allowed: &str) -> RunError {
