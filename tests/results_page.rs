@@ -1,8 +1,9 @@
 //! docs/results.md quotes files the code wrote: the phase map and its transition line from docs/phase_diagram/
-//! (`granular phase-diagram`), and the reproduction's tables from docs/results/report.md (the last full
-//! `granular reproduce`, copied there by docs/results/make.sh). Each is compared here, so the page cannot drift
-//! from the runs it names. `GRANULAR_BLESS=1` makes the reproduction's test rewrite the page's block from the
-//! report instead of comparing (what docs/results/make.sh does after a new full run).
+//! (`granular phase-diagram`), the base comparison from docs/results/compare/, and the whole report of the last
+//! full `granular reproduce` from docs/results/report.md (copied there by `docs/results/make.sh --report DIR`),
+//! whose side-by-side verdicts, commit, run count and wall time README.md quotes. Each is compared here, so neither
+//! page can drift from the runs it names. `GRANULAR_BLESS=1` makes the reproduction's test rewrite the page's block
+//! from the report instead of comparing (what docs/results/make.sh does after a new full run).
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -96,4 +97,65 @@ fn the_base_comparison_is_the_committed_run() {
     let written = read("docs/results/compare/compare.md");
     assert_eq!(block(&page, "compare"), written.trim(), "docs/results.md's base table is not compare.md");
     assert!(written.starts_with("Scene examples/vibrated_bed.toml, 4 replica(s) per base"), "{written}");
+}
+
+/// The reproduction's report as the page carries it: its title dropped (the page has its own), every heading one
+/// level deeper (they sit under the page's "Reproducing the paper").
+fn report_as_block(report: &str) -> String {
+    let body = report.split_once('\n').map_or("", |(_, rest)| rest);
+    body.lines()
+        .map(|l| if l.starts_with('#') { format!("#{l}") } else { l.to_string() })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn the_reproduction_is_the_last_full_run() {
+    // docs/results/report.md is the report.md of the last full `granular reproduce` (copied by
+    // `docs/results/make.sh --report DIR`); the page carries all of it, so no number of it is typed by hand.
+    let report = read("docs/results/report.md");
+    assert!(report.starts_with("# Reproduction: Sunthar & Kumaran"), "not a reproduction report");
+    assert!(report.contains("Mode: full;"), "docs/results/report.md is not a full run's report");
+    let page = read("docs/results.md");
+    let expected = report_as_block(&report);
+    if std::env::var_os("GRANULAR_BLESS").is_some() {
+        let (begin, end) = ("<!-- reproduce:begin -->", "<!-- reproduce:end -->");
+        let (head, rest) = page.split_once(begin).expect("no <!-- reproduce:begin -->");
+        let (_, tail) = rest.split_once(end).expect("no <!-- reproduce:end -->");
+        std::fs::write(path("docs/results.md"), format!("{head}{begin}\n{}\n{end}{tail}", expected.trim())).unwrap();
+        return;
+    }
+    assert!(
+        block(&page, "reproduce") == expected.trim(),
+        "docs/results.md's reproduction is not docs/results/report.md"
+    );
+}
+
+#[test]
+fn the_readme_table_is_the_last_full_run() {
+    // README.md's "Results in one table" is the report's side-by-side verdicts, and its sentence naming the run
+    // gives the report's commit and number of runs; its "about N minutes" for the full run is the report's wall time.
+    let report = read("docs/results/report.md");
+    let readme = read("README.md");
+    let rows = |text: &str| -> Vec<String> {
+        let start = text.find("| # | claim (paper) | amplitude | rms |").expect("no side-by-side table");
+        text[start..].lines().take_while(|l| l.starts_with('|')).map(str::to_string).collect()
+    };
+    assert_eq!(rows(&readme), rows(&report), "README.md's table is not docs/results/report.md's");
+    let header = report.lines().find(|l| l.starts_with("Mode: ")).expect("no header");
+    let commit = header.split("commit ").nth(1).and_then(|s| s.split(';').next()).expect("no commit");
+    let runs = header.split(" vibrated-bed runs in ").next().and_then(|s| s.rsplit(' ').next()).expect("no run count");
+    let seconds: f64 = header
+        .split(" vibrated-bed runs in ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .expect("no wall time");
+    let short = &commit[..7.min(commit.len())];
+    assert!(
+        readme.contains(&format!("(commit {short}, {runs} runs;")),
+        "README.md does not name commit {short}, {runs} runs"
+    );
+    let minutes = format!("about {:.0} minutes on 2 cores", seconds / 60.0);
+    assert!(readme.contains(&minutes), "README.md does not say {minutes:?}");
 }
