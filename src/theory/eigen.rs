@@ -26,11 +26,6 @@ impl Dense {
     pub fn from_fn(rows: usize, cols: usize, f: impl Fn(usize, usize) -> f64) -> Self {
         Dense { rows, cols, data: (0..rows * cols).map(|r| f(r / cols, r % cols)).collect() }
     }
-
-    /// Number of rows.
-    pub fn rows(&self) -> usize {
-        self.rows
-    }
 }
 
 impl Index<(usize, usize)> for Dense {
@@ -105,4 +100,42 @@ fn to_faer(m: &Dense) -> faer::Mat<f64> {
 #[cfg(not(feature = "stability"))]
 fn unavailable() -> TheoryError {
     TheoryError::Unavailable("the stability solver needs granular's `stability` feature (faer), not built".into())
+}
+
+#[cfg(all(test, feature = "stability"))]
+mod tests {
+    use super::*;
+
+    /// A x = s B x with A = [[2, 1], [0, 3]]: B = I gives s = 2 and 3 with their eigenvectors; B = diag(1, 0)
+    /// makes the second eigenvalue infinite, which is dropped.
+    #[test]
+    fn generalized_pencil_has_its_exact_eigenvalues_and_drops_infinite_ones() {
+        let a = Dense::from_fn(2, 2, |i, j| [[2.0, 1.0], [0.0, 3.0]][i][j]);
+        let identity = Dense::from_fn(2, 2, |i, j| if i == j { 1.0 } else { 0.0 });
+        let mut pairs = generalized(&a, &identity).unwrap();
+        pairs.sort_by(|p, q| p.value.0.total_cmp(&q.value.0));
+        for (p, s) in pairs.iter().zip([2.0, 3.0]) {
+            assert!((p.value.0 - s).abs() < 1e-12 && p.value.1.abs() < 1e-12, "{:?}", p.value);
+            // (A − sB) x = 0, row by row.
+            for i in 0..2 {
+                let r: Complex64 = (0..2).map(|j| (a[(i, j)] - s * identity[(i, j)]) * p.vector[j]).sum();
+                assert!(r.norm() < 1e-10 * p.vector.iter().map(|v| v.norm()).sum::<f64>(), "row {i}: {r}");
+            }
+        }
+        let mut singular = Dense::zeros(2, 2);
+        singular[(0, 0)] = 1.0;
+        let finite = generalized(&a, &singular).unwrap();
+        assert_eq!(finite.len(), 1);
+        assert!((finite[0].value.0 - 2.0).abs() < 1e-12, "{:?}", finite[0].value);
+    }
+
+    /// A rotation by 90° has eigenvalues ±i.
+    #[test]
+    fn rotation_has_imaginary_eigenvalues() {
+        let m = Dense::from_fn(2, 2, |i, j| [[0.0, -1.0], [1.0, 0.0]][i][j]);
+        let mut s = eigenvalues(&m).unwrap();
+        s.sort_by(|p, q| p.1.total_cmp(&q.1));
+        assert!(s[0].0.abs() < 1e-12 && (s[0].1 + 1.0).abs() < 1e-12, "{s:?}");
+        assert!(s[1].0.abs() < 1e-12 && (s[1].1 - 1.0).abs() < 1e-12, "{s:?}");
+    }
 }

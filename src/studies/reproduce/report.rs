@@ -280,6 +280,9 @@ fn homogeneous_line(r: &Reading) -> Option<String> {
         .collect();
     let (first, last) = (fitted.first().copied().unwrap_or(f64::NAN), fitted.last().copied().unwrap_or(f64::NAN));
     let range_mean = fitted.iter().sum::<f64>() / fitted.len().max(1) as f64;
+    // The vertical kinetic temperature, which sets the dilute scale height: T_yy = 2T − T_xx.
+    let vertical =
+        across(d.replicas.iter().map(|x| 2.0 * x.summary.temperature - x.report.summary.horizontal_temperature.mean));
     let meaning = if (ratio - 1.0).abs() <= tolerance {
         format!(
             "the profile has the isothermal form at the bed's own temperature, so what fails is the mapping's \
@@ -295,7 +298,9 @@ fn homogeneous_line(r: &Reading) -> Option<String> {
         "**{}**, claim 12: the uniform bed at ε = 0.2 has T = {} = {:.2} T_ref; the isothermal gas at that T has \
          scale height T/g = {:.2}σ against the fitted {}σ (ratio {ratio:.3}, tolerance {:.0}%): {meaning}. Over \
          the fit's range 1 ≤ z ≤ {:.1}σ the local T(z) goes from {first:.2} to {last:.2} (mean over its bins \
-         {range_mean:.2}; plot `homogeneous_temperature.svg`).",
+         {range_mean:.2}; plot `homogeneous_temperature.svg`), and the bed is anisotropic: its vertical temperature \
+         T_yy = 2T − T_xx = {} sets the dilute scale height (fitted h / T_yy = {:.3}); with the excluded area \
+         as well, hydrostatic balance with the hard-disc EOS and the measured T(z) holds to |p/W − 1| ≤ {:.3}.",
         r.reading.name(),
         fmt(&t),
         t.mean / t_ref,
@@ -303,6 +308,9 @@ fn homogeneous_line(r: &Reading) -> Option<String> {
         fmt(&h.scale_height),
         100.0 * tolerance,
         2.0 * t_ref,
+        fmt(&vertical),
+        h.scale_height.mean / vertical.mean,
+        h.balance,
     ))
 }
 
