@@ -1,5 +1,6 @@
 //! `granular hysteresis --quick`: both ramps and the waiting-time runs write their named files, and the bed is
-//! carried from step to step (each later step starts from the previous step's last snapshot).
+//! carried from step to step (each later step starts from the previous step's last snapshot), and a finished folder
+//! moved elsewhere continues without running again.
 
 use std::path::Path;
 use std::process::Command;
@@ -30,5 +31,17 @@ fn quick_hysteresis_writes_both_ramps_and_the_waiting_times() {
         let fraction: f64 = line.split(',').nth(2).unwrap().parse().unwrap();
         assert!(fraction > 0.5, "{line}");
     }
-    std::fs::remove_dir_all(&out).unwrap();
+    // A finished folder moved elsewhere and launched again makes no run: the carried start is named relative to
+    // its step's folder, so every step's recorded config still matches.
+    let moved = out.with_extension("moved");
+    let _ = std::fs::remove_dir_all(&moved);
+    std::fs::rename(&out, &moved).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_granular"))
+        .args(["hysteresis", paper.to_str().unwrap(), "--quick", "--out", moved.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success() && !stderr.contains("summary in"), "the moved folder ran again:\n{stderr}");
+    assert_eq!(std::fs::read_to_string(moved.join("hysteresis.csv")).unwrap(), csv);
+    std::fs::remove_dir_all(&moved).unwrap();
 }

@@ -144,7 +144,11 @@ pub fn hysteresis(
                     let dir = out.join(&name);
                     std::fs::create_dir_all(&dir)
                         .map_err(|e| RunError::CheckFailed(format!("{}: {e}", dir.display())))?;
-                    scene.particles[0].placement = Placement::Xyz(carry(&previous, &dir, lift)?);
+                    // Named relative to the step's own folder, so that its config.toml (and the done check
+                    // that compares it) does not depend on where the output folder lives.
+                    let start = carry(&previous, &dir, lift)?;
+                    scene.particles[0].placement = Placement::Xyz(PathBuf::from(start.file_name().unwrap_or_default()));
+                    scene.base_dir = dir;
                 }
                 jobs.push(job(scene, name, out));
             }
