@@ -116,6 +116,17 @@ fn carry(from: &Path, to: &Path, lift: f64) -> Result<PathBuf, RunError> {
     Ok(path)
 }
 
+/// Start `scene` from the last snapshot of the finished step `previous` (see [`carry`]), written into the step's
+/// own folder `dir` and named relative to it, so that the step's config.toml (and the done check that compares
+/// it) does not depend on where the output folder lives.
+fn start_from(scene: &mut Scene, previous: &Path, dir: PathBuf, lift: f64) -> Result<(), RunError> {
+    std::fs::create_dir_all(&dir).map_err(|e| RunError::CheckFailed(format!("{}: {e}", dir.display())))?;
+    let start = carry(previous, &dir, lift)?;
+    scene.particles[0].placement = Placement::Xyz(PathBuf::from(start.file_name().unwrap_or_default()));
+    scene.base_dir = dir;
+    Ok(())
+}
+
 /// The ramps, step by step (all chains of a step in parallel), then the waiting-time runs; writes
 /// `hysteresis.csv`, `waiting.csv`, `hysteresis.svg` and `hysteresis.md` to `out`.
 pub fn hysteresis(
@@ -141,14 +152,7 @@ pub fn hysteresis(
                 )?;
                 if k > 0 {
                     let previous = out.join(format!("{direction}/r{r}/step_{:02}_eps_{}", k - 1, eps[k - 1]));
-                    let dir = out.join(&name);
-                    std::fs::create_dir_all(&dir)
-                        .map_err(|e| RunError::CheckFailed(format!("{}: {e}", dir.display())))?;
-                    // Named relative to the step's own folder, so that its config.toml (and the done check
-                    // that compares it) does not depend on where the output folder lives.
-                    let start = carry(&previous, &dir, lift)?;
-                    scene.particles[0].placement = Placement::Xyz(PathBuf::from(start.file_name().unwrap_or_default()));
-                    scene.base_dir = dir;
+                    start_from(&mut scene, &previous, out.join(&name), lift)?;
                 }
                 jobs.push(job(scene, name, out));
             }
