@@ -5,8 +5,8 @@
 //! full linearised equations (mass, both momentum components with the Navier–Stokes stress, energy with
 //! q = −κ∇T − μ∇n and the local cooling rate) about the z-dependent base state; elastic side walls at x = 0, W
 //! select k = mπ/W. Chebyshev collocation on z ∈ [0, L] gives A x = s B x, solved by QZ (faer's generalised
-//! eigen-solver, [`eigen`](super::eigen)); boundary rows have B = 0, so their eigenvalues are infinite and are dropped. Conditions: at
-//! the base W = 0, no shear stress (U′ − kW = 0) and the base law perturbed (δq_z = ∂Q/∂n N + ∂Q/∂T Θ, or Θ = 0);
+//! eigen-solver, through [`eigen`](super::eigen)); boundary rows have B = 0, so their eigenvalues are infinite and
+//! are dropped. Conditions: at the base W = 0, no shear stress (U′ − kW = 0) and the base law perturbed (δq_z = ∂Q/∂n N + ∂Q/∂T Θ, or Θ = 0);
 //! at the top z = L a free surface: no shear stress, no normal stress (δP_zz = 0), no heat flux (δq_z = 0).
 //! The first-order cooling rate ζ_U ∇·u of GD99 is not included (it vanishes as φ → 0).
 //!

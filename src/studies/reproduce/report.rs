@@ -243,9 +243,7 @@ fn why(readings: &[Reading], plan: &Plan) -> Vec<String> {
 fn interface_line(r: &Reading, plan: &Plan) -> Option<String> {
     let d = r.case(&Kind::Reference)?;
     let spread = across(claims::interface_positions(d).into_iter().map(|p| p.1));
-    let tau = across(
-        d.replicas.iter().map(|x| x.report.summary.interface.map_or(f64::NAN, |e| e.tau_int * plan.sample_every)),
-    );
+    let tau = claims::interface_time(d, plan);
     let paper = 4e-4;
     Some(format!(
         "**{}**, claim 7, the interface: in the reference bed (W = {:.0}) the dense region's edge moves by ± {}σ \

@@ -378,6 +378,11 @@ pub fn peak_positions(d: &Done, bin: usize) -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
+/// The interface position's integrated autocorrelation time in time units, across replicas.
+pub fn interface_time(d: &Done, plan: &Plan) -> Estimate {
+    across(d.replicas.iter().map(|x| x.report.summary.interface.map_or(f64::NAN, |e| e.tau_int * plan.sample_every)))
+}
+
 /// Per replica, the interface's mean position and its standard deviation over the samples after equilibration.
 pub fn interface_positions(d: &Done) -> Vec<(f64, f64)> {
     d.replicas

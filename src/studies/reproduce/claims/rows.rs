@@ -237,12 +237,7 @@ fn claim_6(r: &Reading, reference: &Done) -> Row {
 /// Claim 7: the interface spectrum.
 fn claim_7(reference: &Done, plan: &Plan) -> Row {
     let spec = spectrum(reference);
-    let tau = across(
-        reference
-            .replicas
-            .iter()
-            .map(|x| x.report.summary.interface.map_or(f64::NAN, |e| e.tau_int * plan.sample_every)),
-    );
+    let tau = interface_time(reference, plan);
     let (measured7, verdict7) = match &spec.peak {
         None => ("record too short for a Welch spectrum with a background fit".to_string(), Verdict::Undecided),
         Some(p) => {
