@@ -73,9 +73,12 @@ fn profile_against_a_quick_simulation_writes_the_comparison() {
     let (header, r) = rows(&out.join("comparison.csv"));
     assert_eq!(
         header,
-        "z,n_sim,n_sim_stderr,T_sim,T_sim_stderr,n_theory,T_theory,hydrodynamic,n_theory_measured_base,T_theory_measured_base"
+        "z,n_sim,n_sim_stderr,T_sim,T_sim_stderr,n_theory,T_theory,hydrodynamic,n_theory_measured_base,T_theory_measured_base,knudsen"
     );
     assert!(r.len() > 50 && r.iter().all(|row| row[1] > 0.0 && row[5] > 0.0));
+    // The local Knudsen number grows with height in a bed under gravity, and the hydrodynamic flag is Kn < 1/2.
+    assert!(r.iter().all(|row| row[10] > 0.0 && (row[7] == 1.0) == (row[10] < 0.5)));
+    assert!(r[r.len() - 1][10] > r[0][10]);
     assert!(String::from_utf8_lossy(&run.stdout).contains("largest deviation from the simulation"));
     assert!(out.join("run/summary.json").exists());
 }

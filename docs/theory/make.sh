@@ -15,7 +15,8 @@ mkdir -p "$work" "$docs"
 quiet() { grep -v '^\[' | grep -v ' events in ' || true; }
 
 $bin theory profile scenes/paper.toml --grid --out "$work/grid" | quiet > /dev/null
-cp "$work/grid/agreement.csv" "$work/grid/agreement.md" "$docs/"
+cp "$work/grid/agreement.csv" "$work/grid/agreement.md" "$work/grid/knudsen.csv" "$work/grid/knudsen.md" \
+    "$work/grid/base_layer.csv" "$work/grid/base_layer.md" "$docs/"
 for case in n_8_eps_0.2 n_1_eps_0.2 thermal_T_20.4; do
     cp "$work/grid/$case/profile.svg" "$docs/profile_$case.svg"
 done
@@ -37,6 +38,29 @@ for point in "1 0.65" "2 0.65" "3 0.7" "4 0.85"; do
         --set scenario.epsilon=$2 --out "$work/at_transition_$1" | quiet)" >> "$docs/at_transition.txt"
 done
 cargo test --release --quiet --test cooling_instability -- --nocapture 2>&1 | grep 'α =' > "$docs/cooling.txt"
+# The base layer's density excess against the runs' anisotropy, across the grid's cases (Spearman's rank correlation).
+python3 - "$docs/agreement.csv" > "$docs/anisotropy.txt" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+def ranks(x):
+    order = sorted(range(len(x)), key=lambda k: x[k])
+    r = [0.0] * len(x)
+    for position, k in enumerate(order):
+        r[k] = position
+    return r
+a = ranks([float(r["anisotropy"]) for r in rows])
+e = ranks([float(r["measured_base_first_bin_density_excess"]) for r in rows])
+m = (len(rows) - 1) / 2
+cov = sum((x - m) * (y - m) for x, y in zip(a, e))
+var = sum((x - m) ** 2 for x in a)
+rising = all(
+    float(p["anisotropy"]) < float(q["anisotropy"]) and float(p["measured_base_first_bin_density_excess"])
+    < float(q["measured_base_first_bin_density_excess"])
+    for p, q in zip(rows, rows[1:]) if p["n_sigma"] == q["n_sigma"] and p["case"].startswith("n_") and q["case"].startswith("n_")
+)
+print(f"Spearman's rank correlation of T_yy/T − 1 and the lowest bin's density excess over the {len(rows)} cases: "
+      f"{cov / var:.3f}; within each Nσ of the vibrated beds both rise with ε at every step: {'yes' if rising else 'no'}")
+PY
 # Predicted onsets beside the measured ones, per Nσ (— where a file has no row).
 awk -F, '
     FNR == 1 { file++; next }
@@ -67,6 +91,15 @@ block = "\n".join([
     "",
     (docs / "agreement.md").read_text().strip(),
     "",
+    "Where they disagree, measured: the base's energy-flux law (columns with the bases' laws against those with the",
+    "measured base temperature), and with the measured base temperature a base layer in which the theory is denser",
+    "than the engine, by about the gas's vertical anisotropy T_yy/T that the isotropic pressure leaves out",
+    "([theory.md](theory.md), section 1). The hydrodynamic bins of every case by height above the base:",
+    "",
+    (docs / "base_layer.md").read_text().strip(),
+    "",
+    (docs / "anisotropy.txt").read_text().strip() + ".",
+    "",
     "Predicted onset beside the measured transition (ε, amplitude reading; \"or below\": already at the first",
     "scanned ε, \"none\": at no scanned ε up to 0.9):",
     "",
@@ -95,8 +128,10 @@ Navier–Stokes transport of smooth inelastic discs at the Enskog level, d = 2, 
 |---|---|---|
 | `theory profile` | `profile.csv` | z, n, phi, T, p, q, mean_free_path, scale_height (z from the wall; disc centres sit 0.5σ higher) |
 | | `profile.svg` | n/n₀ and T/T₀ against height; with `--simulate` the run's profile with ±1 s.e. bands |
-| `--simulate` | `run/`, `comparison.csv` | the run's folder; z, n_sim, n_sim_stderr, T_sim, T_sim_stderr, n_theory, T_theory, hydrodynamic, n_theory_measured_base, T_theory_measured_base |
+| `--simulate` | `run/`, `comparison.csv` | the run's folder; z, n_sim, n_sim_stderr, T_sim, T_sim_stderr, n_theory, T_theory, hydrodynamic, n_theory_measured_base, T_theory_measured_base, knudsen (λ/H) |
 | `--grid` | `agreement.csv`, `agreement.md`, `<case>/` | per case: hydrodynamic_bins and the largest deviations in and above the hydrodynamic region, with the bases' laws and with the measured base temperature |
+| | `knudsen.csv`, `knudsen.md` | kn_from, kn_to, bins, then median and max deviation of density and temperature, with the bases' laws and with the measured base temperature: every case's bins pooled by the local Knudsen number λ/H |
+| | `base_layer.csv`, `base_layer.md` | z_from, z_to, bins and the same deviations: the hydrodynamic bins pooled by height above the base |
 | `theory stability` | `growth.csv` | m, k, rank, growth_rate, frequency, kind, velocity_share, column_mass_share (three leading converged modes per k) |
 | | `eigenfunctions.csv`, `*.svg` | z, density, u, w, temperature of the fastest mode; growth rate against k |
 | `theory map` | `map.csv` | n_sigma, epsilon, growth_rate, growth_rate_wide, fastest_is_convection, log_slope |
@@ -115,6 +150,36 @@ first bin as the base condition: they separate the bulk hydrodynamics from the b
 TEXT
 cat "$docs/agreement.md"
 cat <<'TEXT'
+
+Where the deviations come from: every case's bins pooled by the theory's local Knudsen number Kn = λ/H (Navier–Stokes order
+is exact as Kn → 0; the first terms it drops, of Burnett order, are smaller than those it keeps by a factor of
+order Kn, so a deviation that shrinks with Kn is the gradient expansion's own error and one that does not is the
+base condition's or the transport coefficients').
+
+TEXT
+cat "$docs/knudsen.md"
+cat <<'TEXT'
+
+The hydrodynamic bins (Kn < ½) of every case pooled by the height of disc centres above the base:
+
+TEXT
+cat "$docs/base_layer.md"
+cat <<'TEXT'
+
+With the measured base temperature the deviations shrink with height (the columns "measured base T" of the
+table just above): what departs is the base layer, and there the theory is denser than the engine (column "n
+excess, lowest bin" of the first table, signed). That excess follows the gas's anisotropy: the vibrating base feeds vertical motion, so
+the vertical temperature T_yy = 2T − T_xx (column T_yy/T − 1, from the run's whole-bed T_xx) exceeds the mean T
+that the isotropic Navier–Stokes pressure p = nTZ(φ) uses. The weight above the base, N g per unit width, is
+carried by n T_yy Z in the engine and by n T Z in the theory, so the theory needs more density by about T_yy/T
+where the anisotropy sits, at the base. The whole-bed T_xx dilutes that local anisotropy (most in the deep beds),
+so the excess is larger than the whole-bed figure; how closely the two move together over the grid:
+
+```
+TEXT
+cat "$docs/anisotropy.txt"
+cat <<'TEXT'
+```
 
 Profiles: [Nσ = 8, ε = 0.2](theory/profile_n_8_eps_0.2.svg), [Nσ = 1, ε = 0.2](theory/profile_n_1_eps_0.2.svg),
 [thermal base at 2 T_ref](theory/profile_thermal_T_20.4.svg).

@@ -50,6 +50,11 @@ pub struct Profile {
     pub scale_height: Vec<f64>,
 }
 
+/// Whether a local Knudsen number λ/H is hydrodynamic: the mean free path below half the scale height.
+pub fn hydrodynamic(knudsen: f64) -> bool {
+    knudsen < 0.5
+}
+
 impl Profile {
     /// Density and temperature at height `z` (linear interpolation; `None` outside the profile).
     pub fn at(&self, z: f64) -> Option<(f64, f64)> {
@@ -63,8 +68,18 @@ impl Profile {
 
     /// Whether height `z` is hydrodynamic: the local mean free path below half the local scale height.
     pub fn hydrodynamic(&self, z: f64) -> bool {
-        let k = self.z.partition_point(|&x| x <= z).min(self.z.len().saturating_sub(1));
-        !self.z.is_empty() && self.mean_free_path[k] < 0.5 * self.scale_height[k]
+        hydrodynamic(self.knudsen(z))
+    }
+
+    /// The local Knudsen number at height `z`: mean free path over density scale height (+∞ for an empty
+    /// profile). The fluxes' first neglected terms (Burnett order) are smaller than Navier–Stokes' by a factor
+    /// of order Kn.
+    pub fn knudsen(&self, z: f64) -> f64 {
+        if self.z.is_empty() {
+            return f64::INFINITY;
+        }
+        let k = self.z.partition_point(|&x| x <= z).min(self.z.len() - 1);
+        self.mean_free_path[k] / self.scale_height[k]
     }
 
     /// The CSV the `theory profile` command writes: `z,n,phi,T,p,q,mean_free_path,scale_height`.

@@ -77,8 +77,15 @@ pub struct Bin {
     /// The same equations with the simulation's temperature in the first bin as the base condition (the bulk
     /// hydrodynamics without the base's law).
     pub measured_base: (f64, f64),
+    /// The theory's local Knudsen number λ/H there.
+    pub knudsen: f64,
+}
+
+impl Bin {
     /// Whether the bin is hydrodynamic (λ < H/2 in the theory).
-    pub hydrodynamic: bool,
+    pub fn hydrodynamic(&self) -> bool {
+        crate::theory::column::hydrodynamic(self.knudsen)
+    }
 }
 
 /// A case compared: the bins with a measured density, and the largest relative deviations in and above the
@@ -93,6 +100,9 @@ pub struct Comparison {
     pub epsilon: f64,
     /// The bins from z = 1 up, where the simulated density's standard error is below 10%.
     pub bins: Vec<Bin>,
+    /// The run's anisotropy T_yy/T − 1 (T_yy = 2T − T_xx over the whole bed): the vertical temperature's excess
+    /// over the isotropic one that Navier–Stokes pressure assumes.
+    pub anisotropy: f64,
 }
 
 impl Comparison {
@@ -108,16 +118,22 @@ impl Comparison {
     }
 
     fn deviation(&self, hydrodynamic: bool, theory: impl Fn(&Bin) -> (f64, f64)) -> (f64, f64) {
-        let pick = self.bins.iter().filter(|b| b.hydrodynamic == hydrodynamic);
+        let pick = self.bins.iter().filter(|b| b.hydrodynamic() == hydrodynamic);
         pick.fold((f64::NAN, f64::NAN), |(dn, dt), b| {
             let t = theory(b);
             ((t.0 / b.n_sim.0 - 1.0).abs().max(dn.max(0.0)), (t.1 / b.t_sim.0 - 1.0).abs().max(dt.max(0.0)))
         })
     }
 
+    /// theory/simulation − 1 of the density in the lowest bin, solved with the measured base temperature (signed;
+    /// NaN without bins).
+    pub fn base_density_excess(&self) -> f64 {
+        self.bins.first().map_or(f64::NAN, |b| b.measured_base.0 / b.n_sim.0 - 1.0)
+    }
+
     /// The height where the hydrodynamic region ends (the first non-hydrodynamic bin), if inside the bins.
     pub fn knudsen_height(&self) -> Option<f64> {
-        self.bins.iter().find(|b| !b.hydrodynamic).map(|b| b.z)
+        self.bins.iter().find(|b| !b.hydrodynamic()).map(|b| b.z)
     }
 }
 
@@ -161,6 +177,7 @@ fn compare(
     let box_summary =
         summary.box_results().ok_or_else(|| RunError::CheckFailed(format!("{}: no box observer", dir.display())))?;
     let r = BoxReport::read(dir, &box_summary)?;
+    let anisotropy = 1.0 - r.summary.horizontal_temperature.mean / summary.temperature;
     let first =
         (0..r.profiles.height.len()).find(|&k| r.profiles.height[k] >= 1.0 && r.profiles.temperature[k].is_finite());
     let measured = first
@@ -191,22 +208,22 @@ fn compare(
                 t_sim: (t, dt),
                 theory,
                 measured_base,
-                hydrodynamic: p.hydrodynamic(z - CONTACT),
+                knudsen: p.knudsen(z - CONTACT),
             });
         }
     }
-    Ok(Comparison { label: label.into(), n_sigma: scenario.n_sigma, epsilon: scenario.epsilon, bins })
+    Ok(Comparison { label: label.into(), n_sigma: scenario.n_sigma, epsilon: scenario.epsilon, bins, anisotropy })
 }
 
 /// `comparison.csv` and `profile.svg` of a comparison in `out`.
 fn write_comparison(c: &Comparison, p: &Profile, out: &Path) -> Result<(), RunError> {
     let mut csv = String::from(
-        "z,n_sim,n_sim_stderr,T_sim,T_sim_stderr,n_theory,T_theory,hydrodynamic,n_theory_measured_base,T_theory_measured_base\n",
+        "z,n_sim,n_sim_stderr,T_sim,T_sim_stderr,n_theory,T_theory,hydrodynamic,n_theory_measured_base,T_theory_measured_base,knudsen\n",
     );
     for b in &c.bins {
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{}",
             b.z,
             b.n_sim.0,
             b.n_sim.1,
@@ -214,9 +231,10 @@ fn write_comparison(c: &Comparison, p: &Profile, out: &Path) -> Result<(), RunEr
             b.t_sim.1,
             b.theory.0,
             b.theory.1,
-            b.hydrodynamic as u8,
+            b.hydrodynamic() as u8,
             b.measured_base.0,
-            b.measured_base.1
+            b.measured_base.1,
+            b.knudsen
         );
     }
     write(&out.join("comparison.csv"), csv.as_bytes())?;
@@ -280,7 +298,7 @@ pub fn profile_command(
         p.z.iter()
             .zip(&p.mean_free_path)
             .zip(&p.scale_height)
-            .find(|((_, l), h)| **l >= 0.5 * **h)
+            .find(|((_, l), h)| !crate::theory::column::hydrodynamic(**l / **h))
             .map_or(f64::NAN, |((z, _), _)| *z),
         p.z.len(),
         out.join("profile.csv").display()
@@ -361,20 +379,25 @@ pub fn grid_command(
         all.push(c);
     }
     let mut csv = String::from(
-        "case,n_sigma,epsilon,hydrodynamic_bins,density_deviation,temperature_deviation,knudsen_height,knudsen_density_deviation,knudsen_temperature_deviation,measured_base_density_deviation,measured_base_temperature_deviation\n",
+        "case,n_sigma,epsilon,hydrodynamic_bins,density_deviation,temperature_deviation,knudsen_height,knudsen_density_deviation,knudsen_temperature_deviation,measured_base_density_deviation,measured_base_temperature_deviation,anisotropy,measured_base_first_bin_density_excess\n",
     );
     let mut md = format!("Theory ({SOURCE}) against the simulation, W = {}, t = {}:\n\n", plan.width, plan.time.0);
-    md += "| case | Nσ | ε | bins λ < H/2 | max dev. n | max dev. T | Knudsen layer from z | max dev. n above | max dev. T above | measured base T: max dev. n | measured base T: max dev. T |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md += "| case | Nσ | ε | bins λ < H/2 | max dev. n | max dev. T | Knudsen layer from z | max dev. n above | max dev. T above | measured base T: max dev. n | measured base T: max dev. T | T_yy/T − 1 | measured base T: n excess, lowest bin |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for c in &all {
         let ((hn, ht), (kn, kt)) = (c.max_deviation(true), c.max_deviation(false));
-        let bins = c.bins.iter().filter(|b| b.hydrodynamic).count();
+        let bins = c.bins.iter().filter(|b| b.hydrodynamic()).count();
         let zk = c.knudsen_height().unwrap_or(f64::NAN);
         let (mn, mt) = c.max_deviation_measured_base(true);
-        let _ = writeln!(csv, "{},{},{},{bins},{hn},{ht},{zk},{kn},{kt},{mn},{mt}", c.label, c.n_sigma, c.epsilon);
+        let (an, ex) = (c.anisotropy, c.base_density_excess());
+        let _ = writeln!(
+            csv,
+            "{},{},{},{bins},{hn},{ht},{zk},{kn},{kt},{mn},{mt},{an},{ex}",
+            c.label, c.n_sigma, c.epsilon
+        );
         let pct = |x: f64| if x.is_finite() { format!("{:.1}%", 100.0 * x) } else { "—".into() };
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {bins} | {} | {} | {zk:.1} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {bins} | {} | {} | {zk:.1} | {} | {} | {} | {} | {:+.3} | {:+.3} |",
             c.label,
             c.n_sigma,
             c.epsilon,
@@ -383,15 +406,131 @@ pub fn grid_command(
             pct(kn),
             pct(kt),
             pct(mn),
-            pct(mt)
+            pct(mt),
+            an,
+            ex
         );
     }
     write(&out.join("agreement.csv"), csv.as_bytes())?;
     write(&out.join("agreement.md"), md.as_bytes())?;
     print(&md);
+    for (file, (csv, md)) in [("knudsen", knudsen_table(&all)), ("base_layer", base_layer_table(&all))] {
+        write(&out.join(format!("{file}.csv")), csv.as_bytes())?;
+        write(&out.join(format!("{file}.md")), md.as_bytes())?;
+        print(&md);
+    }
     Ok(all)
+}
+
+/// Classes of the local Knudsen number λ/H for [`knudsen_table`].
+const KNUDSEN_CLASSES: [f64; 6] = [0.0, 0.05, 0.1, 0.2, 0.5, f64::INFINITY];
+
+/// Classes of the height of disc centres above the base (σ) for [`base_layer_table`]: doubling widths.
+const HEIGHT_CLASSES: [f64; 7] = [0.0, 2.0, 4.0, 8.0, 16.0, 32.0, f64::INFINITY];
+
+/// The deviations of every case's bins pooled by the theory's local Knudsen number: per class, the bins, and
+/// the median and largest |theory/simulation − 1| of density and temperature, with the bases' laws and with the
+/// measured base temperature. Navier–Stokes order is exact as Kn → 0, so deviations that shrink with Kn are the
+/// gradient expansion's own error, and deviations that do not are the base condition's or the transport's.
+pub fn knudsen_table(all: &[Comparison]) -> (String, String) {
+    let bins: Vec<&Bin> = all.iter().flat_map(|c| &c.bins).collect();
+    pooled_table(&bins, &KNUDSEN_CLASSES, |b| b.knudsen, ("kn", "Kn"))
+}
+
+/// The hydrodynamic bins (λ < H/2) of every case pooled by height above the base, as [`knudsen_table`]: where
+/// in the column the Navier–Stokes profile departs from the engine's, once the base's law is set aside.
+pub fn base_layer_table(all: &[Comparison]) -> (String, String) {
+    let bins: Vec<&Bin> = all.iter().flat_map(|c| &c.bins).filter(|b| b.hydrodynamic()).collect();
+    pooled_table(&bins, &HEIGHT_CLASSES, |b| b.z, ("z", "z (σ)"))
+}
+
+/// Bins pooled into `classes` of `key`: the CSV (`{name}_from,{name}_to,bins,…`) and the Markdown table.
+fn pooled_table(
+    bins: &[&Bin],
+    classes: &[f64],
+    key: impl Fn(&Bin) -> f64,
+    (name, label): (&str, &str),
+) -> (String, String) {
+    let mut csv = format!(
+        "{name}_from,{name}_to,bins,density_median,density_max,temperature_median,temperature_max,measured_base_density_median,measured_base_density_max,measured_base_temperature_median,measured_base_temperature_max\n",
+    );
+    let mut md = format!(
+        "| {label} | bins | n: median | n: max | T: median | T: max | measured base T: n median | n max | T median | T max |\n|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for w in classes.windows(2) {
+        let bins: Vec<&&Bin> = bins.iter().filter(|b| key(b) >= w[0] && key(b) < w[1]).collect();
+        let stats = |f: &dyn Fn(&Bin) -> f64| {
+            let mut x: Vec<f64> = bins.iter().map(|b| f(b).abs()).filter(|x| x.is_finite()).collect();
+            x.sort_by(f64::total_cmp);
+            match x.len() {
+                0 => (f64::NAN, f64::NAN),
+                m => (0.5 * (x[(m - 1) / 2] + x[m / 2]), x[m - 1]),
+            }
+        };
+        let cols = [
+            stats(&|b| b.theory.0 / b.n_sim.0 - 1.0),
+            stats(&|b| b.theory.1 / b.t_sim.0 - 1.0),
+            stats(&|b| b.measured_base.0 / b.n_sim.0 - 1.0),
+            stats(&|b| b.measured_base.1 / b.t_sim.0 - 1.0),
+        ];
+        let _ = write!(csv, "{},{},{}", w[0], w[1], bins.len());
+        let _ = write!(
+            md,
+            "| {} – {} | {} |",
+            w[0],
+            if w[1].is_finite() { w[1].to_string() } else { "∞".into() },
+            bins.len()
+        );
+        for (median, max) in cols {
+            let _ = write!(csv, ",{median},{max}");
+            let pct = |x: f64| if x.is_finite() { format!("{:.1}%", 100.0 * x) } else { "—".into() };
+            let _ = write!(md, " {} | {} |", pct(median), pct(max));
+        }
+        csv.push('\n');
+        md.push('\n');
+    }
+    (csv, md)
 }
 
 /// The growth rate above which a converged mode counts as growing in the map: five times the largest drift of a
 /// spurious near-neutral mode between 24 and 64 nodes (1.7 × 10⁻⁴, measured on the Nσ = 4, ε = 0.4 bed).
 pub const GROWING: f64 = 1e-3;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bin(knudsen: f64, ratio: f64) -> Bin {
+        Bin {
+            z: 1.0,
+            n_sim: (1.0, 0.01),
+            t_sim: (2.0, 0.01),
+            theory: (ratio, 2.0),
+            measured_base: (1.0, 2.0 * ratio),
+            knudsen,
+        }
+    }
+
+    #[test]
+    fn knudsen_table_pools_bins_by_class_with_median_and_maximum() {
+        let case = |bins| Comparison { label: "c".into(), n_sigma: 1.0, epsilon: 0.2, bins, anisotropy: 0.0 };
+        let all =
+            [case(vec![bin(0.01, 1.1), bin(0.03, 0.7)]), case(vec![bin(0.04, 1.2), bin(0.07, 1.05), bin(3.0, 2.0)])];
+        let (csv, md) = knudsen_table(&all);
+        let rows: Vec<Vec<f64>> =
+            csv.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+        assert_eq!(rows.len(), KNUDSEN_CLASSES.len() - 1);
+        // Kn < 0.05: deviations 0.1, 0.3, 0.2 in n (median 0.2, max 0.3), none in T with the base's law; the
+        // measured-base columns carry them in T instead.
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        let r = &rows[0];
+        assert_eq!(r[2], 3.0);
+        assert!(close(r[3], 0.2) && close(r[4], 0.3) && close(r[5], 0.0) && close(r[9], 0.2) && close(r[10], 0.3));
+        assert_eq!((rows[1][2], rows[2][2], rows[3][2], rows[4][2]), (1.0, 0.0, 0.0, 1.0));
+        assert!(close(rows[1][3], 0.05) && rows[2][3].is_nan() && close(rows[4][4], 1.0));
+        assert!(md.contains("| 0.5 – ∞ | 1 |") && md.contains("| 0.1 – 0.2 | 0 | — |"));
+        // By height, only the hydrodynamic bins (Kn < ½): the four at z = 1, in the first class.
+        let (csv, _) = base_layer_table(&all);
+        assert!(csv.starts_with("z_from,z_to,bins,") && csv.lines().nth(1).unwrap().starts_with("0,2,4,"));
+    }
+}
