@@ -8,7 +8,8 @@
 #
 #   bench/cell_rows.sh [OUT_DIR]
 #
-# Prints one line per bed and variant. GRANULAR=path selects a binary (default: a release build of this checkout).
+# Prints one line per bed and variant. GRANULAR=path selects a binary (default: a release build of this checkout);
+# ONLY=REGEX runs only the variants whose name matches (the default grid is then left out unless it matches).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-$(mktemp -d)}
@@ -20,7 +21,7 @@ if [ -z "$bin" ]; then
     bin=target/release/granular
 fi
 bin=$(realpath "$bin")
-python3 - "$bin" "$out" <<'EOF'
+python3 - "$bin" "$out" "${ONLY:-}" <<'EOF'
 import json, math, re, subprocess, sys
 
 bin, out = sys.argv[1], sys.argv[2]
@@ -29,11 +30,19 @@ beds = [
     ("separated, eps = 0.75, amplitude", [], 10000.0),
     ("separated, eps = 1, rms", ["--set", "scenario.epsilon=1.0", "--set", 'scenario.wall_velocity="rms"'], 10000.0),
     ("uniform, eps = 0.2, rms", ["--set", "scenario.epsilon=0.2", "--set", 'scenario.wall_velocity="rms"'], 3000.0),
+    ("n_sigma = 5, W = 208, eps = 0.75, amplitude", ["--set", "scenario.n_sigma=5.0", "--set", "scenario.width=208.0"],
+     3000.0),
 ]
+# Rows: (base, growth, cap); base None is the scene's cell width, cap None the cell width (rows no taller than
+# wide), a cap above it lets rows aloft grow taller than wide.
 variants = [("default grid", None, None), ("cell_size = 3", None, 3.0), ("cell_size = 1.2", None, 1.2)] + [
-    (f"cell_rows = {{ base = {b}, growth = {g} }}", (b, g), None)
+    (f"cell_rows = {{ base = {b}, growth = {g} }}", (b, g, None), None)
     for b, g in [(1.0, 1.1), (1.0, 1.25), (1.2, 1.25), (1.5, 1.25), (2.0, 1.25)]
-]
+] + [
+    (f"cell_rows = {{ base = cell width, growth = {g}, cap = {c} }}", (None, g, c), None)
+    for g, c in [(1.1, 1000.0), (1.25, 1000.0), (1.5, 1000.0)]
+] + [('cell_rows = "auto"', "auto", None)]
+only = sys.argv[3] if len(sys.argv) > 3 else ""
 for k, (bed, sets, t0) in enumerate(beds):
     start = f"{out}/bed{k}"
     subprocess.run([bin, "run", "scenes/paper.toml", "--out", start, "--set", f"run.time={t0}", "--set",
@@ -46,13 +55,25 @@ for k, (bed, sets, t0) in enumerate(beds):
     # The base where it was at the snapshot's time, so that no disc starts inside it.
     scene = re.sub(r"^phase = .*$", f"phase = {math.fmod(omega * t0, 2 * math.pi)!r}", scene, flags=re.M)
     scene = re.sub(r"\[run\][\s\S]*", "[run]\ntime = 300.0\nobservables = []\n", scene)
+    width = float(re.search(r"^cell_size = (.*)$", scene, re.M).group(1))
+    # The rows `scenario.cell_rows = "auto"` chooses for this bed.
+    chosen = subprocess.run([bin, "config", "show", "scenes/paper.toml", *sets, "--set", 'scenario.cell_rows="auto"'],
+                            check=True, capture_output=True, text=True).stdout
+    auto = re.search(r"^\[domain\.cell_rows\]\n((?:\w+ = .*\n)+)", chosen, re.M).group(1).strip().replace("\n", ", ")
     for j, (name, rows, cell) in enumerate(variants):
+        if only and not re.search(only, name):
+            continue
         text = scene
         if cell is not None:
             text = re.sub(r"^cell_size = .*$", f"cell_size = {cell}", text, flags=re.M)
-        if rows is not None:
-            text = text.replace("gravity = [0.0, -1.0]\n",
-                                f"gravity = [0.0, -1.0]\ncell_rows = {{ base = {rows[0]}, growth = {rows[1]} }}\n")
+        if rows == "auto":
+            text = text.replace("gravity = [0.0, -1.0]\n", f"gravity = [0.0, -1.0]\ncell_rows = {{ {auto} }}\n")
+            short = ", ".join(f"{k} {float(v):.4g}" for k, v in (kv.split(" = ") for kv in auto.split(", ")))
+            name = f"{name} ({short})"
+        elif rows is not None:
+            base, growth, cap = rows
+            spec = f"base = {width if base is None else base}, growth = {growth}" + (f", cap = {cap}" if cap else "")
+            text = text.replace("gravity = [0.0, -1.0]\n", f"gravity = [0.0, -1.0]\ncell_rows = {{ {spec} }}\n")
         tag = f"{out}/bed{k}_variant{j}"
         open(f"{tag}.toml", "w").write(text)
         subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={tag}.cg", bin, "run", f"{tag}.toml",

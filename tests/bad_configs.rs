@@ -5,12 +5,13 @@ use std::path::Path;
 use std::process::Command;
 
 /// Every bad scene, by file stem: a file added or lost shows here.
-const BAD_SCENES: [&str; 61] = [
+const BAD_SCENES: [&str; 63] = [
     "absurd_count",
     "absurd_domain",
     "ball_negative_radius",
     "base_zero_normal",
     "cell_rows_absurd",
+    "cell_rows_cap_below_base",
     "cell_rows_growth_below_one",
     "cell_rows_periodic_y",
     "compound_unknown_part",
@@ -38,6 +39,7 @@ const BAD_SCENES: [&str; 61] = [
     "rough_wall_smooth_discs",
     "sample_every_too_fine",
     "scenario_bad_epsilon",
+    "scenario_cell_rows_word",
     "scenario_unknown_base",
     "scenario_unknown_wall_velocity",
     "scenario_zero_cell_size",

@@ -1,5 +1,7 @@
-//! docs/performance.md's instruction table quotes the two outputs of `bench/instructions.sh` kept beside it
-//! (docs/performance/instructions_before.txt and instructions.txt), so it cannot drift from them.
+//! docs/performance.md's tables quote the outputs kept beside it — `bench/instructions.sh`'s two
+//! (docs/performance/instructions_before.txt and instructions.txt), `bench/cell_rows.sh`'s, `bench/wall_pairs.sh`'s
+//! (docs/performance/wall.txt) and the LAMMPS script's bench/out/lammps_comparison.json — so it cannot drift from
+//! them.
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -47,5 +49,43 @@ fn the_cell_rows_table_quotes_its_script_output() {
         let crossings: f64 = rest.split(", ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
         let row = format!("| {bed} | `{grid}` | {count} | {:.2} |", crossings / events);
         assert!(page.contains(&row), "docs/performance.md lacks the row {row}");
+    }
+}
+
+#[test]
+fn the_wall_time_table_quotes_its_script_output() {
+    let page = read("docs/performance.md");
+    let table = read("docs/performance/wall.txt");
+    assert!(table.lines().count() >= 17, "a header, a rule and every workload");
+    for line in table.lines() {
+        assert!(page.contains(line), "docs/performance.md lacks the line {line}");
+    }
+}
+
+#[test]
+fn the_lammps_table_quotes_the_comparison_file() {
+    let page = read("docs/performance.md");
+    let run: serde_json::Value = serde_json::from_str(&read("bench/out/lammps_comparison.json")).unwrap();
+    let f = |code: &str, key: &str| run[code][key].as_f64().unwrap_or_else(|| panic!("{code}.{key}"));
+    let granular = format!(
+        "| granular | {:.2} | {:.0} | {:.3} ± {:.3} |",
+        f("granular", "cpu_seconds"),
+        f("granular", "sim_time_per_cpu_second"),
+        f("granular", "temperature"),
+        f("granular", "temperature_stderr")
+    );
+    let lammps = format!(
+        "| LAMMPS | {:.2} | {:.3} | {:.3} ± {:.3} |",
+        f("lammps", "cpu_seconds"),
+        f("lammps", "sim_time_per_cpu_second"),
+        f("lammps", "temperature"),
+        f("lammps", "temperature_stderr")
+    );
+    let ratio = format!(
+        "granular is {:.0}× faster on this bed",
+        f("granular", "sim_time_per_cpu_second") / f("lammps", "sim_time_per_cpu_second")
+    );
+    for row in [granular, lammps, ratio] {
+        assert!(page.contains(&row), "docs/performance.md lacks {row}");
     }
 }

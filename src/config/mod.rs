@@ -340,6 +340,9 @@ impl Scene {
         if let Some(rows) = d.cell_rows {
             check_positive("domain.cell_rows.base", rows.base)?;
             check_range("domain.cell_rows.growth", rows.growth, 1.0, 10.0)?;
+            if let Some(cap) = rows.cap {
+                check_range("domain.cell_rows.cap", cap, rows.base, f64::MAX)?;
+            }
             if d.periodic_axes()[1] {
                 return Err(ConfigError::invalid(
                     "domain.cell_rows",

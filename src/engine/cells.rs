@@ -135,14 +135,16 @@ impl CellGrid {
     }
 
     /// The same grid with graded rows along a non-periodic y: the lowest row `base` high (at least `min_height`,
-    /// the largest diameter), each next one `growth` times the one below, capped at the column width and uniform
-    /// from there up. A dense layer at the floor then tests fewer neighbours. A grid whose rows would all be the
-    /// column width (`base` at least that) or a periodic y is returned unchanged. Call it before inserting discs.
-    pub fn graded(mut self, base: f64, growth: f64, min_height: f64) -> Self {
+    /// the largest diameter), each next one `growth` times the one below, capped at `cap` (`None`: the column
+    /// width) and uniform from there up. Thin rows let a dense layer at the floor test fewer neighbours; a cap
+    /// above the width lets rows aloft grow taller than wide, so that discs in a dilute gas cross fewer of them.
+    /// A grid whose rows would all be the column width, or a periodic y, is returned unchanged. Call it before
+    /// inserting discs.
+    pub fn graded(mut self, base: f64, growth: f64, cap: Option<f64>, min_height: f64) -> Self {
         debug_assert!(self.head.iter().all(|&h| h == NIL), "rows are graded before any disc is inserted");
-        let cap = self.width[0];
-        let base = base.max(min_height);
-        if self.periodic[1] || base >= cap {
+        let cap = cap.unwrap_or(self.width[0]).max(min_height);
+        let base = base.max(min_height).min(cap);
+        if self.periodic[1] || (base >= self.width[0] && cap <= self.width[0]) {
             return self;
         }
         let (lo, top) = (self.origin[1], self.origin[1] + self.length[1]);
@@ -462,7 +464,7 @@ mod tests {
 
     #[test]
     fn graded_rows_grow_to_the_column_width_and_locate_agrees_with_faces() {
-        let g = CellGrid::new([0.0, -0.5], [12.0, 40.0], [true, false], 4.0, 0).graded(0.5, 1.5, 1.0);
+        let g = CellGrid::new([0.0, -0.5], [12.0, 40.0], [true, false], 4.0, 0).graded(0.5, 1.5, None, 1.0);
         // Rows from y = -0.5: 1 (raised to the diameter), 1.5, 2.25, 3.375, then 4 up to the top (40 − 8.125 =
         // 31.875 = 7 × 4 + 3.875: seven more faces, the last row open above).
         let faces: Vec<f64> = (0..g.count()[1] as u32).map(|r| g.faces([0, r], 1).1).collect();
@@ -478,8 +480,24 @@ mod tests {
         }
         // Unchanged: rows that would all be the column width, a periodic y.
         let uniform = CellGrid::new([0.0, 0.0], [12.0, 40.0], [false, false], 4.0, 0);
-        assert_eq!(uniform.clone().graded(4.0, 1.5, 1.0).count(), uniform.count());
-        assert_eq!(CellGrid::new([0.0; 2], [12.0; 2], [true, true], 4.0, 0).graded(1.0, 1.5, 1.0).count(), [3, 3]);
+        assert_eq!(uniform.clone().graded(4.0, 1.5, None, 1.0).count(), uniform.count());
+        assert_eq!(
+            CellGrid::new([0.0; 2], [12.0; 2], [true, true], 4.0, 0).graded(1.0, 1.5, None, 1.0).count(),
+            [3, 3]
+        );
+    }
+
+    #[test]
+    fn capped_rows_grow_taller_than_wide_aloft() {
+        // Rows from the column width (4) growing by 2 up to a cap of 20: 4, 8, 16, then 20 up to the top (100).
+        let g = CellGrid::new([0.0, 0.0], [12.0, 100.0], [true, false], 4.0, 0).graded(4.0, 2.0, Some(20.0), 1.0);
+        let faces: Vec<f64> = (0..g.count()[1] as u32).map(|r| g.faces([0, r], 1).1).collect();
+        assert_eq!(&faces[..], &[4.0, 12.0, 28.0, 48.0, 68.0, 88.0, f64::INFINITY]);
+        for k in 0..2000 {
+            let p = [0.006 * k as f64, -3.0 + 0.0531 * k as f64];
+            let (lo, hi) = g.faces(g.locate(p), 1);
+            assert!(lo <= p[1] && p[1] < hi, "y = {} in faces ({lo}, {hi})", p[1]);
+        }
     }
 
     #[test]

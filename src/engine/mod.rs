@@ -301,7 +301,7 @@ impl<F: FreeFlight> Simulation<F> {
         let width = max_diameter.max(domain.cell_size).max(1e-300);
         let mut grid = CellGrid::new(domain.origin, domain.length, domain.periodic, width, n);
         if let Some(rows) = domain.cell_rows {
-            grid = grid.graded(rows.base, rows.growth, max_diameter);
+            grid = grid.graded(rows.base, rows.growth, rows.cap, max_diameter);
         }
         for i in 0..n {
             // Periodic axes: bring every disc into the primary box.

@@ -148,15 +148,66 @@ pub struct VibratedBox {
     /// events are mostly cell crossings when cells are one diameter wide.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cell_size: Option<f64>,
-    /// Graded rows of the neighbour grid (`domain.cell_rows`): thin rows at the base growing to the cell size
-    /// aloft. Off by default: it pays in a separated bed's dense cluster and costs in a uniform bed
-    /// (docs/performance.md, "Cells that follow the gas").
+    /// Graded rows of the neighbour grid: a `domain.cell_rows` table, or `"auto"`, rows chosen from the scene
+    /// ([`BoxRows::Auto`]). Off by default (docs/performance.md, "Cells that follow the gas").
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cell_rows: Option<crate::types::CellRows>,
+    pub cell_rows: Option<BoxRows>,
     /// Rough discs in place of smooth ones: the pair rule becomes `rough` (inside the TC guard) with this
     /// tangential restitution and inertia, and the base and side walls get the walls' tangential restitution.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rough: Option<RoughBox>,
+}
+
+/// `scenario.cell_rows`: rows given outright, or chosen from the scene.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BoxRows {
+    /// `"auto"`: rows of the cell width at the base, each next one taller by the factor exp(w/H) by which the
+    /// barometric density at the expected bed temperature T falls across the lowest row (H = T/g, w the cell
+    /// width), up to the grid's height: about as many discs per cell aloft as at the base, and fewer rows for a
+    /// disc in the dilute gas to cross.
+    Auto,
+    /// A `domain.cell_rows` table.
+    Rows(crate::types::CellRows),
+}
+
+impl BoxRows {
+    /// The rows for a box whose cells are `cell` wide, whose bed sits at `temperature` under g = 1, and whose
+    /// grid is `height` high.
+    pub fn rows(self, cell: f64, temperature: f64, height: f64) -> crate::types::CellRows {
+        match self {
+            BoxRows::Rows(rows) => rows,
+            BoxRows::Auto => crate::types::CellRows {
+                base: cell,
+                growth: (cell / temperature).exp().min(10.0),
+                cap: Some(height.max(cell)),
+            },
+        }
+    }
+}
+
+impl Serialize for BoxRows {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            BoxRows::Auto => s.serialize_str("auto"),
+            BoxRows::Rows(rows) => rows.serialize(s),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for BoxRows {
+    /// `"auto"` or a `{ base, growth, cap }` table; anything else is refused with the key and what is allowed.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        match toml::Value::deserialize(d)? {
+            toml::Value::String(word) if word == "auto" => Ok(BoxRows::Auto),
+            toml::Value::Table(t) => crate::types::CellRows::deserialize(toml::Value::Table(t))
+                .map(BoxRows::Rows)
+                .map_err(|e| D::Error::custom(format!("scenario.cell_rows: {e}"))),
+            other => Err(D::Error::custom(format!(
+                "scenario.cell_rows = {other} is not allowed; allowed: \"auto\" or a table {{ base, growth, cap }}"
+            ))),
+        }
+    }
 }
 
 /// The `rough` table of a vibrated box.
@@ -344,7 +395,7 @@ impl Scenario for VibratedBox {
         );
         let mut table: toml::Table = toml::from_str(&text).expect("generated scene parses");
         if let (Some(rows), Some(toml::Value::Table(domain))) = (self.cell_rows, table.get_mut("domain")) {
-            let rows = toml::Value::try_from(rows).expect("two numbers serialise");
+            let rows = toml::Value::try_from(rows.rows(cell, bed_temperature, height)).expect("numbers serialise");
             domain.insert("cell_rows".into(), rows);
         }
         let mut base = base;

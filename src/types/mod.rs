@@ -169,7 +169,7 @@ pub struct DomainInfo {
 }
 
 /// Rows of the cell grid that grow with height: the lowest `base` high, each next `growth` times the one below,
-/// up to the cell width and uniform above (`domain.cell_rows`).
+/// up to `cap` (default: the cell width) and uniform above (`domain.cell_rows`).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CellRows {
@@ -177,6 +177,10 @@ pub struct CellRows {
     pub base: f64,
     /// Ratio of each row's height to the one below (≥ 1).
     pub growth: f64,
+    /// Tallest row (absent: the cell width). Above the width, rows aloft grow taller than they are wide, so that
+    /// a disc in the dilute gas far above the base crosses fewer rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cap: Option<f64>,
 }
 
 /// What a boundary predicts for one disc.
