@@ -14,7 +14,7 @@ pub use cooling::Cooling;
 pub use crystal::Crystal;
 pub use equilibrium::Equilibrium;
 pub use thermal_strip::ThermalStrip;
-pub use vibrated_box::{Derived, RoughBox, VibratedBox, WallVelocity};
+pub use vibrated_box::{BoxRows, Derived, RoughBox, VibratedBox, WallVelocity};
 
 use crate::config::{Scenario, Scene};
 use crate::types::{ConfigError, check_range};
