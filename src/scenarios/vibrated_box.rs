@@ -163,8 +163,9 @@ pub struct VibratedBox {
 pub enum BoxRows {
     /// `"auto"`: rows of the cell width at the base, each next one taller by the factor exp(w/H) by which the
     /// barometric density at the expected bed temperature T falls across the lowest row (H = T/g, w the cell
-    /// width), up to the grid's height: about as many discs per cell aloft as at the base, and fewer rows for a
-    /// disc in the dilute gas to cross.
+    /// width), up to the grid's height: the second row of a barometric gas holds about as many discs as the
+    /// first, rows higher up fewer (geometric growth lags the density's exponential fall), and a disc in the
+    /// dilute gas aloft has fewer rows to cross.
     Auto,
     /// A `domain.cell_rows` table.
     Rows(crate::types::CellRows),
