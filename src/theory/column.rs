@@ -66,11 +66,6 @@ impl Profile {
         Some((self.n[k - 1] + w * (self.n[k] - self.n[k - 1]), self.t[k - 1] + w * (self.t[k] - self.t[k - 1])))
     }
 
-    /// Whether height `z` is hydrodynamic: the local mean free path below half the local scale height.
-    pub fn hydrodynamic(&self, z: f64) -> bool {
-        hydrodynamic(self.knudsen(z))
-    }
-
     /// The local Knudsen number at height `z`: mean free path over density scale height (+∞ for an empty
     /// profile). The fluxes' first neglected terms (Burnett order) are smaller than Navier–Stokes' by a factor
     /// of order Kn.

@@ -394,7 +394,6 @@ pub fn grid_command(
             "{},{},{},{bins},{hn},{ht},{zk},{kn},{kt},{mn},{mt},{an},{ex}",
             c.label, c.n_sigma, c.epsilon
         );
-        let pct = |x: f64| if x.is_finite() { format!("{:.1}%", 100.0 * x) } else { "—".into() };
         let _ = writeln!(
             md,
             "| {} | {} | {} | {bins} | {} | {} | {zk:.1} | {} | {} | {} | {} | {:+.3} | {:+.3} |",
@@ -420,6 +419,11 @@ pub fn grid_command(
         print(&md);
     }
     Ok(all)
+}
+
+/// A relative deviation as a percentage with one decimal ("—" when not finite).
+fn pct(x: f64) -> String {
+    if x.is_finite() { format!("{:.1}%", 100.0 * x) } else { "—".into() }
 }
 
 /// Classes of the local Knudsen number λ/H for [`knudsen_table`].
@@ -483,7 +487,6 @@ fn pooled_table(
         );
         for (median, max) in cols {
             let _ = write!(csv, ",{median},{max}");
-            let pct = |x: f64| if x.is_finite() { format!("{:.1}%", 100.0 * x) } else { "—".into() };
             let _ = write!(md, " {} | {} |", pct(median), pct(max));
         }
         csv.push('\n');
