@@ -8,6 +8,24 @@ from typing import Any, Literal, final, overload
 import numpy as np
 import numpy.typing as npt
 
+# pyo3's `PyModule::add` and `add_function` append every name to the module's `__all__` (in this order).
+__all__ = [
+    "Scene",
+    "Simulation",
+    "ConfigError",
+    "StalledError",
+    "AuditError",
+    "run",
+    "resume",
+    "read_summary",
+    "read_samples_columns",
+    "compare_bases_rows",
+    "compare_rough_rows",
+    "sweep_rows",
+    "phase_diagram_rows",
+    "__version__",
+]
+
 __version__: str
 
 _Path = str | os.PathLike[str]
