@@ -1,6 +1,6 @@
 //! The stability solver's textbook check: the homogeneous cooling state of inelastic discs in a periodic box goes
 //! unstable once the box exceeds L⊥ = 2π/k⊥, the shear mode's critical size (Brey, Ruiz-Montero & Cubero 1999;
-//! Garzó 2005 at Enskog densities), computed by `theory::stability::homogeneous_critical_wavenumbers` from the
+//! Garzó 2005 at Enskog densities), computed by `theory::cooling::homogeneous_critical_wavenumbers` from the
 //! GD99 transport. Engine runs at 0.6 L⊥ and 1.6 L⊥ at two (α, φ): after 200 collisions per disc the coarse-grained
 //! flow holds the noise level of a uniform gas in the small box and far more in the large one (vortices).
 //!
@@ -15,7 +15,7 @@
 use granular::engine::Ballistic;
 use granular::scenarios::cooling;
 use granular::scene::build;
-use granular::theory::stability::homogeneous_critical_wavenumbers;
+use granular::theory::cooling::homogeneous_critical_wavenumbers;
 
 const CELLS: usize = 4;
 

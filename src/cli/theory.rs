@@ -88,6 +88,22 @@ pub enum TheoryCommand {
         #[command(flatten)]
         figures: Figures,
     },
+    /// The homogeneous cooling state's critical periodic box sides (GD99 transport, d = 2): L⊥ = 2π/k⊥ of the
+    /// shear mode and L∥ = 2π/k∥ of the clustering mode, for every --restitution × --area-fraction, from the 3 × 3
+    /// longitudinal modes and from the bed's Chebyshev/QZ operator in its cooling frame. Writes cooling.csv
+    /// (restitution, area_fraction, l_shear, l_cluster, l_shear_collocation, l_cluster_collocation; a side is
+    /// empty where the mode is stable at every size) and prints a line per point.
+    Cooling {
+        /// Comma-separated restitution coefficients α ∈ [0, 1].
+        #[arg(long, value_delimiter = ',', default_values_t = [0.9, 0.7])]
+        restitution: Vec<f64>,
+        /// Comma-separated area fractions φ ∈ (0, 0.7].
+        #[arg(long = "area-fraction", value_delimiter = ',', default_values_t = [0.1, 0.05])]
+        area_fraction: Vec<f64>,
+        /// Output folder.
+        #[arg(long, default_value = "out/theory/cooling")]
+        out: PathBuf,
+    },
 }
 
 /// `--modes`: at least one lateral mode.
@@ -121,6 +137,9 @@ pub fn run(command: TheoryCommand) -> Result<(), RunError> {
             let scenario = lateral_eos::scenario_of(&scene, &set)?;
             theory::stability_command(&scenario, modes, &out, print).map(|_| ())
         }),
+        TheoryCommand::Cooling { restitution, area_fraction, out } => {
+            theory::cooling_command(&restitution, &area_fraction, &out, print).map(|_| ())
+        }
         TheoryCommand::Map { scene, n_sigma, epsilon, modes, transition, spinodal, out, set, figures } => {
             figures.around(&out.clone(), || map(scene, (n_sigma, epsilon), modes, (transition, spinodal), out, set))
         }

@@ -2,11 +2,13 @@
 //! equation of state ([`eos`]), the paper's parameter mapping ([`mapping`]), the dilute and hydrostatic profiles
 //! of a bed under gravity ([`profiles`]), the Navier–Stokes transport of inelastic discs ([`kinetic`]), the
 //! hydrodynamic base state of a driven column ([`column`](mod@column)) and its linear stability ([`stability`]),
+//! the modes of the homogeneous cooling state ([`cooling`]),
 //! and the cooling of rough discs ([`rough`]). Every function
 //! takes numbers (and the plain [`BaseLaw`](crate::types::BaseLaw) a base describes itself by): nothing here knows
 //! the engine.
 
 pub mod column;
+pub mod cooling;
 pub mod eigen;
 pub mod eos;
 pub mod kinetic;

@@ -1,24 +1,20 @@
-//! Linear stability of the hydrodynamic base state ([`column`](super::column)) and of the homogeneous cooling
-//! state, with the transport of [`kinetic`](super::kinetic) (GD99, d = 2).
+//! Linear stability of the hydrodynamic base state ([`column`](super::column)), with the transport of
+//! [`kinetic`](super::kinetic) (GD99, d = 2).
 //!
-//! **Column.** Perturbations n₁ = N(z) cos kx, T₁ = Θ(z) cos kx, w₁ = W(z) cos kx, u₁ = U(z) sin kx of the
-//! full linearised equations (mass, both momentum components with the Navier–Stokes stress, energy with
-//! q = −κ∇T − μ∇n and the local cooling rate) about the z-dependent base state; elastic side walls at x = 0, W
-//! select k = mπ/W. Chebyshev collocation on z ∈ [0, L] gives A x = s B x, solved by QZ (faer's generalised
-//! eigen-solver, through [`eigen`](super::eigen)); boundary rows have B = 0, so their eigenvalues are infinite and
-//! are dropped. Conditions: at the base W = 0, no shear stress (U′ − kW = 0) and the base law perturbed (δq_z = ∂Q/∂n N + ∂Q/∂T Θ, or Θ = 0);
-//! at the top z = L a free surface: no shear stress, no normal stress (δP_zz = 0), no heat flux (δq_z = 0).
-//! The first-order cooling rate ζ_U ∇·u of GD99 is not included (it vanishes as φ → 0).
-//!
-//! **Homogeneous cooling.** A uniform gas cooling by Haff's law is stationary in the thermal scaling
-//! (velocities over √T, time dτ = √T dt); Fourier modes e^{ikx} then evolve by a constant matrix: the shear mode
-//! s⊥ = ζ/2 − ηk²/n, and the longitudinal (density, longitudinal velocity, temperature) triple, whose heat mode
-//! goes unstable at small k (clustering).
+//! Perturbations n₁ = N(z) cos kx, T₁ = Θ(z) cos kx, w₁ = W(z) cos kx, u₁ = U(z) sin kx of the full linearised
+//! equations (mass, both momentum components with the Navier–Stokes stress, energy with q = −κ∇T − μ∇n and the
+//! local cooling rate) about the z-dependent base state; elastic side walls at x = 0, W select k = mπ/W.
+//! Chebyshev collocation on z ∈ [0, L] gives A x = s B x, solved by QZ (faer's generalised eigen-solver, through
+//! [`eigen`](super::eigen)); boundary rows have B = 0, so their eigenvalues are infinite and are dropped.
+//! Conditions: at the base W = 0, no shear stress (U′ − kW = 0) and the base law perturbed (δq_z = ∂Q/∂n N +
+//! ∂Q/∂T Θ, or Θ = 0); at the top z = L a free surface: no shear stress, no normal stress (δP_zz = 0), no heat
+//! flux (δq_z = 0). The first-order cooling rate ζ_U ∇·u of GD99 is not included (it vanishes as φ → 0).
+//! The same operator in the cooling frame ([`Frame::Cooling`]) carries the homogeneous cooling state's modes,
+//! which [`cooling`](super::cooling) checks against their closed forms.
 
 use super::TheoryError;
 use super::column::{Column, Profile, base_energy_flux};
-use super::eigen::{Complex64, Dense, eigenvalues, generalized};
-use super::eos::area_fraction;
+use super::eigen::{Complex64, Dense, generalized};
 use super::kinetic::{pressure_and_slopes, transport};
 use crate::types::BaseLaw;
 
@@ -29,6 +25,17 @@ pub enum Top {
     Free,
     /// A smooth insulating wall: W = 0, no shear stress, no heat flux (the exact uniform-gas check).
     Wall,
+}
+
+/// The frame the base state is steady in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Frame {
+    /// A steady base state (the driven bed): ∂ₜ of the base is zero.
+    Steady,
+    /// A uniform base cooling by Haff's law, ∂ₜT₀ = −ζT₀, at the instant T₀ = 1 (velocities over √T₀, time
+    /// dτ = √T₀ dt, θ = T₁/T₀): the velocity rows gain +ζ/2, and the energy row gains +ζT₀N (the n₁∂ₜT₀ of
+    /// ∂ₜ(nT)) and +ζnΘ (θ's own scaling), as derived in [`cooling`](super::cooling).
+    Cooling,
 }
 
 /// One mode of the column: growth rate s (real part > 0: unstable) and its eigenfunctions on the nodes.
@@ -175,20 +182,20 @@ fn base_on(col: &Column, profile: &Profile, z: &[f64]) -> Base {
 }
 
 /// The column's linear modes at wavenumber `k` on `m + 1` Chebyshev nodes over [0, `length`], all finite ones,
-/// largest growth rate first.
+/// largest growth rate first, with the base state steady or cooling (`frame`).
 pub fn column_modes(
     col: &Column,
     profile: &Profile,
     k: f64,
-    m: usize,
-    length: f64,
+    (m, length): (usize, f64),
     top: Top,
+    frame: Frame,
 ) -> Result<Vec<Mode>, TheoryError> {
     let (z, d) = chebyshev(m, length);
     let d2 = matmul(&d, &d);
     let b = base_on(col, profile, &z);
     let size = m + 1;
-    let (a, bm) = assemble(col, &b, &d, &d2, k, size, top);
+    let (a, bm) = assemble(col, &b, (&d, &d2), k, top, frame);
     let mut modes: Vec<Mode> =
         generalized(&a, &bm)?.into_iter().map(|p| mode_of(p.value, &z, &b, &p.vector, size)).collect();
     modes.sort_by(|p, q| q.s.0.total_cmp(&p.s.0));
@@ -230,8 +237,8 @@ pub fn converged_modes(
     length: f64,
     top: Top,
 ) -> Result<Vec<Mode>, TheoryError> {
-    let fine = column_modes(col, profile, k, m + m.div_ceil(2), length, top)?;
-    let coarse = column_modes(col, profile, k, m, length, top)?;
+    let fine = column_modes(col, profile, k, (m + m.div_ceil(2), length), top, Frame::Steady)?;
+    let coarse = column_modes(col, profile, k, (m, length), top, Frame::Steady)?;
     Ok(coarse
         .into_iter()
         .filter(|c| {
@@ -242,8 +249,9 @@ pub fn converged_modes(
 }
 
 /// A x = s B x with unknowns (N, U, W, Θ) stacked node by node in blocks.
-fn assemble(col: &Column, b: &Base, d: &[Vec<f64>], d2: &[Vec<f64>], k: f64, size: usize, top: Top) -> (Dense, Dense) {
+fn assemble(col: &Column, b: &Base, (d, d2): (&[Vec<f64>], &[Vec<f64>]), k: f64, top: Top, frame: Frame) -> (Dense, Dense) {
     let g = col.gravity;
+    let size = d.len();
     let mut a = Dense::zeros(4 * size, 4 * size);
     let mut bm = Dense::zeros(4 * size, 4 * size);
     let (nn, uu, ww, tt) = (0, size, 2 * size, 3 * size);
@@ -278,6 +286,13 @@ fn assemble(col: &Column, b: &Base, d: &[Vec<f64>], d2: &[Vec<f64>], k: f64, siz
         a[(tt + i, uu + i)] -= c[P] * k;
         a[(tt + i, ww + i)] -= n * c[TZ];
         a[(tt + i, tt + i)] += -k * k * c[KAPPA] + ct_z[i] - c[LOSS_T];
+        if frame == Frame::Cooling {
+            let zeta = transport(col.restitution, n, b.t[i]).cooling;
+            a[(uu + i, uu + i)] += 0.5 * zeta * n;
+            a[(ww + i, ww + i)] += 0.5 * zeta * n;
+            a[(tt + i, nn + i)] += zeta * b.t[i];
+            a[(tt + i, tt + i)] += zeta * n;
+        }
         for j in 0..size {
             let (dij, d2ij) = (d[i][j], d2[i][j]);
             a[(nn + i, ww + j)] -= n * dij;
@@ -387,58 +402,6 @@ fn mode_of(s: (f64, f64), z: &[f64], b: &Base, v: &[Complex64], size: usize) -> 
     }
 }
 
-/// The modes of a uniform gas at rest (density n, temperature T, restitution α, no gravity) at wavevector K in
-/// the thermal scaling of the homogeneous cooling state (time dτ = √T dt; for α = 1 this is plain time at T = 1
-/// units): the shear mode and the three longitudinal modes, as growth rates in units of √T/σ.
-pub fn homogeneous_modes(alpha: f64, n: f64, wavenumber: f64) -> Result<(f64, [(f64, f64); 3]), TheoryError> {
-    let t = 1.0;
-    let tr = transport(alpha, n, t);
-    let (_, pn, pt) = pressure_and_slopes(alpha, n, t);
-    let c = coefficients(alpha, n, t, 0.0, 0.0);
-    let k = wavenumber;
-    let zeta = tr.cooling;
-    let shear = 0.5 * zeta - tr.shear * k * k / n;
-    // (ñ = n₁/n, v, θ = T₁/T) with u₁ = i v e^{ikx}: dñ = k v; dv = −k p_n ñ − k p_T T θ/n − (η+λ)k² v/n + ζv/2;
-    // dθ = [−κk²Tθ − μk² n ñ + p k v − (ζnT)_n n ñ − (ζnT)_T T θ]/(nT) + ζθ.
-    let p = tr.pressure;
-    let m = [
-        [0.0, k, 0.0],
-        [-k * pn, -(tr.shear + tr.bulk) * k * k / n + 0.5 * zeta, -k * pt * t / n],
-        [
-            (-tr.mu * k * k * n - c[LOSS_N] * n) / (n * t),
-            p * k / (n * t),
-            (-tr.conductivity * k * k * t - c[LOSS_T] * t) / (n * t) + zeta,
-        ],
-    ];
-    Ok((shear, eigenvalues3(m)?))
-}
-
-/// Eigenvalues of a real 3×3 matrix ([`eigen`](super::eigen)), largest real part first.
-fn eigenvalues3(m: [[f64; 3]; 3]) -> Result<[(f64, f64); 3], TheoryError> {
-    let mut s = eigenvalues(&Dense::from_fn(3, 3, |i, j| m[i][j]))?;
-    s.sort_by(|p, q| q.0.total_cmp(&p.0));
-    Ok([s[0], s[1], s[2]])
-}
-
-/// The critical wavenumbers of the homogeneous cooling state at restitution α and area fraction φ: the shear
-/// mode's, k⊥ = √(ζn/2η), and the heat (clustering) mode's, where the largest real longitudinal growth rate
-/// crosses zero (bisection on k ∈ (0, k⊥·4)). The periodic box of side L is unstable once 2π/L < k.
-pub fn homogeneous_critical_wavenumbers(alpha: f64, phi: f64) -> Result<(f64, f64), TheoryError> {
-    let n = phi / area_fraction(1.0);
-    let tr = transport(alpha, n, 1.0);
-    let shear = (tr.cooling * n / (2.0 * tr.shear)).sqrt();
-    let growth = |k: f64| homogeneous_modes(alpha, n, k).map(|m| m.1[0].0);
-    let (mut lo, mut hi) = (1e-6 * shear, 4.0 * shear);
-    if growth(hi)? > 0.0 || growth(lo)? <= 0.0 {
-        return Ok((shear, f64::NAN));
-    }
-    for _ in 0..100 {
-        let mid = 0.5 * (lo + hi);
-        if growth(mid)? > 0.0 { lo = mid } else { hi = mid }
-    }
-    Ok((shear, 0.5 * (lo + hi)))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -456,76 +419,6 @@ mod tests {
         assert_eq!(z[0], 0.0);
     }
 
-    /// The uniform elastic gas: at small K the modes are s = ±icK − ΓK² (sound), −D_T K² (heat),
-    /// −νK² (shear), with c² = p_n + p p_T/n² (= 2T for the ideal gas), ν = η/n, D_T = κ/(n c_p), c_p = 2 and
-    /// Γ = ½[(η + λ)/n + (γ − 1) D_T], γ = 2 in the dilute limit (Landau & Lifshitz, Fluid Mechanics §79–80).
-    #[test]
-    fn uniform_elastic_gas_has_sound_heat_and_shear_modes() {
-        let n = 1e-3;
-        let k = 1e-5;
-        let tr = transport(1.0, n, 1.0);
-        let (shear, longitudinal) = homogeneous_modes(1.0, n, k).unwrap();
-        assert!((shear / (-tr.shear / n * k * k) - 1.0).abs() < 1e-9);
-        let d_t = tr.conductivity / (2.0 * n);
-        let gamma = 0.5 * ((tr.shear + tr.bulk) / n + d_t);
-        let c = 2.0f64.sqrt() * (1.0 + std::f64::consts::FRAC_PI_4 * n).sqrt();
-        let sound = longitudinal.iter().find(|s| s.1 > 0.0).unwrap();
-        let heat = longitudinal.iter().find(|s| s.1 == 0.0).unwrap();
-        assert!((sound.1 / (c * k) - 1.0).abs() < 2e-3, "{sound:?} vs c = {c}");
-        assert!((sound.0 / (-gamma * k * k) - 1.0).abs() < 2e-2, "{sound:?} vs Γ = {gamma}");
-        assert!((heat.0 / (-d_t * k * k) - 1.0).abs() < 2e-2, "{heat:?} vs D_T = {d_t}");
-    }
-
-    /// The dilute homogeneous cooling state at α = 0.9: the shear mode's critical box L⊥ = 2π/k⊥ = 6.53σ/φ
-    /// (k⊥ = n√(2πζ*/η*) with BDKS's dilute ζ*, η*), and the clustering mode's critical wavenumber below it
-    /// (Brey, Ruiz-Montero & Cubero 1999: the shear mode goes unstable first).
-    #[test]
-    fn homogeneous_cooling_goes_unstable_at_the_shear_and_heat_wavenumbers() {
-        let phi = 1e-3;
-        let (shear, heat) = homogeneous_critical_wavenumbers(0.9, phi).unwrap();
-        assert!((std::f64::consts::TAU / shear * phi - 6.53).abs() < 0.01, "{}", std::f64::consts::TAU / shear * phi);
-        assert!(heat > 0.0 && heat < shear, "k_heat {heat} vs k_shear {shear}");
-    }
-
-    /// The assembled operator on a uniform elastic gas (g = 0, n = 0.3, T = 1) between two smooth insulating
-    /// walls z = 0, L: its modes are exactly N, U, Θ ∝ cos(lπz/L), W ∝ sin(lπz/L), so every eigenvalue must be
-    /// a mode of the uniform gas at K² = k² + (lπ/L)² — the shear mode −ηK²/n and the roots of the
-    /// longitudinal (sound, heat) system, computed independently by [`homogeneous_modes`].
-    #[test]
-    fn uniform_gas_between_walls_has_the_homogeneous_modes() {
-        let (n, length, k) = (0.3, 10.0, 0.7);
-        let still = BaseLaw::Moving { speed: 0.0, sinusoid: false, flux_weighted: false, restitution: 1.0 };
-        let col = Column { restitution: 1.0, discs_per_width: n * length, gravity: 0.0, base: still, jump: true };
-        let z: Vec<f64> = (0..=400).map(|j| j as f64 * 0.05).collect();
-        let len = z.len();
-        let tr = transport(1.0, n, 1.0);
-        let profile = Profile {
-            n: vec![n; len],
-            phi: vec![area_fraction(n); len],
-            t: vec![1.0; len],
-            p: vec![tr.pressure; len],
-            q: vec![0.0; len],
-            mean_free_path: vec![1.0; len],
-            scale_height: vec![f64::INFINITY; len],
-            z,
-        };
-        let modes = column_modes(&col, &profile, k, 40, length, Top::Wall).unwrap();
-        for l in 0..4 {
-            let big_k = (k * k + (l as f64 * std::f64::consts::PI / length).powi(2)).sqrt();
-            let (shear, longitudinal) = homogeneous_modes(1.0, n, big_k).unwrap();
-            let mut expected = longitudinal.to_vec();
-            if l > 0 {
-                expected.push((shear, 0.0));
-            }
-            for e in expected {
-                let found = modes
-                    .iter()
-                    .any(|m| (m.s.0 - e.0).abs() + (m.s.1.abs() - e.1.abs()).abs() < 1e-6 * (1.0 + e.0.abs()));
-                assert!(found, "l = {l}: {e:?} not among {:?}", modes.iter().take(12).map(|m| m.s).collect::<Vec<_>>());
-            }
-        }
-    }
-
     /// An elastic isothermal column at rest is stable: every converged mode decays, and the spurious
     /// near-neutral density oscillation of the coarse solve (its rate halves from M = 24 to 36) is dropped.
     #[test]
@@ -539,7 +432,7 @@ mod tests {
         };
         let p = solve(&col).unwrap();
         let k = std::f64::consts::PI / 50.0;
-        let raw = column_modes(&col, &p, k, 24, 30.0, Top::Free).unwrap();
+        let raw = column_modes(&col, &p, k, (24, 30.0), Top::Free, Frame::Steady).unwrap();
         let modes = converged_modes(&col, &p, k, 24, 30.0, Top::Free).unwrap();
         assert!(modes.len() >= 10 && modes.len() < raw.len(), "{} of {}", modes.len(), raw.len());
         assert!(modes.iter().all(|m| m.s.0 < 0.0), "{:?}", modes[0].s);

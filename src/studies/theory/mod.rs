@@ -17,8 +17,10 @@ use crate::types::ConfigError;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+mod cooling;
 mod stability;
 
+pub use cooling::{COOLING_COLUMNS, CoolingRow, cooling_command};
 pub use stability::{MapPoint, Stability, map_command, read_line, stability, stability_command};
 
 /// The equations' source, as `--help` and every file header state it.
