@@ -38,6 +38,28 @@ for point in "1 0.65" "2 0.65" "3 0.7" "4 0.85"; do
         --set scenario.epsilon=$2 --out "$work/at_transition_$1" | quiet)" >> "$docs/at_transition.txt"
 done
 cargo test --release --quiet --test cooling_instability -- --nocapture 2>&1 | grep 'α =' > "$docs/cooling.txt"
+$bin theory cooling --restitution 0.9,0.7,0.5 --area-fraction 0.3,0.1,0.05 --out "$work/cooling" | quiet \
+    > "$docs/cooling_modes.txt"
+cp "$work/cooling/cooling.csv" "$docs/cooling.csv"
+# The base state's headline numbers per case, from the base's own law (no engine input): the lowest bin's
+# temperature, the mean height of the mass below 80σ, and the temperature slope over the hydrodynamic bins, with
+# the lowest bin's anisotropy T_yy/T_xx and the theory's Knudsen number there.
+python3 - "$work/grid" "$docs/agreement.csv" > "$docs/base_state.md" <<'PY'
+import csv, sys
+grid, rows = sys.argv[1], list(csv.DictReader(open(sys.argv[2])))
+print("| case | T lowest bin: engine | theory | dev. | ⟨z⟩ below 80σ: engine | theory | dT/dz, λ < H/2: engine | theory | sign | lowest bin: T_yy/T_xx | Kn |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
+for r in rows:
+    f = lambda k: float(r[k])
+    first = next(csv.DictReader(open(f"{grid}/{r['case']}/comparison.csv")))
+    ratio = float(first["T_yy_sim"]) / float(first["T_xx_sim"])
+    gs, ge, gt = f("temperature_slope_sim"), f("temperature_slope_sim_stderr"), f("temperature_slope_theory")
+    sign = "—" if gs != gs or abs(gs) < 2 * ge else ("same" if (gs < 0) == (gt < 0) else "**opposite**")
+    print(f"| {r['case']} | {f('base_temperature_sim'):.2f} ± {f('base_temperature_sim_stderr'):.2f} | "
+          f"{f('base_temperature_theory'):.2f} | {100 * (f('base_temperature_theory') / f('base_temperature_sim') - 1):+.1f}% | "
+          f"{f('mean_height_sim'):.2f} | {f('mean_height_theory'):.2f} | {gs:+.3f} ± {ge:.3f} | {gt:+.3f} | {sign} | "
+          f"{ratio:.3f} | {float(first['knudsen']):.2f} |")
+PY
 # The base layer's density excess against the runs' anisotropy, across the grid's cases (Spearman's rank correlation).
 python3 - "$docs/agreement.csv" > "$docs/anisotropy.txt" <<'PY'
 import csv, sys
@@ -60,6 +82,56 @@ rising = all(
 )
 print(f"Spearman's rank correlation of T_yy/T − 1 and the lowest bin's density excess over the {len(rows)} cases: "
       f"{cov / var:.3f}; within each Nσ of the vibrated beds both rise with ε at every step: {'yes' if rising else 'no'}")
+PY
+# The theory's lateral slope d ln P/d ln N beside the engine's (lateral-eos at the same Nσ and ε, amplitude reading).
+python3 - docs/separation/spinodal_amplitude/spinodal.csv "$docs/map.csv" > "$docs/lateral_slope.md" <<'PY'
+import csv, sys
+theory = {(float(r["n_sigma"]), round(float(r["epsilon"]), 3)): float(r["log_slope"]) for r in csv.DictReader(open(sys.argv[2]))}
+print("| Nσ | ε | engine d ln P/d ln N | theory | theory − engine (engine s.e.) |")
+print("|---|---|---|---|---|")
+for r in csv.DictReader(open(sys.argv[1])):
+    key = (float(r["n_sigma"]), round(float(r["epsilon"]), 3))
+    if key not in theory or theory[key] != theory[key]:
+        continue
+    e, de, t = float(r["log_slope"]), float(r["log_slope_stderr"]), theory[key]
+    print(f"| {key[0]:g} | {key[1]:g} | {e:+.3f} ± {de:.3f} | {t:+.3f} | {(t - e) / de:+.1f} |")
+PY
+# Which part of the slope the theory misses: the engine's vertical integral g N ⟨z⟩ (= ∫p_zz dz, what the isotropic
+# theory's P = ∫p dz is, exactly) beside its lateral P = ∫p_xx dz, from lateral-eos runs at 0.8 N and 1.25 N.
+: > "$docs/slope_parts.csv"
+for point in "1 0.2" "1 0.4" "2 0.3" "4 0.3"; do
+    set -- $point
+    low=$(python3 -c "print($1 * 0.8)") high=$(python3 -c "print($1 * 1.25)")
+    $bin lateral-eos scenes/paper.toml --set scenario.n_sigma=$1 --set scenario.epsilon=$2 --n-sigma "$low,$high" \
+        --replicas 2 --out "$work/slope_parts_$1_$2" | quiet > /dev/null
+    python3 - "$work/slope_parts_$1_$2" "$1" "$2" "$docs/map.csv" >> "$docs/slope_parts.csv" <<'PY'
+import csv, glob, json, math, sys
+root, n_sigma, eps = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+points = {}
+for f in glob.glob(root + "/n_*/r*/summary.json"):
+    n = float(f.split("/n_")[-1].split("/")[0])
+    lp = json.load(open(f))["observables"]["lateral_pressure"]
+    points.setdefault(n, []).append([lp[k][x] for k in ("pressure", "weight_moment") for x in ("mean", "stderr")])
+def slope(i):
+    (a, va), (b, vb) = sorted(points.items())[0], sorted(points.items())[-1]
+    mean = lambda v: sum(r[i] for r in v) / len(v)
+    err = lambda v: math.sqrt(sum(r[i + 1] ** 2 for r in v)) / len(v)
+    return (math.log(mean(vb) / mean(va)) / math.log(b / a),
+            math.hypot(err(vb) / mean(vb), err(va) / mean(va)) / math.log(b / a))
+theory = next(float(r["log_slope"]) for r in csv.DictReader(open(sys.argv[4]))
+              if float(r["n_sigma"]) == n_sigma and abs(float(r["epsilon"]) - eps) < 1e-9)
+(lat, dlat), (ver, dver) = slope(0), slope(2)
+print(f"{n_sigma:g},{eps:g},{lat},{dlat},{ver},{dver},{theory}")
+PY
+done
+python3 - "$docs/slope_parts.csv" > "$docs/slope_parts.md" <<'PY'
+import sys
+print("| Nσ | ε | engine: lateral ∫p_xx dz | engine: vertical g N ⟨z⟩ | theory (isotropic: both) | anisotropy part (lateral − vertical) | theory − engine vertical |")
+print("|---|---|---|---|---|---|---|")
+for line in open(sys.argv[1]):
+    n, e, lat, dlat, ver, dver, th = line.strip().split(",")
+    lat, dlat, ver, dver, th = map(float, (lat, dlat, ver, dver, th))
+    print(f"| {n} | {e} | {lat:+.3f} ± {dlat:.3f} | {ver:+.3f} ± {dver:.3f} | {th:+.3f} | {lat - ver:+.3f} ± {(dlat ** 2 + dver ** 2) ** 0.5:.3f} | {th - ver:+.3f} ± {dver:.3f} |")
 PY
 # Predicted onsets beside the measured ones, per Nσ (— where a file has no row).
 awk -F, '
@@ -91,14 +163,11 @@ block = "\n".join([
     "",
     (docs / "agreement.md").read_text().strip(),
     "",
-    "Where they disagree, measured: the base's energy-flux law (columns with the bases' laws against those with the",
-    "measured base temperature), and with the measured base temperature a base layer in which the theory is denser",
-    "than the engine, by about the gas's vertical anisotropy T_yy/T that the isotropic pressure leaves out",
-    "([theory.md](theory.md), section 1). The hydrodynamic bins of every case by height above the base:",
+    "Where they disagree, measured ([theory.md](theory.md), section 1): the beds whose base layer has a Knudsen",
+    "number near 0.3 (Nσ = 1, vibrated and thermal alike), where the theory's base temperature is 9–22% low and its",
+    "temperature gradient has the wrong sign; from the base's own law, with no engine input:",
     "",
-    (docs / "base_layer.md").read_text().strip(),
-    "",
-    (docs / "anisotropy.txt").read_text().strip() + ".",
+    (docs / "base_state.md").read_text().strip(),
     "",
     "Predicted onset beside the measured transition (ε, amplitude reading; \"or below\": already at the first",
     "scanned ε, \"none\": at no scanned ε up to 0.9):",
@@ -140,8 +209,9 @@ Navier–Stokes transport of smooth inelastic discs at the Enskog level, d = 2, 
 ## 1. The base state against the engine
 
 `granular theory profile SCENE --grid`: the steady, laterally uniform column (dp/dz = −ng, dq/dz = −ζnT,
-q = −κT′ − μn′) with each base's own energy-flux law (a Maxwellian gas at the base's n and T meets the wall's
-velocity statistics; the thermal wall re-emits at T_w, which implies a temperature jump), simulated in a box of
+q = −κT′ − μn′) with each base's own energy-flux law (a Maxwellian gas at the base's temperature meets the
+wall's velocity statistics at the rate n_w√(T/2π) set by the wall's contact density n_w = p/T, the contact
+theorem; the thermal wall re-emits at T_w at the same rate, which implies a temperature jump), simulated in a box of
 W = 100 for 6000 time units. Deviations are max |theory/simulation − 1| over the height bins (1 ≤ z ≤ 80σ,
 simulated density known to 10%); "λ < H/2" marks bins where the theory's mean free path is below half its
 density scale height. The last two columns solve the same equations with the simulation's own temperature in its
@@ -166,14 +236,37 @@ TEXT
 cat "$docs/base_layer.md"
 cat <<'TEXT'
 
-With the measured base temperature the deviations shrink with height (the columns "measured base T" of the
-table just above): what departs is the base layer, and there the theory is denser than the engine (column "n
-excess, lowest bin" of the first table, signed). That excess follows the gas's anisotropy: the vibrating base feeds vertical motion, so
-the vertical temperature T_yy = 2T − T_xx (column T_yy/T − 1, from the run's whole-bed T_xx) exceeds the mean T
-that the isotropic Navier–Stokes pressure p = nTZ(φ) uses. The weight above the base, N g per unit width, is
-carried by n T_yy Z in the engine and by n T Z in the theory, so the theory needs more density by about T_yy/T
-where the anisotropy sits, at the base. The whole-bed T_xx dilutes that local anisotropy (most in the deep beds),
-so the excess is larger than the whole-bed figure; how closely the two move together over the grid:
+### The headline numbers, from the base's own law
+
+No engine number enters these: the lowest bin's temperature (z ≥ 1σ), the mean height of the mass below 80σ
+(the observer's range, both sides cut there), and the least-squares dT/dz over the bins with λ < H/2 (engine
+error from its bins' errors; "sign": the engine's slope beyond 2 s.e. and the theory's of the same sign), with the
+lowest bin's anisotropy T_yy/T_xx and the theory's Knudsen number there. `comparison.csv` of every case carries
+T_xx and T_yy per bin (`temperature_components.csv` of the run).
+
+TEXT
+cat "$docs/base_state.md"
+cat <<'TEXT'
+
+The wall's collision rate used to be n₀√(T/2π) with the bulk density n₀: low by the factor p/(n₀T) =
+1 + (1 + α)φχ (1.14 at the base of Nσ = 1, ε = 0.2), so the base's input was low and the base temperature came
+out 8.68 there against the engine's 11.5. With the contact density, measured from the table:
+
+- The base temperature is within 3.3% of the engine's where the lowest bin's Knudsen number is at most 0.05
+  (Nσ = 4, 8), 7–10% low at Kn = 0.08–0.13 (Nσ = 2) and 9–22% low at Kn ≈ 0.3 (Nσ = 1). The two thermal walls
+  are isotropic in the lowest bin (T_yy/T_xx ≈ 1.01) and still 11% low: the deficit follows the base layer's
+  Knudsen number, not its anisotropy.
+- dT/dz has the engine's sign in every case whose base has Kn ≤ 0.13 and the opposite sign in every case at
+  Kn ≈ 0.3, the thermal walls included. There the theory has T′ > 0 while q > 0, so −μn′ > q: the μ∇n part of
+  the heat flux carries more than the whole flux, where the engine's heat flows down its temperature gradient.
+  The Navier–Stokes heat law stops at a base layer of Kn ≈ 0.3, although the λ < H/2 criterion calls it
+  hydrodynamic.
+
+With the measured base temperature instead (the "measured base T" columns) the theory is denser than the engine
+in the lowest bin (column "n excess, lowest bin", signed), by about the gas's vertical anisotropy: the vibrating
+base feeds vertical motion, so T_yy = 2T − T_xx (column T_yy/T − 1, whole bed) exceeds the T that the isotropic
+pressure p = nTZ(φ) uses, and the weight N g is carried by n T_yy Z in the engine and by n T Z in the theory.
+How closely the two move together over the grid:
 
 ```
 TEXT
@@ -196,7 +289,10 @@ cat <<'TEXT'
 
 `granular theory stability SCENE`: the full linearised equations about the z-dependent base state, k = mπ/W,
 Chebyshev collocation in z (40 and 60 nodes; modes that move by more than 2% between them are dropped), QZ.
-The paper's bed, then a bed the theory finds unstable:
+The paper's bed, then a deeper one (Nσ = 8, ε = 0.7). With the base's contact-density law the paper's bed is
+unstable in the theory as in the engine (earlier versions of this page found it stable, s = −0.072), but its
+growth rate is below the map's threshold of 10⁻³ and its domain holds two thirds of the mass, most of it in the
+Knudsen layer: a weak verdict.
 
 ```
 TEXT
@@ -228,6 +324,34 @@ cat <<'TEXT'
 
 [map.svg](theory/map.svg), data in [map.csv](theory/map.csv) and [neutral.csv](theory/neutral.csv).
 
+At W = 624 the fastest converged mode decays at every ε for Nσ ≤ 4 (map.csv, growth_rate): the lateral mass
+mode, whose rate goes as k² (k = π/624), is not among the converged modes above s = 10⁻³, so that column cannot
+show the separation and the map's onset is the long-wave one. The theory's lateral slope beside the engine's
+(`lateral-eos --spinodal`, docs/separation.md, the same Nσ and ε):
+
+TEXT
+cat "$docs/lateral_slope.md"
+cat <<'TEXT'
+
+The theory has the engine's sign and size at ε = 0.1 (0.5–3.3 engine s.e. apart) and falls faster with ε, so it
+crosses zero earlier: ε = 0.274, 0.254, 0.168 at Nσ = 1, 2, 4 against the measured spinodal 0.440, 0.336, 0.184
+(and ε_c = 0.61, 0.64, 0.82 at W = 624). Which term decides the sign: an isotropic column has
+P = ∫p dz = g∫m dz = g N⟨z⟩ exactly, so d ln P/d ln N = 1 + d ln⟨z⟩/d ln N, negative when the bed's mean height
+falls faster than 1/N as discs are added.
+The engine's lateral P = ∫p_xx dz is not its g N⟨z⟩ = ∫p_zz dz (their ratio is 0.73–0.95), so the difference
+splits in two, measured from lateral-eos runs at 0.8 N and 1.25 N (2 replicas each):
+
+TEXT
+cat "$docs/slope_parts.md"
+cat <<'TEXT'
+
+The anisotropy part (P_xx/P_zz rising with N), which an isotropic theory cannot have, is positive at every point
+and beyond 3 s.e. only at Nσ = 1, ε = 0.4 (+0.060 ± 0.018). The mean-height part, the theory's ⟨z⟩ falling faster
+with N than the engine's, is zero within error at Nσ = 1, ε = 0.2 and negative beyond 3 s.e. at Nσ = 1, ε = 0.4
+(−0.081 ± 0.015) and Nσ = 4, ε = 0.3 (−0.031 ± 0.008): there the theory's energy balance (how the base's input
+and the bed's dissipation share out as N changes) moves the onset down; which of its terms is off is not
+measured here.
+
 The beds just above the measured transition, in the theory (8 lateral modes), with the share of their mass in
 the Knudsen layer:
 
@@ -239,10 +363,31 @@ cat <<'TEXT'
 
 ## 4. The solver's textbook check: homogeneous cooling
 
-`tests/cooling_instability.rs`: the critical box size L⊥ = 2π/k⊥ of the shear mode (k⊥ = √(ζn/2η)) and the
-clustering mode's L∥ from the same transport; engine runs in periodic boxes at 0.6 L⊥ and 1.6 L⊥ after 200
-collisions per disc. R is the coarse-grained flow energy over its uniform-gas value (criterion R < 2 below, R > 5
-above, stated before the runs); the second number is the cell-count variance over its Poisson value.
+`granular theory cooling --restitution A --area-fraction F` (lists allowed) writes `cooling.csv`: the critical
+periodic box sides L⊥ = 2π/k⊥ of the shear mode and L∥ of the clustering (longitudinal) mode, from the 3 × 3
+linearisation of `src/theory/cooling.rs` (derived in its doc comment) and again from the bed's own Chebyshev/QZ
+operator, on a uniform walled column without gravity in the cooling frame ([cooling.csv](theory/cooling.csv)):
+
+```
+TEXT
+cat "$docs/cooling_modes.txt"
+cat <<'TEXT'
+```
+
+`tests/cooling_modes.rs` checks both against the dilute closed forms (Brey, Ruiz-Montero & Cubero 1999 with the
+Brey–Dufty–Kim–Santos coefficients) to 10⁻⁵ and the Enskog singular-matrix condition (Garzó 2005) at φ = 0.1–0.3
+to 10⁻⁵, the two solvers to 10⁻⁶. The clustering box is the larger everywhere (L∥/L⊥ = 1.15–1.98): the shear mode
+goes unstable first. Until this correction the θ equation carried the density derivative of the energy loss
+ζnT instead of the cooling rate's, which doubles the density–cooling coupling: L∥ came out √3 too short (72.7σ
+instead of 120.8σ at α = 0.9, φ = 0.1, and below L⊥ at α = 0.7, φ = 0.05), the "clustering before shear" that
+earlier versions of this page showed.
+
+`tests/cooling_instability.rs`: engine runs in periodic boxes at 0.6 L⊥ and 1.6 L⊥ after 200 collisions per disc.
+R is the coarse-grained flow energy over its uniform-gas value (criterion R < 2 below, R > 5 above, stated before
+the runs); the second number is the cell-count variance over its Poisson value. The α = 0.9 box at 1.6 L⊥ = 98.9σ
+is below L∥ = 120.8σ, yet its density variance is 3.9 times Poisson beside vortices of R = 75 (the α = 0.7 box,
+124.9σ, sits at L∥ = 124.2σ): the test does not tell a linear clustering mode from clustering that the vortices
+drive.
 
 ```
 TEXT

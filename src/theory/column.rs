@@ -103,18 +103,26 @@ const NODES: usize = 1200;
 /// μ term makes the Navier–Stokes temperature grow as a power of 1/m (T ∝ m^{−μ*/(κ*−μ*)} in the dilute limit).
 const TOP: f64 = 1e-5;
 
-/// The energy per unit time and length a base gives a gas at density `n0` and temperature `t0` just above it
-/// (negative: the gas loses energy to it). For a moving wall, an incoming disc of normal speed c (flux
-/// n₀ c g(c) dc, g the Maxwellian of the normal velocity) meets the wall at velocity U and leaves at
-/// U + e_w(c + U), gaining ΔE = ½[((1+e_w)U + e_w c)² − c²]; U is a sinusoid's velocity at a phase weighted by the
-/// relative speed max(0, c + U) (flux weighting) or drawn plainly among U > −c (midpoint rules: 480 speeds up to
-/// 7√T₀ and 256 phases). A thermal wall re-emits each incoming disc (mean energy 3T₀/2 for a Maxwellian in
-/// 2D) with mean energy 3T_w/2: Q = (3/2) n₀ √(T₀/2π) (T_w − T₀), the kinetic boundary condition that implies
-/// a temperature jump T₀ < T_w wherever heat flows into the bed.
-pub fn base_energy_flux(base: &BaseLaw, n0: f64, t0: f64) -> f64 {
+/// The number density of disc centres in contact with a wall under a gas of density `n` and temperature `t`:
+/// n_w = p/T, the wall's contact theorem (the momentum the wall receives per unit time and length, n_w T, must
+/// carry the gas's normal stress p). It is n in the dilute limit and n(1 + (1 + α)φχ) at finite density: the
+/// contact value χ, not the bulk density, sets how often discs meet the wall.
+pub fn wall_contact_density(alpha: f64, n: f64, t: f64) -> f64 {
+    super::kinetic::inelastic_pressure(alpha, n, t) / t
+}
+
+/// The energy per unit time and length a base gives a gas at temperature `t0` whose contact density at the
+/// wall is `contact` ([`wall_contact_density`]; negative: the gas loses energy to it). For a moving wall, an
+/// incoming disc of normal speed c (flux n_w c g(c) dc, g the Maxwellian of the normal velocity) meets the wall
+/// at velocity U and leaves at U + e_w(c + U), gaining ΔE = ½[((1+e_w)U + e_w c)² − c²]; U is a sinusoid's
+/// velocity at a phase weighted by the relative speed max(0, c + U) (flux weighting) or drawn plainly among
+/// U > −c (midpoint rules: 480 speeds up to 7√T₀ and 256 phases). A thermal wall re-emits each incoming disc
+/// (mean energy 3T₀/2 for a Maxwellian in 2D) with mean energy 3T_w/2: Q = (3/2) n_w √(T₀/2π) (T_w − T₀), the
+/// kinetic boundary condition that implies a temperature jump T₀ < T_w wherever heat flows into the bed.
+pub fn base_energy_flux(base: &BaseLaw, contact: f64, t0: f64) -> f64 {
     let BaseLaw::Moving { speed, sinusoid, flux_weighted, restitution: e } = *base else {
         let BaseLaw::Thermal { temperature } = *base else { unreachable!("two kinds of base law") };
-        return 1.5 * n0 * (t0 / std::f64::consts::TAU).sqrt() * (temperature - t0);
+        return 1.5 * contact * (t0 / std::f64::consts::TAU).sqrt() * (temperature - t0);
     };
     let phases: Vec<f64> = if sinusoid {
         (0..256).map(|j| speed * (std::f64::consts::PI * (j as f64 + 0.5) / 256.0).cos()).collect()
@@ -143,7 +151,7 @@ pub fn base_energy_flux(base: &BaseLaw, n0: f64, t0: f64) -> f64 {
             total += c * density * gained / weight * dc;
         }
     }
-    n0 * total
+    contact * total
 }
 
 /// Integrate from the top at temperature `t_top` down to the base; the rows run from the top down.
@@ -188,13 +196,13 @@ fn integrate(col: &Column, t_top: f64) -> Option<Vec<[f64; 4]>> {
     Some(rows)
 }
 
-/// The base condition's residual of an integration: q − Q(n₀, T₀), or T₀ − T_w for a thermal wall without
+/// The base condition's residual of an integration: q − Q(n_w, T₀), or T₀ − T_w for a thermal wall without
 /// a temperature jump.
 fn residual(col: &Column, rows: &[[f64; 4]]) -> f64 {
     let [_, t0, q0, n0] = rows[rows.len() - 1];
     match col.base {
         BaseLaw::Thermal { temperature } if !col.jump => t0 - temperature,
-        ref law => q0 - base_energy_flux(law, n0, t0),
+        ref law => q0 - base_energy_flux(law, wall_contact_density(col.restitution, n0, t0), t0),
     }
 }
 
@@ -323,8 +331,9 @@ mod tests {
     }
 
     /// The flux a sinusoidal, elastic, flux-weighted wall gives a Maxwellian gas is 4⟨U²⟩ per collision at
-    /// small U/√T: Q = n₀√(T₀/2π) · 2(aω)² (⟨U²⟩ = ½(aω)²), and the plain draw gives half of it; the sawtooth
-    /// gives Q = n₀[(1+e)²V²√(T/2π)/2 + e(1+e)V T/2 + (e²−1)T√(T/2π)].
+    /// small U/√T: Q = n_w√(T₀/2π) · 2(aω)² (⟨U²⟩ = ½(aω)²), and the plain draw gives half of it; the sawtooth
+    /// gives Q = n_w[(1+e)²V²√(T/2π)/2 + e(1+e)V T/2 + (e²−1)T√(T/2π)]. The contact density is n in the dilute
+    /// limit and p/T at any density (for elastic discs n(1 + 2φχ), the hard-disc virial pressure).
     #[test]
     fn base_flux_is_the_kinetic_balance() {
         let (n0, t0, aw) = (0.1, 10.0, 0.3);
@@ -345,6 +354,10 @@ mod tests {
         assert_eq!(base_energy_flux(&BaseLaw::Thermal { temperature: t0 }, n0, t0), 0.0);
         let hot = base_energy_flux(&BaseLaw::Thermal { temperature: 2.0 * t0 }, n0, t0);
         assert!((hot - 1.5 * per_collision * t0).abs() < 1e-12);
+        assert!((wall_contact_density(0.7, 1e-9, t0) / 1e-9 - 1.0).abs() < 1e-8);
+        let (n, phi) = (0.4, crate::theory::area_fraction(0.4));
+        let virial = n * (1.0 + 2.0 * phi * crate::theory::contact_value(phi));
+        assert!((wall_contact_density(1.0, n, t0) / virial - 1.0).abs() < 1e-12);
     }
 
     /// A driven inelastic column: the base's flux equals the column's total dissipation ∫ζnT dz (the energy
@@ -355,7 +368,7 @@ mod tests {
         let base = BaseLaw::Moving { speed: 2.77, sinusoid: true, flux_weighted: true, restitution: 1.0 };
         let col = Column { restitution: 0.9, discs_per_width: 1.0, gravity: 1.0, base, jump: true };
         let p = solve(&col).unwrap();
-        let input = base_energy_flux(&base, p.n[0], p.t[0]);
+        let input = base_energy_flux(&base, wall_contact_density(0.9, p.n[0], p.t[0]), p.t[0]);
         let loss: f64 = (1..p.z.len())
             .map(|k| {
                 let f = |i: usize| transport(0.9, p.n[i], p.t[i]).cooling * p.n[i] * p.t[i];

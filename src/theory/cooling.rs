@@ -201,7 +201,7 @@ pub fn collocation_critical_wavenumbers(alpha: f64, phi: f64) -> Result<(f64, f6
 fn root(f: &dyn Fn(f64) -> Result<f64, TheoryError>, lo: f64, hi: f64) -> Result<f64, TheoryError> {
     let (mut a, mut b) = (lo, hi);
     let (mut fa, mut fb) = (f(a)?, f(b)?);
-    if !(fa * fb < 0.0) {
+    if fa * fb >= 0.0 || (fa * fb).is_nan() {
         return Err(TheoryError::NoSolution(format!(
             "no sign change of the growth rate between k = {lo:.6e} ({fa:.3e}) and {hi:.6e} ({fb:.3e})"
         )));
@@ -307,8 +307,3 @@ mod tests {
         }
     }
 }
-
-
-
-
-

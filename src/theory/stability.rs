@@ -13,7 +13,7 @@
 //! which [`cooling`](super::cooling) checks against their closed forms.
 
 use super::TheoryError;
-use super::column::{Column, Profile, base_energy_flux};
+use super::column::{Column, Profile, base_energy_flux, wall_contact_density};
 use super::eigen::{Complex64, Dense, generalized};
 use super::kinetic::{pressure_and_slopes, transport};
 use crate::types::BaseLaw;
@@ -249,7 +249,14 @@ pub fn converged_modes(
 }
 
 /// A x = s B x with unknowns (N, U, W, Θ) stacked node by node in blocks.
-fn assemble(col: &Column, b: &Base, (d, d2): (&[Vec<f64>], &[Vec<f64>]), k: f64, top: Top, frame: Frame) -> (Dense, Dense) {
+fn assemble(
+    col: &Column,
+    b: &Base,
+    (d, d2): (&[Vec<f64>], &[Vec<f64>]),
+    k: f64,
+    top: Top,
+    frame: Frame,
+) -> (Dense, Dense) {
     let g = col.gravity;
     let size = d.len();
     let mut a = Dense::zeros(4 * size, 4 * size);
@@ -343,9 +350,12 @@ fn boundary_rows(col: &Column, b: &Base, d: &[Vec<f64>], k: f64, size: usize, to
                 BaseLaw::Thermal { .. } if !col.jump => a[(tt + i, tt + i)] = 1.0,
                 ref law => {
                     flux_row(a);
+                    // Q = n_w F(T) with the contact density n_w = p/T: ∂n_w/∂n = p_n/T, and ∂n_w/∂T = 0 (p ∝ T).
                     let (n, t) = (b.n[0], b.t[0]);
-                    let q_n = base_energy_flux(law, 1.0, t);
-                    let q_t = (base_energy_flux(law, n, t * (1.0 + 1e-6)) - base_energy_flux(law, n, t * (1.0 - 1e-6)))
+                    let contact = wall_contact_density(col.restitution, n, t);
+                    let q_n = base_energy_flux(law, 1.0, t) * c[PN] / t;
+                    let q_t = (base_energy_flux(law, contact, t * (1.0 + 1e-6))
+                        - base_energy_flux(law, contact, t * (1.0 - 1e-6)))
                         / (2e-6 * t);
                     a[(tt + i, nn + i)] -= q_n;
                     a[(tt + i, tt + i)] -= q_t;

@@ -192,6 +192,10 @@ struct Histograms {
     gr_norm: [Vec<f64>; 2],
     height_count: Vec<f64>,
     height_v2: Vec<f64>,
+    /// Σ v_x² per height bin. Not in the positional record (checkpoints append it after the observer, so earlier
+    /// ones still load); empty in a block resumed from such an earlier checkpoint, which is then left out.
+    #[serde(skip)]
+    height_vx2: Vec<f64>,
     /// Rough discs: Σ I ω² per height bin (empty for smooth discs).
     #[serde(default)]
     height_spin: Vec<f64>,
@@ -212,6 +216,7 @@ impl Histograms {
             gr_norm: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
             height_count: vec![0.0; HEIGHT_BINS],
             height_v2: vec![0.0; HEIGHT_BINS],
+            height_vx2: vec![0.0; HEIGHT_BINS],
             height_spin: vec![],
             flux: [vec![], vec![]],
             strip_count: [0.0; 2],
@@ -262,7 +267,8 @@ mod spectra;
 
 pub use report::{BoxReport, BoxSummary, SeriesRow};
 pub use tables::{
-    ColumnTable, FluxTable, PairTable, ProfileTable, SpectrumTable, SpinProfileTable, VelocityTable, WelchTable,
+    ColumnTable, ComponentProfileTable, FluxTable, PairTable, ProfileTable, SpectrumTable, SpinProfileTable,
+    VelocityTable, WelchTable,
 };
 
 impl BoxObserver {
@@ -367,6 +373,9 @@ impl BoxObserver {
             if b >= 0.0 && (b as usize) < HEIGHT_BINS {
                 block.height_count[b as usize] += 1.0;
                 block.height_v2[b as usize] += 0.5 * (v[0] * v[0] + v[1] * v[1]);
+                if let Some(e) = block.height_vx2.get_mut(b as usize) {
+                    *e += v[0] * v[0];
+                }
             }
         }
         // Samples are far enough apart that the previous strip is an uncorrelated reference.
@@ -474,11 +483,25 @@ impl Observer for BoxObservable {
     }
 
     fn save_state(&self) -> Vec<u8> {
-        save_postcard(&self.live)
+        // The positional observer, then each block's Σ v_x² (appended: a checkpoint that ends after the
+        // observer is an earlier version's, and loads with those sums empty).
+        let mut state = save_postcard(&self.live);
+        let components: Vec<&Vec<f64>> =
+            self.live.iter().flat_map(|o| o.blocks.iter().map(|b| &b.height_vx2)).collect();
+        state.extend(save_postcard(&components));
+        state
     }
 
     fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError> {
-        self.live = load_postcard(state)?;
+        let (live, rest): (Option<BoxObserver>, &[u8]) =
+            postcard::take_from_bytes(state).map_err(|e| ReadError::State(e.to_string()))?;
+        self.live = live;
+        if !rest.is_empty() {
+            let components: Vec<Vec<f64>> = load_postcard(rest)?;
+            for (block, sums) in self.live.iter_mut().flat_map(|o| o.blocks.iter_mut()).zip(components) {
+                block.height_vx2 = sums;
+            }
+        }
         Ok(())
     }
 }

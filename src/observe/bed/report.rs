@@ -34,6 +34,9 @@ pub struct BoxReport {
     pub structure_factor: StructureFactor,
     /// Rough discs: the rotational temperature profile (`spin_profiles.csv`); `None` for smooth discs.
     pub spin_profiles: Option<SpinProfileTable>,
+    /// T_xx and T_yy against height (`temperature_components.csv`); `None` when read from a run written before
+    /// the table existed.
+    pub components: Option<ComponentProfileTable>,
 }
 
 csv_row! {
@@ -110,6 +113,7 @@ impl BoxObserver {
             temperature: (temperature, temperature_stderr),
             spin,
             flux: [(flux_low, flux_low_stderr), (flux_high, flux_high_stderr)],
+            components: [(xx, xx_err), (yy, yy_err)],
         } = c;
         let heights: Vec<f64> = (0..HEIGHT_BINS).map(|b| (b as f64 + 0.5) * HEIGHT_BIN).collect();
         let spin_profiles = spin.map(|[(t, t_err), (r, r_err)]| SpinProfileTable {
@@ -156,6 +160,13 @@ impl BoxObserver {
             series: self.series_rows(),
             structure_factor,
             spin_profiles,
+            components: Some(ComponentProfileTable {
+                height: heights.clone(),
+                temperature_xx: xx,
+                temperature_xx_stderr: xx_err,
+                temperature_yy: yy,
+                temperature_yy_stderr: yy_err,
+            }),
         }
     }
 
@@ -229,6 +240,8 @@ struct Curves {
     temperature: Curve,
     /// Rough discs: rotational temperature and T_rot/T against height.
     spin: Option<[Curve; 2]>,
+    /// T_xx and T_yy against height, over the blocks that carry Σ v_x².
+    components: [Curve; 2],
     /// Net horizontal flux per column, below and above the split.
     flux: [Curve; 2],
 }
@@ -279,6 +292,27 @@ impl Curves {
                 ]
             }),
             flux: [flux(0), flux(1)],
+            components: {
+                let full: Vec<&Histograms> =
+                    blocks.iter().copied().filter(|b| b.height_vx2.len() == HEIGHT_BINS).collect();
+                let of = |yy: bool| {
+                    over_blocks(
+                        &full
+                            .iter()
+                            .map(|b| {
+                                (0..HEIGHT_BINS)
+                                    .map(|k| {
+                                        let (c, xx) = (b.height_count[k], b.height_vx2[k]);
+                                        let value = if yy { 2.0 * b.height_v2[k] - xx } else { xx };
+                                        if c > 0.0 { value / c } else { f64::NAN }
+                                    })
+                                    .collect()
+                            })
+                            .collect::<Vec<_>>(),
+                    )
+                };
+                [of(false), of(true)]
+            },
         }
     }
 }
@@ -388,6 +422,7 @@ impl BoxReport {
         ]
         .into_iter()
         .chain(self.spin_profiles.as_ref().map(SpinProfileTable::file))
+        .chain(self.components.as_ref().map(ComponentProfileTable::file))
         .collect()
     }
 
@@ -436,6 +471,11 @@ impl BoxReport {
             structure_factor,
             spin_profiles: if dir.join(SpinProfileTable::FILE).exists() {
                 Some(SpinProfileTable::read(dir)?)
+            } else {
+                None
+            },
+            components: if dir.join(ComponentProfileTable::FILE).exists() {
+                Some(ComponentProfileTable::read(dir)?)
             } else {
                 None
             },

@@ -144,6 +144,24 @@ csv_table! {
 }
 
 csv_table! {
+    /// The kinetic temperature's components against height, T_xx = ⟨v_x²⟩ and T_yy = ⟨v_y²⟩ (the temperature of
+    /// `profiles.csv` is their mean), each with its standard error over blocks of 200 samples. A run resumed from
+    /// a checkpoint written before this table existed leaves the block it resumed in out.
+    ComponentProfileTable = "temperature_components.csv" {
+        /// Bin centres, height above the base's mean plane.
+        height,
+        /// ⟨v_x²⟩.
+        temperature_xx,
+        /// Its standard error.
+        temperature_xx_stderr,
+        /// ⟨v_y²⟩.
+        temperature_yy,
+        /// Its standard error.
+        temperature_yy_stderr,
+    }
+}
+
+csv_table! {
     /// Temporal spectrum of Ñ(x, t), power summed over x.
     SpectrumTable = "spectrum.csv" {
         /// Radian frequencies.

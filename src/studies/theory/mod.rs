@@ -81,6 +81,8 @@ pub struct Bin {
     pub measured_base: (f64, f64),
     /// The theory's local Knudsen number λ/H there.
     pub knudsen: f64,
+    /// Simulated T_xx and T_yy with their standard errors (NaN for a run without `temperature_components.csv`).
+    pub components: [(f64, f64); 2],
 }
 
 impl Bin {
@@ -105,6 +107,15 @@ pub struct Comparison {
     /// The run's anisotropy T_yy/T − 1 (T_yy = 2T − T_xx over the whole bed): the vertical temperature's excess
     /// over the isotropic one that Navier–Stokes pressure assumes.
     pub anisotropy: f64,
+    /// The simulated temperature in the lowest bin (z ≥ 1) with its standard error, and the theory's there (from
+    /// the base's own law: no engine input).
+    pub base_temperature: ((f64, f64), f64),
+    /// The mean height of disc centres above the base over the observer's height range (0–80σ; the mass above
+    /// it is not in either), simulated and in the theory.
+    pub mean_height: (f64, f64),
+    /// The least-squares slope dT/dz over the hydrodynamic bins (λ < H/2): simulated with its standard error
+    /// (from the bins' errors), and the theory's over the same bins (NaN with fewer than 3 such bins).
+    pub temperature_slope: ((f64, f64), f64),
 }
 
 impl Comparison {
@@ -211,21 +222,82 @@ fn compare(
                 theory,
                 measured_base,
                 knudsen: p.knudsen(z - CONTACT),
+                components: match &r.components {
+                    Some(c) => [
+                        (c.temperature_xx[k], c.temperature_xx_stderr[k]),
+                        (c.temperature_yy[k], c.temperature_yy_stderr[k]),
+                    ],
+                    None => [(f64::NAN, f64::NAN); 2],
+                },
             });
         }
     }
-    Ok(Comparison { label: label.into(), n_sigma: scenario.n_sigma, epsilon: scenario.epsilon, bins, anisotropy })
+    let (base_temperature, mean_height) = headline(&r, p, first.unwrap_or(0));
+    let temperature_slope = slope_over(&bins.iter().filter(|b| b.hydrodynamic()).collect::<Vec<_>>());
+    Ok(Comparison {
+        label: label.into(),
+        n_sigma: scenario.n_sigma,
+        epsilon: scenario.epsilon,
+        bins,
+        anisotropy,
+        base_temperature,
+        mean_height,
+        temperature_slope,
+    })
+}
+
+/// The lowest bin's simulated temperature (± s.e.) beside the theory's there, and the mean height of the mass
+/// inside the observer's height range, simulated and in the theory (both cut at the range's top).
+fn headline(r: &BoxReport, p: &Profile, k: usize) -> (((f64, f64), f64), (f64, f64)) {
+    let z_first = r.profiles.height[k];
+    let base_temperature = (
+        (r.profiles.temperature[k], r.profiles.temperature_stderr[k]),
+        p.at(z_first - CONTACT).map_or(f64::NAN, |t| t.1),
+    );
+    let (mut zn, mut nn) = (0.0, 0.0);
+    for (z, n) in r.profiles.height.iter().zip(&r.profiles.density) {
+        if n.is_finite() {
+            zn += z * n;
+            nn += n;
+        }
+    }
+    let h = &r.profiles.height;
+    let top = if h.len() > 1 { h[h.len() - 1] + 0.5 * (h[1] - h[0]) } else { f64::INFINITY };
+    let (mut zt, mut nt) = (0.0, 0.0);
+    for j in 1..p.z.len() {
+        if p.z[j] + CONTACT > top {
+            break;
+        }
+        let dz = p.z[j] - p.z[j - 1];
+        zt += 0.5 * (p.z[j] * p.n[j] + p.z[j - 1] * p.n[j - 1]) * dz;
+        nt += 0.5 * (p.n[j] + p.n[j - 1]) * dz;
+    }
+    (base_temperature, (zn / nn, zt / nt + CONTACT))
+}
+
+/// The least-squares slope of T against z over `bins`: the simulation's with its standard error (the bins'
+/// errors propagated through the fit's weights, bins independent) and the theory's; NaN below 3 bins.
+fn slope_over(bins: &[&Bin]) -> ((f64, f64), f64) {
+    if bins.len() < 3 {
+        return ((f64::NAN, f64::NAN), f64::NAN);
+    }
+    let m = bins.len() as f64;
+    let zbar = bins.iter().map(|b| b.z).sum::<f64>() / m;
+    let sxx: f64 = bins.iter().map(|b| (b.z - zbar).powi(2)).sum();
+    let fit = |y: &dyn Fn(&Bin) -> f64| bins.iter().map(|b| (b.z - zbar) * y(b)).sum::<f64>() / sxx;
+    let error = bins.iter().map(|b| ((b.z - zbar) * b.t_sim.1).powi(2)).sum::<f64>().sqrt() / sxx;
+    ((fit(&|b| b.t_sim.0), error), fit(&|b| b.theory.1))
 }
 
 /// `comparison.csv` and `profile.svg` of a comparison in `out`.
 fn write_comparison(c: &Comparison, p: &Profile, out: &Path) -> Result<(), RunError> {
     let mut csv = String::from(
-        "z,n_sim,n_sim_stderr,T_sim,T_sim_stderr,n_theory,T_theory,hydrodynamic,n_theory_measured_base,T_theory_measured_base,knudsen\n",
+        "z,n_sim,n_sim_stderr,T_sim,T_sim_stderr,n_theory,T_theory,hydrodynamic,n_theory_measured_base,T_theory_measured_base,knudsen,T_xx_sim,T_xx_sim_stderr,T_yy_sim,T_yy_sim_stderr\n",
     );
     for b in &c.bins {
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             b.z,
             b.n_sim.0,
             b.n_sim.1,
@@ -236,7 +308,11 @@ fn write_comparison(c: &Comparison, p: &Profile, out: &Path) -> Result<(), RunEr
             b.hydrodynamic() as u8,
             b.measured_base.0,
             b.measured_base.1,
-            b.knudsen
+            b.knudsen,
+            b.components[0].0,
+            b.components[0].1,
+            b.components[1].0,
+            b.components[1].1
         );
     }
     write(&out.join("comparison.csv"), csv.as_bytes())?;
@@ -381,7 +457,7 @@ pub fn grid_command(
         all.push(c);
     }
     let mut csv = String::from(
-        "case,n_sigma,epsilon,hydrodynamic_bins,density_deviation,temperature_deviation,knudsen_height,knudsen_density_deviation,knudsen_temperature_deviation,measured_base_density_deviation,measured_base_temperature_deviation,anisotropy,measured_base_first_bin_density_excess\n",
+        "case,n_sigma,epsilon,hydrodynamic_bins,density_deviation,temperature_deviation,knudsen_height,knudsen_density_deviation,knudsen_temperature_deviation,measured_base_density_deviation,measured_base_temperature_deviation,anisotropy,measured_base_first_bin_density_excess,base_temperature_sim,base_temperature_sim_stderr,base_temperature_theory,mean_height_sim,mean_height_theory,temperature_slope_sim,temperature_slope_sim_stderr,temperature_slope_theory\n",
     );
     let mut md = format!("Theory ({SOURCE}) against the simulation, W = {}, t = {}:\n\n", plan.width, plan.time.0);
     md += "| case | Nσ | ε | bins λ < H/2 | max dev. n | max dev. T | Knudsen layer from z | max dev. n above | max dev. T above | measured base T: max dev. n | measured base T: max dev. T | T_yy/T − 1 | measured base T: n excess, lowest bin |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -391,9 +467,11 @@ pub fn grid_command(
         let zk = c.knudsen_height().unwrap_or(f64::NAN);
         let (mn, mt) = c.max_deviation_measured_base(true);
         let (an, ex) = (c.anisotropy, c.base_density_excess());
+        let (((tb, tb_err), tb_theory), (zs, zt)) = (c.base_temperature, c.mean_height);
+        let ((gs, gs_err), gt) = c.temperature_slope;
         let _ = writeln!(
             csv,
-            "{},{},{},{bins},{hn},{ht},{zk},{kn},{kt},{mn},{mt},{an},{ex}",
+            "{},{},{},{bins},{hn},{ht},{zk},{kn},{kt},{mn},{mt},{an},{ex},{tb},{tb_err},{tb_theory},{zs},{zt},{gs},{gs_err},{gt}",
             c.label, c.n_sigma, c.epsilon
         );
         let _ = writeln!(
@@ -513,12 +591,22 @@ mod tests {
             theory: (ratio, 2.0),
             measured_base: (1.0, 2.0 * ratio),
             knudsen,
+            components: [(f64::NAN, f64::NAN); 2],
         }
     }
 
     #[test]
     fn knudsen_table_pools_bins_by_class_with_median_and_maximum() {
-        let case = |bins| Comparison { label: "c".into(), n_sigma: 1.0, epsilon: 0.2, bins, anisotropy: 0.0 };
+        let case = |bins| Comparison {
+            label: "c".into(),
+            n_sigma: 1.0,
+            epsilon: 0.2,
+            bins,
+            anisotropy: 0.0,
+            base_temperature: ((f64::NAN, f64::NAN), f64::NAN),
+            mean_height: (f64::NAN, f64::NAN),
+            temperature_slope: ((f64::NAN, f64::NAN), f64::NAN),
+        };
         let all =
             [case(vec![bin(0.01, 1.1), bin(0.03, 0.7)]), case(vec![bin(0.04, 1.2), bin(0.07, 1.05), bin(3.0, 2.0)])];
         let (csv, md) = knudsen_table(&all);
