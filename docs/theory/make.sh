@@ -197,12 +197,13 @@ Navier–Stokes transport of smooth inelastic discs at the Enskog level, d = 2, 
 |---|---|---|
 | `theory profile` | `profile.csv` | z, n, phi, T, p, q, mean_free_path, scale_height (z from the wall; disc centres sit 0.5σ higher) |
 | | `profile.svg` | n/n₀ and T/T₀ against height; with `--simulate` the run's profile with ±1 s.e. bands |
-| `--simulate` | `run/`, `comparison.csv` | the run's folder; z, n_sim, n_sim_stderr, T_sim, T_sim_stderr, n_theory, T_theory, hydrodynamic, n_theory_measured_base, T_theory_measured_base, knudsen (λ/H) |
-| `--grid` | `agreement.csv`, `agreement.md`, `<case>/` | per case: hydrodynamic_bins and the largest deviations in and above the hydrodynamic region, with the bases' laws and with the measured base temperature |
+| `--simulate` | `run/`, `comparison.csv` | the run's folder; z, n_sim, n_sim_stderr, T_sim, T_sim_stderr, n_theory, T_theory, hydrodynamic, n_theory_measured_base, T_theory_measured_base, knudsen (λ/H), T_xx_sim, T_xx_sim_stderr, T_yy_sim, T_yy_sim_stderr |
+| `--grid` | `agreement.csv`, `agreement.md`, `<case>/` | per case: hydrodynamic_bins and the largest deviations in and above the hydrodynamic region, with the bases' laws and with the measured base temperature; then base_temperature_sim (± _stderr) and _theory in the lowest bin, mean_height_sim and _theory below 80σ, temperature_slope_sim (± _stderr) and _theory over the hydrodynamic bins |
 | | `knudsen.csv`, `knudsen.md` | kn_from, kn_to, bins, then median and max deviation of density and temperature, with the bases' laws and with the measured base temperature: every case's bins pooled by the local Knudsen number λ/H |
 | | `base_layer.csv`, `base_layer.md` | z_from, z_to, bins and the same deviations: the hydrodynamic bins pooled by height above the base |
 | `theory stability` | `growth.csv` | m, k, rank, growth_rate, frequency, kind, velocity_share, column_mass_share (three leading converged modes per k) |
 | | `eigenfunctions.csv`, `*.svg` | z, density, u, w, temperature of the fastest mode; growth rate against k |
+| `theory cooling` | `cooling.csv` | restitution, area_fraction, l_shear, l_cluster (critical periodic box sides in σ; empty: stable at every size), l_shear_collocation, l_cluster_collocation (the same from the Chebyshev/QZ operator) |
 | `theory map` | `map.csv` | n_sigma, epsilon, growth_rate, growth_rate_wide, fastest_is_convection, log_slope |
 | | `neutral.csv`, `map.svg` | n_sigma, epsilon_unstable_w, epsilon_unstable_wide, epsilon_spinodal, status_w, status_spinodal; the curves beside `--transition` and `--spinodal` files |
 
