@@ -73,12 +73,16 @@ fn profile_against_a_quick_simulation_writes_the_comparison() {
     let (header, r) = rows(&out.join("comparison.csv"));
     assert_eq!(
         header,
-        "z,n_sim,n_sim_stderr,T_sim,T_sim_stderr,n_theory,T_theory,hydrodynamic,n_theory_measured_base,T_theory_measured_base,knudsen"
+        "z,n_sim,n_sim_stderr,T_sim,T_sim_stderr,n_theory,T_theory,hydrodynamic,n_theory_measured_base,T_theory_measured_base,knudsen,T_xx_sim,T_xx_sim_stderr,T_yy_sim,T_yy_sim_stderr"
     );
     assert!(r.len() > 50 && r.iter().all(|row| row[1] > 0.0 && row[5] > 0.0));
     // The local Knudsen number grows with height in a bed under gravity, and the hydrodynamic flag is Kn < 1/2.
     assert!(r.iter().all(|row| row[10] > 0.0 && (row[7] == 1.0) == (row[10] < 0.5)));
     assert!(r[r.len() - 1][10] > r[0][10]);
+    // The components average to the temperature block by block (T = (T_xx + T_yy)/2 exactly), and the
+    // vibrating base feeds vertical motion: T_yy > T_xx in the lowest bin (1.07–1.68 over the theory grid).
+    assert!(r.iter().all(|row| ((row[11] + row[13]) / (2.0 * row[3]) - 1.0).abs() < 1e-9), "T_xx + T_yy ≠ 2T");
+    assert!(r[0][13] > r[0][11] + 2.0 * (r[0][12].powi(2) + r[0][14].powi(2)).sqrt(), "{:?}", r[0]);
     assert!(String::from_utf8_lossy(&run.stdout).contains("largest deviation from the simulation"));
     assert!(out.join("run/summary.json").exists());
 }
