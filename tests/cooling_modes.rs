@@ -3,10 +3,11 @@
 //! cooling frame (`theory::cooling::collocation_critical_wavenumbers`, the solver that decides `theory map`).
 //!
 //! Criteria, written before the runs:
-//! 1. Dilute limit (φ = 10⁻⁷, where the Enskog corrections are O(φ) < 10⁻⁶), α ∈ {0.5, 0.7, 0.9, 0.99}: k⊥ = n√(2πζ*/η*) and k∥ = n√(πζ*/(2(κ* − μ*))), i.e.
-//!    k∥/k⊥ = √[(d − 1)η*/((d + 2)(κ* − μ*))] at d = 2 (Brey, Ruiz-Montero & Cubero, Phys. Rev. E 60, 3150
-//!    (1999)), with the Boltzmann coefficients of Brey, Dufty, Kim & Santos (Phys. Rev. E 58, 4638 (1998)) in the
-//!    first Sonine approximation written out here, within 10⁻⁵ relative (the solver's bisection is exact to
+//! 1. Dilute limit (φ = 10⁻⁷, where the Enskog corrections are O(φ) < 10⁻⁶), α ∈ {0.5, 0.7, 0.9, 0.99}:
+//!    k⊥ = n√(2πζ*/η*) and k∥ = n√(πζ*/(2(κ* − μ*))), i.e. k∥/k⊥ = √[(d − 1)η*/((d + 2)(κ* − μ*))] at d = 2
+//!    (Brey, Ruiz-Montero & Cubero, Phys. Rev. E 60, 3150 (1999)), with the Boltzmann coefficients of Brey, Dufty,
+//!    Kim & Santos (Phys. Rev. E 58, 4638 (1998)) in the first Sonine approximation (`reduced` at φ → 0, which
+//!    kinetic.rs tests against their closed forms), within 10⁻⁵ relative (the solver's bisection is exact to
 //!    10⁻¹⁵; its slopes are central differences of step 10⁻⁶). And k∥ < k⊥ at each α: the shear mode goes
 //!    unstable first (the clustering box is the larger), as BRC99 find for the dilute gas.
 //! 2. Enskog densities φ ∈ {0.1, 0.2, 0.3}, α ∈ {0.5, 0.7, 0.9}: k⊥² = ζn/(2η) and the singular-matrix condition
@@ -20,7 +21,7 @@
 //!    entries span 10⁻¹⁵ to 1: it is not asked there.
 
 use granular::theory::cooling::{collocation_critical_wavenumbers, homogeneous_critical_wavenumbers};
-use granular::theory::kinetic::{reduced, sonine_a2};
+use granular::theory::kinetic::reduced;
 use granular::theory::{area_fraction, contact_value};
 use std::f64::consts::PI;
 
@@ -28,23 +29,14 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
     (a / b - 1.0).abs() < tol
 }
 
-/// BDKS's dilute reduced coefficients at d = 2: (ζ*, η*, κ*, μ*).
-fn boltzmann(alpha: f64) -> (f64, f64, f64, f64) {
-    let a2 = sonine_a2(alpha);
-    let zeta = 0.5 * (1.0 - alpha * alpha) * (1.0 + 3.0 * a2 / 16.0);
-    let nu_eta = 0.375 * (7.0 / 3.0 - alpha) * (1.0 + alpha) * (1.0 + 7.0 * a2 / 16.0);
-    let nu_kappa = 0.5 * (1.0 + alpha) * (0.5 + 15.0 / 8.0 * (1.0 - alpha) + (14.0 - 6.0 * alpha) * a2 / 512.0);
-    let kappa = 0.5 * (1.0 + 2.0 * a2) / (nu_kappa - 2.0 * zeta);
-    let mu = (zeta * kappa + 0.5 * a2) / (nu_kappa - 1.5 * zeta);
-    (zeta, 1.0 / (nu_eta - 0.5 * zeta), kappa, mu)
-}
-
 #[test]
 fn dilute_critical_sizes_are_the_boltzmann_closed_forms() {
     let phi = 1e-7;
     let n = phi / area_fraction(1.0);
     for alpha in [0.5, 0.7, 0.9, 0.99] {
-        let (zeta, eta, kappa, mu) = boltzmann(alpha);
+        // BDKS's coefficients: `reduced` at φ → 0 is pinned to their closed forms by kinetic.rs's own test.
+        let r = reduced(alpha, phi);
+        let (zeta, eta, kappa, mu) = (r.cooling, r.shear, r.conductivity, r.mu);
         let shear = n * (2.0 * PI * zeta / eta).sqrt();
         let cluster = n * (PI * zeta / (2.0 * (kappa - mu))).sqrt();
         let (k_perp, k_par) = homogeneous_critical_wavenumbers(alpha, phi).unwrap();

@@ -292,27 +292,19 @@ impl Curves {
                 ]
             }),
             flux: [flux(0), flux(1)],
-            components: {
-                let full: Vec<&Histograms> =
-                    blocks.iter().copied().filter(|b| b.height_vx2.len() == HEIGHT_BINS).collect();
-                let of = |yy: bool| {
-                    over_blocks(
-                        &full
-                            .iter()
-                            .map(|b| {
-                                (0..HEIGHT_BINS)
-                                    .map(|k| {
-                                        let (c, xx) = (b.height_count[k], b.height_vx2[k]);
-                                        let value = if yy { 2.0 * b.height_v2[k] - xx } else { xx };
-                                        if c > 0.0 { value / c } else { f64::NAN }
-                                    })
-                                    .collect()
-                            })
-                            .collect::<Vec<_>>(),
-                    )
-                };
-                [of(false), of(true)]
-            },
+            components: [false, true].map(|yy| {
+                // A block without Σ v_x² (resumed from an earlier checkpoint) gives NaN, which over_blocks skips.
+                curves(&|b: &Histograms| {
+                    (0..HEIGHT_BINS)
+                        .map(|k| match b.height_vx2.get(k) {
+                            Some(&xx) if b.height_count[k] > 0.0 => {
+                                (if yy { 2.0 * b.height_v2[k] - xx } else { xx }) / b.height_count[k]
+                            }
+                            _ => f64::NAN,
+                        })
+                        .collect()
+                })
+            }),
         }
     }
 }

@@ -11,6 +11,7 @@ use crate::driver::{Job, RunError, run_jobs, write};
 use crate::observe::bed::BoxReport;
 use crate::output::svg::{self, Scale, Series};
 use crate::scenarios::VibratedBox;
+use crate::stats::fit::weighted_slope;
 use crate::theory::column::{Column, Profile, solve};
 use crate::theory::stability::{Mode, Top, converged_modes, domain_height, knudsen_mass};
 use crate::types::ConfigError;
@@ -113,8 +114,8 @@ pub struct Comparison {
     /// The mean height of disc centres above the base over the observer's height range (0–80σ; the mass above
     /// it is not in either), simulated and in the theory.
     pub mean_height: (f64, f64),
-    /// The least-squares slope dT/dz over the hydrodynamic bins (λ < H/2): simulated with its standard error
-    /// (from the bins' errors), and the theory's over the same bins (NaN with fewer than 3 such bins).
+    /// The weighted least-squares slope dT/dz over the hydrodynamic bins (λ < H/2): simulated with its standard
+    /// error, and the theory's over the same bins and weights (NaN with fewer than 3 such bins).
     pub temperature_slope: ((f64, f64), f64),
 }
 
@@ -275,18 +276,16 @@ fn headline(r: &BoxReport, p: &Profile, k: usize) -> (((f64, f64), f64), (f64, f
     (base_temperature, (zn / nn, zt / nt + CONTACT))
 }
 
-/// The least-squares slope of T against z over `bins`: the simulation's with its standard error (the bins'
-/// errors propagated through the fit's weights, bins independent) and the theory's; NaN below 3 bins.
+/// The weighted least-squares slope of T against z over `bins` (weights from the simulation's errors): the
+/// simulation's with its standard error, and the theory's under the same weights; NaN below 3 bins.
 fn slope_over(bins: &[&Bin]) -> ((f64, f64), f64) {
     if bins.len() < 3 {
         return ((f64::NAN, f64::NAN), f64::NAN);
     }
-    let m = bins.len() as f64;
-    let zbar = bins.iter().map(|b| b.z).sum::<f64>() / m;
-    let sxx: f64 = bins.iter().map(|b| (b.z - zbar).powi(2)).sum();
-    let fit = |y: &dyn Fn(&Bin) -> f64| bins.iter().map(|b| (b.z - zbar) * y(b)).sum::<f64>() / sxx;
-    let error = bins.iter().map(|b| ((b.z - zbar) * b.t_sim.1).powi(2)).sum::<f64>().sqrt() / sxx;
-    ((fit(&|b| b.t_sim.0), error), fit(&|b| b.theory.1))
+    let z: Vec<f64> = bins.iter().map(|b| b.z).collect();
+    let e: Vec<f64> = bins.iter().map(|b| b.t_sim.1).collect();
+    let of = |t: &dyn Fn(&Bin) -> f64| weighted_slope(&z, &bins.iter().map(|b| t(b)).collect::<Vec<_>>(), &e);
+    (of(&|b| b.t_sim.0), of(&|b| b.theory.1).0)
 }
 
 /// `comparison.csv` and `profile.svg` of a comparison in `out`.
