@@ -145,9 +145,9 @@ fn likeness(z: &[f64], f: &[f64], g: fn(f64) -> f64, height: f64, centred: bool)
     if ff > 0.0 { fg.abs() / (ff * gg).sqrt() } else { 0.0 }
 }
 
-/// The l = 1 modes of the walled uniform column of [`uniform_column`] at k = 0, from the Chebyshev/QZ operator in
-/// its cooling frame on `nodes + 1` nodes: (the shear mode's growth rate, the largest real growth rate of the
-/// longitudinal triple), both at K = π/`height`.
+/// The l = 1 modes of a walled uniform column (no gravity, density `n`, T = 1, insulating smooth walls) at k = 0,
+/// from the Chebyshev/QZ operator in its cooling frame on `nodes + 1` nodes: (the shear mode's growth rate, the
+/// largest real growth rate of the longitudinal triple), both at K = π/`height`.
 pub fn collocation_modes(alpha: f64, n: f64, height: f64, nodes: usize) -> Result<(f64, f64), TheoryError> {
     let (col, profile) = uniform_column(alpha, n, height);
     let modes = column_modes(&col, &profile, 0.0, (nodes, height), Top::Wall, Frame::Cooling)?;
