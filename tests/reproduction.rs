@@ -74,6 +74,33 @@ fn quick_reproduction_writes_a_row_per_claim_and_its_plots() {
     assert!(
         out.join("amplitude/hysteresis/hysteresis.csv").exists() && out.join("rms/hysteresis/waiting.csv").exists()
     );
+    // Claims 6 and 8's why lines, per reading: the correlation length against W, the flux's local exponents.
+    assert_eq!(report.matches("claim 6, the correlation length against W").count(), 2, "{report}");
+    assert_eq!(report.matches("claim 8 (W = 52, e and drive of Nσ = 1): local exponents").count(), 2, "{report}");
+    // Every row that is not reproduced has a why line naming its claim under its reading.
+    let why = &report[report.find("## Why").expect("a why section")..];
+    let names = |line: &str, n: usize| {
+        let lower = line.to_lowercase();
+        lower.match_indices("claim").any(|(i, _)| {
+            let rest = lower[i + 5..].trim_start_matches('s').trim_start();
+            let list: String = rest.chars().take_while(|c| c.is_ascii_digit() || *c == ',' || *c == ' ').collect();
+            list.split(',').any(|x| x.trim() == n.to_string())
+        })
+    };
+    let side_by_side = &report[report.find("Verdicts, side by side").unwrap()..];
+    for claim in 1..=12 {
+        let row = side_by_side.lines().find(|l| l.starts_with(&format!("| {claim} |"))).unwrap();
+        let cells: Vec<&str> = row.trim_matches('|').split(" | ").map(str::trim).collect();
+        for (reading, verdict) in ["amplitude", "rms"].iter().zip(&cells[cells.len() - 2..]) {
+            if *verdict == "**not reproduced**" || *verdict == "undecided" {
+                let head = format!("- **{reading}**");
+                assert!(
+                    why.lines().any(|l| l.starts_with(&head) && names(l, claim)),
+                    "claim {claim} is {verdict} under {reading} without a why line:\n{why}"
+                );
+            }
+        }
+    }
     // The paper's Fig. 1: the bed near each wall, discs drawn.
     for reading in ["amplitude", "rms"] {
         for side in ["left", "right"] {

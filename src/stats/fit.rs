@@ -28,6 +28,15 @@ pub fn combine(estimates: &[Estimate]) -> Estimate {
     }
 }
 
+/// Mean across replicas with the larger of two standard errors: the replicas' spread ([`across`]) and their own
+/// block errors combined ([`combine`]). Both estimate the same error when the replicas are independent, but with a
+/// handful of replicas the spread's own relative error is large (≈ 1/√(2(n − 1)), 41% at n = 4), so either can come
+/// out small by chance; the larger is the error a reader can rely on.
+pub fn pooled(estimates: &[Estimate]) -> Estimate {
+    let (spread, block) = (across(estimates.iter().map(|e| e.mean)), combine(estimates));
+    Estimate { stderr: spread.stderr.max(block.stderr), ..spread }
+}
+
 /// Where `y(x)` first crosses ½ going up (linear interpolation), if it does.
 pub fn crossing(x: &[f64], y: &[f64]) -> Option<f64> {
     level_crossing(x, y, 0.5, true)
@@ -256,6 +265,20 @@ mod tests {
     use crate::types::SimRng;
     use rand::{RngExt, SeedableRng};
     use rand_distr::Distribution;
+
+    /// The pooled error is the larger of the two: replicas that agree closely but carry large block errors keep
+    /// the block error (√(0.1² · 4)/4 = 0.05 against a spread of 0.0065), and replicas that scatter widely keep
+    /// the spread.
+    #[test]
+    fn the_pooled_error_is_the_larger_of_spread_and_block_errors() {
+        let est = |mean: f64, stderr: f64| Estimate { mean, stderr, tau_int: f64::NAN, samples: 100 };
+        let tight: Vec<Estimate> = [1.0, 1.01, 0.99, 1.0].iter().map(|&m| est(m, 0.1)).collect();
+        let p = pooled(&tight);
+        assert!((p.mean - 1.0).abs() < 1e-12 && (p.stderr - 0.05).abs() < 1e-12, "{p:?}");
+        let loose: Vec<Estimate> = [1.0, 2.0, 3.0, 4.0].iter().map(|&m| est(m, 0.01)).collect();
+        let (p, spread) = (pooled(&loose), across([1.0, 2.0, 3.0, 4.0].into_iter()));
+        assert!((p.mean - 2.5).abs() < 1e-12 && p.stderr == spread.stderr && p.stderr > 0.6, "{p:?}");
+    }
 
     /// A planted van der Waals-like curve with 2% Gaussian noise: the slope estimate at five points lies within
     /// 3 of its own standard errors of the exact slope, and the error is of the size the noise implies.

@@ -7,7 +7,9 @@ pub mod fit;
 pub mod spectral;
 pub mod structure;
 
-pub use fit::{across, binomial_two_sided, combine, constant_fit, crossing, local_log_slope, mean, weighted_slope};
+pub use fit::{
+    across, binomial_two_sided, combine, constant_fit, crossing, local_log_slope, mean, pooled, weighted_slope,
+};
 use serde::{Deserialize, Deserializer, Serialize};
 
 /// Read a number that JSON may hold as `null` (how a NaN is written) back as NaN.

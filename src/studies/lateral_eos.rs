@@ -18,7 +18,7 @@ use crate::observe::lateral::LateralSummary;
 use crate::output::svg::{self, Scale, Series};
 use crate::scenarios::VibratedBox;
 use crate::stats::fit::level_crossing;
-use crate::stats::{Estimate, across, combine, local_log_slope};
+use crate::stats::{Estimate, across, combine, local_log_slope, pooled};
 use crate::types::ConfigError;
 use serde::Deserialize;
 use std::fmt::Write as _;
@@ -66,10 +66,13 @@ impl Plan {
 pub struct Point {
     /// Discs per unit width.
     pub n_sigma: f64,
-    /// P: mean over replicas ± the standard error across them.
+    /// P: mean over replicas ± the larger of the error across them and their combined block errors
+    /// ([`pooled`]); this is the error every slope and fit of the curve uses.
     pub pressure: Estimate,
-    /// P's error from the replicas' own block errors (√Σσ²/n), beside the one across replicas.
+    /// P's error from the replicas' own block errors (√Σσ²/n) alone.
     pub pressure_block: Estimate,
+    /// P's error from the spread across replicas alone.
+    pub pressure_spread: Estimate,
     /// The kinetic part Σ m v_x²/(W − σ), across replicas.
     pub kinetic: Estimate,
     /// The bed's temperature, across replicas.
@@ -166,13 +169,15 @@ fn curve(summaries: &[Summary], reference: &VibratedBox, plan: &Plan) -> Result<
             .map(|s| s.entry::<LateralSummary>())
             .collect::<Option<_>>()
             .ok_or_else(|| RunError::CheckFailed(format!("n_{n}: a run has no lateral_pressure entry")))?;
+        let pressure: Vec<Estimate> = lateral.iter().map(|l| l.pressure).collect();
         if lateral.iter().any(|l| l.walls != 2) {
             return Err(RunError::CheckFailed(format!("n_{n}: the box needs one wall facing +x and one facing −x")));
         }
         points.push(Point {
             n_sigma: n,
-            pressure: across(lateral.iter().map(|l| l.pressure.mean)),
-            pressure_block: combine(&lateral.iter().map(|l| l.pressure).collect::<Vec<_>>()),
+            pressure: pooled(&pressure),
+            pressure_block: combine(&pressure),
+            pressure_spread: across(pressure.iter().map(|p| p.mean)),
             kinetic: across(lateral.iter().map(|l| l.kinetic.mean)),
             temperature: across(runs.iter().map(|s| s.temperature)),
             log_slope: None,
@@ -237,7 +242,7 @@ pub fn curve_of(reference: &VibratedBox, plan: &Plan, out: &Path, print: Print) 
 
 /// The columns of `lateral_eos.csv`, in order.
 pub const COLUMNS: &str = "n_sigma,pressure,pressure_stderr,temperature,temperature_stderr,pressure_block_stderr,\
-kinetic,kinetic_stderr,collisional,log_slope,log_slope_stderr,replicas";
+kinetic,kinetic_stderr,collisional,log_slope,log_slope_stderr,replicas,pressure_spread_stderr";
 
 fn csv(r: &LateralEos) -> String {
     let mut s = format!("{COLUMNS}\n");
@@ -245,7 +250,7 @@ fn csv(r: &LateralEos) -> String {
         let (ls, le) = p.log_slope.map_or((f64::NAN, f64::NAN), |e| (e.mean, e.stderr));
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{},{ls},{le},{}",
+            "{},{},{},{},{},{},{},{},{},{ls},{le},{},{}",
             p.n_sigma,
             p.pressure.mean,
             p.pressure.stderr,
@@ -256,6 +261,7 @@ fn csv(r: &LateralEos) -> String {
             p.kinetic.stderr,
             p.pressure.mean - p.kinetic.mean,
             p.pressure.samples,
+            p.pressure_spread.stderr,
         );
     }
     s
@@ -313,8 +319,9 @@ fn write_files(r: &LateralEos, plan: &Plan, out: &Path) -> Result<(), RunError> 
     let (time, equilibrate, every) = plan.time;
     let md = format!(
         "# Lateral equation of state\n\n{} replicas per point, W = {}, {time} time units each, averages after \
-         {equilibrate}, samples every {every}; errors are standard errors across replicas; the log-slope is a \
-         weighted quadratic fit of ln P against ln N over ±{} in ln N.\n\n{}\n",
+         {equilibrate}, samples every {every}; P's error is the larger of the replicas' spread and their combined \
+         block errors (`pressure_spread_stderr`, `pressure_block_stderr` in the CSV); the log-slope is a weighted \
+         quadratic fit of ln P against ln N over ±{} in ln N.\n\n{}\n",
         plan.replicas,
         plan.width,
         plan.window,

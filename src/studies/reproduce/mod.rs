@@ -12,6 +12,7 @@
 pub(crate) mod claims;
 mod plots;
 mod report;
+mod why;
 
 use super::hysteresis;
 use super::lateral_eos::{self, LateralEos};
@@ -44,6 +45,9 @@ pub struct Plan {
     pub widths: Vec<f64>,
     /// Thermal-base wall temperatures, as multiples of T_ref.
     pub thermal: Vec<f64>,
+    /// Claim 6's widths for the thermal base at T_ref and at the matched T_w (besides 624): does the correlation
+    /// length grow with W?
+    pub thermal_widths: Vec<f64>,
     /// Nσ of the side-wall flux series (W = 52, e and wall drive of Nσ = 1).
     pub flux_n: Vec<f64>,
     /// Elastic boxes for g(r): discs, time, equilibration.
@@ -63,6 +67,7 @@ impl Plan {
                 epsilons: vec![0.2],
                 widths: vec![52.0, 312.0],
                 thermal: vec![1.0],
+                thermal_widths: vec![312.0],
                 flux_n: vec![1.0, 2.0],
                 equilibrium: (256, 40.0, 10.0),
             }
@@ -79,6 +84,7 @@ impl Plan {
                 widths: vec![52.0, 104.0, 156.0, 312.0, 1248.0, 2496.0],
                 // The rms reading's bed needs T_w ≈ 3.7 T_ref to reach its own temperature: the scan brackets it.
                 thermal: vec![0.5, 1.0, 2.0, 4.0],
+                thermal_widths: vec![312.0, 1248.0],
                 flux_n: vec![1.0, 2.0, 3.0, 4.0],
                 equilibrium: (1024, 400.0, 50.0),
             }
@@ -105,6 +111,10 @@ pub enum Kind {
     Thermal(f64),
     /// The thermal base at the calibrated T_w.
     Matched,
+    /// The thermal base at T_w = T_ref at another width.
+    ThermalWidth(f64),
+    /// The thermal base at the calibrated T_w at another width.
+    MatchedWidth(f64),
     /// The flux-weighted stochastic base.
     Stochastic,
     /// The side-wall flux at Nσ.
@@ -191,6 +201,10 @@ fn cases(plan: &Plan, reading: WallVelocity) -> Result<Vec<Case>, RunError> {
     }
     for &f in &plan.thermal {
         v.push(thermal(reading, format!("thermal_{f}"), Kind::Thermal(f), f * d.t_ref, plan.scan));
+    }
+    for &w in &plan.thermal_widths {
+        let case = thermal(reading, format!("thermal_1_width_{w}"), Kind::ThermalWidth(w), d.t_ref, plan.scan);
+        v.push(Case { width: w, ..case });
     }
     v.push(Case {
         base: base_table("stochastic_base", &[]),
@@ -398,8 +412,17 @@ pub fn reproduce(out: &Path, quick: bool) -> Result<(), RunError> {
         .iter()
         .zip(&calibrations)
         .filter_map(|(r, c)| {
-            c.steps.last().map(|&(t_w, _)| thermal(*r, "thermal_matched".into(), Kind::Matched, t_w, plan.scan))
+            c.steps.last().map(|&(t_w, _)| {
+                let at = |w: f64| {
+                    let name = format!("thermal_matched_width_{w}");
+                    Case { width: w, ..thermal(*r, name, Kind::MatchedWidth(w), t_w, plan.scan) }
+                };
+                let mut v = vec![thermal(*r, "thermal_matched".into(), Kind::Matched, t_w, plan.scan)];
+                v.extend(plan.thermal_widths.iter().map(|&w| at(w)));
+                v
+            })
         })
+        .flatten()
         .collect();
     done.extend(run_cases(out, matched, &plan)?);
     let mut readings = vec![];

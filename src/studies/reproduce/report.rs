@@ -45,7 +45,7 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
         let _ = writeln!(s, "- {line}");
     }
     let _ = writeln!(s, "\n## Why: the lateral equation of state\n");
-    for line in why(readings, plan) {
+    for line in why(readings, &tables, plan) {
         let _ = writeln!(s, "- {line}");
     }
     let _ = writeln!(
@@ -183,7 +183,7 @@ fn tables_section(readings: &[Reading], tables: &[Vec<Row>], plan: &Plan) -> Str
 /// The sign of d ln P/d ln N at Nσ = 1 (the criterion, stated before the data: negative or positive by more than
 /// two standard errors, else undecided) under each reading, on the vibrating and the matched thermal base, and
 /// what it says about claims 1, 6 and 8.
-fn why(readings: &[Reading], plan: &Plan) -> Vec<String> {
+fn why(readings: &[Reading], tables: &[Vec<Row>], plan: &Plan) -> Vec<String> {
     let sign = |e: Option<Estimate>| match e {
         Some(e) if e.mean + 2.0 * e.stderr < 0.0 => format!("{} (negative: laterally unstable)", fmt(&e)),
         Some(e) if e.mean - 2.0 * e.stderr > 0.0 => format!("{} (positive: laterally stable)", fmt(&e)),
@@ -191,7 +191,7 @@ fn why(readings: &[Reading], plan: &Plan) -> Vec<String> {
         None => "— (too few points)".into(),
     };
     let mut lines = vec![];
-    for r in readings {
+    for (r, rows) in readings.iter().zip(tables) {
         let name = r.reading.name();
         lines.push(format!(
             "**{name}**: the integrated lateral pressure P (side walls' x-impulse per unit time, W = 52, `{name}/lateral_eos/`) \
@@ -215,6 +215,7 @@ fn why(readings: &[Reading], plan: &Plan) -> Vec<String> {
         if let Some(line) = homogeneous_line(r) {
             lines.push(line);
         }
+        lines.extend(super::why::lines(r, rows));
         if let Some((t_w, thermal)) = &r.lateral.thermal {
             let meaning = match thermal.slope {
                 Some(e) if e.mean + 2.0 * e.stderr < 0.0 => {
@@ -239,17 +240,38 @@ fn why(readings: &[Reading], plan: &Plan) -> Vec<String> {
 
 /// Claim 7: how far and how slowly the reference bed's interface moves. A position that wanders with correlation
 /// time τ has a red-noise spectrum, flat below ω ≈ 1/τ; a peak at the paper's ω needs a motion on the scale 2π/ω.
-/// Numbers only, no verdict.
+/// The meaning: where the spectrum's highest peak is not significant (the row's p), the Welch power is its
+/// Lorentzian background alone, a relaxation with corner ω_c, and the line says so with ω_c beside 1/τ; where it is
+/// significant, where it sits against the paper's band.
 fn interface_line(r: &Reading, plan: &Plan) -> Option<String> {
     let d = r.case(&Kind::Reference)?;
     let spread = across(claims::interface_positions(d).into_iter().map(|p| p.1));
     let tau = claims::interface_time(d, plan);
     let paper = 4e-4;
+    let meaning = match claims::spectrum(d).peak {
+        Some(p) if p.p_value >= claims::THRESHOLDS.spectrum_p => format!(
+            " The highest peak is not significant (p = {:.2}): the spectrum is its red-noise background, corner \
+             ω_c = {:.2e} against 1/τ = {:.2e} from the interface itself, a position that relaxes rather than \
+             oscillates; no frequency of its own is there to find.",
+            p.p_value,
+            p.background.corner,
+            1.0 / tau.mean
+        ),
+        Some(p) => format!(
+            " The highest peak is significant (p = {:.1e}) at ω = {:.2e}, {} the paper's band [{:.0e}, {:.0e}].",
+            p.p_value,
+            p.omega,
+            if claims::THRESHOLDS.spectrum_band().contains(&p.omega) { "inside" } else { "outside" },
+            claims::THRESHOLDS.spectrum_band().start(),
+            claims::THRESHOLDS.spectrum_band().end()
+        ),
+        None => String::new(),
+    };
     Some(format!(
         "**{}**, claim 7, the interface: in the reference bed (W = {:.0}) the dense region's edge moves by ± {}σ \
          (its standard deviation over the run) = {:.1}% of W, and its position decorrelates in τ = {} time units. A \
          position that wanders with correlation time τ has a spectrum flat below ω ≈ 1/τ = {:.2e}; the paper's peak \
-         at ω ≈ {paper:.0e} (period {:.2e}) asks for an interface motion over {:.0} τ.",
+         at ω ≈ {paper:.0e} (period {:.2e}) asks for an interface motion over {:.0} τ.{meaning}",
         r.reading.name(),
         d.case.width,
         fmt(&spread),
@@ -312,32 +334,45 @@ fn homogeneous_line(r: &Reading) -> Option<String> {
     ))
 }
 
-/// Claim 1 against the run length: the ramps' fraction of samples with a dense region, down minus up, at each ε
-/// (a metastable window where they differ by more than 3 combined standard errors, the threshold of
-/// docs/separation.md's full ramps), and the waiting times of a uniform bed.
+/// Claim 1 against the run length: the ramps' fraction of samples with a dense region, down minus up, at each ε,
+/// and the waiting times of a uniform bed. A metastable window is an ε where the ramp from the separated start
+/// stays the more separated by more than 3 combined standard errors (the threshold of docs/separation.md's full
+/// ramps); the opposite sign beyond 3 (the uniform start the more separated) is no metastability but a down ramp
+/// that lags its step, and is said as such.
 fn run_length_line(r: &Reading) -> String {
     let name = r.reading.name();
     let (steps, waiting) = &r.lateral.hysteresis;
-    let (mut cells, mut worst) = (vec![], 0.0_f64);
+    let (mut cells, mut window, mut lagging) = (vec![], vec![], vec![]);
     for down in steps.iter().filter(|s| s.direction == "down") {
         let Some(up) = steps.iter().find(|s| s.direction == "up" && s.epsilon == down.epsilon) else { continue };
         let (diff, se) = (down.separated.mean - up.separated.mean, down.separated.stderr.hypot(up.separated.stderr));
-        worst = worst.max(if se > 0.0 {
-            diff.abs() / se
-        } else if diff == 0.0 {
-            0.0
-        } else {
-            f64::INFINITY
-        });
+        let beyond = |sign: f64| sign * diff > 3.0 * se;
+        if beyond(1.0) {
+            window.push(format!("{}", down.epsilon));
+        } else if beyond(-1.0) {
+            lagging.push(format!("{}", down.epsilon));
+        }
         cells.push(format!("ε = {}: {diff:+.3} ± {se:.3}", down.epsilon));
     }
-    let verdict = if worst > 3.0 {
-        "they differ by more than 3 combined standard errors somewhere: a metastable window, so where the bed is \
-         found depends on its history and on the run length"
+    let mut verdict = if window.is_empty() {
+        "the ramp from the separated start is nowhere more separated than the one from the uniform start by more \
+         than 3 combined standard errors: no metastable window"
+            .to_string()
     } else {
-        "they agree within 3 combined standard errors at every ε: no metastable window, so the transition is not \
-         set by the run's history or length"
+        format!(
+            "the ramp from the separated start stays the more separated by more than 3 combined standard errors at \
+             ε = {}: a metastable window there, so where the bed is found depends on its history and on the run \
+             length",
+            window.join(", ")
+        )
     };
+    if !lagging.is_empty() {
+        verdict.push_str(&format!(
+            "; at ε = {} the ramp from the uniform start is the more separated (beyond 3 standard errors), the \
+             opposite of metastability: the bed carried down had not settled within its step",
+            lagging.join(", ")
+        ));
+    }
     let waits: Vec<String> = waiting
         .iter()
         .map(|w| {

@@ -41,7 +41,7 @@ pub struct Thresholds {
     pub interface_sds: f64,
     /// … in σ.
     pub interface_floor: f64,
-    /// Claim 8: b − ½ above this many standard errors.
+    /// Claim 8: every local exponent above ½ by more than this many standard errors (below ½: not reproduced).
     pub flux_sigmas: f64,
     /// Claims 9, 10, 11: consistent (constant, zero, unbiased) when p is at least this.
     pub consistent_p: f64,
@@ -140,16 +140,26 @@ second peak in the next σ above 1, each by more than {g_sig} standard errors; r
 liquid-like and the dilute one is not.
 - **5 (f(u_x)):** reproduced when the dilute kurtosis is within {k_m} of the Gaussian 3 and the dense kurtosis \
 exceeds 3 by more than {k_m} and by more than {k_sig} standard errors.
-- **6 (bases):** reproduced when the thermal base at the matched temperature and at T_w = T_ref does not separate \
-and the flux-weighted stochastic base does.
+- **6 (bases):** a thermal base (at T_w = T_ref and at the matched temperature) is judged by whether its bed's \
+lateral correlation length grows with the box, not by the region detector (which counts dense-looking patches of \
+a stable bed too): ξ, the Ornstein–Zernike length of the column counts' structure factor averaged over the \
+replicas that give one, at W = 624 and the plan's other thermal widths; ξ grows when ξ(W₂)/ξ(W₁) ≥ √(W₂/W₁) \
+between the smallest and largest width (halfway, in logarithm, between a fixed length and one proportional to the \
+box) and by more than {c_sig} combined standard errors, undecided when at either width at most half the replicas \
+give a length. Reproduced when neither thermal bed's ξ grows and the flux-weighted stochastic base separates (the \
+region detector: it is the paper's own observation); not reproduced when either grows or the stochastic base does \
+not separate.
 - **7 (interface spectrum):** the Welch spectra of Ñ(x, t) (Hann window, half-overlapping segments, summed over \
 x) averaged over replicas; the highest peak against a Lorentzian (red-noise) background fitted without it, \
 tested with χ²₂ₘ/(2M) for M segments in all and a Bonferroni factor for the bins searched (ω ≤ {s_search}). \
 Reproduced when the peak is significant (p < {s_p}), resolved (at least {s_bins} bins from zero), at a radian \
 frequency in [{s_lo}, {s_hi}] × 10⁻⁴, and in more than half of the replicas its power is largest within \
 max({i_sd} s.d., {i_floor}σ) of the interface's mean position.
-- **8 (side-wall flux):** N varied at the e and wall drive of Nσ = 1; the exponent of F ∝ N^b from a weighted \
-fit of ln F against ln N; reproduced when b − ½ exceeds {f_sig} standard errors.
+- **8 (side-wall flux):** N varied at the e and wall drive of Nσ = 1; the local exponent d ln F/d ln N between \
+successive Nσ (error from the two points' relative errors); reproduced when every local exponent exceeds ½ by more \
+than {f_sig} standard errors, not reproduced when any lies below ½ by more than {f_sig}, undecided otherwise. (The \
+claim is local, faster than √N; one power law fitted over Nσ = 1…4 is reported beside it with its χ²/dof. Earlier \
+reports judged b − ½ of that fit against {f_sig} of its errors, which a rejected fit cannot decide.)
 - **9 (levels fixed):** the dense and dilute levels in four successive windows after equilibration (each window \
 the replica mean, error from the replicas' block errors) agree with a constant: χ² p ≥ {p} for both.
 - **10 (zero net flux):** the net horizontal particle flux across vertical lines at x = W/8 … 7W/8 (the \
@@ -183,6 +193,7 @@ reported beside it as the largest |p/W − 1| over 1 ≤ z ≤ 3 T_ref/g.",
         i_sd = t.interface_sds,
         i_floor = t.interface_floor,
         f_sig = t.flux_sigmas,
+        c_sig = super::correlation::SIGMAS,
         p = t.consistent_p,
         nu0 = PAPER_NU0,
         h_tol = percent(t.homogeneous_tolerance),

@@ -3,16 +3,18 @@
 
 use super::{Done, Kind, Plan, Reading, Replica};
 use crate::observe::bed::SeriesRow;
+use crate::stats::fit::weighted_line;
 use crate::stats::spectral::{Peak, chi_square_survival, test_peak};
-use crate::stats::{Estimate, across, binomial_two_sided, combine, constant_fit, crossing, mean, weighted_slope};
+use crate::stats::{Estimate, across, binomial_two_sided, combine, constant_fit, crossing, mean};
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use crate::theory::{pressure, profiles};
 
+pub mod correlation;
 pub mod criteria;
 mod rows;
 
 pub use criteria::{THRESHOLDS, criteria};
-pub use rows::rows;
+pub use rows::{local_exponents, rows, thermal_growth};
 
 /// A row's verdict.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -475,7 +477,24 @@ pub fn transition(r: &Reading) -> Option<(f64, f64, f64)> {
 
 #[cfg(test)]
 mod tests {
+    use super::rows::local_exponents;
     use super::*;
+    use crate::stats::weighted_slope;
+
+    /// F = N^b piecewise (b = 0.5 from 1 to 2, 1.5 from 2 to 4), 1% errors: the local exponents are those b, with
+    /// errors √2 · 0.01/ln(N₂/N₁), in the order of N whatever the input's order.
+    #[test]
+    fn local_exponents_follow_the_steps_of_the_curve() {
+        let est = |mean: f64| Estimate { mean, stderr: 0.01 * mean, tau_int: f64::NAN, samples: 4 };
+        let f2 = 2f64.sqrt();
+        let points = [(4.0, est(f2 * 2f64.powf(1.5))), (1.0, est(1.0)), (2.0, est(f2))];
+        let local = local_exponents(&points);
+        assert_eq!(local.iter().map(|l| (l.0, l.1)).collect::<Vec<_>>(), vec![(1.0, 2.0), (2.0, 4.0)]);
+        for ((_, _, e), b) in local.iter().zip([0.5, 1.5]) {
+            assert!((e.mean - b).abs() < 1e-12, "{e:?}");
+            assert!((e.stderr - 2f64.sqrt() * 0.01 / 2f64.ln()).abs() < 1e-12, "{e:?}");
+        }
+    }
 
     #[test]
     fn binomial_p_values_are_exact() {

@@ -200,18 +200,21 @@ fn claim_5(reference: &Done) -> Row {
 /// Claim 6: bases.
 fn claim_6(r: &Reading, reference: &Done) -> Row {
     let matched = r.case(&Kind::Matched);
-    let at_ref = r.case(&Kind::Thermal(1.0));
     let stochastic = r.case(&Kind::Stochastic).expect("the stochastic case ran");
     let thermal_scan = family(r, |k| if let Kind::Thermal(f) = k { Some(*f) } else { None });
     let temp = |d: &Done| across(d.replicas.iter().map(|x| x.summary.temperature));
-    let ok6 = matched.is_some_and(|m| separates(m).0 == Decision::No)
-        && at_ref.is_some_and(|m| separates(m).0 == Decision::No)
-        && separates(stochastic).0 == Decision::Yes;
+    let [g_ref, g_matched] = thermal_growth(r);
+    let verdict = match (g_ref.grows, g_matched.grows, separates(stochastic).0) {
+        (Some(false), Some(false), Decision::Yes) => Verdict::Reproduced,
+        (Some(true), _, _) | (_, Some(true), _) | (_, _, Decision::No) => Verdict::NotReproduced,
+        _ => Verdict::Undecided,
+    };
     Row {
         number: 6,
         claim: "a thermal base does not separate; a flux-weighted stochastic base does",
         measured: format!(
-            "vibrating: T = {}; thermal at the matched T_w = {}: {}, T = {} (calibration {}); {}; stochastic: {}, T = {}",
+            "vibrating: T = {}; thermal at the matched T_w = {}: {}, T = {} (calibration {}); {}; stochastic: {}, T = {}; \
+             correlation length against W (the criterion) at T_w = T_ref: {}; at the matched T_w: {}",
             fmt(&temp(reference)),
             matched.and_then(|m| m.case.wall_temperature).map_or("—".into(), |t| format!("{t:.3}")),
             matched.map_or("—".into(), decision_text),
@@ -228,10 +231,27 @@ fn claim_6(r: &Reading, reference: &Done) -> Row {
                 .collect::<Vec<_>>()
                 .join("; "),
             decision_text(stochastic),
-            fmt(&temp(stochastic))
+            fmt(&temp(stochastic)),
+            correlation::describe(&g_ref),
+            correlation::describe(&g_matched),
         ),
-        verdict: Verdict::of(ok6),
+        verdict,
     }
+}
+
+/// Claim 6's criterion ([`correlation`]) for the thermal base at T_ref and at the matched T_w: ξ at W = 624 and
+/// at the plan's other thermal widths.
+pub fn thermal_growth(r: &Reading) -> [correlation::Growth; 2] {
+    let series = |at_624: Kind, other: fn(&Kind) -> Option<f64>| {
+        let mut v: Vec<(f64, Vec<f64>)> =
+            r.done.iter().filter_map(|d| other(&d.case.kind).map(|w| (w, correlation::lengths(d)))).collect();
+        v.extend(r.case(&at_624).map(|d| (PAPER_WIDTH, correlation::lengths(d))));
+        correlation::growth(&v)
+    };
+    [
+        series(Kind::Thermal(1.0), |k| if let Kind::ThermalWidth(w) = k { Some(*w) } else { None }),
+        series(Kind::Matched, |k| if let Kind::MatchedWidth(w) = k { Some(*w) } else { None }),
+    ]
 }
 
 /// Claim 7: the interface spectrum.
@@ -303,24 +323,58 @@ fn claim_8(r: &Reading) -> Row {
         let ok: Vec<&(f64, Estimate, Estimate)> =
             pts.iter().filter(|p| sel(p).mean > 0.0 && sel(p).stderr > 0.0).collect();
         if ok.len() < 2 {
-            return (f64::NAN, f64::NAN);
+            return (f64::NAN, f64::NAN, f64::NAN);
         }
         let x: Vec<f64> = ok.iter().map(|p| p.0.ln()).collect();
         let y: Vec<f64> = ok.iter().map(|p| sel(p).mean.ln()).collect();
         let e: Vec<f64> = ok.iter().map(|p| sel(p).stderr / sel(p).mean).collect();
-        weighted_slope(&x, &y, &e)
+        let line = weighted_line(&x, &y, &e);
+        (line.slope, line.slope_stderr, line.chi2_per_dof)
     };
-    let (b, be) = fit(&|p| p.1);
-    let (bt, bte) = fit(&|p| p.2);
+    let (b, be, chi2) = fit(&|p| p.1);
+    let (bt, bte, _) = fit(&|p| p.2);
+    let local = local_exponents(&pts.iter().map(|p| (p.0, p.1)).collect::<Vec<_>>());
+    let steps: Vec<String> = local.iter().map(|(a, z, e)| format!("{a} → {z}: {}", fmt(e))).collect();
+    let above = |e: &Estimate| e.mean - 0.5 > T.flux_sigmas * e.stderr;
+    let below = |e: &Estimate| 0.5 - e.mean > T.flux_sigmas * e.stderr;
+    let verdict = if local.is_empty() {
+        Verdict::Undecided
+    } else if local.iter().all(|(_, _, e)| above(e)) {
+        Verdict::Reproduced
+    } else if local.iter().any(|(_, _, e)| below(e)) {
+        Verdict::NotReproduced
+    } else {
+        Verdict::Undecided
+    };
     Row {
         number: 8,
         claim: "side-wall flux grows faster than √N at fixed e and wall drive (dilute theory: √N, as T ∝ 1/N)",
         measured: format!(
-            "W = 52: {}; F ∝ N^({b:.3} ± {be:.3}), T_x ∝ N^({bt:.3} ± {bte:.3}); plot `flux.svg`",
-            text8.join("; ")
+            "W = 52: {}; local exponent d ln F/d ln N between successive Nσ: {}; one power law F ∝ N^({b:.3} ± \
+             {be:.3}) has χ²/dof = {chi2:.1}{}; T_x ∝ N^({bt:.3} ± {bte:.3}); plot `flux.svg`",
+            text8.join("; "),
+            steps.join(", "),
+            if chi2 > 3.0 { " (not a power law)" } else { "" }
         ),
-        verdict: if b.is_finite() { Verdict::of(b - 0.5 > T.flux_sigmas * be) } else { Verdict::Undecided },
+        verdict,
     }
+}
+
+/// The exponent of F ∝ N^b between successive points (Nσ, F): ln(F₂/F₁)/ln(N₂/N₁), its error from the two
+/// relative errors in quadrature (the points are independent runs).
+pub fn local_exponents(points: &[(f64, Estimate)]) -> Vec<(f64, f64, Estimate)> {
+    let mut sorted: Vec<&(f64, Estimate)> = points.iter().filter(|p| p.1.mean > 0.0 && p.1.stderr >= 0.0).collect();
+    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+    sorted
+        .windows(2)
+        .map(|w| {
+            let ((n1, f1), (n2, f2)) = (w[0], w[1]);
+            let span = (n2 / n1).ln();
+            let stderr = (f1.stderr / f1.mean).hypot(f2.stderr / f2.mean) / span;
+            let exponent = Estimate { mean: (f2.mean / f1.mean).ln() / span, stderr, tau_int: f64::NAN, samples: 2 };
+            (*n1, *n2, exponent)
+        })
+        .collect()
 }
 
 /// Claim 9: the levels stay fixed.
