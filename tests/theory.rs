@@ -87,6 +87,53 @@ fn profile_against_a_quick_simulation_writes_the_comparison() {
     assert!(out.join("run/summary.json").exists());
 }
 
+/// The base state from the base's own law, no engine input, against the engine where the Navier–Stokes column is
+/// meant to hold. Criteria (issue 42's, written before these runs): the lowest bin's temperature within 5% of the
+/// engine's, and dT/dz over the hydrodynamic bins (weighted least squares, the engine's block errors) of the
+/// engine's sign wherever the engine decides it (|slope| > 3 of its errors). Cases: the vibrating base at
+/// Nσ = 4, ε = 0.2 (lowest-bin Kn ≈ 0.05; the run's T is known to 0.8%), and the thermal wall at T_w = 20.4 under
+/// Nσ = 1 (the two-stream wall law's jump; T known to 0.9%). Each run is one seed, so the outcome is fixed. Not
+/// here because they fail (docs/theory.md §1 tabulates them): the vibrating base at Nσ = 1 and 2, 7–23% cold,
+/// and the gradient's sign at Nσ = 1, opposite to the engine's at Kn ≈ 0.3.
+#[test]
+fn base_state_meets_the_engine_where_the_column_is_hydrodynamic() {
+    let slope = |r: &[Vec<f64>], col: usize, err: Option<usize>| {
+        let hydro: Vec<&Vec<f64>> = r.iter().filter(|row| row[7] == 1.0).collect();
+        let w: Vec<f64> = hydro.iter().map(|row| err.map_or(1.0, |e| row[e].powi(-2))).collect();
+        let sw: f64 = w.iter().sum();
+        let mz = hydro.iter().zip(&w).map(|(row, w)| w * row[0]).sum::<f64>() / sw;
+        let mt = hydro.iter().zip(&w).map(|(row, w)| w * row[col]).sum::<f64>() / sw;
+        let szz: f64 = hydro.iter().zip(&w).map(|(row, w)| w * (row[0] - mz).powi(2)).sum();
+        let szt: f64 = hydro.iter().zip(&w).map(|(row, w)| w * (row[0] - mz) * (row[col] - mt)).sum();
+        (szt / szz, szz.powf(-0.5))
+    };
+    let cases: [(&str, &[&str], bool); 2] = [
+        ("vibrating Nσ = 4", &["--set", "scenario.n_sigma=4"], true),
+        (
+            "thermal Nσ = 1",
+            &["--set", "scenario.base.type=\"thermal_base\"", "--set", "scenario.base.temperature=20.4"],
+            false,
+        ),
+    ];
+    for (name, set, check_slope) in cases {
+        let out = scratch(&format!("base-{}", name.replace([' ', '='], "_")));
+        let scene = paper();
+        let mut args = vec!["theory", "profile", &scene, "--out", out.to_str().unwrap(), "--simulate"];
+        args.extend(["--set", "scenario.epsilon=0.2"]);
+        args.extend(set);
+        let run = granular(&args);
+        assert!(run.status.success(), "{name}: {}", String::from_utf8_lossy(&run.stderr));
+        let (_, r) = rows(&out.join("comparison.csv"));
+        let (t_sim, t_theory) = (r[0][3], r[0][6]);
+        assert!((t_theory / t_sim - 1.0).abs() < 0.05, "{name}: base T theory {t_theory} against engine {t_sim}");
+        if check_slope {
+            let ((s_sim, e_sim), (s_theory, _)) = (slope(&r, 3, Some(4)), slope(&r, 6, None));
+            assert!(s_sim.abs() > 3.0 * e_sim, "{name}: the engine's dT/dz {s_sim} ± {e_sim} is undecided");
+            assert!(s_sim.signum() == s_theory.signum(), "{name}: dT/dz engine {s_sim}, theory {s_theory}");
+        }
+    }
+}
+
 #[test]
 fn stability_writes_growth_rates_and_eigenfunctions() {
     let out = scratch("stability");

@@ -154,6 +154,41 @@ pub fn base_energy_flux(base: &BaseLaw, contact: f64, t0: f64) -> f64 {
     contact * total
 }
 
+/// The energy per unit time and length the base gives the bed whose hydrodynamic fields at the wall are `n0`,
+/// `t0`: the two-stream wall law. At the wall the distribution is two half-Maxwellians, the discs coming down at
+/// T_in and those the base sends up at T_out, in equal fluxes (n_in √T_in = n_out √T_out, no mass crosses the
+/// wall). The base acts on the incoming half alone: each disc gains G(T_in) on average (from
+/// [`base_energy_flux`]), so (3/2) T_out = (3/2) T_in + G; a thermal wall re-emits at T_out = T_w. The
+/// hydrodynamic temperature at the wall is the mixture's, T₀ = (n_in T_in + n_out T_out)/(n_in + n_out), which
+/// equal fluxes make the geometric mean √(T_in T_out), and its density the contact density
+/// n_w = (n_in + n_out)/2 ([`wall_contact_density`]). So T_in solves T_in (T_in + 2G(T_in)/3) = T₀²,
+/// n_in = 2n_w/(1 + √(T_in/T_out)), and Q = n_in √(T_in/2π) G. Evaluating the base at T₀ instead (the incoming
+/// half at the mixture's temperature) overstates T_in wherever heat flows into the bed and understates the input
+/// at a given T₀: for a thermal wall it doubles the temperature jump at small jumps. With no heat flow
+/// (T_out = T_in) both are the same.
+pub fn base_input(base: &BaseLaw, alpha: f64, n0: f64, t0: f64) -> f64 {
+    let contact = wall_contact_density(alpha, n0, t0);
+    let (t_in, t_out) = match *base {
+        BaseLaw::Thermal { temperature } => (t0 * t0 / temperature, temperature),
+        BaseLaw::Moving { .. } => {
+            let gain = |t: f64| base_energy_flux(base, 1.0, t) / (t / std::f64::consts::TAU).sqrt();
+            // T_in = √(G²/9 + T₀²) − G/3 at the current G; G varies slowly with T_in, so this converges fast.
+            let mut t_in = t0;
+            for _ in 0..100 {
+                let g = gain(t_in);
+                let next = (g * g / 9.0 + t0 * t0).sqrt() - g / 3.0;
+                let done = (next - t_in).abs() <= 1e-13 * t0;
+                t_in = next;
+                if done {
+                    break;
+                }
+            }
+            (t_in, t0 * t0 / t_in)
+        }
+    };
+    base_energy_flux(base, 2.0 * contact / (1.0 + (t_in / t_out).sqrt()), t_in)
+}
+
 /// Integrate from the top at temperature `t_top` down to the base; the rows run from the top down.
 fn integrate(col: &Column, t_top: f64) -> Option<Vec<[f64; 4]>> {
     let (alpha, g) = (col.restitution, col.gravity);
@@ -202,7 +237,7 @@ fn residual(col: &Column, rows: &[[f64; 4]]) -> f64 {
     let [_, t0, q0, n0] = rows[rows.len() - 1];
     match col.base {
         BaseLaw::Thermal { temperature } if !col.jump => t0 - temperature,
-        ref law => q0 - base_energy_flux(law, wall_contact_density(col.restitution, n0, t0), t0),
+        ref law => q0 - base_input(law, col.restitution, n0, t0),
     }
 }
 
@@ -360,6 +395,25 @@ mod tests {
         assert!((wall_contact_density(1.0, n, t0) / virial - 1.0).abs() < 1e-12);
     }
 
+    /// The two-stream wall law against its limits: a thermal wall at the gas's own temperature exchanges nothing;
+    /// at a small jump T_w − T₀ = δ it gives twice the one-stream input (T_w − T_in = (T_w² − T₀²)/T_w ≈ 2δ, at
+    /// the same flux to first order); the moving base, whose gain per collision hardly depends on the incoming
+    /// temperature, differs from the one-stream input only at second order in G/T₀ (the collision rate
+    /// 2√x/(1 + x) n_w√(T₀/2π), x = √(T_in/T_out)).
+    #[test]
+    fn two_stream_wall_law_meets_its_limits() {
+        let (alpha, n0, t0) = (0.9, 0.05, 10.0);
+        let contact = wall_contact_density(alpha, n0, t0);
+        assert!(base_input(&BaseLaw::Thermal { temperature: t0 }, alpha, n0, t0).abs() < 1e-12);
+        let warm = BaseLaw::Thermal { temperature: t0 * (1.0 + 1e-5) };
+        let ratio = base_input(&warm, alpha, n0, t0) / base_energy_flux(&warm, contact, t0);
+        assert!((ratio - 2.0).abs() < 1e-4, "{ratio}");
+        let slow = BaseLaw::Moving { speed: 0.3, sinusoid: true, flux_weighted: true, restitution: 1.0 };
+        let (two, one) = (base_input(&slow, alpha, n0, t0), base_energy_flux(&slow, contact, t0));
+        // G = 4⟨U²⟩ = 0.18 per collision: G/T₀ = 0.018, so the rates differ by about (G/3T₀)²/2 ≈ 2 × 10⁻⁵.
+        assert!(two < one && (two / one - 1.0).abs() < 1e-4, "{two} {one}");
+    }
+
     /// A driven inelastic column: the base's flux equals the column's total dissipation ∫ζnT dz (the energy
     /// balance the shooting enforces, checked from the profile itself), heat flows up, and the bed is colder
     /// at the top of its dense part than at the base.
@@ -368,7 +422,7 @@ mod tests {
         let base = BaseLaw::Moving { speed: 2.77, sinusoid: true, flux_weighted: true, restitution: 1.0 };
         let col = Column { restitution: 0.9, discs_per_width: 1.0, gravity: 1.0, base, jump: true };
         let p = solve(&col).unwrap();
-        let input = base_energy_flux(&base, wall_contact_density(0.9, p.n[0], p.t[0]), p.t[0]);
+        let input = base_input(&base, 0.9, p.n[0], p.t[0]);
         let loss: f64 = (1..p.z.len())
             .map(|k| {
                 let f = |i: usize| transport(0.9, p.n[i], p.t[i]).cooling * p.n[i] * p.t[i];

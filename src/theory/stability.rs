@@ -13,7 +13,7 @@
 //! which [`cooling`](super::cooling) checks against their closed forms.
 
 use super::TheoryError;
-use super::column::{Column, Profile, base_energy_flux, wall_contact_density};
+use super::column::{Column, Profile, base_input};
 use super::eigen::{Complex64, Dense, generalized};
 use super::kinetic::{pressure_and_slopes, transport};
 use crate::types::BaseLaw;
@@ -350,13 +350,11 @@ fn boundary_rows(col: &Column, b: &Base, d: &[Vec<f64>], k: f64, size: usize, to
                 BaseLaw::Thermal { .. } if !col.jump => a[(tt + i, tt + i)] = 1.0,
                 ref law => {
                     flux_row(a);
-                    // Q = n_w F(T) with the contact density n_w = p/T: ∂n_w/∂n = p_n/T, and ∂n_w/∂T = 0 (p ∝ T).
-                    let (n, t) = (b.n[0], b.t[0]);
-                    let contact = wall_contact_density(col.restitution, n, t);
-                    let q_n = base_energy_flux(law, 1.0, t) * c[PN] / t;
-                    let q_t = (base_energy_flux(law, contact, t * (1.0 + 1e-6))
-                        - base_energy_flux(law, contact, t * (1.0 - 1e-6)))
-                        / (2e-6 * t);
+                    // The base state's own wall law Q(n₀, T₀) (column::base_input), differentiated centrally.
+                    let (n, t, h) = (b.n[0], b.t[0], 1e-6);
+                    let q = |n: f64, t: f64| base_input(law, col.restitution, n, t);
+                    let q_n = (q(n * (1.0 + h), t) - q(n * (1.0 - h), t)) / (2.0 * h * n);
+                    let q_t = (q(n, t * (1.0 + h)) - q(n, t * (1.0 - h))) / (2.0 * h * t);
                     a[(tt + i, nn + i)] -= q_n;
                     a[(tt + i, tt + i)] -= q_t;
                 }
