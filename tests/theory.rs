@@ -99,13 +99,9 @@ fn profile_against_a_quick_simulation_writes_the_comparison() {
 fn base_state_meets_the_engine_where_the_column_is_hydrodynamic() {
     let slope = |r: &[Vec<f64>], col: usize, err: Option<usize>| {
         let hydro: Vec<&Vec<f64>> = r.iter().filter(|row| row[7] == 1.0).collect();
-        let w: Vec<f64> = hydro.iter().map(|row| err.map_or(1.0, |e| row[e].powi(-2))).collect();
-        let sw: f64 = w.iter().sum();
-        let mz = hydro.iter().zip(&w).map(|(row, w)| w * row[0]).sum::<f64>() / sw;
-        let mt = hydro.iter().zip(&w).map(|(row, w)| w * row[col]).sum::<f64>() / sw;
-        let szz: f64 = hydro.iter().zip(&w).map(|(row, w)| w * (row[0] - mz).powi(2)).sum();
-        let szt: f64 = hydro.iter().zip(&w).map(|(row, w)| w * (row[0] - mz) * (row[col] - mt)).sum();
-        (szt / szz, szz.powf(-0.5))
+        let column = |k: usize| hydro.iter().map(|row| row[k]).collect::<Vec<f64>>();
+        let e = err.map_or(vec![1.0; hydro.len()], column);
+        granular::stats::weighted_slope(&column(0), &column(col), &e)
     };
     let cases: [(&str, &[&str], bool); 2] = [
         ("vibrating Nσ = 4", &["--set", "scenario.n_sigma=4"], true),
