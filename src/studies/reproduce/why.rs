@@ -205,8 +205,8 @@ fn separated_state_line(r: &Reading, claims: &[usize]) -> Option<String> {
     };
     let list: Vec<String> = claims.iter().map(|n| n.to_string()).collect();
     Some(format!(
-        "**{}**, {} {} (the separated state): the reference bed (ε = 0.75, W = 624) {} (order parameter {}, \
-         fraction of samples with a dense region {}): {meaning}.",
+        "**{}**, {} {} (the separated state): the reference bed (ε = 0.75, W = 624): {}, order parameter {}, \
+         fraction of samples with a dense region {}; {meaning}.",
         r.reading.name(),
         if list.len() == 1 { "claim" } else { "claims" },
         list.join(", "),
