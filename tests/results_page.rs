@@ -156,6 +156,12 @@ fn the_readme_table_is_the_last_full_run() {
         readme.contains(&format!("(commit {short}, {runs} runs;")),
         "README.md does not name commit {short}, {runs} runs"
     );
-    let minutes = format!("about {:.0} minutes on 2 cores", seconds / 60.0);
-    assert!(readme.contains(&minutes), "README.md does not say {minutes:?}");
+    // A launch under a minute found its runs done and only rewrote the report: its wall time is not the run's,
+    // and README.md keeps the last measured one-launch figure.
+    if seconds >= 60.0 {
+        let minutes = format!("about {:.0} minutes on 2 cores", seconds / 60.0);
+        assert!(readme.contains(&minutes), "README.md does not say {minutes:?}");
+    } else {
+        assert!(readme.contains(" minutes on 2 cores, resumable"), "README.md gives no wall time for the full run");
+    }
 }
