@@ -6,8 +6,8 @@
 //! it prints by the rule stated in each function's documentation.
 
 use super::claims::{
-    self, Decision, Row, Verdict, correlation, decision_text, flux_series, fmt, levels_in_windows, local_exponents,
-    separates, structure, thermal_growth, width_scan,
+    Decision, FluxPoint, Row, Verdict, correlation, decision_text, flux_points, flux_verdict, fmt, levels_in_windows,
+    local_exponents, separates, strip_pair, structure, thermal_growth, width_scan,
 };
 use super::{Kind, Reading};
 use crate::stats::{Estimate, across, mean};
@@ -36,13 +36,8 @@ fn pair_line(r: &Reading) -> Option<String> {
     let d = r.case(&Kind::Reference)?;
     let liquid = |rr: &[f64], g: &[f64], e: &[f64]| structure(rr, g, e).is_some_and(|s| s.liquid_like());
     let strip = |dense: bool| {
-        let rep0 = &d.replicas.first()?.report;
-        let pick =
-            |x: &super::Replica| if dense { x.report.pair.g_dense.clone() } else { x.report.pair.g_dilute.clone() };
-        let est: Vec<Estimate> =
-            (0..rep0.pair.r.len()).map(|b| across(d.replicas.iter().map(|x| pick(x)[b]))).collect();
-        let (g, e): (Vec<f64>, Vec<f64>) = est.iter().map(|e| (e.mean, e.stderr)).unzip();
-        Some(liquid(&rep0.pair.r, &g, &e))
+        let (rr, g, e) = strip_pair(d, dense);
+        liquid(&rr, &g, &e)
     };
     let phi = |dense: bool| {
         mean(d.replicas.iter().map(|x| {
@@ -50,7 +45,7 @@ fn pair_line(r: &Reading) -> Option<String> {
         }))
     };
     let elastic = |k: usize| r.equilibrium[k].as_ref().map(|e| (e.area_fraction, liquid(&e.r, &e.g, &e.stderr)));
-    let (dense, dilute) = (strip(true)?, strip(false)?);
+    let (dense, dilute) = (strip(true), strip(false));
     let (_, k, n) = separates(d);
     let mut parts = vec![];
     if !dense {
@@ -125,40 +120,27 @@ fn correlation_line(r: &Reading) -> String {
 /// faster than 1/N the dilute exponent 1 + ½ d ln T_x/d ln N is below ½, and F's exponent exceeds the dilute one
 /// by the growth of F/F_dilute, the density's enhancement of the wall collision rate.
 fn flux_line(r: &Reading) -> Option<String> {
-    let series = flux_series(r);
-    if series.len() < 2 {
+    let points = flux_points(r);
+    if points.len() < 2 {
         return None;
     }
-    let per = |f: &dyn Fn(&super::Replica, f64) -> f64| -> Vec<(f64, Estimate)> {
-        series.iter().map(|(n, d)| (*n, across(d.replicas.iter().map(|x| f(x, *n))))).collect()
-    };
-    let flux = per(&|x, _| x.report.summary.side_wall_flux.map_or(f64::NAN, |e| e.mean));
-    let tx = per(&|x, _| x.report.summary.horizontal_temperature.mean);
-    let dilute = per(&|x, n| n * (x.report.summary.horizontal_temperature.mean / std::f64::consts::TAU).sqrt());
-    let ratio = per(&|x, n| {
-        let f = x.report.summary.side_wall_flux.map_or(f64::NAN, |e| e.mean);
-        f / (n * (x.report.summary.horizontal_temperature.mean / std::f64::consts::TAU).sqrt())
-    });
+    let of = |f: fn(&FluxPoint) -> Estimate| points.iter().map(|p| (p.n_sigma, f(p))).collect::<Vec<_>>();
+    let (flux, tx, dilute) = (of(|p| p.flux), of(|p| p.horizontal_temperature), of(|p| p.dilute));
     let steps = |v: &[(f64, Estimate)]| {
         local_exponents(v).iter().map(|(a, b, e)| format!("{a}→{b}: {}", fmt(e))).collect::<Vec<_>>().join(", ")
     };
-    // The row's own rule (claims::criteria, 8): ½ ± 3 standard errors.
-    let sigmas = claims::THRESHOLDS.flux_sigmas;
-    let local = local_exponents(&flux);
-    let below = local.iter().any(|(_, _, e)| 0.5 - e.mean > sigmas * e.stderr);
-    let above = local.iter().all(|(_, _, e)| e.mean - 0.5 > sigmas * e.stderr);
     let fast_cooling = local_exponents(&tx).iter().any(|(_, _, e)| e.mean < -1.0);
-    let meaning = match (below, above, fast_cooling) {
-        (true, _, true) => {
+    let meaning = match (flux_verdict(&local_exponents(&flux)), fast_cooling) {
+        (Verdict::NotReproduced, true) => {
             "where F grows slower than √N, T_x falls faster than 1/N, so the dilute estimate itself grows slower \
              than √N: the premise T ∝ 1/N fails, not the wall's collision rate"
         }
-        (true, _, false) => "F grows slower than √N somewhere although T_x falls no faster than 1/N",
-        (false, true, _) => {
+        (Verdict::NotReproduced, false) => "F grows slower than √N somewhere although T_x falls no faster than 1/N",
+        (Verdict::Reproduced, _) => {
             "F grows faster than √N at every step, and faster than the dilute estimate: the excess is the growth \
              of F/F_dilute, the denser bed's enhancement of the wall collision rate"
         }
-        (false, false, _) => {
+        _ => {
             "at some step F's exponent is within 3 standard errors of ½, where the rise of F/F_dilute (the denser \
              bed's enhancement of the wall collision rate) just offsets the dilute estimate's shortfall"
         }
@@ -170,7 +152,7 @@ fn flux_line(r: &Reading) -> Option<String> {
         steps(&flux),
         steps(&tx),
         steps(&dilute),
-        ratio.iter().map(|(n, e)| format!("{} at Nσ = {n}", fmt(e))).collect::<Vec<_>>().join(", "),
+        points.iter().map(|p| format!("{} at Nσ = {}", fmt(&p.enhancement), p.n_sigma)).collect::<Vec<_>>().join(", "),
     ))
 }
 

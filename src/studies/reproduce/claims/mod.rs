@@ -14,7 +14,7 @@ pub mod criteria;
 mod rows;
 
 pub use criteria::{THRESHOLDS, criteria};
-pub use rows::{local_exponents, rows, thermal_growth};
+pub use rows::{rows, thermal_growth};
 
 /// A row's verdict.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -147,6 +147,18 @@ impl Structure {
     }
 }
 
+/// The reference bed's g(r) in its dense (or dilute) strip: bin centres, the mean over replicas and its standard
+/// error across them.
+pub fn strip_pair(d: &Done, dense: bool) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let first = &d.replicas[0].report.pair;
+    let at = |x: &Replica, b: usize| if dense { x.report.pair.g_dense[b] } else { x.report.pair.g_dilute[b] };
+    let (g, e) = (0..first.r.len())
+        .map(|b| across(d.replicas.iter().map(|x| at(x, b))))
+        .map(|est| (est.mean, est.stderr))
+        .unzip();
+    (first.r.clone(), g, e)
+}
+
 /// The structure of g(r): the minimum over r ∈ [`criteria::Thresholds::g_minimum_range`], then the maximum over the σ beyond it.
 pub fn structure(r: &[f64], g: &[f64], e: &[f64]) -> Option<Structure> {
     let pick = |lo: f64, hi: f64, better: &dyn Fn(f64, f64) -> bool| {
@@ -228,6 +240,74 @@ pub fn net_flux(d: &Done) -> Vec<(f64, Estimate, Estimate)> {
             (first.columns.x[j], combine(&low), combine(&high))
         })
         .collect()
+}
+
+/// One Nσ of the side-wall flux series, each across replicas: the flux F, the horizontal temperature T_x, the
+/// dilute estimate N√(T_x/2π) and F over it.
+pub struct FluxPoint {
+    /// Discs per unit width.
+    pub n_sigma: f64,
+    /// F, side-wall collisions per unit time and length.
+    pub flux: Estimate,
+    /// T_x.
+    pub horizontal_temperature: Estimate,
+    /// N√(T_x/2π).
+    pub dilute: Estimate,
+    /// F/(N√(T_x/2π)).
+    pub enhancement: Estimate,
+}
+
+/// The flux series' points, in Nσ order.
+pub fn flux_points(r: &Reading) -> Vec<FluxPoint> {
+    flux_series(r)
+        .into_iter()
+        .map(|(n, d)| {
+            let of = |f: &dyn Fn(&Replica) -> f64| across(d.replicas.iter().map(f));
+            let flux = |x: &Replica| x.report.summary.side_wall_flux.map_or(f64::NAN, |e| e.mean);
+            let dilute =
+                |x: &Replica| n * (x.report.summary.horizontal_temperature.mean / std::f64::consts::TAU).sqrt();
+            FluxPoint {
+                n_sigma: n,
+                flux: of(&flux),
+                horizontal_temperature: of(&|x| x.report.summary.horizontal_temperature.mean),
+                dilute: of(&dilute),
+                enhancement: of(&|x| flux(x) / dilute(x)),
+            }
+        })
+        .collect()
+}
+
+/// The exponent of F ∝ N^b between successive points (Nσ, F): ln(F₂/F₁)/ln(N₂/N₁), its error from the two
+/// relative errors in quadrature (the points are independent runs).
+pub fn local_exponents(points: &[(f64, Estimate)]) -> Vec<(f64, f64, Estimate)> {
+    let mut sorted: Vec<&(f64, Estimate)> = points.iter().filter(|p| p.1.mean > 0.0 && p.1.stderr >= 0.0).collect();
+    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+    sorted
+        .windows(2)
+        .map(|w| {
+            let ((n1, f1), (n2, f2)) = (w[0], w[1]);
+            let span = (n2 / n1).ln();
+            let stderr = (f1.stderr / f1.mean).hypot(f2.stderr / f2.mean) / span;
+            let exponent = Estimate { mean: (f2.mean / f1.mean).ln() / span, stderr, tau_int: f64::NAN, samples: 2 };
+            (*n1, *n2, exponent)
+        })
+        .collect()
+}
+
+/// Claim 8's criterion on the flux's local exponents: reproduced when every one exceeds ½ by more than
+/// [`criteria::Thresholds::flux_sigmas`] standard errors, not reproduced when any lies below ½ by as much,
+/// undecided otherwise (and with no step).
+pub fn flux_verdict(local: &[(f64, f64, Estimate)]) -> Verdict {
+    let k = THRESHOLDS.flux_sigmas;
+    if local.is_empty() {
+        Verdict::Undecided
+    } else if local.iter().all(|(_, _, e)| e.mean - 0.5 > k * e.stderr) {
+        Verdict::Reproduced
+    } else if local.iter().any(|(_, _, e)| 0.5 - e.mean > k * e.stderr) {
+        Verdict::NotReproduced
+    } else {
+        Verdict::Undecided
+    }
 }
 
 /// The side-wall flux predicted by hydrostatic balance with the hard-disc equation of state, from a replica's
@@ -477,7 +557,6 @@ pub fn transition(r: &Reading) -> Option<(f64, f64, f64)> {
 
 #[cfg(test)]
 mod tests {
-    use super::rows::local_exponents;
     use super::*;
     use crate::stats::weighted_slope;
 

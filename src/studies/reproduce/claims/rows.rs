@@ -111,19 +111,8 @@ fn claim_3(reference: &Done) -> Row {
 
 /// Claim 4: g(r).
 fn claim_4(r: &Reading, reference: &Done) -> Row {
-    let g = |k: usize| {
-        let rep0 = &reference.replicas[0].report;
-        let curve = |x: &Replica| if k == 0 { x.report.pair.g_dense.clone() } else { x.report.pair.g_dilute.clone() };
-        let est: Vec<Estimate> =
-            (0..rep0.pair.r.len()).map(|b| across(reference.replicas.iter().map(|x| curve(x)[b]))).collect();
-        (
-            rep0.pair.r.clone(),
-            est.iter().map(|e| e.mean).collect::<Vec<_>>(),
-            est.iter().map(|e| e.stderr).collect::<Vec<_>>(),
-        )
-    };
-    let (rr, gd, ed) = g(0);
-    let (_, gl, el) = g(1);
+    let (rr, gd, ed) = strip_pair(reference, true);
+    let (_, gl, el) = strip_pair(reference, false);
     let sd = structure(&rr, &gd, &ed);
     let sl = structure(&rr, &gl, &el);
     let describe = |s: &Option<Structure>| {
@@ -298,54 +287,38 @@ fn claim_7(reference: &Done, plan: &Plan) -> Row {
 
 /// Claim 8: side-wall flux against N.
 fn claim_8(r: &Reading) -> Row {
-    let series = flux_series(r);
-    let mut pts = vec![];
-    let mut text8 = vec![];
-    for (n, d) in &series {
-        let f = across(d.replicas.iter().map(|x| x.report.summary.side_wall_flux.map_or(f64::NAN, |e| e.mean)));
-        let tx = across(d.replicas.iter().map(|x| x.report.summary.horizontal_temperature.mean));
-        let dilute = across(
-            d.replicas
-                .iter()
-                .map(|x| n * (x.report.summary.horizontal_temperature.mean / std::f64::consts::TAU).sqrt()),
-        );
-        let eos = across(d.replicas.iter().map(eos_flux));
-        text8.push(format!(
-            "Nσ = {n}: F = {}, T_x = {}, dilute N√(T_x/2π) = {}, hydrostatic + EOS = {}",
-            fmt(&f),
-            fmt(&tx),
-            fmt(&dilute),
-            fmt(&eos)
-        ));
-        pts.push((*n, f, tx));
-    }
-    let fit = |sel: &dyn Fn(&(f64, Estimate, Estimate)) -> Estimate| {
-        let ok: Vec<&(f64, Estimate, Estimate)> =
-            pts.iter().filter(|p| sel(p).mean > 0.0 && sel(p).stderr > 0.0).collect();
+    let pts = flux_points(r);
+    let eos = flux_series(r).into_iter().map(|(_, d)| across(d.replicas.iter().map(eos_flux)));
+    let text8: Vec<String> = pts
+        .iter()
+        .zip(eos)
+        .map(|(p, eos)| {
+            format!(
+                "Nσ = {}: F = {}, T_x = {}, dilute N√(T_x/2π) = {}, hydrostatic + EOS = {}",
+                p.n_sigma,
+                fmt(&p.flux),
+                fmt(&p.horizontal_temperature),
+                fmt(&p.dilute),
+                fmt(&eos)
+            )
+        })
+        .collect();
+    let fit = |sel: &dyn Fn(&FluxPoint) -> Estimate| {
+        let ok: Vec<&FluxPoint> = pts.iter().filter(|p| sel(p).mean > 0.0 && sel(p).stderr > 0.0).collect();
         if ok.len() < 2 {
             return (f64::NAN, f64::NAN, f64::NAN);
         }
-        let x: Vec<f64> = ok.iter().map(|p| p.0.ln()).collect();
+        let x: Vec<f64> = ok.iter().map(|p| p.n_sigma.ln()).collect();
         let y: Vec<f64> = ok.iter().map(|p| sel(p).mean.ln()).collect();
         let e: Vec<f64> = ok.iter().map(|p| sel(p).stderr / sel(p).mean).collect();
         let line = weighted_line(&x, &y, &e);
         (line.slope, line.slope_stderr, line.chi2_per_dof)
     };
-    let (b, be, chi2) = fit(&|p| p.1);
-    let (bt, bte, _) = fit(&|p| p.2);
-    let local = local_exponents(&pts.iter().map(|p| (p.0, p.1)).collect::<Vec<_>>());
+    let (b, be, chi2) = fit(&|p| p.flux);
+    let (bt, bte, _) = fit(&|p| p.horizontal_temperature);
+    let local = local_exponents(&pts.iter().map(|p| (p.n_sigma, p.flux)).collect::<Vec<_>>());
     let steps: Vec<String> = local.iter().map(|(a, z, e)| format!("{a} → {z}: {}", fmt(e))).collect();
-    let above = |e: &Estimate| e.mean - 0.5 > T.flux_sigmas * e.stderr;
-    let below = |e: &Estimate| 0.5 - e.mean > T.flux_sigmas * e.stderr;
-    let verdict = if local.is_empty() {
-        Verdict::Undecided
-    } else if local.iter().all(|(_, _, e)| above(e)) {
-        Verdict::Reproduced
-    } else if local.iter().any(|(_, _, e)| below(e)) {
-        Verdict::NotReproduced
-    } else {
-        Verdict::Undecided
-    };
+    let verdict = flux_verdict(&local);
     Row {
         number: 8,
         claim: "side-wall flux grows faster than √N at fixed e and wall drive (dilute theory: √N, as T ∝ 1/N)",
@@ -358,23 +331,6 @@ fn claim_8(r: &Reading) -> Row {
         ),
         verdict,
     }
-}
-
-/// The exponent of F ∝ N^b between successive points (Nσ, F): ln(F₂/F₁)/ln(N₂/N₁), its error from the two
-/// relative errors in quadrature (the points are independent runs).
-pub fn local_exponents(points: &[(f64, Estimate)]) -> Vec<(f64, f64, Estimate)> {
-    let mut sorted: Vec<&(f64, Estimate)> = points.iter().filter(|p| p.1.mean > 0.0 && p.1.stderr >= 0.0).collect();
-    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
-    sorted
-        .windows(2)
-        .map(|w| {
-            let ((n1, f1), (n2, f2)) = (w[0], w[1]);
-            let span = (n2 / n1).ln();
-            let stderr = (f1.stderr / f1.mean).hypot(f2.stderr / f2.mean) / span;
-            let exponent = Estimate { mean: (f2.mean / f1.mean).ln() / span, stderr, tau_int: f64::NAN, samples: 2 };
-            (*n1, *n2, exponent)
-        })
-        .collect()
 }
 
 /// Claim 9: the levels stay fixed.
