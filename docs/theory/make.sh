@@ -47,18 +47,23 @@ cp "$work/cooling/cooling.csv" "$docs/cooling.csv"
 python3 - "$work/grid" "$docs/agreement.csv" > "$docs/base_state.md" <<'PY'
 import csv, sys
 grid, rows = sys.argv[1], list(csv.DictReader(open(sys.argv[2])))
-print("| case | T lowest bin: engine | theory | dev. | ⟨z⟩ below 80σ: engine | theory | dT/dz, λ < H/2: engine | theory | sign | lowest bin: T_yy/T_xx | Kn |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| case | T lowest bin: engine | theory | dev. | ⟨z⟩ below 80σ: engine | theory | dT/dz, λ < H/2: engine | theory | sign | lowest bin: T_yy/T_xx | Kn | T_xx lowest bin: engine | theory − T_xx | dT_xx/dz: engine | sign | dT_yy/dz: engine |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for r in rows:
     f = lambda k: float(r[k])
     first = next(csv.DictReader(open(f"{grid}/{r['case']}/comparison.csv")))
     ratio = float(first["T_yy_sim"]) / float(first["T_xx_sim"])
     gs, ge, gt = f("temperature_slope_sim"), f("temperature_slope_sim_stderr"), f("temperature_slope_theory")
-    sign = "—" if gs != gs or abs(gs) < 2 * ge else ("same" if (gs < 0) == (gt < 0) else "**opposite**")
+    verdict = lambda gs, ge: "—" if gs != gs or abs(gs) < 2 * ge else ("same" if (gs < 0) == (gt < 0) else "**opposite**")
+    sign = verdict(gs, ge)
+    xb, xe, xs, xse = (f(k) for k in ("base_temperature_xx_sim", "base_temperature_xx_sim_stderr",
+                                       "temperature_xx_slope_sim", "temperature_xx_slope_sim_stderr"))
     print(f"| {r['case']} | {f('base_temperature_sim'):.2f} ± {f('base_temperature_sim_stderr'):.2f} | "
           f"{f('base_temperature_theory'):.2f} | {100 * (f('base_temperature_theory') / f('base_temperature_sim') - 1):+.1f}% | "
           f"{f('mean_height_sim'):.2f} | {f('mean_height_theory'):.2f} | {gs:+.3f} ± {ge:.3f} | {gt:+.3f} | {sign} | "
-          f"{ratio:.3f} | {float(first['knudsen']):.2f} |")
+          f"{ratio:.3f} | {float(first['knudsen']):.2f} | {xb:.2f} ± {xe:.2f} | "
+          f"{100 * (f('base_temperature_theory') / xb - 1):+.1f}% | {xs:+.3f} ± {xse:.3f} | {verdict(xs, xse)} | "
+          f"{f('temperature_yy_slope_sim'):+.3f} ± {f('temperature_yy_slope_sim_stderr'):.3f} |")
 PY
 # The base layer's density excess against the runs' anisotropy, across the grid's cases (Spearman's rank correlation).
 python3 - "$docs/agreement.csv" > "$docs/anisotropy.txt" <<'PY'
@@ -164,8 +169,9 @@ block = "\n".join([
     (docs / "agreement.md").read_text().strip(),
     "",
     "Where they disagree, measured ([theory.md](theory.md), section 1): the beds whose base layer has a Knudsen",
-    "number near 0.3 (Nσ = 1, vibrated and thermal alike), where the theory's base temperature is 9–22% low and its",
-    "temperature gradient has the wrong sign; from the base's own law, with no engine input:",
+    "number near 0.3 (Nσ = 1, vibrated and thermal alike), where the theory's temperature gradient has the wrong sign,",
+    "and the vibrating base's beds at Nσ ≤ 2, whose vertical temperature T_yy exceeds T_xx: there the theory's T is",
+    "7–23% below the engine's T and within 2.7% of its T_xx at Nσ = 1; from the base's own law, with no engine input:",
     "",
     (docs / "base_state.md").read_text().strip(),
     "",
@@ -198,7 +204,7 @@ Navier–Stokes transport of smooth inelastic discs at the Enskog level, d = 2, 
 | `theory profile` | `profile.csv` | z, n, phi, T, p, q, mean_free_path, scale_height (z from the wall; disc centres sit 0.5σ higher) |
 | | `profile.svg` | n/n₀ and T/T₀ against height; with `--simulate` the run's profile with ±1 s.e. bands |
 | `--simulate` | `run/`, `comparison.csv` | the run's folder; z, n_sim, n_sim_stderr, T_sim, T_sim_stderr, n_theory, T_theory, hydrodynamic, n_theory_measured_base, T_theory_measured_base, knudsen (λ/H), T_xx_sim, T_xx_sim_stderr, T_yy_sim, T_yy_sim_stderr |
-| `--grid` | `agreement.csv`, `agreement.md`, `<case>/` | per case: hydrodynamic_bins and the largest deviations in and above the hydrodynamic region, with the bases' laws and with the measured base temperature; then base_temperature_sim (± _stderr) and _theory in the lowest bin, mean_height_sim and _theory below 80σ, temperature_slope_sim (± _stderr) and _theory over the hydrodynamic bins |
+| `--grid` | `agreement.csv`, `agreement.md`, `<case>/` | per case: hydrodynamic_bins and the largest deviations in and above the hydrodynamic region, with the bases' laws and with the measured base temperature; then base_temperature_sim (± _stderr) and _theory in the lowest bin, mean_height_sim and _theory below 80σ, temperature_slope_sim (± _stderr) and _theory over the hydrodynamic bins; base_temperature_xx_sim (± _stderr), temperature_xx_slope_sim and temperature_yy_slope_sim (± _stderr): the same for each component |
 | | `knudsen.csv`, `knudsen.md` | kn_from, kn_to, bins, then median and max deviation of density and temperature, with the bases' laws and with the measured base temperature: every case's bins pooled by the local Knudsen number λ/H |
 | | `base_layer.csv`, `base_layer.md` | z_from, z_to, bins and the same deviations: the hydrodynamic bins pooled by height above the base |
 | `theory stability` | `growth.csv` | m, k, rank, growth_rate, frequency, kind, velocity_share, column_mass_share (three leading converged modes per k) |
@@ -210,9 +216,11 @@ Navier–Stokes transport of smooth inelastic discs at the Enskog level, d = 2, 
 ## 1. The base state against the engine
 
 `granular theory profile SCENE --grid`: the steady, laterally uniform column (dp/dz = −ng, dq/dz = −ζnT,
-q = −κT′ − μn′) with each base's own energy-flux law (a Maxwellian gas at the base's temperature meets the
-wall's velocity statistics at the rate n_w√(T/2π) set by the wall's contact density n_w = p/T, the contact
-theorem; the thermal wall re-emits at T_w at the same rate, which implies a temperature jump), simulated in a box of
+q = −κT′ − μn′) with each base's own energy-flux law, the two-stream wall law of `theory::column::base_input`:
+at the wall the discs coming down form a half-Maxwellian at T_in and those the base sends up one at T_out, in
+equal fluxes; the base acts on the incoming half alone (its velocity statistics, or the thermal wall's
+re-emission at T_w), the hydrodynamic T at the wall is the mixture's, √(T_in T_out), and its density the wall's
+contact density n_w = p/T (the contact theorem), which implies a temperature jump wherever heat flows in; simulated in a box of
 W = 100 for 6000 time units. Deviations are max |theory/simulation − 1| over the height bins (1 ≤ z ≤ 80σ,
 simulated density known to 10%); "λ < H/2" marks bins where the theory's mean free path is below half its
 density scale height. The last two columns solve the same equations with the simulation's own temperature in its
@@ -242,8 +250,9 @@ cat <<'TEXT'
 No engine number enters these: the lowest bin's temperature (z ≥ 1σ), the mean height of the mass below 80σ
 (the observer's range, both sides cut there), and the least-squares dT/dz over the bins with λ < H/2 (engine
 error from its bins' errors; "sign": the engine's slope beyond 2 s.e. and the theory's of the same sign), with the
-lowest bin's anisotropy T_yy/T_xx and the theory's Knudsen number there. `comparison.csv` of every case carries
-T_xx and T_yy per bin (`temperature_components.csv` of the run).
+lowest bin's anisotropy T_yy/T_xx and the theory's Knudsen number there; then the horizontal temperature T_xx in
+the lowest bin and the slopes of T_xx and T_yy over the same bins (each weighted by its own errors).
+`comparison.csv` of every case carries T_xx and T_yy per bin (`temperature_components.csv` of the run).
 
 TEXT
 cat "$docs/base_state.md"
@@ -251,15 +260,33 @@ cat <<'TEXT'
 
 The wall's collision rate used to be n₀√(T/2π) with the bulk density n₀: low by the factor p/(n₀T) =
 1 + (1 + α)φχ (1.14 at the base of Nσ = 1, ε = 0.2), so the base's input was low and the base temperature came
-out 8.68 there against the engine's 11.5. With the contact density, measured from the table:
+out 8.68 there against the engine's 11.5. The contact density raised it to 10.13; the law then still met the base
+with a Maxwellian at the mixture's T, which left both thermal walls 11% cold (8.06 against 9.05 at T_w = 10.2).
+The two-stream law (the base acts on the incoming half at T_in = T₀²/T_out) takes them to −1.3% (8.93, 17.84
+against 9.05, 18.08): for a thermal wall the gain per collision, (3/2)(T_w − T_in), depends on the incoming
+temperature at first order, so the one-stream law doubled the jump. For the vibrating base the gain per collision
+hardly depends on the incoming speed, the two laws differ only at second order, and the base temperatures moved
+by less than 0.5% (10.13 → 10.09 at Nσ = 1, ε = 0.2). Measured from the table:
 
-- The base temperature is within 3.3% of the engine's where the lowest bin's Knudsen number is at most 0.05
-  (Nσ = 4, 8), 7–10% low at Kn = 0.08–0.13 (Nσ = 2) and 9–22% low at Kn ≈ 0.3 (Nσ = 1). The two thermal walls
-  are isotropic in the lowest bin (T_yy/T_xx ≈ 1.01) and still 11% low: the deficit follows the base layer's
-  Knudsen number, not its anisotropy.
+- The vibrating base's temperature is within 4.2% of the engine's where the lowest bin's Knudsen number is at most
+  0.05 (Nσ = 4, 8), 7–11% low at Kn = 0.08–0.13 (Nσ = 2) and 9–23% low at Kn ≈ 0.3 (Nσ = 1), the deficit growing
+  with ε (with 1 − e², at fixed Nσ) as well as with Kn. The thermal walls, isotropic in the lowest bin
+  (T_yy/T_xx ≈ 1.01) and at Kn ≈ 0.3 too, are within 1.3%. The vibrating base's deficit is in T_yy: at Nσ = 1
+  the theory's T lies within 2.7% of the engine's horizontal temperature T_xx at every ε (−2.5% … +2.7%), and the
+  deficit (9–23%) is about the vertical excess (T_yy − T_xx)/2T (7–25%); at Nσ = 4, 8 the theory meets the trace T
+  (within 4.2%) and lies 2–16% above T_xx; Nσ = 2 is in between. The base pushes discs along its normal only, so
+  it feeds T_yy, and at Nσ = 1 the excess survives through the bed (T_yy − T_xx = 1.2–3.0 near z = 20σ at
+  ε = 0.2–0.4, `comparison.csv`): one isotropic temperature cannot be both. A theory that carries T_xx and T_yy
+  apart in the base layer (13 moments, or two temperatures) is what a 5% target at Nσ = 1, 2 needs; this one
+  meets it at Nσ = 4, 8 and for the thermal walls (`tests/theory.rs` checks Nσ = 4, ε = 0.2 and the thermal wall
+  at T_w = 20.4). The T_xx columns were added after the rest of this table had been read.
 - dT/dz has the engine's sign in every case whose base has Kn ≤ 0.13 and the opposite sign in every case at
   Kn ≈ 0.3, the thermal walls included. There the theory has T′ > 0 while q > 0, so −μn′ > q: the μ∇n part of
   the heat flux carries more than the whole flux, where the engine's heat flows down its temperature gradient.
+  For the vibrating base at Nσ = 1 the engine's negative slope is its vertical excess relaxing: dT_yy/dz =
+  −0.15 … −0.69, while dT_xx/dz is zero within 2 s.e. at every ε (−0.032 ± 0.047 at ε = 0.2, the theory +0.051),
+  so for the component an isotropic theory describes the sign is undecided there. The thermal walls, isotropic,
+  have dT_xx/dz = −0.199 ± 0.029 and −0.188 ± 0.040 against the theory's +0.05: there the sign is the heat law's.
   The Navier–Stokes heat law stops at a base layer of Kn ≈ 0.3, although the λ < H/2 criterion calls it
   hydrodynamic.
 
@@ -290,10 +317,12 @@ cat <<'TEXT'
 
 `granular theory stability SCENE`: the full linearised equations about the z-dependent base state, k = mπ/W,
 Chebyshev collocation in z (40 and 60 nodes; modes that move by more than 2% between them are dropped), QZ.
-The paper's bed, then a deeper one (Nσ = 8, ε = 0.7). With the base's contact-density law the paper's bed is
-unstable in the theory as in the engine (earlier versions of this page found it stable, s = −0.072), but its
-growth rate is below the map's threshold of 10⁻³ and its domain holds two thirds of the mass, most of it in the
-Knudsen layer: a weak verdict.
+The paper's bed, then a deeper one (Nσ = 8, ε = 0.7). Under the two-stream wall law the paper's bed is stable in
+the theory (fastest mode a wave, s = −1.3 × 10⁻³), where the engine separates; under the one-stream contact-density
+law it was marginally unstable (s = +1.4 × 10⁻⁴ at m = 24, below the map's threshold of 10⁻³), and under the bulk
+density law stable (s = −0.072). The paper's point sits on the theory's neutral curve within what its base law
+moves, and its domain holds two thirds of the mass, most of it in the Knudsen layer: the theory does not decide
+this point.
 
 ```
 TEXT
@@ -335,7 +364,7 @@ cat "$docs/lateral_slope.md"
 cat <<'TEXT'
 
 The theory has the engine's sign and size at ε = 0.1 (0.5–3.3 engine s.e. apart) and falls faster with ε, so it
-crosses zero earlier: ε = 0.274, 0.254, 0.168 at Nσ = 1, 2, 4 against the measured spinodal 0.440, 0.336, 0.184
+crosses zero earlier: ε = 0.262, 0.245, 0.165 at Nσ = 1, 2, 4 against the measured spinodal 0.438, 0.334, 0.184
 (and ε_c = 0.61, 0.64, 0.82 at W = 624). Which term decides the sign: an isotropic column has
 P = ∫p dz = g∫m dz = g N⟨z⟩ exactly, so d ln P/d ln N = 1 + d ln⟨z⟩/d ln N, negative when the bed's mean height
 falls faster than 1/N as discs are added.
@@ -349,7 +378,7 @@ cat <<'TEXT'
 The anisotropy part (P_xx/P_zz rising with N), which an isotropic theory cannot have, is positive at every point
 and beyond 3 s.e. only at Nσ = 1, ε = 0.4 (+0.060 ± 0.018). The mean-height part, the theory's ⟨z⟩ falling faster
 with N than the engine's, is zero within error at Nσ = 1, ε = 0.2 and negative beyond 3 s.e. at Nσ = 1, ε = 0.4
-(−0.081 ± 0.015) and Nσ = 4, ε = 0.3 (−0.031 ± 0.008): there the theory's energy balance (how the base's input
+(−0.104 ± 0.015) and Nσ = 4, ε = 0.3 (−0.039 ± 0.008): there the theory's energy balance (how the base's input
 and the bed's dissipation share out as N changes) moves the onset down; which of its terms is off is not
 measured here.
 

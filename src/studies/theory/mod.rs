@@ -145,6 +145,15 @@ impl Comparison {
         self.bins.first().map_or(f64::NAN, |b| b.measured_base.0 / b.n_sim.0 - 1.0)
     }
 
+    /// The lowest bin's T_xx (`axis` 0) or T_yy (1) ± s.e., and that component's weighted slope d/dz ± s.e. over
+    /// the hydrodynamic bins (NaN with fewer than 3): which component carries the engine's gradient.
+    pub fn component(&self, axis: usize) -> ((f64, f64), (f64, f64)) {
+        let b: Vec<&Bin> = self.bins.iter().filter(|b| b.hydrodynamic()).collect();
+        let (z, (t, e)): (Vec<f64>, (Vec<f64>, Vec<f64>)) = b.iter().map(|b| (b.z, b.components[axis])).unzip();
+        let slope = if b.len() < 3 { (f64::NAN, f64::NAN) } else { weighted_slope(&z, &t, &e) };
+        (self.bins.first().map_or((f64::NAN, f64::NAN), |b| b.components[axis]), slope)
+    }
+
     /// The height where the hydrodynamic region ends (the first non-hydrodynamic bin), if inside the bins.
     pub fn knudsen_height(&self) -> Option<f64> {
         self.bins.iter().find(|b| !b.hydrodynamic()).map(|b| b.z)
@@ -456,7 +465,7 @@ pub fn grid_command(
         all.push(c);
     }
     let mut csv = String::from(
-        "case,n_sigma,epsilon,hydrodynamic_bins,density_deviation,temperature_deviation,knudsen_height,knudsen_density_deviation,knudsen_temperature_deviation,measured_base_density_deviation,measured_base_temperature_deviation,anisotropy,measured_base_first_bin_density_excess,base_temperature_sim,base_temperature_sim_stderr,base_temperature_theory,mean_height_sim,mean_height_theory,temperature_slope_sim,temperature_slope_sim_stderr,temperature_slope_theory\n",
+        "case,n_sigma,epsilon,hydrodynamic_bins,density_deviation,temperature_deviation,knudsen_height,knudsen_density_deviation,knudsen_temperature_deviation,measured_base_density_deviation,measured_base_temperature_deviation,anisotropy,measured_base_first_bin_density_excess,base_temperature_sim,base_temperature_sim_stderr,base_temperature_theory,mean_height_sim,mean_height_theory,temperature_slope_sim,temperature_slope_sim_stderr,temperature_slope_theory,base_temperature_xx_sim,base_temperature_xx_sim_stderr,temperature_xx_slope_sim,temperature_xx_slope_sim_stderr,temperature_yy_slope_sim,temperature_yy_slope_sim_stderr\n",
     );
     let mut md = format!("Theory ({SOURCE}) against the simulation, W = {}, t = {}:\n\n", plan.width, plan.time.0);
     md += "| case | Nσ | ε | bins λ < H/2 | max dev. n | max dev. T | Knudsen layer from z | max dev. n above | max dev. T above | measured base T: max dev. n | measured base T: max dev. T | T_yy/T − 1 | measured base T: n excess, lowest bin |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -468,9 +477,10 @@ pub fn grid_command(
         let (an, ex) = (c.anisotropy, c.base_density_excess());
         let (((tb, tb_err), tb_theory), (zs, zt)) = (c.base_temperature, c.mean_height);
         let ((gs, gs_err), gt) = c.temperature_slope;
+        let (((xb, xb_err), (xs, xs_err)), (_, (ys, ys_err))) = (c.component(0), c.component(1));
         let _ = writeln!(
             csv,
-            "{},{},{},{bins},{hn},{ht},{zk},{kn},{kt},{mn},{mt},{an},{ex},{tb},{tb_err},{tb_theory},{zs},{zt},{gs},{gs_err},{gt}",
+            "{},{},{},{bins},{hn},{ht},{zk},{kn},{kt},{mn},{mt},{an},{ex},{tb},{tb_err},{tb_theory},{zs},{zt},{gs},{gs_err},{gt},{xb},{xb_err},{xs},{xs_err},{ys},{ys_err}",
             c.label, c.n_sigma, c.epsilon
         );
         let _ = writeln!(
