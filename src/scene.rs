@@ -59,7 +59,7 @@ impl AnySimulation {
 
     /// Rebuild a saved engine of `scene` with fresh copies of its plug-ins; the error says why the state does not fit.
     pub fn restore(scene: &Scene, state: EngineState) -> Result<AnySimulation, RestoreError> {
-        let (rule, boundaries) = plugins(scene).map_err(Box::new)?;
+        let (rule, boundaries) = plugins(scene);
         let g = scene.domain.gravity;
         Ok(if g == [0.0, 0.0] {
             AnySimulation::Ballistic(Simulation::restore(Ballistic, state, rule, boundaries)?)
@@ -162,24 +162,13 @@ pub fn initial_spins(scene: &Scene, discs: &[DiscInit]) -> Result<Vec<f64>, Conf
 
 /// Build the scene's domain, rule and boundaries around the given initial discs (in place of its placement).
 pub fn build_with<F: FreeFlight>(scene: &Scene, flight: F, discs: &[DiscInit]) -> Result<Simulation<F>, ConfigError> {
-    let (rule, boundaries) = plugins(scene)?;
+    let (rule, boundaries) = plugins(scene);
     Ok(Simulation::new(flight, scene.domain_info(), discs, rule, boundaries, scene.seed)?)
 }
 
 /// Fresh copies of the scene's collision rule and boundaries, for the engine.
-#[allow(clippy::type_complexity)]
-pub fn plugins(
-    scene: &Scene,
-) -> Result<(Box<dyn crate::collision::CollisionRule>, Vec<Box<dyn crate::boundary::Boundary>>), ConfigError> {
-    Ok((copy_plugin("collision", &scene.collision)?, copy_plugin("boundary", &scene.boundary)?))
-}
-
-/// The scene's plug-ins are configuration data; the engine gets its own copies (a round trip through serde, which
-/// every registered plug-in supports).
-fn copy_plugin<T: serde::Serialize + serde::de::DeserializeOwned>(key: &str, value: &T) -> Result<T, ConfigError> {
-    let fail = |e: String| ConfigError::invalid(key, "(plug-in)", format!("a plug-in that round-trips: {e}"));
-    let v = toml::Value::try_from(value).map_err(|e| fail(e.to_string()))?;
-    T::deserialize(v).map_err(|e| fail(e.to_string()))
+pub fn plugins(scene: &Scene) -> (Box<dyn crate::collision::CollisionRule>, Vec<Box<dyn crate::boundary::Boundary>>) {
+    (scene.collision.clone(), scene.boundary.clone())
 }
 
 /// Positions and velocities of every disc, group by group.

@@ -174,6 +174,126 @@ fn a_planted_circle_and_its_edges_are_found() {
     assert!(circles(&acyclic).is_empty());
 }
 
+/// A file's module path under the source folder (`driver/run_loop.rs` → driver::run_loop, `driver/mod.rs` → driver).
+fn module_path(rel: &Path) -> Vec<String> {
+    let mut parts: Vec<String> = rel.iter().map(|c| c.to_string_lossy().into_owned()).collect();
+    let file = parts.pop().unwrap();
+    let stem = file.strip_suffix(".rs").unwrap_or(&file).to_string();
+    if !["mod", "lib", "main"].contains(&stem.as_str()) {
+        parts.push(stem);
+    }
+    parts
+}
+
+/// The identifiers of the path that `s` starts with (`a::b::{c}` → a, b).
+fn leading_path(s: &str) -> Vec<String> {
+    let mut out = vec![];
+    let mut rest = s.trim_start();
+    loop {
+        let id = leading_ident(rest);
+        if id.is_empty() {
+            return out;
+        }
+        out.push(id.to_string());
+        match rest.trim_start()[id.len()..].strip_prefix("::") {
+            Some(r) => rest = r,
+            None => return out,
+        }
+    }
+}
+
+/// The items of a `{…}` group (after its opening brace), split at its top-level commas.
+fn group_items(group: &str) -> Vec<&str> {
+    let (mut depth, mut start, mut items) = (0usize, 0usize, vec![]);
+    for (j, c) in group.char_indices() {
+        match c {
+            '{' => depth += 1,
+            '}' if depth == 0 => {
+                items.push(&group[start..j]);
+                break;
+            }
+            '}' => depth -= 1,
+            ',' if depth == 0 => {
+                items.push(&group[start..j]);
+                start = j + 1;
+            }
+            _ => {}
+        }
+    }
+    items
+}
+
+/// Edges between sibling modules at every level, keyed by their parent (`driver` → run_loop -> checkpoint): a
+/// `crate::`, `super::` or `self::` path in a file, resolved to the deepest module it names; a path into one's
+/// own ancestor or descendant is no edge between siblings.
+fn sibling_edges(src: &Path) -> BTreeMap<String, Edges> {
+    let files = rust_files(src);
+    let rel: Vec<&Path> = files.iter().map(|p| p.strip_prefix(src).unwrap()).collect();
+    let modules: BTreeSet<Vec<String>> = rel.iter().map(|r| module_path(r)).collect();
+    let mut out: BTreeMap<String, Edges> = BTreeMap::new();
+    for (p, r) in files.iter().zip(&rel) {
+        let at = module_path(r);
+        let code = code_of(&std::fs::read_to_string(p).unwrap());
+        for start in ["crate::", "super::", "self::"] {
+            for (i, _) in code.match_indices(start) {
+                if code[..i].ends_with(|c: char| c.is_alphanumeric() || c == '_' || c == ':') {
+                    continue;
+                }
+                let mut base = match start {
+                    "crate::" => vec![],
+                    "self::" => at.clone(),
+                    _ => at[..at.len().saturating_sub(1)].to_vec(),
+                };
+                let mut rest = &code[i + start.len()..];
+                while let Some(r) = rest.strip_prefix("super::") {
+                    base.pop();
+                    rest = r;
+                }
+                let items = rest.strip_prefix('{').map_or(vec![rest], group_items);
+                for item in items {
+                    let mut target = base.clone();
+                    target.extend(leading_path(item));
+                    while !target.is_empty() && !modules.contains(&target) {
+                        target.pop();
+                    }
+                    let k = at.iter().zip(&target).take_while(|(a, b)| a == b).count();
+                    if k < at.len() && k < target.len() {
+                        let edges = out.entry(at[..k].join("::")).or_default();
+                        edges.entry(at[k].clone()).or_default().insert(target[k].clone());
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn no_circle_among_the_modules_of_a_layer_either() {
+    let edges = sibling_edges(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
+    assert!(edges.get("driver").is_some_and(|e| e.contains_key("checkpoint")), "{edges:?}");
+    for (parent, e) in &edges {
+        let found = circles(e);
+        assert!(found.is_empty(), "circles inside {parent:?}: {found:?}\n{}", listing(e).join("\n"));
+    }
+}
+
+#[test]
+fn a_planted_circle_inside_a_layer_is_found() {
+    let dir = std::env::temp_dir().join(format!("granular-inner-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("a/deep")).unwrap();
+    std::fs::write(dir.join("lib.rs"), "pub mod a;").unwrap();
+    std::fs::write(dir.join("a/mod.rs"), "mod x; mod y; mod deep; use x::X;").unwrap();
+    std::fs::write(dir.join("a/x.rs"), "use super::*;\nuse super::{y::Y, deep};\n").unwrap();
+    std::fs::write(dir.join("a/y.rs"), "pub struct Y(crate::a::deep::Z);\n").unwrap();
+    std::fs::write(dir.join("a/deep/mod.rs"), "pub struct Z(super::super::a::x::X);\n").unwrap();
+    let edges = sibling_edges(&dir);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(listing(&edges["a"]), ["deep -> x", "x -> deep, y", "y -> deep"]);
+    assert_eq!(circles(&edges["a"]), [vec!["deep".to_string(), "x".into(), "y".into()]]);
+}
+
 /// Every `.rs` file under `dir`, sorted.
 fn rust_files(dir: &Path) -> Vec<std::path::PathBuf> {
     let mut out = vec![];

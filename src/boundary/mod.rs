@@ -29,7 +29,7 @@ use crate::types::{ConfigError, SimRng};
 /// use granular::scene::{WithSimulation, build_and};
 /// use serde::{Deserialize, Serialize};
 ///
-/// #[derive(Debug, Serialize, Deserialize)]
+/// #[derive(Clone, Debug, Serialize, Deserialize)]
 /// struct KickFloor {
 ///     speed: f64,
 /// }
@@ -87,7 +87,7 @@ use crate::types::{ConfigError, SimRng};
 /// # Ok::<(), ConfigError>(())
 /// ```
 #[typetag::serde(tag = "type")]
-pub trait Boundary: std::fmt::Debug + Send + Sync {
+pub trait Boundary: dyn_clone::DynClone + std::fmt::Debug + Send + Sync {
     /// When the disc (in free flight under `gravity`, at local time `now`) next hits this boundary. Nothing beyond
     /// `horizon` (the disc's earliest other event) is needed: the disc is re-predicted by then.
     fn predict(&self, disc: &DiscState, gravity: [f64; 2], now: f64, horizon: f64) -> Hit;
@@ -147,6 +147,8 @@ pub trait Boundary: std::fmt::Debug + Send + Sync {
         None
     }
 }
+
+dyn_clone::clone_trait_object!(Boundary);
 
 /// A side of the box: the wall at its left (x = 0, facing +x) or at its right (facing −x).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

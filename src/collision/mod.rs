@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 /// use serde::{Deserialize, Serialize};
 ///
 /// /// Restitution `e` for impacts slower than `v_max`, elastic above.
-/// #[derive(Debug, Serialize, Deserialize)]
+/// #[derive(Clone, Debug, Serialize, Deserialize)]
 /// struct Capped {
 ///     e: f64,
 ///     v_max: f64,
@@ -27,8 +27,8 @@ use serde::{Deserialize, Serialize};
 ///     fn restitution(&self, impact: &Impact) -> f64 {
 ///         if impact.normal_speed < self.v_max { self.e } else { 1.0 }
 ///     }
-///     fn validate(&self) -> Result<(), ConfigError> {
-///         check_range("collision.e", self.e, 0.0, 1.0)
+///     fn validate(&self, key: &str) -> Result<(), ConfigError> {
+///         check_range(&format!("{key}.e"), self.e, 0.0, 1.0)
 ///     }
 /// }
 ///
@@ -41,7 +41,7 @@ use serde::{Deserialize, Serialize};
 /// # Ok::<(), ConfigError>(())
 /// ```
 #[typetag::serde(tag = "type")]
-pub trait CollisionRule: std::fmt::Debug + Send + Sync {
+pub trait CollisionRule: dyn_clone::DynClone + std::fmt::Debug + Send + Sync {
     /// Coefficient of normal restitution for this impact, in [0, 1].
     fn restitution(&self, impact: &Impact) -> f64;
 
@@ -56,8 +56,9 @@ pub trait CollisionRule: std::fmt::Debug + Send + Sync {
         0.0
     }
 
-    /// Reject out-of-range parameters, naming the key (`collision.…`).
-    fn validate(&self) -> Result<(), ConfigError> {
+    /// Reject out-of-range parameters, naming the key; `key` is this rule's path (`collision`, or
+    /// `collision.inner` for the rule a guard wraps).
+    fn validate(&self, _key: &str) -> Result<(), ConfigError> {
         Ok(())
     }
 
@@ -76,6 +77,8 @@ pub trait CollisionRule: std::fmt::Debug + Send + Sync {
     }
 }
 
+dyn_clone::clone_trait_object!(CollisionRule);
+
 /// q = ½, the moment-of-inertia factor of a uniform disc (serde default of `inertia`).
 fn uniform_disc() -> f64 {
     0.5
@@ -83,12 +86,12 @@ fn uniform_disc() -> f64 {
 
 /// Check a rough rule's shared keys: restitution in [0, 1], tangential restitution in [−1, 1], inertia in (0, 1]
 /// (all mass at the rim gives 1).
-fn check_rough(restitution: f64, tangential: f64, inertia: f64) -> Result<(), ConfigError> {
-    check_range("collision.restitution", restitution, 0.0, 1.0)?;
-    check_range("collision.tangential_restitution", tangential, -1.0, 1.0)?;
+fn check_rough(key: &str, restitution: f64, tangential: f64, inertia: f64) -> Result<(), ConfigError> {
+    check_range(&format!("{key}.restitution"), restitution, 0.0, 1.0)?;
+    check_range(&format!("{key}.tangential_restitution"), tangential, -1.0, 1.0)?;
     if !(inertia > 0.0 && inertia <= 1.0) {
         return Err(ConfigError::invalid(
-            "collision.inertia",
+            format!("{key}.inertia"),
             inertia,
             "a moment-of-inertia factor q in (0, 1] (I = q m R²; ½ for a uniform disc, 1 for a ring)",
         ));
@@ -127,8 +130,8 @@ impl CollisionRule for Rough {
     fn is_elastic(&self) -> bool {
         self.restitution == 1.0 && self.tangential_restitution.abs() == 1.0
     }
-    fn validate(&self) -> Result<(), ConfigError> {
-        check_rough(self.restitution, self.tangential_restitution, self.inertia)
+    fn validate(&self, key: &str) -> Result<(), ConfigError> {
+        check_rough(key, self.restitution, self.tangential_restitution, self.inertia)
     }
     fn inertia(&self) -> Option<f64> {
         Some(self.inertia)
@@ -171,9 +174,9 @@ impl CollisionRule for Walton {
     fn restitution(&self, _: &Impact) -> f64 {
         self.restitution
     }
-    fn validate(&self) -> Result<(), ConfigError> {
-        check_rough(self.restitution, self.tangential_restitution, self.inertia)?;
-        check_range("collision.friction", self.friction, 0.0, f64::MAX)
+    fn validate(&self, key: &str) -> Result<(), ConfigError> {
+        check_rough(key, self.restitution, self.tangential_restitution, self.inertia)?;
+        check_range(&format!("{key}.friction"), self.friction, 0.0, f64::MAX)
     }
     fn inertia(&self) -> Option<f64> {
         Some(self.inertia)
@@ -218,8 +221,8 @@ impl CollisionRule for Constant {
     fn is_elastic(&self) -> bool {
         self.restitution == 1.0
     }
-    fn validate(&self) -> Result<(), ConfigError> {
-        check_range("collision.restitution", self.restitution, 0.0, 1.0)
+    fn validate(&self, key: &str) -> Result<(), ConfigError> {
+        check_range(&format!("{key}.restitution"), self.restitution, 0.0, 1.0)
     }
 }
 
@@ -276,34 +279,34 @@ impl CollisionRule for VelocityDependent {
         }
     }
 
-    fn validate(&self) -> Result<(), ConfigError> {
-        let need = |key: &str, v: Option<f64>| {
+    fn validate(&self, key: &str) -> Result<(), ConfigError> {
+        let need = |name: &str, v: Option<f64>| {
             v.ok_or_else(|| {
                 ConfigError::invalid(
-                    format!("collision.{key}"),
+                    format!("{key}.{name}"),
                     "(missing)",
-                    format!("a value: `{key}` is required by model = \"{}\"", self.model_name()),
+                    format!("a value: `{name}` is required by model = \"{}\"", self.model_name()),
                 )
             })
         };
-        let forbid = |key: &str, v: Option<f64>| match v {
+        let forbid = |name: &str, v: Option<f64>| match v {
             Some(x) => Err(ConfigError::invalid(
-                format!("collision.{key}"),
+                format!("{key}.{name}"),
                 x,
-                format!("no `{key}`: it does not belong to model = \"{}\"", self.model_name()),
+                format!("no `{name}`: it does not belong to model = \"{}\"", self.model_name()),
             )),
             None => Ok(()),
         };
         match self.model {
             Dependence::PowerLaw => {
-                check_range("collision.e0", need("e0", self.e0)?, 0.0, 1.0)?;
-                check_positive("collision.v0", need("v0", self.v0)?)?;
+                check_range(&format!("{key}.e0"), need("e0", self.e0)?, 0.0, 1.0)?;
+                check_positive(&format!("{key}.v0"), need("v0", self.v0)?)?;
                 forbid("dissipation", self.dissipation)?;
                 forbid("kappa", self.kappa)
             }
             Dependence::Viscoelastic => {
-                check_range("collision.dissipation", need("dissipation", self.dissipation)?, 0.0, f64::MAX)?;
-                check_positive("collision.kappa", need("kappa", self.kappa)?)?;
+                check_range(&format!("{key}.dissipation"), need("dissipation", self.dissipation)?, 0.0, f64::MAX)?;
+                check_positive(&format!("{key}.kappa"), need("kappa", self.kappa)?)?;
                 forbid("e0", self.e0)?;
                 forbid("v0", self.v0)
             }
@@ -323,7 +326,7 @@ impl VelocityDependent {
 /// The TC model (Luding & McNamara 1998): collisions are elastic when either disc collided less than t_c ago,
 /// otherwise the wrapped rule applies. Guards against inelastic collapse. Around a rough rule a guarded collision
 /// is also smooth (β = −1): it conserves energy and gives no spin.
-#[derive(Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Tc {
     /// Contact duration t_c ≥ 0.
@@ -362,14 +365,9 @@ impl CollisionRule for Tc {
         }
     }
 
-    fn validate(&self) -> Result<(), ConfigError> {
-        check_range("collision.t_c", self.t_c, 0.0, f64::MAX)?;
-        self.inner.validate().map_err(|e| match e {
-            ConfigError::Invalid { key, value, allowed } => {
-                ConfigError::Invalid { key: key.replacen("collision.", "collision.inner.", 1), value, allowed }
-            }
-            other => other,
-        })
+    fn validate(&self, key: &str) -> Result<(), ConfigError> {
+        check_range(&format!("{key}.t_c"), self.t_c, 0.0, f64::MAX)?;
+        self.inner.validate(&format!("{key}.inner"))
     }
 }
 
@@ -390,7 +388,7 @@ mod tests {
             dissipation: None,
             kappa: None,
         };
-        r.validate().unwrap();
+        r.validate("collision").unwrap();
         assert_eq!(r.restitution(&impact(0.0, 1.0)), 1.0);
         assert!((r.restitution(&impact(2.0 - 1e-12, 1.0)) - 0.7).abs() < 1e-11);
         assert_eq!(r.restitution(&impact(5.0, 1.0)), 0.7);
@@ -407,16 +405,16 @@ mod tests {
             dissipation: Some(0.1),
             kappa: Some(1.0),
         };
-        r.validate().unwrap();
+        r.validate("collision").unwrap();
         let v: f64 = 1.0;
         let expect = 1.0 - 1.15344 * 0.1 + 0.79826 * 0.01;
         assert!((r.restitution(&impact(v, 1.0)) - expect).abs() < 1e-12);
         assert_eq!(r.restitution(&impact(0.0, 1.0)), 1.0);
         let wrong = VelocityDependent { e0: Some(0.5), ..r };
-        let err = wrong.validate().unwrap_err().to_string();
+        let err = wrong.validate("collision").unwrap_err().to_string();
         assert!(err.contains("collision.e0") && err.contains("viscoelastic"), "{err}");
         let missing = VelocityDependent { kappa: None, ..r };
-        assert!(missing.validate().unwrap_err().to_string().contains("collision.kappa"));
+        assert!(missing.validate("collision").unwrap_err().to_string().contains("collision.kappa"));
     }
 
     #[test]
@@ -425,6 +423,6 @@ mod tests {
         assert_eq!(r.restitution(&impact(1.0, 5e-4)), 1.0);
         assert_eq!(r.restitution(&impact(1.0, 2e-3)), 0.3);
         let bad = Tc { t_c: 1e-3, inner: Box::new(Constant { restitution: 3.0 }) };
-        assert!(bad.validate().unwrap_err().to_string().contains("collision.inner.restitution"));
+        assert!(bad.validate("collision").unwrap_err().to_string().contains("collision.inner.restitution"));
     }
 }

@@ -22,7 +22,7 @@ pub const MAX_DISCS: u64 = 100_000_000;
 /// (`type = "vibrated_box"`, …); registered with `#[typetag::serde(name = "…")]`, so a crate outside granular
 /// adds its own in one file.
 #[typetag::serde(tag = "type")]
-pub trait Scenario: std::fmt::Debug + Send + Sync {
+pub trait Scenario: dyn_clone::DynClone + std::fmt::Debug + Send + Sync {
     /// The generated tables (`domain`, `particles`, `collision`, `boundary`); the file's own `seed` and `[run]`
     /// are kept.
     fn tables(&self) -> Result<toml::Table, ConfigError>;
@@ -37,6 +37,8 @@ pub trait Scenario: std::fmt::Debug + Send + Sync {
         vec![]
     }
 }
+
+dyn_clone::clone_trait_object!(Scenario);
 
 /// A coordinate axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -428,7 +430,7 @@ impl Scene {
                 }
             }
         }
-        self.collision.validate()?;
+        self.collision.validate("collision")?;
         let info = self.domain_info();
         for (k, b) in self.boundary.iter().enumerate() {
             b.validate(&format!("boundary[{k}]"), &info)?;

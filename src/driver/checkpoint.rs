@@ -1,7 +1,7 @@
 //! Checkpoints: what `checkpoint.bin` holds, writing and reading it, continuing a run from it, and bare
 //! simulations saved outside a run.
 
-use super::run_loop::Loop;
+use super::run_loop::{DriverState, Loop};
 use super::*;
 
 /// Bumped whenever the checkpoint layout changes.
@@ -19,22 +19,6 @@ pub(super) struct Checkpoint {
     pub(super) checkpointing: Checkpointing,
     pub(super) engine: EngineState,
     pub(super) driver: DriverState,
-}
-
-/// The run loop's own state.
-#[derive(Clone, Serialize, Deserialize)]
-pub(super) struct DriverState {
-    /// The state of the scalars, then of each observer in scene order.
-    pub(super) observers: Vec<Vec<u8>>,
-    pub(super) next_sample: u64,
-    pub(super) next_snap: u64,
-    pub(super) next_progress: u64,
-    pub(super) next_checkpoint: u64,
-    pub(super) initial_energy: f64,
-    /// Wall seconds spent before this process (earlier segments of a resumed run).
-    pub(super) wall_before: f64,
-    /// The audits so far, when the run audits at its samples.
-    pub(super) audits: Option<AuditRecord>,
 }
 
 pub(super) fn load_checkpoint(dir: &Path) -> Result<(Checkpoint, Scene), RunError> {

@@ -1,7 +1,6 @@
 //! The loop over one simulation: the schedule of samples, snapshots and checkpoints, the audits, the signal
 //! poll and progress, and the summary at the end.
 
-use super::checkpoint::DriverState;
 use super::*;
 
 /// The loop over one simulation.
@@ -10,6 +9,22 @@ pub(super) struct Loop<'a, 'p> {
     pub(super) progress: &'p mut dyn Progress,
     /// The loop's state from a checkpoint.
     pub(super) resume: Option<DriverState>,
+}
+
+/// The run loop's own state.
+#[derive(Clone, Serialize, Deserialize)]
+pub(super) struct DriverState {
+    /// The state of the scalars, then of each observer in scene order.
+    pub(super) observers: Vec<Vec<u8>>,
+    pub(super) next_sample: u64,
+    pub(super) next_snap: u64,
+    pub(super) next_progress: u64,
+    pub(super) next_checkpoint: u64,
+    pub(super) initial_energy: f64,
+    /// Wall seconds spent before this process (earlier segments of a resumed run).
+    pub(super) wall_before: f64,
+    /// The audits so far, when the run audits at its samples.
+    pub(super) audits: Option<AuditRecord>,
 }
 
 /// The scalars and the scene's observers, set up for `sim` (and restored from `saved` states).

@@ -583,7 +583,7 @@ mod tests {
     }
 
     /// A plug-in that breaks: its impacts return NaN velocities.
-    #[derive(Debug, serde::Serialize, serde::Deserialize)]
+    #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
     struct NanWall(Wall);
 
     #[typetag::serde(name = "test_nan_wall")]

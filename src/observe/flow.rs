@@ -47,7 +47,7 @@ struct Block {
 
 /// The mean flow on an x–z grid; `bin` (column width, default 8σ), `height_bin` (row height, default 2σ) and
 /// `height` (top of the grid above the domain's lower edge, default 40σ) are its keys.
-#[derive(Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VelocityField {
     /// Column width.

@@ -46,7 +46,7 @@ impl SummaryEntry for LateralSummary {
 }
 
 /// The lateral-pressure observer.
-#[derive(Debug, Default, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LateralPressure {
     #[serde(skip)]

@@ -26,7 +26,7 @@ pub use crate::theory;
 
 /// Something that records the simulation at sampling times and reports what it found.
 #[typetag::serde(tag = "type")]
-pub trait Observer: std::fmt::Debug + Send + Sync {
+pub trait Observer: dyn_clone::DynClone + std::fmt::Debug + Send + Sync {
     /// Check the observer's keys; `key` is where it sits in the scene (`run.observables[k]`).
     fn validate(&self, _key: &str) -> Result<(), crate::types::ConfigError> {
         Ok(())
@@ -53,6 +53,8 @@ pub trait Observer: std::fmt::Debug + Send + Sync {
     /// Restore what [`Observer::save_state`] returned.
     fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError>;
 }
+
+dyn_clone::clone_trait_object!(Observer);
 
 /// The side walls among `boundaries`, as each declares itself ([`crate::boundary::Boundary::side`]): the left
 /// ones (index 0) and the right ones (index 1).

@@ -19,7 +19,7 @@ fn r_max() -> f64 {
 const BLOCK: usize = 20;
 
 /// g(r) in a periodic box; `bin` (default 0.05σ) and `r_max` (default 5σ) are its keys.
-#[derive(Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PairDistribution {
     /// Bin width in r.

@@ -18,7 +18,7 @@ fn range() -> f64 {
 const BLOCK: usize = 20;
 
 /// f(s) of the scaled spins; `bin` (default 0.1) and `range` (|s| ≤ range, default 5) are its keys.
-#[derive(Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpinDistribution {
     /// Bin width in s.

@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 use std::time::Instant;
 
 /// Records (simulated time, wall seconds) at every sample.
-#[derive(Debug, Default, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WallClock {
     #[serde(skip)]

@@ -67,7 +67,7 @@ pub fn audit(file: &Path, scene_path: Option<&Path>, print: Print) -> Result<(),
     overlaps.sort_by(|a, b| b.0.total_cmp(&a.0));
     let mut outside: Vec<(f64, usize, String)> = vec![];
     if let Some(scene) = &scene {
-        let (_, mut boundaries) = crate::scene::plugins(scene)?;
+        let (_, mut boundaries) = crate::scene::plugins(scene);
         let info = scene.domain_info();
         for b in &mut boundaries {
             b.prepare(&info);

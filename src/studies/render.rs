@@ -214,7 +214,7 @@ fn snapshots(input: &Path, out: &Path) -> Result<Vec<Snapshot>, RunError> {
 /// The scene's boundaries, prepared for its domain (none without a scene).
 fn boundaries(scene: Option<&Scene>) -> Result<Vec<Box<dyn crate::boundary::Boundary>>, RunError> {
     let Some(s) = scene else { return Ok(vec![]) };
-    let (_, mut b) = crate::scene::plugins(s)?;
+    let (_, mut b) = crate::scene::plugins(s);
     let domain = s.domain_info();
     for x in &mut b {
         x.prepare(&domain);

@@ -4,7 +4,7 @@
 use granular::config::{ConfigError, Scenario, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct KickedBed {
     /// Number of discs (σ = 1).

@@ -20,7 +20,7 @@ use granular::config::{ConfigError, check_positive, check_range};
 use granular::engine::SimRng;
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct KickingBase {
     /// Height of the base plane (y).
@@ -65,7 +65,7 @@ impl Boundary for KickingBase {
     }
 }
 
-#[derive(Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SpeedCapped {
     restitution: f64,
@@ -78,9 +78,9 @@ impl CollisionRule for SpeedCapped {
         if impact.normal_speed < self.v_max { self.restitution } else { 1.0 }
     }
 
-    fn validate(&self) -> Result<(), ConfigError> {
-        check_range("collision.restitution", self.restitution, 0.0, 1.0)?;
-        check_positive("collision.v_max", self.v_max)
+    fn validate(&self, key: &str) -> Result<(), ConfigError> {
+        check_range(&format!("{key}.restitution"), self.restitution, 0.0, 1.0)?;
+        check_positive(&format!("{key}.v_max"), self.v_max)
     }
 }
 

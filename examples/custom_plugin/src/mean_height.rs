@@ -6,7 +6,7 @@ use granular::observe::{Observer, ReadError, load_postcard, save_postcard};
 use granular::stats::block_average;
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Default, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MeanHeight {
     /// (time, ⟨y⟩) per sample.

@@ -439,7 +439,7 @@ impl BoxObserver {
 
 /// `run.observables = ["box"]`: the vibrated-bed observer ([`BoxObserver`]) over the domain's width, with the
 /// side walls (static flat walls facing ±x) for the wall flux.
-#[derive(Debug, Default, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BoxObservable {
     #[serde(skip)]

@@ -1,9 +1,8 @@
 //! The report's plots: each a function of the runs that returns its SVG and CSV, `plots` writes them all.
 
 use super::claims;
-use super::report::save;
 use super::{Done, Kind, Reading};
-use crate::driver::RunError;
+use crate::driver::{RunError, write};
 use crate::output::svg::{Scale, Series, heat_map, heat_map_csv, line_plot, power_map, series_csv};
 use crate::stats::{Estimate, across};
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
@@ -55,8 +54,8 @@ pub(super) fn plots(dir: &Path, out: &Path, r: &Reading) -> Result<(), RunError>
     files.extend(width_plots(r, reference));
     files.extend(maps(out, r, reference)?);
     for (name, svg, csv) in files {
-        save(&dir.join(format!("{name}.svg")), &svg)?;
-        save(&dir.join(format!("{name}.csv")), &csv)?;
+        write(&dir.join(format!("{name}.svg")), svg.as_bytes())?;
+        write(&dir.join(format!("{name}.csv")), csv.as_bytes())?;
     }
     Ok(())
 }

@@ -3,7 +3,6 @@
 use super::claims::{self, Row, Verdict, criteria, fmt};
 use super::{Done, Kind, Plan, Reading};
 use crate::driver::RunError;
-use crate::output::write_atomic;
 use crate::scenarios::WallVelocity;
 use crate::stats::Estimate;
 use crate::stats::across;
@@ -11,10 +10,6 @@ use crate::studies::width;
 use crate::theory::mapping::{PAPER_NU0, reference_temperature};
 use std::fmt::Write as _;
 use std::path::Path;
-
-pub(super) fn save(path: &Path, text: &str) -> Result<(), RunError> {
-    write_atomic(path, text.as_bytes()).map_err(|source| RunError::Write { path: path.to_path_buf(), source })
-}
 
 /// The commit the binary was built from (with "+changes" when its tracked files differed from it), stamped by
 /// build.rs.
@@ -61,7 +56,7 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
             super::plots::plots(out, out, r)?;
         }
     }
-    save(&out.join("report.md"), &s)?;
+    crate::driver::write(&out.join("report.md"), s.as_bytes())?;
     eprintln!("report in {}", out.join("report.md").display());
     Ok(())
 }
