@@ -2,11 +2,10 @@
 //! event queue's operations.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use granular::boundary::{DiscState, DomainInfo, Hit};
-use granular::collision::kernels::{pair_contact_time, resolve_pair};
 use granular::config::Scene;
-use granular::engine::{CellGrid, EventQueue, NIL, outward_crossing};
-use granular::types::SimRng;
+use granular::engine::{CellGrid, EventQueue, NIL};
+use granular::kernels::{outward_crossing, pair_contact_time, resolve_pair};
+use granular::types::{DiscState, DomainInfo, Hit, SimRng};
 use std::hint::black_box;
 
 fn pairs(n: usize) -> Vec<([f64; 2], [f64; 2])> {

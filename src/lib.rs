@@ -52,6 +52,7 @@ pub mod engine;
 pub mod kernels;
 pub mod observe;
 pub mod output;
+pub mod prelude;
 pub mod scenarios;
 pub mod scene;
 pub mod stats;

@@ -1,12 +1,9 @@
 //! Build: a validated [`Scene`] becomes a running [`Simulation`] — placement, velocities, free-flight choice.
 
 use crate::config::{Particles, Placement, Scene};
-use crate::engine::{
-    Audit, Ballistic, CellGrid, DiscInit, EngineState, FreeFlight, Gravity, Halt, NIL, SimRng, SimView, Simulation,
-};
+use crate::engine::{Audit, Ballistic, CellGrid, EngineState, FreeFlight, Gravity, Halt, NIL, SimView, Simulation};
 use crate::output::xyz;
-use crate::types::ConfigError;
-use crate::types::RestoreError;
+use crate::types::{ConfigError, DiscInit, RestoreError, SimRng};
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
 

@@ -5,10 +5,11 @@ use std::path::Path;
 use std::process::Command;
 
 /// Every bad scene, by file stem: a file added or lost shows here.
-const BAD_SCENES: [&str; 63] = [
+const BAD_SCENES: [&str; 66] = [
     "absurd_count",
     "absurd_domain",
     "ball_negative_radius",
+    "base_missing_amplitude",
     "base_zero_normal",
     "cell_rows_absurd",
     "cell_rows_cap_below_base",
@@ -39,6 +40,8 @@ const BAD_SCENES: [&str; 63] = [
     "rough_wall_smooth_discs",
     "sample_every_too_fine",
     "scenario_bad_epsilon",
+    "scenario_base_is_a_wall",
+    "scenario_base_misspelt_key",
     "scenario_cell_rows_word",
     "scenario_unknown_base",
     "scenario_unknown_wall_velocity",

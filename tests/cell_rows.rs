@@ -36,7 +36,7 @@ fn scene(rows: &str) -> Scene {
 }
 
 fn energy(sim: &Simulation<Gravity>) -> f64 {
-    sim.kinetic_energy() + (0..sim.len()).map(|i| sim.state_of(i).0[1]).sum::<f64>()
+    sim.kinetic_energy() + (0..sim.len()).map(|i| sim.state_of(i).pos[1]).sum::<f64>()
 }
 
 fn run_to(sim: &mut Simulation<Gravity>, pairs: u64) {
@@ -92,7 +92,7 @@ fn same_trajectory(rows: &str) -> (u64, u64) {
     run_to(&mut b, 1_000);
     let mut worst: f64 = 0.0;
     for i in 0..a.len() {
-        let (pa, pb) = (a.state_of(i).0, b.state_of(i).0);
+        let (pa, pb) = (a.state_of(i).pos, b.state_of(i).pos);
         worst = worst.max((pa[0] - pb[0]).abs()).max((pa[1] - pb[1]).abs());
     }
     eprintln!("largest position difference after 1000 collisions: {worst:.3e} σ (t = {} and {})", a.time(), b.time());

@@ -16,6 +16,7 @@ use granular::engine::Ballistic;
 use granular::scenarios::cooling;
 use granular::scene::build;
 use granular::theory::cooling::homogeneous_critical_wavenumbers;
+use granular::types::DiscState;
 
 const CELLS: usize = 4;
 
@@ -29,7 +30,7 @@ fn flow_and_clustering(sim: &granular::engine::Simulation<Ballistic>, side: f64)
         i(p[0]) * CELLS + i(p[1])
     };
     for k in 0..n {
-        let (p, v) = sim.state_of(k);
+        let DiscState { pos: p, vel: v, .. } = sim.state_of(k);
         let j = cell(p);
         count[j] += 1.0;
         mom[j][0] += v[0];
@@ -37,7 +38,7 @@ fn flow_and_clustering(sim: &granular::engine::Simulation<Ballistic>, side: f64)
     }
     let (mut flow, mut thermal) = (0.0, 0.0);
     for k in 0..n {
-        let (p, v) = sim.state_of(k);
+        let DiscState { pos: p, vel: v, .. } = sim.state_of(k);
         let j = cell(p);
         let u = [mom[j][0] / count[j], mom[j][1] / count[j]];
         thermal += (v[0] - u[0]).powi(2) + (v[1] - u[1]).powi(2);

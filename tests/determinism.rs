@@ -14,6 +14,7 @@
 use granular::config::Scene;
 use granular::engine::{FreeFlight, Simulation};
 use granular::scene::{WithSimulation, build_and};
+use granular::types::DiscState;
 
 /// FNV-1a over the bits of every position and velocity, the time and the event counts.
 struct Hash;
@@ -28,7 +29,7 @@ impl WithSimulation for Hash {
             }
         };
         for i in 0..sim.len() {
-            let (p, v) = sim.state_of(i);
+            let DiscState { pos: p, vel: v, .. } = sim.state_of(i);
             for x in p.into_iter().chain(v) {
                 eat(x.to_bits());
             }

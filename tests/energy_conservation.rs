@@ -35,7 +35,7 @@ fn momentum_is_conserved_exactly_enough() {
     sim.run(f64::INFINITY, 200_000);
     let mut p = [0.0f64; 2];
     for i in 0..sim.len() {
-        let (_, v) = sim.state_of(i);
+        let v = sim.state_of(i).vel;
         p[0] += v[0];
         p[1] += v[1];
     }

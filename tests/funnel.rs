@@ -5,6 +5,7 @@
 use granular::config::Scene;
 use granular::engine::Gravity;
 use granular::scene::build;
+use granular::types::DiscState;
 
 const ARMS: [[[f64; 2]; 3]; 2] = [[[0.0, 20.0], [9.0, 10.0], [9.0, 8.0]], [[20.0, 20.0], [11.0, 10.0], [11.0, 8.0]]];
 
@@ -56,13 +57,13 @@ fn disc_in_a_funnel_never_crosses_a_wall() {
     scene.base_dir = dir.clone();
     let mut sim = build(&scene, Gravity { g: [0.0, -1.0] }).unwrap();
     let (r, _) = sim.radius_mass(0);
-    let (mut t_prev, (mut p_prev, mut v_prev)) = (sim.time(), sim.state_of(0));
+    let (mut t_prev, DiscState { pos: mut p_prev, vel: mut v_prev, .. }) = (sim.time(), sim.state_of(0));
     let mut worst = f64::INFINITY;
     let mut worst_at_events: f64 = 0.0;
     let mut through_spout = 0;
     for _ in 0..1_000_000 {
         sim.step().expect("the disc always has an event");
-        let (t, (p, v)) = (sim.time(), sim.state_of(0));
+        let (t, DiscState { pos: p, vel: v, .. }) = (sim.time(), sim.state_of(0));
         worst_at_events = worst_at_events.max(sim.audit().max_penetration);
         let dt = t - t_prev;
         for k in 0..=8 {

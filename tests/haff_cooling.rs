@@ -6,8 +6,8 @@ use granular::engine::Ballistic;
 use granular::observe::sample;
 use granular::scenarios::cooling;
 use granular::scene::build;
-use granular::stats::fit::slope;
 use granular::stats::independent;
+use granular::stats::slope;
 
 const ALPHA: f64 = 0.9;
 

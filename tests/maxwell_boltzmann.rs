@@ -22,7 +22,7 @@ fn velocity_components_are_gaussian() {
         }
         let t = sim.kinetic_energy() / n as f64;
         for i in 0..sim.len() {
-            let (_, v) = sim.state_of(i);
+            let v = sim.state_of(i).vel;
             values.push(v[0] / t.sqrt());
             values.push(v[1] / t.sqrt());
         }

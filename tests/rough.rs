@@ -17,12 +17,13 @@
 
 use granular::collision::{Rough, Walton};
 use granular::config::Scene;
-use granular::engine::{Ballistic, DiscInit, Simulation};
+use granular::engine::{Ballistic, Simulation};
 use granular::scenarios::cooling;
 use granular::scene::{build, build_with};
-use granular::stats::fit::slope;
+use granular::stats::slope;
 use granular::stats::{block_average, independent};
 use granular::theory::rough::RoughCooling;
+use granular::types::DiscInit;
 
 fn rough(e: f64, beta: f64) -> Box<Rough> {
     Box::new(Rough { restitution: e, tangential_restitution: beta, inertia: 0.5 })
@@ -33,7 +34,7 @@ fn temperatures(sim: &Simulation<Ballistic>) -> (f64, f64) {
     let n = sim.len() as f64;
     let (mut t, mut t_rot) = (0.0, 0.0);
     for i in 0..sim.len() {
-        let (_, v) = sim.state_of(i);
+        let v = sim.state_of(i).vel;
         let (_, m) = sim.radius_mass(i);
         t += m * (v[0] * v[0] + v[1] * v[1]) / 2.0;
         t_rot += sim.moment_of_inertia(i) * sim.angular_velocity(i).powi(2);
@@ -64,7 +65,7 @@ fn pair_collision(e: f64, beta: f64) {
     let after: Vec<_> = (0..2).map(|i| (sim.state_of(i), sim.angular_velocity(i))).collect();
     let before_v = [[1.0, 0.35], [-0.4, 0.1]];
     let before_w = [0.7, -1.3];
-    let (xi, xj) = (after[0].0.0, after[1].0.0);
+    let (xi, xj) = (after[0].0.pos, after[1].0.pos);
     let rij = [xi[0] - xj[0], xi[1] - xj[1]];
     let dist = rij[0].hypot(rij[1]);
     assert!((dist - 1.3).abs() < 1e-9, "they touch: {dist}");
@@ -72,7 +73,7 @@ fn pair_collision(e: f64, beta: f64) {
     let t = [-n[1], n[0]];
     let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
     let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
-    let (vi, vj) = (after[0].0.1, after[1].0.1);
+    let (vi, vj) = (after[0].0.vel, after[1].0.vel);
     let (wi, wj) = (after[0].1, after[1].1);
     // Linear momentum.
     for a in 0..2 {
@@ -206,8 +207,9 @@ fn walton_discs_slide_on_grazing_impacts_and_stick_on_head_on_ones() {
     // Coulomb's law, independent of how the rule writes β: a sliding contact's tangential impulse is exactly μ times
     // the normal one, a sticking contact's is below it and restitutes β₀. Unequal discs (masses 1 and 3, radii ½
     // and 0.8), so the rule's factor (1 + e)(1 + 1/q) must hold for any masses.
-    use granular::collision::kernels::{RoughContact, resolve_pair, rough_pair};
-    use granular::collision::{CollisionRule, Impact};
+    use granular::collision::CollisionRule;
+    use granular::kernels::{RoughContact, resolve_pair, rough_pair};
+    use granular::types::Impact;
     let (mu, beta0, e) = (0.2, 0.6, 0.8);
     let rule = Walton { restitution: e, tangential_restitution: beta0, friction: mu, inertia: 0.5 };
     let r = [-1.3, 0.0];

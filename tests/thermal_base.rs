@@ -5,6 +5,7 @@ use granular::config::Scene;
 use granular::engine::{Ballistic, Gravity};
 use granular::scene::build;
 use granular::stats::block_average;
+use granular::types::DiscState;
 
 #[test]
 fn gas_between_two_thermal_walls_has_the_wall_temperature_everywhere() {
@@ -22,7 +23,7 @@ fn gas_between_two_thermal_walls_has_the_wall_temperature_everywhere() {
         sim.run(20.0 + 0.25 * k as f64, u64::MAX);
         let mut sum = vec![(0.0, 0usize); slabs];
         for i in 0..sim.len() {
-            let (p, v) = sim.state_of(i);
+            let DiscState { pos: p, vel: v, .. } = sim.state_of(i);
             let s = ((p[1] / height * slabs as f64) as usize).min(slabs - 1);
             sum[s].0 += 0.5 * (v[0] * v[0] + v[1] * v[1]);
             sum[s].1 += 1;
@@ -70,7 +71,7 @@ fn dilute_gas_over_a_thermal_base_is_barometric() {
         sim.run(50.0 + 0.5 * k as f64, u64::MAX);
         let (mut a, mut b, mut c, mut d) = (0.0, 0.0, 0.0, 0.0);
         for i in 0..sim.len() {
-            let (p, v) = sim.state_of(i);
+            let DiscState { pos: p, vel: v, .. } = sim.state_of(i);
             let h = p[1] - 0.5;
             a += h;
             b += h * h;

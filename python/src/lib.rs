@@ -3,7 +3,7 @@
 //! GIL while the engine runs. The pure-Python side (`granular/__init__.py`) adds the scenario constructors and the
 //! pandas/numpy choice of `read_samples`.
 
-use granular::config::ConfigError as RustConfigError;
+use granular::types::ConfigError as RustConfigError;
 use granular::driver::{self, Checkpointing, Progress, RunError, Summary};
 use granular::engine::Halt;
 use granular::observe::Scalars;
@@ -289,13 +289,13 @@ impl Simulation {
     /// Positions now, shape (N, 2) (a copy).
     #[getter]
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
-        self.columns(py, |i| self.sim.view().state_of(i).0)
+        self.columns(py, |i| self.sim.view().state_of(i).pos)
     }
 
     /// Velocities now, shape (N, 2) (a copy).
     #[getter]
     fn velocities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
-        self.columns(py, |i| self.sim.view().state_of(i).1)
+        self.columns(py, |i| self.sim.view().state_of(i).vel)
     }
 
     /// Angular velocities now, shape (N,), counter-clockwise positive: rough discs' spins (zeros for smooth

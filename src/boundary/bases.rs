@@ -6,15 +6,37 @@ use super::wall::{
     check_tangential, dot, moving_wall_impact, plane_clearance, plane_hit, reflect, rub, set_normal_velocity, unit,
     validate_plane,
 };
-use super::{
-    BaseModel, Boundary, DiscState, DomainInfo, Drive, Hit, SinusoidContact, advance_phase, fill_key, number_or,
-};
+use super::{Base, Boundary, DiscState, DomainInfo, Drive, Hit, SinusoidContact, advance_phase, check_given, fill};
 use crate::types::BaseLaw;
 use crate::types::{ConfigError, SimRng, check_positive, check_range};
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
+
+/// [`Base::plane`] and [`Base::set_plane`] of a base with `point` and `normal` fields.
+macro_rules! placed_by_fields {
+    () => {
+        fn plane(&self) -> ([f64; 2], [f64; 2]) {
+            (self.point, self.normal)
+        }
+        fn set_plane(&mut self, (point, normal): ([f64; 2], [f64; 2])) {
+            (self.point, self.normal) = (point, normal);
+        }
+    };
+}
+
+/// A base's [`Boundary::as_base`] and [`Boundary::as_base_mut`]: itself.
+macro_rules! is_a_base {
+    () => {
+        fn as_base(&self) -> Option<&dyn Base> {
+            Some(self)
+        }
+        fn as_base_mut(&mut self) -> Option<&mut dyn Base> {
+            Some(self)
+        }
+    };
+}
 
 fn up() -> [f64; 2] {
     [0.0, 1.0]
@@ -26,6 +48,8 @@ fn tolerance(point: [f64; 2], normal: [f64; 2], disc: &DiscState, amplitude: f64
 }
 
 fn validate_drive(key: &str, amplitude: f64, omega: f64, restitution: f64) -> Result<(), ConfigError> {
+    check_given(&format!("{key}.amplitude"), amplitude)?;
+    check_given(&format!("{key}.omega"), omega)?;
     check_range(&format!("{key}.amplitude"), amplitude, 0.0, f64::MAX)?;
     check_positive(&format!("{key}.omega"), omega)?;
     check_range(&format!("{key}.restitution"), restitution, 0.0, 1.0)
@@ -43,9 +67,11 @@ pub struct VibratingBase {
     /// Unit normal pointing into the discs' side (default up, `[0, 1]`).
     #[serde(default = "up")]
     pub normal: [f64; 2],
-    /// Amplitude a ≥ 0.
+    /// Amplitude a ≥ 0 (a scenario's base: the drive's unless given).
+    #[serde(default = "super::unset", skip_serializing_if = "super::is_unset")]
     pub amplitude: f64,
-    /// Radian frequency ω > 0.
+    /// Radian frequency ω > 0 (a scenario's base: the drive's unless given).
+    #[serde(default = "super::unset", skip_serializing_if = "super::is_unset")]
     pub omega: f64,
     /// Phase φ at t = 0.
     #[serde(default)]
@@ -56,9 +82,11 @@ pub struct VibratingBase {
     /// Rough discs: tangential restitution β_w ∈ [−1, 1] of an impact (absent: smooth). Needs a rough rule.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tangential_restitution: Option<f64>,
-    /// ωt + φ at local time 0 (moves with clock re-basing, kept in [0, 2π)).
+    /// Run-time state, not a key: ωt + φ at local time 0 (moves with clock re-basing, kept in [0, 2π)); `prepare`
+    /// sets it from `phase`, so a value given here is replaced (public so that `..VibratingBase::default()`
+    /// builds a base outside this crate).
     #[serde(skip)]
-    clock_phase: f64,
+    pub clock_phase: f64,
 }
 
 impl VibratingBase {
@@ -67,39 +95,48 @@ impl VibratingBase {
     }
 }
 
-/// The vibration's keys, `amplitude` and `omega`, for the bases that move (or draw velocities) like it.
-fn fill_vibration(drive: &Drive, base: &mut toml::Table) {
-    fill_key(base, "amplitude", drive.amplitude);
-    fill_key(base, "omega", drive.omega);
+impl Default for VibratingBase {
+    /// At the origin, facing up, elastic, smooth, phase 0; amplitude and frequency [`unset`](super::unset).
+    fn default() -> Self {
+        VibratingBase {
+            point: [0.0; 2],
+            normal: up(),
+            amplitude: super::unset(),
+            omega: super::unset(),
+            phase: 0.0,
+            restitution: 1.0,
+            tangential_restitution: None,
+            clock_phase: 0.0,
+        }
+    }
+}
+
+/// A sinusoidal wall's law.
+fn vibration_law(amplitude: f64, omega: f64, restitution: f64, flux_weighted: bool) -> BaseLaw {
+    BaseLaw::Moving { speed: amplitude * omega, sinusoid: true, flux_weighted, restitution }
 }
 
 /// A vibrating base takes the drive's amplitude and frequency; its surface dips to −a.
-#[derive(Debug, Serialize, Deserialize)]
-struct VibratingModel {}
-
-#[typetag::serde(name = "vibrating_base")]
-impl BaseModel for VibratingModel {
-    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
-        fill_vibration(drive, base);
+impl Base for VibratingBase {
+    fn take_drive(&mut self, drive: &Drive) {
+        fill(&mut self.amplitude, drive.amplitude);
+        fill(&mut self.omega, drive.omega);
     }
-    fn law(&self, base: &toml::Table) -> Option<BaseLaw> {
-        Some(vibration_law(base, true))
+    placed_by_fields!();
+    fn law(&self) -> BaseLaw {
+        vibration_law(self.amplitude, self.omega, self.restitution, true)
     }
     fn lowest(&self, drive: &Drive) -> f64 {
         -drive.amplitude
     }
-    fn shift_clock(&self, base: &mut toml::Table, elapsed: f64) {
-        advance_phase(base, elapsed)
+    fn shift_clock(&mut self, elapsed: f64) {
+        advance_phase(&mut self.phase, self.omega, elapsed)
     }
-}
-
-/// A sinusoidal wall's law from the keys `amplitude`, `omega`, `restitution` (default 1) of its table.
-fn vibration_law(base: &toml::Table, flux_weighted: bool) -> BaseLaw {
-    BaseLaw::Moving {
-        speed: number_or(base, "amplitude", 0.0) * number_or(base, "omega", 0.0),
-        sinusoid: true,
-        flux_weighted,
-        restitution: number_or(base, "restitution", 1.0),
+    fn restitution_mut(&mut self) -> Option<&mut f64> {
+        Some(&mut self.restitution)
+    }
+    fn tangential_restitution_mut(&mut self) -> Option<&mut Option<f64>> {
+        Some(&mut self.tangential_restitution)
     }
 }
 
@@ -144,6 +181,8 @@ impl Boundary for VibratingBase {
         check_tangential(key, self.tangential_restitution)
     }
 
+    is_a_base!();
+
     fn prepare(&mut self, _domain: &DomainInfo) {
         self.normal = unit(self.normal);
         self.clock_phase = self.phase.rem_euclid(TAU);
@@ -185,22 +224,30 @@ const MAX_REPEATED_HITS: usize = 64;
 
 /// The small-amplitude base takes the exact one's drive (amplitude and frequency); the grid starts at −a for it
 /// too.
-#[derive(Debug, Serialize, Deserialize)]
-struct SmallAmplitudeModel {}
-
-#[typetag::serde(name = "vibrating_base_small_amplitude")]
-impl BaseModel for SmallAmplitudeModel {
-    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
-        VibratingModel {}.fill(drive, base)
+impl Base for VibratingBaseSmallAmplitude {
+    fn take_drive(&mut self, drive: &Drive) {
+        self.0.take_drive(drive)
     }
-    fn law(&self, base: &toml::Table) -> Option<BaseLaw> {
-        Some(vibration_law(base, true))
+    fn plane(&self) -> ([f64; 2], [f64; 2]) {
+        self.0.plane()
+    }
+    fn set_plane(&mut self, plane: ([f64; 2], [f64; 2])) {
+        self.0.set_plane(plane)
+    }
+    fn law(&self) -> BaseLaw {
+        self.0.law()
     }
     fn lowest(&self, drive: &Drive) -> f64 {
-        VibratingModel {}.lowest(drive)
+        self.0.lowest(drive)
     }
-    fn shift_clock(&self, base: &mut toml::Table, elapsed: f64) {
-        advance_phase(base, elapsed)
+    fn shift_clock(&mut self, elapsed: f64) {
+        self.0.shift_clock(elapsed)
+    }
+    fn restitution_mut(&mut self) -> Option<&mut f64> {
+        self.0.restitution_mut()
+    }
+    fn tangential_restitution_mut(&mut self) -> Option<&mut Option<f64>> {
+        self.0.tangential_restitution_mut()
     }
 }
 
@@ -249,6 +296,8 @@ impl Boundary for VibratingBaseSmallAmplitude {
     fn validate(&self, key: &str, domain: &DomainInfo) -> Result<(), ConfigError> {
         self.0.validate(key, domain)
     }
+
+    is_a_base!();
 
     fn prepare(&mut self, domain: &DomainInfo) {
         self.0.prepare(domain)
@@ -300,9 +349,11 @@ pub struct StochasticBase {
     /// Unit normal pointing into the discs' side (default up, `[0, 1]`).
     #[serde(default = "up")]
     pub normal: [f64; 2],
-    /// Amplitude a > 0 of the base motion whose velocities are drawn.
+    /// Amplitude a > 0 of the base motion whose velocities are drawn (a scenario's base: the drive's unless given).
+    #[serde(default = "super::unset", skip_serializing_if = "super::is_unset")]
     pub amplitude: f64,
-    /// Angular frequency ω > 0 of that motion.
+    /// Angular frequency ω > 0 of that motion (a scenario's base: the drive's unless given).
+    #[serde(default = "super::unset", skip_serializing_if = "super::is_unset")]
     pub omega: f64,
     /// How U is drawn: `"flux"` (weighted by the relative impact speed, the default) or `"none"` (the plain
     /// arcsine distribution, unweighted).
@@ -332,18 +383,38 @@ impl StochasticBase {
     }
 }
 
-/// A stochastic base draws its velocities from the drive's vibration (amplitude and frequency); it does not move.
-#[derive(Debug, Serialize, Deserialize)]
-struct StochasticModel {}
-
-#[typetag::serde(name = "stochastic_base")]
-impl BaseModel for StochasticModel {
-    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
-        fill_vibration(drive, base);
+impl Default for StochasticBase {
+    /// At the origin, facing up, flux-weighted, elastic and smooth; amplitude and frequency
+    /// [`unset`](super::unset), for a scenario's drive to give.
+    fn default() -> Self {
+        StochasticBase {
+            point: [0.0; 2],
+            normal: up(),
+            amplitude: super::unset(),
+            omega: super::unset(),
+            weighting: Weighting::Flux,
+            restitution: 1.0,
+            tangential_restitution: None,
+        }
     }
-    fn law(&self, base: &toml::Table) -> Option<BaseLaw> {
-        let plain = matches!(base.get("weighting"), Some(toml::Value::String(w)) if w == "none");
-        Some(vibration_law(base, !plain))
+}
+
+/// A stochastic base takes the vibration's amplitude and frequency; its law is the vibrating base's, flux
+/// weighted unless `weighting = "none"`.
+impl Base for StochasticBase {
+    fn take_drive(&mut self, drive: &Drive) {
+        fill(&mut self.amplitude, drive.amplitude);
+        fill(&mut self.omega, drive.omega);
+    }
+    placed_by_fields!();
+    fn law(&self) -> BaseLaw {
+        vibration_law(self.amplitude, self.omega, self.restitution, self.weighting != Weighting::None)
+    }
+    fn restitution_mut(&mut self) -> Option<&mut f64> {
+        Some(&mut self.restitution)
+    }
+    fn tangential_restitution_mut(&mut self) -> Option<&mut Option<f64>> {
+        Some(&mut self.tangential_restitution)
     }
 }
 
@@ -384,6 +455,8 @@ impl Boundary for StochasticBase {
         check_tangential(key, self.tangential_restitution)
     }
 
+    is_a_base!();
+
     fn prepare(&mut self, _domain: &DomainInfo) {
         self.normal = unit(self.normal);
     }
@@ -409,24 +482,26 @@ pub struct ThermalBase {
     /// Unit normal pointing into the discs' side (default up, `[0, 1]`).
     #[serde(default = "up")]
     pub normal: [f64; 2],
-    /// Wall temperature T_w ≥ 0.
+    /// Wall temperature T_w ≥ 0 (a scenario's base: the drive's thermal equivalent unless given).
+    #[serde(default = "super::unset", skip_serializing_if = "super::is_unset")]
     pub temperature: f64,
 }
 
-/// A thermal base takes the drive's temperature ([`Drive::temperature`]); it has no restitution.
-#[derive(Debug, Serialize, Deserialize)]
-struct ThermalModel {}
+impl Default for ThermalBase {
+    /// At the origin, facing up; temperature [`unset`](super::unset), for a scenario's drive to give.
+    fn default() -> Self {
+        ThermalBase { point: [0.0; 2], normal: up(), temperature: super::unset() }
+    }
+}
 
-#[typetag::serde(name = "thermal_base")]
-impl BaseModel for ThermalModel {
-    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
-        fill_key(base, "temperature", drive.temperature);
+/// A thermal base takes the drive's temperature (a scenario's T_ref); it has no restitution.
+impl Base for ThermalBase {
+    fn take_drive(&mut self, drive: &Drive) {
+        fill(&mut self.temperature, drive.temperature);
     }
-    fn law(&self, base: &toml::Table) -> Option<BaseLaw> {
-        Some(BaseLaw::Thermal { temperature: number_or(base, "temperature", f64::NAN) })
-    }
-    fn has_restitution(&self) -> bool {
-        false
+    placed_by_fields!();
+    fn law(&self) -> BaseLaw {
+        BaseLaw::Thermal { temperature: self.temperature }
     }
 }
 
@@ -461,8 +536,11 @@ impl Boundary for ThermalBase {
 
     fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
         validate_plane(key, self.point, self.normal)?;
+        check_given(&format!("{key}.temperature"), self.temperature)?;
         check_range(&format!("{key}.temperature"), self.temperature, 0.0, f64::MAX)
     }
+
+    is_a_base!();
 
     fn prepare(&mut self, _domain: &DomainInfo) {
         self.normal = unit(self.normal);
@@ -483,7 +561,8 @@ pub struct SawtoothBase {
     /// Unit normal pointing into the discs' side (default up, `[0, 1]`).
     #[serde(default = "up")]
     pub normal: [f64; 2],
-    /// Wall speed V > 0 at impact.
+    /// Wall speed V > 0 at impact (a scenario's base: the drive's aω unless given).
+    #[serde(default = "super::unset", skip_serializing_if = "super::is_unset")]
     pub speed: f64,
     /// Restitution e_w of the impact in the base's frame (default 1).
     #[serde(default = "crate::types::one")]
@@ -493,22 +572,34 @@ pub struct SawtoothBase {
     pub tangential_restitution: Option<f64>,
 }
 
-/// A sawtooth base moves at the drive's peak wall speed aω at every impact.
-#[derive(Debug, Serialize, Deserialize)]
-struct SawtoothModel {}
-
-#[typetag::serde(name = "sawtooth_base")]
-impl BaseModel for SawtoothModel {
-    fn fill(&self, drive: &Drive, base: &mut toml::Table) {
-        fill_key(base, "speed", drive.wall_speed());
+impl Default for SawtoothBase {
+    /// At the origin, facing up, elastic and smooth; speed [`unset`](super::unset), for a scenario's drive to
+    /// give.
+    fn default() -> Self {
+        SawtoothBase {
+            point: [0.0; 2],
+            normal: up(),
+            speed: super::unset(),
+            restitution: 1.0,
+            tangential_restitution: None,
+        }
     }
-    fn law(&self, base: &toml::Table) -> Option<BaseLaw> {
-        Some(BaseLaw::Moving {
-            speed: number_or(base, "speed", 0.0),
-            sinusoid: false,
-            flux_weighted: false,
-            restitution: number_or(base, "restitution", 1.0),
-        })
+}
+
+/// A sawtooth base takes the drive's peak wall speed aω.
+impl Base for SawtoothBase {
+    fn take_drive(&mut self, drive: &Drive) {
+        fill(&mut self.speed, drive.wall_speed());
+    }
+    placed_by_fields!();
+    fn law(&self) -> BaseLaw {
+        BaseLaw::Moving { speed: self.speed, sinusoid: false, flux_weighted: false, restitution: self.restitution }
+    }
+    fn restitution_mut(&mut self) -> Option<&mut f64> {
+        Some(&mut self.restitution)
+    }
+    fn tangential_restitution_mut(&mut self) -> Option<&mut Option<f64>> {
+        Some(&mut self.tangential_restitution)
     }
 }
 
@@ -537,10 +628,13 @@ impl Boundary for SawtoothBase {
 
     fn validate(&self, key: &str, _domain: &DomainInfo) -> Result<(), ConfigError> {
         validate_plane(key, self.point, self.normal)?;
+        check_given(&format!("{key}.speed"), self.speed)?;
         check_positive(&format!("{key}.speed"), self.speed)?;
         check_range(&format!("{key}.restitution"), self.restitution, 0.0, 1.0)?;
         check_tangential(key, self.tangential_restitution)
     }
+
+    is_a_base!();
 
     fn prepare(&mut self, _domain: &DomainInfo) {
         self.normal = unit(self.normal);

@@ -2,16 +2,16 @@
 //!
 //! Periodic sides are not a boundary object: they are a property of the domain (`[domain] periodic`), because the
 //! neighbour search must know them to form minimum images.
+use crate::kernels::SinusoidContact;
+use crate::types::{DiscState, DomainInfo, Hit};
 
 mod bases;
 mod drive;
 mod shapes;
 mod wall;
 
-pub use crate::kernels::{SinusoidContact, earliest_descending_root, eval};
-pub use crate::types::{DiscState, DomainInfo, Hit};
 pub use bases::{SawtoothBase, StochasticBase, ThermalBase, VibratingBase, VibratingBaseSmallAmplitude, Weighting};
-pub use drive::{BaseModel, Drive, advance_phase, base_model, fill_key, number_or};
+pub use drive::{Base, Drive, advance_phase, base_named, check_given, deserialize_base, fill, is_unset, unset};
 pub use shapes::{BallWall, CompoundWall, CuboidWall, Part, PolylineWall, SegmentWall, Side};
 pub use wall::{SideKey, Wall};
 
@@ -23,10 +23,8 @@ use crate::types::{ConfigError, SimRng};
 /// `[[boundary]] type = "kick_floor"`; a disc dropped on it bounces to the same height forever:
 ///
 /// ```
-/// use granular::boundary::{Boundary, DiscState, DomainInfo, Hit, earliest_descending_root};
-/// use granular::config::{ConfigError, Scene, check_positive};
-/// use granular::engine::{FreeFlight, SimRng, Simulation};
-/// use granular::scene::{WithSimulation, build_and};
+/// use granular::kernels::earliest_descending_root;
+/// use granular::prelude::*;
 /// use serde::{Deserialize, Serialize};
 ///
 /// #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -133,6 +131,17 @@ pub trait Boundary: dyn_clone::DynClone + std::fmt::Debug + Send + Sync {
     /// The drive of a vibrating or stochastic base (`None` for anything else): lets `compare-bases` give another
     /// base model the equivalent drive.
     fn drive(&self) -> Option<Drive> {
+        None
+    }
+
+    /// A driven base's [`Base`]: what it takes from a drive, its continuum law, its clock shift. `None` (the
+    /// default) for a wall.
+    fn as_base(&self) -> Option<&dyn Base> {
+        None
+    }
+
+    /// [`Boundary::as_base`], to change the base.
+    fn as_base_mut(&mut self) -> Option<&mut dyn Base> {
         None
     }
 

@@ -1,9 +1,6 @@
 //! Collision rules: what restitution a pair gets at impact. Selected in a scene file by `[collision] type = "…"`.
 
-pub use crate::kernels::pair as kernels;
-pub use crate::types::Impact;
-
-use crate::types::{ConfigError, check_positive, check_range};
+use crate::types::{ConfigError, Impact, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 
 /// Normal restitution of a pair collision, registered by name with typetag.
@@ -11,8 +8,7 @@ use serde::{Deserialize, Serialize};
 /// A rule of one's own, selectable from a scene file as `[collision] type = "capped"`:
 ///
 /// ```
-/// use granular::collision::{CollisionRule, Impact};
-/// use granular::config::{ConfigError, Scene, check_range};
+/// use granular::prelude::*;
 /// use serde::{Deserialize, Serialize};
 ///
 /// /// Restitution `e` for impacts slower than `v_max`, elastic above.
@@ -103,7 +99,8 @@ fn check_rough(key: &str, restitution: f64, tangential: f64, inertia: f64) -> Re
 /// grains: Huthmann & Zippelius 1997; Luding, Huthmann, McNamara & Zippelius, PRE 58, 3416, 1998).
 ///
 /// ```
-/// use granular::collision::{CollisionRule, Impact, Rough};
+/// use granular::collision::{CollisionRule, Rough};
+/// use granular::types::Impact;
 ///
 /// let rule = Rough { restitution: 0.9, tangential_restitution: 0.4, inertia: 0.5 };
 /// let hit = Impact { normal_speed: 1.0, since_last: [f64::INFINITY; 2], tangential_speed: 0.3 };
@@ -147,7 +144,8 @@ impl CollisionRule for Rough {
 /// β = min(β₀, −1 + μ (1 + e)(1 + 1/q) v_n / |g_t|): grazing impacts slide, head-on ones stick.
 ///
 /// ```
-/// use granular::collision::{CollisionRule, Impact, Walton};
+/// use granular::collision::{CollisionRule, Walton};
+/// use granular::types::Impact;
 ///
 /// let rule = Walton { restitution: 0.8, tangential_restitution: 0.4, friction: 0.1, inertia: 0.5 };
 /// let hit = |vt: f64| Impact { normal_speed: 1.0, since_last: [f64::INFINITY; 2], tangential_speed: vt };

@@ -1,11 +1,11 @@
 //! Scene files: TOML → [`Scene`] (plain data), with `--set` overrides and validation.
 //!
 //! A resolved scene serialises back to TOML that is itself a valid input (`granular config show`).
+use crate::types::{ConfigError, check_finite_vector, check_positive, check_range};
 
 use crate::boundary::Boundary;
 use crate::collision::{CollisionRule, Elastic};
 use crate::observe::Observer;
-pub use crate::types::{ConfigError, check_finite_vector, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -259,7 +259,8 @@ impl Scene {
     /// Parse scene text (`origin` names it in errors) with overrides, and validate.
     ///
     /// ```
-    /// use granular::config::{ConfigError, Scene};
+    /// use granular::config::Scene;
+    /// use granular::types::ConfigError;
     ///
     /// let text = "[domain]\nsize = [10.0, 10.0]\n[[particles]]\ncount = 4\n[run]\ntime = 1.0\n";
     /// let scene = Scene::parse(text, "inline", &["particles.0.radius=0.25".into()])?;
@@ -322,6 +323,11 @@ impl Scene {
         scene.header = header;
         scene.validate()?;
         Ok(scene)
+    }
+
+    /// Whether the scene was expanded from a `[scenario]`.
+    pub fn is_from_scenario(&self) -> bool {
+        !self.header.is_empty()
     }
 
     /// The resolved scene as TOML (a valid input), after the scenario's derived values as comments.
@@ -483,8 +489,8 @@ impl Scene {
     }
 
     /// Geometry of the domain as the engine sees it.
-    pub fn domain_info(&self) -> crate::boundary::DomainInfo {
-        crate::boundary::DomainInfo {
+    pub fn domain_info(&self) -> crate::types::DomainInfo {
+        crate::types::DomainInfo {
             origin: self.domain.origin,
             length: self.domain.size,
             periodic: self.domain.periodic_axes(),

@@ -12,7 +12,7 @@ pub mod interrupt;
 mod job;
 mod run_loop;
 mod snapshot;
-pub mod summary;
+mod summary;
 
 pub use checkpoint::{CHECKPOINT_FILE, load_simulation, save_simulation};
 pub use job::{Job, JobOutcome, run_jobs};

@@ -1,6 +1,7 @@
 //! Snapshots: each disc's state as extended XYZ and VTK, and the run's `snapshots/` folder with its collection.
 
 use super::*;
+use crate::types::DiscState;
 
 /// What a snapshot holds: the frame's header and each disc's position, velocity, radius and mass now.
 fn snapshot_rows(sim: &dyn SimView) -> (xyz::FrameInfo, Vec<vtk::DiscRow>, Vec<f64>) {
@@ -14,7 +15,7 @@ fn snapshot_rows(sim: &dyn SimView) -> (xyz::FrameInfo, Vec<vtk::DiscRow>, Vec<f
     };
     let rows = (0..sim.len())
         .map(|i| {
-            let (p, v) = sim.state_of(i);
+            let DiscState { pos: p, vel: v, .. } = sim.state_of(i);
             let (r, m) = sim.radius_mass(i);
             (p, v, r, m)
         })

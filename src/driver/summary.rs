@@ -1,9 +1,9 @@
 //! `summary.json`, typed: written from [`Summary`] and read back through it by every command that uses a run's
 //! results (`compare-bases`, `sweep`/`collect`, `reproduce`, `work-precision`).
 
+use crate::observe::ScalarReport;
 use crate::observe::SummaryEntry;
 use crate::observe::bed::BoxSummary;
-use crate::observe::scalars::ScalarReport;
 use crate::stats::nan_if_null;
 use crate::types::ReadError;
 use serde::{Deserialize, Serialize};

@@ -3,6 +3,8 @@
 //!
 //! Each disc keeps only its earliest predicted event; a pair event stores the partner's collision counter at
 //! prediction time and is re-predicted if the partner has collided since (Smallenburg 2022).
+use crate::kernels::outward_crossing;
+use crate::types::{BuildError, DiscInit, SimRng};
 
 mod cells;
 mod events;
@@ -13,8 +15,6 @@ mod spin;
 mod view;
 mod watch;
 
-pub use crate::kernels::outward_crossing;
-pub use crate::types::{BuildError, DiscInit, SimRng};
 pub use cells::{Around, Cell, CellGrid, Member, NIL, Stencil};
 pub use flight::{Ballistic, FreeFlight, Gravity};
 pub use queue::EventQueue;
@@ -236,9 +236,9 @@ impl<F: FreeFlight> Simulation<F> {
     /// Two equal discs head on: they meet at t = (d − σ)/(2v) and, being elastic, swap velocities.
     ///
     /// ```
-    /// use granular::boundary::DomainInfo;
     /// use granular::collision::Elastic;
-    /// use granular::engine::{Ballistic, DiscInit, Simulation};
+    /// use granular::engine::{Ballistic, Simulation};
+    /// use granular::types::{DiscInit, DomainInfo};
     ///
     /// let domain = DomainInfo { length: [10.0; 2], ..Default::default() };
     /// let disc = |x: f64, vx: f64| DiscInit { pos: [x, 5.0], vel: [vx, 0.0], radius: 0.5, mass: 1.0 };
@@ -246,9 +246,9 @@ impl<F: FreeFlight> Simulation<F> {
     /// let mut sim = Simulation::new(Ballistic, domain, &discs, Box::new(Elastic {}), vec![], 1)?;
     /// sim.run(2.0, u64::MAX);
     /// assert_eq!(sim.counters().pair, 1);
-    /// assert_eq!(sim.state_of(0).1, [-1.0, 0.0]);
-    /// assert!((sim.state_of(0).0[0] - 4.0).abs() < 1e-12); // met at t = 1.5 at x = 4.5, then 0.5 back
-    /// # Ok::<(), granular::engine::BuildError>(())
+    /// assert_eq!(sim.state_of(0).vel, [-1.0, 0.0]);
+    /// assert!((sim.state_of(0).pos[0] - 4.0).abs() < 1e-12); // met at t = 1.5 at x = 4.5, then 0.5 back
+    /// # Ok::<(), granular::types::BuildError>(())
     /// ```
     pub fn new(
         flight: F,
@@ -393,18 +393,19 @@ impl<F: FreeFlight> Simulation<F> {
         (self.core.discs[i].radius, self.core.mass[i])
     }
 
-    /// Position and velocity of disc `i` at the current time (computed, the stored state is not touched).
+    /// Disc `i` now: position, velocity, radius, mass (computed; no spin, see `angular_velocity`).
     #[inline]
-    pub fn state_of(&self, i: usize) -> ([f64; 2], [f64; 2]) {
+    pub fn state_of(&self, i: usize) -> DiscState {
         let d = &self.core.discs[i];
-        self.flight.advance(d.pos, d.vel, self.core.now - d.t)
+        let (pos, vel) = self.flight.advance(d.pos, d.vel, self.core.now - d.t);
+        DiscState::smooth(pos, vel, d.radius, self.core.mass[i])
     }
 
     /// Total kinetic energy Σ ½ m v² + Σ ½ I ω² (the second sum only for rough discs).
     pub fn kinetic_energy(&self) -> f64 {
         let translation: f64 = (0..self.len())
             .map(|i| {
-                let (_, v) = self.state_of(i);
+                let v = self.state_of(i).vel;
                 0.5 * self.core.mass[i] * (v[0] * v[0] + v[1] * v[1])
             })
             .sum();
@@ -419,7 +420,7 @@ impl<F: FreeFlight> Simulation<F> {
         }
         (0..self.len())
             .map(|i| {
-                let (p, _) = self.state_of(i);
+                let p = self.state_of(i).pos;
                 -self.core.mass[i] * (g[0] * p[0] + g[1] * p[1])
             })
             .sum()
@@ -537,8 +538,8 @@ mod tests {
         }
         // Gap of 3 closed at relative speed 2.
         assert!((sim.time() - 1.5).abs() < 1e-14);
-        assert_eq!(sim.state_of(0).1, [-1.0, 0.0]);
-        assert_eq!(sim.state_of(1).1, [1.0, 0.0]);
+        assert_eq!(sim.state_of(0).vel, [-1.0, 0.0]);
+        assert_eq!(sim.state_of(1).vel, [1.0, 0.0]);
         assert!(kinds.contains(&EventKind::Cell));
     }
 
@@ -551,7 +552,7 @@ mod tests {
         }
         // Image gap 0.2 closed at relative speed 2.
         assert!((sim.time() - 0.1).abs() < 1e-14, "{}", sim.time());
-        assert_eq!(sim.state_of(0).1, [1.0, 0.0]);
+        assert_eq!(sim.state_of(0).vel, [1.0, 0.0]);
     }
 
     #[test]
@@ -578,7 +579,7 @@ mod tests {
         let mut sim =
             Simulation::new(Gravity { g: [0.0, -1.0] }, dom, &discs, Box::new(Elastic {}), vec![floor], 1).unwrap();
         sim.run(1e4, u64::MAX);
-        let (p, _) = sim.state_of(0);
+        let p = sim.state_of(0).pos;
         assert!((p[1] - (2.5 + 1e8 - 0.5e8)).abs() < 1e-6, "{p:?}");
     }
 

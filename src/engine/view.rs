@@ -4,6 +4,7 @@
 use super::{Counters, FreeFlight, Simulation};
 use crate::boundary::Boundary;
 use crate::collision::CollisionRule;
+use crate::types::DiscState;
 use crate::types::DomainInfo;
 
 /// What an observer sees of the simulation at a sampling time.
@@ -16,8 +17,8 @@ pub trait SimView {
     fn is_empty(&self) -> bool {
         self.len() == 0
     }
-    /// Position and velocity of disc `i` now.
-    fn state_of(&self, i: usize) -> ([f64; 2], [f64; 2]);
+    /// Position, velocity, radius and mass of disc `i` now (no spin: [`Simulation::angular_velocity`] has it).
+    fn state_of(&self, i: usize) -> DiscState;
     /// Radius and mass of disc `i`.
     fn radius_mass(&self, i: usize) -> (f64, f64);
     /// Running totals of the dynamics.
@@ -53,7 +54,7 @@ impl<F: FreeFlight> SimView for Simulation<F> {
     fn len(&self) -> usize {
         Simulation::len(self)
     }
-    fn state_of(&self, i: usize) -> ([f64; 2], [f64; 2]) {
+    fn state_of(&self, i: usize) -> DiscState {
         Simulation::state_of(self, i)
     }
     fn radius_mass(&self, i: usize) -> (f64, f64) {

@@ -1,6 +1,7 @@
 //! Watchdogs: the initial-state check, the collapse watch, the geometric audit and the energy identity.
 
 use super::{Audit, BuildError, EnergyIdentity, FreeFlight, Simulation};
+use crate::types::DiscState;
 use serde::{Deserialize, Serialize};
 
 /// Relative overlap at the start that still counts as touching (roundoff of lattice placement).
@@ -106,13 +107,13 @@ impl<F: FreeFlight> Simulation<F> {
     /// Visit every pair of discs closer than one cell stencil, once, with their distance and contact distance.
     pub(super) fn for_each_close_pair(&self, mut visit: impl FnMut(usize, usize, f64, f64)) {
         for i in 0..self.len() {
-            let (pi, _) = self.state_of(i);
+            let pi = self.state_of(i).pos;
             self.core.grid.stencil(self.core.grid.cell_of(i)).for_each(|c, _| {
                 self.core.grid.for_each_member(c, &self.core.discs, |j, dj| {
                     if j <= i {
                         return;
                     }
-                    let (pj, _) = self.state_of(j);
+                    let pj = self.state_of(j).pos;
                     let r = [
                         self.core.grid.minimum_image(0, pi[0] - pj[0]),
                         self.core.grid.minimum_image(1, pi[1] - pj[1]),
@@ -140,7 +141,7 @@ impl<F: FreeFlight> Simulation<F> {
             audit.max_overlap = audit.max_overlap.max(contact - distance);
         });
         for i in 0..self.len() {
-            let (p, v) = self.state_of(i);
+            let DiscState { pos: p, vel: v, .. } = self.state_of(i);
             audit.finite &= p.iter().chain(&v).all(|x| x.is_finite());
             for b in &self.boundaries {
                 audit.max_penetration =

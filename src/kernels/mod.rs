@@ -1,12 +1,12 @@
 //! Kernels: small pure functions that the engine and the boundaries call per event, each with its unit tests.
 //!
-//! - [`pair`]: contact time and impulse resolution of two discs in relative linear motion;
-//! - [`crossing`]: the earliest outward crossing of a face (a cell face, a flat wall) in parabolic flight;
-//! - [`roots`]: polynomial roots for segment ends and arcs, and the parabola–sinusoid contact of a vibrating base.
+//! - pair: contact time and impulse resolution of two discs in relative linear motion;
+//! - crossing: the earliest outward crossing of a face (a cell face, a flat wall) in parabolic flight;
+//! - roots: polynomial roots for segment ends and arcs, and the parabola–sinusoid contact of a vibrating base.
 
-pub mod crossing;
-pub mod pair;
-pub mod roots;
+mod crossing;
+mod pair;
+mod roots;
 
 pub use crossing::outward_crossing;
 pub use pair::{

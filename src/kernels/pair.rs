@@ -11,7 +11,7 @@
 /// D = b² − v²c evaluated as v²s² − (r × v)² (Lagrange's identity), which does not cancel for fast distant pairs.
 ///
 /// ```
-/// use granular::collision::kernels::pair_contact_time;
+/// use granular::kernels::pair_contact_time;
 ///
 /// // Centres 3 apart, closing at speed 2, contact at distance 1: t = 1.
 /// assert_eq!(pair_contact_time([-3.0, 0.0], [2.0, 0.0], 1.0), 1.0);
@@ -64,7 +64,7 @@ pub fn impact_geometry(r: [f64; 2], v: [f64; 2]) -> ([f64; 2], f64, f64) {
 /// receding (v_n ≤ 0) is left unchanged.
 ///
 /// ```
-/// use granular::collision::kernels::resolve_pair;
+/// use granular::kernels::resolve_pair;
 ///
 /// // Equal masses head on at e = 0.5: the relative speed 2 becomes 1, momentum is kept, ½μ(1 − e²)v_n² is lost.
 /// let (mut vi, mut vj) = ([1.0, 0.0], [-1.0, 0.0]);
@@ -131,7 +131,7 @@ impl RoughContact {
 /// energy lost, ½ (1 − β²) g_t² / K (translation and rotation together).
 ///
 /// ```
-/// use granular::collision::kernels::{RoughContact, rough_pair};
+/// use granular::kernels::{RoughContact, rough_pair};
 ///
 /// // Perfectly rough (β = 1) uniform discs (q = ½) grazing along t̂ = (0, 1) without spin, g_t = 2:
 /// // K = 2 · 3 = 6, P = −4/6, so each velocity turns by 2/3 and each spin by −P/(q m R) = 8/3 at R = ½.

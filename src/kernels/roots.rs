@@ -126,7 +126,8 @@ fn refine(c: &Poly, mut a: f64, mut b: f64, fa: f64) -> (f64, f64) {
 /// interval is closed by the Cauchy bound on the roots.
 ///
 /// ```
-/// use granular::boundary::{Hit, earliest_descending_root};
+/// use granular::kernels::earliest_descending_root;
+/// use granular::types::Hit;
 ///
 /// // A disc 2 above a floor, at rest, g = 1: h(t) = 2 − t²/2 reaches 0 at t = 2.
 /// match earliest_descending_root(&[2.0, 0.0, -0.5], 10.0) {

@@ -15,6 +15,7 @@ use super::{Observer, ReadError, SummaryEntry, load_postcard, save_postcard};
 use crate::engine::SimView;
 use crate::output::svg;
 use crate::stats::{Estimate, independent};
+use crate::types::DiscState;
 use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -438,7 +439,7 @@ impl Observer for VelocityField {
         self.record(
             sim.time(),
             (0..sim.len()).map(|i| {
-                let (p, v) = sim.state_of(i);
+                let DiscState { pos: p, vel: v, .. } = sim.state_of(i);
                 (p, v, sim.radius_mass(i).1)
             }),
         );

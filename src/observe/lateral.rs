@@ -10,6 +10,7 @@
 use super::{Observer, ReadError, SummaryEntry, load_postcard, save_postcard, side_walls};
 use crate::engine::SimView;
 use crate::stats::{Estimate, block_average};
+use crate::types::DiscState;
 use serde::{Deserialize, Serialize};
 
 /// One sample: the time, the side walls' cumulative x-impulse (magnitudes, left and right), Σ m v_x² and
@@ -99,7 +100,7 @@ impl Observer for LateralPressure {
         let side = |k: usize| self.walls[k].iter().map(|&b| imp[b][0].abs()).sum::<f64>();
         let (mut kinetic_xx, mut height_moment) = (0.0, 0.0);
         for i in 0..sim.len() {
-            let (pos, vel) = sim.state_of(i);
+            let DiscState { pos, vel, .. } = sim.state_of(i);
             let (r, m) = sim.radius_mass(i);
             kinetic_xx += m * vel[0] * vel[0];
             height_moment += m * (pos[1] - r);

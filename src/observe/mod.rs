@@ -7,22 +7,20 @@
 //! [`Observer::summarise`] returns into `summary.json`'s `observables` and what [`Observer::files`] returns beside
 //! it. The whole-system scalars (temperature, Sonine a₂, Z, cooling and collision rates) are recorded by
 //! [`Scalars`] in every run, beside the observers.
+use crate::types::ReadError;
 
 pub mod bed;
 pub mod flow;
 pub mod lateral;
 pub mod pair;
-pub mod scalars;
+mod scalars;
 pub mod spin;
 pub mod wall_clock;
 
 use crate::engine::SimView;
-pub use crate::types::ReadError;
-pub use scalars::Scalars;
+pub use scalars::{ScalarReport, Scalars};
 // The analysis floor's modules under their earlier paths (`observe::stats`, `observe::spectral`,
 // `observe::theory`), which scripts and plug-ins outside the crate use.
-pub use crate::stats::{self, Estimate, block_average, independent, spectral};
-pub use crate::theory;
 
 /// Something that records the simulation at sampling times and reports what it found.
 #[typetag::serde(tag = "type")]
@@ -119,7 +117,7 @@ pub fn sample(sim: &dyn SimView) -> Sample {
     let n = sim.len().max(1) as f64;
     let (mut twice_ke, mut v2, mut v4) = (0.0, 0.0, 0.0);
     for i in 0..sim.len() {
-        let (_, v) = sim.state_of(i);
+        let v = sim.state_of(i).vel;
         let (_, m) = sim.radius_mass(i);
         let s = v[0] * v[0] + v[1] * v[1];
         twice_ke += m * s;
@@ -171,8 +169,6 @@ pub fn cooling_rate_series(samples: &[Sample], n: usize) -> Vec<f64> {
         .collect()
 }
 
-pub use crate::stats::fit::slope;
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -201,6 +197,6 @@ mod tests {
         for r in cooling_rate_series(&s, 100) {
             assert!((r - 0.1).abs() < 1e-12);
         }
-        assert!((slope(&[0.0, 1.0, 2.0], &[1.0, 3.0, 5.0]) - 2.0).abs() < 1e-15);
+        assert!((crate::stats::slope(&[0.0, 1.0, 2.0], &[1.0, 3.0, 5.0]) - 2.0).abs() < 1e-15);
     }
 }

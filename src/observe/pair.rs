@@ -82,7 +82,7 @@ impl Observer for PairDistribution {
             self.blocks.push((sim.time(), 0, vec![0.0; self.bins()]));
         }
         let bins = self.bins();
-        let mut p: Vec<[f64; 2]> = (0..sim.len()).map(|i| sim.state_of(i).0).collect();
+        let mut p: Vec<[f64; 2]> = (0..sim.len()).map(|i| sim.state_of(i).pos).collect();
         p.sort_by(|a, b| a[0].total_cmp(&b[0]));
         let block = self.blocks.last_mut().expect("a block exists");
         block.1 += 1;

@@ -1,6 +1,7 @@
 //! Eggers' two vibrated compartments joined by a slit (`[scenario] type = "compartments"`).
 
 use super::parse;
+use crate::boundary::Boundary;
 use crate::config::Scenario;
 use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
@@ -22,8 +23,10 @@ pub struct Compartments {
     pub divider_height: f64,
     /// Restitution of disc–disc collisions.
     pub restitution: f64,
-    /// The base: `type` and its keys (`amplitude`, `omega`, … as the base model needs).
-    pub base: toml::Table,
+    /// The base: a registered base with all its keys (`amplitude`, `omega`, … as the base needs; no drive
+    /// derives them here).
+    #[serde(deserialize_with = "crate::boundary::deserialize_base")]
+    pub base: Box<dyn Boundary>,
 }
 
 #[typetag::serde(name = "compartments")]
@@ -55,7 +58,7 @@ impl Scenario for Compartments {
             top
         ));
         if let Some(toml::Value::Array(b)) = table.get_mut("boundary") {
-            b.insert(0, toml::Value::Table(self.base.clone()));
+            b.insert(0, toml::Value::try_from(&self.base).expect("a base serialises"));
         }
         Ok(table)
     }

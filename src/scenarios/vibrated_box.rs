@@ -4,7 +4,7 @@
 //! N_discs = Nσ W, T_ref = π Nσ / (4ν°), e = √(1 − 2√2 ε/(π Nσ)), U₀ = √(ε T_ref), ω = (g/√T_ref)/ratio,
 //! and the base's velocity amplitude aω from U₀ by one of the readings of [`WallVelocity`] (σ = m = g = 1).
 
-use crate::boundary::{BaseModel, Drive, base_model};
+use crate::boundary::{Base, Boundary, Drive, VibratingBase};
 use crate::config::Scenario;
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use crate::types::{ConfigError, check_positive, check_range};
@@ -25,10 +25,8 @@ fn width() -> f64 {
 fn tc_default() -> f64 {
     1e-4
 }
-fn base() -> toml::Table {
-    let mut t = toml::Table::new();
-    t.insert("type".into(), toml::Value::String("vibrating_base".into()));
-    t
+fn base() -> Box<dyn Boundary> {
+    Box::new(VibratingBase::default())
 }
 
 /// How the paper's wall velocity U₀ sets the base's velocity amplitude aω (`docs/model.md`, "Two readings of
@@ -129,10 +127,11 @@ pub struct VibratedBox {
     /// for ε ≤ 0.555 Nσ).
     #[serde(default)]
     pub wall_velocity: WallVelocity,
-    /// The base model: `type` and any of its keys; `amplitude` and `omega` (vibrating and stochastic bases),
-    /// `temperature` (thermal, default T_ref) and `speed` (sawtooth, default aω) are derived unless given.
-    #[serde(default = "base")]
-    pub base: toml::Table,
+    /// The base: a registered base (`type` and any of its keys; a misspelt key or a wall is refused); its
+    /// `amplitude` and `omega` (vibrating and stochastic bases), `temperature` (thermal, default T_ref) and `speed`
+    /// (sawtooth, default aω) are derived from the drive unless given ([`Base::take_drive`]).
+    #[serde(default = "base", deserialize_with = "crate::boundary::deserialize_base")]
+    pub base: Box<dyn Boundary>,
     /// Restitution of the side walls.
     #[serde(default = "crate::types::one")]
     pub wall_restitution: f64,
@@ -280,14 +279,18 @@ impl Derived {
 }
 
 impl VibratedBox {
-    /// The base's model and its table with every key the model takes from this point's drive filled in (keys the
-    /// user gave are kept).
-    pub fn filled_base(&self) -> Result<(Box<dyn BaseModel>, toml::Table), ConfigError> {
+    /// The base with every key it takes from this point's drive filled in (keys the user gave are kept).
+    pub fn driven_base(&self) -> Result<Box<dyn Boundary>, ConfigError> {
         let mut base = self.base.clone();
-        let kind = base.get("type").and_then(|v| v.as_str()).unwrap_or("").to_string();
-        let model = base_model("scenario.base.type", &kind)?;
-        model.fill(&self.derive()?.drive(), &mut base);
-        Ok((model, base))
+        self.base_of(&mut base)?.take_drive(&self.derive()?.drive());
+        Ok(base)
+    }
+
+    /// `base` as the [`Base`] it is (`scenario.base` is refused at parse time if it is not one; a scenario built
+    /// in Rust gets the same refusal here).
+    pub fn base_of<'a>(&self, base: &'a mut Box<dyn Boundary>) -> Result<&'a mut dyn Base, ConfigError> {
+        let kind = format!("\"{}\"", base.typetag_name());
+        base.as_base_mut().ok_or_else(|| ConfigError::invalid("scenario.base.type", kind, "a registered base model"))
     }
 
     /// The paper's mapping (Sunthar & Kumaran, section 2; see the module documentation).
@@ -339,6 +342,41 @@ impl VibratedBox {
             reading,
         })
     }
+    /// Rough discs (`scenario.rough`): the pair rule inside the TC guard becomes `rough`, and the base and the side
+    /// walls get the walls' tangential restitution when it is given.
+    fn roughen(
+        &self,
+        r: &RoughBox,
+        restitution: f64,
+        table: &mut toml::Table,
+        base: &mut Box<dyn Boundary>,
+    ) -> Result<(), ConfigError> {
+        let mut inner = toml::Table::new();
+        inner.insert("type".into(), "rough".into());
+        inner.insert("restitution".into(), restitution.into());
+        inner.insert("tangential_restitution".into(), r.tangential_restitution.into());
+        inner.insert("inertia".into(), r.inertia.into());
+        if let Some(toml::Value::Table(c)) = table.get_mut("collision") {
+            c.insert("inner".into(), toml::Value::Table(inner));
+        }
+        if let Some(w) = r.wall_tangential_restitution {
+            let kind = format!("\"{}\"", base.typetag_name());
+            let slot = self.base_of(base)?.tangential_restitution_mut().ok_or_else(|| {
+                ConfigError::invalid(
+                    "scenario.base.type",
+                    kind,
+                    "a base that can be rough (rough.wall_tangential_restitution is set)",
+                )
+            })?;
+            *slot = Some(w);
+            if let Some(toml::Value::Array(walls)) = table.get_mut("boundary") {
+                for wall in walls.iter_mut().filter_map(|v| v.as_table_mut()) {
+                    wall.insert("tangential_restitution".into(), w.into());
+                }
+            }
+        }
+        Ok(())
+    }
 }
 
 #[typetag::serde(name = "vibrated_box")]
@@ -350,10 +388,9 @@ impl Scenario for VibratedBox {
         check_positive("scenario.height", height)?;
         // The base model takes what it needs from the drive; the paper's reference temperature is its thermal
         // equivalent.
-        let (model, base) = self.filled_base()?;
-        let drive = d.drive();
+        let mut base = self.driven_base()?;
         // Lowest base position: the grid starts there.
-        let floor = model.lowest(&drive);
+        let floor = self.base_of(&mut base)?.lowest(&d.drive());
         let layer = (self.n_sigma * std::f64::consts::PI / (4.0 * 0.25)).max(2.0);
         let w = self.width;
         let bed_temperature = d.t_ref * d.reading.temperature_per_t_ref();
@@ -399,27 +436,11 @@ impl Scenario for VibratedBox {
             let rows = toml::Value::try_from(rows.rows(cell, bed_temperature, height)).expect("numbers serialise");
             domain.insert("cell_rows".into(), rows);
         }
-        let mut base = base;
         if let Some(r) = &self.rough {
-            let mut inner = toml::Table::new();
-            inner.insert("type".into(), "rough".into());
-            inner.insert("restitution".into(), d.restitution.into());
-            inner.insert("tangential_restitution".into(), r.tangential_restitution.into());
-            inner.insert("inertia".into(), r.inertia.into());
-            if let Some(toml::Value::Table(c)) = table.get_mut("collision") {
-                c.insert("inner".into(), toml::Value::Table(inner));
-            }
-            if let Some(w) = r.wall_tangential_restitution {
-                base.insert("tangential_restitution".into(), w.into());
-                if let Some(toml::Value::Array(walls)) = table.get_mut("boundary") {
-                    for wall in walls.iter_mut().filter_map(|v| v.as_table_mut()) {
-                        wall.insert("tangential_restitution".into(), w.into());
-                    }
-                }
-            }
+            self.roughen(r, d.restitution, &mut table, &mut base)?;
         }
         if let Some(toml::Value::Array(b)) = table.get_mut("boundary") {
-            b.insert(0, toml::Value::Table(base));
+            b.insert(0, toml::Value::try_from(&base).expect("a base serialises"));
         }
         Ok(table)
     }

@@ -45,7 +45,7 @@ pub fn crossing(x: &[f64], y: &[f64]) -> Option<f64> {
 /// Where `y(x)` first crosses `level` going up (`upward`) or down (linear interpolation), if it does.
 ///
 /// ```
-/// use granular::stats::fit::level_crossing;
+/// use granular::stats::level_crossing;
 /// let (x, y) = ([0.0, 1.0, 2.0, 3.0], [1.0, 0.5, -0.5, 1.0]);
 /// assert_eq!(level_crossing(&x, &y, 0.0, false), Some(1.5));
 /// assert_eq!(level_crossing(&x, &y, 0.0, true), Some(2.0 + 1.0 / 3.0));
@@ -85,7 +85,7 @@ pub fn slope(x: &[f64], y: &[f64]) -> f64 {
 /// lo ≤ x ≤ hi and y > 0 (a barometric profile's base value and scale height).
 ///
 /// ```
-/// use granular::stats::fit::exponential_fit;
+/// use granular::stats::exponential_fit;
 /// let x: Vec<f64> = (0..50).map(|k| k as f64).collect();
 /// let y: Vec<f64> = x.iter().map(|x| 0.08 * (-x / 12.0).exp()).collect();
 /// let (a, h) = exponential_fit(&x, &y, 1.0, 40.0);
@@ -120,7 +120,7 @@ pub struct Line {
 /// Weighted least-squares line through (x, y) with standard errors `e` of y.
 ///
 /// ```
-/// use granular::stats::fit::weighted_line;
+/// use granular::stats::weighted_line;
 /// let x = [0.0, 1.0, 2.0, 3.0];
 /// let y = [1.0, 3.0, 5.0, 7.0];
 /// let l = weighted_line(&x, &y, &[0.1; 4]);
@@ -226,7 +226,7 @@ pub fn local_log_slope(x: &[f64], y: &[f64], e: &[f64], at: f64, window: f64) ->
 /// `None` with fewer than three points.
 ///
 /// ```
-/// use granular::stats::{Estimate, fit::decay_rate};
+/// use granular::stats::{Estimate, decay_rate};
 /// let t: Vec<f64> = (0..100).map(|k| k as f64).collect();
 /// let a: Vec<Estimate> =
 ///     t.iter().map(|t| Estimate { mean: 5.0 * (-0.045 * t).exp(), stderr: 1e-3, ..Default::default() }).collect();

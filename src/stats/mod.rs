@@ -1,14 +1,15 @@
 //! The analysis floor's statistics: error bars by block averaging (Flyvbjerg & Petersen 1989), means across
-//! replicas, fits and tests ([`fit`]), Welch spectra with a red-noise peak test ([`spectral`]), the static
+//! replicas, fits and tests (`fit.rs`, re-exported here), Welch spectra with a red-noise peak test ([`spectral`]), the static
 //! structure factor of a row of columns with its Ornstein–Zernike fit ([`structure`]) and a Kolmogorov–Smirnov
 //! goodness-of-fit test. Nothing here knows the engine: every function takes numbers.
 
-pub mod fit;
+mod fit;
 pub mod spectral;
 pub mod structure;
 
 pub use fit::{
-    across, binomial_two_sided, combine, constant_fit, crossing, local_log_slope, mean, pooled, weighted_slope,
+    Line, across, binomial_two_sided, combine, constant_fit, crossing, decay_rate, exponential_fit, level_crossing,
+    local_log_slope, mean, pooled, slope, weighted_line, weighted_slope,
 };
 use serde::{Deserialize, Deserializer, Serialize};
 

@@ -1,6 +1,7 @@
 //! `granular bench`: fixed workloads, each warmed up and then timed on one thread; a table and JSON.
 
-use super::{Print, base_table};
+use super::Print;
+use crate::boundary::base_named;
 use crate::config::{Run, Scene};
 use crate::driver::RunError;
 use crate::engine::{FreeFlight, Simulation};
@@ -97,7 +98,7 @@ fn vibrated_seed(n_sigma: f64, base: &str, seed: u64) -> Result<Scene, ConfigErr
     let scenario = VibratedBox {
         n_sigma,
         wall_velocity: WallVelocity::Rms,
-        base: base_table(base, &[]),
+        base: base_named("bench base", base)?,
         ..VibratedBox::default()
     };
     Scene::from_scenario(seed, &scenario, Run { time: Some(1.0), ..Run::default() }, "bench")

@@ -2,12 +2,11 @@
 //! with error bars.
 
 use super::Print;
-use crate::boundary::{Boundary, base_model};
+use crate::boundary::{Boundary, StochasticBase, Weighting, base_named};
 use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::stats::{Estimate, independent};
 use crate::types::ConfigError;
-use serde::Deserialize;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -21,64 +20,59 @@ pub const BASES: [&str; 6] = [
     "sawtooth_base",
 ];
 
-/// The scene text with its base replaced by `base` (keeping placement and drive), and `seed` set; also the index
-/// of the base among the boundaries.
+/// The scene `text` (named `origin` in errors) with its base replaced by `base` (keeping placement and drive),
+/// `seed` set before the overrides `set` (so a `--set seed=…` still wins); also the index of the base among the
+/// boundaries.
 ///
 /// A `[scenario]` scene gets `scenario.base = { type = … }` (the scenario derives the drive); any other scene has
-/// its first base-model boundary replaced, keeping `point`, `normal` and `restitution`, and the new base takes
-/// its parameters from the old one's [`Drive`](crate::boundary::Drive) ([`BaseModel::fill`](crate::boundary::BaseModel::fill)).
-fn with_base(text: &str, base: &str, seed: u64) -> Result<(toml::Table, usize), ConfigError> {
-    let mut table: toml::Table =
-        toml::from_str(text).map_err(|e| ConfigError::Parse { path: "scene".into(), message: e.to_string() })?;
+/// its first base replaced, keeping `point`, `normal` and `restitution`, and the new base takes its parameters from
+/// the old one's [`Drive`](crate::boundary::Drive) ([`Base::take_drive`]).
+fn with_base(text: &str, origin: &str, base: &str, seed: u64, set: &[String]) -> Result<(Scene, usize), ConfigError> {
     let (kind, weighting) = match base {
         "stochastic_base_unweighted" => ("stochastic_base", Some("none")),
         other => (other, None),
     };
-    let model = base_model("--bases", kind)?;
-    let mut new = toml::Table::new();
-    new.insert("type".into(), toml::Value::String(kind.into()));
-    if let Some(w) = weighting {
-        new.insert("weighting".into(), toml::Value::String(w.into()));
-    }
-    table.insert("seed".into(), toml::Value::Integer(seed as i64));
-    if let Some(toml::Value::Table(scenario)) = table.get_mut("scenario") {
-        scenario.insert("base".into(), toml::Value::Table(new));
-        // The scenario puts its base first.
-        return Ok((table, 0));
-    }
-    let Some(toml::Value::Array(boundaries)) = table.get_mut("boundary") else {
-        return Err(ConfigError::invalid("boundary", "(none)", "a scene with a base boundary to swap"));
+    let mut new: Box<dyn Boundary> = match weighting {
+        Some(_) => Box::new(StochasticBase { weighting: Weighting::None, ..StochasticBase::default() }),
+        None => base_named("--bases", kind)?,
     };
-    let is_base = |b: &toml::Value| b.get("type").and_then(|t| t.as_str()).is_some_and(|t| base_model("", t).is_ok());
-    let index = boundaries
-        .iter()
-        .position(is_base)
-        .ok_or_else(|| ConfigError::invalid("boundary", "(no base model)", "a scene with a base boundary to swap"))?;
-    let slot = &mut boundaries[index];
-    let old = slot.as_table().cloned().unwrap_or_default();
-    let drive = Box::<dyn Boundary>::deserialize(slot.clone())
-        .map_err(|e| ConfigError::Parse { path: format!("boundary[{index}]"), message: e.to_string() })?
-        .drive()
-        .ok_or_else(|| {
-            ConfigError::invalid(
-                "boundary.amplitude",
-                "(missing)",
-                "a base with amplitude and omega to derive the others from",
-            )
-        })?;
-    for key in ["point", "normal"] {
-        if let Some(v) = old.get(key) {
-            new.insert(key.into(), v.clone());
-        }
+    let overrides: Vec<String> = std::iter::once(format!("seed={seed}")).chain(set.iter().cloned()).collect();
+    let scene = Scene::parse(text, origin, &overrides)?;
+    let index =
+        |scene: &Scene| {
+            scene.boundary.iter().position(|b| b.as_base().is_some()).ok_or_else(|| {
+                ConfigError::invalid("boundary", "(no base model)", "a scene with a base boundary to swap")
+            })
+        };
+    if scene.is_from_scenario() {
+        // The scenario derives the new base's drive; it puts its base first.
+        let weighting = weighting.map(|w| format!(", weighting = \"{w}\"")).unwrap_or_default();
+        let swap = format!("scenario.base={{ type = \"{kind}\"{weighting} }}");
+        let overrides: Vec<String> =
+            overrides.iter().take(1).cloned().chain([swap]).chain(set.iter().cloned()).collect();
+        let scene = Scene::parse(text, origin, &overrides)?;
+        let at = index(&scene)?;
+        return Ok((scene, at));
     }
-    if model.has_restitution() {
-        if let Some(v) = old.get("restitution") {
-            new.insert("restitution".into(), v.clone());
-        }
+    let mut scene = scene;
+    let at = index(&scene)?;
+    let old = &mut scene.boundary[at];
+    let drive = old.drive().ok_or_else(|| {
+        ConfigError::invalid(
+            "boundary.amplitude",
+            "(missing)",
+            "a base with amplitude and omega to derive the others from",
+        )
+    })?;
+    let (from, to) = (old.as_base_mut().expect("found as a base"), new.as_base_mut().expect("named as a base"));
+    to.set_plane(from.plane());
+    if let (Some(e), Some(slot)) = (from.restitution_mut().map(|e| *e), to.restitution_mut()) {
+        *slot = e;
     }
-    model.fill(&drive, &mut new);
-    *slot = toml::Value::Table(new);
-    Ok((table, index))
+    to.take_drive(&drive);
+    scene.boundary[at] = new;
+    scene.validate()?;
+    Ok((scene, at))
 }
 
 /// One base model's row of the comparison: each quantity as the mean over its replicas ± the standard error.
@@ -119,9 +113,7 @@ pub fn compare_bases(
     let mut base_index = vec![];
     for (b, base) in bases.iter().enumerate() {
         for r in 0..replicas {
-            let (table, index) = with_base(&text, base, 1000 + r as u64)?;
-            let scene_text = toml::to_string(&table).expect("a table serialises");
-            let mut loaded = Scene::parse(&scene_text, &scene.display().to_string(), set)?;
+            let (mut loaded, index) = with_base(&text, &scene.display().to_string(), base, 1000 + r as u64, set)?;
             loaded.base_dir = scene.parent().map(Path::to_path_buf).unwrap_or_default();
             jobs.push(Job {
                 label: format!("{base} replica {r}"),
@@ -216,16 +208,21 @@ mod tests {
 
     #[test]
     fn swapping_keeps_placement_and_derives_the_drive() {
-        let (t, index) = with_base(BED, "thermal_base", 3).unwrap();
-        assert_eq!(index, 1);
-        let b = t["boundary"].as_array().unwrap()[1].as_table().unwrap();
-        assert_eq!(b["type"].as_str(), Some("thermal_base"));
-        assert_eq!(b["temperature"].as_float(), Some(2.0));
-        assert!(b.get("restitution").is_none());
-        let (t, _) = with_base(BED, "stochastic_base_unweighted", 3).unwrap();
-        let b = t["boundary"].as_array().unwrap()[1].as_table().unwrap();
-        assert_eq!((b["weighting"].as_str(), b["omega"].as_float()), (Some("none"), Some(4.0)));
-        assert_eq!(t["seed"].as_integer(), Some(3));
-        assert!(with_base(BED, "trampoline", 3).unwrap_err().to_string().contains("--bases"));
+        let (mut scene, index) = with_base(BED, "bed", "thermal_base", 3, &[]).unwrap();
+        assert_eq!((index, scene.seed), (1, 3));
+        let b = &mut scene.boundary[1];
+        assert_eq!(b.typetag_name(), "thermal_base");
+        let base = b.as_base_mut().unwrap();
+        assert!(matches!(base.law(), crate::types::BaseLaw::Thermal { temperature } if temperature == 2.0));
+        assert!(base.restitution_mut().is_none());
+        let (mut scene, _) = with_base(BED, "bed", "stochastic_base_unweighted", 3, &["seed=9".into()]).unwrap();
+        assert_eq!(scene.seed, 9, "an override wins over the replica's seed");
+        let base = scene.boundary[1].as_base_mut().unwrap();
+        let law = base.law();
+        assert!(
+            matches!(law, crate::types::BaseLaw::Moving { speed, flux_weighted: false, restitution, .. } if speed == 2.0 && restitution == 0.9),
+            "{law:?}"
+        );
+        assert!(with_base(BED, "bed", "trampoline", 3, &[]).unwrap_err().to_string().contains("--bases"));
     }
 }

@@ -8,7 +8,7 @@
 
 use super::Print;
 use super::lateral_eos::scenario_of;
-use super::reproduce::claims::criteria::THRESHOLDS;
+use super::reproduce::claims::THRESHOLDS;
 use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::scenarios::{RoughBox, VibratedBox};

@@ -16,27 +16,27 @@
 //!
 //! **The length.** ℓ is the decay length of δT away from the strip: a weighted fit of ln δT against the distance
 //! d from W/2 over the bins wholly outside the strip, up to the first bin at which δT has fallen below its value
-//! at the strip's edge × e^{−2} or below twice its error ([`crate::stats::fit::decay_rate`]; ℓ = 1/rate). A
+//! at the strip's edge × e^{−2} or below twice its error ([`crate::stats::decay_rate`]; ℓ = 1/rate). A
 //! diffusive relaxation (conduction D against a local loss rate Γ₀) gives δT ∝ e^{−d/ℓ} with ℓ = √(D/Γ₀) for
 //! d ≪ W/2 − ℓ; the fit's χ² says whether the profile is exponential at all. Each replica gives its own ℓ; the
 //! result is their mean ± the standard error across replicas.
 //!
 //! A kick rebuilds the simulation from its discs' states ([`AnySimulation::build_with`]), the base's clock carried
-//! over by [`BaseModel::shift_clock`], each rebuild seeded anew from
+//! over by [`Base::shift_clock`](crate::boundary::Base::shift_clock), each rebuild seeded anew from
 //! the replica's name and the kick's number; the control bed is rebuilt at the same times without the kick, so
 //! the two beds differ by the heating alone.
 
 use super::{Print, seed_of};
-use crate::boundary::BaseModel;
 use crate::config::{Run, Scene};
 use crate::driver::{RunError, interrupt, write};
-use crate::engine::{DiscInit, Halt};
+use crate::engine::Halt;
 use crate::output::svg::{self, Scale, Series};
 use crate::scenarios::VibratedBox;
 use crate::scene::AnySimulation;
-use crate::stats::fit::decay_rate;
+use crate::stats::decay_rate;
 use crate::stats::{Estimate, across, block_average};
 use crate::types::ConfigError;
+use crate::types::{DiscInit, DiscState};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -151,7 +151,7 @@ fn sample(sim: &AnySimulation, plan: &Plan, into: &mut Samples) {
     let width = plan.width / bins as f64;
     let (mut e, mut n) = (vec![0.0; bins], vec![0.0; bins]);
     for i in 0..view.len() {
-        let (p, v) = view.state_of(i);
+        let DiscState { pos: p, vel: v, .. } = view.state_of(i);
         let (_, m) = view.radius_mass(i);
         let b = (((p[0] - origin) / width).floor().max(0.0) as usize).min(bins - 1);
         e[b] += 0.5 * m * (v[0] * v[0] + v[1] * v[1]);
@@ -183,15 +183,15 @@ fn advance(sim: &mut AnySimulation, offset: f64, until: f64) -> Result<(), RunEr
 }
 
 /// The scenario in the plan's box with every derived base key written out (so that its clock can be shifted).
-fn boxed(reference: &VibratedBox, plan: &Plan) -> Result<(VibratedBox, Box<dyn BaseModel>), ConfigError> {
+fn boxed(reference: &VibratedBox, plan: &Plan) -> Result<VibratedBox, ConfigError> {
     let scenario = VibratedBox { width: plan.width, height: None, cell_size: None, ..reference.clone() };
-    let (model, base) = scenario.filled_base()?;
-    Ok((VibratedBox { base, ..scenario }, model))
+    let base = scenario.driven_base()?;
+    Ok(VibratedBox { base, ..scenario })
 }
 
 /// Run one bed of replica `k` (heated or not): its series after equilibration.
 fn bed(reference: &VibratedBox, plan: &Plan, k: usize, heated: bool) -> Result<Samples, RunError> {
-    let (scenario, model) = boxed(reference, plan)?;
+    let scenario = boxed(reference, plan)?;
     let run = Run { time: Some(plan.time), ..Run::default() };
     let name = format!("r{k}");
     let mut sim = AnySimulation::build(&Scene::from_scenario(seed_of(&name), &scenario, run.clone(), &name)?)?;
@@ -211,14 +211,14 @@ fn bed(reference: &VibratedBox, plan: &Plan, k: usize, heated: bool) -> Result<S
         let view = sim.view();
         let discs: Vec<DiscInit> = (0..view.len())
             .map(|i| {
-                let (pos, vel) = view.state_of(i);
+                let DiscState { pos, vel, .. } = view.state_of(i);
                 let (radius, mass) = view.radius_mass(i);
                 let f = if (pos[0] - centre).abs() < 0.5 * plan.strip { scale } else { 1.0 };
                 DiscInit { pos, vel: [f * vel[0], f * vel[1]], radius, mass }
             })
             .collect();
         let mut base = scenario.base.clone();
-        model.shift_clock(&mut base, now);
+        scenario.base_of(&mut base)?.shift_clock(now);
         let label = format!("{name}/kick{kick}");
         let shifted = VibratedBox { base, ..scenario.clone() };
         let scene = Scene::from_scenario(seed_of(&label), &shifted, run.clone(), &label)?;
@@ -438,8 +438,7 @@ fn report(r: &HeatedStrip, reference: &VibratedBox, plan: &Plan) -> String {
         "\n**ℓ = {}σ** across replicas. δT changes sign at d = {} (W/2 = {}); next to the side walls (d = {:.1}) δT = {} \
          and δn = {} discs/σ against the control bed's T = {:.3}, n = {:.4}.\n",
         pm(&r.length),
-        crate::stats::fit::level_crossing(&d, &t, 0.0, false)
-            .map_or("— (it does not)".into(), |x| format!("{x:.1}σ")),
+        crate::stats::level_crossing(&d, &t, 0.0, false).map_or("— (it does not)".into(), |x| format!("{x:.1}σ")),
         0.5 * plan.width,
         d[last],
         pm(&r.excess_temperature[last]),

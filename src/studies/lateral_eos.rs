@@ -17,7 +17,7 @@ use crate::driver::{Job, RunError, Summary, run_jobs, write};
 use crate::observe::lateral::LateralSummary;
 use crate::output::svg::{self, Scale, Series};
 use crate::scenarios::VibratedBox;
-use crate::stats::fit::level_crossing;
+use crate::stats::level_crossing;
 use crate::stats::{Estimate, across, combine, local_log_slope, pooled};
 use crate::types::ConfigError;
 use serde::Deserialize;
@@ -114,7 +114,7 @@ pub fn scenario_of(path: &Path, set: &[String]) -> Result<VibratedBox, ConfigErr
 /// The scenario at `n_sigma` discs per unit width with the reference's e and drive (see the module
 /// documentation), in a box of `width`.
 pub fn at_fixed_drive(reference: &VibratedBox, n_sigma: f64, width: f64) -> Result<VibratedBox, ConfigError> {
-    let (_, base) = reference.filled_base()?;
+    let base = reference.driven_base()?;
     let r = n_sigma / reference.n_sigma;
     Ok(VibratedBox {
         n_sigma,
@@ -203,7 +203,7 @@ fn describe(reference: &VibratedBox) -> Result<String, ConfigError> {
         d.wall_speed,
         d.omega,
         d.reading.name(),
-        reference.base.get("type").and_then(|v| v.as_str()).unwrap_or("?"),
+        reference.base.typetag_name(),
     ))
 }
 

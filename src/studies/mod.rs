@@ -48,16 +48,6 @@ pub fn derive_seed(master: u64, point: usize, replica: u64) -> u64 {
     (z ^ (z >> 31)) >> 1
 }
 
-/// A scenario's `base` table: the model's `type` and its numeric keys.
-pub fn base_table(kind: &str, keys: &[(&str, f64)]) -> toml::Table {
-    let mut t = toml::Table::new();
-    t.insert("type".into(), toml::Value::String(kind.into()));
-    for &(k, v) in keys {
-        t.insert(k.into(), toml::Value::Float(v));
-    }
-    t
-}
-
 /// The run of a box study: `time` long, averages after `equilibrate`, a sample every `every`, one snapshot at the
 /// end, the box observer.
 pub fn box_run(time: f64, equilibrate: f64, every: f64) -> crate::config::Run {

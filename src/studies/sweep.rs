@@ -18,7 +18,6 @@
 //! the Slurm array variables pick the shard when set.
 
 use super::Print;
-pub use super::derive_seed;
 use crate::config::Scene;
 use crate::driver::{Job, RunError, Summary, interrupt, run_jobs};
 use crate::output::write_atomic;
@@ -111,7 +110,7 @@ fn plan(sweep: &SweepFile) -> Vec<PlannedRun> {
                 run: runs.len(),
                 point,
                 replica,
-                seed: derive_seed(sweep.seed, point, replica),
+                seed: super::derive_seed(sweep.seed, point, replica),
                 overrides: overrides.clone(),
             });
         }

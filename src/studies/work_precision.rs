@@ -7,7 +7,8 @@
 //! (over replicas), their deviation from the reference in units of the combined error, and the wall time per unit
 //! of simulated time. The contact-time root finders have no tolerance to trade: they are exact to roundoff.
 
-use super::{Print, base_table};
+use super::Print;
+use crate::boundary::base_named;
 use crate::config::{Run, Scene};
 use crate::driver::{Job, RunError, run_jobs};
 use crate::output::write_atomic;
@@ -128,7 +129,7 @@ pub fn work_precision(out: &Path, quick: bool, print: Print) -> Result<(), RunEr
                 width: 104.0,
                 frequency_ratio: cfg.ratio,
                 t_c: cfg.t_c,
-                base: base_table(cfg.base, &[]),
+                base: base_named("work-precision base", cfg.base)?,
                 ..VibratedBox::default()
             };
             let run = Run { time: Some(time), equilibrate, sample_every: Some(2.0), ..Run::default() };

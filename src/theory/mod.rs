@@ -1,5 +1,5 @@
 //! The analysis floor's theory: what the simulation is compared with and what explains it. The hard-disc
-//! equation of state ([`eos`]), the paper's parameter mapping ([`mapping`]), the dilute and hydrostatic profiles
+//! equation of state (`eos.rs`, re-exported here), the paper's parameter mapping ([`mapping`]), the dilute and hydrostatic profiles
 //! of a bed under gravity ([`profiles`]), the Navier–Stokes transport of inelastic discs ([`kinetic`]), the
 //! hydrodynamic base state of a driven column ([`column`](mod@column)) and its linear stability ([`stability`]),
 //! the modes of the homogeneous cooling state ([`cooling`]),
@@ -10,7 +10,7 @@
 pub mod column;
 pub mod cooling;
 pub mod eigen;
-pub mod eos;
+mod eos;
 pub mod kinetic;
 pub mod mapping;
 pub mod profiles;
@@ -34,4 +34,4 @@ pub enum TheoryError {
     Unavailable(String),
 }
 
-pub use eos::{area_fraction, contact_value, density_at_pressure, kolafa_rottner, pressure};
+pub use eos::{PHI_CAP, area_fraction, contact_value, density_at_pressure, kolafa_rottner, pressure};

@@ -54,7 +54,7 @@ impl ConfigError {
 /// `lo ≤ value ≤ hi`, finite.
 ///
 /// ```
-/// use granular::config::check_range;
+/// use granular::types::check_range;
 ///
 /// assert!(check_range("collision.restitution", 0.9, 0.0, 1.0).is_ok());
 /// let err = check_range("collision.restitution", 1.5, 0.0, 1.0).unwrap_err();

@@ -47,7 +47,7 @@ pub fn minimum_image(d: f64, length: f64, periodic: bool) -> f64 {
 }
 
 /// What a base does to the discs that hit it, in the terms a continuum theory takes as its boundary condition:
-/// a base model describes itself by it (`boundary::BaseModel::law`) and `theory::column` reads it.
+/// a base model describes itself by it (`boundary::Base::law`) and `theory::column` reads it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum BaseLaw {
     /// Every disc leaves from a Maxwellian flux at this temperature.

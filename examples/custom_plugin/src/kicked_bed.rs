@@ -1,7 +1,7 @@
 //! `[scenario] type = "kicked_bed"`: discs under gravity over this crate's kicking base, with this crate's
 //! speed-capped collision rule, periodic along x; the physical parameters in, the scene's tables out.
 
-use granular::config::{ConfigError, Scenario, check_positive, check_range};
+use granular::prelude::*;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]

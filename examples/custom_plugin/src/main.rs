@@ -14,10 +14,7 @@
 mod kicked_bed;
 mod mean_height;
 
-use granular::boundary::{Boundary, DiscState, DomainInfo, Hit};
-use granular::collision::{CollisionRule, Impact};
-use granular::config::{ConfigError, check_positive, check_range};
-use granular::engine::SimRng;
+use granular::prelude::*;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]

@@ -1,9 +1,8 @@
 //! `run.observables = ["mean_height"]`: the bed's mean height ⟨y⟩ at every sample, averaged with a block error
 //! bar into summary.json's `observables.mean_height`, and the series in `mean_height.csv`.
 
-use granular::engine::SimView;
-use granular::observe::{Observer, ReadError, load_postcard, save_postcard};
-use granular::stats::block_average;
+use granular::observe::{load_postcard, save_postcard};
+use granular::prelude::*;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -18,7 +17,7 @@ pub struct MeanHeight {
 impl Observer for MeanHeight {
     fn sample(&mut self, sim: &dyn SimView) {
         let n = sim.len().max(1) as f64;
-        let sum: f64 = (0..sim.len()).map(|i| sim.state_of(i).0[1]).sum();
+        let sum: f64 = (0..sim.len()).map(|i| sim.state_of(i).pos[1]).sum();
         self.series.push((sim.time(), sum / n));
     }
 

@@ -297,7 +297,8 @@ impl BoxObserver {
 
     /// Record the current state.
     pub fn sample(&mut self, sim: &dyn SimView) {
-        let states: Vec<([f64; 2], [f64; 2])> = (0..sim.len()).map(|i| sim.state_of(i)).collect();
+        let states: Vec<([f64; 2], [f64; 2])> =
+            (0..sim.len()).map(|i| sim.state_of(i)).map(|d| (d.pos, d.vel)).collect();
         let hits: u64 = self.side_walls.iter().map(|&b| sim.counters().boundary_hits[b]).sum();
         self.record(sim.time(), &states, hits);
         if sim.is_rough() {

@@ -16,10 +16,11 @@ mod table;
 pub use table::PhaseRow;
 use table::table;
 
+use super::Print;
 use super::lateral_eos::SpinodalRow;
 use super::seed_of;
 use super::sweep::shard;
-use super::{Print, base_table};
+use crate::boundary::VibratingBase;
 use crate::config::{ObserverSpec, Run, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs, write};
 use crate::observe::bed::BoxSummary;
@@ -196,7 +197,7 @@ fn job(out: &Path, reading: WallVelocity, p: Point, k: usize, plan: &Plan) -> Re
         n_sigma: p.n_sigma,
         epsilon: p.epsilon,
         width: PAPER_WIDTH,
-        base: base_table("vibrating_base", &[]),
+        base: Box::new(VibratingBase::default()),
         ..VibratedBox::default()
     };
     let run = Run {

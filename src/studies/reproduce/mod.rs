@@ -17,8 +17,9 @@ mod why;
 use super::hysteresis;
 use super::lateral_eos::{self, LateralEos};
 use super::render::{Options, Window, render};
+use super::seed_of;
 use super::width::{self, WidthThreshold};
-use super::{base_table, seed_of};
+use crate::boundary::{Boundary, StochasticBase, ThermalBase, VibratingBase};
 use crate::config::{ObserverSpec, Run, Scene};
 use crate::driver::{Job, RunError, Summary, run_jobs};
 use crate::observe::bed::BoxReport;
@@ -138,8 +139,8 @@ pub struct Case {
     pub epsilon: f64,
     /// W.
     pub width: f64,
-    /// The scenario's `base` table.
-    pub base: toml::Table,
+    /// The scenario's base (drive-derived keys unset unless the case gives them).
+    pub base: Box<dyn Boundary>,
     /// Length and equilibration.
     pub time: (f64, f64),
     /// Wall temperature for thermal cases.
@@ -175,7 +176,7 @@ fn vibrated(reading: WallVelocity, name: String, kind: Kind, time: (f64, f64)) -
         n_sigma: 1.0,
         epsilon: 0.75,
         width: PAPER_WIDTH,
-        base: base_table("vibrating_base", &[]),
+        base: Box::new(VibratingBase::default()),
         time,
         wall_temperature: None,
     }
@@ -183,7 +184,7 @@ fn vibrated(reading: WallVelocity, name: String, kind: Kind, time: (f64, f64)) -
 
 fn thermal(reading: WallVelocity, name: String, kind: Kind, t_w: f64, time: (f64, f64)) -> Case {
     Case {
-        base: base_table("thermal_base", &[("temperature", t_w)]),
+        base: Box::new(ThermalBase { temperature: t_w, ..ThermalBase::default() }),
         wall_temperature: Some(t_w),
         ..vibrated(reading, name, kind, time)
     }
@@ -207,7 +208,7 @@ fn cases(plan: &Plan, reading: WallVelocity) -> Result<Vec<Case>, RunError> {
         v.push(Case { width: w, ..case });
     }
     v.push(Case {
-        base: base_table("stochastic_base", &[]),
+        base: Box::new(StochasticBase::default()),
         ..vibrated(reading, "stochastic".into(), Kind::Stochastic, plan.scan)
     });
     // The paper's protocol: N grows, e and the wall drive stay those of Nσ = 1 (ε ∝ Nσ keeps e; a and ω given).
@@ -216,7 +217,7 @@ fn cases(plan: &Plan, reading: WallVelocity) -> Result<Vec<Case>, RunError> {
             n_sigma: n,
             epsilon: 0.75 * n,
             width: 52.0,
-            base: base_table("vibrating_base", &[("amplitude", d.amplitude), ("omega", d.omega)]),
+            base: Box::new(VibratingBase { amplitude: d.amplitude, omega: d.omega, ..VibratingBase::default() }),
             ..vibrated(reading, format!("flux_n{n}"), Kind::Flux(n), plan.scan)
         });
     }
@@ -546,9 +547,7 @@ fn lateral(out: &Path, plan: &Plan, reading: WallVelocity, calibration: &Calibra
     let vibrating = lateral_eos::curve_of(&paper, &curve, &dir.join("lateral_eos"), &mut |_| {})?;
     let thermal = match calibration.steps.last() {
         Some(&(t_w, _)) => {
-            let mut base = toml::Table::new();
-            base.insert("type".into(), toml::Value::String("thermal_base".into()));
-            base.insert("temperature".into(), toml::Value::Float(t_w));
+            let base = Box::new(ThermalBase { temperature: t_w, ..ThermalBase::default() });
             let thermal = VibratedBox { base, ..paper };
             Some((t_w, lateral_eos::curve_of(&thermal, &curve, &dir.join("lateral_eos_thermal"), &mut |_| {})?))
         }

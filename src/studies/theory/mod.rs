@@ -5,13 +5,13 @@
 
 use super::lateral_eos::at_fixed_drive;
 use super::{Print, seed_of};
-use crate::boundary::base_model;
+use crate::boundary::ThermalBase;
 use crate::config::{ObserverSpec, Run, Scene};
 use crate::driver::{Job, RunError, run_jobs, write};
 use crate::observe::bed::BoxReport;
 use crate::output::svg::{self, Scale, Series};
 use crate::scenarios::VibratedBox;
-use crate::stats::fit::weighted_slope;
+use crate::stats::weighted_slope;
 use crate::theory::column::{Column, Profile, solve};
 use crate::theory::stability::{Mode, Top, converged_modes, domain_height, knudsen_mass};
 use crate::types::ConfigError;
@@ -32,17 +32,8 @@ Phys. Rev. E 59, 5895 (1999), d = 2, first Sonine approximation, χ from the Kol
 /// for the base table the drive fills.
 pub fn column_of(s: &VibratedBox) -> Result<Column, ConfigError> {
     let d = s.derive()?;
-    let kind = s.base.get("type").and_then(|v| v.as_str()).unwrap_or("vibrating_base").to_string();
-    let model = base_model("scenario.base.type", &kind)?;
-    let mut base = s.base.clone();
-    model.fill(&d.drive(), &mut base);
-    let law = model.law(&base).ok_or_else(|| {
-        ConfigError::invalid(
-            "scenario.base.type",
-            format!("\"{kind}\""),
-            "a base model with a continuum law (vibrating, stochastic, thermal or sawtooth bases)",
-        )
-    })?;
+    let mut base = s.driven_base()?;
+    let law = s.base_of(&mut base)?.law();
     Ok(Column { restitution: d.restitution, discs_per_width: s.n_sigma, gravity: 1.0, base: law, jump: true })
 }
 
@@ -364,7 +355,7 @@ fn profile_svg(p: &Profile, c: Option<&Comparison>) -> String {
 /// with 1 ≤ z ≤ `top` (the fit `reproduce`'s criterion 12 makes, with top = 2 T_ref).
 pub fn barometric_fit(z: &[f64], n: &[f64], top: f64) -> (f64, f64) {
     let nu: Vec<f64> = n.iter().map(|n| std::f64::consts::FRAC_PI_4 * n).collect();
-    crate::stats::fit::exponential_fit(z, &nu, 1.0, top)
+    crate::stats::exponential_fit(z, &nu, 1.0, top)
 }
 
 /// `granular theory profile`: the profile of the scene's bed in `out`, and with `simulate` a run of the scene
@@ -430,11 +421,10 @@ fn grid(reference: &VibratedBox) -> Vec<(String, VibratedBox)> {
         }
     }
     for factor in [1.0, 2.0] {
-        let mut base = toml::Table::new();
-        base.insert("type".into(), toml::Value::String("thermal_base".into()));
-        let mut s = VibratedBox { n_sigma: 1.0, epsilon: 0.2, base, ..reference.clone() };
-        let t = factor * crate::theory::mapping::reference_temperature(s.n_sigma, s.nu0);
-        s.base.insert("temperature".into(), toml::Value::Float(t));
+        let (n_sigma, epsilon) = (1.0, 0.2);
+        let t = factor * crate::theory::mapping::reference_temperature(n_sigma, reference.nu0);
+        let base = Box::new(ThermalBase { temperature: t, ..ThermalBase::default() });
+        let s = VibratedBox { n_sigma, epsilon, base, ..reference.clone() };
         cases.push((format!("thermal_T_{t:.1}"), s));
     }
     cases

@@ -3,14 +3,14 @@
 
 use super::{Done, Kind, Plan, Reading, Replica};
 use crate::observe::bed::SeriesRow;
-use crate::stats::fit::weighted_line;
 use crate::stats::spectral::{Peak, chi_square_survival, test_peak};
+use crate::stats::weighted_line;
 use crate::stats::{Estimate, across, binomial_two_sided, combine, constant_fit, crossing, mean};
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use crate::theory::{pressure, profiles};
 
 pub mod correlation;
-pub mod criteria;
+mod criteria;
 mod rows;
 
 pub use criteria::{THRESHOLDS, criteria};
@@ -367,7 +367,7 @@ pub fn homogeneous(d: &Done, t_ref: f64) -> Homogeneous {
         .iter()
         .map(|r| {
             let nu: Vec<f64> = r.report.profiles.density.iter().map(|n| quarter * n).collect();
-            crate::stats::fit::exponential_fit(&r.report.profiles.height, &nu, 1.0, 2.0 * t_ref)
+            crate::stats::exponential_fit(&r.report.profiles.height, &nu, 1.0, 2.0 * t_ref)
         })
         .collect();
     Homogeneous {
