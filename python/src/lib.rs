@@ -3,11 +3,11 @@
 //! GIL while the engine runs. The pure-Python side (`granular/__init__.py`) adds the scenario constructors and the
 //! pandas/numpy choice of `read_samples`.
 
-use granular::types::ConfigError as RustConfigError;
 use granular::driver::{self, Checkpointing, Progress, RunError, Summary};
 use granular::engine::Halt;
 use granular::observe::Scalars;
 use granular::scene::AnySimulation;
+use granular::types::ConfigError as RustConfigError;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
