@@ -462,6 +462,14 @@ shape_wall!(CompoundWall, "compound", "Several shapes acting as one wall (one re
     Ok(())
 });
 
+/// A compound wall built in Rust (the geometry is made by `prepare`).
+impl CompoundWall {
+    /// A smooth compound wall of `parts` with restitution `restitution`.
+    pub fn new(parts: Vec<Part>, restitution: f64) -> Self {
+        CompoundWall { parts, restitution, tangential_restitution: None, geometry: Geometry::default() }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

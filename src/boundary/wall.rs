@@ -27,6 +27,13 @@ pub struct Wall {
     pub tangential_restitution: Option<f64>,
 }
 
+impl Default for Wall {
+    /// The floor y = 0 facing up, elastic, smooth, its side found from its normal.
+    fn default() -> Self {
+        Wall { point: [0.0; 2], normal: [0.0, 1.0], restitution: 1.0, side: None, tangential_restitution: None }
+    }
+}
+
 /// The `side` key of a wall.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]

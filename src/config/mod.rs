@@ -7,7 +7,11 @@ use crate::boundary::Boundary;
 use crate::collision::{CollisionRule, Elastic};
 use crate::observe::Observer;
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
+
+mod file;
+
+pub use file::{apply_override, read_scenario};
 
 /// Most samples and snapshots a run may ask for, and the finest interval between them.
 const MAX_SAMPLES: f64 = 1e7;
@@ -18,14 +22,14 @@ const MAX_CELLS: f64 = 1e9;
 /// Largest disc count a scene may ask for; larger sizes are refused before anything is allocated.
 pub const MAX_DISCS: u64 = 100_000_000;
 
-/// A preset: physical parameters in, the scene's tables out. A scene file selects one with a `[scenario]` table
-/// (`type = "vibrated_box"`, …); registered with `#[typetag::serde(name = "…")]`, so a crate outside granular
-/// adds its own in one file.
+/// A preset: physical parameters in, a [`Scene`] out, built as Rust values. A scene file selects one with a
+/// `[scenario]` table (`type = "vibrated_box"`, …); registered with `#[typetag::serde(name = "…")]`, so a crate
+/// outside granular adds its own in one file.
 #[typetag::serde(tag = "type")]
 pub trait Scenario: dyn_clone::DynClone + std::fmt::Debug + Send + Sync {
-    /// The generated tables (`domain`, `particles`, `collision`, `boundary`); the file's own `seed` and `[run]`
-    /// are kept.
-    fn tables(&self) -> Result<toml::Table, ConfigError>;
+    /// The generated scene: its `domain`, `particles`, `collision` and `boundary` are the scenario's; its `seed`
+    /// and `run` are replaced by the file's (or by [`Scene::from_scenario`]'s arguments).
+    fn scene(&self) -> Result<Scene, ConfigError>;
 
     /// What the scenario derived, as TOML comment lines for `granular config show`; by default its parameters.
     fn describe(&self) -> Result<Option<String>, ConfigError> {
@@ -50,8 +54,8 @@ pub enum Axis {
     Y,
 }
 
-/// The simulation box.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+/// The simulation box. `Default`: no size (set it), origin at 0, no periodic axis, no gravity, default cells.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Domain {
     /// Width and height [L_x, L_y]. Along a non-periodic axis this is the extent of the cell grid; discs beyond
@@ -99,7 +103,7 @@ pub enum Placement {
     Xyz(PathBuf),
 }
 
-/// A group of identical discs.
+/// A group of identical discs. `Default`: no discs (set `count`), the file's defaults for every other key.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Particles {
@@ -136,6 +140,21 @@ fn half() -> f64 {
 }
 fn random() -> Placement {
     Placement::Random
+}
+
+impl Default for Particles {
+    fn default() -> Self {
+        Particles {
+            count: 0,
+            radius: half(),
+            mass: crate::types::one(),
+            placement: random(),
+            temperature: crate::types::one(),
+            rotational_temperature: None,
+            region: None,
+            velocity: None,
+        }
+    }
 }
 
 /// When the run ends and what it records.
@@ -211,8 +230,9 @@ impl Run {
     }
 }
 
-/// A whole scene: everything a run needs.
-#[derive(Debug, Serialize, Deserialize)]
+/// A whole scene: everything a run needs. `Default`: seed 1, the default domain (give it a size), no discs, the
+/// elastic rule, no boundaries, the default run; build the rest with struct-update syntax.
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scene {
     /// Master seed of the run's random generator.
@@ -242,99 +262,26 @@ pub struct Scene {
 fn default_seed() -> u64 {
     1
 }
+
+impl Default for Scene {
+    fn default() -> Self {
+        Scene {
+            seed: default_seed(),
+            domain: Domain::default(),
+            particles: vec![],
+            collision: default_rule(),
+            boundary: vec![],
+            run: Run::default(),
+            base_dir: PathBuf::new(),
+            header: String::new(),
+        }
+    }
+}
 fn default_rule() -> Box<dyn CollisionRule> {
     Box::new(Elastic {})
 }
 
 impl Scene {
-    /// Read a scene file, apply `--set key.path=value` overrides, parse and validate.
-    pub fn load(path: &Path, overrides: &[String]) -> Result<Scene, ConfigError> {
-        let text =
-            std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
-        let mut scene = Scene::parse(&text, &path.display().to_string(), overrides)?;
-        scene.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        Ok(scene)
-    }
-
-    /// Parse scene text (`origin` names it in errors) with overrides, and validate.
-    ///
-    /// ```
-    /// use granular::config::Scene;
-    /// use granular::types::ConfigError;
-    ///
-    /// let text = "[domain]\nsize = [10.0, 10.0]\n[[particles]]\ncount = 4\n[run]\ntime = 1.0\n";
-    /// let scene = Scene::parse(text, "inline", &["particles.0.radius=0.25".into()])?;
-    /// assert_eq!(scene.particles[0].radius, 0.25);
-    /// // The resolved scene is itself a valid input.
-    /// assert_eq!(Scene::parse(&scene.to_toml(), "again", &[])?.to_toml(), scene.to_toml());
-    ///
-    /// // A bad value names its key and what is allowed.
-    /// let err = Scene::parse(text, "inline", &["particles.0.radius=-1".into()]).unwrap_err();
-    /// assert!(matches!(&err, ConfigError::Invalid { key, .. } if key.contains("radius")), "{err}");
-    /// # Ok::<(), ConfigError>(())
-    /// ```
-    pub fn parse(text: &str, origin: &str, overrides: &[String]) -> Result<Scene, ConfigError> {
-        let mut table: toml::Table =
-            toml::from_str(text).map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;
-        // `scenario.*` overrides change the scenario's parameters; all others apply to the expanded scene.
-        let (early, late): (Vec<&String>, Vec<&String>) =
-            overrides.iter().partition(|o| o.trim_start().starts_with("scenario."));
-        for item in early {
-            apply_override(&mut table, item)?;
-        }
-        let mut header = String::new();
-        if let Some(spec) = table.remove("scenario") {
-            let spec = Box::<dyn Scenario>::deserialize(spec)
-                .map_err(|e| ConfigError::Parse { path: origin.into(), message: format!("{e}\nin `scenario`") })?;
-            header = expand_scenario(&mut table, spec.as_ref())?;
-        }
-        for item in late {
-            apply_override(&mut table, item)?;
-        }
-        Scene::from_table(table, header, origin)
-    }
-
-    /// The scene a scenario generates, with its seed and run: what a scene file holding this `[scenario]`, `seed`
-    /// and `[run]` parses to (studies build their runs this way, not from text).
-    ///
-    /// ```
-    /// use granular::config::{Run, Scene};
-    /// use granular::scenarios::VibratedBox;
-    ///
-    /// let run = Run { time: Some(10.0), ..Run::default() };
-    /// let built = Scene::from_scenario(3, &VibratedBox { width: 52.0, ..VibratedBox::default() }, run, "box")?;
-    /// let text = "seed = 3\n[scenario]\ntype = \"vibrated_box\"\nwidth = 52.0\n[run]\ntime = 10.0\n";
-    /// assert_eq!(built.to_toml(), Scene::parse(text, "box", &[])?.to_toml());
-    /// # Ok::<(), granular::types::ConfigError>(())
-    /// ```
-    pub fn from_scenario(seed: u64, scenario: &dyn Scenario, run: Run, origin: &str) -> Result<Scene, ConfigError> {
-        let mut table = toml::Table::new();
-        table.insert("seed".into(), toml::Value::Integer(seed as i64));
-        let run = toml::Value::try_from(&run)
-            .map_err(|e| ConfigError::Parse { path: origin.into(), message: format!("{e}\nin `run`") })?;
-        table.insert("run".into(), run);
-        let header = expand_scenario(&mut table, scenario)?;
-        Scene::from_table(table, header, origin)
-    }
-
-    fn from_table(table: toml::Table, header: String, origin: &str) -> Result<Scene, ConfigError> {
-        let mut scene: Scene = Scene::deserialize(toml::Value::Table(table))
-            .map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;
-        scene.header = header;
-        scene.validate()?;
-        Ok(scene)
-    }
-
-    /// Whether the scene was expanded from a `[scenario]`.
-    pub fn is_from_scenario(&self) -> bool {
-        !self.header.is_empty()
-    }
-
-    /// The resolved scene as TOML (a valid input), after the scenario's derived values as comments.
-    pub fn to_toml(&self) -> String {
-        format!("{}{}", self.header, toml::to_string(self).expect("a scene always serialises"))
-    }
-
     /// Check every value against what the engine allows, naming the key.
     pub fn validate(&self) -> Result<(), ConfigError> {
         let d = &self.domain;
@@ -503,77 +450,6 @@ impl Scene {
     /// Total number of discs.
     pub fn disc_count(&self) -> u64 {
         self.particles.iter().map(|p| p.count).sum()
-    }
-}
-
-/// Put the tables `spec` generates into a scene's `table` (refusing a table the scenario owns), default
-/// `run.observables` to the scenario's, and return the header of derived values.
-fn expand_scenario(table: &mut toml::Table, spec: &dyn Scenario) -> Result<String, ConfigError> {
-    for key in ["domain", "particles", "collision", "boundary"] {
-        if table.contains_key(key) {
-            return Err(ConfigError::invalid(key, "(a table)", "no such table: the [scenario] generates it"));
-        }
-    }
-    for (k, v) in spec.tables()? {
-        table.insert(k, v);
-    }
-    let run = table.entry("run").or_insert_with(|| toml::Value::Table(toml::Table::new()));
-    if let toml::Value::Table(run) = run {
-        run.entry("observables")
-            .or_insert_with(|| toml::Value::Array(spec.observables().into_iter().map(toml::Value::String).collect()));
-    }
-    Ok(match spec.describe()? {
-        Some(h) => h,
-        None => format!("# scenario: {}\n", toml::to_string(&spec).unwrap_or_default().replace('\n', "; ")),
-    })
-}
-
-/// Apply one `key.path=value` override. Path parts are table keys or array indices (`particles.0.count`); the
-/// value is read as TOML (`1.5`, `true`, `[1, 2]`, `"text"`) and as a bare string if that fails.
-pub fn apply_override(table: &mut toml::Table, item: &str) -> Result<(), ConfigError> {
-    let fail = |reason: String| ConfigError::Override { item: item.to_string(), reason };
-    let (path, raw) = item.split_once('=').ok_or_else(|| fail("expected key.path=value".into()))?;
-    let parts: Vec<&str> = path.trim().split('.').collect();
-    if parts.iter().any(|p| p.is_empty()) {
-        return Err(fail(format!("`{}` is not a dotted key path", path.trim())));
-    }
-    let mut root = toml::Value::Table(std::mem::take(table));
-    let result = set_path(&mut root, &parts, parse_value(raw.trim()));
-    if let toml::Value::Table(t) = root {
-        *table = t;
-    }
-    result.map_err(fail)
-}
-
-fn set_path(node: &mut toml::Value, parts: &[&str], value: toml::Value) -> Result<(), String> {
-    let (head, rest) = (parts[0], &parts[1..]);
-    let child = match node {
-        toml::Value::Table(t) if rest.is_empty() => {
-            t.insert(head.to_string(), value);
-            return Ok(());
-        }
-        toml::Value::Table(t) => t.entry(head).or_insert_with(|| toml::Value::Table(toml::Table::new())),
-        toml::Value::Array(a) => {
-            let len = a.len();
-            let idx: usize = head.parse().map_err(|_| format!("`{head}` is not an index into an array"))?;
-            a.get_mut(idx).ok_or_else(|| format!("index {idx} is out of range (the array has {len} entries)"))?
-        }
-        _ => {
-            return Err(format!("cannot descend into `{head}`: its parent is a plain value"));
-        }
-    };
-    if rest.is_empty() {
-        *child = value;
-        Ok(())
-    } else {
-        set_path(child, rest, value)
-    }
-}
-
-fn parse_value(raw: &str) -> toml::Value {
-    match toml::from_str::<toml::Table>(&format!("v = {raw}")) {
-        Ok(mut t) => t.remove("v").unwrap_or_else(|| toml::Value::String(raw.into())),
-        Err(_) => toml::Value::String(raw.into()),
     }
 }
 

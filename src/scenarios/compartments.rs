@@ -1,8 +1,8 @@
 //! Eggers' two vibrated compartments joined by a slit (`[scenario] type = "compartments"`).
 
-use super::parse;
-use crate::boundary::Boundary;
-use crate::config::Scenario;
+use crate::boundary::{Boundary, CompoundWall, Part, Wall};
+use crate::collision::Constant;
+use crate::config::{Domain, Particles, Scenario, Scene};
 use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 
@@ -31,7 +31,7 @@ pub struct Compartments {
 
 #[typetag::serde(name = "compartments")]
 impl Scenario for Compartments {
-    fn tables(&self) -> Result<toml::Table, ConfigError> {
+    fn scene(&self) -> Result<Scene, ConfigError> {
         check_positive("scenario.chamber_width", self.chamber_width)?;
         check_positive("scenario.slit_width", self.slit_width)?;
         check_range("scenario.slit_height", self.slit_height, 0.0, f64::MAX)?;
@@ -46,21 +46,19 @@ impl Scenario for Compartments {
         let (c, n, e) = (self.chamber_width, self.count, self.restitution);
         let (low, high, top) = (self.slit_height, self.slit_height + self.slit_width, self.divider_height);
         let w = 2.0 * c;
-        let mut table = parse(format!(
-            "[domain]\nsize = [{w:?}, {:?}]\ngravity = [0.0, -1.0]\n\
-             [[particles]]\ncount = {n}\nplacement = \"random\"\nregion = [[0.0, 0.6], [{w:?}, {:?}]]\ntemperature = 1.0\n\
-             [collision]\ntype = \"constant\"\nrestitution = {e:?}\n\
-             [[boundary]]\ntype = \"wall\"\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\n\
-             [[boundary]]\ntype = \"wall\"\npoint = [{w:?}, 0.0]\nnormal = [-1.0, 0.0]\n\
-             [[boundary]]\ntype = \"compound\"\nparts = [{{ shape = \"segment\", a = [{c:?}, 0.0], b = [{c:?}, {low:?}] }}, \
-             {{ shape = \"segment\", a = [{c:?}, {high:?}], b = [{c:?}, {top:?}] }}]\n",
-            2.0 * top,
-            top
-        ));
-        if let Some(toml::Value::Array(b)) = table.get_mut("boundary") {
-            b.insert(0, toml::Value::try_from(&self.base).expect("a base serialises"));
-        }
-        Ok(table)
+        let divider = vec![Part::Segment { a: [c, 0.0], b: [c, low] }, Part::Segment { a: [c, high], b: [c, top] }];
+        Ok(Scene {
+            domain: Domain { size: [w, 2.0 * top], gravity: [0.0, -1.0], ..Domain::default() },
+            particles: vec![Particles { count: n, region: Some([[0.0, 0.6], [w, top]]), ..Particles::default() }],
+            collision: Box::new(Constant { restitution: e }),
+            boundary: vec![
+                self.base.clone(),
+                Box::new(Wall { point: [0.0, 0.0], normal: [1.0, 0.0], ..Wall::default() }),
+                Box::new(Wall { point: [w, 0.0], normal: [-1.0, 0.0], ..Wall::default() }),
+                Box::new(CompoundWall::new(divider, 1.0)),
+            ],
+            ..Scene::default()
+        })
     }
 
     fn observables(&self) -> Vec<String> {

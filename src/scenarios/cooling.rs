@@ -1,7 +1,8 @@
 //! Homogeneous cooling at constant restitution (`[scenario] type = "cooling"`).
 
 use super::{periodic_box, unit};
-use crate::config::Scenario;
+use crate::collision::Constant;
+use crate::config::{Scenario, Scene};
 use crate::types::{ConfigError, check_range};
 use serde::{Deserialize, Serialize};
 
@@ -22,9 +23,9 @@ pub struct Cooling {
 
 #[typetag::serde(name = "cooling")]
 impl Scenario for Cooling {
-    fn tables(&self) -> Result<toml::Table, ConfigError> {
+    fn scene(&self) -> Result<Scene, ConfigError> {
         check_range("scenario.restitution", self.restitution, 0.0, 1.0)?;
-        let rule = format!("type = \"constant\"\nrestitution = {:?}", self.restitution);
-        periodic_box(self.count, self.area_fraction, self.temperature, &rule)
+        let rule = Box::new(Constant { restitution: self.restitution });
+        periodic_box(self.count, self.area_fraction, self.temperature, rule)
     }
 }

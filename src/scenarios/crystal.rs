@@ -1,7 +1,8 @@
 //! A periodic hexagonal crystal at a given area fraction (`[scenario] type = "crystal"`): the start of a
 //! compression towards close packing, φ_cp = π/(2√3).
 
-use crate::config::Scenario;
+use crate::collision::Elastic;
+use crate::config::{Axis, Domain, Particles, Placement, Scenario, Scene};
 use crate::types::{ConfigError, check_range};
 use serde::{Deserialize, Serialize};
 
@@ -25,7 +26,7 @@ pub struct Crystal {
 
 #[typetag::serde(name = "crystal")]
 impl Scenario for Crystal {
-    fn tables(&self) -> Result<toml::Table, ConfigError> {
+    fn scene(&self) -> Result<Scene, ConfigError> {
         let close = std::f64::consts::PI / (2.0 * 3f64.sqrt());
         check_range("scenario.area_fraction", self.area_fraction, 1e-9, close * (1.0 - 1e-9))?;
         let rows = self.count.checked_div(self.per_row).unwrap_or(0);
@@ -38,10 +39,11 @@ impl Scenario for Crystal {
         }
         let a = (std::f64::consts::PI / (2.0 * 3f64.sqrt() * self.area_fraction)).sqrt();
         let (w, h, n) = (self.per_row as f64 * a, rows as f64 * a * 3f64.sqrt() / 2.0, self.count);
-        Ok(toml::from_str(&format!(
-            "[domain]\nsize = [{w:?}, {h:?}]\nperiodic = [\"x\", \"y\"]\n[[particles]]\ncount = {n}\n\
-             placement = \"hexagonal\"\n[collision]\ntype = \"elastic\"\n"
-        ))
-        .expect("generated scene parses"))
+        Ok(Scene {
+            domain: Domain { size: [w, h], periodic: vec![Axis::X, Axis::Y], ..Domain::default() },
+            particles: vec![Particles { count: n, placement: Placement::Hexagonal, ..Particles::default() }],
+            collision: Box::new(Elastic {}),
+            ..Scene::default()
+        })
     }
 }

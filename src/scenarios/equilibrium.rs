@@ -1,7 +1,8 @@
 //! The elastic hard-disc gas in a periodic square box (`[scenario] type = "equilibrium"`).
 
 use super::{periodic_box, unit};
-use crate::config::Scenario;
+use crate::collision::Elastic;
+use crate::config::{Scenario, Scene};
 use crate::types::ConfigError;
 use serde::{Deserialize, Serialize};
 
@@ -20,7 +21,7 @@ pub struct Equilibrium {
 
 #[typetag::serde(name = "equilibrium")]
 impl Scenario for Equilibrium {
-    fn tables(&self) -> Result<toml::Table, ConfigError> {
-        periodic_box(self.count, self.area_fraction, self.temperature, "type = \"elastic\"")
+    fn scene(&self) -> Result<Scene, ConfigError> {
+        periodic_box(self.count, self.area_fraction, self.temperature, Box::new(Elastic {}))
     }
 }

@@ -16,12 +16,9 @@ pub use equilibrium::Equilibrium;
 pub use thermal_strip::ThermalStrip;
 pub use vibrated_box::{BoxRows, Derived, RoughBox, VibratedBox, WallVelocity};
 
-use crate::config::{Scenario, Scene};
+use crate::collision::CollisionRule;
+use crate::config::{Axis, Domain, Particles, Placement, Run, Scenario, Scene};
 use crate::types::{ConfigError, check_range};
-
-fn parse(text: String) -> toml::Table {
-    toml::from_str(&text).expect("generated scene parses")
-}
 
 /// Side of the square periodic box holding `n` discs of diameter 1 at area fraction φ: L = √(nπ/(4φ)).
 fn periodic_side(key: &str, n: u64, phi: f64) -> Result<f64, ConfigError> {
@@ -32,13 +29,15 @@ fn periodic_side(key: &str, n: u64, phi: f64) -> Result<f64, ConfigError> {
     Ok((n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt())
 }
 
-fn periodic_box(n: u64, phi: f64, temperature: f64, rule: &str) -> Result<toml::Table, ConfigError> {
+fn periodic_box(n: u64, phi: f64, temperature: f64, rule: Box<dyn CollisionRule>) -> Result<Scene, ConfigError> {
     let l = periodic_side("area_fraction", n, phi)?;
     check_range("scenario.temperature", temperature, 0.0, f64::MAX)?;
-    Ok(parse(format!(
-        "[domain]\nsize = [{l:?}, {l:?}]\nperiodic = [\"x\", \"y\"]\n\
-         [[particles]]\ncount = {n}\nplacement = \"lattice\"\ntemperature = {temperature:?}\n[collision]\n{rule}\n"
-    )))
+    Ok(Scene {
+        domain: Domain { size: [l, l], periodic: vec![Axis::X, Axis::Y], ..Domain::default() },
+        particles: vec![Particles { count: n, placement: Placement::Lattice, temperature, ..Particles::default() }],
+        collision: rule,
+        ..Scene::default()
+    })
 }
 
 fn unit() -> f64 {
@@ -47,11 +46,8 @@ fn unit() -> f64 {
 
 /// A scenario with a seed and a one-unit run, as a scene (the presets below are always valid).
 fn preset(scenario: &dyn Scenario, seed: u64) -> Scene {
-    let mut table = toml::Table::new();
-    table.insert("seed".into(), toml::Value::Integer(seed as i64));
-    table.insert("scenario".into(), toml::Value::try_from(scenario).expect("scenario serialises"));
-    let text = format!("{}\n[run]\ntime = 1.0\n", toml::to_string(&table).expect("table serialises"));
-    Scene::parse(&text, "preset", &[]).expect("presets are valid scenes")
+    let run = Run { time: Some(1.0), ..Run::default() };
+    Scene::from_scenario(seed, scenario, run, "preset").expect("presets are valid scenes")
 }
 
 /// Elastic hard-disc gas of `n` discs at area fraction `phi`, T = 1, started from a square lattice.

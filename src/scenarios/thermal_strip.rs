@@ -1,7 +1,9 @@
 //! A strip between a thermal wall and an elastic wall (`[scenario] type = "thermal_strip"`).
 
-use super::{parse, unit};
-use crate::config::Scenario;
+use super::unit;
+use crate::boundary::{ThermalBase, Wall};
+use crate::collision::Constant;
+use crate::config::{Axis, Domain, Particles, Scenario, Scene};
 use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 
@@ -24,18 +26,21 @@ pub struct ThermalStrip {
 
 #[typetag::serde(name = "thermal_strip")]
 impl Scenario for ThermalStrip {
-    fn tables(&self) -> Result<toml::Table, ConfigError> {
+    fn scene(&self) -> Result<Scene, ConfigError> {
         check_positive("scenario.width", self.width)?;
         check_positive("scenario.height", self.height)?;
         check_range("scenario.wall_temperature", self.wall_temperature, 0.0, f64::MAX)?;
         check_range("scenario.restitution", self.restitution, 0.0, 1.0)?;
         let (w, h, t, e, n) = (self.width, self.height, self.wall_temperature, self.restitution, self.count);
-        Ok(parse(format!(
-            "[domain]\nsize = [{w:?}, {h:?}]\nperiodic = [\"x\"]\n\
-             [[particles]]\ncount = {n}\nplacement = \"random\"\ntemperature = {t:?}\n\
-             [collision]\ntype = \"constant\"\nrestitution = {e:?}\n\
-             [[boundary]]\ntype = \"thermal_base\"\ntemperature = {t:?}\n\
-             [[boundary]]\ntype = \"wall\"\npoint = [0.0, {h:?}]\nnormal = [0.0, -1.0]\n"
-        )))
+        Ok(Scene {
+            domain: Domain { size: [w, h], periodic: vec![Axis::X], ..Domain::default() },
+            particles: vec![Particles { count: n, temperature: t, ..Particles::default() }],
+            collision: Box::new(Constant { restitution: e }),
+            boundary: vec![
+                Box::new(ThermalBase { temperature: t, ..ThermalBase::default() }),
+                Box::new(Wall { point: [0.0, h], normal: [0.0, -1.0], ..Wall::default() }),
+            ],
+            ..Scene::default()
+        })
     }
 }

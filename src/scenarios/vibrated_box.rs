@@ -4,8 +4,9 @@
 //! N_discs = Nσ W, T_ref = π Nσ / (4ν°), e = √(1 − 2√2 ε/(π Nσ)), U₀ = √(ε T_ref), ω = (g/√T_ref)/ratio,
 //! and the base's velocity amplitude aω from U₀ by one of the readings of [`WallVelocity`] (σ = m = g = 1).
 
-use crate::boundary::{Base, Boundary, Drive, VibratingBase};
-use crate::config::Scenario;
+use crate::boundary::{Base, Boundary, Drive, VibratingBase, Wall};
+use crate::collision::{CollisionRule, Constant, Rough, Tc};
+use crate::config::{Domain, Particles, Scenario, Scene};
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
@@ -342,47 +343,12 @@ impl VibratedBox {
             reading,
         })
     }
-    /// Rough discs (`scenario.rough`): the pair rule inside the TC guard becomes `rough`, and the base and the side
-    /// walls get the walls' tangential restitution when it is given.
-    fn roughen(
-        &self,
-        r: &RoughBox,
-        restitution: f64,
-        table: &mut toml::Table,
-        base: &mut Box<dyn Boundary>,
-    ) -> Result<(), ConfigError> {
-        let mut inner = toml::Table::new();
-        inner.insert("type".into(), "rough".into());
-        inner.insert("restitution".into(), restitution.into());
-        inner.insert("tangential_restitution".into(), r.tangential_restitution.into());
-        inner.insert("inertia".into(), r.inertia.into());
-        if let Some(toml::Value::Table(c)) = table.get_mut("collision") {
-            c.insert("inner".into(), toml::Value::Table(inner));
-        }
-        if let Some(w) = r.wall_tangential_restitution {
-            let kind = format!("\"{}\"", base.typetag_name());
-            let slot = self.base_of(base)?.tangential_restitution_mut().ok_or_else(|| {
-                ConfigError::invalid(
-                    "scenario.base.type",
-                    kind,
-                    "a base that can be rough (rough.wall_tangential_restitution is set)",
-                )
-            })?;
-            *slot = Some(w);
-            if let Some(toml::Value::Array(walls)) = table.get_mut("boundary") {
-                for wall in walls.iter_mut().filter_map(|v| v.as_table_mut()) {
-                    wall.insert("tangential_restitution".into(), w.into());
-                }
-            }
-        }
-        Ok(())
-    }
 }
 
 #[typetag::serde(name = "vibrated_box")]
 impl Scenario for VibratedBox {
-    /// The scene's generated tables (domain, particles, collision, boundary) as TOML.
-    fn tables(&self) -> Result<toml::Table, ConfigError> {
+    /// The scene: the box, its discs at rest height, the TC-guarded rule, the base and the two side walls.
+    fn scene(&self) -> Result<Scene, ConfigError> {
         let d = self.derive()?;
         let height = self.height.unwrap_or(8.0 * d.t_ref + 4.0 * self.n_sigma);
         check_positive("scenario.height", height)?;
@@ -396,53 +362,53 @@ impl Scenario for VibratedBox {
         let bed_temperature = d.t_ref * d.reading.temperature_per_t_ref();
         let cell = self.cell_size.unwrap_or((DISCS_PER_BASE_CELL * bed_temperature / self.n_sigma).sqrt().max(1.0));
         check_positive("scenario.cell_size", cell)?;
-        let text = format!(
-            r#"
-            [domain]
-            size = [{w:?}, {height:?}]
-            origin = [0.0, {floor:?}]
-            gravity = [0.0, -1.0]
-            cell_size = {cell:?}
-            [[particles]]
-            count = {discs}
-            placement = "random"
-            region = [[0.0, {y0:?}], [{w:?}, {y1:?}]]
-            temperature = {t:?}
-            [collision]
-            type = "tc"
-            t_c = {tc:?}
-            inner = {{ type = "constant", restitution = {e:?} }}
-            [[boundary]]
-            type = "wall"
-            point = [0.0, 0.0]
-            normal = [1.0, 0.0]
-            restitution = {ew:?}
-            [[boundary]]
-            type = "wall"
-            point = [{w:?}, 0.0]
-            normal = [-1.0, 0.0]
-            restitution = {ew:?}
-            "#,
-            discs = d.discs,
-            y0 = d.amplitude + 0.01,
-            y1 = d.amplitude + 0.01 + layer,
-            t = d.t_ref,
-            e = d.restitution,
-            ew = self.wall_restitution,
-            tc = self.t_c,
-        );
-        let mut table: toml::Table = toml::from_str(&text).expect("generated scene parses");
-        if let (Some(rows), Some(toml::Value::Table(domain))) = (self.cell_rows, table.get_mut("domain")) {
-            let rows = toml::Value::try_from(rows.rows(cell, bed_temperature, height)).expect("numbers serialise");
-            domain.insert("cell_rows".into(), rows);
+        let rows = self.cell_rows.map(|rows| rows.rows(cell, bed_temperature, height));
+        let walls = |point: [f64; 2], normal: [f64; 2]| Wall {
+            point,
+            normal,
+            restitution: self.wall_restitution,
+            tangential_restitution: self.rough.and_then(|r| r.wall_tangential_restitution),
+            ..Wall::default()
+        };
+        let inner: Box<dyn CollisionRule> = match &self.rough {
+            Some(r) => Box::new(Rough {
+                restitution: d.restitution,
+                tangential_restitution: r.tangential_restitution,
+                inertia: r.inertia,
+            }),
+            None => Box::new(Constant { restitution: d.restitution }),
+        };
+        if let Some(w) = self.rough.and_then(|r| r.wall_tangential_restitution) {
+            let kind = format!("\"{}\"", base.typetag_name());
+            let slot = self.base_of(&mut base)?.tangential_restitution_mut().ok_or_else(|| {
+                ConfigError::invalid(
+                    "scenario.base.type",
+                    kind,
+                    "a base that can be rough (rough.wall_tangential_restitution is set)",
+                )
+            })?;
+            *slot = Some(w);
         }
-        if let Some(r) = &self.rough {
-            self.roughen(r, d.restitution, &mut table, &mut base)?;
-        }
-        if let Some(toml::Value::Array(b)) = table.get_mut("boundary") {
-            b.insert(0, toml::Value::try_from(&base).expect("a base serialises"));
-        }
-        Ok(table)
+        let y0 = d.amplitude + 0.01;
+        Ok(Scene {
+            domain: Domain {
+                size: [w, height],
+                origin: [0.0, floor],
+                gravity: [0.0, -1.0],
+                cell_size: Some(cell),
+                cell_rows: rows,
+                ..Domain::default()
+            },
+            particles: vec![Particles {
+                count: d.discs,
+                region: Some([[0.0, y0], [w, y0 + layer]]),
+                temperature: d.t_ref,
+                ..Particles::default()
+            }],
+            collision: Box::new(Tc { t_c: self.t_c, inner }),
+            boundary: vec![base, Box::new(walls([0.0, 0.0], [1.0, 0.0])), Box::new(walls([w, 0.0], [-1.0, 0.0]))],
+            ..Scene::default()
+        })
     }
 
     /// Derived values as TOML comment lines, for `granular config show`.

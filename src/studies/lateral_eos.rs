@@ -12,7 +12,7 @@
 //! is then unchanged, and the base table carries the reference drive's values explicitly.
 
 use super::{Print, seed_of};
-use crate::config::{ObserverSpec, Run, Scene, apply_override};
+use crate::config::{ObserverSpec, Run, Scene, read_scenario};
 use crate::driver::{Job, RunError, Summary, run_jobs, write};
 use crate::observe::lateral::LateralSummary;
 use crate::output::svg::{self, Scale, Series};
@@ -20,7 +20,6 @@ use crate::scenarios::VibratedBox;
 use crate::stats::level_crossing;
 use crate::stats::{Estimate, across, combine, local_log_slope, pooled};
 use crate::types::ConfigError;
-use serde::Deserialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -94,21 +93,7 @@ pub struct LateralEos {
 
 /// The scene's `[scenario]` as a [`VibratedBox`] (after `--set` overrides), or an error naming what is wrong.
 pub fn scenario_of(path: &Path, set: &[String]) -> Result<VibratedBox, ConfigError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
-    let mut table: toml::Table = toml::from_str(&text)
-        .map_err(|e| ConfigError::Parse { path: path.display().to_string(), message: e.to_string() })?;
-    for item in set {
-        apply_override(&mut table, item)?;
-    }
-    let Some(toml::Value::Table(mut spec)) = table.remove("scenario") else {
-        return Err(ConfigError::invalid("scenario", "(none)", "a scene with a [scenario] of type \"vibrated_box\""));
-    };
-    let kind = spec.remove("type").and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default();
-    if kind != "vibrated_box" {
-        return Err(ConfigError::invalid("scenario.type", format!("\"{kind}\""), "\"vibrated_box\""));
-    }
-    VibratedBox::deserialize(toml::Value::Table(spec))
-        .map_err(|e| ConfigError::Parse { path: path.display().to_string(), message: format!("{e}\nin `scenario`") })
+    read_scenario(path, set, "vibrated_box")
 }
 
 /// The scenario at `n_sigma` discs per unit width with the reference's e and drive (see the module

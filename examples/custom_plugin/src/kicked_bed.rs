@@ -1,6 +1,8 @@
 //! `[scenario] type = "kicked_bed"`: discs under gravity over this crate's kicking base, with this crate's
 //! speed-capped collision rule, periodic along x; the physical parameters in, the scene's tables out.
 
+use super::{KickingBase, SpeedCapped};
+use granular::config::{Axis, Domain, Particles};
 use granular::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -21,22 +23,25 @@ pub struct KickedBed {
 
 #[typetag::serde(name = "kicked_bed")]
 impl Scenario for KickedBed {
-    fn tables(&self) -> Result<toml::Table, ConfigError> {
+    fn scene(&self) -> Result<Scene, ConfigError> {
         check_positive("scenario.width", self.width)?;
         check_positive("scenario.kick", self.kick)?;
         check_range("scenario.restitution", self.restitution, 0.0, 1.0)?;
         check_positive("scenario.v_max", self.v_max)?;
         // The grid reaches twice the height a kicked disc flies to, v²/2g.
-        let (w, n, e, v) = (self.width, self.count, self.restitution, self.v_max);
-        let height = (self.kick * self.kick).max(4.0) + 10.0;
-        let text = format!(
-            "[domain]\nsize = [{w:?}, {height:?}]\nperiodic = [\"x\"]\ngravity = [0.0, -1.0]\n\
-             [[particles]]\ncount = {n}\nregion = [[0.0, 1.0], [{w:?}, 10.0]]\ntemperature = 2.0\n\
-             [collision]\ntype = \"speed_capped\"\nrestitution = {e:?}\nv_max = {v:?}\n\
-             [[boundary]]\ntype = \"kicking_base\"\nheight = 0.0\nspeed = {:?}\n",
-            self.kick
-        );
-        toml::from_str(&text).map_err(|e| ConfigError::invalid("scenario", "(kicked_bed)", e.to_string()))
+        let (w, height) = (self.width, (self.kick * self.kick).max(4.0) + 10.0);
+        Ok(Scene {
+            domain: Domain { size: [w, height], periodic: vec![Axis::X], gravity: [0.0, -1.0], ..Domain::default() },
+            particles: vec![Particles {
+                count: self.count,
+                region: Some([[0.0, 1.0], [w, 10.0]]),
+                temperature: 2.0,
+                ..Particles::default()
+            }],
+            collision: Box::new(SpeedCapped { restitution: self.restitution, v_max: self.v_max }),
+            boundary: vec![Box::new(KickingBase { height: 0.0, speed: self.kick })],
+            ..Scene::default()
+        })
     }
 
     fn observables(&self) -> Vec<String> {
