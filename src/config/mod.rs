@@ -468,6 +468,55 @@ mod tests {
         time = 1.0
     "#;
 
+    /// The `Default`s a Rust caller builds from are the file's defaults: a scene written as values with only the
+    /// required keys set serialises to exactly what the same keys in a file parse to, every part included (walls
+    /// and each base with its drive-derived keys given).
+    #[test]
+    fn rust_defaults_are_the_file_defaults() {
+        use crate::boundary::{SawtoothBase, StochasticBase, ThermalBase, VibratingBase, Wall};
+        let text = r#"
+            [domain]
+            size = [10.0, 10.0]
+            [[particles]]
+            count = 20
+            [[boundary]]
+            type = "wall"
+            point = [0.0, 0.0]
+            normal = [0.0, 1.0]
+            [[boundary]]
+            type = "vibrating_base"
+            amplitude = 0.1
+            omega = 3.0
+            [[boundary]]
+            type = "stochastic_base"
+            amplitude = 0.1
+            omega = 3.0
+            [[boundary]]
+            type = "thermal_base"
+            temperature = 2.0
+            [[boundary]]
+            type = "sawtooth_base"
+            speed = 0.3
+            [run]
+            time = 1.0
+        "#;
+        let values = Scene {
+            domain: Domain { size: [10.0, 10.0], ..Domain::default() },
+            particles: vec![Particles { count: 20, ..Particles::default() }],
+            boundary: vec![
+                Box::new(Wall::default()),
+                Box::new(VibratingBase { amplitude: 0.1, omega: 3.0, ..VibratingBase::default() }),
+                Box::new(StochasticBase { amplitude: 0.1, omega: 3.0, ..StochasticBase::default() }),
+                Box::new(ThermalBase { temperature: 2.0, ..ThermalBase::default() }),
+                Box::new(SawtoothBase { speed: 0.3, ..SawtoothBase::default() }),
+            ],
+            run: Run { time: Some(1.0), ..Run::default() },
+            ..Scene::default()
+        };
+        values.validate().unwrap();
+        assert_eq!(values.to_toml(), Scene::parse(text, "file", &[]).unwrap().to_toml());
+    }
+
     #[test]
     fn overrides_reach_tables_and_array_entries() {
         let s = Scene::parse(
