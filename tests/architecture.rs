@@ -158,15 +158,16 @@ fn modules_form_layers_without_a_circle_as_the_architecture_document_says() {
 
 #[test]
 fn a_planted_circle_and_its_edges_are_found() {
-    let dir = std::env::temp_dir().join(format!("granular-layers-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(dir.join("a")).unwrap();
-    std::fs::write(dir.join("lib.rs"), "pub mod a; pub mod b; pub mod c; use crate::c::X;").unwrap();
-    std::fs::write(dir.join("a/mod.rs"), "use crate::{b::{Y, Z}, c};\n// crate::d in a comment\n").unwrap();
-    std::fs::write(dir.join("b.rs"), "fn f() { crate::a::g() }\n#[cfg(test)]\nmod tests { use crate::c; }\n").unwrap();
-    std::fs::write(dir.join("c.rs"), "#[cfg(test)] fn only_in_tests() {}\npub struct X(crate::b::Y);\n").unwrap();
-    let edges = module_edges(&dir);
-    std::fs::remove_dir_all(&dir).unwrap();
+    let edges = planted(
+        "layers",
+        &[
+            ("lib.rs", "pub mod a; pub mod b; pub mod c; use crate::c::X;"),
+            ("a/mod.rs", "use crate::{b::{Y, Z}, c};\n// crate::d in a comment\n"),
+            ("b.rs", "fn f() { crate::a::g() }\n#[cfg(test)]\nmod tests { use crate::c; }\n"),
+            ("c.rs", "#[cfg(test)] fn only_in_tests() {}\npub struct X(crate::b::Y);\n"),
+        ],
+        module_edges,
+    );
     assert_eq!(listing(&edges), ["a -> b, c", "b -> a", "c -> b"]);
     assert_eq!(circles(&edges), [vec!["a".to_string(), "b".into(), "c".into()]]);
     let acyclic: Edges =
@@ -280,18 +281,33 @@ fn no_circle_among_the_modules_of_a_layer_either() {
 
 #[test]
 fn a_planted_circle_inside_a_layer_is_found() {
-    let dir = std::env::temp_dir().join(format!("granular-inner-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(dir.join("a/deep")).unwrap();
-    std::fs::write(dir.join("lib.rs"), "pub mod a;").unwrap();
-    std::fs::write(dir.join("a/mod.rs"), "mod x; mod y; mod deep; use x::X;").unwrap();
-    std::fs::write(dir.join("a/x.rs"), "use super::*;\nuse super::{y::Y, deep};\n").unwrap();
-    std::fs::write(dir.join("a/y.rs"), "pub struct Y(crate::a::deep::Z);\n").unwrap();
-    std::fs::write(dir.join("a/deep/mod.rs"), "pub struct Z(super::super::a::x::X);\n").unwrap();
-    let edges = sibling_edges(&dir);
-    std::fs::remove_dir_all(&dir).unwrap();
+    let edges = planted(
+        "inner",
+        &[
+            ("lib.rs", "pub mod a;"),
+            ("a/mod.rs", "mod x; mod y; mod deep; use x::X;"),
+            ("a/x.rs", "use super::*;\nuse super::{y::Y, deep};\n"),
+            ("a/y.rs", "pub struct Y(crate::a::deep::Z);\n"),
+            ("a/deep/mod.rs", "pub struct Z(super::super::a::x::X);\n"),
+        ],
+        sibling_edges,
+    );
     assert_eq!(listing(&edges["a"]), ["deep -> x", "x -> deep, y", "y -> deep"]);
     assert_eq!(circles(&edges["a"]), [vec!["deep".to_string(), "x".into(), "y".into()]]);
+}
+
+/// `read` of a source tree planted in a fresh temporary folder from `files` (path, text), removed afterwards.
+fn planted<T>(name: &str, files: &[(&str, &str)], read: impl Fn(&Path) -> T) -> T {
+    let dir = std::env::temp_dir().join(format!("granular-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    for (path, text) in files {
+        let file = dir.join(path);
+        std::fs::create_dir_all(file.parent().unwrap()).unwrap();
+        std::fs::write(file, text).unwrap();
+    }
+    let found = read(&dir);
+    std::fs::remove_dir_all(&dir).unwrap();
+    found
 }
 
 /// Every `.rs` file under `dir`, sorted.

@@ -2,8 +2,9 @@
 //! and back. The only place TOML is parsed or written for a scene.
 
 use super::{Run, Scenario, Scene};
+use crate::observe::Observer;
 use crate::types::ConfigError;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 impl Scene {
@@ -34,8 +35,11 @@ impl Scene {
     /// # Ok::<(), ConfigError>(())
     /// ```
     pub fn parse(text: &str, origin: &str, overrides: &[String]) -> Result<Scene, ConfigError> {
-        let mut table: toml::Table =
-            toml::from_str(text).map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;
+        Scene::parse_table(from_text(text, origin)?, origin, overrides)
+    }
+
+    /// [`Scene::parse`] of a scene's table.
+    fn parse_table(mut table: toml::Table, origin: &str, overrides: &[String]) -> Result<Scene, ConfigError> {
         // `scenario.*` overrides change the scenario's parameters; all others apply to the expanded scene.
         let (early, late): (Vec<&String>, Vec<&String>) =
             overrides.iter().partition(|o| o.trim_start().starts_with("scenario."));
@@ -93,6 +97,105 @@ impl Scene {
     /// The resolved scene as TOML (a valid input), after the scenario's derived values as comments.
     pub fn to_toml(&self) -> String {
         format!("{}{}", self.header, toml::to_string(self).expect("a scene always serialises"))
+    }
+}
+
+/// One entry of `run.observables`: an observer's registered name, or a table with its `type` and keys.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum ObserverSpec {
+    /// `"box"`.
+    Name(String),
+    /// `{ type = "…", … }`.
+    Table(toml::Table),
+}
+
+impl ObserverSpec {
+    /// The observer's registered type name.
+    pub fn name(&self) -> &str {
+        match self {
+            ObserverSpec::Name(n) => n,
+            ObserverSpec::Table(t) => t.get("type").and_then(|v| v.as_str()).unwrap_or(""),
+        }
+    }
+
+    /// The observer registered as `kind` with these numeric keys, as a file's `{ type = kind, … }` gives it.
+    pub fn with_keys(kind: &str, keys: &[(&str, f64)]) -> ObserverSpec {
+        let mut table = toml::Table::new();
+        table.insert("type".into(), toml::Value::String(kind.into()));
+        for &(key, value) in keys {
+            table.insert(key.into(), toml::Value::Float(value));
+        }
+        ObserverSpec::Table(table)
+    }
+
+    /// A fresh observer of this specification.
+    pub fn build(&self, key: &str) -> Result<Box<dyn Observer>, ConfigError> {
+        let table = match self {
+            ObserverSpec::Name(n) => {
+                let mut t = toml::Table::new();
+                t.insert("type".into(), toml::Value::String(n.clone()));
+                t
+            }
+            ObserverSpec::Table(t) => t.clone(),
+        };
+        let observer = Box::<dyn Observer>::deserialize(toml::Value::Table(table)).map_err(|e| {
+            ConfigError::invalid(
+                key,
+                format!("\"{}\"", self.name()),
+                format!("a registered observer ({})", e.to_string().lines().next().unwrap_or_default()),
+            )
+        })?;
+        observer.validate(key)?;
+        Ok(observer)
+    }
+}
+
+/// Read a file's text (`origin` names it in errors) into `T`: the one TOML reader of the files that are not
+/// scenes themselves (a sweep, a stress case).
+pub fn from_text<T: serde::de::DeserializeOwned>(text: &str, origin: &str) -> Result<T, ConfigError> {
+    toml::from_str(text).map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })
+}
+
+/// A scene kept inside another file (a stress case), as that file gives it: before overrides and a scenario's
+/// expansion.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(transparent)]
+pub struct SceneTable(toml::Table);
+
+impl SceneTable {
+    /// The scene, as [`Scene::parse`] gives it from the same keys.
+    pub fn scene(&self, origin: &str, overrides: &[String]) -> Result<Scene, ConfigError> {
+        Scene::parse_table(self.0.clone(), origin, overrides)
+    }
+}
+
+/// The right-hand side of a `--set` override as a file gives it (any TOML value: a sweep's grid), written back
+/// as override text.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(transparent)]
+pub struct SetValue(toml::Value);
+
+impl std::fmt::Display for SetValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.0)
+    }
+}
+
+/// serde's `deserialize_with` body for a key that takes either the word `word` (`None`) or a table read as `T`;
+/// anything else is refused naming `key` and `allowed`.
+pub fn word_or_table<'de, D, T>(d: D, key: &str, word: &str, allowed: &str) -> Result<Option<T>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: serde::de::DeserializeOwned,
+{
+    use serde::de::Error;
+    match toml::Value::deserialize(d)? {
+        toml::Value::String(w) if w == word => Ok(None),
+        toml::Value::Table(t) => {
+            T::deserialize(toml::Value::Table(t)).map(Some).map_err(|e| D::Error::custom(format!("{key}: {e}")))
+        }
+        other => Err(D::Error::custom(format!("{key} = {other} is not allowed; allowed: {allowed}"))),
     }
 }
 

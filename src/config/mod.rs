@@ -11,7 +11,7 @@ use std::path::PathBuf;
 
 mod file;
 
-pub use file::{apply_override, read_scenario};
+pub use file::{ObserverSpec, SceneTable, SetValue, apply_override, from_text, read_scenario, word_or_table};
 
 /// Most samples and snapshots a run may ask for, and the finest interval between them.
 const MAX_SAMPLES: f64 = 1e7;
@@ -180,47 +180,6 @@ pub struct Run {
     /// separation, g(r), f(u_x), spectra, wall flux, profiles) or as a table `{ type = "…", … }` with keys.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub observables: Vec<ObserverSpec>,
-}
-
-/// One entry of `run.observables`: an observer's registered name, or a table with its `type` and keys.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum ObserverSpec {
-    /// `"box"`.
-    Name(String),
-    /// `{ type = "…", … }`.
-    Table(toml::Table),
-}
-
-impl ObserverSpec {
-    /// The observer's registered type name.
-    pub fn name(&self) -> &str {
-        match self {
-            ObserverSpec::Name(n) => n,
-            ObserverSpec::Table(t) => t.get("type").and_then(|v| v.as_str()).unwrap_or(""),
-        }
-    }
-
-    /// A fresh observer of this specification.
-    pub fn build(&self, key: &str) -> Result<Box<dyn Observer>, ConfigError> {
-        let table = match self {
-            ObserverSpec::Name(n) => {
-                let mut t = toml::Table::new();
-                t.insert("type".into(), toml::Value::String(n.clone()));
-                t
-            }
-            ObserverSpec::Table(t) => t.clone(),
-        };
-        let observer = Box::<dyn Observer>::deserialize(toml::Value::Table(table)).map_err(|e| {
-            ConfigError::invalid(
-                key,
-                format!("\"{}\"", self.name()),
-                format!("a registered observer ({})", e.to_string().lines().next().unwrap_or_default()),
-            )
-        })?;
-        observer.validate(key)?;
-        Ok(observer)
-    }
 }
 
 impl Run {

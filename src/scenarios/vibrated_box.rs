@@ -6,7 +6,7 @@
 
 use crate::boundary::{Base, Boundary, Drive, VibratingBase, Wall};
 use crate::collision::{CollisionRule, Constant, Rough, Tc};
-use crate::config::{Domain, Particles, Scenario, Scene};
+use crate::config::{Domain, Particles, Scenario, Scene, word_or_table};
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
@@ -198,16 +198,8 @@ impl Serialize for BoxRows {
 impl<'de> Deserialize<'de> for BoxRows {
     /// `"auto"` or a `{ base, growth, cap }` table; anything else is refused with the key and what is allowed.
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        use serde::de::Error;
-        match toml::Value::deserialize(d)? {
-            toml::Value::String(word) if word == "auto" => Ok(BoxRows::Auto),
-            toml::Value::Table(t) => crate::types::CellRows::deserialize(toml::Value::Table(t))
-                .map(BoxRows::Rows)
-                .map_err(|e| D::Error::custom(format!("scenario.cell_rows: {e}"))),
-            other => Err(D::Error::custom(format!(
-                "scenario.cell_rows = {other} is not allowed; allowed: \"auto\" or a table {{ base, growth, cap }}"
-            ))),
-        }
+        let allowed = "\"auto\" or a table { base, growth, cap }";
+        Ok(word_or_table(d, "scenario.cell_rows", "auto", allowed)?.map_or(BoxRows::Auto, BoxRows::Rows))
     }
 }
 

@@ -14,7 +14,7 @@
 //! …                                                    # any scene
 //! ```
 
-use crate::config::Scene;
+use crate::config::{Scene, SceneTable, from_text};
 use crate::driver::{Checkpointing, Job, JobOutcome, RunError, Summary};
 use crate::observe::{Sample, Scalars, compressibility_series};
 use serde::{Deserialize, Serialize};
@@ -106,7 +106,7 @@ pub struct Case {
     #[serde(default)]
     pub long: Vec<String>,
     /// The scene.
-    pub scene: toml::Table,
+    pub scene: SceneTable,
     /// The file's stem (not a key of the file).
     #[serde(skip)]
     pub file: String,
@@ -189,7 +189,8 @@ pub fn cases(long: bool) -> Vec<Case> {
     FILES
         .iter()
         .map(|(file, text)| {
-            let mut case: Case = toml::from_str(text).unwrap_or_else(|e| panic!("scenes/stress/{file}.toml: {e}"));
+            let origin = format!("scenes/stress/{file}.toml");
+            let mut case: Case = from_text(text, &origin).unwrap_or_else(|e| panic!("{e}"));
             case.file = file.to_string();
             case.long_version = long;
             case
@@ -220,8 +221,7 @@ impl Case {
         if self.long_version {
             set.extend(self.long.iter().cloned());
         }
-        let text = toml::to_string(&self.scene).expect("a table serialises");
-        Ok(Scene::parse(&text, &format!("scenes/stress/{}.toml", self.file), &set)?)
+        Ok(self.scene.scene(&format!("scenes/stress/{}.toml", self.file), &set)?)
     }
 }
 

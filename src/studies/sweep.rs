@@ -18,7 +18,7 @@
 //! the Slurm array variables pick the shard when set.
 
 use super::Print;
-use crate::config::Scene;
+use crate::config::{Scene, SetValue, from_text};
 use crate::driver::{Job, RunError, Summary, interrupt, run_jobs};
 use crate::output::write_atomic;
 use crate::types::ConfigError;
@@ -38,7 +38,7 @@ struct SweepFile {
     #[serde(default)]
     set: Vec<String>,
     #[serde(default)]
-    grid: BTreeMap<String, Vec<toml::Value>>,
+    grid: BTreeMap<String, Vec<SetValue>>,
     #[serde(default)]
     points: Vec<Vec<String>>,
 }
@@ -68,8 +68,7 @@ fn invalid(key: &str, value: impl std::fmt::Display, allowed: &str) -> RunError 
 
 fn load(path: &Path) -> Result<(SweepFile, PathBuf), RunError> {
     let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
-    let sweep: SweepFile = toml::from_str(&text)
-        .map_err(|e| ConfigError::Parse { path: path.display().to_string(), message: e.to_string() })?;
+    let sweep: SweepFile = from_text(&text, &path.display().to_string())?;
     if sweep.replicas == 0 || sweep.replicas > 1_000_000 {
         return Err(invalid("replicas", sweep.replicas, "1 to 10⁶ replicas"));
     }
@@ -283,7 +282,7 @@ mod tests {
     use super::*;
 
     fn sweep(text: &str) -> SweepFile {
-        toml::from_str(text).unwrap()
+        from_text(text, "sweep").unwrap()
     }
 
     #[test]

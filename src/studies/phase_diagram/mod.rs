@@ -181,11 +181,7 @@ fn label(reading: WallVelocity, p: Point) -> String {
 /// The `velocity_field` observer of a bed whose scale height is `t_ref` (T_ref/g with g = 1): its grid reaches 4
 /// scale heights, in 20 rows.
 pub fn flow_observer(t_ref: f64) -> ObserverSpec {
-    let mut flow = toml::Table::new();
-    flow.insert("type".into(), toml::Value::String("velocity_field".into()));
-    flow.insert("height".into(), toml::Value::Float(4.0 * t_ref));
-    flow.insert("height_bin".into(), toml::Value::Float(0.2 * t_ref));
-    ObserverSpec::Table(flow)
+    ObserverSpec::with_keys("velocity_field", &[("height", 4.0 * t_ref), ("height_bin", 0.2 * t_ref)])
 }
 
 fn job(out: &Path, reading: WallVelocity, p: Point, k: usize, plan: &Plan) -> Result<Job, RunError> {
