@@ -20,6 +20,7 @@ fn main() {
     println!("cargo:rustc-env=GRANULAR_COMMIT={commit}");
     // Stamp again when the sources or the checkout change.
     println!("cargo:rerun-if-changed=src");
+    println!("cargo:rerun-if-changed=crates/granular/src");
     println!("cargo:rerun-if-changed=build.rs");
     for p in [".git/HEAD", ".git/index"] {
         if Path::new(p).exists() {

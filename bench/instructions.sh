@@ -35,7 +35,7 @@ filter_args=()
 [ -n "$filter" ] && filter_args=(--filter "$filter")
 # One valgrind run for every workload: collection is on only inside measured_events, and a dump follows each call,
 # so dump k holds workload k alone, in the order of the JSON.
-valgrind --tool=callgrind --toggle-collect='*measured_events*' --dump-after='granular::studies::bench::measured_events' \
+valgrind --tool=callgrind --toggle-collect='*measured_events*' --dump-after='granular_app::studies::bench::measured_events' \
     --callgrind-out-file="$out/callgrind.out.%p" \
     "$bin" bench --quick --events "$events" "${filter_args[@]}" --json "$out/bench.json" >"$out/bench.txt" 2>"$out/valgrind.txt"
 python3 - "$out" "$top" <<'EOF'
@@ -62,6 +62,7 @@ for m, dump in zip(runs, dumps):
     rows = [(int(c.replace(",", "")), n) for c, n in rows if int(c.replace(",", "")) < total]
     for count, name in rows[:top]:
         path, function = re.match(r"^(\S*?):(.*?)(?: \[[^\]]*\])?$", name).groups()
-        function = re.sub(r"<impl [\w:]*::(\w+)(<[^<>]*>)?>", r"\1", function).replace("granular::", "")
+        function = re.sub(r"<impl [\w:]*::(\w+)(<[^<>]*>)?>", r"\1", function)
+        function = function.replace("granular_app::", "").replace("granular::", "")
         print(f"    {count / events:8.0f}  {path.rsplit('/', 1)[-1]}: {function[:100]}")
 EOF

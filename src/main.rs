@@ -1,3 +1,3 @@
 fn main() {
-    std::process::exit(granular::cli::main());
+    std::process::exit(granular_app::cli::main());
 }

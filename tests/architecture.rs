@@ -1,8 +1,11 @@
-//! The layering: no module of `src/` imports one that imports it back, and `docs/ARCHITECTURE.md` lists exactly
-//! the edges found here. The check reads `src/` itself, so it needs nothing outside the repository.
+//! The layering: the application crate (`src/`: cli, studies) uses the library crate (`crates/granular/src/`) and
+//! never the other way, in the manifests and in the sources; no module imports one that imports it back, inside a
+//! layer either; and `docs/ARCHITECTURE.md` lists exactly the edges found here. The check reads the sources
+//! themselves, so it needs nothing outside the repository.
 //!
-//! A module is a first-level file or folder of `src/` (`src/engine/queue.rs` belongs to `engine`). An edge A -> B
-//! is any `crate::B` path (or a `crate::{B::…, …}` group) in A's files outside `#[cfg(test)]` modules and comments.
+//! A module is a first-level file or folder of a crate's `src/` (`crates/granular/src/engine/queue.rs` belongs to
+//! `engine`). An edge A -> B is any `crate::B` path (or a `crate::{B::…, …}` group) in A's files outside
+//! `#[cfg(test)]` modules and comments, and in the application also any `granular::B` path (B of the library).
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -32,11 +35,14 @@ fn leading_ident(s: &str) -> &str {
     &s[..n]
 }
 
-/// The first-level modules named by the `crate::` paths of `code`.
-fn used_modules(code: &str) -> BTreeSet<String> {
+/// The first-level modules named by the `prefix` paths of `code` (`crate::`, or `granular::` for the library).
+fn used_modules(code: &str, prefix: &str) -> BTreeSet<String> {
     let mut used = BTreeSet::new();
-    for (i, _) in code.match_indices("crate::") {
-        let rest = &code[i + "crate::".len()..];
+    for (i, _) in code.match_indices(prefix) {
+        if code[..i].ends_with(|c: char| c.is_alphanumeric() || c == '_') {
+            continue;
+        }
+        let rest = &code[i + prefix.len()..];
         if let Some(group) = rest.strip_prefix('{') {
             // Split the group's top-level items at commas outside nested braces.
             let (mut depth, mut start) = (0usize, 0usize);
@@ -63,8 +69,8 @@ fn used_modules(code: &str) -> BTreeSet<String> {
     used
 }
 
-/// Every edge among the first-level modules of the source folder `src`.
-fn module_edges(src: &Path) -> Edges {
+/// Every edge among the first-level modules of the source folder `src`, from paths starting with one of `prefixes`.
+fn module_edges(src: &Path, prefixes: &[&str]) -> Edges {
     fn walk(dir: &Path, files: &mut Vec<std::path::PathBuf>) {
         for entry in std::fs::read_dir(dir).unwrap() {
             let p = entry.unwrap().path();
@@ -87,7 +93,9 @@ fn module_edges(src: &Path) -> Edges {
         }
         let code = code_of(&std::fs::read_to_string(&p).unwrap());
         let targets = edges.entry(module.clone()).or_default();
-        targets.extend(used_modules(&code).into_iter().filter(|t| *t != module));
+        for prefix in prefixes {
+            targets.extend(used_modules(&code, prefix).into_iter().filter(|t| *t != module));
+        }
     }
     edges.retain(|_, t| !t.is_empty());
     edges
@@ -144,10 +152,117 @@ fn listing(edges: &Edges) -> Vec<String> {
     edges.iter().map(|(a, bs)| format!("{a} -> {}", bs.iter().cloned().collect::<Vec<_>>().join(", "))).collect()
 }
 
+/// The library's source folder and the application's, under the workspace root.
+const LIBRARY: &str = "crates/granular/src";
+const APPLICATION: &str = "src";
+
+/// The edges of the library's modules and the application's, one graph (their names are disjoint).
+fn workspace_edges(root: &Path) -> Edges {
+    let mut edges = module_edges(&root.join(LIBRARY), &["crate::"]);
+    for (module, targets) in module_edges(&root.join(APPLICATION), &["crate::", "granular::"]) {
+        assert!(!edges.contains_key(&module), "{module} is a module of both crates");
+        edges.insert(module, targets);
+    }
+    edges
+}
+
+/// The first-level modules of a source folder.
+fn first_level(src: &Path) -> BTreeSet<String> {
+    let names = std::fs::read_dir(src).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned());
+    names.map(|n| n.strip_suffix(".rs").unwrap_or(&n).to_string()).filter(|n| n != "lib" && n != "main").collect()
+}
+
+/// The packages a manifest depends on, in any `[…dependencies]` table (`name = …` or `[dependencies.name]`).
+fn dependencies(manifest: &str) -> BTreeSet<String> {
+    let (mut out, mut in_deps) = (BTreeSet::new(), false);
+    for line in manifest.lines().map(str::trim) {
+        if let Some(header) = line.strip_prefix('[') {
+            let header = header.trim_end_matches(']');
+            in_deps = header.ends_with("dependencies");
+            if let Some((table, name)) = header.rsplit_once('.')
+                && table.ends_with("dependencies")
+            {
+                out.insert(name.to_string());
+            }
+        } else if in_deps && let Some((name, _)) = line.split_once('=') {
+            out.insert(name.trim().to_string());
+        }
+    }
+    out
+}
+
+/// What breaks the crates' direction: a library manifest that depends on the application, a library module that
+/// names an application module or the application crate, a plug-in crate that needs the application.
+fn direction_faults(root: &Path) -> Vec<String> {
+    let mut faults = vec![];
+    let library = first_level(&root.join(LIBRARY));
+    let lib_deps = dependencies(&std::fs::read_to_string(root.join("crates/granular/Cargo.toml")).unwrap());
+    faults.extend(lib_deps.iter().filter(|d| d.starts_with("granular")).map(|d| format!("the library depends on {d}")));
+    for (module, targets) in module_edges(&root.join(LIBRARY), &["crate::"]) {
+        let outside: Vec<_> = targets.difference(&library).collect();
+        if !outside.is_empty() {
+            faults.push(format!("library module {module} uses {outside:?}, not library modules"));
+        }
+    }
+    for p in rust_files(&root.join(LIBRARY)) {
+        if code_of(&std::fs::read_to_string(&p).unwrap()).contains("granular_app") {
+            faults.push(format!("{} names the application crate", p.display()));
+        }
+    }
+    let plugin = root.join("examples/custom_plugin");
+    let deps = dependencies(&std::fs::read_to_string(plugin.join("Cargo.toml")).unwrap());
+    if !deps.contains("granular") || deps.contains("granular-app") {
+        faults.push(format!("examples/custom_plugin must depend on the library alone: {deps:?}"));
+    }
+    for p in rust_files(&plugin.join("src")) {
+        if code_of(&std::fs::read_to_string(&p).unwrap()).contains("granular_app") {
+            faults.push(format!("{} names the application crate", p.display()));
+        }
+    }
+    faults
+}
+
+#[test]
+fn the_application_uses_the_library_and_never_the_other_way() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    assert_eq!(direction_faults(root), Vec::<String>::new());
+    let app = dependencies(&std::fs::read_to_string(root.join("Cargo.toml")).unwrap());
+    assert!(app.contains("granular"), "{app:?}");
+    let edges = workspace_edges(root);
+    assert!(edges["studies"].contains("engine") && edges["cli"].contains("studies"), "{edges:?}");
+}
+
+#[test]
+fn a_library_that_reaches_into_the_application_is_caught() {
+    let files = [
+        ("Cargo.toml", "[dependencies]\nserde = \"1\"\n"),
+        (
+            "crates/granular/Cargo.toml",
+            "[package]\nname = \"granular\"\n[dev-dependencies.granular-app]\npath = \"../..\"\n",
+        ),
+        ("crates/granular/src/lib.rs", "pub mod engine; pub mod types;"),
+        (
+            "crates/granular/src/engine.rs",
+            "use crate::types::X;\nfn f() { crate::studies::run(); granular_app::cli::main(); }\n",
+        ),
+        ("crates/granular/src/types.rs", "// granular_app in a comment is no use\npub struct X;\n"),
+        (
+            "examples/custom_plugin/Cargo.toml",
+            "[dependencies]\ngranular = { path = \"../../crates/granular\" }\ngranular-app = { path = \"../..\" }\n",
+        ),
+        ("examples/custom_plugin/src/main.rs", "fn main() {}\n"),
+    ];
+    let faults = planted("direction", &files, direction_faults);
+    assert_eq!(faults.len(), 4, "{faults:#?}");
+    for needle in ["depends on granular-app", "engine uses [\"studies\"]", "engine.rs names", "custom_plugin must"] {
+        assert!(faults.iter().any(|f| f.contains(needle)), "{needle}: {faults:#?}");
+    }
+}
+
 #[test]
 fn modules_form_layers_without_a_circle_as_the_architecture_document_says() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let edges = module_edges(&root.join("src"));
+    let edges = workspace_edges(root);
     assert!(edges.len() >= 10, "{edges:?}");
     let found = circles(&edges);
     assert!(found.is_empty(), "circles among the modules: {found:?}\n{}", listing(&edges).join("\n"));
@@ -166,7 +281,7 @@ fn a_planted_circle_and_its_edges_are_found() {
             ("b.rs", "fn f() { crate::a::g() }\n#[cfg(test)]\nmod tests { use crate::c; }\n"),
             ("c.rs", "#[cfg(test)] fn only_in_tests() {}\npub struct X(crate::b::Y);\n"),
         ],
-        module_edges,
+        |src| module_edges(src, &["crate::"]),
     );
     assert_eq!(listing(&edges), ["a -> b, c", "b -> a", "c -> b"]);
     assert_eq!(circles(&edges), [vec!["a".to_string(), "b".into(), "c".into()]]);
@@ -271,11 +386,16 @@ fn sibling_edges(src: &Path) -> BTreeMap<String, Edges> {
 
 #[test]
 fn no_circle_among_the_modules_of_a_layer_either() {
-    let edges = sibling_edges(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
-    assert!(edges.get("driver").is_some_and(|e| e.contains_key("checkpoint")), "{edges:?}");
-    for (parent, e) in &edges {
-        let found = circles(e);
-        assert!(found.is_empty(), "circles inside {parent:?}: {found:?}\n{}", listing(e).join("\n"));
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let library = sibling_edges(&root.join(LIBRARY));
+    assert!(library.get("driver").is_some_and(|e| e.contains_key("checkpoint")), "{library:?}");
+    let application = sibling_edges(&root.join(APPLICATION));
+    assert!(application.get("studies").is_some_and(|e| e.len() >= 3), "{application:?}");
+    for (krate, edges) in [("granular", library), ("granular-app", application)] {
+        for (parent, e) in &edges {
+            let found = circles(e);
+            assert!(found.is_empty(), "circles inside {krate} {parent:?}: {found:?}\n{}", listing(e).join("\n"));
+        }
     }
 }
 
@@ -355,7 +475,7 @@ fn long_functions(text: &str, limit: usize) -> Vec<(String, usize)> {
 fn files_and_functions_stay_short() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut long = vec![];
-    for p in rust_files(&root.join("src")) {
+    for p in [LIBRARY, APPLICATION].iter().flat_map(|src| rust_files(&root.join(src))) {
         let text = std::fs::read_to_string(&p).unwrap();
         let rel = p.strip_prefix(root).unwrap().display().to_string();
         let n = text.lines().count();

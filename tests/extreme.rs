@@ -1,7 +1,7 @@
 //! The stiff and extreme cases (CI sizes): each runs to its end with every invariant holding, or stops with the
 //! error it must give. `granular stress` runs the long versions.
 
-use granular::studies::extreme::{Outcome, cases, run_case};
+use granular_app::studies::extreme::{Outcome, cases, run_case};
 use rayon::prelude::*;
 
 #[test]

@@ -1,7 +1,7 @@
 //! `granular lateral-eos`: the curve P(N) of an elastic column over a thermal base (exact equilibrium at T_w)
 //! against the hydrostatic column with the hard-disc equation of state, and the command's files and columns.
 
-use granular::studies::lateral_eos::{Plan, lateral_eos};
+use granular_app::studies::lateral_eos::{Plan, lateral_eos};
 use granular::theory::profiles::isothermal_column_pressure;
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -464,7 +464,7 @@ fn compare_bases_rows<'py>(
     let set = overrides(set)?;
     let bases = bases.unwrap_or_default();
     let rows = py
-        .detach(|| granular::studies::compare::compare_bases(&scene, &bases, replicas, &out, &set, &mut |_| {}))
+        .detach(|| granular_app::studies::compare::compare_bases(&scene, &bases, replicas, &out, &set, &mut |_| {}))
         .map_err(run_error)?;
     to_python(py, &rows)
 }
@@ -486,7 +486,7 @@ fn compare_rough_rows<'py>(
     let betas = tangential_restitution.unwrap_or_else(|| vec![0.0, 0.5]);
     let rows = py
         .detach(|| {
-            granular::studies::compare_rough::compare_roughness(
+            granular_app::studies::compare_rough::compare_roughness(
                 &scene,
                 &betas,
                 wall_tangential_restitution,
@@ -545,8 +545,8 @@ fn sweep_rows<'py>(
     let out = out.unwrap_or_else(|| granular::driver::default_out(&sweep, "sweep"));
     let rows = py
         .detach(|| {
-            granular::studies::sweep::sweep(&sweep, Some(out.clone()), None, threads, false, &mut |_| {})?;
-            granular::studies::sweep::collect(&out)
+            granular_app::studies::sweep::sweep(&sweep, Some(out.clone()), None, threads, false, &mut |_| {})?;
+            granular_app::studies::sweep::collect(&out)
         })
         .map_err(run_error)?;
     to_python(py, &rows)
@@ -564,7 +564,7 @@ fn phase_diagram_rows<'py>(
     epsilon: Option<Vec<f64>>,
     n_sigma: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    use granular::studies::phase_diagram;
+    use granular_app::studies::phase_diagram;
     let reading = phase_diagram::reading(reading).map_err(|e| config_error(&e))?;
     let plan = phase_diagram::Plan::new(quick, epsilon.unwrap_or_default(), n_sigma.unwrap_or_default());
     let rows =

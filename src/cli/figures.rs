@@ -1,9 +1,9 @@
 //! `--format svg|png|pdf` and `--dpi D` of every command that writes SVG pictures: after the command's own work,
 //! every SVG under its output folder gets a PNG and/or PDF beside it (the SVG stays: the reports link it).
 
-use crate::driver::RunError;
-use crate::output::picture::{self, Format, Raster};
-use crate::types::ConfigError;
+use granular::driver::RunError;
+use granular::output::picture::{self, Format, Raster};
+use granular::types::ConfigError;
 use std::path::Path;
 
 /// The picture formats a command writes.

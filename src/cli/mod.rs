@@ -5,14 +5,14 @@ mod run;
 mod stress;
 mod theory;
 
-use crate::config::Scene;
-use crate::driver::{Checkpointing, RunError, interrupt};
 use crate::studies::{
     audit, bench, compare, compare_rough, convergence, heated_strip, hysteresis, lateral_eos, phase_diagram, render,
     reproduce, sweep, width, work_precision,
 };
 use clap::{Parser, Subcommand};
 use figures::Figures;
+use granular::config::Scene;
+use granular::driver::{Checkpointing, RunError, interrupt};
 use std::path::PathBuf;
 
 /// The parsed command line (`granular --help` lists the commands).
@@ -399,7 +399,7 @@ fn render_options(
     top: Option<f64>,
     fps: f64,
     pixels: u32,
-    raster: crate::output::picture::Raster,
+    raster: granular::output::picture::Raster,
 ) -> Result<render::Options, RunError> {
     Ok(render::Options {
         colour: render::ColourKey::parse(colour)?,
@@ -430,7 +430,7 @@ pub fn main() -> i32 {
     }
     let result = match cli.command {
         Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every, figures } => {
-            let out = out.unwrap_or_else(|| crate::driver::default_out(&scene, "run"));
+            let out = out.unwrap_or_else(|| granular::driver::default_out(&scene, "run"));
             let checkpointing =
                 Checkpointing { every: checkpoint_every, stop_at, audit_every, audit_at_samples: false };
             figures.around(&out.clone(), || run::run_scene(&scene, out, &set, checkpointing))
@@ -520,10 +520,10 @@ pub fn main() -> i32 {
                 lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
                     check_lateral(&[], replicas, None)?;
                     for w in &widths {
-                        crate::types::check_positive("--widths", *w)?;
+                        granular::types::check_positive("--widths", *w)?;
                     }
                     for e in &epsilon {
-                        crate::types::check_range("--epsilon", *e, 0.0, f64::MAX)?;
+                        granular::types::check_range("--epsilon", *e, 0.0, f64::MAX)?;
                     }
                     let plan = width::Plan::new(quick, epsilon, widths, replicas);
                     width::width_threshold(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
@@ -558,7 +558,7 @@ pub fn main() -> i32 {
 
 /// `lateral-eos`'s own values: positive Nσ, at least two replicas (an error across replicas), a positive width.
 fn check_lateral(n_sigma: &[f64], replicas: Option<usize>, width: Option<f64>) -> Result<(), RunError> {
-    use crate::types::{ConfigError, check_positive};
+    use granular::types::{ConfigError, check_positive};
     for n in n_sigma {
         check_positive("--n-sigma", *n)?;
     }

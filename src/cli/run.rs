@@ -1,8 +1,8 @@
 //! `granular run` and `granular resume`: load, pick how progress shows (a bar on a terminal, log lines
 //! otherwise), hand the scene to the library's run driver, print its closing line.
 
-use crate::config::Scene;
-use crate::driver::{self, Checkpointing, LogLines, Progress, RunError};
+use granular::config::Scene;
+use granular::driver::{self, Checkpointing, LogLines, Progress, RunError};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 

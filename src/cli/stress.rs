@@ -1,7 +1,7 @@
 //! `granular stress`: the stiff and extreme cases at full length (or the CI sizes with `--quick`), a table and JSON.
 
-use crate::driver::{RunError, write};
 use crate::studies::extreme::{Outcome, cases, run_case};
+use granular::driver::{RunError, write};
 use rayon::prelude::*;
 use std::path::Path;
 

@@ -1,9 +1,9 @@
 //! `granular theory …`: the hydrodynamic theory of a `vibrated_box` scene beside its simulation.
 
 use super::figures::Figures;
-use crate::driver::RunError;
 use crate::studies::{lateral_eos, theory};
 use clap::Subcommand;
+use granular::driver::RunError;
 use std::path::PathBuf;
 
 /// The subcommands of `granular theory` (equations: Garzó & Dufty, Phys. Rev. E 59, 5895 (1999), d = 2).
@@ -109,7 +109,7 @@ pub enum TheoryCommand {
 /// `--modes`: at least one lateral mode.
 fn check_modes(modes: usize) -> Result<(), RunError> {
     if modes == 0 {
-        return Err(crate::types::ConfigError::invalid("--modes", modes, "1 or more lateral mode numbers").into());
+        return Err(granular::types::ConfigError::invalid("--modes", modes, "1 or more lateral mode numbers").into());
     }
     Ok(())
 }
@@ -122,7 +122,7 @@ pub fn run(command: TheoryCommand) -> Result<(), RunError> {
             figures.around(&out, || {
                 let scenario = lateral_eos::scenario_of(&scene, &set)?;
                 if let Some(w) = width {
-                    crate::types::check_positive("--width", w)?;
+                    granular::types::check_positive("--width", w)?;
                 }
                 let plan = theory::SimulationPlan::new(quick, width);
                 if grid {
@@ -158,13 +158,15 @@ fn map(
     let print = &mut |l: &str| println!("{l}");
     check_modes(modes)?;
     for n in &n_sigma {
-        crate::types::check_positive("--n-sigma", *n)?;
+        granular::types::check_positive("--n-sigma", *n)?;
     }
     for e in &epsilon {
-        crate::types::check_positive("--epsilon", *e)?;
+        granular::types::check_positive("--epsilon", *e)?;
     }
     if epsilon.windows(2).any(|w| w[1] <= w[0]) {
-        return Err(crate::types::ConfigError::invalid("--epsilon", format!("{epsilon:?}"), "ascending values").into());
+        return Err(
+            granular::types::ConfigError::invalid("--epsilon", format!("{epsilon:?}"), "ascending values").into()
+        );
     }
     let scenario = lateral_eos::scenario_of(&scene, &set)?;
     let mut overlays = vec![];

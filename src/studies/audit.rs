@@ -1,11 +1,11 @@
 //! `granular audit FILE.xyz [--scene SCENE.toml]`: overlaps and discs outside walls in a snapshot.
 
 use super::Print;
-use crate::config::Scene;
-use crate::driver::RunError;
-use crate::output::xyz;
-use crate::types::ConfigError;
-use crate::types::OVERLAP_TOLERANCE;
+use granular::config::Scene;
+use granular::driver::RunError;
+use granular::output::xyz;
+use granular::types::ConfigError;
+use granular::types::OVERLAP_TOLERANCE;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -19,7 +19,7 @@ pub fn audit(file: &Path, scene_path: Option<&Path>, print: Print) -> Result<(),
     let scene = scene_path.map(|p| Scene::load(p, &[])).transpose()?;
     let (length, periodic) =
         scene.as_ref().map_or(([0.0; 2], [false; 2]), |s| (s.domain.size, s.domain.periodic_axes()));
-    let image = |a: usize, d: f64| crate::types::minimum_image(d, length[a], periodic[a]);
+    let image = |a: usize, d: f64| granular::types::minimum_image(d, length[a], periodic[a]);
     let finite = frame.pos.iter().flatten().chain(frame.vel.iter().flatten().flatten()).all(|x| x.is_finite());
     // Pairs: a hash grid of cells one largest diameter wide (periodic images by the minimum-image rule).
     let cell = (0..n).map(radius).fold(0.0, f64::max) * 2.0;
@@ -67,7 +67,7 @@ pub fn audit(file: &Path, scene_path: Option<&Path>, print: Print) -> Result<(),
     overlaps.sort_by(|a, b| b.0.total_cmp(&a.0));
     let mut outside: Vec<(f64, usize, String)> = vec![];
     if let Some(scene) = &scene {
-        let (_, mut boundaries) = crate::scene::plugins(scene);
+        let (_, mut boundaries) = granular::scene::plugins(scene);
         let info = scene.domain_info();
         for b in &mut boundaries {
             b.prepare(&info);

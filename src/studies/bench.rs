@@ -1,14 +1,14 @@
 //! `granular bench`: fixed workloads, each warmed up and then timed on one thread; a table and JSON.
 
 use super::Print;
-use crate::boundary::base_named;
-use crate::config::{Run, Scene};
-use crate::driver::RunError;
-use crate::engine::{FreeFlight, Simulation};
-use crate::output::write_atomic;
-use crate::scenarios::{VibratedBox, WallVelocity, cooling, equilibrium};
-use crate::scene::{WithSimulation, build_and};
-use crate::types::ConfigError;
+use granular::boundary::base_named;
+use granular::config::{Run, Scene};
+use granular::driver::RunError;
+use granular::engine::{FreeFlight, Simulation};
+use granular::output::write_atomic;
+use granular::scenarios::{VibratedBox, WallVelocity, cooling, equilibrium};
+use granular::scene::{WithSimulation, build_and};
+use granular::types::ConfigError;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;

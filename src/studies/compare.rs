@@ -2,11 +2,11 @@
 //! with error bars.
 
 use super::Print;
-use crate::boundary::{Boundary, StochasticBase, Weighting, base_named};
-use crate::config::Scene;
-use crate::driver::{Job, RunError, Summary, run_jobs};
-use crate::stats::{Estimate, independent};
-use crate::types::ConfigError;
+use granular::boundary::{Boundary, StochasticBase, Weighting, base_named};
+use granular::config::Scene;
+use granular::driver::{Job, RunError, Summary, run_jobs};
+use granular::stats::{Estimate, independent};
+use granular::types::ConfigError;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -26,7 +26,7 @@ pub const BASES: [&str; 6] = [
 ///
 /// A `[scenario]` scene gets `scenario.base = { type = … }` (the scenario derives the drive); any other scene has
 /// its first base replaced, keeping `point`, `normal` and `restitution`, and the new base takes its parameters from
-/// the old one's [`Drive`](crate::boundary::Drive) ([`Base::take_drive`]).
+/// the old one's [`Drive`](granular::boundary::Drive) ([`Base::take_drive`]).
 fn with_base(text: &str, origin: &str, base: &str, seed: u64, set: &[String]) -> Result<(Scene, usize), ConfigError> {
     let (kind, weighting) = match base {
         "stochastic_base_unweighted" => ("stochastic_base", Some("none")),
@@ -134,7 +134,7 @@ pub fn compare_bases(
     let rows: Vec<Row> = per_base.iter().zip(&bases).map(|(runs, base)| row(base, runs)).collect();
     let table = table(scene, replicas, &rows);
     print(table.trim_end());
-    crate::driver::write(&out.join("compare.md"), table.as_bytes())?;
+    granular::driver::write(&out.join("compare.md"), table.as_bytes())?;
     Ok(rows)
 }
 
@@ -213,14 +213,14 @@ mod tests {
         let b = &mut scene.boundary[1];
         assert_eq!(b.typetag_name(), "thermal_base");
         let base = b.as_base_mut().unwrap();
-        assert!(matches!(base.law(), crate::types::BaseLaw::Thermal { temperature } if temperature == 2.0));
+        assert!(matches!(base.law(), granular::types::BaseLaw::Thermal { temperature } if temperature == 2.0));
         assert!(base.restitution_mut().is_none());
         let (mut scene, _) = with_base(BED, "bed", "stochastic_base_unweighted", 3, &["seed=9".into()]).unwrap();
         assert_eq!(scene.seed, 9, "an override wins over the replica's seed");
         let base = scene.boundary[1].as_base_mut().unwrap();
         let law = base.law();
         assert!(
-            matches!(law, crate::types::BaseLaw::Moving { speed, flux_weighted: false, restitution, .. } if speed == 2.0 && restitution == 0.9),
+            matches!(law, granular::types::BaseLaw::Moving { speed, flux_weighted: false, restitution, .. } if speed == 2.0 && restitution == 0.9),
             "{law:?}"
         );
         assert!(with_base(BED, "bed", "trampoline", 3, &[]).unwrap_err().to_string().contains("--bases"));

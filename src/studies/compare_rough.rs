@@ -9,11 +9,11 @@
 use super::Print;
 use super::lateral_eos::scenario_of;
 use super::reproduce::claims::THRESHOLDS;
-use crate::config::Scene;
-use crate::driver::{Job, RunError, Summary, run_jobs};
-use crate::scenarios::{RoughBox, VibratedBox};
-use crate::stats::{Estimate, independent};
-use crate::types::{ConfigError, check_range};
+use granular::config::Scene;
+use granular::driver::{Job, RunError, Summary, run_jobs};
+use granular::scenarios::{RoughBox, VibratedBox};
+use granular::stats::{Estimate, independent};
+use granular::types::{ConfigError, check_range};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -98,7 +98,7 @@ pub fn compare_roughness(
         .collect();
     let table = table(scene, replicas, &rows);
     print(table.trim_end());
-    crate::driver::write(&out.join("compare_rough.md"), table.as_bytes())?;
+    granular::driver::write(&out.join("compare_rough.md"), table.as_bytes())?;
     Ok(rows)
 }
 

@@ -8,13 +8,13 @@
 //! relative error needs (error ∝ 1/√time once the blocks are decorrelated).
 
 use super::Print;
-use crate::config::{ObserverSpec, Scene};
-use crate::driver::{Job, RunError, run_jobs};
-use crate::observe::wall_clock::WallClock;
-use crate::observe::{self, Sample, Scalars};
-use crate::output::svg::{Scale, Series, line_plot};
-use crate::output::write_atomic;
-use crate::stats::{Estimate, block_average};
+use granular::config::{ObserverSpec, Scene};
+use granular::driver::{Job, RunError, run_jobs};
+use granular::observe::wall_clock::WallClock;
+use granular::observe::{self, Sample, Scalars};
+use granular::output::svg::{Scale, Series, line_plot};
+use granular::output::write_atomic;
+use granular::stats::{Estimate, block_average};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -86,7 +86,7 @@ fn record(mut scene: Scene, path: &Path, out: &Path) -> Result<Sampled, RunError
 pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Result<(), RunError> {
     let scene = Scene::load(path, set)?;
     if scene.run.time.is_none() {
-        return Err(crate::types::ConfigError::invalid(
+        return Err(granular::types::ConfigError::invalid(
             "run.time",
             "(none)",
             "a finite run time for `granular convergence` (it samples on a time schedule)",
@@ -99,7 +99,7 @@ pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Res
     let samples = &rec.samples[first..];
     let wall0 = rec.wall.get(first).copied().unwrap_or(0.0);
     if samples.len() < 2 * MIN_SAMPLES {
-        return Err(crate::types::ConfigError::invalid(
+        return Err(granular::types::ConfigError::invalid(
             "run.sample_every",
             format!("{} production samples", samples.len()),
             format!("at least {} samples after run.equilibrate (sample more often or run longer)", 2 * MIN_SAMPLES),

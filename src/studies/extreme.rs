@@ -14,14 +14,14 @@
 //! …                                                    # any scene
 //! ```
 
-use crate::config::{Scene, SceneTable, from_text};
-use crate::driver::{Checkpointing, Job, JobOutcome, RunError, Summary};
-use crate::observe::{Sample, Scalars, compressibility_series};
+use granular::config::{Scene, SceneTable, from_text};
+use granular::driver::{Checkpointing, Job, JobOutcome, RunError, Summary};
+use granular::observe::{Sample, Scalars, compressibility_series};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-pub use crate::types::OVERLAP_TOLERANCE;
+pub use granular::types::OVERLAP_TOLERANCE;
 /// Largest relative residual of the energy identity accepted.
 pub const ENERGY_TOLERANCE: f64 = 1e-9;
 
@@ -175,7 +175,7 @@ impl Outcome {
 /// The cases; `long` gives the versions of `granular stress` (longer runs, larger systems).
 ///
 /// ```
-/// use granular::studies::extreme::{cases, run_case};
+/// use granular_app::studies::extreme::{cases, run_case};
 ///
 /// let all = cases(false);
 /// let single = all.iter().find(|c| c.name.contains("single")).expect("a single-disc case");
@@ -268,7 +268,7 @@ pub fn run_case(case: &Case, out: &Path) -> Result<Outcome, RunError> {
                     ));
                 }
                 if let Ok(a) = std::fs::read_to_string(dir.join("audits.json")) {
-                    if let Ok(a) = serde_json::from_str::<crate::driver::AuditRecord>(&a) {
+                    if let Ok(a) = serde_json::from_str::<granular::driver::AuditRecord>(&a) {
                         t.max_overlap = t.max_overlap.max(a.max_overlap);
                         t.max_penetration = t.max_penetration.max(a.max_penetration);
                     }

@@ -10,33 +10,33 @@
 //! power is (F − 1) × the strip's kinetic energy per `every`). After `equilibrate`, both record every `every`
 //! (the heated bed just before its kick) the kinetic energy and the disc count of each column bin; T(x) is the
 //! bin's kinetic energy per disc (the mean over samples of the energy over the mean count; its standard error by
-//! block averaging, [`crate::stats::block_average`], of the linearised series). The response is
+//! block averaging, [`granular::stats::block_average`], of the linearised series). The response is
 //! δT(x) = T_heated(x) − T_control(x), folded about W/2 (the strip is in the middle, so the two sides are
 //! replicas of each other), and likewise the column density δn(x).
 //!
 //! **The length.** ℓ is the decay length of δT away from the strip: a weighted fit of ln δT against the distance
 //! d from W/2 over the bins wholly outside the strip, up to the first bin at which δT has fallen below its value
-//! at the strip's edge × e^{−2} or below twice its error ([`crate::stats::decay_rate`]; ℓ = 1/rate). A
+//! at the strip's edge × e^{−2} or below twice its error ([`granular::stats::decay_rate`]; ℓ = 1/rate). A
 //! diffusive relaxation (conduction D against a local loss rate Γ₀) gives δT ∝ e^{−d/ℓ} with ℓ = √(D/Γ₀) for
 //! d ≪ W/2 − ℓ; the fit's χ² says whether the profile is exponential at all. Each replica gives its own ℓ; the
 //! result is their mean ± the standard error across replicas.
 //!
 //! A kick rebuilds the simulation from its discs' states ([`AnySimulation::build_with`]), the base's clock carried
-//! over by [`Base::shift_clock`](crate::boundary::Base::shift_clock), each rebuild seeded anew from
+//! over by [`Base::shift_clock`](granular::boundary::Base::shift_clock), each rebuild seeded anew from
 //! the replica's name and the kick's number; the control bed is rebuilt at the same times without the kick, so
 //! the two beds differ by the heating alone.
 
 use super::{Print, seed_of};
-use crate::config::{Run, Scene};
-use crate::driver::{RunError, interrupt, write};
-use crate::engine::Halt;
-use crate::output::svg::{self, Scale, Series};
-use crate::scenarios::VibratedBox;
-use crate::scene::AnySimulation;
-use crate::stats::decay_rate;
-use crate::stats::{Estimate, across, block_average};
-use crate::types::ConfigError;
-use crate::types::{DiscInit, DiscState};
+use granular::config::{Run, Scene};
+use granular::driver::{RunError, interrupt, write};
+use granular::engine::Halt;
+use granular::output::svg::{self, Scale, Series};
+use granular::scenarios::VibratedBox;
+use granular::scene::AnySimulation;
+use granular::stats::decay_rate;
+use granular::stats::{Estimate, across, block_average};
+use granular::types::ConfigError;
+use granular::types::{DiscInit, DiscState};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -87,10 +87,10 @@ impl Plan {
 
     /// Check the plan, naming the option that is wrong.
     pub fn check(&self) -> Result<(), ConfigError> {
-        crate::types::check_positive("--width", self.width)?;
-        crate::types::check_range("--strip", self.strip, self.bin, 0.5 * self.width)?;
-        crate::types::check_range("--factor", self.factor, 1.0, 10.0)?;
-        crate::types::check_range("--time", self.time, 64.0 * self.every, f64::MAX)?;
+        granular::types::check_positive("--width", self.width)?;
+        granular::types::check_range("--strip", self.strip, self.bin, 0.5 * self.width)?;
+        granular::types::check_range("--factor", self.factor, 1.0, 10.0)?;
+        granular::types::check_range("--time", self.time, 64.0 * self.every, f64::MAX)?;
         if self.replicas < 2 {
             return Err(ConfigError::invalid(
                 "--replicas",
@@ -130,8 +130,8 @@ impl Samples {
         let width = plan.width / plan.bins() as f64;
         let (mut temperature, mut density) = (vec![], vec![]);
         for (e, n) in self.energy.iter().zip(&self.count) {
-            let count = crate::stats::mean(n.iter().copied());
-            let t = crate::stats::mean(e.iter().copied()) / count;
+            let count = granular::stats::mean(n.iter().copied());
+            let t = granular::stats::mean(e.iter().copied()) / count;
             let linear: Vec<f64> = e.iter().zip(n).map(|(e, n)| (e - t * n) / count).collect();
             temperature.push(Estimate { mean: t, ..block_average(&linear) });
             let d = block_average(n);
@@ -345,7 +345,7 @@ fn write_files(r: &HeatedStrip, reference: &VibratedBox, plan: &Plan, out: &Path
          control_temperature,control_density\n",
     );
     let control = |j: usize, f: fn(&Profile) -> &Vec<Estimate>| {
-        crate::stats::mean(r.replicas.iter().map(|x| f(&x.control)[plan.bins() / 2 + j].mean))
+        granular::stats::mean(r.replicas.iter().map(|x| f(&x.control)[plan.bins() / 2 + j].mean))
     };
     for (j, x) in d.iter().enumerate() {
         let (t, n) = (r.excess_temperature[j], r.excess_density[j]);
@@ -438,13 +438,13 @@ fn report(r: &HeatedStrip, reference: &VibratedBox, plan: &Plan) -> String {
         "\n**ℓ = {}σ** across replicas. δT changes sign at d = {} (W/2 = {}); next to the side walls (d = {:.1}) δT = {} \
          and δn = {} discs/σ against the control bed's T = {:.3}, n = {:.4}.\n",
         pm(&r.length),
-        crate::stats::level_crossing(&d, &t, 0.0, false).map_or("— (it does not)".into(), |x| format!("{x:.1}σ")),
+        granular::stats::level_crossing(&d, &t, 0.0, false).map_or("— (it does not)".into(), |x| format!("{x:.1}σ")),
         0.5 * plan.width,
         d[last],
         pm(&r.excess_temperature[last]),
         pm(&r.excess_density[last]),
-        crate::stats::mean(r.replicas.iter().map(|x| x.control.temperature[0].mean)),
-        crate::stats::mean(r.replicas.iter().map(|x| x.control.density[0].mean)),
+        granular::stats::mean(r.replicas.iter().map(|x| x.control.temperature[0].mean)),
+        granular::stats::mean(r.replicas.iter().map(|x| x.control.density[0].mean)),
     );
     let _ = writeln!(s, "| distance from W/2 (σ) | δT | δn (discs/σ) |\n|---|---|---|");
     for ((x, t), n) in d.iter().zip(&r.excess_temperature).zip(&r.excess_density) {

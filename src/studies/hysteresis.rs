@@ -6,13 +6,13 @@
 //! grows past the run length says ε_c of a fixed-length run is a property of the run length, not of the bed.
 
 use super::{Print, box_run, seed_of};
-use crate::config::{Placement, Scene};
-use crate::driver::{Job, RunError, Summary, run_jobs, write};
-use crate::observe::bed::{BoxReport, SeriesRow};
-use crate::output::svg::{self, Scale, Series};
-use crate::output::xyz;
-use crate::scenarios::VibratedBox;
-use crate::stats::{Estimate, across};
+use granular::config::{Placement, Scene};
+use granular::driver::{Job, RunError, Summary, run_jobs, write};
+use granular::observe::bed::{BoxReport, SeriesRow};
+use granular::output::svg::{self, Scale, Series};
+use granular::output::xyz;
+use granular::scenarios::VibratedBox;
+use granular::stats::{Estimate, across};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 

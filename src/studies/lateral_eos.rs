@@ -12,14 +12,14 @@
 //! is then unchanged, and the base table carries the reference drive's values explicitly.
 
 use super::{Print, seed_of};
-use crate::config::{ObserverSpec, Run, Scene, read_scenario};
-use crate::driver::{Job, RunError, Summary, run_jobs, write};
-use crate::observe::lateral::LateralSummary;
-use crate::output::svg::{self, Scale, Series};
-use crate::scenarios::VibratedBox;
-use crate::stats::level_crossing;
-use crate::stats::{Estimate, across, combine, local_log_slope, pooled};
-use crate::types::ConfigError;
+use granular::config::{ObserverSpec, Run, Scene, read_scenario};
+use granular::driver::{Job, RunError, Summary, run_jobs, write};
+use granular::observe::lateral::LateralSummary;
+use granular::output::svg::{self, Scale, Series};
+use granular::scenarios::VibratedBox;
+use granular::stats::level_crossing;
+use granular::stats::{Estimate, across, combine, local_log_slope, pooled};
+use granular::types::ConfigError;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 

@@ -1,6 +1,6 @@
 //! Studies: the commands made of runs and analysis — the paper's reproduction, base-model comparisons, error
 //! against run time, work–precision, sweeps and their collection, benchmarks, snapshot audits. Each runs scenes
-//! through the [run driver](crate::driver) and hands the lines it reports to a [`Print`] the caller chooses (the
+//! through the [run driver](granular::driver) and hands the lines it reports to a [`Print`] the caller chooses (the
 //! command line prints them); files are written to the output folder.
 
 pub mod audit;
@@ -50,13 +50,13 @@ pub fn derive_seed(master: u64, point: usize, replica: u64) -> u64 {
 
 /// The run of a box study: `time` long, averages after `equilibrate`, a sample every `every`, one snapshot at the
 /// end, the box observer.
-pub fn box_run(time: f64, equilibrate: f64, every: f64) -> crate::config::Run {
-    crate::config::Run {
+pub fn box_run(time: f64, equilibrate: f64, every: f64) -> granular::config::Run {
+    granular::config::Run {
         time: Some(time),
         equilibrate,
         sample_every: Some(every),
         snapshot_every: Some(time),
-        observables: vec![crate::config::ObserverSpec::Name("box".into())],
-        ..crate::config::Run::default()
+        observables: vec![granular::config::ObserverSpec::Name("box".into())],
+        ..granular::config::Run::default()
     }
 }

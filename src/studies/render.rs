@@ -7,12 +7,12 @@
 //! full-colour animated PNG (APNG).
 
 use super::Print;
-use crate::config::Scene;
-use crate::driver::{RunError, write};
-use crate::output::picture::{self, Raster};
-use crate::output::render::{self, Drawn, View};
-use crate::output::{movie, xyz};
-use crate::types::ConfigError;
+use granular::config::Scene;
+use granular::driver::{RunError, write};
+use granular::output::picture::{self, Raster};
+use granular::output::render::{self, Drawn, View};
+use granular::output::{movie, xyz};
+use granular::types::ConfigError;
 use std::path::{Path, PathBuf};
 
 /// What sets a disc's colour.
@@ -150,7 +150,7 @@ impl Options {
     /// `--fps` (finite, > 0, at most 50: GIF counts delays in hundredths of a second), `--pixels` (16 … 4096),
     /// `--dpi` and `--width` ([`check_raster`]).
     pub fn check(&self) -> Result<(), ConfigError> {
-        crate::types::check_range("--fps", self.fps, 0.01, 50.0)?;
+        granular::types::check_range("--fps", self.fps, 0.01, 50.0)?;
         check_raster(&self.raster)?;
         if !(16..=4096).contains(&self.pixels) {
             return Err(ConfigError::invalid("--pixels", self.pixels, "a width from 16 to 4096 pixels"));
@@ -161,7 +161,7 @@ impl Options {
 
 /// `--dpi` within [`Raster::DPI`] and `--width` within [`Raster::WIDTH`].
 pub fn check_raster(raster: &Raster) -> Result<(), ConfigError> {
-    crate::types::check_range("--dpi", raster.dpi, Raster::DPI.0, Raster::DPI.1)?;
+    granular::types::check_range("--dpi", raster.dpi, Raster::DPI.0, Raster::DPI.1)?;
     let (lo, hi) = Raster::WIDTH;
     if let Some(w) = raster.width.filter(|w| !(lo..=hi).contains(w)) {
         return Err(ConfigError::invalid("--width", w, format!("a width from {lo} to {hi} pixels")));
@@ -212,9 +212,9 @@ fn snapshots(input: &Path, out: &Path) -> Result<Vec<Snapshot>, RunError> {
 }
 
 /// The scene's boundaries, prepared for its domain (none without a scene).
-fn boundaries(scene: Option<&Scene>) -> Result<Vec<Box<dyn crate::boundary::Boundary>>, RunError> {
+fn boundaries(scene: Option<&Scene>) -> Result<Vec<Box<dyn granular::boundary::Boundary>>, RunError> {
     let Some(s) = scene else { return Ok(vec![]) };
-    let (_, mut b) = crate::scene::plugins(s);
+    let (_, mut b) = granular::scene::plugins(s);
     let domain = s.domain_info();
     for x in &mut b {
         x.prepare(&domain);

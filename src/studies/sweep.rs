@@ -18,10 +18,10 @@
 //! the Slurm array variables pick the shard when set.
 
 use super::Print;
-use crate::config::{Scene, SetValue, from_text};
-use crate::driver::{Job, RunError, Summary, interrupt, run_jobs};
-use crate::output::write_atomic;
-use crate::types::ConfigError;
+use granular::config::{Scene, SetValue, from_text};
+use granular::driver::{Job, RunError, Summary, interrupt, run_jobs};
+use granular::output::write_atomic;
+use granular::types::ConfigError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -155,7 +155,7 @@ pub fn sweep(
     print: Print,
 ) -> Result<(), RunError> {
     let (sweep, scene_path) = load(path)?;
-    let out = out.unwrap_or_else(|| crate::driver::default_out(path, "sweep"));
+    let out = out.unwrap_or_else(|| granular::driver::default_out(path, "sweep"));
     let (i, n) = shard(shard_flag)?;
     let runs: Vec<PlannedRun> = plan(&sweep).into_iter().filter(|r| r.run % n == i).collect();
     // Every run's scene must load before any starts.

@@ -16,18 +16,18 @@
 //! Beside the criterion, every point reports the region detector's fraction of samples with a dense region (with
 //! the uniform bed's false-alarm level at the same W), the order parameter, the mean structure factor of the
 //! column counts at q ≤ 0.05 and the Ornstein–Zernike correlation length ξ
-//! ([`crate::stats::structure`]): the lateral scale over which a density (and with it temperature) perturbation
+//! ([`granular::stats::structure`]): the lateral scale over which a density (and with it temperature) perturbation
 //! of the uniform bed relaxes, the scale a box must exceed before the instability fits in it.
 
 use super::{Print, box_run, seed_of};
-use crate::config::Scene;
-use crate::driver::{Job, RunError, Summary, run_jobs, write};
-use crate::observe::bed::{BoxReport, BoxSummary, STRUCTURE_Q_FIT};
-use crate::output::svg::{self, Scale, Series};
-use crate::scenarios::VibratedBox;
-use crate::stats::structure::ornstein_zernike;
-use crate::stats::{Estimate, across};
-use crate::theory::mapping::PAPER_WIDTH;
+use granular::config::Scene;
+use granular::driver::{Job, RunError, Summary, run_jobs, write};
+use granular::observe::bed::{BoxReport, BoxSummary, STRUCTURE_Q_FIT};
+use granular::output::svg::{self, Scale, Series};
+use granular::scenarios::VibratedBox;
+use granular::stats::structure::ornstein_zernike;
+use granular::stats::{Estimate, across};
+use granular::theory::mapping::PAPER_WIDTH;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -336,7 +336,7 @@ fn write_files(r: &WidthThreshold, plan: &Plan, out: &Path) -> Result<(), RunErr
         "# Width threshold\n\n{} replicas per point; runs of {} time units, averages after {}, samples every {}. \
          A point separates when its dense fraction is at least {DENSE_FRACTION} and exceeds the uniform bed's \
          (ε = {}, same W) by more than {ABOVE_BASELINE} combined standard errors (criterion fixed before the runs; \
-         `granular::studies::width`). \"with a dense region\" is the region detector's fraction of samples, whose \
+         `granular_app::studies::width`). \"with a dense region\" is the region detector's fraction of samples, whose \
          uniform-bed value is its false-alarm level at that W; ξ is the Ornstein–Zernike correlation length of the \
          column counts (fit over q ≤ 0.5; — where the bed separates or no length is resolved).\n\n{}",
         plan.replicas,

@@ -8,12 +8,12 @@
 //! of simulated time. The contact-time root finders have no tolerance to trade: they are exact to roundoff.
 
 use super::Print;
-use crate::boundary::base_named;
-use crate::config::{Run, Scene};
-use crate::driver::{Job, RunError, run_jobs};
-use crate::output::write_atomic;
-use crate::scenarios::VibratedBox;
-use crate::stats::{Estimate, independent};
+use granular::boundary::base_named;
+use granular::config::{Run, Scene};
+use granular::driver::{Job, RunError, run_jobs};
+use granular::output::write_atomic;
+use granular::scenarios::VibratedBox;
+use granular::stats::{Estimate, independent};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 

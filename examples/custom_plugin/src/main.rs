@@ -1,4 +1,5 @@
-//! `granular-custom-plugin`: granular's command line with four more plug-ins, defined here.
+//! `granular-custom-plugin`: the library's plug-in command line (`granular::driver::runner`: `run`, `resume`,
+//! `config show`, with the application's flags) with four more plug-ins, defined here.
 //!
 //! - `[[boundary]] type = "kicking_base"`: a flat base that sends every disc back up with the same normal speed
 //!   `speed` (a caricature of a strongly driven base), keeping its tangential velocity.
@@ -82,5 +83,5 @@ impl CollisionRule for SpeedCapped {
 }
 
 fn main() {
-    std::process::exit(granular::cli::main());
+    std::process::exit(granular::driver::runner::main());
 }

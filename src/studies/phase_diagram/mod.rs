@@ -5,7 +5,7 @@
 //! A point is **separated** when the replica-mean fraction of samples holding a dense region (the box observer's
 //! definition) is at least ½; otherwise **convecting** when most replicas show closed rolls: a column circulation
 //! with χ²/column ≥ [`ROLL_CHI2`] against 0 (the velocity-field observer), at least one column beyond
-//! [`crate::observe::flow::SIGNIFICANT`] standard errors, and a net sideways flux whose χ²/column is at most half of
+//! [`granular::observe::flow::SIGNIFICANT`] standard errors, and a net sideways flux whose χ²/column is at most half of
 //! that (closed streamlines rather than a dense region on the move); otherwise **uniform**. ε_c(Nσ) is where the
 //! separated fraction first rises through ½ along ε (linear interpolation; the range from the fractions ± one
 //! standard error). Runs are [`Job`]s: a launch skips finished runs, continues checkpointed ones, and `--shard i/n`
@@ -20,16 +20,16 @@ use super::Print;
 use super::lateral_eos::SpinodalRow;
 use super::seed_of;
 use super::sweep::shard;
-use crate::boundary::VibratingBase;
-use crate::config::{ObserverSpec, Run, Scene};
-use crate::driver::{Job, RunError, Summary, run_jobs, write};
-use crate::observe::bed::BoxSummary;
-use crate::observe::flow::FlowSummary;
-use crate::output::svg;
-use crate::scenarios::{VibratedBox, WallVelocity};
-use crate::stats::{Estimate, across, crossing};
-use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH};
-use crate::types::ConfigError;
+use granular::boundary::VibratingBase;
+use granular::config::{ObserverSpec, Run, Scene};
+use granular::driver::{Job, RunError, Summary, run_jobs, write};
+use granular::observe::bed::BoxSummary;
+use granular::observe::flow::FlowSummary;
+use granular::output::svg;
+use granular::scenarios::{VibratedBox, WallVelocity};
+use granular::stats::{Estimate, across, crossing};
+use granular::theory::mapping::{PAPER_NU0, PAPER_WIDTH};
+use granular::types::ConfigError;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -219,10 +219,10 @@ type Skipped = Vec<(Point, String)>;
 /// Check the requested axes, and split the grid into points that have an e and points that do not.
 fn points(plan: &Plan, reading: WallVelocity) -> Result<(Vec<Point>, Skipped), RunError> {
     for &e in &plan.epsilons {
-        crate::types::check_range("--epsilon", e, 0.0, f64::MAX)?;
+        granular::types::check_range("--epsilon", e, 0.0, f64::MAX)?;
     }
     for &n in &plan.n_sigmas {
-        crate::types::check_positive("--n-sigma", n)?;
+        granular::types::check_positive("--n-sigma", n)?;
     }
     let (mut run, mut skipped) = (vec![], vec![]);
     for &n_sigma in &plan.n_sigmas {

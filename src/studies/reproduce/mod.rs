@@ -19,12 +19,12 @@ use super::lateral_eos::{self, LateralEos};
 use super::render::{Options, Window, render};
 use super::seed_of;
 use super::width::{self, WidthThreshold};
-use crate::boundary::{Boundary, StochasticBase, ThermalBase, VibratingBase};
-use crate::config::{ObserverSpec, Run, Scene};
-use crate::driver::{Job, RunError, Summary, run_jobs};
-use crate::observe::bed::BoxReport;
-use crate::scenarios::{VibratedBox, WallVelocity};
-use crate::theory::mapping::PAPER_WIDTH;
+use granular::boundary::{Boundary, StochasticBase, ThermalBase, VibratingBase};
+use granular::config::{ObserverSpec, Run, Scene};
+use granular::driver::{Job, RunError, Summary, run_jobs};
+use granular::observe::bed::BoxReport;
+use granular::scenarios::{VibratedBox, WallVelocity};
+use granular::theory::mapping::PAPER_WIDTH;
 use std::path::{Path, PathBuf};
 
 /// What the reproduction runs: the same plan for every reading.
@@ -164,7 +164,7 @@ pub struct Done {
 }
 
 /// The derived parameters (T_ref, a, ω, …) of the paper's bed at Nσ = 1, ε = 0.75 under a reading.
-fn derived(reading: WallVelocity) -> Result<crate::scenarios::Derived, RunError> {
+fn derived(reading: WallVelocity) -> Result<granular::scenarios::Derived, RunError> {
     Ok(VibratedBox { wall_velocity: reading, ..VibratedBox::default() }.derive()?)
 }
 
@@ -309,7 +309,7 @@ pub struct Equilibrium {
 fn equilibrium_job(out: &Path, reading: WallVelocity, name: &str, phi: f64, plan: &Plan) -> Result<Job, RunError> {
     let (count, time, equilibrate) = plan.equilibrium;
     let label = format!("{}/{name}", reading.name());
-    let scenario = crate::scenarios::Equilibrium { count, area_fraction: phi, temperature: 1.0 };
+    let scenario = granular::scenarios::Equilibrium { count, area_fraction: phi, temperature: 1.0 };
     let run = Run {
         time: Some(time),
         equilibrate,
@@ -449,7 +449,7 @@ fn equilibrium_jobs(
     let mut eq_phis = vec![];
     for reading in READINGS {
         let reference = done.iter().find(|d| d.case.reading == reading && d.case.kind == Kind::Reference).expect("ran");
-        let phi = |f: fn(&Replica) -> f64| crate::stats::mean(reference.replicas.iter().map(f)).clamp(0.01, 0.72);
+        let phi = |f: fn(&Replica) -> f64| granular::stats::mean(reference.replicas.iter().map(f)).clamp(0.01, 0.72);
         for (name, p) in [
             ("equilibrium_dense", phi(|r| r.report.summary.strip_area_fraction_dense)),
             ("equilibrium_dilute", phi(|r| r.report.summary.strip_area_fraction_dilute)),
@@ -468,7 +468,7 @@ fn equilibrium_jobs(
 fn calibrate(out: &Path, plan: &Plan, done: &[Done], mut eq_jobs: Vec<Job>) -> Result<Vec<Calibration>, RunError> {
     let mut calibrations: Vec<Calibration> = vec![];
     for reading in READINGS {
-        let target = crate::stats::mean(
+        let target = granular::stats::mean(
             done.iter()
                 .filter(|d| d.case.reading == reading && d.case.kind == Kind::Reference)
                 .flat_map(|d| d.replicas.iter().map(|r| r.summary.temperature)),
@@ -481,7 +481,7 @@ fn calibrate(out: &Path, plan: &Plan, done: &[Done], mut eq_jobs: Vec<Job>) -> R
             .map(|d| {
                 (
                     d.case.wall_temperature.unwrap_or(f64::NAN),
-                    crate::stats::mean(d.replicas.iter().map(|r| r.summary.temperature)),
+                    granular::stats::mean(d.replicas.iter().map(|r| r.summary.temperature)),
                 )
             })
             .collect()
@@ -621,7 +621,7 @@ fn figure(out: &Path, plan: &Plan) -> Result<(), RunError> {
             let options = Options { window: Some(Window { x0, x1 }), top: Some(25.0), ..Options::default() };
             render(last, Some(&scene), &target, &options, &mut |_| {})?;
         }
-        if crate::output::picture::AVAILABLE {
+        if granular::output::picture::AVAILABLE {
             let target = out.join(reading.name()).join("bed_movie.gif");
             let options = Options {
                 window: Some(Window { x0: 0.0, x1: 150.0 }),

@@ -2,10 +2,10 @@
 
 use super::claims;
 use super::{Done, Kind, Reading};
-use crate::driver::{RunError, write};
-use crate::output::svg::{Scale, Series, heat_map, heat_map_csv, line_plot, power_map, series_csv};
-use crate::stats::{Estimate, across};
-use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
+use granular::driver::{RunError, write};
+use granular::output::svg::{Scale, Series, heat_map, heat_map_csv, line_plot, power_map, series_csv};
+use granular::stats::{Estimate, across};
+use granular::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
 use std::path::Path;
 
 /// Replicas' curves mirrored so that the denser side is on the left (c₁ > 0), then mean ± standard error.

@@ -2,12 +2,12 @@
 
 use super::claims::{self, Row, Verdict, criteria, fmt};
 use super::{Done, Kind, Plan, Reading};
-use crate::driver::RunError;
-use crate::scenarios::WallVelocity;
-use crate::stats::Estimate;
-use crate::stats::across;
 use crate::studies::width;
-use crate::theory::mapping::{PAPER_NU0, reference_temperature};
+use granular::driver::RunError;
+use granular::scenarios::WallVelocity;
+use granular::stats::Estimate;
+use granular::stats::across;
+use granular::theory::mapping::{PAPER_NU0, reference_temperature};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -56,7 +56,7 @@ pub fn write(out: &Path, plan: &Plan, readings: &[Reading], corrected: &Done, wa
             super::plots::plots(out, out, r)?;
         }
     }
-    crate::driver::write(&out.join("report.md"), s.as_bytes())?;
+    granular::driver::write(&out.join("report.md"), s.as_bytes())?;
     eprintln!("report in {}", out.join("report.md").display());
     Ok(())
 }
@@ -126,7 +126,7 @@ fn readings_section(readings: &[Reading], corrected: &Done, plan: &Plan, t_ref: 
         reading_title(WallVelocity::RmsCorrectedE),
         super::CORRECTED_EPSILON,
         plan.scan.0,
-        crate::scenarios::VibratedBox {
+        granular::scenarios::VibratedBox {
             wall_velocity: WallVelocity::RmsCorrectedE,
             epsilon: super::CORRECTED_EPSILON,
             ..Default::default()
@@ -439,7 +439,7 @@ fn fluctuation_line(r: &Reading) -> Option<String> {
 
 /// A case's mean flow over its replicas: the circulation's χ²/column and how many replicas roll.
 fn mean_flow(d: &Done) -> Option<String> {
-    use crate::observe::flow::FlowSummary;
+    use granular::observe::flow::FlowSummary;
     let flows: Vec<FlowSummary> = d.replicas.iter().filter_map(|x| x.summary.entry::<FlowSummary>()).collect();
     if flows.is_empty() {
         return None;

@@ -10,7 +10,7 @@ use super::claims::{
     local_exponents, separates, strip_pair, structure, thermal_growth, width_scan,
 };
 use super::{Kind, Reading};
-use crate::stats::{Estimate, across, mean};
+use granular::stats::{Estimate, across, mean};
 
 /// Every line for one reading, given its rows.
 pub fn lines(r: &Reading, rows: &[Row]) -> Vec<String> {

@@ -1,10 +1,10 @@
-//! `granular theory cooling`: the critical box sides of the homogeneous cooling state ([`crate::theory::cooling`])
+//! `granular theory cooling`: the critical box sides of the homogeneous cooling state ([`granular::theory::cooling`])
 //! for every restitution × area fraction asked, from the 3 × 3 modes and from the bed's Chebyshev/QZ operator.
 
 use super::super::Print;
-use crate::driver::{RunError, write};
-use crate::theory::cooling::{collocation_critical_wavenumbers, critical_side, homogeneous_critical_wavenumbers};
-use crate::types::check_range;
+use granular::driver::{RunError, write};
+use granular::theory::cooling::{collocation_critical_wavenumbers, critical_side, homogeneous_critical_wavenumbers};
+use granular::types::check_range;
 use std::path::Path;
 
 /// One (α, φ): the critical periodic box sides in σ (NaN: stable at every size), both solvers.

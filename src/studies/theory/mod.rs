@@ -1,20 +1,20 @@
 //! `granular theory`: the hydrodynamic theory of a scene beside its simulation. `profile` solves the base state
-//! of the scene's bed ([`crate::theory::column`]) and, with `--simulate`, runs the scene and compares the two per
+//! of the scene's bed ([`granular::theory::column`]) and, with `--simulate`, runs the scene and compares the two per
 //! height; `--grid` does so on the uniform beds Nσ ∈ {1, 2, 4, 8} × ε ∈ {0.1, …, 0.4} and a thermal base at two
 //! temperatures, and writes the agreement table.
 
 use super::lateral_eos::at_fixed_drive;
 use super::{Print, seed_of};
-use crate::boundary::ThermalBase;
-use crate::config::{ObserverSpec, Run, Scene};
-use crate::driver::{Job, RunError, run_jobs, write};
-use crate::observe::bed::BoxReport;
-use crate::output::svg::{self, Scale, Series};
-use crate::scenarios::VibratedBox;
-use crate::stats::weighted_slope;
-use crate::theory::column::{Column, Profile, solve};
-use crate::theory::stability::{Mode, Top, converged_modes, domain_height, knudsen_mass};
-use crate::types::ConfigError;
+use granular::boundary::ThermalBase;
+use granular::config::{ObserverSpec, Run, Scene};
+use granular::driver::{Job, RunError, run_jobs, write};
+use granular::observe::bed::BoxReport;
+use granular::output::svg::{self, Scale, Series};
+use granular::scenarios::VibratedBox;
+use granular::stats::weighted_slope;
+use granular::theory::column::{Column, Profile, solve};
+use granular::theory::stability::{Mode, Top, converged_modes, domain_height, knudsen_mass};
+use granular::types::ConfigError;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -80,7 +80,7 @@ pub struct Bin {
 impl Bin {
     /// Whether the bin is hydrodynamic (λ < H/2 in the theory).
     pub fn hydrodynamic(&self) -> bool {
-        crate::theory::column::hydrodynamic(self.knudsen)
+        granular::theory::column::hydrodynamic(self.knudsen)
     }
 }
 
@@ -186,7 +186,7 @@ fn compare(
     scenario: &VibratedBox,
     p: &Profile,
     dir: &Path,
-    summary: &crate::driver::Summary,
+    summary: &granular::driver::Summary,
 ) -> Result<Comparison, RunError> {
     let box_summary =
         summary.box_results().ok_or_else(|| RunError::CheckFailed(format!("{}: no box observer", dir.display())))?;
@@ -197,8 +197,11 @@ fn compare(
     let measured = first
         .map(|k| r.profiles.temperature[k])
         .ok_or_else(|| RunError::CheckFailed(format!("{}: no temperature above z = 1", dir.display())))?;
-    let col =
-        Column { base: crate::types::BaseLaw::Thermal { temperature: measured }, jump: false, ..column_of(scenario)? };
+    let col = Column {
+        base: granular::types::BaseLaw::Thermal { temperature: measured },
+        jump: false,
+        ..column_of(scenario)?
+    };
     let fitted = solve(&col)?;
     let mut bins = vec![];
     for k in 0..r.profiles.height.len() {
@@ -355,7 +358,7 @@ fn profile_svg(p: &Profile, c: Option<&Comparison>) -> String {
 /// with 1 ≤ z ≤ `top` (the fit `reproduce`'s criterion 12 makes, with top = 2 T_ref).
 pub fn barometric_fit(z: &[f64], n: &[f64], top: f64) -> (f64, f64) {
     let nu: Vec<f64> = n.iter().map(|n| std::f64::consts::FRAC_PI_4 * n).collect();
-    crate::stats::exponential_fit(z, &nu, 1.0, top)
+    granular::stats::exponential_fit(z, &nu, 1.0, top)
 }
 
 /// `granular theory profile`: the profile of the scene's bed in `out`, and with `simulate` a run of the scene
@@ -375,7 +378,7 @@ pub fn profile_command(
         p.z.iter()
             .zip(&p.mean_free_path)
             .zip(&p.scale_height)
-            .find(|((_, l), h)| !crate::theory::column::hydrodynamic(**l / **h))
+            .find(|((_, l), h)| !granular::theory::column::hydrodynamic(**l / **h))
             .map_or(f64::NAN, |((z, _), _)| *z),
         p.z.len(),
         out.join("profile.csv").display()
@@ -422,7 +425,7 @@ fn grid(reference: &VibratedBox) -> Vec<(String, VibratedBox)> {
     }
     for factor in [1.0, 2.0] {
         let (n_sigma, epsilon) = (1.0, 0.2);
-        let t = factor * crate::theory::mapping::reference_temperature(n_sigma, reference.nu0);
+        let t = factor * granular::theory::mapping::reference_temperature(n_sigma, reference.nu0);
         let base = Box::new(ThermalBase { temperature: t, ..ThermalBase::default() });
         let s = VibratedBox { n_sigma, epsilon, base, ..reference.clone() };
         cases.push((format!("thermal_T_{t:.1}"), s));

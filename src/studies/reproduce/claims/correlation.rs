@@ -4,7 +4,7 @@
 //! it; a bed that separates, or is about to, is correlated over the box, so ξ grows with W. One width cannot tell
 //! the two apart (a soft stable bed can hold dense-looking patches that a fixed-threshold region detector counts);
 //! the dependence on W does. **The criterion** (stated before the runs that decide it): with ξ the
-//! Ornstein–Zernike length of [`crate::stats::structure::ornstein_zernike`], averaged over the replicas whose fit
+//! Ornstein–Zernike length of [`granular::stats::structure::ornstein_zernike`], averaged over the replicas whose fit
 //! gave one, at the smallest and the largest width W₁ < W₂ of the base's series, ξ *grows* when
 //! ξ(W₂)/ξ(W₁) ≥ √(W₂/W₁) — halfway, in logarithm, between a fixed length (ratio 1) and one proportional to the
 //! box (ratio W₂/W₁) — and ξ(W₂) − ξ(W₁) exceeds [`SIGMAS`] combined standard errors. It does not grow otherwise.
@@ -12,7 +12,7 @@
 //! beyond the box).
 
 use super::Done;
-use crate::stats::{Estimate, across};
+use granular::stats::{Estimate, across};
 
 /// Combined standard errors by which ξ must grow.
 pub const SIGMAS: f64 = 3.0;

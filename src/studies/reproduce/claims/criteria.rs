@@ -1,8 +1,8 @@
 //! The criteria as data: one table of the thresholds that the verdicts apply ([`THRESHOLDS`]) and the text the
 //! report prints before its tables ([`criteria`]), written from that table so the two cannot disagree.
 
-use crate::observe::bed::{COLUMN_BIN, DENSE_THRESHOLD, DILUTE_THRESHOLD, MIN_REGION_BINS, SMOOTH_BINS};
-use crate::theory::mapping::PAPER_NU0;
+use granular::observe::bed::{COLUMN_BIN, DENSE_THRESHOLD, DILUTE_THRESHOLD, MIN_REGION_BINS, SMOOTH_BINS};
+use granular::theory::mapping::PAPER_NU0;
 
 /// Every number a verdict compares against.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -2,12 +2,12 @@
 //! [`criteria::THRESHOLDS`], which the verdicts apply and [`criteria::criteria`] prints before the report's tables.
 
 use super::{Done, Kind, Plan, Reading, Replica};
-use crate::observe::bed::SeriesRow;
-use crate::stats::spectral::{Peak, chi_square_survival, test_peak};
-use crate::stats::weighted_line;
-use crate::stats::{Estimate, across, binomial_two_sided, combine, constant_fit, crossing, mean};
-use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
-use crate::theory::{pressure, profiles};
+use granular::observe::bed::SeriesRow;
+use granular::stats::spectral::{Peak, chi_square_survival, test_peak};
+use granular::stats::weighted_line;
+use granular::stats::{Estimate, across, binomial_two_sided, combine, constant_fit, crossing, mean};
+use granular::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
+use granular::theory::{pressure, profiles};
 
 pub mod correlation;
 mod criteria;
@@ -183,7 +183,7 @@ fn window(rows: &[SeriesRow], col: fn(&SeriesRow) -> f64) -> Estimate {
     if v.len() < 2 {
         Estimate { mean: f64::NAN, stderr: f64::NAN, tau_int: f64::NAN, samples: v.len() }
     } else {
-        crate::stats::block_average(&v)
+        granular::stats::block_average(&v)
     }
 }
 
@@ -367,7 +367,7 @@ pub fn homogeneous(d: &Done, t_ref: f64) -> Homogeneous {
         .iter()
         .map(|r| {
             let nu: Vec<f64> = r.report.profiles.density.iter().map(|n| quarter * n).collect();
-            crate::stats::exponential_fit(&r.report.profiles.height, &nu, 1.0, 2.0 * t_ref)
+            granular::stats::exponential_fit(&r.report.profiles.height, &nu, 1.0, 2.0 * t_ref)
         })
         .collect();
     Homogeneous {
@@ -386,7 +386,7 @@ pub fn homogeneous(d: &Done, t_ref: f64) -> Homogeneous {
 /// barometric fit of the theory's profile (disc-centre heights, 0.5σ above the wall), and which of the two
 /// predictions the measured scale height is within 15% of (the criterion's own tolerance).
 fn navier_stokes_row12(case: &super::Case, h: &Homogeneous, t_ref: f64) -> String {
-    let scenario = crate::scenarios::VibratedBox {
+    let scenario = granular::scenarios::VibratedBox {
         wall_velocity: case.reading,
         n_sigma: case.n_sigma,
         epsilon: case.epsilon,
@@ -394,7 +394,8 @@ fn navier_stokes_row12(case: &super::Case, h: &Homogeneous, t_ref: f64) -> Strin
         base: case.base.clone(),
         ..Default::default()
     };
-    let profile = crate::studies::theory::column_of(&scenario).ok().and_then(|c| crate::theory::column::solve(&c).ok());
+    let profile =
+        crate::studies::theory::column_of(&scenario).ok().and_then(|c| granular::theory::column::solve(&c).ok());
     let Some(p) = profile else {
         return "the Navier–Stokes base state has no solution here".into();
     };
@@ -479,7 +480,10 @@ pub fn interface_positions(d: &Done) -> Vec<(f64, f64)> {
 
 /// Time-averaged first cosine mode per replica (positive: denser on the left).
 pub fn first_modes(d: &Done) -> Vec<f64> {
-    d.replicas.iter().map(|r| crate::observe::bed::BoxObserver::first_mode(&r.report.columns.scaled_density)).collect()
+    d.replicas
+        .iter()
+        .map(|r| granular::observe::bed::BoxObserver::first_mode(&r.report.columns.scaled_density))
+        .collect()
 }
 
 /// P(|u| > 3) from a histogram f(u) over bin centres u.
@@ -558,7 +562,7 @@ pub fn transition(r: &Reading) -> Option<(f64, f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::stats::weighted_slope;
+    use granular::stats::weighted_slope;
 
     /// F = N^b piecewise (b = 0.5 from 1 to 2, 1.5 from 2 to 4), 1% errors: the local exponents are those b, with
     /// errors √2 · 0.01/ln(N₂/N₁), in the order of N whatever the input's order.

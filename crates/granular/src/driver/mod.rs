@@ -11,6 +11,7 @@ mod checkpoint;
 pub mod interrupt;
 mod job;
 mod run_loop;
+pub mod runner;
 mod snapshot;
 mod summary;
 
@@ -94,7 +95,7 @@ pub fn write(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
 const DEFAULT_SAMPLES: u64 = 200;
 
 /// How a run checkpoints: every `every` units of simulated time, and/or once at `stop_at` (then it exits).
-#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Checkpointing {
     /// Checkpoint every this much simulated time.
     pub every: Option<f64>,
