@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::Command;
 
 /// Every bad scene, by file stem: a file added or lost shows here.
-const BAD_SCENES: [&str; 66] = [
+const BAD_SCENES: [&str; 68] = [
     "absurd_count",
     "absurd_domain",
     "ball_negative_radius",
@@ -47,6 +47,8 @@ const BAD_SCENES: [&str; 66] = [
     "scenario_unknown_wall_velocity",
     "scenario_zero_cell_size",
     "segment_degenerate",
+    "snapshot_format_empty",
+    "snapshot_format_unknown",
     "syntax_error",
     "tc_bad_inner",
     "tc_negative",

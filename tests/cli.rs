@@ -348,6 +348,52 @@ fn sweep_shards_cover_every_run_once_and_results_do_not_depend_on_threads() {
     // A re-launch finds every run done.
     let o = granular(&["sweep", sweep.as_str(), "--out", one.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&o.stderr).contains("8 already done, 0 to run"));
+    // Each run's folder has its signac state point: replicas innermost.
+    let sp: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(one.join("run_00003/signac_statepoint.json")).unwrap()).unwrap();
+    assert_eq!((sp["replica"].as_u64(), sp["master_seed"].as_u64()), (Some(1), Some(2026)), "{sp}");
+}
+
+/// `layout = "signac"`: the runs are a signac workspace, each folder its state point's job id (the id's formula is
+/// checked against signac's own in studies::signac; CI opens the project with signac itself), and collect reads it.
+#[test]
+fn a_sweep_laid_out_as_a_signac_workspace_names_its_folders_by_job_id_and_collects() {
+    let dir = scratch("sweep_signac");
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(example("sweep.toml")).unwrap();
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/paper.toml");
+    let text = text
+        .replace(
+            "scene = \"../scenes/paper.toml\"",
+            &format!("scene = {:?}\nlayout = \"signac\"", scene.display().to_string()),
+        )
+        .replace("run.time=20000.0", "run.time=2000.0");
+    let file = dir.join("sweep.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = dir.join("out");
+    let o = granular(&["sweep", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--threads", "2"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read_to_string(out.join(".signac/config")).unwrap(), "schema_version = 2\n");
+    let mut points = vec![];
+    for e in std::fs::read_dir(out.join("workspace")).unwrap().map(Result::unwrap) {
+        let sp: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(e.path().join("signac_statepoint.json")).unwrap()).unwrap();
+        assert_eq!(e.file_name().to_string_lossy(), granular_app::studies::signac::job_id(&sp));
+        assert!(e.path().join("done.json").exists() && e.path().join("summary.json").exists());
+        points.push((
+            sp["scenario"]["epsilon"].to_string(),
+            sp["scenario"]["base"]["type"].to_string(),
+            sp["replica"].clone(),
+        ));
+    }
+    points.sort_by_key(|p| format!("{p:?}"));
+    points.dedup();
+    assert_eq!(points.len(), 8, "2 ε × 2 bases × 2 replicas, each its own job: {points:?}");
+    let o = granular(&["collect", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table: Vec<serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(out.join("collected.json")).unwrap()).unwrap();
+    assert_eq!(table.iter().map(|r| r["run"].as_u64().unwrap()).collect::<Vec<_>>(), (0..8).collect::<Vec<_>>());
 }
 
 #[test]

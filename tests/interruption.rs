@@ -24,9 +24,14 @@ fn run_args(out: &Path) -> Vec<String> {
     let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/paper.toml");
     let mut args: Vec<String> =
         vec!["run".into(), scene.display().to_string(), "--out".into(), out.display().to_string()];
-    for set in
-        ["scenario.width=104", "run.time=12000", "run.equilibrate=50", "run.snapshot_every=200", "run.sample_every=1"]
-    {
+    for set in [
+        "scenario.width=104",
+        "run.time=12000",
+        "run.equilibrate=50",
+        "run.snapshot_every=200",
+        "run.sample_every=1",
+        r#"run.snapshot_format=["xyz", "vtk", "gsd"]"#,
+    ] {
         args.extend(["--set".into(), set.into()]);
     }
     args.extend(["--checkpoint-every".into(), "200".into()]);
@@ -73,7 +78,7 @@ fn kill_later(child: &mut Child, dir: &Path, window: Duration, moments: &mut Mom
 }
 
 /// What must hold whenever the run has stopped: every file on disk is complete and agrees with the reference.
-fn check_prefix(dir: &Path, reference: &BTreeMap<String, Vec<u8>>, stopped_at: Option<f64>) {
+fn check_prefix(dir: &Path, reference_dir: &Path, reference: &BTreeMap<String, Vec<u8>>, stopped_at: Option<f64>) {
     let now = files(dir);
     let text = |bytes: &[u8]| String::from_utf8(bytes.to_vec()).unwrap();
     let samples = text(&now["samples.csv"]);
@@ -90,6 +95,15 @@ fn check_prefix(dir: &Path, reference: &BTreeMap<String, Vec<u8>>, stopped_at: O
         if name.starts_with("snapshots/snap_") {
             assert_eq!(Some(bytes), reference.get(name), "{name} differs from the uninterrupted run's");
         }
+    }
+    // The GSD trajectory opens at every stop, SIGKILL included, and holds at least the frames of the XYZ files on
+    // disk (its frame is appended first), each the uninterrupted run's.
+    let xyz = now.keys().filter(|n| n.starts_with("snapshots/snap_") && n.ends_with(".xyz")).count();
+    if xyz > 0 {
+        let read = |d: &Path| granular::output::gsd::read(&d.join("snapshots/trajectory.gsd")).unwrap();
+        let (gsd, full) = (read(dir), read(reference_dir));
+        assert!(gsd.len() >= xyz && gsd.len() <= full.len(), "{} GSD frames, {xyz} XYZ files", gsd.len());
+        assert!(gsd[..] == full[..gsd.len()], "the GSD frames differ from the uninterrupted run's");
     }
     if let Some(pvd) = now.get("snapshots/snapshots.pvd") {
         for listed in text(pvd).split("file=\"").skip(1).map(|s| s.split('"').next().unwrap()) {
@@ -140,7 +154,7 @@ fn a_run_killed_at_random_moments_and_resumed_writes_the_uninterrupted_files() {
             None => None,
         };
         assert!(!b.join("summary.json").exists(), "{signal}: an interrupted run has no summary");
-        check_prefix(&b, &reference, stopped_at);
+        check_prefix(&b, &a, &reference, stopped_at);
         landed += 1;
         child = Some(granular().args(["resume", b.to_str().unwrap()]).spawn().unwrap());
     }
@@ -319,14 +333,18 @@ fn a_saved_simulation_and_a_runs_checkpoint_load_back_as_simulations() {
     }
 
     // Snapshots in the format the extension names; anything else is refused naming the path.
-    for ext in ["xyz", "vtp", "vtu"] {
+    for ext in ["xyz", "vtp", "vtu", "gsd"] {
         driver::write_snapshot(&dir.join(format!("s.{ext}")), straight.view()).unwrap();
     }
+    let gsd = granular::output::gsd::read(&dir.join("s.gsd")).unwrap();
+    assert_eq!(gsd.len(), 1);
+    let n = gsd[0].iter().find(|c| c.name == "particles/N").unwrap().values();
+    assert_eq!(n, [40.0]);
     let xyz = std::fs::read_to_string(dir.join("s.xyz")).unwrap();
     assert!(xyz.starts_with("40\n") && xyz.contains("Time=5.00000000000000000e1"));
     assert!(std::fs::read_to_string(dir.join("s.vtp")).unwrap().contains("<VTKFile"));
     let err = driver::write_snapshot(&dir.join("s.png"), straight.view()).unwrap_err().to_string();
-    assert!(err.contains("s.png") && err.contains(".xyz, .vtp or .vtu"), "{err}");
+    assert!(err.contains("s.png") && err.contains(".xyz, .vtp, .vtu or .gsd"), "{err}");
     // Garbage is a clear error, not a panic.
     std::fs::write(dir.join("junk.bin"), b"not a checkpoint").unwrap();
     let err = driver::load_simulation(&dir.join("junk.bin")).unwrap_err().to_string();

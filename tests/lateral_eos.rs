@@ -1,8 +1,8 @@
 //! `granular lateral-eos`: the curve P(N) of an elastic column over a thermal base (exact equilibrium at T_w)
 //! against the hydrostatic column with the hard-disc equation of state, and the command's files and columns.
 
-use granular_app::studies::lateral_eos::{Plan, lateral_eos};
 use granular::theory::profiles::isothermal_column_pressure;
+use granular_app::studies::lateral_eos::{Plan, lateral_eos};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

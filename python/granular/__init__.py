@@ -26,6 +26,7 @@ from ._native import (
     StalledError,
     __version__,
     read_summary,
+    read_trajectory,
     resume,
     run,
 )
@@ -46,6 +47,7 @@ __all__ = [
     "phase_diagram",
     "read_samples",
     "read_summary",
+    "read_trajectory",
     "resume",
     "run",
     "scenarios",

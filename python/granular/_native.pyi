@@ -19,6 +19,7 @@ __all__ = [
     "resume",
     "read_summary",
     "read_samples_columns",
+    "read_trajectory",
     "compare_bases_rows",
     "compare_rough_rows",
     "sweep_rows",
@@ -118,6 +119,7 @@ def run(
 def resume(dir: _Path) -> dict[str, Any]: ...
 def read_summary(dir: _Path) -> dict[str, Any]: ...
 def read_samples_columns(dir: _Path) -> list[tuple[str, npt.NDArray[Any]]]: ...
+def read_trajectory(path: _Path) -> list[dict[str, Any]]: ...
 def compare_bases_rows(
     scene: _Path,
     out: _Path,

@@ -360,7 +360,7 @@ impl Simulation {
     }
 
     /// Write a snapshot in the format the extension names: `.xyz` (extended XYZ, exactly as a run's snapshots),
-    /// `.vtp` or `.vtu` (VTK).
+    /// `.vtp` or `.vtu` (VTK), `.gsd` (a GSD file of one frame).
     fn snapshot(&self, path: PathBuf) -> PyResult<()> {
         driver::write_snapshot(&path, self.sim.view()).map_err(run_error)
     }
@@ -531,6 +531,33 @@ fn read_samples_columns(py: Python<'_>, dir: PathBuf) -> PyResult<Vec<(String, B
         .collect()
 }
 
+/// A GSD trajectory (a `.gsd` file, or a run folder's `snapshots/trajectory.gsd`) read by the library: one dict per
+/// frame with `time`, `positions` and `velocities` ((N, 2) arrays, the scene's coordinates), `radii`, `masses` and,
+/// for rough discs, `angular_velocities`.
+#[pyfunction]
+fn read_trajectory(py: Python<'_>, path: PathBuf) -> PyResult<Vec<Bound<'_, pyo3::types::PyDict>>> {
+    let file = if path.is_dir() { path.join("snapshots").join(granular::driver::TRAJECTORY) } else { path };
+    let frames = granular::output::gsd::read_discs(&file)
+        .map_err(|e| ConfigError::new_err(format!("{}: not a readable 2D GSD trajectory ({e})", file.display())))?;
+    let pairs =
+        |py, v: &[[f64; 2]]| PyArray1::from_vec(py, v.iter().flatten().copied().collect()).reshape([v.len(), 2]);
+    frames
+        .iter()
+        .map(|f| {
+            let d = pyo3::types::PyDict::new(py);
+            d.set_item("time", f.time)?;
+            d.set_item("positions", pairs(py, &f.pos)?)?;
+            d.set_item("velocities", pairs(py, &f.vel)?)?;
+            d.set_item("radii", PyArray1::from_vec(py, f.radius.clone()))?;
+            d.set_item("masses", PyArray1::from_vec(py, f.mass.clone()))?;
+            if !f.omega.is_empty() {
+                d.set_item("angular_velocities", PyArray1::from_vec(py, f.omega.clone()))?;
+            }
+            Ok(d)
+        })
+        .collect()
+}
+
 /// `granular sweep SWEEP [--out OUT]` then `granular collect OUT`: the sweep's runs (finished ones skipped,
 /// checkpointed ones continued) and its collected table, one dict per completed run. The GIL is released while
 /// the runs go on.
@@ -584,6 +611,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(resume, m)?)?;
     m.add_function(wrap_pyfunction!(read_summary, m)?)?;
     m.add_function(wrap_pyfunction!(read_samples_columns, m)?)?;
+    m.add_function(wrap_pyfunction!(read_trajectory, m)?)?;
     m.add_function(wrap_pyfunction!(compare_bases_rows, m)?)?;
     m.add_function(wrap_pyfunction!(compare_rough_rows, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_rows, m)?)?;

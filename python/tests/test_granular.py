@@ -150,6 +150,25 @@ def test_positions_equal_the_cli_snapshots_bit_for_bit(root: pathlib.Path, cli: 
         assert mine.read_text() == snap.read_text()
 
 
+def test_read_trajectory_gives_the_snapshots_in_single_precision(root: pathlib.Path, tmp_path: pathlib.Path) -> None:
+    """A run's GSD trajectory read back as numpy arrays: every frame the XYZ snapshot of the same number, in the
+    scene's coordinates, to single precision of the coordinates stored (relative to the box centre, L/2 ≈ 20)."""
+    sets = {"run.time": 30.0, "run.snapshot_every": 10.0, "run.snapshot_format": ["xyz", "gsd"]}
+    granular.run(granular.Scene.from_file(root / "examples" / "equilibrium.toml", set=sets), out=tmp_path)
+    frames = granular.read_trajectory(tmp_path)
+    assert len(frames) == 4
+    for k, frame in enumerate(frames):
+        pos, vel = read_xyz(tmp_path / "snapshots" / f"snap_{k:06d}.xyz")
+        assert frame["time"] == 10.0 * k
+        assert frame["positions"].shape == (1024, 2)
+        assert np.max(np.abs(frame["positions"] - pos)) < 1e-6 * 20.1
+        assert np.max(np.abs(frame["velocities"] - vel) / np.maximum(1.0, np.abs(vel))) < 1e-6
+        assert np.all(frame["radii"] == 0.5) and np.all(frame["masses"] == 1.0)
+    assert granular.read_trajectory(tmp_path / "snapshots" / "trajectory.gsd")[3]["time"] == 30.0
+    with pytest.raises(granular.ConfigError, match="GSD"):
+        granular.read_trajectory(tmp_path / "samples.csv")
+
+
 def test_run_is_the_cli_run(root: pathlib.Path, cli: Cli, tmp_path: pathlib.Path) -> None:
     path = root / "examples" / "vibrated_bed.toml"
     sets = {"run.time": 300.0}

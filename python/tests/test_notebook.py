@@ -16,9 +16,10 @@ def test_vibrated_box_notebook_runs(root: pathlib.Path) -> None:
     outputs = [o for cell in nb.cells if cell.cell_type == "code" for o in cell.get("outputs", [])]
     assert not [o for o in outputs if o.output_type == "error"]
     images = [o for o in outputs if o.output_type == "display_data" and "image/png" in o.get("data", {})]
-    assert len(images) == 3, f"{len(images)} figures"
+    assert len(images) == 4, f"{len(images)} figures"
     text = "".join(o.get("text", "") for o in outputs if o.output_type == "stream")
     assert "two runs in" in text and "kurtosis: dense" in text
+    assert "⟨|ψ₆|⟩" in text, "the freud cell read the GSD trajectory"
 
 
 def test_interrupting_the_kernel_stops_a_run_and_the_simulation_goes_on(root: pathlib.Path) -> None:

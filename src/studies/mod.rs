@@ -15,6 +15,7 @@ pub mod lateral_eos;
 pub mod phase_diagram;
 pub mod render;
 pub mod reproduce;
+pub mod signac;
 pub mod sweep;
 pub mod theory;
 pub mod width;

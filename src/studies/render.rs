@@ -4,14 +4,15 @@
 //! time), a caption and a colour bar; a folder of snapshots gives one frame per snapshot, on one colour scale, and
 //! `movie.svg`, the frames as a looping animation, or with `--out FILE.gif` one looping GIF that slide software
 //! plays (each frame the SVG picture rasterised, caption included), or with `--out FILE.png` the same movie as a
-//! full-colour animated PNG (APNG).
+//! full-colour animated PNG (APNG). A GSD trajectory (`snapshots/trajectory.gsd`) is drawn as a folder of its
+//! frames is, or its last frame alone to an `.svg` or `.pdf`.
 
 use super::Print;
 use granular::config::Scene;
 use granular::driver::{RunError, write};
 use granular::output::picture::{self, Raster};
 use granular::output::render::{self, Drawn, View};
-use granular::output::{movie, xyz};
+use granular::output::{gsd, movie, xyz};
 use granular::types::ConfigError;
 use std::path::{Path, PathBuf};
 
@@ -169,8 +170,42 @@ pub fn check_raster(raster: &Raster) -> Result<(), ConfigError> {
     Ok(())
 }
 
-/// The snapshots to draw: `input` itself, or every `*.xyz` of the folder `input` in name order.
+/// Whether `input` is a GSD trajectory (a file of frames: drawn like a folder of snapshots, or its last frame
+/// alone to an `.svg` or `.pdf`).
+fn is_trajectory(input: &Path) -> bool {
+    !input.is_dir() && input.extension().is_some_and(|x| x == "gsd")
+}
+
+/// Every frame of a GSD trajectory as a snapshot.
+fn trajectory(input: &Path) -> Result<Vec<Snapshot>, RunError> {
+    let discs = gsd::read_discs(input)
+        .map_err(|e| ConfigError::invalid("SNAPSHOT", input.display(), format!("a 2D GSD trajectory ({e})")))?;
+    if discs.is_empty() {
+        return Err(ConfigError::invalid("SNAPSHOT", input.display(), "a GSD trajectory with a frame").into());
+    }
+    let snapshot = |d: gsd::Discs| Snapshot {
+        time: d.time,
+        frame: xyz::Frame {
+            pos: d.pos,
+            vel: Some(d.vel),
+            radius: Some(d.radius),
+            omega: (!d.omega.is_empty()).then_some(d.omega),
+            time: Some(d.time),
+        },
+    };
+    Ok(discs.into_iter().map(snapshot).collect())
+}
+
+/// The snapshots to draw: `input` itself, every frame of a GSD trajectory (its last alone for a still picture), or
+/// every `*.xyz` of the folder `input` in name order.
 fn snapshots(input: &Path, out: &Path) -> Result<Vec<Snapshot>, RunError> {
+    if is_trajectory(input) {
+        let mut all = trajectory(input)?;
+        if out.extension().is_some_and(|x| x == "svg" || x == "pdf") {
+            all.drain(..all.len() - 1);
+        }
+        return Ok(all);
+    }
     if !input.is_dir() && out.extension().is_some_and(|x| x == "gif") {
         return Err(ConfigError::invalid(
             "--out",
@@ -308,7 +343,9 @@ fn caption(time: f64, view: &View, drawn: usize, total: usize, key: ColourKey) -
 /// animated PNG; `options.fps`, `options.pixels`), with a progress bar on a terminal.
 pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options, print: Print) -> Result<(), RunError> {
     options.check()?;
-    let folder = input.is_dir();
+    // A GSD trajectory is drawn as a folder of snapshots is, except to a still picture (its last frame).
+    let still = out.extension().is_some_and(|x| x == "svg" || x == "pdf");
+    let folder = input.is_dir() || (is_trajectory(input) && !still);
     // A folder drawn to FILE.gif or FILE.png is one movie; to a folder, one SVG frame per snapshot.
     let one_movie = folder && out.extension().is_some_and(|x| x == "gif" || x == "png");
     let snapshots = snapshots(input, out)?;

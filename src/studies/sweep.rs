@@ -13,8 +13,10 @@
 //! # points = [["scenario.epsilon=0.2"], ["scenario.epsilon=0.75", "run.time=4000.0"]]
 //! ```
 //!
-//! Run k (points in order, replicas innermost) writes `DIR/run_NNNNN/` with the usual run files and `done.json`
-//! last; a re-launch skips runs whose `done.json` exists. `--shard i/n` runs the runs with k mod n = i; without it,
+//! Run k (points in order, replicas innermost) writes `DIR/run_NNNNN/` with the usual run files, its signac state
+//! point `signac_statepoint.json` first and `done.json` last; a re-launch skips runs whose `done.json` exists. With
+//! `layout = "signac"` in the sweep file the folders are a signac workspace instead, `DIR/workspace/<job id>/`
+//! beside `DIR/.signac/config`, so `signac.get_project(DIR)` lists every run by its parameters. `--shard i/n` runs the runs with k mod n = i; without it,
 //! the Slurm array variables pick the shard when set.
 
 use super::Print;
@@ -41,6 +43,19 @@ struct SweepFile {
     grid: BTreeMap<String, Vec<SetValue>>,
     #[serde(default)]
     points: Vec<Vec<String>>,
+    #[serde(default)]
+    layout: Layout,
+}
+
+/// Where a sweep's runs go.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum Layout {
+    /// `DIR/run_NNNNN/`.
+    #[default]
+    Runs,
+    /// `DIR/workspace/<signac job id>/` and `DIR/.signac/config`.
+    Signac,
 }
 
 fn one() -> u64 {
@@ -141,8 +156,15 @@ pub(crate) fn shard(flag: Option<&str>) -> Result<(usize, usize), RunError> {
     }
 }
 
-fn run_dir(out: &Path, run: usize) -> PathBuf {
-    out.join(format!("run_{run:05}"))
+/// A run's folder and its state point, by the sweep's layout.
+fn run_dir(out: &Path, sweep: &SweepFile, r: &PlannedRun) -> Result<(PathBuf, serde_json::Value), RunError> {
+    let set: Vec<String> = sweep.set.iter().chain(&r.overrides).cloned().collect();
+    let sp = super::signac::statepoint(&set, sweep.seed, r.replica)?;
+    let dir = match sweep.layout {
+        Layout::Runs => out.join(format!("run_{:05}", r.run)),
+        Layout::Signac => out.join("workspace").join(super::signac::job_id(&sp)),
+    };
+    Ok((dir, sp))
 }
 
 /// Run (or, with `list`, print) this shard's runs of the sweep into `out`, on `threads` threads (0: all cores).
@@ -179,18 +201,24 @@ pub fn sweep(
         }
         return Ok(());
     }
-    let jobs: Vec<Job> = runs
-        .iter()
-        .zip(scenes)
-        .map(|(r, scene)| Job {
+    let write =
+        |p: PathBuf, bytes: &[u8]| write_atomic(&p, bytes).map_err(|source| RunError::Write { path: p, source });
+    if sweep.layout == Layout::Signac {
+        write(out.join(".signac/config"), b"schema_version = 2\n")?;
+    }
+    let mut jobs = vec![];
+    for (r, scene) in runs.iter().zip(scenes) {
+        let (dir, sp) = run_dir(&out, &sweep, r)?;
+        write(dir.join("signac_statepoint.json"), super::signac::python_json(&sp).as_bytes())?;
+        jobs.push(Job {
             label: format!("run_{:05}", r.run),
             scene,
-            dir: run_dir(&out, r.run),
+            dir,
             scene_path: scene_path.clone(),
             marker: serde_json::to_value(r).expect("a planned run serialises"),
             checkpointing: Default::default(),
-        })
-        .collect();
+        });
+    }
     let done = jobs.iter().filter(|j| j.is_done()).count();
     eprintln!(
         "sweep {}: shard {i}/{n}, {} run(s), {done} already done, {} to run",
@@ -229,8 +257,13 @@ const COLUMNS: [Column; 9] = [
 /// table (one JSON object per run, as collected.json holds them).
 pub fn collect(dir: &Path) -> Result<Vec<serde_json::Value>, RunError> {
     let mut rows: Vec<(PlannedRun, Summary)> = vec![];
-    let entries = std::fs::read_dir(dir).map_err(|source| ConfigError::Io { path: dir.to_path_buf(), source })?;
-    for e in entries.flatten() {
+    let mut entries: Vec<std::fs::DirEntry> = std::fs::read_dir(dir)
+        .map_err(|source| ConfigError::Io { path: dir.to_path_buf(), source })?
+        .flatten()
+        .collect();
+    // A sweep laid out as a signac workspace keeps its runs in `workspace/`.
+    entries.extend(std::fs::read_dir(dir.join("workspace")).into_iter().flatten().flatten());
+    for e in entries {
         let run = e.path();
         let Ok(marker) = std::fs::read_to_string(run.join("done.json")) else {
             continue;

@@ -273,6 +273,18 @@ pub fn apply_override(table: &mut toml::Table, item: &str) -> Result<(), ConfigE
     result.map_err(fail)
 }
 
+/// The overrides `items` (`key.path=value`, later ones winning) as one nested JSON object, `a.b=v` → `{"a": {"b":
+/// v}}` (a path part that would index an array is a key here): a sweep point's parameters as its signac state
+/// point.
+pub fn overrides_as_json(items: &[String]) -> Result<serde_json::Value, ConfigError> {
+    let mut table = toml::Table::new();
+    for item in items {
+        apply_override(&mut table, item)?;
+    }
+    serde_json::to_value(&table)
+        .map_err(|e| ConfigError::Override { item: items.join(" "), reason: format!("not JSON: {e}") })
+}
+
 fn set_path(node: &mut toml::Value, parts: &[&str], value: toml::Value) -> Result<(), String> {
     let (head, rest) = (parts[0], &parts[1..]);
     let child = match node {

@@ -11,7 +11,9 @@ use std::path::PathBuf;
 
 mod file;
 
-pub use file::{ObserverSpec, SceneTable, SetValue, apply_override, from_text, read_scenario, word_or_table};
+pub use file::{
+    ObserverSpec, SceneTable, SetValue, apply_override, from_text, overrides_as_json, read_scenario, word_or_table,
+};
 
 /// Most samples and snapshots a run may ask for, and the finest interval between them.
 const MAX_SAMPLES: f64 = 1e7;
@@ -173,6 +175,11 @@ pub struct Run {
     /// Interval of simulated time between snapshots.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub snapshot_every: Option<f64>,
+    /// What each snapshot writes (`run.snapshot_format`, a word or a list): `"xyz"` (extended XYZ files),
+    /// `"vtk"` (VTP and VTU files and the PVD collection), `"gsd"` (frames appended to one
+    /// `snapshots/trajectory.gsd`). Not given: xyz and vtk.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub snapshot_format: Option<SnapshotFormats>,
     /// Simulated time discarded from averages at the start.
     #[serde(default)]
     pub equilibrate: f64,
@@ -182,7 +189,52 @@ pub struct Run {
     pub observables: Vec<ObserverSpec>,
 }
 
+/// One kind of snapshot file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SnapshotFormat {
+    /// Extended XYZ, one file per snapshot.
+    Xyz,
+    /// VTK polydata and unstructured grid per snapshot, and their collection.
+    Vtk,
+    /// One GSD trajectory (HOOMD's format) of every snapshot.
+    Gsd,
+}
+
+/// `run.snapshot_format`: one format (`"gsd"`) or a list (`["xyz", "gsd"]`); written as a list.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SnapshotFormats(pub Vec<SnapshotFormat>);
+
+impl<'de> Deserialize<'de> for SnapshotFormats {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Formats;
+        impl<'de> serde::de::Visitor<'de> for Formats {
+            type Value = SnapshotFormats;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("\"xyz\", \"vtk\" or \"gsd\", or a list of them")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<SnapshotFormats, E> {
+                let one = SnapshotFormat::deserialize(serde::de::value::StrDeserializer::<E>::new(v))?;
+                Ok(SnapshotFormats(vec![one]))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<SnapshotFormats, A::Error> {
+                let mut all = vec![];
+                while let Some(f) = seq.next_element()? {
+                    all.push(f);
+                }
+                Ok(SnapshotFormats(all))
+            }
+        }
+        d.deserialize_any(Formats)
+    }
+}
+
 impl Run {
+    /// Whether snapshots write `format` (`run.snapshot_format`, by default xyz and vtk).
+    pub fn snapshots_in(&self, format: SnapshotFormat) -> bool {
+        self.snapshot_format.as_ref().map_or(format != SnapshotFormat::Gsd, |f| f.0.contains(&format))
+    }
+
     /// Fresh observers of `run.observables`, in order.
     pub fn observers(&self) -> Result<Vec<Box<dyn Observer>>, ConfigError> {
         self.observables.iter().enumerate().map(|(k, o)| o.build(&format!("run.observables[{k}]"))).collect()
@@ -390,6 +442,13 @@ impl Scene {
             }
         }
         check_range("run.equilibrate", r.equilibrate, 0.0, f64::MAX)?;
+        if r.snapshot_format.as_ref().is_some_and(|f| f.0.is_empty()) {
+            return Err(ConfigError::invalid(
+                "run.snapshot_format",
+                "[]",
+                "\"xyz\", \"vtk\" or \"gsd\", or a list of them",
+            ));
+        }
         r.observers()?;
         Ok(())
     }

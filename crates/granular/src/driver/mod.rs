@@ -17,7 +17,7 @@ mod summary;
 
 pub use checkpoint::{CHECKPOINT_FILE, load_simulation, save_simulation};
 pub use job::{Job, JobOutcome, run_jobs};
-pub use snapshot::write_snapshot;
+pub use snapshot::{TRAJECTORY, write_snapshot};
 
 use checkpoint::{continue_from, load_checkpoint};
 use run_loop::Loop;

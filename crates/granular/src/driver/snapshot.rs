@@ -1,7 +1,34 @@
-//! Snapshots: each disc's state as extended XYZ and VTK, and the run's `snapshots/` folder with its collection.
+//! Snapshots: each disc's state as extended XYZ, VTK and GSD, and the run's `snapshots/` folder (per snapshot
+//! files, their collection, and the GSD trajectory of every snapshot).
 
 use super::*;
+use crate::config::SnapshotFormat;
+use crate::output::gsd;
 use crate::types::DiscState;
+
+/// The run's GSD trajectory, in `snapshots/`.
+pub const TRAJECTORY: &str = "trajectory.gsd";
+
+/// The GSD chunks of snapshot `step` of `sim` (the attributes with the first frame of a file).
+fn gsd_frame(sim: &dyn SimView, step: u64, attributes: bool) -> Vec<gsd::Chunk> {
+    let (info, rows, omega) = snapshot_rows(sim);
+    let spin: Vec<(f64, f64)> = omega.iter().enumerate().map(|(i, &w)| (w, sim.moment_of_inertia(i))).collect();
+    gsd::disc_chunks(&gsd::DiscFrame {
+        step,
+        time: info.time,
+        pair_collisions: info.pair_collisions,
+        energies: [sim.kinetic_energy(), sim.potential_energy()],
+        origin: info.origin,
+        length: info.length,
+        discs: &rows,
+        spin: &spin,
+        attributes,
+    })
+}
+
+fn io_error(path: &Path) -> impl Fn(std::io::Error) -> RunError + '_ {
+    move |source| RunError::Write { path: path.to_path_buf(), source }
+}
 
 /// What a snapshot holds: the frame's header and each disc's position, velocity, radius and mass now.
 fn snapshot_rows(sim: &dyn SimView) -> (xyz::FrameInfo, Vec<vtk::DiscRow>, Vec<f64>) {
@@ -25,8 +52,13 @@ fn snapshot_rows(sim: &dyn SimView) -> (xyz::FrameInfo, Vec<vtk::DiscRow>, Vec<f
 }
 
 /// Write one snapshot of `sim` to `path`, in the format its extension names: `.xyz` (extended XYZ, as in a run's
-/// `snapshots/`), `.vtp` (VTK polydata) or `.vtu` (VTK unstructured grid).
+/// `snapshots/`), `.vtp` (VTK polydata), `.vtu` (VTK unstructured grid) or `.gsd` (a GSD file of one frame).
 pub fn write_snapshot(path: &Path, sim: &dyn SimView) -> Result<(), RunError> {
+    if path.extension().is_some_and(|e| e == "gsd") {
+        let frame = gsd_frame(sim, 0, true);
+        let mut w = gsd::Writer::create(path, &gsd::names_of(&frame)).map_err(io_error(path))?;
+        return w.append(&frame).map_err(io_error(path));
+    }
     let (info, rows, omega) = snapshot_rows(sim);
     let text = match path.extension().and_then(|e| e.to_str()) {
         Some("xyz") => xyz::format_frame_with_spin(rows.len(), &info, |i| rows[i], &omega),
@@ -36,7 +68,7 @@ pub fn write_snapshot(path: &Path, sim: &dyn SimView) -> Result<(), RunError> {
             return Err(ConfigError::invalid(
                 "snapshot path",
                 path.display(),
-                "a file name ending in .xyz, .vtp or .vtu",
+                "a file name ending in .xyz, .vtp, .vtu or .gsd",
             )
             .into());
         }
@@ -45,12 +77,36 @@ pub fn write_snapshot(path: &Path, sim: &dyn SimView) -> Result<(), RunError> {
 }
 
 impl Run<'_> {
-    /// Snapshot `k` into `snapshots/` (XYZ, VTP, VTU) and the collection listing every snapshot so far.
+    /// Snapshot `k` into `snapshots/` in the formats `run.snapshot_format` names: XYZ; VTP, VTU and the
+    /// collection listing every snapshot so far; frame k of the GSD trajectory (a resumed run first drops the
+    /// frames from k on, written after its checkpoint).
     pub(super) fn snapshot<F: FreeFlight>(&self, sim: &Simulation<F>, k: u64) -> Result<(), RunError> {
-        let (info, rows, omega) = snapshot_rows(sim);
-        let text = xyz::format_frame_with_spin(rows.len(), &info, |i| rows[i], &omega);
         let dir = self.out.join("snapshots");
-        write(&dir.join(format!("snap_{k:06}.xyz")), text.as_bytes())?;
+        let run = &self.scene.run;
+        if run.snapshots_in(SnapshotFormat::Gsd) {
+            let path = dir.join(TRAJECTORY);
+            let io = io_error(&path);
+            let open = if k > 0 && path.exists() { Some(gsd::Writer::append_to(&path, k).map_err(&io)?) } else { None };
+            let open = open.filter(|w| w.frames() > 0);
+            // The file's first frame carries the attributes and names every chunk its frames hold.
+            let frame = gsd_frame(sim, k, open.is_none());
+            let mut w = match open {
+                Some(w) => w,
+                None => gsd::Writer::create(&path, &gsd::names_of(&frame)).map_err(&io)?,
+            };
+            w.append(&frame).map_err(&io)?;
+        }
+        if !run.snapshots_in(SnapshotFormat::Xyz) && !run.snapshots_in(SnapshotFormat::Vtk) {
+            return Ok(());
+        }
+        let (info, rows, omega) = snapshot_rows(sim);
+        if run.snapshots_in(SnapshotFormat::Xyz) {
+            let text = xyz::format_frame_with_spin(rows.len(), &info, |i| rows[i], &omega);
+            write(&dir.join(format!("snap_{k:06}.xyz")), text.as_bytes())?;
+        }
+        if !run.snapshots_in(SnapshotFormat::Vtk) {
+            return Ok(());
+        }
         write(&dir.join(format!("snap_{k:06}.vtp")), vtk::polydata_with_spin(sim.time(), &rows, &omega).as_bytes())?;
         write(
             &dir.join(format!("snap_{k:06}.vtu")),

@@ -1,6 +1,7 @@
 //! Writers: every file is written to a temporary name and renamed into place, so an interrupted run never leaves
 //! a truncated output behind.
 
+pub mod gsd;
 pub mod movie;
 pub mod picture;
 pub mod render;
