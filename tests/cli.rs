@@ -371,8 +371,28 @@ fn a_sweep_laid_out_as_a_signac_workspace_names_its_folders_by_job_id_and_collec
     let file = dir.join("sweep.toml");
     std::fs::write(&file, text).unwrap();
     let out = dir.join("out");
-    let o = granular(&["sweep", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--threads", "2"]);
+    let (file, out_dir) = (file.to_str().unwrap(), out.to_str().unwrap());
+    // `--init` makes the folders with their state points and runs nothing; `--only` runs the folders named (as row
+    // passes them), and the plain sweep the rest.
+    let o = granular(&["sweep", file, "--out", out_dir, "--init"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut ids: Vec<String> = std::fs::read_dir(out.join("workspace"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    ids.sort();
+    assert_eq!(ids.len(), 8);
+    assert!(!out.join("workspace").join(&ids[0]).join("summary.json").exists(), "--init ran a run");
+    let two = out.join("workspace").join(&ids[1]).display().to_string();
+    let o = granular(&["sweep", file, "--out", out_dir, "--only", &ids[0], &two]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("2 run(s), 0 already done, 2 to run"));
+    let o = granular(&["sweep", file, "--out", out_dir, "--only", "run_00000"]);
+    assert_eq!(o.status.code(), Some(2), "a folder not of this layout is refused");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("`--only` = run_00000"));
+    let o = granular(&["sweep", file, "--out", out_dir, "--threads", "2"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("8 run(s), 2 already done, 6 to run"));
     assert_eq!(std::fs::read_to_string(out.join(".signac/config")).unwrap(), "schema_version = 2\n");
     let mut points = vec![];
     for e in std::fs::read_dir(out.join("workspace")).unwrap().map(Result::unwrap) {

@@ -572,7 +572,12 @@ fn sweep_rows<'py>(
     let out = out.unwrap_or_else(|| granular::driver::default_out(&sweep, "sweep"));
     let rows = py
         .detach(|| {
-            granular_app::studies::sweep::sweep(&sweep, Some(out.clone()), None, threads, false, &mut |_| {})?;
+            granular_app::studies::sweep::sweep(
+                &sweep,
+                Some(out.clone()),
+                &granular_app::studies::sweep::Options { threads, ..Default::default() },
+                &mut |_| {},
+            )?;
             granular_app::studies::sweep::collect(&out)
         })
         .map_err(run_error)?;

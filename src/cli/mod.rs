@@ -339,6 +339,13 @@ enum Command {
         /// Print this shard's runs (id, point, replica, seed, overrides) without running them.
         #[arg(long)]
         list: bool,
+        /// Create the runs' folders with their signac state points and stop (for signac or row to start them).
+        #[arg(long)]
+        init: bool,
+        /// Run only the runs in these folders (run_NNNNN or signac job ids; paths count by their last part), as row
+        /// passes an action its directories.
+        #[arg(long, num_args = 1.., value_name = "FOLDER")]
+        only: Vec<String>,
     },
     /// Merge the summaries of a sweep's completed runs into DIR/collected.csv and DIR/collected.json.
     Collect { dir: PathBuf },
@@ -423,6 +430,7 @@ pub fn main() -> i32 {
             | Command::Config { .. }
             | Command::Bench { .. }
             | Command::Sweep { list: true, .. }
+            | Command::Sweep { init: true, .. }
     );
     if long && let Err(e) = interrupt::install() {
         eprintln!("error: cannot install the SIGINT/SIGTERM handlers: {e}");
@@ -460,8 +468,9 @@ pub fn main() -> i32 {
             figures.around(&out, || convergence::convergence(&scene, &out, &set, &mut |l| println!("{l}")))
         }
         Command::WorkPrecision { quick, out } => work_precision::work_precision(&out, quick, &mut |l| println!("{l}")),
-        Command::Sweep { sweep, out, shard, threads, list } => {
-            sweep::sweep(&sweep, out, shard.as_deref(), threads, list, &mut |l| println!("{l}"))
+        Command::Sweep { sweep, out, shard, threads, list, init, only } => {
+            let options = sweep::Options { shard: shard.as_deref(), threads, list, init, only: &only };
+            sweep::sweep(&sweep, out, &options, &mut |l| println!("{l}"))
         }
         Command::Collect { dir } => sweep::collect(&dir).map(|_| ()),
         Command::Stress { quick, filter, json, out } => stress::stress(quick, filter.as_deref(), json.as_deref(), &out),

@@ -167,19 +167,45 @@ fn run_dir(out: &Path, sweep: &SweepFile, r: &PlannedRun) -> Result<(PathBuf, se
     Ok((dir, sp))
 }
 
-/// Run (or, with `list`, print) this shard's runs of the sweep into `out`, on `threads` threads (0: all cores).
-pub fn sweep(
-    path: &Path,
-    out: Option<PathBuf>,
-    shard_flag: Option<&str>,
-    threads: usize,
-    list: bool,
-    print: Print,
-) -> Result<(), RunError> {
+/// Which of a sweep's runs to do, and how.
+#[derive(Clone, Debug, Default)]
+pub struct Options<'a> {
+    /// `--shard i/n` (default: the Slurm array variables, else all runs).
+    pub shard: Option<&'a str>,
+    /// Threads (0: all cores).
+    pub threads: usize,
+    /// Print the runs instead of running them.
+    pub list: bool,
+    /// Create the runs' folders with their state points (and a signac layout's `.signac/config`) and stop: for a
+    /// workflow tool (signac, row) that starts the runs itself.
+    pub init: bool,
+    /// Only the runs whose folders are named here (`run_00003` or a signac job id; a path's last part counts):
+    /// what row passes an action as `{directories}`.
+    pub only: &'a [String],
+}
+
+/// Run (or, with `list`, print; with `init`, only create the folders of) this shard's runs of the sweep into `out`.
+pub fn sweep(path: &Path, out: Option<PathBuf>, options: &Options, print: Print) -> Result<(), RunError> {
     let (sweep, scene_path) = load(path)?;
     let out = out.unwrap_or_else(|| granular::driver::default_out(path, "sweep"));
-    let (i, n) = shard(shard_flag)?;
-    let runs: Vec<PlannedRun> = plan(&sweep).into_iter().filter(|r| r.run % n == i).collect();
+    let (i, n) = shard(options.shard)?;
+    let mut runs: Vec<PlannedRun> = plan(&sweep).into_iter().filter(|r| r.run % n == i).collect();
+    if !options.only.is_empty() {
+        let named = |d: &Path| d.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
+        let folders: Vec<String> =
+            runs.iter().map(|r| run_dir(&out, &sweep, r).map(|(d, _)| named(&d))).collect::<Result<_, _>>()?;
+        for wanted in options.only {
+            if !folders.contains(&named(Path::new(wanted))) {
+                return Err(invalid(
+                    "--only",
+                    wanted,
+                    "the folder of one of this shard's runs (run_NNNNN or a job id)",
+                ));
+            }
+        }
+        let keep: Vec<bool> = folders.iter().map(|f| options.only.iter().any(|w| named(Path::new(w)) == *f)).collect();
+        runs = runs.into_iter().zip(keep).filter_map(|(r, k)| k.then_some(r)).collect();
+    }
     // Every run's scene must load before any starts.
     let mut scenes = vec![];
     for r in &runs {
@@ -188,7 +214,7 @@ pub fn sweep(
         set.push(format!("seed={}", r.seed));
         scenes.push(Scene::load(&scene_path, &set)?);
     }
-    if list {
+    if options.list {
         for r in &runs {
             print(&format!(
                 "run_{:05} point {} replica {} seed {} {}",
@@ -219,6 +245,15 @@ pub fn sweep(
             checkpointing: Default::default(),
         });
     }
+    if options.init {
+        eprintln!(
+            "sweep {}: {} run folder(s) with their state points in {}",
+            path.display(),
+            jobs.len(),
+            out.display()
+        );
+        return Ok(());
+    }
     let done = jobs.iter().filter(|j| j.is_done()).count();
     eprintln!(
         "sweep {}: shard {i}/{n}, {} run(s), {done} already done, {} to run",
@@ -226,7 +261,7 @@ pub fn sweep(
         runs.len(),
         runs.len() - done
     );
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool starts");
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(options.threads).build().expect("a thread pool starts");
     pool.install(|| run_jobs(&jobs)).map(|_| ()).map_err(|e| match e {
         RunError::Interrupted { signal, .. } => RunError::Interrupted {
             signal,
