@@ -338,16 +338,21 @@ fn caption(time: f64, view: &View, drawn: usize, total: usize, key: ColourKey) -
     )
 }
 
+/// Whether `input` is drawn as many frames (a folder of snapshots, or a GSD trajectory unless to a still `.svg` or
+/// `.pdf`, which draws its last frame) and whether they go to one movie file (`out` a `.gif` or `.png`; otherwise
+/// one SVG frame each in the folder `out`).
+fn frames_and_movie(input: &Path, out: &Path) -> (bool, bool) {
+    let still = out.extension().is_some_and(|x| x == "svg" || x == "pdf");
+    let folder = input.is_dir() || (is_trajectory(input) && !still);
+    (folder, folder && out.extension().is_some_and(|x| x == "gif" || x == "png"))
+}
+
 /// Render a snapshot file to `out` (`.svg`, `.png` at `options.raster`, or `.pdf`), every `*.xyz` of a folder to
 /// `out/frame_NNNNN.svg` and `movie.svg`, or a folder to one looping movie when `out` ends in `.gif` or `.png` (an
 /// animated PNG; `options.fps`, `options.pixels`), with a progress bar on a terminal.
 pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options, print: Print) -> Result<(), RunError> {
     options.check()?;
-    // A GSD trajectory is drawn as a folder of snapshots is, except to a still picture (its last frame).
-    let still = out.extension().is_some_and(|x| x == "svg" || x == "pdf");
-    let folder = input.is_dir() || (is_trajectory(input) && !still);
-    // A folder drawn to FILE.gif or FILE.png is one movie; to a folder, one SVG frame per snapshot.
-    let one_movie = folder && out.extension().is_some_and(|x| x == "gif" || x == "png");
+    let (folder, one_movie) = frames_and_movie(input, out);
     let snapshots = snapshots(input, out)?;
     let scene = scene.map(|p| Scene::load(p, &[])).transpose()?;
     let boundaries = boundaries(scene.as_ref())?;

@@ -167,6 +167,47 @@ fn run_dir(out: &Path, sweep: &SweepFile, r: &PlannedRun) -> Result<(PathBuf, se
     Ok((dir, sp))
 }
 
+/// The runs among `runs` whose folders `only` names (a path by its last part); a name that is no run's is refused.
+fn only(runs: Vec<PlannedRun>, only: &[String], out: &Path, sweep: &SweepFile) -> Result<Vec<PlannedRun>, RunError> {
+    let named = |d: &Path| d.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
+    let folders: Vec<String> =
+        runs.iter().map(|r| run_dir(out, sweep, r).map(|(d, _)| named(&d))).collect::<Result<_, _>>()?;
+    let wanted: Vec<String> = only.iter().map(|w| named(Path::new(w))).collect();
+    if let Some(k) = wanted.iter().position(|w| !folders.contains(w)) {
+        return Err(invalid("--only", &only[k], "the folder of one of this shard's runs (run_NNNNN or a job id)"));
+    }
+    Ok(runs.into_iter().zip(folders).filter_map(|(r, f)| wanted.contains(&f).then_some(r)).collect())
+}
+
+/// The runs' jobs in their folders, each folder's state point written first (and a signac layout's config).
+fn jobs(
+    runs: &[PlannedRun],
+    scenes: Vec<Scene>,
+    out: &Path,
+    sweep: &SweepFile,
+    scene_path: &Path,
+) -> Result<Vec<Job>, RunError> {
+    let write =
+        |p: PathBuf, bytes: &[u8]| write_atomic(&p, bytes).map_err(|source| RunError::Write { path: p, source });
+    if sweep.layout == Layout::Signac {
+        write(out.join(".signac/config"), b"schema_version = 2\n")?;
+    }
+    let mut jobs = vec![];
+    for (r, scene) in runs.iter().zip(scenes) {
+        let (dir, sp) = run_dir(out, sweep, r)?;
+        write(dir.join("signac_statepoint.json"), super::signac::python_json(&sp).as_bytes())?;
+        jobs.push(Job {
+            label: format!("run_{:05}", r.run),
+            scene,
+            dir,
+            scene_path: scene_path.to_path_buf(),
+            marker: serde_json::to_value(r).expect("a planned run serialises"),
+            checkpointing: Default::default(),
+        });
+    }
+    Ok(jobs)
+}
+
 /// Which of a sweep's runs to do, and how.
 #[derive(Clone, Debug, Default)]
 pub struct Options<'a> {
@@ -191,20 +232,7 @@ pub fn sweep(path: &Path, out: Option<PathBuf>, options: &Options, print: Print)
     let (i, n) = shard(options.shard)?;
     let mut runs: Vec<PlannedRun> = plan(&sweep).into_iter().filter(|r| r.run % n == i).collect();
     if !options.only.is_empty() {
-        let named = |d: &Path| d.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
-        let folders: Vec<String> =
-            runs.iter().map(|r| run_dir(&out, &sweep, r).map(|(d, _)| named(&d))).collect::<Result<_, _>>()?;
-        for wanted in options.only {
-            if !folders.contains(&named(Path::new(wanted))) {
-                return Err(invalid(
-                    "--only",
-                    wanted,
-                    "the folder of one of this shard's runs (run_NNNNN or a job id)",
-                ));
-            }
-        }
-        let keep: Vec<bool> = folders.iter().map(|f| options.only.iter().any(|w| named(Path::new(w)) == *f)).collect();
-        runs = runs.into_iter().zip(keep).filter_map(|(r, k)| k.then_some(r)).collect();
+        runs = only(runs, options.only, &out, &sweep)?;
     }
     // Every run's scene must load before any starts.
     let mut scenes = vec![];
@@ -227,24 +255,7 @@ pub fn sweep(path: &Path, out: Option<PathBuf>, options: &Options, print: Print)
         }
         return Ok(());
     }
-    let write =
-        |p: PathBuf, bytes: &[u8]| write_atomic(&p, bytes).map_err(|source| RunError::Write { path: p, source });
-    if sweep.layout == Layout::Signac {
-        write(out.join(".signac/config"), b"schema_version = 2\n")?;
-    }
-    let mut jobs = vec![];
-    for (r, scene) in runs.iter().zip(scenes) {
-        let (dir, sp) = run_dir(&out, &sweep, r)?;
-        write(dir.join("signac_statepoint.json"), super::signac::python_json(&sp).as_bytes())?;
-        jobs.push(Job {
-            label: format!("run_{:05}", r.run),
-            scene,
-            dir,
-            scene_path: scene_path.clone(),
-            marker: serde_json::to_value(r).expect("a planned run serialises"),
-            checkpointing: Default::default(),
-        });
-    }
+    let jobs = jobs(&runs, scenes, &out, &sweep, &scene_path)?;
     if options.init {
         eprintln!(
             "sweep {}: {} run folder(s) with their state points in {}",
