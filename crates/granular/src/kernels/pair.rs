@@ -1,7 +1,10 @@
 //! Pair kernels: contact prediction and impulse resolution for two discs in relative linear motion.
 //!
 //! Under uniform gravity both discs accelerate alike, so relative motion is linear and the contact time is the
-//! root of a quadratic (Bannerman, Strobl, Formella & Pöschel 2014 for the stable form).
+//! root of a quadratic (Bannerman, Strobl, Formella & Pöschel 2014 for the stable form). Written once over
+//! [`Vector`] (`types::math`); the rough contact below is the 2D one (a disc's spin is a scalar).
+
+use crate::types::math::{DIM, Vector, cross_squared, dot, sub};
 
 /// Time until two discs at relative position `r` = rᵢ − rⱼ with relative velocity `v` = vᵢ − vⱼ come to the
 /// contact distance `s` = Rᵢ + Rⱼ, or ∞ if they never do.
@@ -19,18 +22,16 @@
 /// assert_eq!(pair_contact_time([3.0, 0.0], [2.0, 0.0], 1.0), f64::INFINITY);
 /// ```
 #[inline(always)]
-pub fn pair_contact_time(r: [f64; 2], v: [f64; 2], s: f64) -> f64 {
-    let b = r[0] * v[0] + r[1] * v[1];
+pub fn pair_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
+    let b = dot(r, v);
     if b >= 0.0 {
         return f64::INFINITY;
     }
-    let c = r[0] * r[0] + r[1] * r[1] - s * s;
+    let c = dot(r, r) - s * s;
     if c <= 0.0 {
         return 0.0;
     }
-    let v2 = v[0] * v[0] + v[1] * v[1];
-    let cross = r[0] * v[1] - r[1] * v[0];
-    let disc = v2 * s * s - cross * cross;
+    let disc = dot(v, v) * s * s - cross_squared(r, v);
     if disc < 0.0 {
         return f64::INFINITY;
     }
@@ -52,10 +53,10 @@ pub struct PairImpulse {
 
 /// Normal unit vector, normal impact speed and reduced mass of a touching pair.
 #[inline(always)]
-pub fn impact_geometry(r: [f64; 2], v: [f64; 2]) -> ([f64; 2], f64, f64) {
-    let d = (r[0] * r[0] + r[1] * r[1]).sqrt();
-    let n = [r[0] / d, r[1] / d];
-    (n, -(v[0] * n[0] + v[1] * n[1]), d)
+pub fn impact_geometry(r: Vector, v: Vector) -> (Vector, f64, f64) {
+    let d = dot(r, r).sqrt();
+    let n: Vector = std::array::from_fn(|k| r[k] / d);
+    (n, -dot(v, n), d)
 }
 
 /// Resolve a collision with normal restitution `e`: Δvᵢ = −(1 + e) μ v_n n̂ / mᵢ, Δvⱼ = +(1 + e) μ v_n n̂ / mⱼ.
@@ -73,8 +74,8 @@ pub fn impact_geometry(r: [f64; 2], v: [f64; 2]) -> ([f64; 2], f64, f64) {
 /// assert_eq!(hit.dissipated, 0.5 * 0.5 * (1.0 - 0.25) * 4.0);
 /// ```
 #[inline(always)]
-pub fn resolve_pair(r: [f64; 2], vi: &mut [f64; 2], vj: &mut [f64; 2], mi: f64, mj: f64, e: f64) -> PairImpulse {
-    let (n, vn, d) = impact_geometry(r, [vi[0] - vj[0], vi[1] - vj[1]]);
+pub fn resolve_pair(r: Vector, vi: &mut Vector, vj: &mut Vector, mi: f64, mj: f64, e: f64) -> PairImpulse {
+    let (n, vn, d) = impact_geometry(r, sub(*vi, *vj));
     resolve_pair_at(n, vn, d, [vi, vj], [mi, mj], e)
 }
 
@@ -82,10 +83,10 @@ pub fn resolve_pair(r: [f64; 2], vi: &mut [f64; 2], vj: &mut [f64; 2], mi: f64, 
 /// separation |r|), so a caller that gave the collision rule v_n computes it once.
 #[inline(always)]
 pub fn resolve_pair_at(
-    n: [f64; 2],
+    n: Vector,
     vn: f64,
     d: f64,
-    [vi, vj]: [&mut [f64; 2]; 2],
+    [vi, vj]: [&mut Vector; 2],
     [mi, mj]: [f64; 2],
     e: f64,
 ) -> PairImpulse {
@@ -94,10 +95,10 @@ pub fn resolve_pair_at(
     }
     let mu = mi * mj / (mi + mj);
     let j = (1.0 + e) * mu * vn;
-    vi[0] += j / mi * n[0];
-    vi[1] += j / mi * n[1];
-    vj[0] -= j / mj * n[0];
-    vj[1] -= j / mj * n[1];
+    for k in 0..DIM {
+        vi[k] += j / mi * n[k];
+        vj[k] -= j / mj * n[k];
+    }
     PairImpulse { impulse: j, normal_speed: vn, virial: d * j, dissipated: 0.5 * mu * (1.0 - e * e) * vn * vn }
 }
 

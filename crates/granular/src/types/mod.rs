@@ -5,6 +5,7 @@
 //! `check_*` helpers that name the offending key.
 
 mod error;
+pub mod math;
 
 pub use error::{BuildError, ConfigError, ReadError, RestoreError, check_finite_vector, check_positive, check_range};
 
