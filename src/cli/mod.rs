@@ -552,17 +552,7 @@ pub fn main() -> i32 {
             Scene::load(&scene, &set).map(|s| print!("{}", s.to_toml())).map_err(|e| e.into())
         }
     };
-    match result {
-        Ok(()) => 0,
-        Err(RunError::Interrupted { signal, line }) => {
-            eprintln!("{line}");
-            128 + signal
-        }
-        Err(e) => {
-            eprintln!("error: {e}");
-            2
-        }
-    }
+    granular::driver::runner::exit_code(result)
 }
 
 /// `lateral-eos`'s own values: positive Nσ, at least two replicas (an error across replicas), a positive width.

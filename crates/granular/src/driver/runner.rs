@@ -120,6 +120,12 @@ pub fn main() -> i32 {
         interrupt::install().map_err(|e| RunError::CheckFailed(format!("cannot install the signal handlers: {e}")))?;
         execute(command)
     });
+    exit_code(result)
+}
+
+/// A command's exit code, its error printed: 0, 128 + the signal for an interrupted run (its closing line
+/// printed), 2 for any other error. The application's command line ends the same way.
+pub fn exit_code(result: Result<(), RunError>) -> i32 {
     match result {
         Ok(()) => 0,
         Err(RunError::Interrupted { signal, line }) => {

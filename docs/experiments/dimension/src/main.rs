@@ -1,12 +1,14 @@
-//! Prototype for issue 44 item 1 (docs/ARCHITECTURE.md, "One source for discs and spheres"): the library's 2D
-//! pair kernel against one written over `[f64; DIM]` with helper loops (the one-source form), compiled with
-//! DIM = 2 (default) or DIM = 3 (`--features dim3`).
+//! Prototype for issue 44 item 1 (docs/ARCHITECTURE.md, "One source for discs and spheres"): the hand-written 2D
+//! pair kernel (the library's before it was written over `types::math`) against the one-source form written over
+//! `[f64; DIM]` — at DIM = 2 the library's own kernel, at DIM = 3 (`--features dim3`) this file's copy of it, the
+//! library building only for 2D yet — and a cell-stencil walk at either dimension.
 #[cfg(not(feature = "dim3"))]
 pub const DIM: usize = 2;
 #[cfg(feature = "dim3")]
 pub const DIM: usize = 3;
 pub type Vector = [f64; DIM];
 
+#[cfg(feature = "dim3")]
 #[inline(always)]
 fn dot(a: Vector, b: Vector) -> f64 {
     let mut s = a[0] * b[0];
@@ -16,6 +18,7 @@ fn dot(a: Vector, b: Vector) -> f64 {
     s
 }
 /// |a × b|² = Σ_{i<j} (a_i b_j − a_j b_i)²: the 2D cross product squared, the 3D cross product's norm squared.
+#[cfg(feature = "dim3")]
 #[inline(always)]
 fn cross2(a: Vector, b: Vector) -> f64 {
     let mut s = 0.0;
@@ -34,6 +37,15 @@ fn cross2(a: Vector, b: Vector) -> f64 {
     s
 }
 
+/// The one-source form at DIM = 2: the library's kernel, behind a call boundary.
+#[cfg(not(feature = "dim3"))]
+#[inline(never)]
+pub fn generic_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
+    granular::kernels::pair_contact_time(r, v, s)
+}
+
+/// The one-source form at DIM = 3.
+#[cfg(feature = "dim3")]
 #[inline(never)]
 pub fn generic_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
     let b = dot(r, v);
@@ -51,11 +63,25 @@ pub fn generic_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
     c / (disc.sqrt() - b)
 }
 
-/// The library's own 2D kernel (`granular::kernels::pair_contact_time`), behind the same call boundary.
+/// The hand-written 2D kernel the library had before its kernels were written over `types::math` (the baseline).
 #[cfg(not(feature = "dim3"))]
 #[inline(never)]
 pub fn current_contact_time(r: [f64; 2], v: [f64; 2], s: f64) -> f64 {
-    granular::kernels::pair_contact_time(r, v, s)
+    let b = r[0] * v[0] + r[1] * v[1];
+    if b >= 0.0 {
+        return f64::INFINITY;
+    }
+    let c = r[0] * r[0] + r[1] * r[1] - s * s;
+    if c <= 0.0 {
+        return 0.0;
+    }
+    let v2 = v[0] * v[0] + v[1] * v[1];
+    let cross = r[0] * v[1] - r[1] * v[0];
+    let disc = v2 * s * s - cross * cross;
+    if disc < 0.0 {
+        return f64::INFINITY;
+    }
+    c / (disc.sqrt() - b)
 }
 
 /// A cell stencil walk: the neighbour cells of cell `c` in a periodic grid of `n` cells per side (9 or 27).
