@@ -3,7 +3,7 @@
 use crate::config::{Particles, Placement, Scene};
 use crate::engine::{Audit, Ballistic, CellGrid, EngineState, FreeFlight, Gravity, Halt, NIL, SimView, Simulation};
 use crate::output::xyz;
-use crate::types::math::Vector;
+use crate::types::math::{DIM, Spin, Vector, ZERO, add, dot, norm, sub};
 use crate::types::{ConfigError, DiscInit, RestoreError, SimRng};
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -38,7 +38,7 @@ impl AnySimulation {
     /// Build `scene` ([`build_and`]) and keep the simulation.
     pub fn build(scene: &Scene) -> Result<AnySimulation, ConfigError> {
         let g = scene.domain.gravity;
-        Ok(if g == [0.0, 0.0] {
+        Ok(if g == ZERO {
             AnySimulation::Ballistic(build(scene, Ballistic)?)
         } else {
             AnySimulation::Gravity(build(scene, Gravity { g })?)
@@ -48,7 +48,7 @@ impl AnySimulation {
     /// Build `scene` around the given discs in place of its placement ([`build_with`]), keeping the simulation.
     pub fn build_with(scene: &Scene, discs: &[DiscInit]) -> Result<AnySimulation, ConfigError> {
         let g = scene.domain.gravity;
-        Ok(if g == [0.0, 0.0] {
+        Ok(if g == ZERO {
             AnySimulation::Ballistic(build_with(scene, Ballistic, discs)?)
         } else {
             AnySimulation::Gravity(build_with(scene, Gravity { g }, discs)?)
@@ -59,7 +59,7 @@ impl AnySimulation {
     pub fn restore(scene: &Scene, state: EngineState) -> Result<AnySimulation, RestoreError> {
         let (rule, boundaries) = plugins(scene);
         let g = scene.domain.gravity;
-        Ok(if g == [0.0, 0.0] {
+        Ok(if g == ZERO {
             AnySimulation::Ballistic(Simulation::restore(Ballistic, state, rule, boundaries)?)
         } else {
             AnySimulation::Gravity(Simulation::restore(Gravity { g }, state, rule, boundaries)?)
@@ -137,7 +137,7 @@ pub fn build<F: FreeFlight>(scene: &Scene, flight: F) -> Result<Simulation<F>, C
 /// Rough discs' initial angular velocities, group by group: an XYZ placement's `omega` column, else Gaussian
 /// spins of variance T_rot / I (`rotational_temperature`, default 0), drawn from a stream of their own so that
 /// positions and velocities are those of the same scene with smooth discs.
-pub fn initial_spins(scene: &Scene, discs: &[DiscInit]) -> Result<Vec<f64>, ConfigError> {
+pub fn initial_spins(scene: &Scene, discs: &[DiscInit]) -> Result<Vec<Spin>, ConfigError> {
     let q = scene.collision.inertia().unwrap_or(0.0);
     let mut rng = SimRng::seed_from_u64(scene.seed ^ 0x0A1E_5B1D_C0FF_EE00);
     let mut spins = Vec::with_capacity(discs.len());
@@ -151,8 +151,17 @@ pub fn initial_spins(scene: &Scene, discs: &[DiscInit]) -> Result<Vec<f64>, Conf
         }
         let t = group.rotational_temperature.unwrap_or(0.0);
         for d in &discs[range] {
-            let g: f64 = StandardNormal.sample(&mut rng);
-            spins.push(if t > 0.0 { (t / (q * d.mass * d.radius * d.radius)).sqrt() * g } else { 0.0 });
+            let s = if t > 0.0 { (t / (q * d.mass * d.radius * d.radius)).sqrt() } else { 0.0 };
+            #[cfg(not(feature = "dim3"))]
+            {
+                let g: f64 = StandardNormal.sample(&mut rng);
+                spins.push(if t > 0.0 { s * g } else { 0.0 });
+            }
+            #[cfg(feature = "dim3")]
+            spins.push(std::array::from_fn(|_| {
+                let g: f64 = StandardNormal.sample(&mut rng);
+                if t > 0.0 { s * g } else { 0.0 }
+            }));
         }
     }
     Ok(spins)
@@ -179,16 +188,15 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
         let region = Region {
             key: format!("particles[{k}]"),
             explicit: group.region.is_some(),
-            corners: group.region.unwrap_or([
-                scene.domain.origin,
-                [scene.domain.origin[0] + scene.domain.size[0], scene.domain.origin[1] + scene.domain.size[1]],
-            ]),
+            corners: group.region.unwrap_or([scene.domain.origin, add(scene.domain.origin, scene.domain.size)]),
         };
         let start = placed.len();
         let mut from_file_velocities = false;
         match &group.placement {
             Placement::Lattice => place_lattice(group, &region, &mut placed)?,
             Placement::Hexagonal => place_hexagonal(group, &region, &mut placed)?,
+            #[cfg(feature = "dim3")]
+            Placement::Fcc => place_hexagonal(group, &region, &mut placed)?,
             Placement::Random => place_random(scene, group, &region, &mut hash, &mut rng, &mut placed)?,
             Placement::Xyz(path) => from_file_velocities = place_from_xyz(scene, group, &region, path, &mut placed)?,
         }
@@ -197,7 +205,7 @@ pub fn initial_discs(scene: &Scene) -> Result<Vec<DiscInit>, ConfigError> {
         }
         if let Some(v) = group.velocity {
             for d in &mut placed[start..] {
-                d.vel = [d.vel[0] + v[0], d.vel[1] + v[1]];
+                d.vel = add(d.vel, v);
             }
         }
     }
@@ -221,65 +229,151 @@ impl Region {
 
     fn width(&self) -> Vector {
         let [lo, hi] = self.corners;
-        [hi[0] - lo[0], hi[1] - lo[1]]
+        sub(hi, lo)
     }
 }
 
-/// A square lattice of `group.count` sites filling the region, its aspect ratio near the region's.
+/// A square lattice of `group.count` sites filling the region, its aspect ratio near the region's (spheres: a
+/// simple cubic one).
 fn place_lattice(group: &Particles, region: &Region, placed: &mut Vec<DiscInit>) -> Result<(), ConfigError> {
     let (r, n, lo, w) = (group.radius, group.count as usize, region.corners[0], region.width());
-    let most = [(w[0] / (2.0 * r)).floor(), (w[1] / (2.0 * r)).floor()];
-    if most[0] * most[1] < n as f64 {
-        return Err(ConfigError::invalid(
-            region.key("count"),
-            n,
-            format!("at most {} discs of radius {r} on a lattice in a {} × {} region", most[0] * most[1], w[0], w[1]),
-        ));
+    #[cfg(feature = "dim3")]
+    {
+        let most: [usize; 3] = std::array::from_fn(|a| (w[a] / (2.0 * r)).floor() as usize);
+        let Some(count) = lattice_counts(n, w, 1, |k| k.iter().zip(&most).all(|(k, m)| k <= m)) else {
+            return Err(ConfigError::invalid(
+                region.key("count"),
+                n,
+                format!(
+                    "at most {} spheres of radius {r} on a cubic lattice in a {} × {} × {} region",
+                    most.iter().product::<usize>(),
+                    w[0],
+                    w[1],
+                    w[2]
+                ),
+            ));
+        };
+        let a: Vector = std::array::from_fn(|k| w[k] / count[k] as f64);
+        for s in 0..n {
+            let ijk = [s % count[0], (s / count[0]) % count[1], s / (count[0] * count[1])];
+            let pos = std::array::from_fn(|k| lo[k] + (ijk[k] as f64 + 0.5) * a[k]);
+            placed.push(DiscInit { pos, vel: ZERO, radius: r, mass: group.mass });
+        }
+        Ok(())
     }
-    let (mx, my) = (most[0] as usize, most[1] as usize);
-    let mut nx = ((n as f64 * w[0] / w[1]).sqrt().ceil() as usize).clamp(1, mx);
-    let mut ny = n.div_ceil(nx);
-    if ny > my {
-        ny = my;
-        nx = n.div_ceil(ny);
+    #[cfg(not(feature = "dim3"))]
+    {
+        let most = [(w[0] / (2.0 * r)).floor(), (w[1] / (2.0 * r)).floor()];
+        if most[0] * most[1] < n as f64 {
+            return Err(ConfigError::invalid(
+                region.key("count"),
+                n,
+                format!(
+                    "at most {} discs of radius {r} on a lattice in a {} × {} region",
+                    most[0] * most[1],
+                    w[0],
+                    w[1]
+                ),
+            ));
+        }
+        let (mx, my) = (most[0] as usize, most[1] as usize);
+        let mut nx = ((n as f64 * w[0] / w[1]).sqrt().ceil() as usize).clamp(1, mx);
+        let mut ny = n.div_ceil(nx);
+        if ny > my {
+            ny = my;
+            nx = n.div_ceil(ny);
+        }
+        let a = [w[0] / nx as f64, w[1] / ny as f64];
+        for s in 0..n {
+            let (ix, iy) = (s % nx, s / nx);
+            let pos = [lo[0] + (ix as f64 + 0.5) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
+            placed.push(DiscInit { pos, vel: ZERO, radius: r, mass: group.mass });
+        }
+        Ok(())
     }
-    let a = [w[0] / nx as f64, w[1] / ny as f64];
-    for s in 0..n {
-        let (ix, iy) = (s % nx, s / nx);
-        let pos = [lo[0] + (ix as f64 + 0.5) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
-        placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
-    }
-    Ok(())
 }
 
-/// Rows of `nx` sites, alternate rows shifted by half a spacing; `nx` from the ideal aspect ratio.
+/// Spheres: unit cells per axis for `n` sites, `per_cell` to a cell, the cells as near cubic as the region
+/// allows: the smallest counts in proportion to the region's sides that hold `n` sites and that `fits` accepts.
+#[cfg(feature = "dim3")]
+fn lattice_counts(n: usize, w: Vector, per_cell: usize, fits: impl Fn(&[usize; 3]) -> bool) -> Option<[usize; 3]> {
+    let cells = n.div_ceil(per_cell) as f64;
+    let side = (w[0] * w[1] * w[2] / cells).cbrt();
+    // Grow the cell count from the proportional guess until it holds n sites.
+    let mut scale = 1.0;
+    for _ in 0..200 {
+        let count: [usize; 3] = std::array::from_fn(|a| ((w[a] / (side * scale)).round() as usize).max(1));
+        if count.iter().product::<usize>() * per_cell >= n {
+            return fits(&count).then_some(count);
+        }
+        scale *= 0.99;
+    }
+    None
+}
+
+/// Rows of `nx` sites, alternate rows shifted by half a spacing; `nx` from the ideal aspect ratio. Spheres: the
+/// face-centred cubic lattice (its (111) planes are the discs' triangular lattice), four sites per unit cell, the
+/// cells as near cubic as the region allows, so that N = 4k³ fills a periodic cube exactly.
 fn place_hexagonal(group: &Particles, region: &Region, placed: &mut Vec<DiscInit>) -> Result<(), ConfigError> {
     let (r, n, lo, w) = (group.radius, group.count as usize, region.corners[0], region.width());
-    let ideal = (n as f64 * w[0] * (3f64.sqrt() / 2.0) / w[1]).sqrt();
-    let nx = (ideal.round() as usize).max(1);
-    let ny = n.div_ceil(nx).next_multiple_of(2);
-    let a = [w[0] / nx as f64, w[1] / ny as f64];
-    let closest = a[0].min((0.25 * a[0] * a[0] + a[1] * a[1]).sqrt());
-    if closest < 2.0 * r * (1.0 - 1e-12) {
-        return Err(ConfigError::invalid(
-            region.key("count"),
-            n,
-            format!(
-                "fewer discs: a hexagonal lattice of {n} discs of radius {r} in a {} × {} region has sites \
+    #[cfg(feature = "dim3")]
+    {
+        // Nearest sites are half a face diagonal apart.
+        let spacing = |c: &[usize; 3]| {
+            let a: [f64; 3] = std::array::from_fn(|k| w[k] / c[k] as f64);
+            (0..3).flat_map(|i| (i + 1..3).map(move |j| 0.5 * a[i].hypot(a[j]))).fold(f64::INFINITY, f64::min)
+        };
+        let fits = |c: &[usize; 3]| spacing(c) >= 2.0 * r * (1.0 - 1e-12);
+        let Some(count) = lattice_counts(n, w, 4, fits) else {
+            return Err(ConfigError::invalid(
+                region.key("count"),
+                n,
+                format!(
+                    "fewer spheres: a face-centred cubic lattice of {n} spheres of radius {r} does not fit a \
+                     {} × {} × {} region",
+                    w[0], w[1], w[2]
+                ),
+            ));
+        };
+        let a: Vector = std::array::from_fn(|k| w[k] / count[k] as f64);
+        const BASIS: [[f64; 3]; 4] = [[0.25, 0.25, 0.25], [0.75, 0.75, 0.25], [0.75, 0.25, 0.75], [0.25, 0.75, 0.75]];
+        for s in 0..n {
+            let cell = s / 4;
+            let ijk = [cell % count[0], (cell / count[0]) % count[1], cell / (count[0] * count[1])];
+            let b = BASIS[s % 4];
+            let pos = std::array::from_fn(|k| lo[k] + (ijk[k] as f64 + b[k]) * a[k]);
+            placed.push(DiscInit { pos, vel: ZERO, radius: r, mass: group.mass });
+        }
+        Ok(())
+    }
+    #[cfg(not(feature = "dim3"))]
+    {
+        let ideal = (n as f64 * w[0] * (3f64.sqrt() / 2.0) / w[1]).sqrt();
+        let nx = (ideal.round() as usize).max(1);
+        let ny = n.div_ceil(nx).next_multiple_of(2);
+        let a = [w[0] / nx as f64, w[1] / ny as f64];
+        let closest = a[0].min((0.25 * a[0] * a[0] + a[1] * a[1]).sqrt());
+        if closest < 2.0 * r * (1.0 - 1e-12) {
+            return Err(ConfigError::invalid(
+                region.key("count"),
+                n,
+                format!(
+                    "fewer discs: a hexagonal lattice of {n} discs of radius {r} in a {} × {} region has sites \
                  {closest:.6} apart (needs {})",
-                w[0],
-                w[1],
-                2.0 * r
-            ),
-        ));
+                    w[0],
+                    w[1],
+                    2.0 * r
+                ),
+            ));
+        }
+        for s in 0..n {
+            let (ix, iy) = (s % nx, s / nx);
+            let shift = if iy % 2 == 1 { 0.5 } else { 0.0 };
+            let pos = [lo[0] + (ix as f64 + 0.25 + shift) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
+            placed.push(DiscInit { pos, vel: ZERO, radius: r, mass: group.mass });
+        }
+        Ok(())
     }
-    for s in 0..n {
-        let (ix, iy) = (s % nx, s / nx);
-        let shift = if iy % 2 == 1 { 0.5 } else { 0.0 };
-        let pos = [lo[0] + (ix as f64 + 0.25 + shift) * a[0], lo[1] + (iy as f64 + 0.5) * a[1]];
-        placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
-    }
-    Ok(())
 }
 
 /// Random sequential addition: up to [`RANDOM_TRIES`] uniform positions per disc, the first free one kept.
@@ -296,32 +390,32 @@ fn place_random(
     let margin = |a: usize| {
         if periodic[a] && !region.explicit { 0.0 } else { r }
     };
-    let span = [(lo[0] + margin(0), hi[0] - margin(0)), (lo[1] + margin(1), hi[1] - margin(1))];
-    if span[0].1 < span[0].0 || span[1].1 < span[1].0 {
+    let span: [(f64, f64); DIM] = std::array::from_fn(|a| (lo[a] + margin(a), hi[a] - margin(a)));
+    if span.iter().any(|s| s.1 < s.0) {
         return Err(ConfigError::invalid(region.key("radius"), r, "a radius that fits inside the region"));
     }
     for _ in 0..n {
         let free = (0..RANDOM_TRIES).find_map(|_| {
-            let pos = [
-                span[0].0 + rng.random::<f64>() * (span[0].1 - span[0].0),
-                span[1].0 + rng.random::<f64>() * (span[1].1 - span[1].0),
-            ];
+            let pos: Vector = std::array::from_fn(|a| span[a].0 + rng.random::<f64>() * (span[a].1 - span[a].0));
             hash.is_free(placed, pos, r, scene).then_some(pos)
         });
         let Some(pos) = free else {
-            let [w, h] = region.width();
-            let phi = n as f64 * std::f64::consts::PI * r * r / (w * h);
+            let volume: f64 = region.width().iter().product();
+            #[cfg(not(feature = "dim3"))]
+            let (phi, what, jam) = (n as f64 * std::f64::consts::PI * r * r / volume, "area", 0.547);
+            #[cfg(feature = "dim3")]
+            let (phi, what, jam) = (n as f64 * 4.0 / 3.0 * std::f64::consts::PI * r * r * r / volume, "volume", 0.385);
             return Err(ConfigError::invalid(
                 region.key("count"),
                 n,
                 format!(
-                    "fewer discs: random placement failed after {RANDOM_TRIES} tries at area fraction {phi:.3} \
-                     (random addition jams near 0.547); use placement = \"lattice\""
+                    "fewer discs: random placement failed after {RANDOM_TRIES} tries at {what} fraction {phi:.3} \
+                     (random addition jams near {jam}); use placement = \"lattice\""
                 ),
             ));
         };
         hash.add(placed.len(), pos, scene);
-        placed.push(DiscInit { pos, vel: [0.0; 2], radius: r, mass: group.mass });
+        placed.push(DiscInit { pos, vel: ZERO, radius: r, mass: group.mass });
     }
     Ok(())
 }
@@ -357,7 +451,7 @@ fn place_from_xyz(
     for s in 0..n {
         placed.push(DiscInit {
             pos: frame.pos[s],
-            vel: frame.vel.as_ref().map_or([0.0; 2], |v| v[s]),
+            vel: frame.vel.as_ref().map_or(ZERO, |v| v[s]),
             radius: frame.radius.as_ref().map_or(group.radius, |r| r[s]),
             mass: group.mass,
         });
@@ -370,31 +464,35 @@ fn place_from_xyz(
 fn thermalise(discs: &mut [DiscInit], temperature: f64, rng: &mut SimRng) {
     for d in discs.iter_mut() {
         let s = (temperature / d.mass).sqrt();
-        let gx: f64 = StandardNormal.sample(rng);
-        let gy: f64 = StandardNormal.sample(rng);
-        d.vel = [s * gx, s * gy];
+        d.vel = std::array::from_fn(|_| {
+            let g: f64 = StandardNormal.sample(rng);
+            s * g
+        });
     }
     if discs.len() < 2 {
         return;
     }
     let mass: f64 = discs.iter().map(|d| d.mass).sum();
-    let mut p = [0.0; 2];
+    let mut p = ZERO;
     for d in discs.iter() {
-        p[0] += d.mass * d.vel[0];
-        p[1] += d.mass * d.vel[1];
+        for (p, v) in p.iter_mut().zip(d.vel) {
+            *p += d.mass * v;
+        }
     }
     let mut twice_ke = 0.0;
     for d in discs.iter_mut() {
-        d.vel[0] -= p[0] / mass;
-        d.vel[1] -= p[1] / mass;
-        twice_ke += d.mass * (d.vel[0] * d.vel[0] + d.vel[1] * d.vel[1]);
+        for (v, p) in d.vel.iter_mut().zip(p) {
+            *v -= p / mass;
+        }
+        twice_ke += d.mass * dot(d.vel, d.vel);
     }
-    let measured = twice_ke / (2.0 * discs.len() as f64);
+    let measured = twice_ke / (DIM as f64 * discs.len() as f64);
     if measured > 0.0 {
         let scale = (temperature / measured).sqrt();
         for d in discs.iter_mut() {
-            d.vel[0] *= scale;
-            d.vel[1] *= scale;
+            for v in &mut d.vel {
+                *v *= scale;
+            }
         }
     }
 }
@@ -410,10 +508,11 @@ struct Placed {
 impl Placed {
     fn new(scene: &Scene, r_max: f64) -> Placed {
         let n = scene.disc_count() as usize;
-        let [w, h] = scene.domain.size;
+        let volume: f64 = scene.domain.size.iter().product();
         // No narrower than a diameter (every overlap within the 3 × 3 cells), and at most about 4 cells per disc
         // plus 10⁶ however small the discs or large the box.
-        let width = (2.0 * r_max).max((w * h / (4 * n + 1_000_000) as f64).sqrt());
+        let per_cell = volume / (4 * n + 1_000_000) as f64;
+        let width = (2.0 * r_max).max(if DIM == 2 { per_cell.sqrt() } else { per_cell.cbrt() });
         let grid = CellGrid::new(scene.domain.origin, scene.domain.size, scene.domain.periodic_axes(), width, n);
         Placed { grid, links: vec![NIL; n] }
     }
@@ -422,7 +521,7 @@ impl Placed {
     fn cell(&self, pos: Vector, scene: &Scene) -> crate::engine::Cell {
         let (o, l, periodic) = (scene.domain.origin, scene.domain.size, scene.domain.periodic_axes());
         let wrap = |a: usize| if periodic[a] { o[a] + (pos[a] - o[a]).rem_euclid(l[a]) } else { pos[a] };
-        self.grid.locate([wrap(0), wrap(1)])
+        self.grid.locate(std::array::from_fn(wrap))
     }
 
     fn add(&mut self, i: usize, pos: Vector, scene: &Scene) {
@@ -438,8 +537,8 @@ impl Placed {
         self.grid.stencil(self.cell(pos, scene)).for_each(|flat, _| {
             self.grid.for_each_member(flat, &self.links, |j, _| {
                 let q = placed[j];
-                let d = [image(0, pos[0] - q.pos[0]), image(1, pos[1] - q.pos[1])];
-                free &= d[0].hypot(d[1]) >= r + q.radius;
+                let d: Vector = std::array::from_fn(|a| image(a, pos[a] - q.pos[a]));
+                free &= norm(d) >= r + q.radius;
             });
         });
         free

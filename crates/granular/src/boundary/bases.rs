@@ -7,9 +7,9 @@ use super::wall::{
     validate_plane,
 };
 use super::{Base, Boundary, DiscState, DomainInfo, Drive, Hit, SinusoidContact, advance_phase, check_given, fill};
-use crate::types::{BaseLaw, ConfigError, SimRng, check_positive, check_range, math::Vector};
+use crate::types::math::{UNIT_UP, Vector, ZERO};
+use crate::types::{BaseLaw, ConfigError, SimRng, check_positive, check_range};
 use rand::RngExt;
-use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -38,7 +38,7 @@ macro_rules! is_a_base {
 }
 
 fn up() -> Vector {
-    [0.0, 1.0]
+    UNIT_UP
 }
 
 /// Roundoff scale of a contact search near this base.
@@ -98,7 +98,7 @@ impl Default for VibratingBase {
     /// At the origin, facing up, elastic, smooth, phase 0; amplitude and frequency [`unset`](super::unset).
     fn default() -> Self {
         VibratingBase {
-            point: [0.0; 2],
+            point: ZERO,
             normal: up(),
             amplitude: super::unset(),
             omega: super::unset(),
@@ -387,7 +387,7 @@ impl Default for StochasticBase {
     /// [`unset`](super::unset), for a scenario's drive to give.
     fn default() -> Self {
         StochasticBase {
-            point: [0.0; 2],
+            point: ZERO,
             normal: up(),
             amplitude: super::unset(),
             omega: super::unset(),
@@ -489,7 +489,7 @@ pub struct ThermalBase {
 impl Default for ThermalBase {
     /// At the origin, facing up; temperature [`unset`](super::unset), for a scenario's drive to give.
     fn default() -> Self {
-        ThermalBase { point: [0.0; 2], normal: up(), temperature: super::unset() }
+        ThermalBase { point: ZERO, normal: up(), temperature: super::unset() }
     }
 }
 
@@ -517,15 +517,11 @@ impl Boundary for ThermalBase {
     fn collide(&mut self, disc: &mut DiscState, _now: f64, rng: &mut SimRng) {
         let t = self.temperature / disc.mass;
         let vn = (-2.0 * t * (1.0 - rng.random::<f64>()).ln()).sqrt();
-        let g: f64 = StandardNormal.sample(rng);
-        let vt = t.sqrt() * g;
-        let n = self.normal;
-        disc.vel = [vn * n[0] - vt * n[1], vn * n[1] + vt * n[0]];
+        disc.vel = super::wall::thermal_departure(self.normal, vn, t, rng);
         // A rough disc leaves with its spin thermalised too (variance T_w/I): a thermal wall sets every degree of
         // freedom (smooth discs, inertia 0, draw nothing, so their trajectories are those of before rough discs).
         if disc.inertia > 0.0 {
-            let w: f64 = StandardNormal.sample(rng);
-            disc.omega = (self.temperature / disc.inertia).sqrt() * w;
+            disc.omega = super::wall::gaussian_spin((self.temperature / disc.inertia).sqrt(), rng);
         }
     }
 
@@ -576,7 +572,7 @@ impl Default for SawtoothBase {
     /// give.
     fn default() -> Self {
         SawtoothBase {
-            point: [0.0; 2],
+            point: ZERO,
             normal: up(),
             speed: super::unset(),
             restitution: 1.0,

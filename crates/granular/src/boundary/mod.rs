@@ -8,11 +8,14 @@ use crate::types::{DiscState, DomainInfo, Hit};
 
 mod bases;
 mod drive;
+// parry2d's shapes; the 3D shapes (parry3d's half-space, cuboid, ball, cylinder, mesh) are not written yet.
+#[cfg(not(feature = "dim3"))]
 mod shapes;
 mod wall;
 
 pub use bases::{SawtoothBase, StochasticBase, ThermalBase, VibratingBase, VibratingBaseSmallAmplitude, Weighting};
 pub use drive::{Base, Drive, advance_phase, base_named, check_given, deserialize_base, fill, is_unset, unset};
+#[cfg(not(feature = "dim3"))]
 pub use shapes::{BallWall, CompoundWall, CuboidWall, Part, PolylineWall, SegmentWall, Side};
 pub use wall::{SideKey, Wall};
 

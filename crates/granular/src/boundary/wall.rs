@@ -1,7 +1,8 @@
 use super::{Boundary, BoxSide, DiscState, DomainInfo, Hit};
 use crate::kernels::outward_crossing;
-use crate::types::math::Vector;
+use crate::types::math::{DIM, Spin, UNIT_UP, Vector, ZERO, norm, sub};
 use crate::types::{ConfigError, SimRng, check_finite_vector, check_range};
+use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
 /// Static flat wall through `point` with unit normal `normal` pointing into the domain; restitution e_w.
@@ -29,9 +30,9 @@ pub struct Wall {
 }
 
 impl Default for Wall {
-    /// The floor y = 0 facing up, elastic, smooth, its side found from its normal.
+    /// The floor (y = 0, spheres z = 0) facing up, elastic, smooth, its side found from its normal.
     fn default() -> Self {
-        Wall { point: [0.0; 2], normal: [0.0, 1.0], restitution: 1.0, side: None, tangential_restitution: None }
+        Wall { point: ZERO, normal: UNIT_UP, restitution: 1.0, side: None, tangential_restitution: None }
     }
 }
 
@@ -57,7 +58,7 @@ pub(super) fn plane_hit(point: Vector, normal: Vector, disc: &DiscState, gravity
 
 /// Signed clearance (r − p)·n̂ − R of a disc from a flat face.
 pub(super) fn plane_clearance(point: Vector, normal: Vector, pos: Vector, radius: f64) -> f64 {
-    (pos[0] - point[0]) * normal[0] + (pos[1] - point[1]) * normal[1] - radius
+    dot(sub(pos, point), normal) - radius
 }
 
 /// The one dot product (types::math), for the walls and bases.
@@ -71,8 +72,9 @@ pub(super) fn moving_wall_impact(vn: f64, wall: f64, e: f64) -> f64 {
 /// Set the disc's velocity along the unit `normal` to `vn`, keeping its tangential velocity.
 pub(super) fn set_normal_velocity(disc: &mut DiscState, normal: Vector, vn: f64) {
     let dv = vn - dot(disc.vel, normal);
-    disc.vel[0] += dv * normal[0];
-    disc.vel[1] += dv * normal[1];
+    for (v, n) in disc.vel.iter_mut().zip(normal) {
+        *v += dv * n;
+    }
 }
 
 /// One impact on a wall moving at `wall` along the unit `normal` ([`moving_wall_impact`]).
@@ -97,20 +99,50 @@ pub(super) fn check_tangential(key: &str, tangential: Option<f64>) -> Result<(),
     }
 }
 
+/// The velocity a particle leaves a thermal wall of unit normal `n` with: `vn` along n̂ and a Gaussian of variance
+/// `t` along the wall (a disc's one tangent; a sphere's two, from [`crate::types::math::tangents`]).
+pub(super) fn thermal_departure(n: Vector, vn: f64, t: f64, rng: &mut SimRng) -> Vector {
+    #[cfg(not(feature = "dim3"))]
+    {
+        let g: f64 = StandardNormal.sample(rng);
+        let vt = t.sqrt() * g;
+        [vn * n[0] - vt * n[1], vn * n[1] + vt * n[0]]
+    }
+    #[cfg(feature = "dim3")]
+    {
+        let [t1, t2] = crate::types::math::tangents(n);
+        let (g1, g2): (f64, f64) = (StandardNormal.sample(rng), StandardNormal.sample(rng));
+        std::array::from_fn(|a| vn * n[a] + t.sqrt() * (g1 * t1[a] + g2 * t2[a]))
+    }
+}
+
+/// A Gaussian spin of standard deviation `s` per component.
+pub(super) fn gaussian_spin(s: f64, rng: &mut SimRng) -> Spin {
+    #[cfg(not(feature = "dim3"))]
+    {
+        let w: f64 = StandardNormal.sample(rng);
+        s * w
+    }
+    #[cfg(feature = "dim3")]
+    {
+        std::array::from_fn(|_| s * Distribution::<f64>::sample(&StandardNormal, rng))
+    }
+}
+
 /// Unit vector along `v` (which validation has checked to be non-zero).
 pub(super) fn unit(v: Vector) -> Vector {
-    let l = v[0].hypot(v[1]);
-    [v[0] / l, v[1] / l]
+    let l = norm(v);
+    std::array::from_fn(|a| v[a] / l)
 }
 
 /// Validate a base or wall placement: a finite point and a finite, non-zero normal.
 pub(super) fn validate_plane(key: &str, point: Vector, normal: Vector) -> Result<(), ConfigError> {
     check_finite_vector(&format!("{key}.point"), point)?;
     check_finite_vector(&format!("{key}.normal"), normal)?;
-    if normal == [0.0, 0.0] {
+    if normal == ZERO {
         return Err(ConfigError::invalid(
             format!("{key}.normal"),
-            "[0, 0]",
+            if DIM == 2 { "[0, 0]" } else { "[0, 0, 0]" },
             "a non-zero vector pointing into the domain",
         ));
     }

@@ -1,7 +1,7 @@
 //! Scene files: TOML → [`Scene`] (plain data), with `--set` overrides and validation.
 //!
 //! A resolved scene serialises back to TOML that is itself a valid input (`granular config show`).
-use crate::types::math::Vector;
+use crate::types::math::{AXES, DIM, UP, Vector};
 use crate::types::{ConfigError, check_finite_vector, check_positive, check_range};
 
 use crate::boundary::Boundary;
@@ -53,8 +53,24 @@ dyn_clone::clone_trait_object!(Scenario);
 pub enum Axis {
     /// The horizontal axis.
     X,
-    /// The vertical axis (gravity usually points along −y).
+    /// The vertical axis of discs (gravity usually points along −y), the second horizontal axis of spheres.
     Y,
+    /// Spheres: the vertical axis (gravity usually points along −z).
+    #[cfg(feature = "dim3")]
+    Z,
+}
+
+/// The axes in order.
+#[cfg(not(feature = "dim3"))]
+const ALL_AXES: [Axis; DIM] = [Axis::X, Axis::Y];
+/// The axes in order.
+#[cfg(feature = "dim3")]
+const ALL_AXES: [Axis; DIM] = [Axis::X, Axis::Y, Axis::Z];
+
+/// `[a, b]` (`[a, b, c]` for spheres), each component as `{}` prints it.
+pub fn fmt_vector(v: Vector) -> String {
+    let parts: Vec<String> = v.iter().map(|c| c.to_string()).collect();
+    format!("[{}]", parts.join(", "))
 }
 
 /// The simulation box. `Default`: no size (set it), origin at 0, no periodic axis, no gravity, default cells.
@@ -86,8 +102,8 @@ pub struct Domain {
 
 impl Domain {
     /// Periodicity per axis.
-    pub fn periodic_axes(&self) -> [bool; 2] {
-        [self.periodic.contains(&Axis::X), self.periodic.contains(&Axis::Y)]
+    pub fn periodic_axes(&self) -> [bool; DIM] {
+        ALL_AXES.map(|a| self.periodic.contains(&a))
     }
 }
 
@@ -98,10 +114,14 @@ pub enum Placement {
     /// A square lattice filling the region.
     Lattice,
     /// A triangular (hexagonal close-packed) lattice filling the region, an even number of rows so that it tiles
-    /// a periodic box; reaches area fractions up to π/(2√3) ≈ 0.9069.
+    /// a periodic box; reaches area fractions up to π/(2√3) ≈ 0.9069. Spheres: the face-centred cubic lattice,
+    /// whose (111) planes are that triangular lattice (volume fractions up to π/(3√2) ≈ 0.7405).
     Hexagonal,
     /// Uniformly random, non-overlapping (random sequential addition).
     Random,
+    /// Spheres: the face-centred cubic lattice (what `hexagonal` places for spheres, by its own name).
+    #[cfg(feature = "dim3")]
+    Fcc,
     /// Positions (and velocities and radii, when present) from an extended-XYZ file.
     Xyz(PathBuf),
 }
@@ -297,8 +317,9 @@ impl Scene {
     /// Check every value against what the engine allows, naming the key.
     pub fn validate(&self) -> Result<(), ConfigError> {
         let d = &self.domain;
-        check_positive("domain.size[0]", d.size[0])?;
-        check_positive("domain.size[1]", d.size[1])?;
+        for (a, &l) in d.size.iter().enumerate() {
+            check_positive(&format!("domain.size[{a}]"), l)?;
+        }
         check_finite_vector("domain.origin", d.origin)?;
         check_finite_vector("domain.gravity", d.gravity)?;
         if let Some(c) = d.cell_size {
@@ -310,11 +331,14 @@ impl Scene {
             if let Some(cap) = rows.cap {
                 check_range("domain.cell_rows.cap", cap, rows.base, f64::MAX)?;
             }
-            if d.periodic_axes()[1] {
+            if d.periodic_axes()[UP] {
+                let up = AXES[UP];
                 return Err(ConfigError::invalid(
                     "domain.cell_rows",
                     format!("{{ base = {}, growth = {} }}", rows.base, rows.growth),
-                    "graded rows only along a non-periodic y: drop \"y\" from domain.periodic or drop cell_rows",
+                    format!(
+                        "graded rows only along a non-periodic {up}: drop \"{up}\" from domain.periodic or drop cell_rows"
+                    ),
                 ));
             }
         }
@@ -348,11 +372,15 @@ impl Scene {
             if let Some([lo, hi]) = p.region {
                 check_finite_vector(&key("region[0]"), lo)?;
                 check_finite_vector(&key("region[1]"), hi)?;
-                if !(hi[0] > lo[0] && hi[1] > lo[1]) {
+                if !(0..DIM).all(|a| hi[a] > lo[a]) {
                     return Err(ConfigError::invalid(
                         key("region"),
-                        format!("[[{}, {}], [{}, {}]]", lo[0], lo[1], hi[0], hi[1]),
-                        "[[x0, y0], [x1, y1]] with x1 > x0 and y1 > y0",
+                        format!("[{}, {}]", fmt_vector(lo), fmt_vector(hi)),
+                        if DIM == 2 {
+                            "[[x0, y0], [x1, y1]] with x1 > x0 and y1 > y0"
+                        } else {
+                            "[[x0, y0, z0], [x1, y1, z1]] with x1 > x0, y1 > y0 and z1 > z0"
+                        },
                     ));
                 }
             }
@@ -365,11 +393,11 @@ impl Scene {
         let width = diameter.max(d.cell_size.unwrap_or(0.0));
         // Graded rows are no thinner than their base (at least a diameter): at most that many more rows.
         let row = d.cell_rows.map_or(width, |r| r.base.max(diameter).min(width));
-        let cells = (d.size[0] / width).floor().max(1.0) * (d.size[1] / row).floor().max(1.0);
+        let cells: f64 = (0..DIM).map(|a| (d.size[a] / if a == UP { row } else { width }).floor().max(1.0)).product();
         if cells > MAX_CELLS {
             return Err(ConfigError::invalid(
                 "domain.size",
-                format!("[{:?}, {:?}]", d.size[0], d.size[1]),
+                format!("{:?}", d.size),
                 format!(
                     "a domain of at most {MAX_CELLS:e} cells of width {width}{} (this one needs {cells:.3e}); \
                      shrink it or set a larger domain.cell_size",
@@ -379,17 +407,17 @@ impl Scene {
         }
         for (k, p) in self.particles.iter().enumerate() {
             if let Some([lo, hi]) = p.region {
-                let inside = (0..2).all(|a| lo[a] >= d.origin[a] - 1e-9 && hi[a] <= d.origin[a] + d.size[a] + 1e-9);
+                let inside = (0..DIM).all(|a| lo[a] >= d.origin[a] - 1e-9 && hi[a] <= d.origin[a] + d.size[a] + 1e-9);
                 if !inside {
+                    let top = crate::types::math::add(d.origin, d.size);
                     return Err(ConfigError::invalid(
                         format!("particles[{k}].region"),
-                        format!("[[{}, {}], [{}, {}]]", lo[0], lo[1], hi[0], hi[1]),
+                        format!("[{}, {}]", fmt_vector(lo), fmt_vector(hi)),
                         format!(
-                            "a rectangle inside the domain [[{}, {}], [{}, {}]]",
-                            d.origin[0],
-                            d.origin[1],
-                            d.origin[0] + d.size[0],
-                            d.origin[1] + d.size[1]
+                            "a {} inside the domain [{}, {}]",
+                            if DIM == 2 { "rectangle" } else { "box" },
+                            fmt_vector(d.origin),
+                            fmt_vector(top)
                         ),
                     ));
                 }

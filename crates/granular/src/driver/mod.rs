@@ -49,6 +49,7 @@ pub enum RunError {
     Restore(#[from] RestoreError),
     /// A theory with no answer for the parameters given.
     #[error(transparent)]
+    #[cfg(not(feature = "dim3"))]
     Theory(#[from] crate::theory::TheoryError),
     /// A picture (PNG, PDF, GIF frame) that could not be made or written.
     #[error(transparent)]

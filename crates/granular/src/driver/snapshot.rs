@@ -5,6 +5,7 @@ use super::*;
 use crate::config::SnapshotFormat;
 use crate::output::gsd;
 use crate::types::DiscState;
+use crate::types::math::Spin;
 
 /// The run's GSD trajectory, in `snapshots/`.
 pub const TRAJECTORY: &str = "trajectory.gsd";
@@ -12,7 +13,7 @@ pub const TRAJECTORY: &str = "trajectory.gsd";
 /// The GSD chunks of snapshot `step` of `sim` (the attributes with the first frame of a file).
 fn gsd_frame(sim: &dyn SimView, step: u64, attributes: bool) -> Vec<gsd::Chunk> {
     let (info, rows, omega) = snapshot_rows(sim);
-    let spin: Vec<(f64, f64)> = omega.iter().enumerate().map(|(i, &w)| (w, sim.moment_of_inertia(i))).collect();
+    let spin: Vec<(Spin, f64)> = omega.iter().enumerate().map(|(i, &w)| (w, sim.moment_of_inertia(i))).collect();
     gsd::disc_chunks(&gsd::DiscFrame {
         step,
         time: info.time,
@@ -31,7 +32,7 @@ fn io_error(path: &Path) -> impl Fn(std::io::Error) -> RunError + '_ {
 }
 
 /// What a snapshot holds: the frame's header and each disc's position, velocity, radius and mass now.
-fn snapshot_rows(sim: &dyn SimView) -> (xyz::FrameInfo, Vec<vtk::DiscRow>, Vec<f64>) {
+fn snapshot_rows(sim: &dyn SimView) -> (xyz::FrameInfo, Vec<vtk::DiscRow>, Vec<Spin>) {
     let d = sim.domain();
     let info = xyz::FrameInfo {
         time: sim.time(),

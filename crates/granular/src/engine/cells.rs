@@ -9,7 +9,7 @@
 //! index of the next disc in its cell ([`Member`]), so walking a cell reads only the records the neighbour test
 //! needs anyway, and the grid costs 4 bytes per cell plus 8 per disc.
 
-use crate::types::math::Vector;
+use crate::types::math::{DIM, UP, Vector};
 
 /// End of a cell's member list.
 pub const NIL: u32 = u32::MAX;
@@ -32,47 +32,77 @@ impl Member for u32 {
     }
 }
 
-/// Cell coordinates (column, row).
-pub type Cell = [u32; 2];
+/// Cell coordinates (column, row; column, row, layer for spheres, the layer along the vertical z).
+pub type Cell = [u32; DIM];
 
 /// Cell grid over a rectangular domain, with intrusive per-cell member lists.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct CellGrid {
     origin: Vector,
     length: Vector,
-    count: [usize; 2],
+    count: [usize; DIM],
     width: Vector,
-    periodic: [bool; 2],
+    periodic: [bool; DIM],
     /// Faces along each axis: `count + 1` positions, `origin + k × width` on a uniform axis.
-    edges: [Vec<f64>; 2],
+    edges: [Vec<f64>; DIM],
     /// Whether the rows are graded (their faces found by search in `edges`, not by division).
     graded: bool,
     head: Vec<u32>,
     cell_of: Vec<Cell>,
 }
 
-/// Cells around one cell: flat index = row offset + column, each with the image shift of its members.
+/// Cells around one cell: flat index = (layer offset +) row offset + column, each with the image shift of its
+/// members.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stencil {
     /// Column index and x shift.
     pub columns: [(usize, f64); 3],
     /// Row offset (row × columns per row) and y shift.
     pub rows: [(usize, f64); 3],
+    /// Spheres: layer offset (layer × cells per layer) and z shift.
+    #[cfg(feature = "dim3")]
+    pub layers: [(usize, f64); 3],
     /// Columns in use (1 when a narrow periodic axis has a single cell, else up to 3).
     pub ncol: u8,
     /// Rows in use (as `ncol`).
     pub nrow: u8,
+    /// Spheres: layers in use (as `ncol`).
+    #[cfg(feature = "dim3")]
+    pub nlay: u8,
 }
 
 impl Stencil {
+    #[cfg(not(feature = "dim3"))]
     const EMPTY: Stencil = Stencil { columns: [(0, 0.0); 3], rows: [(0, 0.0); 3], ncol: 0, nrow: 0 };
+    #[cfg(feature = "dim3")]
+    const EMPTY: Stencil =
+        Stencil { columns: [(0, 0.0); 3], rows: [(0, 0.0); 3], layers: [(0, 0.0); 3], ncol: 0, nrow: 0, nlay: 0 };
+
+    /// The lines along `axis` and how many are in use.
+    #[cfg(feature = "dim3")]
+    fn axis_mut(&mut self, axis: usize) -> (&mut [(usize, f64); 3], &mut u8) {
+        match axis {
+            0 => (&mut self.columns, &mut self.ncol),
+            2 => (&mut self.layers, &mut self.nlay),
+            _ => (&mut self.rows, &mut self.nrow),
+        }
+    }
 
     /// Visit each stencil cell with its image shift.
     #[inline(always)]
     pub fn for_each(&self, mut visit: impl FnMut(u32, Vector)) {
+        #[cfg(not(feature = "dim3"))]
         for &(row, sy) in &self.rows[..self.nrow as usize] {
             for &(col, sx) in &self.columns[..self.ncol as usize] {
                 visit((row + col) as u32, [sx, sy]);
+            }
+        }
+        #[cfg(feature = "dim3")]
+        for &(layer, sz) in &self.layers[..self.nlay as usize] {
+            for &(row, sy) in &self.rows[..self.nrow as usize] {
+                for &(col, sx) in &self.columns[..self.ncol as usize] {
+                    visit((layer + row + col) as u32, [sx, sy, sz]);
+                }
             }
         }
     }
@@ -88,6 +118,9 @@ pub enum Around {
         flat: u32,
         /// Cells per row.
         row: u32,
+        /// Spheres: cells per layer.
+        #[cfg(feature = "dim3")]
+        layer: u32,
     },
     /// Cells listed with their image shifts: a cell on an edge of the grid (wrapped or cut there), or the cells
     /// that entered a stencil.
@@ -99,10 +132,21 @@ impl Around {
     #[inline(always)]
     pub fn for_each(&self, mut visit: impl FnMut(u32, Vector)) {
         match *self {
+            #[cfg(not(feature = "dim3"))]
             Around::Interior { flat, row } => {
                 for centre in [flat - row, flat, flat + row] {
                     for c in [centre - 1, centre, centre + 1] {
                         visit(c, [0.0, 0.0]);
+                    }
+                }
+            }
+            #[cfg(feature = "dim3")]
+            Around::Interior { flat, row, layer } => {
+                for plane in [flat - layer, flat, flat + layer] {
+                    for centre in [plane - row, plane, plane + row] {
+                        for c in [centre - 1, centre, centre + 1] {
+                            visit(c, [0.0; DIM]);
+                        }
                     }
                 }
             }
@@ -115,14 +159,14 @@ impl CellGrid {
     /// Grid over [origin, origin + length) with cells no narrower than `min_width`, for `discs` discs.
     ///
     /// A periodic axis needs at least three cells so that the 3 × 3 stencil holds no cell twice.
-    pub fn new(origin: Vector, length: Vector, periodic: [bool; 2], min_width: f64, discs: usize) -> Self {
-        let mut count = [1usize; 2];
-        let mut width = [0.0; 2];
-        for a in 0..2 {
+    pub fn new(origin: Vector, length: Vector, periodic: [bool; DIM], min_width: f64, discs: usize) -> Self {
+        let mut count = [1usize; DIM];
+        let mut width = [0.0; DIM];
+        for a in 0..DIM {
             count[a] = ((length[a] / min_width).floor() as usize).max(1);
             width[a] = length[a] / count[a] as f64;
         }
-        let edges = [0, 1].map(|a| (0..=count[a]).map(|k| origin[a] + k as f64 * width[a]).collect());
+        let edges = std::array::from_fn(|a| (0..=count[a]).map(|k| origin[a] + k as f64 * width[a]).collect());
         CellGrid {
             origin,
             length,
@@ -131,8 +175,8 @@ impl CellGrid {
             periodic,
             edges,
             graded: false,
-            head: vec![NIL; count[0] * count[1]],
-            cell_of: vec![[u32::MAX; 2]; discs],
+            head: vec![NIL; count.iter().product()],
+            cell_of: vec![[u32::MAX; DIM]; discs],
         }
     }
 
@@ -146,10 +190,10 @@ impl CellGrid {
         debug_assert!(self.head.iter().all(|&h| h == NIL), "rows are graded before any disc is inserted");
         let cap = cap.unwrap_or(self.width[0]).max(min_height);
         let base = base.max(min_height).min(cap);
-        if self.periodic[1] || (base >= self.width[0] && cap <= self.width[0]) {
+        if self.periodic[UP] || (base >= self.width[0] && cap <= self.width[0]) {
             return self;
         }
-        let (lo, top) = (self.origin[1], self.origin[1] + self.length[1]);
+        let (lo, top) = (self.origin[UP], self.origin[UP] + self.length[UP]);
         let mut edges = vec![lo];
         let (mut y, mut h) = (lo, base);
         while y + h < top {
@@ -159,24 +203,24 @@ impl CellGrid {
         }
         // The top row runs to +∞ (an open axis): its nominal upper face is the domain's top.
         edges.push(top);
-        self.count[1] = edges.len() - 1;
-        self.edges[1] = edges;
+        self.count[UP] = edges.len() - 1;
+        self.edges[UP] = edges;
         self.graded = true;
-        self.head = vec![NIL; self.count[0] * self.count[1]];
+        self.head = vec![NIL; self.count.iter().product()];
         self
     }
 
     /// Cells along each axis.
-    pub fn count(&self) -> [usize; 2] {
+    pub fn count(&self) -> [usize; DIM] {
         self.count
     }
 
     /// Cell coordinate holding `p` along `axis` (clamped to the grid).
     fn coordinate(&self, axis: usize, p: f64) -> u32 {
-        if axis == 1 && self.graded {
+        if axis == UP && self.graded {
             // The last face not above p: below the floor, row 0; above the top, the top row.
-            let k = self.edges[1].partition_point(|&e| e <= p);
-            return k.saturating_sub(1).min(self.count[1] - 1) as u32;
+            let k = self.edges[UP].partition_point(|&e| e <= p);
+            return k.saturating_sub(1).min(self.count[UP] - 1) as u32;
         }
         let k = ((p - self.origin[axis]) / self.width[axis]).floor();
         if k < 0.0 { 0 } else { (k as usize).min(self.count[axis] - 1) as u32 }
@@ -184,12 +228,19 @@ impl CellGrid {
 
     /// The cell that holds position `pos`.
     pub fn locate(&self, pos: Vector) -> Cell {
-        [self.coordinate(0, pos[0]), self.coordinate(1, pos[1])]
+        std::array::from_fn(|a| self.coordinate(a, pos[a]))
     }
 
     #[inline(always)]
     fn flat(&self, cell: Cell) -> usize {
-        cell[1] as usize * self.count[0] + cell[0] as usize
+        #[cfg(not(feature = "dim3"))]
+        {
+            cell[1] as usize * self.count[0] + cell[0] as usize
+        }
+        #[cfg(feature = "dim3")]
+        {
+            (cell[2] as usize * self.count[1] + cell[1] as usize) * self.count[0] + cell[0] as usize
+        }
     }
 
     /// Cell of disc `i`.
@@ -286,18 +337,43 @@ impl CellGrid {
         let mut st = Stencil::EMPTY;
         st.ncol = self.axis_stencil(0, cell[0] as usize, &mut st.columns) as u8;
         st.nrow = self.axis_stencil(1, cell[1] as usize, &mut st.rows) as u8;
+        #[cfg(feature = "dim3")]
+        {
+            st.nlay = self.axis_stencil(2, cell[2] as usize, &mut st.layers) as u8;
+        }
+        self.stride(&mut st);
+        st
+    }
+
+    /// Turn a stencil's row (and layer) indices into flat offsets.
+    #[inline(always)]
+    fn stride(&self, st: &mut Stencil) {
         for r in &mut st.rows[..st.nrow as usize] {
             r.0 *= self.count[0];
         }
-        st
+        #[cfg(feature = "dim3")]
+        for l in &mut st.layers[..st.nlay as usize] {
+            l.0 *= self.count[0] * self.count[1];
+        }
     }
 
     /// The 3 × 3 cells around `cell`: [`CellGrid::stencil`] without its construction for an interior cell.
     #[inline(always)]
     pub fn around(&self, cell: Cell) -> Around {
-        let [c, r] = [cell[0] as usize, cell[1] as usize];
-        if c > 0 && r > 0 && c + 1 < self.count[0] && r + 1 < self.count[1] {
-            Around::Interior { flat: self.flat(cell) as u32, row: self.count[0] as u32 }
+        #[cfg(not(feature = "dim3"))]
+        let interior = {
+            let [c, r] = [cell[0] as usize, cell[1] as usize];
+            c > 0 && r > 0 && c + 1 < self.count[0] && r + 1 < self.count[1]
+        };
+        #[cfg(feature = "dim3")]
+        let interior = (0..DIM).all(|a| cell[a] > 0 && (cell[a] as usize) + 1 < self.count[a]);
+        if interior {
+            Around::Interior {
+                flat: self.flat(cell) as u32,
+                row: self.count[0] as u32,
+                #[cfg(feature = "dim3")]
+                layer: (self.count[0] * self.count[1]) as u32,
+            }
         } else {
             Around::Listed(self.stencil(cell))
         }
@@ -326,19 +402,30 @@ impl CellGrid {
             None
         };
         let Some(line) = beyond else { return st };
-        let other = 1 - axis;
-        if axis == 0 {
-            st.columns[0] = line;
-            st.ncol = 1;
-            st.nrow = self.axis_stencil(other, cell[other] as usize, &mut st.rows) as u8;
-        } else {
-            st.rows[0] = line;
-            st.nrow = 1;
-            st.ncol = self.axis_stencil(other, cell[other] as usize, &mut st.columns) as u8;
+        #[cfg(not(feature = "dim3"))]
+        {
+            let other = 1 - axis;
+            if axis == 0 {
+                st.columns[0] = line;
+                st.ncol = 1;
+                st.nrow = self.axis_stencil(other, cell[other] as usize, &mut st.rows) as u8;
+            } else {
+                st.rows[0] = line;
+                st.nrow = 1;
+                st.ncol = self.axis_stencil(other, cell[other] as usize, &mut st.columns) as u8;
+            }
         }
-        for r in &mut st.rows[..st.nrow as usize] {
-            r.0 *= self.count[0];
+        #[cfg(feature = "dim3")]
+        for (other, &k) in cell.iter().enumerate() {
+            let (lines, used) = st.axis_mut(other);
+            if other == axis {
+                lines[0] = line;
+                *used = 1;
+            } else {
+                *used = self.axis_stencil(other, k as usize, lines) as u8;
+            }
         }
+        self.stride(&mut st);
         st
     }
 
@@ -374,7 +461,7 @@ impl CellGrid {
     pub fn bytes(&self) -> usize {
         self.head.capacity() * 4
             + self.cell_of.capacity() * std::mem::size_of::<Cell>()
-            + (self.edges[0].capacity() + self.edges[1].capacity()) * 8
+            + self.edges.iter().map(|e| e.capacity()).sum::<usize>() * 8
     }
 }
 

@@ -5,7 +5,7 @@ use super::watch::{STALL_EVENTS_MIN, STALL_EVENTS_PER_DISC};
 use super::{EventKind, EventQueue, FreeFlight, Halt, Next, REBASE_EVENTS_MIN, REBASE_EVENTS_PER_DISC, Simulation};
 use crate::kernels::{impact_geometry, resolve_pair_at};
 use crate::types::Impact;
-use crate::types::math::Vector;
+use crate::types::math::{DIM, Vector, dot, spin_is_finite, spin_squared, sub};
 
 impl<F: FreeFlight> Simulation<F> {
     /// Process the earliest event, whatever its time. Returns `None` if no disc has a future event.
@@ -81,13 +81,10 @@ impl<F: FreeFlight> Simulation<F> {
         self.touch(i);
         self.touch(j);
         let d = &mut self.core.discs;
-        let r = [
-            self.core.grid.minimum_image(0, d[i].pos[0] - d[j].pos[0]),
-            self.core.grid.minimum_image(1, d[i].pos[1] - d[j].pos[1]),
-        ];
+        let r: Vector = std::array::from_fn(|a| self.core.grid.minimum_image(a, d[i].pos[a] - d[j].pos[a]));
         let (mut vi, mut vj) = (d[i].vel, d[j].vel);
         // n̂, v_n and |r| once: the rule is asked with the v_n the impulse then uses.
-        let (n, vn, dist) = impact_geometry(r, [vi[0] - vj[0], vi[1] - vj[1]]);
+        let (n, vn, dist) = impact_geometry(r, sub(vi, vj));
         let since_last = [self.core.now - d[i].last_collision, self.core.now - d[j].last_collision];
         let e = self.rule.restitution(&Impact { normal_speed: vn, since_last, tangential_speed: 0.0 });
         let out = resolve_pair_at(n, vn, dist, [&mut vi, &mut vj], [self.core.mass[i], self.core.mass[j]], e);
@@ -141,17 +138,14 @@ impl<F: FreeFlight> Simulation<F> {
         d[i].collisions = d[i].collisions.wrapping_add(1);
         self.core.last_boundary[i] = self.core.now;
         let m = state.mass;
-        let mut de = 0.5
-            * m
-            * ((state.vel[0] * state.vel[0] + state.vel[1] * state.vel[1])
-                - (before[0] * before[0] + before[1] * before[1]));
+        let mut de = 0.5 * m * (dot(state.vel, state.vel) - dot(before, before));
         if !self.core.spin.is_empty() {
             let w = &mut self.core.spin[i];
-            de += 0.5 * state.inertia * (state.omega * state.omega - *w * *w);
+            de += 0.5 * state.inertia * (spin_squared(state.omega) - spin_squared(*w));
             *w = state.omega;
-            if !state.omega.is_finite() && self.fault.is_none() {
+            if !spin_is_finite(state.omega) && self.fault.is_none() {
                 self.fault = Some(format!(
-                    "the impact of disc {i} on boundary[{b}] ({}) at t = {:.9e} gave a non-finite spin {}",
+                    "the impact of disc {i} on boundary[{b}] ({}) at t = {:.9e} gave a non-finite spin {:?}",
                     self.boundaries[b].label(),
                     self.time(),
                     state.omega
@@ -161,8 +155,9 @@ impl<F: FreeFlight> Simulation<F> {
         self.core.counters.boundary_energy[b] += de;
         self.core.counters.boundary_hits[b] += 1;
         let imp = &mut self.core.counters.boundary_impulse[b];
-        imp[0] += m * (state.vel[0] - before[0]);
-        imp[1] += m * (state.vel[1] - before[1]);
+        for a in 0..DIM {
+            imp[a] += m * (state.vel[a] - before[a]);
+        }
     }
 
     /// Move the clock's zero to the current time so local times stay small (full resolution at any t).

@@ -3,7 +3,7 @@
 //! The engine is generic over [`FreeFlight`], so a gravity-free scene compiles to code with no gravity terms
 //! (the zero vector is a constant of [`Ballistic`]).
 
-use crate::types::math::Vector;
+use crate::types::math::{Vector, ZERO};
 use serde::{Deserialize, Serialize};
 
 /// Trajectory model between events: r(t) = r + v t + ½ g t², v(t) = v + g t.
@@ -15,10 +15,7 @@ pub trait FreeFlight: Copy + Send + Sync + std::fmt::Debug + 'static {
     #[inline(always)]
     fn advance(&self, pos: Vector, vel: Vector, dt: f64) -> (Vector, Vector) {
         let g = self.gravity();
-        (
-            [pos[0] + dt * (vel[0] + 0.5 * g[0] * dt), pos[1] + dt * (vel[1] + 0.5 * g[1] * dt)],
-            [vel[0] + g[0] * dt, vel[1] + g[1] * dt],
-        )
+        (std::array::from_fn(|a| pos[a] + dt * (vel[a] + 0.5 * g[a] * dt)), std::array::from_fn(|a| vel[a] + g[a] * dt))
     }
 }
 
@@ -29,14 +26,14 @@ pub struct Ballistic;
 impl FreeFlight for Ballistic {
     #[inline(always)]
     fn gravity(&self) -> Vector {
-        [0.0, 0.0]
+        ZERO
     }
 }
 
 /// Parabolic flight under a uniform acceleration `g`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Gravity {
-    /// Acceleration vector (σ = m = 1 units; the paper's scenes use [0, −1]).
+    /// Acceleration vector (σ = m = 1 units; the paper's scenes use [0, −1], spheres' beds [0, 0, −1]).
     pub g: Vector,
 }
 

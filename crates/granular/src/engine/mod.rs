@@ -4,7 +4,7 @@
 //! Each disc keeps only its earliest predicted event; a pair event stores the partner's collision counter at
 //! prediction time and is re-predicted if the partner has collided since (Smallenburg 2022).
 use crate::kernels::outward_crossing;
-use crate::types::{BuildError, DiscInit, SimRng};
+use crate::types::{BuildError, DiscInit, DiscState, DomainInfo, RestoreError, SimRng};
 
 mod cells;
 mod events;
@@ -23,7 +23,7 @@ pub use watch::Collapse;
 
 use crate::boundary::Boundary;
 use crate::collision::CollisionRule;
-use crate::types::{DiscState, DomainInfo, RestoreError, math::Vector};
+use crate::types::math::{Spin, Vector, ZERO};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 
@@ -168,7 +168,7 @@ struct Core {
     last_boundary: Vec<f64>,
     /// Rough discs: each disc's angular velocity ω (constant in flight; cold: read only at impacts). Empty when
     /// the collision rule is smooth, so a smooth scene neither stores nor reads it.
-    spin: Vec<f64>,
+    spin: Vec<Spin>,
     grid: CellGrid,
     queue: EventQueue,
     /// Each disc's earliest pair or boundary event and its local time (∞ for none).
@@ -319,7 +319,7 @@ impl<F: FreeFlight> Simulation<F> {
             discs: d,
             mass,
             last_boundary: vec![f64::NEG_INFINITY; n],
-            spin: if inertia.is_some() { vec![0.0; n] } else { vec![] },
+            spin: if inertia.is_some() { vec![Spin::default(); n] } else { vec![] },
             grid,
             queue: EventQueue::new(n),
             next: vec![Next::None; n],
@@ -331,7 +331,7 @@ impl<F: FreeFlight> Simulation<F> {
             since_rebase: 0,
             counters: Counters {
                 boundary_energy: vec![0.0; boundary_count],
-                boundary_impulse: vec![[0.0; 2]; boundary_count],
+                boundary_impulse: vec![ZERO; boundary_count],
                 boundary_hits: vec![0; boundary_count],
                 ..Counters::default()
             },
@@ -401,36 +401,12 @@ impl<F: FreeFlight> Simulation<F> {
         DiscState::smooth(pos, vel, d.radius, self.core.mass[i])
     }
 
-    /// Total kinetic energy Σ ½ m v² + Σ ½ I ω² (the second sum only for rough discs).
-    pub fn kinetic_energy(&self) -> f64 {
-        let translation: f64 = (0..self.len())
-            .map(|i| {
-                let v = self.state_of(i).vel;
-                0.5 * self.core.mass[i] * (v[0] * v[0] + v[1] * v[1])
-            })
-            .sum();
-        translation + self.rotational_energy()
-    }
-
-    /// Total potential energy −Σ m g·r.
-    pub fn potential_energy(&self) -> f64 {
-        let g = self.flight.gravity();
-        if g == [0.0, 0.0] {
-            return 0.0;
-        }
-        (0..self.len())
-            .map(|i| {
-                let p = self.state_of(i).pos;
-                -self.core.mass[i] * (g[0] * p[0] + g[1] * p[1])
-            })
-            .sum()
-    }
-
     /// Bytes of heap memory held per disc by the engine's data.
     pub fn bytes_per_disc(&self) -> f64 {
         let n = self.len().max(1);
         let records = self.core.discs.capacity() * std::mem::size_of::<Disc>()
-            + (self.core.mass.capacity() + self.core.last_boundary.capacity() + self.core.spin.capacity()) * 8;
+            + (self.core.mass.capacity() + self.core.last_boundary.capacity()) * 8
+            + self.core.spin.capacity() * std::mem::size_of::<Spin>();
         let events = self.core.next.capacity() * std::mem::size_of::<Next>()
             + self.core.event_time.capacity() * 8
             + self.core.crossing.capacity();

@@ -3,6 +3,7 @@
 use super::{Around, FreeFlight, NO_CROSSING, Next, Simulation, outward_crossing};
 use crate::kernels::pair_contact_time;
 use crate::types::Hit;
+use crate::types::math::{Vector, sub};
 
 impl<F: FreeFlight> Simulation<F> {
     /// Disc `i`'s next cell crossing: time from now and encoded direction.
@@ -75,8 +76,8 @@ impl<F: FreeFlight> Simulation<F> {
                     return;
                 }
                 let (pj, vj) = flight.advance(dj.pos, dj.vel, now - dj.t);
-                let r = [pi[0] - pj[0] - shift[0], pi[1] - pj[1] - shift[1]];
-                let v = [vi[0] - vj[0], vi[1] - vj[1]];
+                let r: Vector = std::array::from_fn(|a| pi[a] - pj[a] - shift[a]);
+                let v = sub(vi, vj);
                 let t = pair_contact_time(r, v, ri + dj.radius);
                 if t < *best {
                     *best = t;

@@ -5,6 +5,7 @@ use super::{FreeFlight, Simulation};
 use crate::boundary::Boundary;
 use crate::collision::CollisionRule;
 use crate::kernels::{RoughContact, impact_geometry, resolve_pair_at, rough_pair};
+use crate::types::math::{Spin, Vector, spin_is_finite, spin_squared, sub};
 use crate::types::{BuildError, Impact};
 
 impl<F: FreeFlight> Simulation<F> {
@@ -15,18 +16,14 @@ impl<F: FreeFlight> Simulation<F> {
         self.touch(i);
         self.touch(j);
         let d = &mut self.core.discs;
-        let r = [
-            self.core.grid.minimum_image(0, d[i].pos[0] - d[j].pos[0]),
-            self.core.grid.minimum_image(1, d[i].pos[1] - d[j].pos[1]),
-        ];
+        let r: Vector = std::array::from_fn(|a| self.core.grid.minimum_image(a, d[i].pos[a] - d[j].pos[a]));
         let (mut vi, mut vj) = (d[i].vel, d[j].vel);
-        let (n, vn, dist) = impact_geometry(r, [vi[0] - vj[0], vi[1] - vj[1]]);
+        let (n, vn, dist) = impact_geometry(r, sub(vi, vj));
         let since_last = [self.core.now - d[i].last_collision, self.core.now - d[j].last_collision];
         let (mi, mj) = (self.core.mass[i], self.core.mass[j]);
-        // The contact's tangent t̂ = ẑ × n̂ (n̂ = r/|r|, from j to i) and the contact points' tangential velocity.
-        let contact =
-            RoughContact { tangent: [-n[1], n[0]], radius: [d[i].radius, d[j].radius], mass: [mi, mj], inertia: q };
+        // The contact's tangent (n̂ = r/|r|, from j to i) and the contact points' tangential velocity.
         let mut omega = [self.core.spin[i], self.core.spin[j]];
+        let contact = RoughContact::new(n, [vi, vj], omega, [d[i].radius, d[j].radius], [mi, mj], q);
         let tangential_speed = contact.tangential_speed(vi, vj, omega);
         let impact = Impact { normal_speed: vn, since_last, tangential_speed };
         let e = self.rule.restitution(&impact);
@@ -39,7 +36,9 @@ impl<F: FreeFlight> Simulation<F> {
             dissipated += rough_pair(&contact, tangential_speed, beta, &mut vi, &mut vj, &mut omega);
             (self.core.spin[i], self.core.spin[j]) = (omega[0], omega[1]);
         }
-        if !(vi.iter().chain(&vj).chain(&omega).all(|v| v.is_finite())) && self.fault.is_none() {
+        if !(vi.iter().chain(&vj).all(|v| v.is_finite()) && omega.iter().all(|&w| spin_is_finite(w)))
+            && self.fault.is_none()
+        {
             self.fault = Some(format!(
                 "the pair collision of discs {i} and {j} at t = {:.9e} gave non-finite velocities {vi:?}, {vj:?} or \
                  spins {omega:?} (restitution {e}, tangential restitution {beta} from the collision rule)",
@@ -51,7 +50,7 @@ impl<F: FreeFlight> Simulation<F> {
 
     /// Total rotational kinetic energy Σ ½ I ω², 0 for smooth discs.
     pub fn rotational_energy(&self) -> f64 {
-        (0..self.core.spin.len()).map(|i| 0.5 * self.moment_of_inertia(i) * self.core.spin[i].powi(2)).sum()
+        (0..self.core.spin.len()).map(|i| 0.5 * self.moment_of_inertia(i) * spin_squared(self.core.spin[i])).sum()
     }
 
     /// Whether the discs are rough (the collision rule tracks spin).
@@ -59,13 +58,13 @@ impl<F: FreeFlight> Simulation<F> {
         self.inertia.is_some()
     }
 
-    /// Angular velocity of disc `i` (counter-clockwise positive), 0 for smooth discs.
-    pub fn angular_velocity(&self, i: usize) -> f64 {
-        self.core.spin.get(i).copied().unwrap_or(0.0)
+    /// Angular velocity of disc `i` (a disc's counter-clockwise positive; a sphere's a vector), 0 for smooth discs.
+    pub fn angular_velocity(&self, i: usize) -> Spin {
+        self.core.spin.get(i).copied().unwrap_or_default()
     }
 
     /// Set disc `i`'s angular velocity (rough discs only; a smooth scene has no spin to set and ignores it).
-    pub fn set_angular_velocity(&mut self, i: usize, omega: f64) {
+    pub fn set_angular_velocity(&mut self, i: usize, omega: Spin) {
         if let Some(w) = self.core.spin.get_mut(i) {
             *w = omega;
         }

@@ -6,6 +6,7 @@ use crate::boundary::Boundary;
 use crate::collision::CollisionRule;
 use crate::types::DiscState;
 use crate::types::DomainInfo;
+use crate::types::math::Spin;
 
 /// What an observer sees of the simulation at a sampling time.
 pub trait SimView {
@@ -38,8 +39,8 @@ pub trait SimView {
         false
     }
     /// Angular velocity of disc `i` (0 for smooth discs).
-    fn angular_velocity(&self, _i: usize) -> f64 {
-        0.0
+    fn angular_velocity(&self, _i: usize) -> Spin {
+        Spin::default()
     }
     /// Moment of inertia of disc `i` (0 for smooth discs).
     fn moment_of_inertia(&self, _i: usize) -> f64 {
@@ -81,7 +82,7 @@ impl<F: FreeFlight> SimView for Simulation<F> {
     fn is_rough(&self) -> bool {
         Simulation::is_rough(self)
     }
-    fn angular_velocity(&self, i: usize) -> f64 {
+    fn angular_velocity(&self, i: usize) -> Spin {
         Simulation::angular_velocity(self, i)
     }
     fn moment_of_inertia(&self, i: usize) -> f64 {

@@ -2,6 +2,7 @@
 
 use super::{Audit, BuildError, EnergyIdentity, FreeFlight, Simulation};
 use crate::types::DiscState;
+use crate::types::math::{Vector, ZERO, dot, norm, spin_is_finite};
 use serde::{Deserialize, Serialize};
 
 /// Relative overlap at the start that still counts as touching (roundoff of lattice placement).
@@ -52,6 +53,31 @@ impl std::fmt::Display for Collapse {
 }
 
 impl<F: FreeFlight> Simulation<F> {
+    /// Total kinetic energy Σ ½ m v² + Σ ½ I ω² (the second sum only for rough discs).
+    pub fn kinetic_energy(&self) -> f64 {
+        let translation: f64 = (0..self.len())
+            .map(|i| {
+                let v = self.state_of(i).vel;
+                0.5 * self.core.mass[i] * dot(v, v)
+            })
+            .sum();
+        translation + self.rotational_energy()
+    }
+
+    /// Total potential energy −Σ m g·r.
+    pub fn potential_energy(&self) -> f64 {
+        let g = self.flight.gravity();
+        if g == ZERO {
+            return 0.0;
+        }
+        (0..self.len())
+            .map(|i| {
+                let p = self.state_of(i).pos;
+                -self.core.mass[i] * dot(g, p)
+            })
+            .sum()
+    }
+
     pub(super) fn check_initial_state(&self) -> Result<(), BuildError> {
         let mut err = None;
         self.for_each_close_pair(|i, j, distance, contact| {
@@ -64,11 +90,19 @@ impl<F: FreeFlight> Simulation<F> {
             return Err(e);
         }
         for i in 0..self.len() {
-            let pos = [self.core.discs[i].pos[0], self.core.discs[i].pos[1]];
+            let pos = self.core.discs[i].pos;
             for b in &self.boundaries {
                 let c = b.clearance(pos, self.core.discs[i].radius, 0.0);
                 if c < 0.0 {
-                    return Err(BuildError::OutsideWall { i, x: pos[0], y: pos[1], boundary: b.label(), depth: -c });
+                    return Err(BuildError::OutsideWall {
+                        i,
+                        x: pos[0],
+                        y: pos[1],
+                        #[cfg(feature = "dim3")]
+                        z: pos[2],
+                        boundary: b.label(),
+                        depth: -c,
+                    });
                 }
             }
         }
@@ -114,11 +148,8 @@ impl<F: FreeFlight> Simulation<F> {
                         return;
                     }
                     let pj = self.state_of(j).pos;
-                    let r = [
-                        self.core.grid.minimum_image(0, pi[0] - pj[0]),
-                        self.core.grid.minimum_image(1, pi[1] - pj[1]),
-                    ];
-                    visit(i, j, r[0].hypot(r[1]), self.core.discs[i].radius + dj.radius);
+                    let r: Vector = std::array::from_fn(|a| self.core.grid.minimum_image(a, pi[a] - pj[a]));
+                    visit(i, j, norm(r), self.core.discs[i].radius + dj.radius);
                 });
             });
         }
@@ -148,7 +179,7 @@ impl<F: FreeFlight> Simulation<F> {
                     audit.max_penetration.max(-b.clearance(p, self.core.discs[i].radius, self.core.now));
             }
         }
-        audit.finite &= self.core.spin.iter().all(|w| w.is_finite());
+        audit.finite &= self.core.spin.iter().all(|&w| spin_is_finite(w));
         audit
     }
 

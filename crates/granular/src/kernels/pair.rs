@@ -4,7 +4,7 @@
 //! root of a quadratic (Bannerman, Strobl, Formella & Pöschel 2014 for the stable form). Written once over
 //! [`Vector`] (`types::math`); the rough contact below is the 2D one (a disc's spin is a scalar).
 
-use crate::types::math::{DIM, Vector, cross_squared, dot, sub};
+use crate::types::math::{DIM, Spin, Vector, cross_squared, dot, sub};
 
 /// Time until two discs at relative position `r` = rᵢ − rⱼ with relative velocity `v` = vᵢ − vⱼ come to the
 /// contact distance `s` = Rᵢ + Rⱼ, or ∞ if they never do.
@@ -102,12 +102,16 @@ pub fn resolve_pair_at(
     PairImpulse { impulse: j, normal_speed: vn, virial: d * j, dissipated: 0.5 * mu * (1.0 - e * e) * vn * vn }
 }
 
-/// Where two rough discs touch: the contact's unit tangent t̂ = ẑ × n̂ (n̂ from j to i), each disc's radius (its
-/// lever arm) and mass, and the rule's inertia factor q (I = q m R²).
+/// Where two rough discs touch: the contact's unit tangent t̂ (n̂ from j to i), each disc's radius (its lever arm)
+/// and mass, and the rule's inertia factor q (I = q m R²).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RoughContact {
-    /// t̂ = ẑ × n̂ = (−n̂_y, n̂_x).
+    /// Discs: t̂ = ẑ × n̂ = (−n̂_y, n̂_x). Spheres: the direction of the contact points' slip across n̂ (any unit
+    /// vector normal to n̂ when they do not slip), so that g_t is its length.
     pub tangent: Vector,
+    /// Spheres: the unit normal n̂ from j to i, about which the tangential impulse turns the spins.
+    #[cfg(feature = "dim3")]
+    pub normal: Vector,
     /// Radii Rᵢ, Rⱼ.
     pub radius: [f64; 2],
     /// Masses mᵢ, mⱼ.
@@ -117,11 +121,50 @@ pub struct RoughContact {
 }
 
 impl RoughContact {
-    /// Tangential velocity of the contact points, g_t = (vᵢ − vⱼ)·t̂ − (Rᵢωᵢ + Rⱼωⱼ).
+    /// The contact of two rough particles at unit normal `n` (from j to i) moving at `vi`, `vj` with spins `omega`.
     #[inline]
-    pub fn tangential_speed(&self, vi: Vector, vj: Vector, omega: Vector) -> f64 {
+    pub fn new(n: Vector, [vi, vj]: [Vector; 2], omega: [Spin; 2], radius: [f64; 2], mass: [f64; 2], q: f64) -> Self {
+        #[cfg(not(feature = "dim3"))]
+        {
+            let _ = (vi, vj, omega);
+            RoughContact { tangent: [-n[1], n[0]], radius, mass, inertia: q }
+        }
+        #[cfg(feature = "dim3")]
+        {
+            // g = vᵢⱼ − (Rᵢωᵢ + Rⱼωⱼ) × n̂, less its part along n̂.
+            let w: Vector = std::array::from_fn(|a| radius[0] * omega[0][a] + radius[1] * omega[1][a]);
+            let wn = crate::types::math::cross(w, n);
+            let v = sub(vi, vj);
+            let vn = dot(v, n);
+            let g: Vector = std::array::from_fn(|a| v[a] - vn * n[a] - wn[a]);
+            let len = dot(g, g).sqrt();
+            let tangent = if len > 0.0 {
+                std::array::from_fn(|a| g[a] / len)
+            } else {
+                // No slip: any tangent gives g_t = 0 and no impulse.
+                let e = if n[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+                let t = crate::types::math::cross(n, e);
+                let l = dot(t, t).sqrt();
+                std::array::from_fn(|a| t[a] / l)
+            };
+            RoughContact { tangent, normal: n, radius, mass, inertia: q }
+        }
+    }
+
+    /// Tangential velocity of the contact points along t̂: discs g_t = (vᵢ − vⱼ)·t̂ − (Rᵢωᵢ + Rⱼωⱼ); spheres
+    /// g_t = [(vᵢ − vⱼ) − (Rᵢωᵢ + Rⱼωⱼ) × n̂]·t̂.
+    #[inline]
+    pub fn tangential_speed(&self, vi: Vector, vj: Vector, omega: [Spin; 2]) -> f64 {
         let t = self.tangent;
-        (vi[0] - vj[0]) * t[0] + (vi[1] - vj[1]) * t[1] - (self.radius[0] * omega[0] + self.radius[1] * omega[1])
+        #[cfg(not(feature = "dim3"))]
+        {
+            (vi[0] - vj[0]) * t[0] + (vi[1] - vj[1]) * t[1] - (self.radius[0] * omega[0] + self.radius[1] * omega[1])
+        }
+        #[cfg(feature = "dim3")]
+        {
+            let w: Vector = std::array::from_fn(|a| self.radius[0] * omega[0][a] + self.radius[1] * omega[1][a]);
+            dot(sub(vi, vj), t) - dot(crate::types::math::cross(w, self.normal), t)
+        }
     }
 }
 
@@ -150,17 +193,32 @@ pub fn rough_pair(
     beta: f64,
     vi: &mut Vector,
     vj: &mut Vector,
-    omega: &mut [f64; 2],
+    omega: &mut [Spin; 2],
 ) -> f64 {
-    let RoughContact { tangent: t, radius, mass: [mi, mj], inertia: q } = *contact;
+    let t = contact.tangent;
+    let (radius, [mi, mj], q) = (contact.radius, contact.mass, contact.inertia);
     let k = (1.0 / mi + 1.0 / mj) * (1.0 + 1.0 / q);
     let p = -(1.0 + beta) * g_t / k;
-    vi[0] += p / mi * t[0];
-    vi[1] += p / mi * t[1];
-    vj[0] -= p / mj * t[0];
-    vj[1] -= p / mj * t[1];
-    omega[0] -= p / (q * mi * radius[0]);
-    omega[1] -= p / (q * mj * radius[1]);
+    for a in 0..DIM {
+        vi[a] += p / mi * t[a];
+    }
+    for a in 0..DIM {
+        vj[a] -= p / mj * t[a];
+    }
+    #[cfg(not(feature = "dim3"))]
+    {
+        omega[0] -= p / (q * mi * radius[0]);
+        omega[1] -= p / (q * mj * radius[1]);
+    }
+    // Spheres: each spin turns by −P Rₖ (n̂ × t̂)/Iₖ.
+    #[cfg(feature = "dim3")]
+    {
+        let axis = crate::types::math::cross(contact.normal, t);
+        for a in 0..3 {
+            omega[0][a] -= p / (q * mi * radius[0]) * axis[a];
+            omega[1][a] -= p / (q * mj * radius[1]) * axis[a];
+        }
+    }
     0.5 * (1.0 - beta * beta) * g_t * g_t / k
 }
 

@@ -11,7 +11,7 @@ use super::{Observer, ReadError, SummaryEntry, load_postcard, save_postcard, sid
 use crate::engine::SimView;
 use crate::stats::{Estimate, block_average};
 use crate::types::DiscState;
-use crate::types::math::Vector;
+use crate::types::math::UP;
 use serde::{Deserialize, Serialize};
 
 /// One sample: the time, the side walls' cumulative x-impulse (magnitudes, left and right), Σ m v_x² and
@@ -21,7 +21,7 @@ pub struct LateralSample {
     /// Simulated time.
     pub time: f64,
     /// Cumulative x-impulse the walls facing +x and −x gave the discs, each as a positive number.
-    pub impulse: Vector,
+    pub impulse: [f64; 2],
     /// Σ m v_x² over the discs.
     pub kinetic_xx: f64,
     /// Σ m (y − r) over the discs: their height above contact with a floor at y = 0, weighted by mass.
@@ -93,7 +93,7 @@ impl Observer for LateralPressure {
         let d = sim.domain();
         let diameter = (0..sim.len()).map(|i| 2.0 * sim.radius_mass(i).0).fold(0.0, f64::max);
         self.span = d.length[0] - diameter;
-        self.gravity = -d.gravity[1];
+        self.gravity = -d.gravity[UP];
     }
 
     fn sample(&mut self, sim: &dyn SimView) {
@@ -104,7 +104,7 @@ impl Observer for LateralPressure {
             let DiscState { pos, vel, .. } = sim.state_of(i);
             let (r, m) = sim.radius_mass(i);
             kinetic_xx += m * vel[0] * vel[0];
-            height_moment += m * (pos[1] - r);
+            height_moment += m * (pos[UP] - r);
         }
         self.samples.push(LateralSample { time: sim.time(), impulse: [side(0), side(1)], kinetic_xx, height_moment });
     }

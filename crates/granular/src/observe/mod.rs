@@ -8,6 +8,7 @@
 //! it. The whole-system scalars (temperature, Sonine a₂, Z, cooling and collision rates) are recorded by
 //! [`Scalars`] in every run, beside the observers.
 use crate::types::ReadError;
+use crate::types::math::{DIM, dot, spin_squared};
 
 pub mod bed;
 pub mod flow;
@@ -97,7 +98,8 @@ pub struct Sample {
     pub kinetic_energy: f64,
     /// Σ m g·(−y) relative to y = 0 (zero without gravity).
     pub potential_energy: f64,
-    /// Sonine coefficient a₂ = ⟨v⁴⟩ / (2⟨v²⟩²) − 1 (2D).
+    /// Sonine coefficient a₂ = d/(d + 2) ⟨v⁴⟩/⟨v²⟩² − 1: ⟨v⁴⟩ / (2⟨v²⟩²) − 1 for discs, 3⟨v⁴⟩ / (5⟨v²⟩²) − 1 for
+    /// spheres.
     pub sonine_a2: f64,
     /// Cumulative pair collisions.
     pub pair_collisions: u64,
@@ -107,10 +109,16 @@ pub struct Sample {
     pub dissipated: f64,
     /// Cumulative kinetic energy given by all boundaries.
     pub boundary_energy: f64,
-    /// Rough discs: rotational temperature Σ I ω² / N (one rotational degree of freedom per disc); NaN for smooth
-    /// discs, which have none.
+    /// Rough discs: rotational temperature Σ I ω² / N (one rotational degree of freedom per disc; a sphere's
+    /// three: Σ I ω² / 3N); NaN for smooth discs, which have none.
     pub rotational_temperature: f64,
 }
+
+/// (d + 2)/d, ⟨v⁴⟩/⟨v²⟩² of a Maxwellian: 2 for discs, 5/3 for spheres.
+const SONINE: f64 = if DIM == 2 { 2.0 } else { 5.0 / 3.0 };
+
+/// Rotational degrees of freedom: a disc's 1, a sphere's 3 (T_rot = I⟨ω²⟩/3).
+pub const ROTATIONS: f64 = if DIM == 2 { 1.0 } else { 3.0 };
 
 /// Measure the current state.
 pub fn sample(sim: &dyn SimView) -> Sample {
@@ -119,7 +127,7 @@ pub fn sample(sim: &dyn SimView) -> Sample {
     for i in 0..sim.len() {
         let v = sim.state_of(i).vel;
         let (_, m) = sim.radius_mass(i);
-        let s = v[0] * v[0] + v[1] * v[1];
+        let s = dot(v, v);
         twice_ke += m * s;
         v2 += s;
         v4 += s * s;
@@ -128,16 +136,18 @@ pub fn sample(sim: &dyn SimView) -> Sample {
     let (v2, v4) = (v2 / n, v4 / n);
     Sample {
         time: sim.time(),
-        temperature: twice_ke / (2.0 * n),
+        temperature: twice_ke / (DIM as f64 * n),
         kinetic_energy: 0.5 * twice_ke,
         potential_energy: sim.potential_energy(),
-        sonine_a2: if v2 > 0.0 { v4 / (2.0 * v2 * v2) - 1.0 } else { f64::NAN },
+        // a₂ = d/(d + 2) ⟨v⁴⟩/⟨v²⟩² − 1: 2D's v4/(2 v2²) − 1, 3D's 3 v4/(5 v2²) − 1.
+        sonine_a2: if v2 > 0.0 { v4 / (SONINE * v2 * v2) - 1.0 } else { f64::NAN },
         pair_collisions: c.pair,
         virial: c.virial,
         dissipated: c.dissipated,
         boundary_energy: c.boundary_energy.iter().fold(0.0, |a, b| a + b),
         rotational_temperature: if sim.is_rough() {
-            (0..sim.len()).map(|i| sim.moment_of_inertia(i) * sim.angular_velocity(i).powi(2)).sum::<f64>() / n
+            (0..sim.len()).map(|i| sim.moment_of_inertia(i) * spin_squared(sim.angular_velocity(i))).sum::<f64>()
+                / (ROTATIONS * n)
         } else {
             f64::NAN
         },
@@ -145,14 +155,14 @@ pub fn sample(sim: &dyn SimView) -> Sample {
 }
 
 /// Compressibility factor Z = PA/(NT) from the collision virial between consecutive samples,
-/// Z = 1 + Σ rᵢⱼ·Δpᵢ / (2 N T Δt) (2D), one value per interval.
+/// Z = 1 + Σ rᵢⱼ·Δpᵢ / (d N T Δt) (d = 2 for discs, 3 for spheres), one value per interval.
 pub fn compressibility_series(samples: &[Sample], n: usize) -> Vec<f64> {
     samples
         .windows(2)
         .filter(|w| w[1].time > w[0].time)
         .map(|w| {
             let t = 0.5 * (w[0].temperature + w[1].temperature);
-            1.0 + (w[1].virial - w[0].virial) / (2.0 * n as f64 * t * (w[1].time - w[0].time))
+            1.0 + (w[1].virial - w[0].virial) / (DIM as f64 * n as f64 * t * (w[1].time - w[0].time))
         })
         .collect()
 }

@@ -1,6 +1,7 @@
 //! `run.observables = ["pair_distribution"]`: the radial distribution function g(r) of a homogeneous periodic
 //! box, g(r) = A ⟨pairs in [r, r + dr)⟩ / (½ N (N − 1) · 2π r̄ dr) with r̄ the bin's mean radius
-//! (π(r₂² − r₁²) = 2π r̄ dr exactly), error bars from blocks of samples.
+//! (π(r₂² − r₁²) = 2π r̄ dr exactly), error bars from blocks of samples. Spheres: the volume V and the shell's
+//! (4π/3)(r₂³ − r₁³) in their place.
 
 use super::{Observer, ReadError, load_postcard, save_postcard};
 use crate::engine::SimView;
@@ -44,7 +45,10 @@ impl PairDistribution {
         let used: Vec<&(f64, usize, Vec<f64>)> = self.blocks.iter().filter(|b| b.0 >= from && b.1 > 0).collect();
         let (mut g, mut e) = (vec![f64::NAN; bins], vec![f64::NAN; bins]);
         for k in 0..bins {
+            #[cfg(not(feature = "dim3"))]
             let shell = std::f64::consts::PI * self.bin * self.bin * (2.0 * k as f64 + 1.0);
+            #[cfg(feature = "dim3")]
+            let shell = 4.0 / 3.0 * std::f64::consts::PI * self.bin.powi(3) * (3.0 * (k * k + k) as f64 + 1.0);
             let per_block: Vec<f64> = used.iter().map(|b| b.2[k] / (b.1 as f64 * self.norm * shell)).collect();
             if !per_block.is_empty() {
                 // The mean pools every sample (a last, partial block weighs by its samples, not as a full block);
@@ -73,8 +77,12 @@ impl Observer for PairDistribution {
         let d = sim.domain();
         let n = sim.len() as f64;
         // Pair density ½N(N − 1)/A: a shell of area a then holds a·½N(N − 1)/A pairs on average.
-        self.norm = 0.5 * n * (n - 1.0) / (d.length[0] * d.length[1]);
-        self.r_max = self.r_max.min(0.5 * d.length[0].min(d.length[1]));
+        #[cfg(not(feature = "dim3"))]
+        let volume = d.length[0] * d.length[1];
+        #[cfg(feature = "dim3")]
+        let volume = d.length[0] * d.length[1] * d.length[2];
+        self.norm = 0.5 * n * (n - 1.0) / volume;
+        self.r_max = self.r_max.min(0.5 * d.length.iter().copied().fold(f64::INFINITY, f64::min));
     }
 
     fn sample(&mut self, sim: &dyn SimView) {
@@ -91,8 +99,15 @@ impl Observer for PairDistribution {
         // discs within r_max of x = 0 close the ring (r_max ≤ L/2, so no pair is counted twice).
         let n = p.len();
         if d.periodic[0] {
-            let wrap: Vec<Vector> =
-                p.iter().take_while(|q| q[0] - d.origin[0] < self.r_max).map(|q| [q[0] + d.length[0], q[1]]).collect();
+            let wrap: Vec<Vector> = p
+                .iter()
+                .take_while(|q| q[0] - d.origin[0] < self.r_max)
+                .map(|&q| {
+                    let mut q = q;
+                    q[0] += d.length[0];
+                    q
+                })
+                .collect();
             p.extend(wrap);
         }
         for i in 0..n {
@@ -105,7 +120,13 @@ impl Observer for PairDistribution {
                     continue;
                 }
                 let dy = minimum_image(q[1] - p[i][1], d.length[1], d.periodic[1]);
+                #[cfg(not(feature = "dim3"))]
                 let r = dx.hypot(dy);
+                #[cfg(feature = "dim3")]
+                let r = {
+                    let dz = minimum_image(q[2] - p[i][2], d.length[2], d.periodic[2]);
+                    (dx * dx + dy * dy + dz * dz).sqrt()
+                };
                 if r < self.r_max {
                     let b = (r / self.bin) as usize;
                     if b < bins {

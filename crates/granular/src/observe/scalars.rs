@@ -44,12 +44,12 @@ impl Scalars {
         let kept: Vec<Sample> = self.samples.iter().copied().filter(|s| s.time >= from).collect();
         let series = |f: fn(&Sample) -> f64| block_average(&kept.iter().map(f).collect::<Vec<_>>());
         let d = sim.domain();
-        let free = d.gravity == [0.0, 0.0] && sim.boundaries().is_empty();
+        let free = d.gravity == crate::types::math::ZERO && sim.boundaries().is_empty();
         let elastic = sim.rule().is_elastic();
         ScalarReport {
             temperature: series(|s| s.temperature),
             sonine_a2: series(|s| s.sonine_a2),
-            compressibility: (free && d.periodic == [true, true] && elastic)
+            compressibility: (free && d.periodic.iter().all(|&p| p) && elastic)
                 .then(|| block_average(&compressibility_series(&kept, n))),
             cooling_rate_per_collision: (free && !elastic).then(|| block_average(&cooling_rate_series(&kept, n))),
             collision_rate_per_disc: block_average(

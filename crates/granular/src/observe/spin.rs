@@ -2,9 +2,11 @@
 //! sample scaled by its own rotational temperature (so a cooling gas's samples pool), against the unit Gaussian a
 //! Maxwellian gives; summary.json gets its flatness ⟨s⁴⟩/⟨s²⟩² (3 for a Gaussian) with an error bar from blocks.
 
+use super::ROTATIONS;
 use super::{Observer, ReadError, load_postcard, save_postcard};
 use crate::engine::SimView;
 use crate::stats::{block_average, independent};
+use crate::types::math::{spin_components, spin_squared};
 use serde::{Deserialize, Serialize};
 
 fn bin() -> f64 {
@@ -70,8 +72,8 @@ impl Observer for SpinDistribution {
 
     fn sample(&mut self, sim: &dyn SimView) {
         let n = sim.len();
-        let t_rot =
-            (0..n).map(|i| sim.moment_of_inertia(i) * sim.angular_velocity(i).powi(2)).sum::<f64>() / n.max(1) as f64;
+        let t_rot = (0..n).map(|i| sim.moment_of_inertia(i) * spin_squared(sim.angular_velocity(i))).sum::<f64>()
+            / (ROTATIONS * n.max(1) as f64);
         if t_rot.is_nan() || t_rot <= 0.0 {
             return;
         }
@@ -83,16 +85,20 @@ impl Observer for SpinDistribution {
         let block = self.blocks.last_mut().expect("a block exists");
         block.1 += 1;
         let (mut s2, mut s4) = (0.0, 0.0);
+        // Spheres: each of the three components is a sample.
         for i in 0..n {
-            let s = sim.angular_velocity(i) * (sim.moment_of_inertia(i) / t_rot).sqrt();
-            s2 += s * s;
-            s4 += s * s * s * s;
-            let b = ((s + range) / bin).floor();
-            if b >= 0.0 && (b as usize) < bins {
-                block.2[b as usize] += 1.0;
+            let w = sim.angular_velocity(i);
+            for &c in spin_components(&w) {
+                let s = c * (sim.moment_of_inertia(i) / t_rot).sqrt();
+                s2 += s * s;
+                s4 += s * s * s * s;
+                let b = ((s + range) / bin).floor();
+                if b >= 0.0 && (b as usize) < bins {
+                    block.2[b as usize] += 1.0;
+                }
             }
         }
-        self.flatness.push((sim.time(), s4 * n as f64 / (s2 * s2)));
+        self.flatness.push((sim.time(), s4 * (n as f64 * ROTATIONS) / (s2 * s2)));
     }
 
     fn summarise(&self, from: f64, _sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {

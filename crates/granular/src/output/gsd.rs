@@ -14,6 +14,7 @@
 //! which the schema makes every frame's; rough discs' `angmom` is HOOMD's quaternion (0, 0, 0, 2Iω) for the
 //! identity orientation. Under `log/`: `time`, `pair_collisions`, `kinetic_energy`, `potential_energy`.
 
+use crate::types::math::{DIM, Spin, Vector, ZERO};
 use std::fs::{File, OpenOptions};
 use std::io::{Read, Seek, SeekFrom, Write};
 use std::os::unix::fs::FileExt;
@@ -424,43 +425,52 @@ pub struct DiscFrame<'a> {
     /// Kinetic and potential energy.
     pub energies: [f64; 2],
     /// The box's lower-left corner and sides.
-    pub origin: [f64; 2],
+    pub origin: Vector,
     /// The box's sides.
-    pub length: [f64; 2],
+    pub length: Vector,
     /// Each disc's position, velocity, radius and mass.
-    pub discs: &'a [([f64; 2], [f64; 2], f64, f64)],
+    pub discs: &'a [(Vector, Vector, f64, f64)],
     /// Each disc's angular velocity and moment of inertia (empty for smooth discs).
-    pub spin: &'a [(f64, f64)],
+    pub spin: &'a [(Spin, f64)],
     /// Whether to write the attributes (frame 0).
     pub attributes: bool,
 }
 
+/// HOOMD's angular momentum quaternion (its conjugate momentum, 2 I ω in the vector part at the identity
+/// orientation): a disc's about z, a sphere's three.
+fn angmom(w: Spin, i: f64) -> [f32; 4] {
+    #[cfg(not(feature = "dim3"))]
+    {
+        [0.0, 0.0, 0.0, (2.0 * i * w) as f32]
+    }
+    #[cfg(feature = "dim3")]
+    {
+        [0.0, (2.0 * i * w[0]) as f32, (2.0 * i * w[1]) as f32, (2.0 * i * w[2]) as f32]
+    }
+}
+
 /// The chunks of one frame of discs (module docs: the layout).
 pub fn disc_chunks(f: &DiscFrame) -> Vec<Chunk> {
-    let centre = [f.origin[0] + 0.5 * f.length[0], f.origin[1] + 0.5 * f.length[1]];
+    let centre: Vector = std::array::from_fn(|a| f.origin[a] + 0.5 * f.length[a]);
+    // A vector's three components (a disc's z = 0), shifted by `by`.
+    let triple =
+        |v: &Vector, by: &Vector| std::array::from_fn::<f64, 3, _>(|a| if a < DIM { v[a] - by[a] } else { 0.0 });
     let n = f.discs.len();
+    let lz = if DIM == 3 { f.length[DIM - 1] as f32 } else { 0.0 };
     let mut out = vec![
         Chunk::scalar("configuration/step", Kind::U64, f.step.to_le_bytes().to_vec()),
-        Chunk::scalar("configuration/dimensions", Kind::U8, vec![2]),
-        Chunk::f32("configuration/box", 1, [f.length[0] as f32, f.length[1] as f32, 0.0, 0.0, 0.0, 0.0]),
+        Chunk::scalar("configuration/dimensions", Kind::U8, vec![DIM as u8]),
+        Chunk::f32("configuration/box", 1, [f.length[0] as f32, f.length[1] as f32, lz, 0.0, 0.0, 0.0]),
         Chunk::scalar("particles/N", Kind::U32, (n as u32).to_le_bytes().to_vec()),
-        Chunk::f32(
-            "particles/position",
-            3,
-            f.discs.iter().flat_map(|d| [d.0[0] - centre[0], d.0[1] - centre[1], 0.0]).map(|v| v as f32),
-        ),
-        Chunk::f32("particles/velocity", 3, f.discs.iter().flat_map(|d| [d.1[0] as f32, d.1[1] as f32, 0.0])),
+        Chunk::f32("particles/position", 3, f.discs.iter().flat_map(|d| triple(&d.0, &centre)).map(|v| v as f32)),
+        Chunk::f32("particles/velocity", 3, f.discs.iter().flat_map(|d| triple(&d.1, &ZERO)).map(|v| v as f32)),
         Chunk::scalar("log/time", Kind::F64, f.time.to_le_bytes().to_vec()),
         Chunk::scalar("log/pair_collisions", Kind::U64, f.pair_collisions.to_le_bytes().to_vec()),
         Chunk::scalar("log/kinetic_energy", Kind::F64, f.energies[0].to_le_bytes().to_vec()),
         Chunk::scalar("log/potential_energy", Kind::F64, f.energies[1].to_le_bytes().to_vec()),
     ];
     if !f.spin.is_empty() {
-        out.push(Chunk::f32(
-            "particles/angmom",
-            4,
-            f.spin.iter().flat_map(|&(w, i)| [0.0, 0.0, 0.0, (2.0 * i * w) as f32]),
-        ));
+        out.push(Chunk::f32("particles/angmom", 4, f.spin.iter().flat_map(|&(w, i)| angmom(w, i))));
     }
     if f.attributes {
         // Species: each distinct (radius, mass), named A, B, … in order of first appearance.
@@ -495,7 +505,11 @@ pub fn disc_chunks(f: &DiscFrame) -> Vec<Chunk> {
         out.push(Chunk::f32("particles/mass", 1, f.discs.iter().map(|d| d.3 as f32)));
         out.push(Chunk::f32("particles/diameter", 1, f.discs.iter().map(|d| (2.0 * d.2) as f32)));
         if !f.spin.is_empty() {
-            out.push(Chunk::f32("particles/moment_inertia", 3, f.spin.iter().flat_map(|&(_, i)| [0.0, 0.0, i as f32])));
+            out.push(Chunk::f32(
+                "particles/moment_inertia",
+                3,
+                f.spin.iter().flat_map(|&(_, i)| if DIM == 2 { [0.0, 0.0, i as f32] } else { [i as f32; 3] }),
+            ));
         }
         out.push(Chunk {
             name: "log/granular/origin".into(),

@@ -1,18 +1,30 @@
 //! VTK XML output for ParaView: one file per snapshot as PolyData (`.vtp`, discs as vertices) and as an
 //! UnstructuredGrid of vertex cells (`.vtu`, which meshio and every VTK reader also open), and a `.pvd` collection
 //! that lists the `.vtp` files with their times. Point data: `id`, `radius`, `mass`, `velocity`, and for rough discs
-//! `omega` (the angular velocity, counter-clockwise positive).
+//! `omega` (the angular velocity, counter-clockwise positive; a sphere's three components).
 
+use crate::types::math::{Spin, Vector, spin_components};
 use std::fmt::Write as _;
 
 /// One disc: position, velocity, radius, mass.
-pub type DiscRow = ([f64; 2], [f64; 2], f64, f64);
+pub type DiscRow = (Vector, Vector, f64, f64);
 
-fn arrays(rows: &[DiscRow], omega: &[f64]) -> (String, String) {
+/// A vector's three VTK components: a disc's with z = 0 (written `0`).
+fn triple(out: &mut String, v: &Vector) {
+    let _ = write!(out, "{:.17e} {:.17e} ", v[0], v[1]);
+    match v.get(2) {
+        Some(z) => {
+            let _ = write!(out, "{z:.17e} ");
+        }
+        None => out.push_str("0 "),
+    }
+}
+
+fn arrays(rows: &[DiscRow], omega: &[Spin]) -> (String, String) {
     let mut points = String::with_capacity(rows.len() * 48);
     let mut data = String::with_capacity(rows.len() * 96);
     for (p, _, _, _) in rows {
-        let _ = write!(points, "{:.17e} {:.17e} 0 ", p[0], p[1]);
+        triple(&mut points, p);
     }
     let _ = write!(data, "<DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">");
     for i in 0..rows.len() {
@@ -28,12 +40,20 @@ fn arrays(rows: &[DiscRow], omega: &[f64]) -> (String, String) {
     }
     data.push_str("<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">");
     for (_, v, _, _) in rows {
-        let _ = write!(data, "{:.17e} {:.17e} 0 ", v[0], v[1]);
+        triple(&mut data, v);
     }
     data.push_str("</DataArray>\n");
     if !omega.is_empty() {
-        let _ = write!(data, "<DataArray type=\"Float64\" Name=\"omega\" format=\"ascii\">");
-        for w in omega {
+        let components = spin_components(&omega[0]).len();
+        if components == 1 {
+            let _ = write!(data, "<DataArray type=\"Float64\" Name=\"omega\" format=\"ascii\">");
+        } else {
+            let _ = write!(
+                data,
+                "<DataArray type=\"Float64\" Name=\"omega\" NumberOfComponents=\"{components}\" format=\"ascii\">"
+            );
+        }
+        for w in omega.iter().flat_map(spin_components) {
             let _ = write!(data, "{w:.17e} ");
         }
         data.push_str("</DataArray>\n");
@@ -67,7 +87,7 @@ pub fn polydata(time: f64, rows: &[DiscRow]) -> String {
 }
 
 /// [`polydata`] with an `omega` point array of each disc's angular velocity (none when `omega` is empty).
-pub fn polydata_with_spin(time: f64, rows: &[DiscRow], omega: &[f64]) -> String {
+pub fn polydata_with_spin(time: f64, rows: &[DiscRow], omega: &[Spin]) -> String {
     let n = rows.len();
     let (points, data) = arrays(rows, omega);
     let (conn, offs) = cells(n);
@@ -90,7 +110,7 @@ pub fn unstructured(time: f64, rows: &[DiscRow]) -> String {
 }
 
 /// [`unstructured`] with an `omega` point array (none when `omega` is empty).
-pub fn unstructured_with_spin(time: f64, rows: &[DiscRow], omega: &[f64]) -> String {
+pub fn unstructured_with_spin(time: f64, rows: &[DiscRow], omega: &[Spin]) -> String {
     let n = rows.len();
     let (points, data) = arrays(rows, omega);
     let (conn, offs) = cells(n);

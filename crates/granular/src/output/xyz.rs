@@ -2,8 +2,10 @@
 //!
 //! Written with `Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1` (z = 0: both readers expect 3-vectors),
 //! the cell as `Lattice`, and `Time=` and `PairCollisions=` (cumulative) in the comment line; rough discs add
-//! `omega:R:1`, the angular velocity (counter-clockwise positive).
+//! `omega:R:1`, the angular velocity (counter-clockwise positive). Spheres (`granular3d`) write their three
+//! coordinates, the box's height as the lattice's third vector, and `omega:R:3`.
 
+use crate::types::math::{DIM, Spin, Vector};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -15,11 +17,11 @@ pub struct FrameInfo {
     /// Cumulative pair collisions.
     pub pair_collisions: u64,
     /// Lower-left corner of the box.
-    pub origin: [f64; 2],
-    /// Width and height of the box.
-    pub length: [f64; 2],
-    /// Periodicity of x and y.
-    pub periodic: [bool; 2],
+    pub origin: Vector,
+    /// Width and height of the box (and depth, spheres).
+    pub length: Vector,
+    /// Periodicity of each axis.
+    pub periodic: [bool; DIM],
 }
 
 /// Format one frame; `disc(i)` gives position, velocity, radius and mass of disc i.
@@ -34,7 +36,7 @@ pub struct FrameInfo {
 /// assert_eq!(frame.vel.unwrap()[1], [0.1, -0.2]);
 /// # Ok::<(), granular::output::xyz::XyzError>(())
 /// ```
-pub fn format_frame(n: usize, info: &FrameInfo, disc: impl FnMut(usize) -> ([f64; 2], [f64; 2], f64, f64)) -> String {
+pub fn format_frame(n: usize, info: &FrameInfo, disc: impl FnMut(usize) -> (Vector, Vector, f64, f64)) -> String {
     format_frame_with_spin(n, info, disc, &[])
 }
 
@@ -51,50 +53,88 @@ pub fn format_frame(n: usize, info: &FrameInfo, disc: impl FnMut(usize) -> ([f64
 pub fn format_frame_with_spin(
     n: usize,
     info: &FrameInfo,
-    mut disc: impl FnMut(usize) -> ([f64; 2], [f64; 2], f64, f64),
-    omega: &[f64],
+    mut disc: impl FnMut(usize) -> (Vector, Vector, f64, f64),
+    omega: &[Spin],
 ) -> String {
     let mut s = String::with_capacity(64 + n * 120);
     let tf = |b: bool| if b { "T" } else { "F" };
     let _ = writeln!(s, "{n}");
-    let _ = writeln!(
-        s,
-        "Lattice=\"{} 0.0 0.0 0.0 {} 0.0 0.0 0.0 1.0\" Origin=\"{} {} -0.5\" \
-         Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1{} Time={:.17e} PairCollisions={} pbc=\"{} {} F\"",
-        info.length[0],
-        info.length[1],
-        info.origin[0],
-        info.origin[1],
-        if omega.is_empty() { "" } else { ":omega:R:1" },
-        info.time,
-        info.pair_collisions,
-        tf(info.periodic[0]),
-        tf(info.periodic[1])
-    );
-    for i in 0..n {
-        let (p, v, r, m) = disc(i);
-        let _ = write!(s, "{i} {:.17e} {:.17e} 0 {:.17e} {:.17e} 0 {r:.17e} {m:.17e}", p[0], p[1], v[0], v[1]);
-        match omega.get(i) {
-            Some(w) => {
-                let _ = writeln!(s, " {w:.17e}");
+    #[cfg(feature = "dim3")]
+    {
+        let _ = writeln!(
+            s,
+            "Lattice=\"{} 0.0 0.0 0.0 {} 0.0 0.0 0.0 {}\" Origin=\"{} {} {}\" \
+             Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1{} Time={:.17e} PairCollisions={} pbc=\"{} {} {}\"",
+            info.length[0],
+            info.length[1],
+            info.length[2],
+            info.origin[0],
+            info.origin[1],
+            info.origin[2],
+            if omega.is_empty() { "" } else { ":omega:R:3" },
+            info.time,
+            info.pair_collisions,
+            tf(info.periodic[0]),
+            tf(info.periodic[1]),
+            tf(info.periodic[2])
+        );
+        for i in 0..n {
+            let (p, v, r, m) = disc(i);
+            let _ = write!(
+                s,
+                "{i} {:.17e} {:.17e} {:.17e} {:.17e} {:.17e} {:.17e} {r:.17e} {m:.17e}",
+                p[0], p[1], p[2], v[0], v[1], v[2]
+            );
+            match omega.get(i) {
+                Some(w) => {
+                    let _ = writeln!(s, " {:.17e} {:.17e} {:.17e}", w[0], w[1], w[2]);
+                }
+                None => s.push('\n'),
             }
-            None => s.push('\n'),
         }
+        s
     }
-    s
+    #[cfg(not(feature = "dim3"))]
+    {
+        let _ = writeln!(
+            s,
+            "Lattice=\"{} 0.0 0.0 0.0 {} 0.0 0.0 0.0 1.0\" Origin=\"{} {} -0.5\" \
+         Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1{} Time={:.17e} PairCollisions={} pbc=\"{} {} F\"",
+            info.length[0],
+            info.length[1],
+            info.origin[0],
+            info.origin[1],
+            if omega.is_empty() { "" } else { ":omega:R:1" },
+            info.time,
+            info.pair_collisions,
+            tf(info.periodic[0]),
+            tf(info.periodic[1])
+        );
+        for i in 0..n {
+            let (p, v, r, m) = disc(i);
+            let _ = write!(s, "{i} {:.17e} {:.17e} 0 {:.17e} {:.17e} 0 {r:.17e} {m:.17e}", p[0], p[1], v[0], v[1]);
+            match omega.get(i) {
+                Some(w) => {
+                    let _ = writeln!(s, " {w:.17e}");
+                }
+                None => s.push('\n'),
+            }
+        }
+        s
+    }
 }
 
 /// Discs read from an extended-XYZ file.
 #[derive(Clone, Debug, Default)]
 pub struct Frame {
-    /// Positions (x, y).
-    pub pos: Vec<[f64; 2]>,
+    /// Positions (x, y; x, y, z for spheres).
+    pub pos: Vec<Vector>,
     /// Velocities, when the file has a `velo` column.
-    pub vel: Option<Vec<[f64; 2]>>,
+    pub vel: Option<Vec<Vector>>,
     /// Radii, when the file has a `radius` column.
     pub radius: Option<Vec<f64>>,
     /// Angular velocities, when the file has an `omega` column (rough discs).
-    pub omega: Option<Vec<f64>>,
+    pub omega: Option<Vec<Spin>>,
     /// The comment line's `Time=`, when it has one.
     pub time: Option<f64>,
 }
@@ -119,6 +159,9 @@ fn bad(line: usize, message: impl Into<String>) -> XyzError {
     XyzError::Format { line, message: message.into() }
 }
 
+/// Columns of the `omega` property: a disc's one, a sphere's three.
+const SPIN_COLUMNS: usize = if DIM == 2 { 1 } else { 3 };
+
 /// Read the first frame of an extended-XYZ file: `pos` is required, `velo` and `radius` are used when present.
 pub fn read(path: &Path) -> Result<Frame, XyzError> {
     parse(&std::fs::read_to_string(path)?)
@@ -141,15 +184,17 @@ pub fn parse(text: &str) -> Result<Frame, XyzError> {
     for t in fields.chunks(3) {
         let width: usize = t[2].parse().map_err(|_| bad(2, format!("column count `{}` of `{}`", t[2], t[0])))?;
         match t[0] {
-            "pos" if width >= 2 => pos = Some(col),
-            "velo" if width >= 2 => velo = Some(col),
+            "pos" if width >= DIM => pos = Some(col),
+            "velo" if width >= DIM => velo = Some(col),
             "radius" if width == 1 => radius = Some(col),
-            "omega" if width == 1 => omega = Some(col),
+            "omega" if width == SPIN_COLUMNS => omega = Some(col),
             _ => {}
         }
         col += width;
     }
-    let pos_col = pos.ok_or_else(|| bad(2, "no `pos` property with 2 or 3 columns"))?;
+    let pos_col = pos.ok_or_else(|| {
+        bad(2, if DIM == 2 { "no `pos` property with 2 or 3 columns" } else { "no `pos` property with 3 columns" })
+    })?;
     let mut frame = Frame {
         pos: Vec::with_capacity(n.min(1 << 24)),
         vel: velo.map(|_| Vec::new()),
@@ -168,15 +213,25 @@ pub fn parse(text: &str) -> Result<Frame, XyzError> {
             let v: f64 = words[c].parse().map_err(|_| bad(line_no, format!("`{}` is not a number", words[c])))?;
             if v.is_finite() { Ok(v) } else { Err(bad(line_no, format!("`{}` is not finite", words[c]))) }
         };
-        frame.pos.push([num(pos_col)?, num(pos_col + 1)?]);
+        let vector = |c: usize| -> Result<Vector, XyzError> {
+            let mut v = [0.0; DIM];
+            for (a, x) in v.iter_mut().enumerate() {
+                *x = num(c + a)?;
+            }
+            Ok(v)
+        };
+        frame.pos.push(vector(pos_col)?);
         if let (Some(c), Some(v)) = (velo, frame.vel.as_mut()) {
-            v.push([num(c)?, num(c + 1)?]);
+            v.push(vector(c)?);
         }
         if let (Some(c), Some(r)) = (radius, frame.radius.as_mut()) {
             r.push(num(c)?);
         }
         if let (Some(c), Some(w)) = (omega, frame.omega.as_mut()) {
+            #[cfg(not(feature = "dim3"))]
             w.push(num(c)?);
+            #[cfg(feature = "dim3")]
+            w.push([num(c)?, num(c + 1)?, num(c + 2)?]);
         }
     }
     Ok(frame)

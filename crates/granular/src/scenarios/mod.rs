@@ -2,38 +2,74 @@
 //! (`type = "vibrated_box"`, …), which expands into the scene's domain, particles, collision and boundaries;
 //! each is a [`Scenario`] plug-in in its own file.
 
+// Scenarios written for discs only so far (walls and lattices of the plane); spheres have `equilibrium` and
+// `cooling`.
+#[cfg(not(feature = "dim3"))]
 mod compartments;
 mod cooling;
+#[cfg(not(feature = "dim3"))]
 mod crystal;
 mod equilibrium;
+#[cfg(not(feature = "dim3"))]
 mod thermal_strip;
+// The paper's box maps its parameters through theory::mapping, a 2D theory; the 3D bed is not written yet.
+#[cfg(not(feature = "dim3"))]
 mod vibrated_box;
 
+#[cfg(not(feature = "dim3"))]
 pub use compartments::Compartments;
 pub use cooling::Cooling;
+#[cfg(not(feature = "dim3"))]
 pub use crystal::Crystal;
 pub use equilibrium::Equilibrium;
+#[cfg(not(feature = "dim3"))]
 pub use thermal_strip::ThermalStrip;
+#[cfg(not(feature = "dim3"))]
 pub use vibrated_box::{BoxRows, Derived, RoughBox, VibratedBox, WallVelocity};
 
 use crate::collision::CollisionRule;
 use crate::config::{Axis, Domain, Particles, Placement, Run, Scenario, Scene};
+use crate::types::math::DIM;
 use crate::types::{ConfigError, check_range};
 
-/// Side of the square periodic box holding `n` discs of diameter 1 at area fraction φ: L = √(nπ/(4φ)).
+/// Every axis, for a periodic box.
+fn all_axes() -> Vec<Axis> {
+    #[cfg(not(feature = "dim3"))]
+    {
+        vec![Axis::X, Axis::Y]
+    }
+    #[cfg(feature = "dim3")]
+    {
+        vec![Axis::X, Axis::Y, Axis::Z]
+    }
+}
+
+/// Side of the square periodic box holding `n` discs of diameter 1 at area fraction φ: L = √(nπ/(4φ)); spheres:
+/// the cube's at volume fraction φ, L = ∛(nπ/(6φ)).
 fn periodic_side(key: &str, n: u64, phi: f64) -> Result<f64, ConfigError> {
+    #[cfg(not(feature = "dim3"))]
     check_range(&format!("scenario.{key}"), phi, 1e-9, 0.78)?;
+    // Below close packing, π/(3√2) ≈ 0.7405.
+    #[cfg(feature = "dim3")]
+    check_range(&format!("scenario.{key}"), phi, 1e-9, 0.74)?;
     if n == 0 {
         return Err(ConfigError::invalid("scenario.count", 0, "an integer ≥ 1"));
     }
-    Ok((n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt())
+    #[cfg(not(feature = "dim3"))]
+    {
+        Ok((n as f64 * std::f64::consts::PI / (4.0 * phi)).sqrt())
+    }
+    #[cfg(feature = "dim3")]
+    {
+        Ok((n as f64 * std::f64::consts::PI / (6.0 * phi)).cbrt())
+    }
 }
 
 fn periodic_box(n: u64, phi: f64, temperature: f64, rule: Box<dyn CollisionRule>) -> Result<Scene, ConfigError> {
     let l = periodic_side("area_fraction", n, phi)?;
     check_range("scenario.temperature", temperature, 0.0, f64::MAX)?;
     Ok(Scene {
-        domain: Domain { size: [l, l], periodic: vec![Axis::X, Axis::Y], ..Domain::default() },
+        domain: Domain { size: [l; DIM], periodic: all_axes(), ..Domain::default() },
         particles: vec![Particles { count: n, placement: Placement::Lattice, temperature, ..Particles::default() }],
         collision: rule,
         ..Scene::default()

@@ -104,7 +104,11 @@ pub enum BuildError {
         /// Sum of the radii.
         contact: f64,
     },
-    #[error("disc {i} at ({x:.6}, {y:.6}) lies beyond {boundary} by {depth:.3e} σ")]
+    #[cfg_attr(not(feature = "dim3"), error("disc {i} at ({x:.6}, {y:.6}) lies beyond {boundary} by {depth:.3e} σ"))]
+    #[cfg_attr(
+        feature = "dim3",
+        error("sphere {i} at ({x:.6}, {y:.6}, {z:.6}) lies beyond {boundary} by {depth:.3e} σ")
+    )]
     /// A disc lies beyond a boundary.
     OutsideWall {
         /// The disc.
@@ -113,6 +117,9 @@ pub enum BuildError {
         x: f64,
         /// Its y.
         y: f64,
+        /// Its z (spheres).
+        #[cfg(feature = "dim3")]
+        z: f64,
         /// The boundary's description.
         boundary: String,
         /// How far beyond.

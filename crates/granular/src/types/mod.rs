@@ -7,7 +7,7 @@
 mod error;
 pub mod math;
 
-use math::Vector;
+use math::{DIM, Spin, Vector};
 
 pub use error::{BuildError, ConfigError, ReadError, RestoreError, check_finite_vector, check_positive, check_range};
 
@@ -100,9 +100,9 @@ pub struct DiscState {
     /// At an impact: the collision rule's guard applies (the TC model: the disc collided less than t_c ago), so a
     /// dissipative boundary must reflect elastically. Always false in predictions.
     pub guarded: bool,
-    /// At an impact of a rough disc: its angular velocity ω (counter-clockwise positive), which a boundary with
-    /// tangential restitution may change. 0 in predictions and in smooth scenes.
-    pub omega: f64,
+    /// At an impact of a rough disc: its angular velocity ω (a disc's counter-clockwise positive; a sphere's a
+    /// vector), which a boundary with tangential restitution may change. 0 in predictions and in smooth scenes.
+    pub omega: Spin,
     /// At an impact of a rough disc: its moment of inertia I = q m R²; 0 in predictions and in smooth scenes (no
     /// spin is tracked, and [`DiscState::rough_contact`] leaves the disc alone).
     pub inertia: f64,
@@ -117,7 +117,7 @@ impl DiscState {
 
     /// A smooth disc's state (no spin, no guard), as predictions see it.
     pub fn smooth(pos: Vector, vel: Vector, radius: f64, mass: f64) -> DiscState {
-        DiscState { pos, vel, radius, mass, guarded: false, omega: 0.0, inertia: 0.0 }
+        DiscState { pos, vel, radius, mass, guarded: false, omega: Spin::default(), inertia: 0.0 }
     }
 
     /// Give a rough disc touching a wall the tangential impulse of a tangential restitution `beta` ∈ [−1, 1]: the
@@ -142,14 +142,32 @@ impl DiscState {
         if self.inertia <= 0.0 || self.guarded {
             return 0.0;
         }
-        let t = [-normal[1], normal[0]];
-        let g = self.vel[0] * t[0] + self.vel[1] * t[1] - self.omega * self.radius;
         let k = 1.0 / self.mass + self.radius * self.radius / self.inertia;
-        let jt = -(1.0 + beta) * g / k;
-        self.vel[0] += jt * t[0] / self.mass;
-        self.vel[1] += jt * t[1] / self.mass;
-        self.omega -= self.radius * jt / self.inertia;
-        0.5 * (1.0 - beta * beta) * g * g / k
+        #[cfg(not(feature = "dim3"))]
+        {
+            let t = [-normal[1], normal[0]];
+            let g = self.vel[0] * t[0] + self.vel[1] * t[1] - self.omega * self.radius;
+            let jt = -(1.0 + beta) * g / k;
+            self.vel[0] += jt * t[0] / self.mass;
+            self.vel[1] += jt * t[1] / self.mass;
+            self.omega -= self.radius * jt / self.inertia;
+            0.5 * (1.0 - beta * beta) * g * g / k
+        }
+        // A sphere: the contact point −R n̂ moves at v − R ω × n̂; its part along the wall, g, becomes −β g through
+        // the impulse J = −(1 + β) g / k, which turns ω by −R n̂ × J / I.
+        #[cfg(feature = "dim3")]
+        {
+            let wn = math::cross(self.omega, normal);
+            let vn = math::dot(self.vel, normal);
+            let g: Vector = std::array::from_fn(|a| self.vel[a] - vn * normal[a] - self.radius * wn[a]);
+            let jt = math::scale(-(1.0 + beta) / k, g);
+            let nj = math::cross(normal, jt);
+            for a in 0..DIM {
+                self.vel[a] += jt[a] / self.mass;
+                self.omega[a] -= self.radius * nj[a] / self.inertia;
+            }
+            0.5 * (1.0 - beta * beta) * math::dot(g, g) / k
+        }
     }
 }
 
@@ -161,8 +179,8 @@ pub struct DomainInfo {
     pub origin: Vector,
     /// Width and height of the domain.
     pub length: Vector,
-    /// Whether x and y are periodic.
-    pub periodic: [bool; 2],
+    /// Whether each axis (x, y; x, y, z for spheres) is periodic.
+    pub periodic: [bool; DIM],
     /// Uniform acceleration.
     pub gravity: Vector,
     /// Requested smallest cell width (0: the largest disc diameter).

@@ -13,6 +13,7 @@ use super::{Observer, ReadError, SummaryEntry, load_postcard, save_postcard};
 use crate::engine::SimView;
 use crate::stats::structure::{OrnsteinZernike, StructureFactor, cosine_structure_factor, ornstein_zernike};
 use crate::stats::{Estimate, block_average, nan_if_null};
+use crate::types::math::{DIM, UP, Vector, dot, norm, spin_squared, sub};
 use rustfft::{FftPlanner, num_complex::Complex};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -79,7 +80,7 @@ pub struct BoxObserver {
     /// Histograms, one set per block of [`BLOCK`] samples: their spread gives the error bars.
     blocks: Vec<Histograms>,
     /// The strip at the previous g(r) sample, sorted by x: the uncorrelated reference.
-    gr_previous: Vec<[f64; 2]>,
+    gr_previous: Vec<Vector>,
     wall_hits: Vec<(f64, u64)>,
 }
 
@@ -112,7 +113,7 @@ struct SavedObserver {
     first_mode: Vec<f64>,
     horizontal_temperature: Vec<f64>,
     blocks: Vec<Histograms>,
-    gr_previous: Vec<[f64; 2]>,
+    gr_previous: Vec<Vector>,
     wall_hits: Vec<(f64, u64)>,
 }
 
@@ -297,17 +298,17 @@ impl BoxObserver {
 
     /// Record the current state.
     pub fn sample(&mut self, sim: &dyn SimView) {
-        let states: Vec<([f64; 2], [f64; 2])> =
-            (0..sim.len()).map(|i| sim.state_of(i)).map(|d| (d.pos, d.vel)).collect();
+        let states: Vec<(Vector, Vector)> = (0..sim.len()).map(|i| sim.state_of(i)).map(|d| (d.pos, d.vel)).collect();
         let hits: u64 = self.side_walls.iter().map(|&b| sim.counters().boundary_hits[b]).sum();
         self.record(sim.time(), &states, hits);
         if sim.is_rough() {
             let block = self.blocks.last_mut().expect("a block exists");
             block.height_spin.resize(HEIGHT_BINS, 0.0);
             for (i, (p, _)) in states.iter().enumerate() {
-                let b = ((p[1] - self.floor) / HEIGHT_BIN).floor();
+                let b = ((p[UP] - self.floor) / HEIGHT_BIN).floor();
                 if b >= 0.0 && (b as usize) < HEIGHT_BINS {
-                    block.height_spin[b as usize] += sim.moment_of_inertia(i) * sim.angular_velocity(i).powi(2);
+                    block.height_spin[b as usize] +=
+                        sim.moment_of_inertia(i) * spin_squared(sim.angular_velocity(i)) / super::ROTATIONS;
                 }
             }
         }
@@ -315,7 +316,7 @@ impl BoxObserver {
 
     /// Record one sample given directly: the time, every disc's (position, velocity), and the side walls'
     /// running total of impacts.
-    pub fn record(&mut self, time: f64, states: &[([f64; 2], [f64; 2])], hits: u64) {
+    pub fn record(&mut self, time: f64, states: &[(Vector, Vector)], hits: u64) {
         let n_tilde = self.scaled_columns(states.iter().map(|s| s.0[0]));
         let regions = self.regions(&n_tilde);
         let level = |r: Region| {
@@ -353,7 +354,7 @@ impl BoxObserver {
             block.flux = [vec![0.0; self.bins], vec![0.0; self.bins]];
         }
         for (p, v) in states {
-            let band = usize::from(p[1] - self.floor >= FLUX_SPLIT);
+            let band = usize::from(p[UP] - self.floor >= FLUX_SPLIT);
             let j = ((p[0] / self.width * self.bins as f64).floor().max(0.0) as usize).min(self.bins - 1);
             block.flux[band][j] += v[0] / bw;
         }
@@ -370,10 +371,11 @@ impl BoxObserver {
         // Height profiles.
         let block = self.blocks.last_mut().expect("a block exists");
         for (p, v) in states {
-            let b = ((p[1] - self.floor) / HEIGHT_BIN).floor();
+            let b = ((p[UP] - self.floor) / HEIGHT_BIN).floor();
             if b >= 0.0 && (b as usize) < HEIGHT_BINS {
                 block.height_count[b as usize] += 1.0;
-                block.height_v2[b as usize] += 0.5 * (v[0] * v[0] + v[1] * v[1]);
+                // The temperature |v|²/d (an exact halving for discs).
+                block.height_v2[b as usize] += dot(*v, *v) / DIM as f64;
                 if let Some(e) = block.height_vx2.get_mut(b as usize) {
                     *e += v[0] * v[0];
                 }
@@ -388,9 +390,9 @@ impl BoxObserver {
     /// Pair distances in the strip near the base, per region, against a reference with the same (strongly
     /// height-dependent) density but no correlations: pairs between this sample's strip and the previous one's.
     /// g(r) = [pairs(r) / (n(n−1)/2)] / [cross pairs(r) / (n n′)].
-    fn accumulate_gr(&mut self, states: &[([f64; 2], [f64; 2])], regions: &[Region]) {
+    fn accumulate_gr(&mut self, states: &[(Vector, Vector)], regions: &[Region]) {
         let dr = GR_MAX / GR_BINS as f64;
-        let mut strip: Vec<[f64; 2]> = states.iter().map(|s| s.0).filter(|p| p[1] - self.floor < GR_STRIP).collect();
+        let mut strip: Vec<Vector> = states.iter().map(|s| s.0).filter(|p| p[UP] - self.floor < GR_STRIP).collect();
         strip.sort_by(|a, b| a[0].total_cmp(&b[0]));
         let before = std::mem::replace(&mut self.gr_previous, strip.clone());
         if self.blocks.is_empty() {
@@ -399,9 +401,8 @@ impl BoxObserver {
         let block_index = self.blocks.len() - 1;
         for (k, region) in [Region::Dense, Region::Dilute].into_iter().enumerate() {
             // Both sets selected with the current region map.
-            let members: Vec<[f64; 2]> =
-                strip.iter().copied().filter(|p| regions[self.bin_of(p[0])] == region).collect();
-            let previous: Vec<[f64; 2]> =
+            let members: Vec<Vector> = strip.iter().copied().filter(|p| regions[self.bin_of(p[0])] == region).collect();
+            let previous: Vec<Vector> =
                 before.iter().copied().filter(|p| regions[self.bin_of(p[0])] == region).collect();
             let n = members.len() as f64;
             let columns = regions.iter().filter(|r| **r == region).count() as f64;
@@ -414,7 +415,7 @@ impl BoxObserver {
                         if q[0] - p[0] >= GR_MAX {
                             break;
                         }
-                        let r = (q[0] - p[0]).hypot(q[1] - p[1]);
+                        let r = norm(sub(*q, *p));
                         if r < GR_MAX {
                             self.blocks[block_index].gr_counts[k][(r / dr) as usize] += 1.0 / pairs;
                         }
@@ -427,7 +428,7 @@ impl BoxObserver {
                         if q[0] - p[0] >= GR_MAX {
                             break;
                         }
-                        let r = (q[0] - p[0]).hypot(q[1] - p[1]);
+                        let r = norm(sub(*q, *p));
                         if r < GR_MAX {
                             self.blocks[block_index].gr_norm[k][(r / dr) as usize] += 1.0 / cross;
                         }
@@ -521,7 +522,7 @@ mod pair_tests {
         let mut s = SimRng::seed_from_u64(99);
         let mut u = || s.random::<f64>();
         for _ in 0..200 {
-            let states: Vec<([f64; 2], [f64; 2])> =
+            let states: Vec<(Vector, Vector)> =
                 (0..400).map(|_| ([200.0 * u(), -(1.0 - u()).ln().min(3.99)], [0.0, 0.0])).collect();
             obs.accumulate_gr(&states, &regions);
         }

@@ -1,0 +1,170 @@
+//! Spheres: the shared engine compiled for three dimensions against exact identities and the hard-sphere fluid.
+//!
+//! Criteria, written before the runs:
+//! - Elastic hard spheres in a periodic cube from a simple cubic lattice (mechanically unstable: it melts within a
+//!   few collisions per sphere; 50 collision times are discarded): the compressibility factor
+//!   Z = 1 + Σ r·Δp / (3 N T t) at φ = 0.2, 0.3, 0.4, 0.45, 0.49 within 1% + 3 s.e. of Carnahan–Starling,
+//!   Z = (1 + φ + φ² − φ³)/(1 − φ)³, which lies within about 0.6% of accurate simulation data throughout the
+//!   stable fluid (φ ≤ 0.494; its largest deviation is at the freezing end). The accurate fit of Kolafa, Labík &
+//!   Malijevský (2004), which the issue names, is not used yet: its coefficients could not be opened here.
+//!   The error bar is the spread of 10 block means.
+//! - The same runs keep their energy to 10⁻¹² relative, and no pair overlaps beyond `OVERLAP_TOLERANCE`.
+
+use granular3d::config::Scene;
+use granular3d::engine::{FreeFlight, Simulation};
+use granular3d::scene::{WithSimulation, build_and};
+use granular3d::types::OVERLAP_TOLERANCE;
+
+/// A periodic cube of `n` elastic spheres of diameter 1 at volume fraction `phi`, unit temperature.
+fn hard_spheres(n: u64, phi: f64, placement: &str, seed: u64) -> Scene {
+    let side = (n as f64 * std::f64::consts::PI / (6.0 * phi)).cbrt();
+    let text = format!(
+        "seed = {seed}\n[domain]\nsize = [{side}, {side}, {side}]\nperiodic = [\"x\", \"y\", \"z\"]\n\
+         [[particles]]\ncount = {n}\nplacement = \"{placement}\"\ntemperature = 1.0\n[run]\ntime = 1.0\n"
+    );
+    Scene::parse(&text, "hard spheres", &[]).expect("a valid 3D scene")
+}
+
+/// Z per block, the relative energy drift and the largest overlap after `blocks` blocks of `span` time units.
+struct Pressure {
+    warm_up: f64,
+    span: f64,
+    blocks: usize,
+}
+
+impl WithSimulation for Pressure {
+    type Output = (Vec<f64>, f64, f64, u64);
+    fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> Self::Output {
+        let n = sim.len() as f64;
+        sim.run(self.warm_up, u64::MAX);
+        let e0 = sim.kinetic_energy();
+        let t = 2.0 * e0 / (3.0 * n);
+        let mut z = vec![];
+        for k in 1..=self.blocks {
+            let before = sim.counters().virial;
+            sim.run(self.warm_up + k as f64 * self.span, u64::MAX);
+            z.push(1.0 + (sim.counters().virial - before) / (3.0 * n * t * self.span));
+        }
+        let drift = (sim.kinetic_energy() - e0).abs() / e0;
+        let overlap = sim.audit().max_overlap;
+        (z, drift, overlap, sim.counters().pair)
+    }
+}
+
+fn carnahan_starling(phi: f64) -> f64 {
+    (1.0 + phi + phi * phi - phi.powi(3)) / (1.0 - phi).powi(3)
+}
+
+fn mean_and_stderr(v: &[f64]) -> (f64, f64) {
+    let m = v.iter().sum::<f64>() / v.len() as f64;
+    let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64;
+    (m, (var / v.len() as f64).sqrt())
+}
+
+#[test]
+fn elastic_hard_spheres_meet_the_fluid_equation_of_state() {
+    let mut failures = vec![];
+    for (k, phi) in [0.2, 0.3, 0.4, 0.45, 0.49].into_iter().enumerate() {
+        let scene = hard_spheres(4000, phi, "lattice", 11 + k as u64);
+        let (z, drift, overlap, pairs) =
+            build_and(&scene, Pressure { warm_up: 5.0, span: 2.0, blocks: 10 }).expect("the scene builds");
+        let (mean, se) = mean_and_stderr(&z);
+        let cs = carnahan_starling(phi);
+        println!(
+            "φ = {phi}: Z = {mean:.4} ± {se:.4} (Carnahan–Starling {cs:.4}, {:+.2}%), {pairs} collisions, energy drift \
+             {drift:.1e}, largest overlap {overlap:.1e}",
+            100.0 * (mean / cs - 1.0)
+        );
+        if (mean - cs).abs() > 0.01 * cs + 3.0 * se {
+            failures.push(format!("φ = {phi}: Z = {mean} ± {se} against {cs}"));
+        }
+        assert!(drift < 1e-12, "φ = {phi}: energy drift {drift:e}");
+        assert!(overlap <= OVERLAP_TOLERANCE, "φ = {phi}: overlap {overlap:e}");
+    }
+    assert!(failures.is_empty(), "{failures:?}");
+}
+
+/// A sphere (disc) dropped from height 3.2 on the exact vibrating base under g = 1: the scene in two or three
+/// dimensions, one particle, periodic sideways.
+fn bouncing(size: &str, periodic: &str, gravity: &str) -> String {
+    format!(
+        "seed = 3\n[domain]\nsize = {size}\nperiodic = {periodic}\ngravity = {gravity}\n\
+         [[particles]]\ncount = 1\nplacement = {{ xyz = \"one.xyz\" }}\n\
+         [[boundary]]\ntype = \"vibrating_base\"\namplitude = 0.05\nomega = 20.0\nrestitution = 0.8\n\
+         [run]\ntime = 1.0\n"
+    )
+}
+
+#[test]
+fn a_sphere_on_the_vibrating_base_bounces_as_the_disc_does() {
+    // Criterion (before the run): the sphere's height and vertical velocity equal the disc's to 10⁻¹² at 400
+    // times over 200 time units (about 60 impacts): the 3D code adds only zero components to the disc's sums.
+    let dir = std::env::temp_dir().join(format!("granular3d-bounce-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (dt, samples) = (0.5, 400);
+    // Discs.
+    std::fs::write(
+        dir.join("one.xyz"),
+        "1\nProperties=id:I:1:pos:R:3:velo:R:3:radius:R:1\n0 1.3 3.2 0 0.21 0.0 0 0.5\n",
+    )
+    .unwrap();
+    let text = bouncing("[4.0, 8.0]", "[\"x\"]", "[0.0, -1.0]");
+    let mut scene2 = granular::config::Scene::parse(&text, "disc", &[]).unwrap();
+    scene2.base_dir = dir.clone();
+    let mut sim2 = granular::scene::AnySimulation::build(&scene2).unwrap();
+    let mut disc = vec![];
+    for k in 1..=samples {
+        sim2.run(k as f64 * dt, u64::MAX);
+        let s = sim2.view().state_of(0);
+        disc.push((s.pos[0], s.pos[1], s.vel[0], s.vel[1]));
+    }
+    // Spheres, moving in the x–z plane.
+    std::fs::write(
+        dir.join("one.xyz"),
+        "1\nProperties=id:I:1:pos:R:3:velo:R:3:radius:R:1\n0 1.3 2.0 3.2 0.21 0.0 0.0 0.5\n",
+    )
+    .unwrap();
+    let text = bouncing("[4.0, 4.0, 8.0]", "[\"x\", \"y\"]", "[0.0, 0.0, -1.0]");
+    let text = text.replace("type = \"vibrating_base\"", "type = \"vibrating_base\"\nnormal = [0.0, 0.0, 1.0]");
+    let mut scene3 = Scene::parse(&text, "sphere", &[]).unwrap();
+    scene3.base_dir = dir.clone();
+    let mut sim3 = granular3d::scene::AnySimulation::build(&scene3).unwrap();
+    let mut worst = 0.0f64;
+    for (k, d) in disc.iter().enumerate() {
+        sim3.run((k + 1) as f64 * dt, u64::MAX);
+        let s = sim3.view().state_of(0);
+        let diffs = [s.pos[0] - d.0, s.pos[2] - d.1, s.vel[0] - d.2, s.vel[2] - d.3, s.pos[1] - 2.0, s.vel[1]];
+        worst = diffs.iter().fold(worst, |w, x| w.max(x.abs()));
+    }
+    let hits = sim3.view().counters().boundary;
+    println!("{hits} impacts; largest difference from the disc {worst:.1e}");
+    assert!(hits > 20, "the sphere bounced ({hits} impacts)");
+    assert!(worst <= 1e-12, "sphere and disc differ by {worst:e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_bed_of_spheres_on_the_vibrating_base_balances_its_energy() {
+    // Criterion (before the run): the energy the base injected, less what the pair collisions dissipated, is the
+    // change of kinetic plus potential energy to 10⁻¹⁰ of the energy that went through.
+    let text = "seed = 5\n[domain]\nsize = [12.0, 12.0, 40.0]\nperiodic = [\"x\", \"y\"]\ngravity = [0.0, 0.0, -1.0]\n\
+                [[particles]]\ncount = 400\nregion = [[0.0, 0.0, 0.5], [12.0, 12.0, 20.0]]\ntemperature = 2.0\n\
+                [collision]\ntype = \"constant\"\nrestitution = 0.9\n\
+                [[boundary]]\ntype = \"vibrating_base\"\nnormal = [0.0, 0.0, 1.0]\namplitude = 0.05\nomega = 40.0\n\
+                [run]\ntime = 1.0\n";
+    let scene = Scene::parse(text, "bed", &[]).unwrap();
+    let mut sim = granular3d::scene::AnySimulation::build(&scene).unwrap();
+    let view = |s: &granular3d::scene::AnySimulation| s.view().kinetic_energy() + s.view().potential_energy();
+    let e0 = view(&sim);
+    sim.run(200.0, u64::MAX);
+    let c = sim.view().counters().clone();
+    let injected: f64 = c.boundary_energy.iter().sum();
+    let residual = injected - c.dissipated - (view(&sim) - e0);
+    let through = injected.abs() + c.dissipated;
+    println!(
+        "{} pair collisions, {} impacts; injected {injected:.6}, dissipated {:.6}, residual {:.1e} of {through:.3}",
+        c.pair, c.boundary, c.dissipated, residual
+    );
+    assert!(c.pair > 10_000 && c.boundary > 1000, "a driven bed ({} pairs, {} impacts)", c.pair, c.boundary);
+    assert!(residual.abs() <= 1e-10 * through, "residual {residual:e} of {through}");
+}
