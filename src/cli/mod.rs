@@ -439,10 +439,16 @@ pub fn main() -> i32 {
     let result = match cli.command {
         Command::Run { scene, out, set, checkpoint_every, stop_at, audit_every, figures } => {
             let out = out.unwrap_or_else(|| granular::driver::default_out(&scene, "run"));
+            match Scene::dimensions_of(&scene, &set) {
+                Ok(3) => return run::run_spheres(&scene, out, &set, checkpoint_every, stop_at, audit_every),
+                Ok(_) => {}
+                Err(e) => return granular::driver::runner::exit_code(Err(e.into())),
+            }
             let checkpointing =
                 Checkpointing { every: checkpoint_every, stop_at, audit_every, audit_at_samples: false };
             figures.around(&out.clone(), || run::run_scene(&scene, out, &set, checkpointing))
         }
+        Command::Resume { dir, .. } if run::holds_spheres(&dir) => return run::resume_spheres(&dir),
         Command::Resume { dir, figures } => figures.around(&dir, || run::resume(&dir)),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),
         Command::Reproduce { quick, out, figures } => figures.around(&out, || reproduce::reproduce(&out, quick)),
@@ -548,9 +554,14 @@ pub fn main() -> i32 {
                 })
             }),
         Command::Theory { what } => theory::run(what),
-        Command::Config { action: ConfigAction::Show { scene, set } } => {
-            Scene::load(&scene, &set).map(|s| print!("{}", s.to_toml())).map_err(|e| e.into())
-        }
+        Command::Config { action: ConfigAction::Show { scene, set } } => match Scene::dimensions_of(&scene, &set) {
+            Ok(3) => {
+                let shown = granular3d::config::Scene::load(&scene, &set).map(|s| print!("{}", s.to_toml()));
+                return granular3d::driver::runner::exit_code(shown.map_err(|e| e.into()));
+            }
+            Ok(_) => Scene::load(&scene, &set).map(|s| print!("{}", s.to_toml())).map_err(|e| e.into()),
+            Err(e) => Err(e.into()),
+        },
     };
     granular::driver::runner::exit_code(result)
 }

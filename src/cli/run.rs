@@ -30,6 +30,16 @@ impl Progress for Bar {
     }
 }
 
+/// The same bar for a run of spheres (the sphere library's own trait).
+impl granular3d::driver::Progress for Bar {
+    fn tick(&mut self, time: f64, t_end: f64) {
+        Progress::tick(self, time, t_end);
+    }
+    fn finish(&mut self) {
+        Progress::finish(self);
+    }
+}
+
 /// A bar on a terminal when the run has an end time, log lines labelled with the folder otherwise.
 fn progress(scene: &Scene, out: &Path) -> Box<dyn Progress> {
     if std::io::stderr().is_terminal() && scene.run.time.is_some() {
@@ -46,6 +56,49 @@ pub fn run_scene(path: &Path, out: PathBuf, set: &[String], checkpointing: Check
     let outcome = run.start(progress(&scene, &out).as_mut())?;
     eprintln!("{}", outcome.line);
     Ok(())
+}
+
+/// `granular run` of a scene of spheres (three-component `domain.size`, or a scenario's `dimensions = 3`): the
+/// same driver compiled for three dimensions. Its errors are the sphere library's; the exit code is mapped alike.
+pub fn run_spheres(
+    path: &Path,
+    out: PathBuf,
+    set: &[String],
+    every: Option<f64>,
+    stop_at: Option<f64>,
+    audit_every: Option<u64>,
+) -> i32 {
+    let result = (|| {
+        let scene = granular3d::config::Scene::load(path, set)?;
+        let checkpointing = granular3d::driver::Checkpointing { every, stop_at, audit_every, audit_at_samples: false };
+        let run = granular3d::driver::Run { scene: &scene, out: &out, scene_path: path, checkpointing };
+        let mut progress: Box<dyn granular3d::driver::Progress> =
+            if std::io::stderr().is_terminal() && scene.run.time.is_some() {
+                Box::new(Bar::new())
+            } else {
+                Box::new(granular3d::driver::LogLines(out.display().to_string()))
+            };
+        let outcome = run.start(progress.as_mut())?;
+        eprintln!("{}", outcome.line);
+        Ok(())
+    })();
+    granular3d::driver::runner::exit_code(result)
+}
+
+/// Whether the run folder `dir` holds a run of spheres (its `config.toml`'s `domain.size` has three components).
+pub fn holds_spheres(dir: &Path) -> bool {
+    Scene::dimensions_of(&dir.join("config.toml"), &[]).is_ok_and(|d| d == 3)
+}
+
+/// `granular resume DIR` of a run of spheres.
+pub fn resume_spheres(dir: &Path) -> i32 {
+    let mut progress: Box<dyn granular3d::driver::Progress> = if std::io::stderr().is_terminal() {
+        Box::new(Bar::new())
+    } else {
+        Box::new(granular3d::driver::LogLines(dir.display().to_string()))
+    };
+    let result = granular3d::driver::resume(dir, progress.as_mut()).map(|outcome| eprintln!("{}", outcome.line));
+    granular3d::driver::runner::exit_code(result)
 }
 
 /// `granular resume DIR`.

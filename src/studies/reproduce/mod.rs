@@ -309,7 +309,7 @@ pub struct Equilibrium {
 fn equilibrium_job(out: &Path, reading: WallVelocity, name: &str, phi: f64, plan: &Plan) -> Result<Job, RunError> {
     let (count, time, equilibrate) = plan.equilibrium;
     let label = format!("{}/{name}", reading.name());
-    let scenario = granular::scenarios::Equilibrium { count, area_fraction: phi, temperature: 1.0 };
+    let scenario = granular::scenarios::Equilibrium { count, area_fraction: phi, temperature: 1.0, dimensions: None };
     let run = Run {
         time: Some(time),
         equilibrate,

@@ -75,9 +75,9 @@ pub trait CollisionRule: dyn_clone::DynClone + std::fmt::Debug + Send + Sync {
 
 dyn_clone::clone_trait_object!(CollisionRule);
 
-/// q = ½, the moment-of-inertia factor of a uniform disc (serde default of `inertia`).
+/// q = ½, the moment-of-inertia factor of a uniform disc (serde default of `inertia`); a solid sphere's 2/5.
 fn uniform_disc() -> f64 {
-    0.5
+    if crate::types::math::DIM == 2 { 0.5 } else { 0.4 }
 }
 
 /// Check a rough rule's shared keys: restitution in [0, 1], tangential restitution in [−1, 1], inertia in (0, 1]
@@ -114,7 +114,7 @@ pub struct Rough {
     pub restitution: f64,
     /// Coefficient of tangential restitution β, −1 ≤ β ≤ 1.
     pub tangential_restitution: f64,
-    /// Moment-of-inertia factor q, I = q m R², 0 < q ≤ 1 (default ½, a uniform disc).
+    /// Moment-of-inertia factor q, I = q m R², 0 < q ≤ 1 (default ½, a uniform disc; 2/5, a solid sphere).
     #[serde(default = "uniform_disc")]
     pub inertia: f64,
 }

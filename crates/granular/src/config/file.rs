@@ -17,6 +17,42 @@ impl Scene {
         Ok(scene)
     }
 
+    /// The number of dimensions a scene file is written for, before it is parsed by the library of that dimension:
+    /// the length of `domain.size` after the `--set` overrides (2: discs, `granular`; 3: spheres, `granular3d`),
+    /// or a `[scenario]`'s `dimensions` (default 2). Anything else is refused naming the key.
+    pub fn dimensions_of(path: &Path, overrides: &[String]) -> Result<usize, ConfigError> {
+        let text =
+            std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
+        let origin = path.display().to_string();
+        let mut table: toml::Table = from_text(&text, &origin)?;
+        for item in overrides {
+            apply_override(&mut table, item)?;
+        }
+        let (key, count, shown) = match table.get("scenario").and_then(|s| s.as_table()) {
+            Some(scenario) => match scenario.get("dimensions") {
+                None => return Ok(2),
+                Some(d) => ("scenario.dimensions", d.as_integer().and_then(|d| usize::try_from(d).ok()), d.to_string()),
+            },
+            // A scene without a size: the disc library's parse says what is missing.
+            None => match table.get("domain").and_then(|d| d.get("size")) {
+                None => return Ok(2),
+                Some(size) => ("domain.size", size.as_array().map(|a| a.len()), size.to_string()),
+            },
+        };
+        match count {
+            Some(n @ (2 | 3)) => Ok(n),
+            _ => Err(ConfigError::invalid(
+                key,
+                shown,
+                if key == "domain.size" {
+                    "two components (discs: [L_x, L_y]) or three (spheres: [L_x, L_y, L_z])"
+                } else {
+                    "2 (discs) or 3 (spheres)"
+                },
+            )),
+        }
+    }
+
     /// Parse scene text (`origin` names it in errors) with overrides, and validate.
     ///
     /// ```

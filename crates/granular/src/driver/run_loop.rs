@@ -258,8 +258,9 @@ impl Run<'_> {
         }
         write(&self.out.join("summary.json"), summary.to_json().as_bytes())?;
         let line = format!(
-            "{} discs, t = {:.6}, {} events in {:.3} s ({:.3e} events/s); summary in {}",
+            "{} {}, t = {:.6}, {} events in {:.3} s ({:.3e} events/s); summary in {}",
             sim.len(),
+            crate::types::math::PARTICLES,
             sim.time(),
             sim.counters().events(),
             wall,

@@ -19,6 +19,10 @@ pub struct Cooling {
     /// Initial temperature (default 1).
     #[serde(default = "unit")]
     pub temperature: f64,
+    /// 2 (discs in a square; the default) or 3 (spheres in a cube, `area_fraction` then the volume fraction):
+    /// the `granular` binary runs a scene with `dimensions = 3` with the sphere library.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dimensions: Option<u64>,
 }
 
 #[typetag::serde(name = "cooling")]
@@ -26,6 +30,7 @@ impl Scenario for Cooling {
     fn scene(&self) -> Result<Scene, ConfigError> {
         check_range("scenario.restitution", self.restitution, 0.0, 1.0)?;
         let rule = Box::new(Constant { restitution: self.restitution });
+        super::check_dimensions(self.dimensions)?;
         periodic_box(self.count, self.area_fraction, self.temperature, rule)
     }
 }

@@ -32,6 +32,23 @@ use crate::config::{Axis, Domain, Particles, Placement, Run, Scenario, Scene};
 use crate::types::math::DIM;
 use crate::types::{ConfigError, check_range};
 
+/// A scenario's `dimensions` key: absent, or this library's dimension.
+fn check_dimensions(dimensions: Option<u64>) -> Result<(), ConfigError> {
+    match dimensions {
+        None => Ok(()),
+        Some(d) if d == DIM as u64 => Ok(()),
+        Some(d) => Err(ConfigError::invalid(
+            "scenario.dimensions",
+            d,
+            if DIM == 2 {
+                "2: this is the disc library (spheres are granular3d's; the granular binary dispatches on the key)"
+            } else {
+                "3: this is the sphere library (discs are granular's; the granular binary dispatches on the key)"
+            },
+        )),
+    }
+}
+
 /// Every axis, for a periodic box.
 fn all_axes() -> Vec<Axis> {
     #[cfg(not(feature = "dim3"))]
@@ -88,12 +105,12 @@ fn preset(scenario: &dyn Scenario, seed: u64) -> Scene {
 
 /// Elastic hard-disc gas of `n` discs at area fraction `phi`, T = 1, started from a square lattice.
 pub fn equilibrium(n: u64, phi: f64, seed: u64) -> Scene {
-    preset(&Equilibrium { count: n, area_fraction: phi, temperature: 1.0 }, seed)
+    preset(&Equilibrium { count: n, area_fraction: phi, temperature: 1.0, dimensions: None }, seed)
 }
 
 /// Homogeneous cooling of `n` discs with constant restitution `alpha` at area fraction `phi`, T₀ = 1.
 pub fn cooling(n: u64, phi: f64, alpha: f64, seed: u64) -> Scene {
-    preset(&Cooling { count: n, area_fraction: phi, restitution: alpha, temperature: 1.0 }, seed)
+    preset(&Cooling { count: n, area_fraction: phi, restitution: alpha, temperature: 1.0, dimensions: None }, seed)
 }
 
 #[cfg(test)]

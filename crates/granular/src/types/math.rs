@@ -25,6 +25,9 @@ pub const AXES: [&str; DIM] = {
     }
 };
 
+/// What the particles are called in messages: discs or spheres.
+pub const PARTICLES: &str = if DIM == 2 { "discs" } else { "spheres" };
+
 /// A particle's angular velocity: a scalar for a disc (counter-clockwise positive), a vector for a sphere.
 #[cfg(not(feature = "dim3"))]
 pub type Spin = f64;
