@@ -39,14 +39,14 @@ fn spheres_between_thermal_walls_take_the_walls_temperature() {
             let v = sim.view();
             for i in 0..v.len() {
                 let s = v.state_of(i);
-                for a in 0..3 {
-                    sums[a] += s.mass * s.vel[a] * s.vel[a];
+                for (sum, v) in sums.iter_mut().zip(s.vel) {
+                    *sum += s.mass * v * v;
                 }
             }
             samples += v.len() as f64;
         }
-        for a in 0..3 {
-            per_axis[a].push(sums[a] / samples);
+        for (axis, sum) in per_axis.iter_mut().zip(sums) {
+            axis.push(sum / samples);
         }
     }
     for (a, t) in per_axis.iter().enumerate() {
