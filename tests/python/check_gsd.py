@@ -4,7 +4,7 @@ against the run's own files. Criteria, fixed before the runs:
 - every frame of RUN/snapshots/trajectory.gsd holds the N, box and discs of the XYZ snapshot of the same number:
   positions (stored relative to the box centre, HOOMD's convention) and velocities within 1e-6 of the stored
   value's magnitude (at least 1; single precision rounds at 6e-8 of it), diameters 2R and masses exact in single
-  precision, dimensions 2, Lz = 0;
+  precision, dimensions 2 and Lz = 0 for discs, 3 for spheres;
 - freud's g(r) of the frames of the trajectory from `equilibrate` on, against granular's pair_distribution.csv,
   from the same run: every bin from r = 1.05 to r_max where granular's error is finite agrees within
   4 combined standard errors plus 2% (freud samples only the snapshots, granular every sample: the error of
@@ -43,22 +43,23 @@ def check_frames(run):
         xyz = sorted(glob.glob(os.path.join(run, "snapshots", "snap_*.xyz")))
         assert frames == len(xyz), f"{frames} GSD frames, {len(xyz)} XYZ snapshots"
         origin = t[0].log["granular/origin"][0]
+        d = len(origin)
         for k, path in enumerate(xyz):
             f, rows = t[k], xyz_frame(path)
             box = f.configuration.box
-            assert f.configuration.dimensions == 2 and box[2] == 0.0, (f.configuration.dimensions, box)
+            assert f.configuration.dimensions == d and (d == 3 or box[2] == 0.0), (f.configuration.dimensions, box)
             assert f.particles.N == len(rows), (f.particles.N, len(rows))
-            centre = origin + 0.5 * box[:2]
-            stored_pos, stored_vel = f.particles.position[:, :2], f.particles.velocity[:, :2]
+            centre = origin + 0.5 * box[:d]
+            stored_pos, stored_vel = f.particles.position[:, :d], f.particles.velocity[:, :d]
             for stored, got, want, what in [
-                (stored_pos, stored_pos + centre, rows[:, 1:3], "position"),
-                (stored_vel, stored_vel, rows[:, 4:6], "velocity"),
+                (stored_pos, stored_pos + centre, rows[:, 1:1 + d], "position"),
+                (stored_vel, stored_vel, rows[:, 4:4 + d], "velocity"),
             ]:
                 err = np.max(np.abs(got - want) / np.maximum(1.0, np.abs(stored)))
                 assert err < 1e-6, f"frame {k} {what}: relative error {err}"
             assert np.all(f.particles.diameter == np.float32(2 * rows[:, 7])), f"frame {k} diameter"
             assert np.all(f.particles.mass == np.float32(rows[:, 8])), f"frame {k} mass"
-    print(f"{traj}: gsd reads {frames} frames, each the XYZ snapshot's N, box, positions and velocities")
+    print(f"{traj}: gsd reads {frames} frames ({d}D), each the XYZ snapshot's N, box, positions and velocities")
     return traj
 
 
@@ -72,7 +73,8 @@ def check_rdf(run, traj, equilibrate):
         for f in t:
             if f.log["time"][0] < equilibrate:
                 continue
-            box = freud.box.Box.from_box(f.configuration.box, dimensions=2)
+            d = int(f.configuration.dimensions)
+            box = freud.box.Box.from_box(f.configuration.box, dimensions=d)
             rdf = freud.density.RDF(bins=len(r), r_max=r_max, normalization_mode="finite_size")
             rdf.compute(system=(box, f.particles.position))
             curves.append(rdf.rdf)

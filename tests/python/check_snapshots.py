@@ -14,11 +14,12 @@ def check(path):
         n = int(f.readline())
         header = f.readline()
         rows = [f.readline().split() for _ in range(n)]
-    first = [float(v) for v in rows[0][1:3]]
+    # x, y, z (z = 0 for discs).
+    first = [float(v) for v in rows[0][1:4]]
 
     atoms = ase.io.read(path, format="extxyz")
     assert len(atoms) == n, f"ase: {len(atoms)} atoms, file has {n}"
-    assert abs(atoms.positions[0][0] - first[0]) < 1e-12 and abs(atoms.positions[0][1] - first[1]) < 1e-12
+    assert all(abs(atoms.positions[0][a] - first[a]) < 1e-12 for a in range(3)), (atoms.positions[0], first)
     assert "Time" in atoms.info and "PairCollisions" in atoms.info, atoms.info
     assert atoms.get_velocities is not None
     assert "radius" in atoms.arrays, list(atoms.arrays)
@@ -26,11 +27,11 @@ def check(path):
     data = import_file(path).compute()
     assert data.particles.count == n, f"ovito: {data.particles.count} particles"
     pos = data.particles.positions[0]
-    assert abs(pos[0] - first[0]) < 1e-12 and abs(pos[1] - first[1]) < 1e-12
+    assert all(abs(pos[a] - first[a]) < 1e-12 for a in range(3)), (pos, first)
     for prop in ("Velocity", "Radius", "Particle Identifier"):
         assert prop in data.particles, f"ovito lacks {prop}: {list(data.particles.keys())}"
     assert "Time" in data.attributes and "PairCollisions" in data.attributes, dict(data.attributes)
-    print(f"{path}: ase and ovito read {n} discs, Time={atoms.info['Time']}, PairCollisions={atoms.info['PairCollisions']}")
+    print(f"{path}: ase and ovito read {n} particles at ({first[0]}, {first[1]}, {first[2]}), Time={atoms.info['Time']}, PairCollisions={atoms.info['PairCollisions']}")
 
 
 if __name__ == "__main__":

@@ -37,10 +37,11 @@ def check(folder):
         assert mesh.points.shape == (n, 3), mesh.points.shape
         assert mesh.cells[0].type == "vertex" and len(mesh.cells[0].data) == n
         for i in (0, n // 2, n - 1):
-            assert abs(mesh.points[i][0] - rows[i][1]) < 1e-12 and abs(mesh.points[i][1] - rows[i][2]) < 1e-12
-            assert abs(mesh.point_data["velocity"][i][0] - rows[i][4]) < 1e-12
+            # x, y, z and the velocity's three components (z = 0 for discs).
+            assert all(abs(mesh.points[i][a] - rows[i][1 + a]) < 1e-12 for a in range(3)), (mesh.points[i], rows[i])
+            assert all(abs(mesh.point_data["velocity"][i][a] - rows[i][4 + a]) < 1e-12 for a in range(3))
             assert abs(mesh.point_data["radius"][i] - rows[i][7]) < 1e-15
-        print(f"{vtp.name}: meshio reads {n} discs from the .vtu twin; .vtp and .pvd are valid VTK XML")
+        print(f"{vtp.name}: meshio reads {n} particles from the .vtu twin; .vtp and .pvd are valid VTK XML")
 
 
 if __name__ == "__main__":

@@ -515,7 +515,7 @@ pub fn disc_chunks(f: &DiscFrame) -> Vec<Chunk> {
             name: "log/granular/origin".into(),
             kind: Kind::F64,
             n: 1,
-            m: 2,
+            m: DIM as _,
             bytes: f.origin.iter().flat_map(|v| v.to_le_bytes()).collect(),
         });
     }
