@@ -89,3 +89,28 @@ fn the_lammps_table_quotes_the_comparison_file() {
         assert!(page.contains(&row), "docs/performance.md lacks {row}");
     }
 }
+
+#[test]
+fn the_spheres_table_quotes_the_bench_output() {
+    let rows: Vec<serde_json::Value> = serde_json::from_str(&read("docs/performance/spheres.json")).unwrap();
+    assert!(rows.len() >= 5, "the sphere workloads and the 3D bed");
+    let page = read("docs/performance.md");
+    for m in &rows {
+        let f = |k: &str| m[k].as_f64().unwrap();
+        let row = format!(
+            "| {} | {} | {:.3} | {:.3} | {:.2} | {:.0} | {:.0} |",
+            m["workload"].as_str().unwrap(),
+            m["particles"],
+            f("collisions_per_second") / 1e6,
+            f("pair_and_boundary_per_second") / 1e6,
+            f("cell_crossings_per_collision"),
+            f("ns_per_event"),
+            f("bytes_per_particle")
+        );
+        assert!(page.contains(&row), "docs/performance.md lacks the row {row}");
+    }
+    let counts = counts("docs/performance/instructions_spheres.txt");
+    assert_eq!(counts["spheres phi=0.45 N=4000"].1, 9388, "the page quotes the instruction count");
+    assert!(page.contains("9388 per collision at φ = 0.45 and 7585 at φ = 0.3"));
+    assert_eq!(counts["spheres phi=0.3 N=4000"].1, 7585);
+}

@@ -4,10 +4,9 @@ use super::Print;
 use granular::boundary::base_named;
 use granular::config::{Run, Scene};
 use granular::driver::RunError;
-use granular::engine::{FreeFlight, Simulation};
 use granular::output::write_atomic;
 use granular::scenarios::{VibratedBox, WallVelocity, cooling, equilibrium};
-use granular::scene::{WithSimulation, build_and};
+use granular::scene::build_and;
 use granular::types::ConfigError;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -50,42 +49,66 @@ struct Timed {
     events: u64,
 }
 
-impl WithSimulation for Timed {
-    type Output = Measurement;
-    fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> Measurement {
-        sim.run(f64::INFINITY, self.warmup);
-        let (c0, t0) = (sim.counters().clone(), sim.time());
-        let start = Instant::now();
-        measured_events(&mut sim, self.events);
-        let wall = start.elapsed().as_secs_f64().max(1e-9);
-        let c = sim.counters();
-        let pairs = (c.pair - c0.pair) as f64;
-        let boundary = (c.boundary - c0.boundary) as f64;
-        let crossings = (c.cell - c0.cell) as f64;
-        let events = (c.events() - c0.events()) as f64;
-        Measurement {
-            workload: self.name,
-            particles: sim.len(),
-            collisions_per_second: pairs / wall,
-            events_per_second: events / wall,
-            pair_and_boundary_per_second: (pairs + boundary) / wall,
-            sim_time_per_second: (sim.time() - t0) / wall,
-            cell_crossings_per_collision: crossings / pairs,
-            ns_per_event: 1e9 * wall / events,
-            bytes_per_particle: sim.bytes_per_disc(),
-            events_timed: events as u64,
-            wall_seconds: wall,
-            threads: 1,
+/// The timed job for either library's engine (discs: `granular`; spheres: `granular3d`).
+macro_rules! timed_job {
+    ($lib:ident) => {
+        impl $lib::scene::WithSimulation for Timed {
+            type Output = Measurement;
+            fn run<F: $lib::engine::FreeFlight>(self, mut sim: $lib::engine::Simulation<F>) -> Measurement {
+                sim.run(f64::INFINITY, self.warmup);
+                let (c0, t0) = (sim.counters().clone(), sim.time());
+                let start = Instant::now();
+                measured_events(&mut sim, self.events);
+                let wall = start.elapsed().as_secs_f64().max(1e-9);
+                let c = sim.counters();
+                let pairs = (c.pair - c0.pair) as f64;
+                let boundary = (c.boundary - c0.boundary) as f64;
+                let crossings = (c.cell - c0.cell) as f64;
+                let events = (c.events() - c0.events()) as f64;
+                Measurement {
+                    workload: self.name,
+                    particles: sim.len(),
+                    collisions_per_second: pairs / wall,
+                    events_per_second: events / wall,
+                    pair_and_boundary_per_second: (pairs + boundary) / wall,
+                    sim_time_per_second: (sim.time() - t0) / wall,
+                    cell_crossings_per_collision: crossings / pairs,
+                    ns_per_event: 1e9 * wall / events,
+                    bytes_per_particle: sim.bytes_per_disc(),
+                    events_timed: events as u64,
+                    wall_seconds: wall,
+                    threads: 1,
+                }
+            }
         }
-    }
+
+        impl<F: $lib::engine::FreeFlight> Events for $lib::engine::Simulation<F> {
+            #[inline(always)]
+            fn run_events(&mut self, events: u64) {
+                self.run(f64::INFINITY, events);
+            }
+        }
+    };
 }
+
+/// What the timed part runs: `events` more events of either library's engine.
+pub trait Events {
+    /// Run `events` events.
+    fn run_events(&mut self, events: u64);
+}
+
+timed_job!(granular);
+timed_job!(granular3d);
 
 /// The timed part of a workload, a function of its own so that an instruction counter can count it alone
 /// (`bench/instructions.sh` runs callgrind with `--toggle-collect` on this name). Never inlined, or its name is gone.
 #[inline(never)]
-pub fn measured_events<F: FreeFlight>(sim: &mut Simulation<F>, events: u64) {
-    sim.run(f64::INFINITY, events);
+pub fn measured_events<S: Events>(sim: &mut S, events: u64) {
+    sim.run_events(events);
 }
+
+/// The 3D bed workload's scene, the example's text.
+const VIBRATED_BED_3D: &str = include_str!("../../examples/vibrated_bed_3d.toml");
 
 fn vibrated(n_sigma: f64, base: &str) -> Result<Scene, ConfigError> {
     vibrated_seed(n_sigma, base, 1)
@@ -211,6 +234,30 @@ pub fn bench(
             continue;
         }
         let m = build_and(&scene, Timed { name, warmup, events })?;
+        print(&row(&m));
+        results.push(m);
+    }
+    // Spheres (the same engine compiled for three dimensions): elastic spheres in a periodic cube from a cubic
+    // lattice, and the 3D vibrated bed of examples/vibrated_bed_3d.toml.
+    let sphere_sizes: &[u64] = if quick { &[4_000] } else { &[4_000, 1_000_000] };
+    let mut spheres: Vec<(String, granular3d::config::Scene, u64, u64)> = vec![];
+    for &phi in &[0.3, 0.45] {
+        for &n in sphere_sizes {
+            let scene = granular3d::scenarios::equilibrium(n, phi, 1);
+            spheres.push((format!("spheres phi={phi} N={n}"), scene, 2 * n.max(50_000), timed(n)));
+        }
+    }
+    // The embedded example is tested to parse and run (tests/spheres.rs); a failure here is a broken build.
+    let bed = granular3d::config::Scene::parse(VIBRATED_BED_3D, "examples/vibrated_bed_3d.toml", &[])
+        .expect("examples/vibrated_bed_3d.toml is a valid scene");
+    let warm = 50 * bed.disc_count();
+    spheres.push(("vibrated bed 3d (examples/vibrated_bed_3d.toml)".into(), bed, warm, timed(10_000)));
+    for (name, scene, warmup, events) in spheres {
+        if !keep(&name) {
+            continue;
+        }
+        let m = granular3d::scene::build_and(&scene, Timed { name, warmup, events })
+            .expect("the sphere workloads' scenes build (tests/spheres.rs runs them)");
         print(&row(&m));
         results.push(m);
     }
