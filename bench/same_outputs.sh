@@ -17,6 +17,11 @@ for side in old new; do
     for scene in examples/*.toml; do
         # sweep.toml is a sweep (`granular sweep`), not a scene.
         [ "$(basename "$scene")" = sweep.toml ] && continue
+        # A scene the old build cannot read (one of spheres, before there were any) is new, not a change.
+        if ! "$old" config show "$scene" >/dev/null 2>&1; then
+            [ "$side" = old ] && echo "new scene, not compared: $scene" >&2
+            continue
+        fi
         "$bin" run "$scene" --out "$out/$side/$(basename "$scene" .toml)" >/dev/null 2>&1
     done
     "$bin" run scenes/paper.toml --out "$out/$side/paper" --set run.time=2000 >/dev/null 2>&1

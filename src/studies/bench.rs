@@ -172,6 +172,25 @@ fn ensemble(
     })
 }
 
+/// Spheres (the same engine compiled for three dimensions): elastic spheres in a periodic cube from a cubic
+/// lattice, and the 3D vibrated bed of examples/vibrated_bed_3d.toml; (name, scene, warm-up, timed events).
+fn sphere_workloads(quick: bool, timed: &dyn Fn(u64) -> u64) -> Vec<(String, granular3d::config::Scene, u64, u64)> {
+    let sizes: &[u64] = if quick { &[4_000] } else { &[4_000, 1_000_000] };
+    let mut spheres = vec![];
+    for &phi in &[0.3, 0.45] {
+        for &n in sizes {
+            let scene = granular3d::scenarios::equilibrium(n, phi, 1);
+            spheres.push((format!("spheres phi={phi} N={n}"), scene, 2 * n.max(50_000), timed(n)));
+        }
+    }
+    // The embedded example is tested to parse and run (tests/spheres_cli.rs); a failure here is a broken build.
+    let bed = granular3d::config::Scene::parse(VIBRATED_BED_3D, "examples/vibrated_bed_3d.toml", &[])
+        .expect("examples/vibrated_bed_3d.toml is a valid scene");
+    let warm = 50 * bed.disc_count();
+    spheres.push(("vibrated bed 3d (examples/vibrated_bed_3d.toml)".into(), bed, warm, timed(10_000)));
+    spheres
+}
+
 fn row(m: &Measurement) -> String {
     format!(
         "{:<52} {:>9} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3e} {:>8.0} {:>10.2} {:>8.0}",
@@ -237,22 +256,7 @@ pub fn bench(
         print(&row(&m));
         results.push(m);
     }
-    // Spheres (the same engine compiled for three dimensions): elastic spheres in a periodic cube from a cubic
-    // lattice, and the 3D vibrated bed of examples/vibrated_bed_3d.toml.
-    let sphere_sizes: &[u64] = if quick { &[4_000] } else { &[4_000, 1_000_000] };
-    let mut spheres: Vec<(String, granular3d::config::Scene, u64, u64)> = vec![];
-    for &phi in &[0.3, 0.45] {
-        for &n in sphere_sizes {
-            let scene = granular3d::scenarios::equilibrium(n, phi, 1);
-            spheres.push((format!("spheres phi={phi} N={n}"), scene, 2 * n.max(50_000), timed(n)));
-        }
-    }
-    // The embedded example is tested to parse and run (tests/spheres.rs); a failure here is a broken build.
-    let bed = granular3d::config::Scene::parse(VIBRATED_BED_3D, "examples/vibrated_bed_3d.toml", &[])
-        .expect("examples/vibrated_bed_3d.toml is a valid scene");
-    let warm = 50 * bed.disc_count();
-    spheres.push(("vibrated bed 3d (examples/vibrated_bed_3d.toml)".into(), bed, warm, timed(10_000)));
-    for (name, scene, warmup, events) in spheres {
+    for (name, scene, warmup, events) in sphere_workloads(quick, &timed) {
         if !keep(&name) {
             continue;
         }

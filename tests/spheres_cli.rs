@@ -1,0 +1,115 @@
+//! The `granular` binary on scenes of spheres: a three-component `domain.size` (or a scenario's `dimensions = 3`)
+//! runs with the sphere library, `config show` prints the expanded 3D scene, a run of spheres resumes, and a scene
+//! that mixes dimensions is refused with exit code 2 and a message naming the key.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn granular(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_granular")).args(args).output().unwrap()
+}
+
+fn example(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples").join(name).display().to_string()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("granular-spheres-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn a_scene_of_spheres_runs_shows_and_resumes() {
+    let dir = scratch("run");
+    let out = dir.join("run");
+    let o = granular(&[
+        "run",
+        &example("hard_spheres.toml"),
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "run.time=6",
+        "--set",
+        "run.equilibrate=2",
+        "--stop-at",
+        "3",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let o = granular(&["resume", out.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success() && err.contains("4000 spheres"), "{err}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let z = summary["observables"]["compressibility"]["mean"].as_f64().unwrap();
+    // Criterion (before the run): a short run at φ = 0.45 from the FCC start; Carnahan–Starling's 9.385 within 3%.
+    assert!((z / 9.3847 - 1.0).abs() < 0.03, "Z = {z}");
+    let snapshot = std::fs::read_to_string(out.join("snapshots").join("snap_000000.xyz")).unwrap();
+    assert!(snapshot.lines().nth(1).unwrap().contains("pbc=\"T T T\""), "{snapshot:.300}");
+
+    let o = granular(&["config", "show", &example("vibrated_bed_3d.toml")]);
+    let shown = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success() && shown.contains("size = [40.0, 5.0, 60.0]"), "{shown}");
+    assert!(shown.contains("normal = [0.0, 0.0, 1.0]"), "{shown}");
+}
+
+#[test]
+fn a_cooling_scenario_in_three_dimensions_is_a_cube_of_spheres() {
+    let dir = scratch("scenario");
+    let scene = dir.join("cube.toml");
+    std::fs::write(
+        &scene,
+        "[scenario]\ntype = \"cooling\"\ncount = 500\narea_fraction = 0.1\nrestitution = 0.9\ndimensions = 3\n\
+         [run]\ntime = 1.0\n",
+    )
+    .unwrap();
+    let o = granular(&["config", "show", scene.to_str().unwrap()]);
+    let shown = String::from_utf8_lossy(&o.stdout);
+    let side = (500.0 * std::f64::consts::PI / 0.6f64).cbrt();
+    assert!(o.status.success() && shown.contains(&format!("size = [{side}, {side}, {side}]")), "{shown}");
+    assert!(shown.contains("periodic = [\"x\", \"y\", \"z\"]"), "{shown}");
+}
+
+#[test]
+fn a_scene_that_mixes_dimensions_is_refused_naming_the_key() {
+    let dir = scratch("bad");
+    let cases = [
+        // A two-component vector in a scene of spheres.
+        ("[domain]\nsize = [10.0, 10.0, 10.0]\ngravity = [0.0, -1.0]\n", "domain.gravity"),
+        // A three-component vector in a scene of discs.
+        ("[domain]\nsize = [10.0, 10.0]\ngravity = [0.0, 0.0, -1.0]\n", "domain.gravity"),
+        // A disc wall shape in a scene of spheres.
+        (
+            "[domain]\nsize = [10.0, 10.0, 10.0]\n[[boundary]]\ntype = \"segment\"\na = [0.0, 0.0]\nb = [1.0, 0.0]\n",
+            "boundary",
+        ),
+        // Neither two nor three components.
+        ("[domain]\nsize = [10.0, 10.0, 10.0, 3.0]\n", "domain.size"),
+        // A z axis for discs.
+        ("[domain]\nsize = [10.0, 10.0]\nperiodic = [\"x\", \"z\"]\n", "domain.periodic"),
+        // A region of the other dimension.
+        (
+            "[domain]\nsize = [10.0, 10.0, 10.0]\n[[particles]]\ncount = 2\nregion = [[0.0, 0.0], [1.0, 1.0]]\n",
+            "particles",
+        ),
+    ];
+    for (k, (text, key)) in cases.iter().enumerate() {
+        let file = dir.join(format!("bad{k}.toml"));
+        let particles = if text.contains("[[particles]]") { "" } else { "[[particles]]\ncount = 2\n" };
+        std::fs::write(&file, format!("{text}{particles}[run]\ntime = 1.0\n")).unwrap();
+        for command in [&["config", "show"][..], &["run"][..]] {
+            let mut args: Vec<&str> = command.to_vec();
+            args.push(file.to_str().unwrap());
+            let out = dir.join(format!("out{k}"));
+            if command[0] == "run" {
+                args.extend(["--out", out.to_str().unwrap()]);
+            }
+            let o = granular(&args);
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "case {k} ({command:?}): {err}");
+            assert!(err.contains(key) && !err.contains("panicked"), "case {k} ({command:?}) names {key}: {err}");
+        }
+    }
+}
