@@ -235,3 +235,26 @@ fn smooth_spheres_cool_by_haffs_law_with_the_sonine_correction() {
         assert!((a2m - a2t).abs() <= 3.0 * a2_se, "α = {alpha}: a₂ = {a2m} ± {a2_se} against {a2t}");
     }
 }
+
+#[test]
+fn elastic_spheres_keep_their_energy_over_ten_million_collisions() {
+    // Criterion (before the run): 4000 elastic spheres at φ = 0.45 from the face-centred cubic lattice, 10⁷ pair
+    // collisions: relative energy drift below 10⁻¹², no overlap beyond OVERLAP_TOLERANCE at the end, and the
+    // clock's re-basing (every few 10⁵ events) on the way.
+    let mut sim = granular3d::scene::AnySimulation::build(&hard_spheres(4000, 0.45, "fcc", 5)).unwrap();
+    let e0 = sim.view().kinetic_energy();
+    while sim.view().counters().pair < 10_000_000 {
+        let t = sim.view().time();
+        sim.run(t + 20.0, u64::MAX);
+    }
+    let drift = (sim.view().kinetic_energy() - e0).abs() / e0;
+    let audit = sim.audit();
+    println!(
+        "{} collisions to t = {:.1}: energy drift {drift:.1e}, largest overlap {:.1e}",
+        sim.view().counters().pair,
+        sim.view().time(),
+        audit.max_overlap
+    );
+    assert!(drift < 1e-12, "energy drift {drift:e}");
+    assert!(audit.max_overlap <= OVERLAP_TOLERANCE && audit.finite, "{audit:?}");
+}
