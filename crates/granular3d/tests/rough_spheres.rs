@@ -164,3 +164,54 @@ fn perfectly_rough_elastic_spheres_keep_their_energy() {
     println!("{} events: energy drift {drift:.1e}, T_rot/T = {:.4}", sim.view().counters().events(), t_rot / t);
     assert!(drift < 1e-10, "energy drift {drift:e}");
 }
+
+#[test]
+fn a_rough_sphere_at_a_rough_wall_obeys_the_contact_model() {
+    // Criteria (before the run): for oblique impacts at normals in every octant and β ∈ {−1, −0.4, 0.3, 1}, the
+    // contact point's tangential velocity v_t − R ω × n̂ becomes −β times itself, the angular momentum about the
+    // contact point I ω + m R n̂ × v is kept, and the kinetic energy lost is the returned ½(1 − β²)|g_t|²/k — all to
+    // 1e-13 (roundoff of O(1) numbers).
+    use granular3d::types::DiscState;
+    let cross =
+        |a: [f64; 3], b: [f64; 3]| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let (m, r, q) = (1.7, 0.6, 0.4);
+    let inertia = q * m * r * r;
+    let slip = |d: &DiscState, n: [f64; 3]| -> [f64; 3] {
+        let wn = cross(d.omega, n);
+        let vn = dot(d.vel, n);
+        std::array::from_fn(|a| d.vel[a] - vn * n[a] - r * wn[a])
+    };
+    let momentum = |d: &DiscState, n: [f64; 3]| -> [f64; 3] {
+        let l = cross(n, d.vel);
+        std::array::from_fn(|a| inertia * d.omega[a] + m * r * l[a])
+    };
+    let energy = |d: &DiscState| 0.5 * m * dot(d.vel, d.vel) + 0.5 * inertia * dot(d.omega, d.omega);
+    let mut cases = 0;
+    for sx in [-1.0, 1.0] {
+        for sy in [-1.0, 1.0] {
+            for sz in [-1.0, 1.0] {
+                let raw = [0.3 * sx, 0.8 * sy, 0.5 * sz];
+                let l = dot(raw, raw).sqrt();
+                let n = raw.map(|c| c / l);
+                for beta in [-1.0, -0.4, 0.3, 1.0] {
+                    let mut d = DiscState {
+                        omega: [1.1, -0.7, 2.3],
+                        inertia,
+                        ..DiscState::smooth([0.0; 3], [0.4, -1.3, 0.9], r, m)
+                    };
+                    let (g0, l0, e0) = (slip(&d, n), momentum(&d, n), energy(&d));
+                    let lost = d.rough_contact(n, beta);
+                    let (g1, l1, e1) = (slip(&d, n), momentum(&d, n), energy(&d));
+                    for a in 0..3 {
+                        assert!((g1[a] + beta * g0[a]).abs() < 1e-13, "β = {beta}, n = {n:?}: slip {g0:?} → {g1:?}");
+                        assert!((l1[a] - l0[a]).abs() < 1e-13, "β = {beta}, n = {n:?}: L {l0:?} → {l1:?}");
+                    }
+                    assert!((e0 - e1 - lost).abs() < 1e-13, "β = {beta}: lost {lost} against {}", e0 - e1);
+                    cases += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(cases, 32);
+}

@@ -109,3 +109,41 @@ fn a_sphere_atmosphere_on_a_thermal_floor_is_in_hydrostatic_balance() {
     }
     println!("largest miss beyond 3 s.e.: {worst:.4}");
 }
+
+#[test]
+fn rough_spheres_between_thermal_walls_take_the_walls_temperature_in_rotation_too() {
+    // Criterion (before the run): as the smooth case, with perfectly rough elastic spheres (e = β = 1, q = 2/5)
+    // started with T_rot = 0.5: over t = 40…240 both m⟨|v|²⟩/3 and I⟨|ω|²⟩/3 are T_w = 2 within 1% + 3 s.e. (the
+    // walls draw the three spin components of a departing sphere at variance T_w/I).
+    let text = "seed = 6\n[domain]\nsize = [10.0, 10.0, 20.0]\nperiodic = [\"x\", \"y\"]\n\
+                [[particles]]\ncount = 1000\nplacement = \"lattice\"\ntemperature = 1.0\nrotational_temperature = 0.5\n\
+                [collision]\ntype = \"rough\"\nrestitution = 1.0\ntangential_restitution = 1.0\n\
+                [[boundary]]\ntype = \"thermal_base\"\nnormal = [0.0, 0.0, 1.0]\ntemperature = 2.0\n\
+                [[boundary]]\ntype = \"thermal_base\"\npoint = [0.0, 0.0, 20.0]\nnormal = [0.0, 0.0, -1.0]\n\
+                temperature = 2.0\n[run]\ntime = 1.0\n";
+    let scene = Scene::parse(text, "rough thermal walls", &[]).unwrap();
+    let mut sim = AnySimulation::build(&scene).unwrap();
+    sim.run(40.0, u64::MAX);
+    let (mut trans, mut rot) = (vec![], vec![]);
+    for block in 0..10 {
+        let (mut t, mut w, mut samples) = (0.0, 0.0, 0.0);
+        for k in 1..=40 {
+            sim.run(40.0 + 20.0 * block as f64 + 0.5 * k as f64, u64::MAX);
+            let v = sim.view();
+            for i in 0..v.len() {
+                let s = v.state_of(i);
+                let omega = v.angular_velocity(i);
+                t += s.mass * s.vel.iter().map(|c| c * c).sum::<f64>() / 3.0;
+                w += v.moment_of_inertia(i) * omega.iter().map(|c| c * c).sum::<f64>() / 3.0;
+            }
+            samples += v.len() as f64;
+        }
+        trans.push(t / samples);
+        rot.push(w / samples);
+    }
+    for (what, series) in [("T", &trans), ("T_rot", &rot)] {
+        let (m, se) = mean_and_stderr(series);
+        println!("{what} = {m:.4} ± {se:.4} (walls 2)");
+        assert!((m - 2.0).abs() <= 0.02 + 3.0 * se, "{what} = {m} ± {se}");
+    }
+}
