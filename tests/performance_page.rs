@@ -110,7 +110,7 @@ fn the_spheres_table_quotes_the_bench_output() {
         assert!(page.contains(&row), "docs/performance.md lacks the row {row}");
     }
     let counts = counts("docs/performance/instructions_spheres.txt");
-    assert_eq!(counts["spheres phi=0.45 N=4000"].1, 9388, "the page quotes the instruction count");
-    assert!(page.contains("9388 per collision at φ = 0.45 and 7585 at φ = 0.3"));
-    assert_eq!(counts["spheres phi=0.3 N=4000"].1, 7585);
+    let (dense, dilute) = (counts["spheres phi=0.45 N=4000"].1, counts["spheres phi=0.3 N=4000"].1);
+    let sentence = format!("{dense} per collision at φ = 0.45 and {dilute} at φ = 0.3");
+    assert!(page.contains(&sentence), "docs/performance.md lacks the instruction counts: {sentence}");
 }

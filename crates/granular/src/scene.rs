@@ -294,21 +294,17 @@ fn place_lattice(group: &Particles, region: &Region, placed: &mut Vec<DiscInit>)
 }
 
 /// Spheres: unit cells per axis for `n` sites, `per_cell` to a cell, the cells as near cubic as the region
-/// allows: the smallest counts in proportion to the region's sides that hold `n` sites and that `fits` accepts.
+/// allows — each axis's side over the cube root of the volume per cell, rounded, then the axis whose cells are
+/// longest gets one more until they hold `n` sites — if `fits` accepts them.
 #[cfg(feature = "dim3")]
 fn lattice_counts(n: usize, w: Vector, per_cell: usize, fits: impl Fn(&[usize; 3]) -> bool) -> Option<[usize; 3]> {
-    let cells = n.div_ceil(per_cell) as f64;
-    let side = (w[0] * w[1] * w[2] / cells).cbrt();
-    // Grow the cell count from the proportional guess until it holds n sites.
-    let mut scale = 1.0;
-    for _ in 0..200 {
-        let count: [usize; 3] = std::array::from_fn(|a| ((w[a] / (side * scale)).round() as usize).max(1));
-        if count.iter().product::<usize>() * per_cell >= n {
-            return fits(&count).then_some(count);
-        }
-        scale *= 0.99;
+    let side = (w[0] * w[1] * w[2] / n.div_ceil(per_cell) as f64).cbrt();
+    let mut count: [usize; 3] = std::array::from_fn(|a| ((w[a] / side).round() as usize).max(1));
+    while count.iter().product::<usize>() * per_cell < n {
+        let longest = (0..3).max_by(|&a, &b| (w[a] / count[a] as f64).total_cmp(&(w[b] / count[b] as f64)))?;
+        count[longest] += 1;
     }
-    None
+    fits(&count).then_some(count)
 }
 
 /// Rows of `nx` sites, alternate rows shifted by half a spacing; `nx` from the ideal aspect ratio. Spheres: the

@@ -28,6 +28,7 @@
 
 use granular3d::config::Scene;
 use granular3d::scene::AnySimulation;
+use granular3d::stats::{Estimate, independent, slope};
 
 struct Theory {
     e: f64,
@@ -92,21 +93,6 @@ fn temperatures(sim: &AnySimulation) -> (f64, f64) {
     (t / n, t_rot / n)
 }
 
-fn mean_and_stderr(v: &[f64]) -> (f64, f64) {
-    let m = v.iter().sum::<f64>() / v.len() as f64;
-    let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64;
-    (m, (var / v.len() as f64).sqrt())
-}
-
-/// Least-squares slope of y against x.
-fn slope(x: &[f64], y: &[f64]) -> f64 {
-    let n = x.len() as f64;
-    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
-    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
-    sxy / sxx
-}
-
 #[test]
 fn rough_spheres_cool_with_the_maxwellian_ratio_and_rate() {
     let n = 2000u64;
@@ -133,7 +119,8 @@ fn rough_spheres_cool_with_the_maxwellian_ratio_and_rate() {
             rates.push(-slope(&tau, &log_t));
             ratios.push(ratio.iter().sum::<f64>() / ratio.len() as f64);
         }
-        let ((rate, rate_se), (ratio, ratio_se)) = (mean_and_stderr(&rates), mean_and_stderr(&ratios));
+        let Estimate { mean: rate, stderr: rate_se, .. } = independent(&rates);
+        let Estimate { mean: ratio, stderr: ratio_se, .. } = independent(&ratios);
         let (rate_th, ratio_th) = (theory.cooling_per_collision(), theory.ratio());
         println!(
             "e = {e}, β = {beta}: from τ = {start}, T_rot/T = {ratio:.4} ± {ratio_se:.4} (theory {ratio_th:.4}, \

@@ -13,6 +13,7 @@
 use granular3d::config::Scene;
 use granular3d::engine::{FreeFlight, Simulation};
 use granular3d::scene::{WithSimulation, build_and};
+use granular3d::stats::{Estimate, independent};
 use granular3d::types::OVERLAP_TOLERANCE;
 
 /// A periodic cube of `n` elastic spheres of diameter 1 at volume fraction `phi`, unit temperature.
@@ -55,12 +56,6 @@ fn carnahan_starling(phi: f64) -> f64 {
     (1.0 + phi + phi * phi - phi.powi(3)) / (1.0 - phi).powi(3)
 }
 
-fn mean_and_stderr(v: &[f64]) -> (f64, f64) {
-    let m = v.iter().sum::<f64>() / v.len() as f64;
-    let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64;
-    (m, (var / v.len() as f64).sqrt())
-}
-
 #[test]
 fn elastic_hard_spheres_meet_the_fluid_equation_of_state() {
     let mut failures = vec![];
@@ -68,7 +63,7 @@ fn elastic_hard_spheres_meet_the_fluid_equation_of_state() {
         let scene = hard_spheres(4000, phi, "lattice", 11 + k as u64);
         let (z, drift, overlap, pairs) =
             build_and(&scene, Pressure { warm_up: 5.0, span: 2.0, blocks: 10 }).expect("the scene builds");
-        let (mean, se) = mean_and_stderr(&z);
+        let Estimate { mean, stderr: se, .. } = independent(&z);
         let cs = carnahan_starling(phi);
         println!(
             "φ = {phi}: Z = {mean:.4} ± {se:.4} (Carnahan–Starling {cs:.4}, {:+.2}%), {pairs} collisions, energy drift \
@@ -222,8 +217,8 @@ fn smooth_spheres_cool_by_haffs_law_with_the_sonine_correction() {
         let blocks = |v: &[f64]| -> Vec<f64> {
             v.chunks(v.len().div_ceil(6)).map(|c| c.iter().sum::<f64>() / c.len() as f64).collect()
         };
-        let (rate, rate_se) = mean_and_stderr(&blocks(&rates));
-        let (a2m, a2_se) = mean_and_stderr(&blocks(&a2));
+        let Estimate { mean: rate, stderr: rate_se, .. } = independent(&blocks(&rates));
+        let Estimate { mean: a2m, stderr: a2_se, .. } = independent(&blocks(&a2));
         let a2t = sonine_a2(alpha, 3.0);
         let theory = (1.0 - alpha * alpha) / 3.0 * (1.0 + 3.0 * a2t / 16.0) / (1.0 - a2t / 16.0);
         println!(

@@ -12,45 +12,60 @@
 //!   and a local-density approximation at a density scale height ≈ 10σ is good to about 1%).
 
 use granular3d::config::Scene;
+use granular3d::engine::SimView;
 use granular3d::scene::AnySimulation;
+use granular3d::stats::{Estimate, independent};
 
-fn mean_and_stderr(v: &[f64]) -> (f64, f64) {
-    let m = v.iter().sum::<f64>() / v.len() as f64;
-    let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64;
-    (m, (var / v.len() as f64).sqrt())
+/// 1000 spheres (T = 1 at the start, and `particles` more keys) between thermal walls at T_w = 2 at z = 0 and
+/// z = 20, periodic in x and y, with `collision` (default elastic), run to t = 40.
+fn between_thermal_walls(seed: u64, particles: &str, collision: &str) -> AnySimulation {
+    let text = format!(
+        "seed = {seed}\n[domain]\nsize = [10.0, 10.0, 20.0]\nperiodic = [\"x\", \"y\"]\n\
+         [[particles]]\ncount = 1000\nplacement = \"lattice\"\ntemperature = 1.0\n{particles}{collision}\
+         [[boundary]]\ntype = \"thermal_base\"\nnormal = [0.0, 0.0, 1.0]\ntemperature = 2.0\n\
+         [[boundary]]\ntype = \"thermal_base\"\npoint = [0.0, 0.0, 20.0]\nnormal = [0.0, 0.0, -1.0]\n\
+         temperature = 2.0\n[run]\ntime = 1.0\n"
+    );
+    let mut sim = AnySimulation::build(&Scene::parse(&text, "thermal walls", &[]).unwrap()).unwrap();
+    sim.run(40.0, u64::MAX);
+    sim
 }
 
-#[test]
-fn spheres_between_thermal_walls_take_the_walls_temperature() {
-    let text = "seed = 4\n[domain]\nsize = [10.0, 10.0, 20.0]\nperiodic = [\"x\", \"y\"]\n\
-                [[particles]]\ncount = 1000\nplacement = \"lattice\"\ntemperature = 1.0\n\
-                [[boundary]]\ntype = \"thermal_base\"\nnormal = [0.0, 0.0, 1.0]\ntemperature = 2.0\n\
-                [[boundary]]\ntype = \"thermal_base\"\npoint = [0.0, 0.0, 20.0]\nnormal = [0.0, 0.0, -1.0]\n\
-                temperature = 2.0\n[run]\ntime = 1.0\n";
-    let scene = Scene::parse(text, "thermal walls", &[]).unwrap();
-    let mut sim = AnySimulation::build(&scene).unwrap();
-    sim.run(40.0, u64::MAX);
-    let mut per_axis = [vec![], vec![], vec![]];
+/// Ten blocks of 20 time units after t = 40, a sample every 0.5: per block, each of `quantity`'s values averaged
+/// over the spheres and samples.
+fn block_means<const K: usize>(
+    sim: &mut AnySimulation,
+    quantity: impl Fn(&dyn SimView, usize) -> [f64; K],
+) -> [Vec<f64>; K] {
+    let mut blocks: [Vec<f64>; K] = std::array::from_fn(|_| vec![]);
     for block in 0..10 {
-        let mut sums = [0.0; 3];
-        let mut samples = 0.0;
+        let (mut sums, mut samples) = ([0.0; K], 0.0);
         for k in 1..=40 {
             sim.run(40.0 + 20.0 * block as f64 + 0.5 * k as f64, u64::MAX);
             let v = sim.view();
             for i in 0..v.len() {
-                let s = v.state_of(i);
-                for (sum, v) in sums.iter_mut().zip(s.vel) {
-                    *sum += s.mass * v * v;
+                for (sum, x) in sums.iter_mut().zip(quantity(v, i)) {
+                    *sum += x;
                 }
             }
             samples += v.len() as f64;
         }
-        for (axis, sum) in per_axis.iter_mut().zip(sums) {
-            axis.push(sum / samples);
+        for (series, sum) in blocks.iter_mut().zip(sums) {
+            series.push(sum / samples);
         }
     }
+    blocks
+}
+
+#[test]
+fn spheres_between_thermal_walls_take_the_walls_temperature() {
+    let mut sim = between_thermal_walls(4, "", "");
+    let per_axis = block_means(&mut sim, |v, i| {
+        let s = v.state_of(i);
+        s.vel.map(|c| s.mass * c * c)
+    });
     for (a, t) in per_axis.iter().enumerate() {
-        let (m, se) = mean_and_stderr(t);
+        let Estimate { mean: m, stderr: se, .. } = independent(t);
         println!("axis {a}: T = {m:.4} ± {se:.4} (walls 2)");
         assert!((m - 2.0).abs() <= 0.02 + 3.0 * se, "axis {a}: T = {m} ± {se}");
     }
@@ -99,7 +114,7 @@ fn a_sphere_atmosphere_on_a_thermal_floor_is_in_hydrostatic_balance() {
                 pressure / (above / area)
             })
             .collect();
-        let (m, se) = mean_and_stderr(&ratios);
+        let Estimate { mean: m, stderr: se, .. } = independent(&ratios);
         let z = (j as f64 + 0.5) * bin;
         if j % 6 == 0 {
             println!("z = {z:5.2}: n T Z / weight = {m:.4} ± {se:.4}");
@@ -115,34 +130,18 @@ fn rough_spheres_between_thermal_walls_take_the_walls_temperature_in_rotation_to
     // Criterion (before the run): as the smooth case, with perfectly rough elastic spheres (e = β = 1, q = 2/5)
     // started with T_rot = 0.5: over t = 40…240 both m⟨|v|²⟩/3 and I⟨|ω|²⟩/3 are T_w = 2 within 1% + 3 s.e. (the
     // walls draw the three spin components of a departing sphere at variance T_w/I).
-    let text = "seed = 6\n[domain]\nsize = [10.0, 10.0, 20.0]\nperiodic = [\"x\", \"y\"]\n\
-                [[particles]]\ncount = 1000\nplacement = \"lattice\"\ntemperature = 1.0\nrotational_temperature = 0.5\n\
-                [collision]\ntype = \"rough\"\nrestitution = 1.0\ntangential_restitution = 1.0\n\
-                [[boundary]]\ntype = \"thermal_base\"\nnormal = [0.0, 0.0, 1.0]\ntemperature = 2.0\n\
-                [[boundary]]\ntype = \"thermal_base\"\npoint = [0.0, 0.0, 20.0]\nnormal = [0.0, 0.0, -1.0]\n\
-                temperature = 2.0\n[run]\ntime = 1.0\n";
-    let scene = Scene::parse(text, "rough thermal walls", &[]).unwrap();
-    let mut sim = AnySimulation::build(&scene).unwrap();
-    sim.run(40.0, u64::MAX);
-    let (mut trans, mut rot) = (vec![], vec![]);
-    for block in 0..10 {
-        let (mut t, mut w, mut samples) = (0.0, 0.0, 0.0);
-        for k in 1..=40 {
-            sim.run(40.0 + 20.0 * block as f64 + 0.5 * k as f64, u64::MAX);
-            let v = sim.view();
-            for i in 0..v.len() {
-                let s = v.state_of(i);
-                let omega = v.angular_velocity(i);
-                t += s.mass * s.vel.iter().map(|c| c * c).sum::<f64>() / 3.0;
-                w += v.moment_of_inertia(i) * omega.iter().map(|c| c * c).sum::<f64>() / 3.0;
-            }
-            samples += v.len() as f64;
-        }
-        trans.push(t / samples);
-        rot.push(w / samples);
-    }
+    let mut sim = between_thermal_walls(
+        6,
+        "rotational_temperature = 0.5\n",
+        "[collision]\ntype = \"rough\"\nrestitution = 1.0\ntangential_restitution = 1.0\n",
+    );
+    let [trans, rot] = block_means(&mut sim, |v, i| {
+        let (s, omega) = (v.state_of(i), v.angular_velocity(i));
+        let square = |x: [f64; 3]| x.iter().map(|c| c * c).sum::<f64>() / 3.0;
+        [s.mass * square(s.vel), v.moment_of_inertia(i) * square(omega)]
+    });
     for (what, series) in [("T", &trans), ("T_rot", &rot)] {
-        let (m, se) = mean_and_stderr(series);
+        let Estimate { mean: m, stderr: se, .. } = independent(series);
         println!("{what} = {m:.4} ± {se:.4} (walls 2)");
         assert!((m - 2.0).abs() <= 0.02 + 3.0 * se, "{what} = {m} ± {se}");
     }

@@ -1,7 +1,7 @@
 //! Scene files: TOML → [`Scene`] (plain data), with `--set` overrides and validation.
 //!
 //! A resolved scene serialises back to TOML that is itself a valid input (`granular config show`).
-use crate::types::math::{AXES, DIM, UP, Vector};
+use crate::types::math::{AXES, DIM, UP, Vector, fmt_vector};
 use crate::types::{ConfigError, check_finite_vector, check_positive, check_range};
 
 use crate::boundary::Boundary;
@@ -66,12 +66,6 @@ const ALL_AXES: [Axis; DIM] = [Axis::X, Axis::Y];
 /// The axes in order.
 #[cfg(feature = "dim3")]
 const ALL_AXES: [Axis; DIM] = [Axis::X, Axis::Y, Axis::Z];
-
-/// `[a, b]` (`[a, b, c]` for spheres), each component as `{}` prints it.
-pub fn fmt_vector(v: Vector) -> String {
-    let parts: Vec<String> = v.iter().map(|c| c.to_string()).collect();
-    format!("[{}]", parts.join(", "))
-}
 
 /// The simulation box. `Default`: no size (set it), origin at 0, no periodic axis, no gravity, default cells.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]

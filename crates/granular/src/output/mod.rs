@@ -9,8 +9,22 @@ pub mod svg;
 pub mod vtk;
 pub mod xyz;
 
+use crate::types::math::Vector;
+use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
+
+/// A position's or velocity's three components as the XYZ and VTK writers print them, each followed by a space: a
+/// disc's z is written `0`.
+fn triple(out: &mut String, v: &Vector) {
+    let _ = write!(out, "{:.17e} {:.17e} ", v[0], v[1]);
+    match v.get(2) {
+        Some(z) => {
+            let _ = write!(out, "{z:.17e} ");
+        }
+        None => out.push_str("0 "),
+    }
+}
 
 /// What [`write_atomic`] puts between a file's name and the writer's process id in its temporary's name.
 const TEMPORARY: &str = ".tmp";

@@ -9,22 +9,11 @@ use std::fmt::Write as _;
 /// One disc: position, velocity, radius, mass.
 pub type DiscRow = (Vector, Vector, f64, f64);
 
-/// A vector's three VTK components: a disc's with z = 0 (written `0`).
-fn triple(out: &mut String, v: &Vector) {
-    let _ = write!(out, "{:.17e} {:.17e} ", v[0], v[1]);
-    match v.get(2) {
-        Some(z) => {
-            let _ = write!(out, "{z:.17e} ");
-        }
-        None => out.push_str("0 "),
-    }
-}
-
 fn arrays(rows: &[DiscRow], omega: &[Spin]) -> (String, String) {
     let mut points = String::with_capacity(rows.len() * 48);
     let mut data = String::with_capacity(rows.len() * 96);
     for (p, _, _, _) in rows {
-        triple(&mut points, p);
+        super::triple(&mut points, p);
     }
     let _ = write!(data, "<DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">");
     for i in 0..rows.len() {
@@ -40,7 +29,7 @@ fn arrays(rows: &[DiscRow], omega: &[Spin]) -> (String, String) {
     }
     data.push_str("<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">");
     for (_, v, _, _) in rows {
-        triple(&mut data, v);
+        super::triple(&mut data, v);
     }
     data.push_str("</DataArray>\n");
     if !omega.is_empty() {

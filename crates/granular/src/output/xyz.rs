@@ -5,7 +5,7 @@
 //! `omega:R:1`, the angular velocity (counter-clockwise positive). Spheres (`granular3d`) write their three
 //! coordinates, the box's height as the lattice's third vector, and `omega:R:3`.
 
-use crate::types::math::{DIM, Spin, Vector};
+use crate::types::math::{DIM, Spin, Vector, spin_components};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -58,70 +58,38 @@ pub fn format_frame_with_spin(
 ) -> String {
     let mut s = String::with_capacity(64 + n * 120);
     let tf = |b: bool| if b { "T" } else { "F" };
+    // The third axis: a sphere's box, or for discs a slab of unit thickness centred on z = 0, never periodic.
+    let (lz, oz, pz) = match (info.length.get(2), info.origin.get(2), info.periodic.get(2)) {
+        (Some(l), Some(o), Some(&p)) => (l.to_string(), o.to_string(), tf(p)),
+        _ => ("1.0".into(), "-0.5".into(), "F"),
+    };
     let _ = writeln!(s, "{n}");
-    #[cfg(feature = "dim3")]
-    {
-        let _ = writeln!(
-            s,
-            "Lattice=\"{} 0.0 0.0 0.0 {} 0.0 0.0 0.0 {}\" Origin=\"{} {} {}\" \
-             Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1{} Time={:.17e} PairCollisions={} pbc=\"{} {} {}\"",
-            info.length[0],
-            info.length[1],
-            info.length[2],
-            info.origin[0],
-            info.origin[1],
-            info.origin[2],
-            if omega.is_empty() { "" } else { ":omega:R:3" },
-            info.time,
-            info.pair_collisions,
-            tf(info.periodic[0]),
-            tf(info.periodic[1]),
-            tf(info.periodic[2])
-        );
-        for i in 0..n {
-            let (p, v, r, m) = disc(i);
-            let _ = write!(
-                s,
-                "{i} {:.17e} {:.17e} {:.17e} {:.17e} {:.17e} {:.17e} {r:.17e} {m:.17e}",
-                p[0], p[1], p[2], v[0], v[1], v[2]
-            );
-            match omega.get(i) {
-                Some(w) => {
-                    let _ = writeln!(s, " {:.17e} {:.17e} {:.17e}", w[0], w[1], w[2]);
-                }
-                None => s.push('\n'),
-            }
+    let _ = writeln!(
+        s,
+        "Lattice=\"{} 0.0 0.0 0.0 {} 0.0 0.0 0.0 {lz}\" Origin=\"{} {} {oz}\" \
+         Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1{} Time={:.17e} PairCollisions={} pbc=\"{} {} {pz}\"",
+        info.length[0],
+        info.length[1],
+        info.origin[0],
+        info.origin[1],
+        if omega.is_empty() { String::new() } else { format!(":omega:R:{SPIN_COLUMNS}") },
+        info.time,
+        info.pair_collisions,
+        tf(info.periodic[0]),
+        tf(info.periodic[1])
+    );
+    for i in 0..n {
+        let (p, v, r, m) = disc(i);
+        let _ = write!(s, "{i} ");
+        super::triple(&mut s, &p);
+        super::triple(&mut s, &v);
+        let _ = write!(s, "{r:.17e} {m:.17e}");
+        for w in omega.get(i).map_or(&[][..], spin_components) {
+            let _ = write!(s, " {w:.17e}");
         }
-        s
+        s.push('\n');
     }
-    #[cfg(not(feature = "dim3"))]
-    {
-        let _ = writeln!(
-            s,
-            "Lattice=\"{} 0.0 0.0 0.0 {} 0.0 0.0 0.0 1.0\" Origin=\"{} {} -0.5\" \
-         Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1{} Time={:.17e} PairCollisions={} pbc=\"{} {} F\"",
-            info.length[0],
-            info.length[1],
-            info.origin[0],
-            info.origin[1],
-            if omega.is_empty() { "" } else { ":omega:R:1" },
-            info.time,
-            info.pair_collisions,
-            tf(info.periodic[0]),
-            tf(info.periodic[1])
-        );
-        for i in 0..n {
-            let (p, v, r, m) = disc(i);
-            let _ = write!(s, "{i} {:.17e} {:.17e} 0 {:.17e} {:.17e} 0 {r:.17e} {m:.17e}", p[0], p[1], v[0], v[1]);
-            match omega.get(i) {
-                Some(w) => {
-                    let _ = writeln!(s, " {w:.17e}");
-                }
-                None => s.push('\n'),
-            }
-        }
-        s
-    }
+    s
 }
 
 /// Discs read from an extended-XYZ file.

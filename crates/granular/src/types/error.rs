@@ -76,12 +76,13 @@ pub fn check_positive(key: &str, value: f64) -> Result<(), ConfigError> {
     if value.is_finite() && value > 0.0 { Ok(()) } else { Err(ConfigError::invalid(key, value, "a finite number > 0")) }
 }
 
-/// Both components finite.
+/// Every component finite.
 pub fn check_finite_vector(key: &str, v: Vector) -> Result<(), ConfigError> {
     if v.iter().all(|x| x.is_finite()) {
         Ok(())
     } else {
-        Err(ConfigError::invalid(key, format!("[{}, {}]", v[0], v[1]), "two finite numbers"))
+        let allowed = if super::math::DIM == 2 { "two finite numbers" } else { "three finite numbers" };
+        Err(ConfigError::invalid(key, super::math::fmt_vector(v), allowed))
     }
 }
 

@@ -25,6 +25,12 @@ pub const AXES: [&str; DIM] = {
     }
 };
 
+/// `[a, b]` (`[a, b, c]` for spheres), each component as `{}` prints it: a vector in a message.
+pub fn fmt_vector(v: Vector) -> String {
+    let parts: Vec<String> = v.iter().map(|c| c.to_string()).collect();
+    format!("[{}]", parts.join(", "))
+}
+
 /// What the particles are called in messages: discs or spheres.
 pub const PARTICLES: &str = if DIM == 2 { "discs" } else { "spheres" };
 
