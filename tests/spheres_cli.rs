@@ -113,3 +113,48 @@ fn a_scene_that_mixes_dimensions_is_refused_naming_the_key() {
         }
     }
 }
+
+#[test]
+fn a_grown_start_compresses_to_the_set_radius_and_refuses_bad_keys() {
+    let dir = scratch("grow");
+    // Discs and spheres: a lattice placed at 0.9 of the radius, melted, grown; the run's snapshot has the set radius.
+    let scenes = [
+        "[domain]\nsize = [12.0, 12.0]\nperiodic = [\"x\", \"y\"]\n[[particles]]\ncount = 100\nplacement = \"hexagonal\"\n",
+        "[domain]\nsize = [6.0, 6.0, 6.0]\nperiodic = [\"x\", \"y\", \"z\"]\n[[particles]]\ncount = 108\nplacement = \"fcc\"\n",
+    ];
+    for (k, text) in scenes.iter().enumerate() {
+        let file = dir.join(format!("grow{k}.toml"));
+        std::fs::write(
+            &file,
+            format!("{text}[grow]\nfrom = 0.9\nmelt = 2.0\nsettle = 0.2\n[run]\ntime = 1.0\nsnapshot_every = 1.0\n"),
+        )
+        .unwrap();
+        let out = dir.join(format!("out{k}"));
+        let o = granular(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let snapshot = std::fs::read_to_string(out.join("snapshots").join("snap_000000.xyz")).unwrap();
+        let radii: Vec<f64> =
+            snapshot.lines().skip(2).map(|l| l.split_whitespace().nth(7).unwrap().parse().unwrap()).collect();
+        assert!(!radii.is_empty() && radii.iter().all(|&r| r == 0.5), "scene {k}: radii {:?}", &radii[..3]);
+        let o = granular(&["config", "show", file.to_str().unwrap()]);
+        assert!(String::from_utf8_lossy(&o.stdout).contains("[grow]\nfrom = 0.9"), "scene {k} shows its [grow]");
+        // Bad values, and a growth that cannot finish in its steps.
+        let cases: [(&[&str], &str); 4] = [
+            (&["grow.from=1.5"], "grow.from"),
+            (&["grow.settle=0"], "grow.settle"),
+            (&["grow.steps=0"], "grow.steps"),
+            // From half the radius, one short step cannot reach it.
+            (&["grow.from=0.5", "grow.steps=1", "grow.settle=0.01"], "grow.steps"),
+        ];
+        for (sets, key) in cases {
+            let mut args = vec!["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()];
+            for s in sets {
+                args.extend(["--set", s]);
+            }
+            let o = granular(&args);
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "scene {k}, {sets:?}: {err}");
+            assert!(err.contains(key) && !err.contains("panicked"), "scene {k}, {sets:?} names {key}: {err}");
+        }
+    }
+}

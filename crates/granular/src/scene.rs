@@ -1,6 +1,6 @@
 //! Build: a validated [`Scene`] becomes a running [`Simulation`] — placement, velocities, free-flight choice.
 
-use crate::config::{Particles, Placement, Scene};
+use crate::config::{Grow, Particles, Placement, Scene};
 use crate::engine::{Audit, Ballistic, CellGrid, EngineState, FreeFlight, Gravity, Halt, NIL, SimView, Simulation};
 use crate::output::xyz;
 use crate::types::math::{DIM, Spin, Vector, ZERO, add, dot, norm, sub};
@@ -124,6 +124,9 @@ pub fn build<F: FreeFlight>(scene: &Scene, flight: F) -> Result<Simulation<F>, C
             format!("the gravity of the requested free flight, {:?}", flight.gravity()),
         ));
     }
+    if let Some(grow) = &scene.grow {
+        return grown(scene, flight, grow);
+    }
     let discs = initial_discs(scene)?;
     let mut sim = build_with(scene, flight, &discs)?;
     if sim.is_rough() {
@@ -132,6 +135,67 @@ pub fn build<F: FreeFlight>(scene: &Scene, flight: F) -> Result<Simulation<F>, C
         }
     }
     Ok(sim)
+}
+
+/// The scene built as [`Grow`] says: placed at `from` of the radii, melted, grown in steps to the radii.
+fn grown<F: FreeFlight>(scene: &Scene, flight: F, grow: &Grow) -> Result<Simulation<F>, ConfigError> {
+    let mut shrunk = Scene { grow: None, ..scene.clone() };
+    for p in &mut shrunk.particles {
+        p.radius *= grow.from;
+    }
+    let mut sim = build(&shrunk, flight)?;
+    let radii: Vec<f64> =
+        scene.particles.iter().flat_map(|p| std::iter::repeat_n(p.radius, p.count as usize)).collect();
+    let r_max = radii.iter().copied().fold(0.0, f64::max);
+    let (o, l, periodic) = (scene.domain.origin, scene.domain.size, scene.domain.periodic_axes());
+    let (mut until, mut short) = (grow.melt, radii.len());
+    for _ in 0..grow.steps {
+        if matches!(sim.run(until, u64::MAX), Halt::Stalled | Halt::Fault) {
+            let why = sim.stop_reason().unwrap_or_default();
+            return Err(ConfigError::invalid("grow", format!("{grow:?}"), format!("a growth that runs: {why}")));
+        }
+        let mut discs: Vec<DiscInit> = (0..sim.len())
+            .map(|i| {
+                let s = sim.state_of(i);
+                let wrap = |a: usize| if periodic[a] { o[a] + (s.pos[a] - o[a]).rem_euclid(l[a]) } else { s.pos[a] };
+                DiscInit { pos: std::array::from_fn(wrap), vel: s.vel, radius: s.radius, mass: s.mass }
+            })
+            .collect();
+        let mut near = Placed::new(scene, r_max);
+        for (i, d) in discs.iter().enumerate() {
+            near.add(i, d.pos, scene);
+        }
+        short = 0;
+        for i in 0..discs.len() {
+            let DiscInit { pos, radius, .. } = discs[i];
+            // The largest radius the neighbours (those before i already grown) and the boundaries allow.
+            let mut most = f64::INFINITY;
+            near.for_near(&discs, pos, scene, |j, d| most = if j == i { most } else { most.min(d - discs[j].radius) });
+            for b in sim.boundaries() {
+                most = most.min(radius + b.clearance(pos, radius, sim.time()).min(b.clearance(pos, radius, 0.0)));
+            }
+            discs[i].radius = (radius + 0.5 * (most - radius).max(0.0)).min(radii[i]);
+            short += usize::from(discs[i].radius < radii[i]);
+        }
+        let spins: Vec<Spin> = (0..discs.len()).filter(|_| sim.is_rough()).map(|i| sim.angular_velocity(i)).collect();
+        sim = build_with(scene, flight, &discs)?;
+        for (i, w) in spins.into_iter().enumerate() {
+            sim.set_angular_velocity(i, w);
+        }
+        if short == 0 {
+            return Ok(sim);
+        }
+        until = grow.settle;
+    }
+    Err(ConfigError::invalid(
+        "grow.steps",
+        grow.steps,
+        format!(
+            "enough growth steps for every particle to reach its radius ({short} of {} had not): raise grow.steps \
+             or grow.settle, or lower the density",
+            radii.len()
+        ),
+    ))
 }
 
 /// Rough discs' initial angular velocities, group by group: an XYZ placement's `omega` column, else Gaussian
@@ -527,16 +591,22 @@ impl Placed {
 
     /// Whether a disc of radius `r` at `pos` overlaps none of the placed discs (minimum-image distances).
     fn is_free(&self, placed: &[DiscInit], pos: Vector, r: f64, scene: &Scene) -> bool {
+        let mut free = true;
+        self.for_near(placed, pos, scene, |j, distance| free &= distance >= r + placed[j].radius);
+        free
+    }
+
+    /// `visit(j, distance)` for each placed disc `j` in the cells around `pos` (the minimum-image distance of their
+    /// centres).
+    fn for_near(&self, placed: &[DiscInit], pos: Vector, scene: &Scene, mut visit: impl FnMut(usize, f64)) {
         let (periodic, size) = (scene.domain.periodic_axes(), scene.domain.size);
         let image = |a: usize, d: f64| crate::types::minimum_image(d, size[a], periodic[a]);
-        let mut free = true;
         self.grid.stencil(self.cell(pos, scene)).for_each(|flat, _| {
             self.grid.for_each_member(flat, &self.links, |j, _| {
                 let q = placed[j];
                 let d: Vector = std::array::from_fn(|a| image(a, pos[a] - q.pos[a]));
-                free &= norm(d) >= r + q.radius;
+                visit(j, norm(d));
             });
         });
-        free
     }
 }

@@ -1,20 +1,30 @@
 //! Spheres: the shared engine compiled for three dimensions against exact identities and the hard-sphere fluid.
 //!
 //! Criteria, written before the runs:
-//! - Elastic hard spheres in a periodic cube from a simple cubic lattice (mechanically unstable: it melts within a
-//!   few collisions per sphere; 50 collision times are discarded): the compressibility factor
-//!   Z = 1 + Σ r·Δp / (3 N T t) at φ = 0.2, 0.3, 0.4, 0.45, 0.49 within 1% + 3 s.e. of Carnahan–Starling,
-//!   Z = (1 + φ + φ² − φ³)/(1 − φ)³, which lies within about 0.6% of accurate simulation data throughout the
-//!   stable fluid (φ ≤ 0.494; its largest deviation is at the freezing end). The accurate fit of Kolafa, Labík &
-//!   Malijevský (2004), which the issue names, is not used yet: its coefficients could not be opened here.
-//!   The error bar is the spread of 10 block means.
+//! - Elastic hard spheres in a periodic cube, N = 4000, each state a fluid from a face-centred cubic start: the
+//!   lattice placed at φ₀ = min(φ, 0.40) (spheres shrunk by (φ₀/φ)^⅓, the scene's `[grow]`), melted for 10 time
+//!   units (about 200 collisions per sphere), then grown to diameter 1 at fixed box — a compression to φ. Melted:
+//!   after growth the mean squared displacement from the lattice sites (less the drift) exceeds 0.5σ², far beyond
+//!   a crystal's vibrations (Lindemann: about 0.01σ²). After 5 more time units, the compressibility factor
+//!   Z = 1 + Σ r·Δp / (3 N T t) at φ = 0.2, 0.3, 0.4, 0.45, 0.49 within 0.2% + 3 s.e. (the issue's tolerance)
+//!   of an accurate fluid equation of state. Kolafa, Labík & Malijevský's (PCCP 6, 2335 (2004)), which the issue
+//!   names, could not be opened here (its abstract: a power series in y/(1 − y) fitted to MD data with
+//!   relative errors below 4 × 10⁻⁵, B₂ … B₆ exact); the reference is Hansen-Goos's (J. Chem. Phys. 144,
+//!   164506 (2016), Eq. (6), coefficients of its Table I as Allen & Tildesley's example code `eos_hs` quotes
+//!   them), a fit to accurate simulation data over the whole fluid range: Z = 8 ln(1 − φ)/φ + Σᵢ bᵢ φⁱ/(1 − φ)³.
+//!   Carnahan–Starling is printed beside it. The error bar is the spread of 10 block means (2 time units each).
+//!   A hand run of the growth at φ = 0.49 (another seed, its own run length) read Z = 12.182 before this test
+//!   was written; the criteria are the issue's.
+//!   Changed from the first version of this test (stated so): that one started from a simple cubic lattice at φ
+//!   and compared with Carnahan–Starling at 1% + 3 s.e.; it read +0.10 … +0.40% of Carnahan–Starling.
 //! - The same runs keep their energy to 10⁻¹² relative, and no pair overlaps beyond `OVERLAP_TOLERANCE`.
 
-use granular3d::config::Scene;
+use granular3d::config::{Grow, Scene};
 use granular3d::engine::{FreeFlight, Simulation};
-use granular3d::scene::{WithSimulation, build_and};
+use granular3d::scene::{WithSimulation, build_and, initial_discs};
 use granular3d::stats::{Estimate, independent};
 use granular3d::types::OVERLAP_TOLERANCE;
+use granular3d::types::math::{Vector, sub};
 
 /// A periodic cube of `n` elastic spheres of diameter 1 at volume fraction `phi`, unit temperature.
 fn hard_spheres(n: u64, phi: f64, placement: &str, seed: u64) -> Scene {
@@ -26,17 +36,28 @@ fn hard_spheres(n: u64, phi: f64, placement: &str, seed: u64) -> Scene {
     Scene::parse(&text, "hard spheres", &[]).expect("a valid 3D scene")
 }
 
-/// Z per block, the relative energy drift and the largest overlap after `blocks` blocks of `span` time units.
+/// Z per block, the relative energy drift, the largest overlap, the collisions and the mean squared displacement
+/// from `sites` (less the mean displacement) when the job starts.
 struct Pressure {
     warm_up: f64,
     span: f64,
     blocks: usize,
+    sites: Vec<Vector>,
 }
 
 impl WithSimulation for Pressure {
-    type Output = (Vec<f64>, f64, f64, u64);
+    type Output = (Vec<f64>, f64, f64, u64, f64);
     fn run<F: FreeFlight>(self, mut sim: Simulation<F>) -> Self::Output {
         let n = sim.len() as f64;
+        let l = sim.domain().length;
+        let moved: Vec<Vector> = (0..sim.len())
+            .map(|i| {
+                let d = sub(sim.state_of(i).pos, self.sites[i]);
+                std::array::from_fn(|a| d[a] - l[a] * (d[a] / l[a]).round())
+            })
+            .collect();
+        let mean: Vector = std::array::from_fn(|a| moved.iter().map(|d| d[a]).sum::<f64>() / n);
+        let msd = moved.iter().map(|d| (0..3).map(|a| (d[a] - mean[a]).powi(2)).sum::<f64>()).sum::<f64>() / n;
         sim.run(self.warm_up, u64::MAX);
         let e0 = sim.kinetic_energy();
         let t = 2.0 * e0 / (3.0 * n);
@@ -48,7 +69,7 @@ impl WithSimulation for Pressure {
         }
         let drift = (sim.kinetic_energy() - e0).abs() / e0;
         let overlap = sim.audit().max_overlap;
-        (z, drift, overlap, sim.counters().pair)
+        (z, drift, overlap, sim.counters().pair, msd)
     }
 }
 
@@ -56,23 +77,36 @@ fn carnahan_starling(phi: f64) -> f64 {
     (1.0 + phi + phi * phi - phi.powi(3)) / (1.0 - phi).powi(3)
 }
 
+/// Hansen-Goos's hard-sphere fluid equation of state (J. Chem. Phys. 144, 164506 (2016), Eq. (6), Table I).
+fn hansen_goos(phi: f64) -> f64 {
+    let b = [9.0, -19.0, 47.0 / 3.0, -2.635232, -1.265575, 0.041212, 0.248245, -0.096495];
+    let poly: f64 = b.iter().rev().fold(0.0, |acc, c| acc * phi + c);
+    8.0 * (1.0 - phi).ln() / phi + poly / (1.0 - phi).powi(3)
+}
+
 #[test]
 fn elastic_hard_spheres_meet_the_fluid_equation_of_state() {
     let mut failures = vec![];
     for (k, phi) in [0.2, 0.3, 0.4, 0.45, 0.49].into_iter().enumerate() {
-        let scene = hard_spheres(4000, phi, "lattice", 11 + k as u64);
-        let (z, drift, overlap, pairs) =
-            build_and(&scene, Pressure { warm_up: 5.0, span: 2.0, blocks: 10 }).expect("the scene builds");
+        let mut scene = hard_spheres(4000, phi, "fcc", 11 + k as u64);
+        let sites = initial_discs(&scene).expect("the lattice").iter().map(|d| d.pos).collect();
+        let from = (phi.min(0.40) / phi).cbrt();
+        scene.grow = Some(Grow { from, melt: 10.0, settle: 0.5, steps: 1000 });
+        let job = Pressure { warm_up: 5.0, span: 2.0, blocks: 10, sites };
+        let (z, drift, overlap, pairs, msd) = build_and(&scene, job).expect("the scene builds and grows");
         let Estimate { mean, stderr: se, .. } = independent(&z);
-        let cs = carnahan_starling(phi);
+        let (reference, cs) = (hansen_goos(phi), carnahan_starling(phi));
         println!(
-            "φ = {phi}: Z = {mean:.4} ± {se:.4} (Carnahan–Starling {cs:.4}, {:+.2}%), {pairs} collisions, energy drift \
-             {drift:.1e}, largest overlap {overlap:.1e}",
-            100.0 * (mean / cs - 1.0)
+            "φ = {phi} (FCC at {:.2}, grown): Z = {mean:.4} ± {se:.4} (Hansen-Goos {reference:.4}, {:+.2}%; \
+             Carnahan–Starling {cs:.4}), mean squared displacement from the lattice {msd:.2}, {pairs} collisions, \
+             energy drift {drift:.1e}, largest overlap {overlap:.1e}",
+            phi.min(0.40),
+            100.0 * (mean / reference - 1.0)
         );
-        if (mean - cs).abs() > 0.01 * cs + 3.0 * se {
-            failures.push(format!("φ = {phi}: Z = {mean} ± {se} against {cs}"));
+        if (mean - reference).abs() > 0.002 * reference + 3.0 * se {
+            failures.push(format!("φ = {phi}: Z = {mean} ± {se} against {reference}"));
         }
+        assert!(msd > 0.5, "φ = {phi}: the lattice did not melt (mean squared displacement {msd})");
         assert!(drift < 1e-12, "φ = {phi}: energy drift {drift:e}");
         assert!(overlap <= OVERLAP_TOLERANCE, "φ = {phi}: overlap {overlap:e}");
     }

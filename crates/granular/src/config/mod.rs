@@ -11,10 +11,12 @@ use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
 mod file;
+mod grow;
 
 pub use file::{
     ObserverSpec, SceneTable, SetValue, apply_override, from_text, overrides_as_json, read_scenario, word_or_table,
 };
+pub use grow::Grow;
 
 /// Most samples and snapshots a run may ask for, and the finest interval between them.
 const MAX_SAMPLES: f64 = 1e7;
@@ -277,6 +279,9 @@ pub struct Scene {
     /// Duration, sampling, snapshots and observers.
     #[serde(default)]
     pub run: Run,
+    /// A fluid start at any density: the particles placed shrunk, melted and grown to their radii (`[grow]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub grow: Option<Grow>,
     /// Folder that relative file paths in this scene are resolved against (not a key of the file).
     #[serde(skip)]
     pub base_dir: PathBuf,
@@ -298,6 +303,7 @@ impl Default for Scene {
             collision: default_rule(),
             boundary: vec![],
             run: Run::default(),
+            grow: None,
             base_dir: PathBuf::new(),
             header: String::new(),
         }
@@ -416,6 +422,9 @@ impl Scene {
                     ));
                 }
             }
+        }
+        if let Some(g) = &self.grow {
+            g.validate()?;
         }
         self.collision.validate("collision")?;
         let info = self.domain_info();
