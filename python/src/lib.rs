@@ -3,10 +3,9 @@
 //! GIL while the engine runs. The pure-Python side (`granular/__init__.py`) adds the scenario constructors and the
 //! pandas/numpy choice of `read_samples`.
 
-use granular::driver::{self, Checkpointing, Progress, RunError, Summary};
+use granular::driver::{self, RunError, Summary};
 use granular::engine::Halt;
 use granular::observe::Scalars;
-use granular::scene::AnySimulation;
 use granular::types::ConfigError as RustConfigError;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyOSError, PyRuntimeError, PyValueError};
@@ -39,31 +38,74 @@ const POLL_EVENTS: u64 = driver::interrupt::POLL_EVENTS;
 /// SIGINT's number, the signal a Python KeyboardInterrupt stands for in the driver.
 const SIGINT: i32 = 2;
 
+/// Either library's value: discs (`granular`, two dimensions) or spheres (`granular3d`, three). One source compiles
+/// to both, so every call below is written once and compiled for each ([`each!`]).
+enum Dim<D, S> {
+    Discs(D),
+    Spheres(S),
+}
+
+/// `each!(value, x => body)`: `body` with `x` bound to the discs' or the spheres' value, compiled for each.
+macro_rules! each {
+    ($value:expr, $x:ident => $body:expr) => {
+        match $value {
+            Dim::Discs($x) => $body,
+            Dim::Spheres($x) => $body,
+        }
+    };
+}
+
+/// A library error as the Python exception for it.
+trait IntoPyErr {
+    fn py(self) -> PyErr;
+}
+
+/// The conversions for one library (the disc and the sphere library have the same error types, each its own).
+macro_rules! errors_of {
+    ($lib:ident) => {
+        impl IntoPyErr for &$lib::types::ConfigError {
+            fn py(self) -> PyErr {
+                let err = ConfigError::new_err(self.to_string());
+                if let $lib::types::ConfigError::Invalid { key, value, allowed } = self {
+                    Python::attach(|py| {
+                        let v = err.value(py);
+                        let _ = v.setattr("key", key);
+                        let _ = v.setattr("value", value);
+                        let _ = v.setattr("allowed", allowed);
+                    });
+                }
+                err
+            }
+        }
+
+        impl IntoPyErr for $lib::driver::RunError {
+            fn py(self) -> PyErr {
+                use $lib::driver::RunError as E;
+                #[allow(unreachable_patterns)]
+                match self {
+                    E::Config(c) => (&c).py(),
+                    E::Write { .. } | E::Read(_) | E::Picture(_) => PyOSError::new_err(self.to_string()),
+                    E::Stalled(m) => StalledError::new_err(m),
+                    E::AuditFailed(m) | E::CheckFailed(m) => AuditError::new_err(m),
+                    E::Interrupted { line, .. } => pyo3::exceptions::PyKeyboardInterrupt::new_err(line),
+                    E::Restore(_) => ConfigError::new_err(self.to_string()),
+                    // The disc library's theory errors.
+                    _ => PyRuntimeError::new_err(self.to_string()),
+                }
+            }
+        }
+    };
+}
+
+errors_of!(granular);
+errors_of!(granular3d);
+
 fn config_error(e: &RustConfigError) -> PyErr {
-    let err = ConfigError::new_err(e.to_string());
-    if let RustConfigError::Invalid { key, value, allowed } = e {
-        Python::attach(|py| {
-            let v = err.value(py);
-            let _ = v.setattr("key", key);
-            let _ = v.setattr("value", value);
-            let _ = v.setattr("allowed", allowed);
-        });
-    }
-    err
+    e.py()
 }
 
 fn run_error(e: RunError) -> PyErr {
-    match e {
-        RunError::Config(c) => config_error(&c),
-        RunError::Write { .. } => PyOSError::new_err(e.to_string()),
-        RunError::Stalled(m) => StalledError::new_err(m),
-        RunError::AuditFailed(m) | RunError::CheckFailed(m) => AuditError::new_err(m),
-        RunError::Interrupted { line, .. } => pyo3::exceptions::PyKeyboardInterrupt::new_err(line),
-        RunError::Read(_) => PyOSError::new_err(e.to_string()),
-        RunError::Restore(_) => ConfigError::new_err(e.to_string()),
-        RunError::Theory(_) => PyRuntimeError::new_err(e.to_string()),
-        RunError::Picture(_) => PyOSError::new_err(e.to_string()),
-    }
+    e.py()
 }
 
 /// A value serialised by the library (counters, summaries), as the Python objects `json.loads` gives.
@@ -126,10 +168,25 @@ fn overrides(set: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
         .collect()
 }
 
-/// A validated scene: what a TOML scene file holds, resolved (a `[scenario]` expanded).
+/// A scene of discs or of spheres.
+type AnyScene = Dim<granular::config::Scene, granular3d::config::Scene>;
+/// A built simulation of discs or of spheres.
+type AnySim = Dim<granular::scene::AnySimulation, granular3d::scene::AnySimulation>;
+
+/// Parse scene text with overrides in the library of its dimension ([`granular::config::Scene::dimensions_of_text`]:
+/// a three-component `domain.size`, or a scenario's `dimensions = 3`, is a scene of spheres).
+fn parse_scene(text: &str, origin: &str, set: &[String]) -> PyResult<AnyScene> {
+    Ok(match granular::config::Scene::dimensions_of_text(text, origin, set).map_err(|e| e.py())? {
+        3 => Dim::Spheres(granular3d::config::Scene::parse(text, origin, set).map_err(|e| e.py())?),
+        _ => Dim::Discs(granular::config::Scene::parse(text, origin, set).map_err(|e| e.py())?),
+    })
+}
+
+/// A validated scene: what a TOML scene file holds, resolved (a `[scenario]` expanded); discs, or spheres when
+/// `domain.size` has three components.
 #[pyclass(module = "granular", frozen)]
 struct Scene {
-    inner: granular::config::Scene,
+    inner: AnyScene,
     /// The file it came from (recorded in summaries and checkpoints), or a label.
     path: PathBuf,
 }
@@ -141,7 +198,11 @@ impl Scene {
     #[staticmethod]
     #[pyo3(signature = (path, set=None))]
     fn from_file(path: PathBuf, set: Option<&Bound<'_, PyDict>>) -> PyResult<Scene> {
-        let inner = granular::config::Scene::load(&path, &overrides(set)?).map_err(|e| config_error(&e))?;
+        let set = overrides(set)?;
+        let inner = match granular::config::Scene::dimensions_of(&path, &set).map_err(|e| e.py())? {
+            3 => Dim::Spheres(granular3d::config::Scene::load(&path, &set).map_err(|e| e.py())?),
+            _ => Dim::Discs(granular::config::Scene::load(&path, &set).map_err(|e| e.py())?),
+        };
         Ok(Scene { inner, path })
     }
 
@@ -149,8 +210,7 @@ impl Scene {
     #[staticmethod]
     #[pyo3(signature = (text, set=None, name="<string>"))]
     fn from_toml(text: &str, set: Option<&Bound<'_, PyDict>>, name: &str) -> PyResult<Scene> {
-        let inner = granular::config::Scene::parse(text, name, &overrides(set)?).map_err(|e| config_error(&e))?;
-        Ok(Scene { inner, path: PathBuf::from(name) })
+        Ok(Scene { inner: parse_scene(text, name, &overrides(set)?)?, path: PathBuf::from(name) })
     }
 
     /// A scene from a table of keys (a dict shaped like the TOML file), e.g. the scenario constructors'
@@ -167,19 +227,25 @@ impl Scene {
 
     /// The resolved scene as TOML (a valid input to `from_toml` and to the command line).
     fn to_toml(&self) -> String {
-        self.inner.to_toml()
+        each!(&self.inner, s => s.to_toml())
     }
 
     /// The master seed.
     #[getter]
     fn seed(&self) -> u64 {
-        self.inner.seed
+        each!(&self.inner, s => s.seed)
     }
 
-    /// The number of discs.
+    /// The number of discs (spheres).
     #[getter]
     fn disc_count(&self) -> u64 {
-        self.inner.disc_count()
+        each!(&self.inner, s => s.disc_count())
+    }
+
+    /// 2 for discs, 3 for spheres: the second axis of `Simulation.positions`.
+    #[getter]
+    fn dimensions(&self) -> usize {
+        each!(&self.inner, s => s.domain.size.len())
     }
 
     /// Where the scene came from.
@@ -190,44 +256,69 @@ impl Scene {
 
     /// Place the discs and build the simulation (the GIL is released meanwhile).
     fn build(&self, py: Python<'_>) -> PyResult<Simulation> {
-        let sim = py.detach(|| AnySimulation::build(&self.inner)).map_err(|e| config_error(&e))?;
+        let sim = match &self.inner {
+            Dim::Discs(s) => Dim::Discs(py.detach(|| granular::scene::AnySimulation::build(s)).map_err(|e| e.py())?),
+            Dim::Spheres(s) => {
+                Dim::Spheres(py.detach(|| granular3d::scene::AnySimulation::build(s)).map_err(|e| e.py())?)
+            }
+        };
         Ok(Simulation { sim, scene: copy_scene(&self.inner, &self.path)? })
     }
 
     fn __repr__(&self) -> String {
-        format!(
-            "<granular.Scene {} discs, seed {}, from {}>",
-            self.inner.disc_count(),
-            self.inner.seed,
-            self.path.display()
-        )
+        let what = if self.dimensions() == 3 { "spheres" } else { "discs" };
+        format!("<granular.Scene {} {what}, seed {}, from {}>", self.disc_count(), self.seed(), self.path.display())
     }
 }
 
 /// Another copy of a scene (its plug-ins are trait objects: the copy goes through its TOML).
-fn copy_scene(scene: &granular::config::Scene, path: &Path) -> PyResult<Scene> {
-    let mut inner = granular::config::Scene::parse(&scene.to_toml(), &path.display().to_string(), &[])
-        .map_err(|e| config_error(&e))?;
-    inner.base_dir = scene.base_dir.clone();
+fn copy_scene(scene: &AnyScene, path: &Path) -> PyResult<Scene> {
+    let origin = path.display().to_string();
+    let inner = match scene {
+        Dim::Discs(s) => {
+            let mut copy = granular::config::Scene::parse(&s.to_toml(), &origin, &[]).map_err(|e| e.py())?;
+            copy.base_dir = s.base_dir.clone();
+            Dim::Discs(copy)
+        }
+        Dim::Spheres(s) => {
+            let mut copy = granular3d::config::Scene::parse(&s.to_toml(), &origin, &[]).map_err(|e| e.py())?;
+            copy.base_dir = s.base_dir.clone();
+            Dim::Spheres(copy)
+        }
+    };
     Ok(Scene { inner, path: path.to_path_buf() })
 }
 
 /// A built simulation: run it, look at it, save it.
 #[pyclass(module = "granular")]
 struct Simulation {
-    sim: AnySimulation,
+    sim: AnySim,
     scene: Scene,
 }
 
-impl Simulation {
-    fn columns<'py>(
-        &self,
-        py: Python<'py>,
-        f: impl Fn(usize) -> [f64; 2],
-    ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
-        let n = self.sim.view().len();
-        let flat: Vec<f64> = (0..n).flat_map(&f).collect();
-        PyArray1::from_vec(py, flat).reshape([n, 2])
+/// `values` (one fixed-size array per disc, or a number) as an (N, d) array, or (N,) for numbers.
+fn table<'py, const D: usize>(py: Python<'py>, values: Vec<[f64; D]>) -> PyResult<Bound<'py, PyAny>> {
+    let n = values.len();
+    let flat = PyArray1::from_vec(py, values.into_iter().flatten().collect());
+    Ok(flat.reshape([n, D])?.into_any())
+}
+
+/// A sphere's or a disc's spin as a row: a disc's one number, a sphere's three components.
+trait SpinRow {
+    fn array<'py>(py: Python<'py>, values: Vec<Self>) -> PyResult<Bound<'py, PyAny>>
+    where
+        Self: Sized;
+}
+
+impl SpinRow for f64 {
+    fn array<'py>(py: Python<'py>, values: Vec<f64>) -> PyResult<Bound<'py, PyAny>> {
+        Ok(PyArray1::from_vec(py, values).into_any())
+    }
+}
+
+impl SpinRow for [f64; 3] {
+    fn array<'py>(py: Python<'py>, values: Vec<[f64; 3]>) -> PyResult<Bound<'py, PyAny>> {
+        table(py, values)
     }
 }
 
@@ -239,7 +330,7 @@ impl Simulation {
     /// the simulation usable. A collapse or a non-finite event raises StalledError.
     #[pyo3(signature = (until=None, events=None))]
     fn run(&mut self, py: Python<'_>, until: Option<f64>, events: Option<u64>) -> PyResult<&'static str> {
-        let now = self.sim.view().time();
+        let now = self.time();
         if until.is_none() && events.is_none() {
             return Err(ConfigError::new_err("run() needs `until` (a time) or `events` (a count), or both"));
         }
@@ -252,19 +343,31 @@ impl Simulation {
         }
         let until = until.unwrap_or(f64::INFINITY);
         let budget = events.unwrap_or(u64::MAX);
-        let start = self.sim.view().counters().events();
+        let events = |sim: &AnySim| each!(sim, s => s.view().counters().events());
+        let start = events(&self.sim);
         loop {
-            let done = self.sim.view().counters().events() - start;
+            let done = events(&self.sim) - start;
             let chunk = (budget - done).min(POLL_EVENTS);
             let sim = &mut self.sim;
-            let halt = py.detach(|| sim.run(until, chunk));
+            // The two libraries' Halt, as the disc library's.
+            let halt = py.detach(|| match sim {
+                Dim::Discs(s) => s.run(until, chunk),
+                Dim::Spheres(s) => match s.run(until, chunk) {
+                    granular3d::engine::Halt::Time => Halt::Time,
+                    granular3d::engine::Halt::Events => Halt::Events,
+                    granular3d::engine::Halt::Exhausted => Halt::Exhausted,
+                    granular3d::engine::Halt::Stalled => Halt::Stalled,
+                    granular3d::engine::Halt::Fault => Halt::Fault,
+                },
+            });
             match halt {
                 Halt::Time => return Ok("time"),
                 Halt::Exhausted => return Ok("exhausted"),
-                Halt::Events if self.sim.view().counters().events() - start >= budget => return Ok("events"),
+                Halt::Events if events(&self.sim) - start >= budget => return Ok("events"),
                 Halt::Events => py.check_signals()?,
                 Halt::Stalled | Halt::Fault => {
-                    return Err(StalledError::new_err(self.sim.stop_reason().unwrap_or_default()));
+                    let why = each!(&self.sim, s => s.stop_reason());
+                    return Err(StalledError::new_err(why.unwrap_or_default()));
                 }
             }
         }
@@ -273,64 +376,72 @@ impl Simulation {
     /// Absolute simulated time.
     #[getter]
     fn time(&self) -> f64 {
-        self.sim.view().time()
+        each!(&self.sim, s => s.view().time())
+    }
+
+    /// 2 for discs, 3 for spheres: the second axis of `positions` and `velocities`.
+    #[getter]
+    fn dimensions(&self) -> usize {
+        self.scene.dimensions()
     }
 
     /// Running totals: pair, boundary, cell, stale, recheck, virial, dissipated and per-boundary energy, impulse
     /// and hits; `events` is pair + boundary + cell.
     #[getter]
     fn counters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let c = self.sim.view().counters();
-        let d = to_python(py, c)?;
-        d.set_item("events", c.events())?;
-        Ok(d)
+        each!(&self.sim, s => {
+            let c = s.view().counters();
+            let d = to_python(py, c)?;
+            d.set_item("events", c.events())?;
+            Ok(d)
+        })
     }
 
-    /// Positions now, shape (N, 2) (a copy).
+    /// Positions now, shape (N, 2) for discs, (N, 3) for spheres (a copy).
     #[getter]
-    fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
-        self.columns(py, |i| self.sim.view().state_of(i).pos)
+    fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        each!(&self.sim, s => table(py, (0..s.view().len()).map(|i| s.view().state_of(i).pos).collect()))
     }
 
-    /// Velocities now, shape (N, 2) (a copy).
+    /// Velocities now, shape (N, 2) for discs, (N, 3) for spheres (a copy).
     #[getter]
-    fn velocities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
-        self.columns(py, |i| self.sim.view().state_of(i).vel)
+    fn velocities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        each!(&self.sim, s => table(py, (0..s.view().len()).map(|i| s.view().state_of(i).vel).collect()))
     }
 
-    /// Angular velocities now, shape (N,), counter-clockwise positive: rough discs' spins (zeros for smooth
-    /// discs, which have none; `is_rough` says which).
+    /// Angular velocities now: rough discs' spins, shape (N,), counter-clockwise positive; rough spheres' angular
+    /// velocity vectors, shape (N, 3) (zeros for smooth particles, which have none; `is_rough` says which).
     #[getter]
-    fn angular_velocities<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let v = self.sim.view();
-        PyArray1::from_vec(py, (0..v.len()).map(|i| v.angular_velocity(i)).collect())
+    fn angular_velocities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        each!(&self.sim, s => {
+            let v = s.view();
+            SpinRow::array(py, (0..v.len()).map(|i| v.angular_velocity(i)).collect())
+        })
     }
 
     /// Whether the discs are rough (the collision rule tracks their spins).
     #[getter]
     fn is_rough(&self) -> bool {
-        self.sim.view().is_rough()
+        each!(&self.sim, s => s.view().is_rough())
     }
 
     /// Moments of inertia I = q m R², shape (N,) (zeros for smooth discs).
     #[getter]
     fn moments_of_inertia<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let v = self.sim.view();
-        PyArray1::from_vec(py, (0..v.len()).map(|i| v.moment_of_inertia(i)).collect())
+        let values = each!(&self.sim, s => (0..s.view().len()).map(|i| s.view().moment_of_inertia(i)).collect());
+        PyArray1::from_vec(py, values)
     }
 
     /// Radii, shape (N,).
     #[getter]
     fn radii<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let v = self.sim.view();
-        PyArray1::from_vec(py, (0..v.len()).map(|i| v.radius_mass(i).0).collect())
+        PyArray1::from_vec(py, each!(&self.sim, s => (0..s.view().len()).map(|i| s.view().radius_mass(i).0).collect()))
     }
 
     /// Masses, shape (N,).
     #[getter]
     fn masses<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let v = self.sim.view();
-        PyArray1::from_vec(py, (0..v.len()).map(|i| v.radius_mass(i).1).collect())
+        PyArray1::from_vec(py, each!(&self.sim, s => (0..s.view().len()).map(|i| s.view().radius_mass(i).1).collect()))
     }
 
     /// The scene it was built from (a copy).
@@ -341,50 +452,70 @@ impl Simulation {
 
     /// Total kinetic energy.
     fn kinetic_energy(&self) -> f64 {
-        self.sim.view().kinetic_energy()
+        each!(&self.sim, s => s.view().kinetic_energy())
     }
 
     /// Total potential energy in the uniform field.
     fn potential_energy(&self) -> f64 {
-        self.sim.view().potential_energy()
+        each!(&self.sim, s => s.view().potential_energy())
     }
 
     /// The geometric audit: largest overlap, largest wall penetration, whether every value is finite.
     fn audit<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let a = self.sim.audit();
+        let (overlap, penetration, finite) = each!(&self.sim, s => {
+            let a = s.audit();
+            (a.max_overlap, a.max_penetration, a.finite)
+        });
         let d = PyDict::new(py);
-        d.set_item("max_overlap", a.max_overlap)?;
-        d.set_item("max_penetration", a.max_penetration)?;
-        d.set_item("finite", a.finite)?;
+        d.set_item("max_overlap", overlap)?;
+        d.set_item("max_penetration", penetration)?;
+        d.set_item("finite", finite)?;
         Ok(d)
     }
 
     /// Write a snapshot in the format the extension names: `.xyz` (extended XYZ, exactly as a run's snapshots),
     /// `.vtp` or `.vtu` (VTK), `.gsd` (a GSD file of one frame).
     fn snapshot(&self, path: PathBuf) -> PyResult<()> {
-        driver::write_snapshot(&path, self.sim.view()).map_err(run_error)
+        match &self.sim {
+            Dim::Discs(s) => driver::write_snapshot(&path, s.view()).map_err(|e| e.py()),
+            Dim::Spheres(s) => granular3d::driver::write_snapshot(&path, s.view()).map_err(|e| e.py()),
+        }
     }
 
     /// Save the simulation (scene and engine) to a file that `Simulation.resume` reads.
     fn checkpoint(&self, path: PathBuf) -> PyResult<()> {
-        driver::save_simulation(&path, &self.scene.inner, &self.sim).map_err(run_error)
+        match (&self.scene.inner, &self.sim) {
+            (Dim::Discs(scene), Dim::Discs(s)) => driver::save_simulation(&path, scene, s).map_err(|e| e.py()),
+            (Dim::Spheres(scene), Dim::Spheres(s)) => {
+                granular3d::driver::save_simulation(&path, scene, s).map_err(|e| e.py())
+            }
+            _ => unreachable!("a simulation is built from a scene of its own dimension"),
+        }
     }
 
     /// A simulation saved by `checkpoint`, or the engine of a run's checkpoint (a run folder or its
-    /// checkpoint.bin), where it stopped.
+    /// checkpoint.bin), where it stopped; of discs or of spheres, as it was saved.
     #[staticmethod]
     fn resume(path: PathBuf) -> PyResult<Simulation> {
-        let (inner, sim) = driver::load_simulation(&path).map_err(run_error)?;
+        let (inner, sim) = match driver::load_simulation(&path) {
+            Ok((scene, sim)) => (Dim::Discs(scene), Dim::Discs(sim)),
+            // Not a simulation of discs: one of spheres, or the disc library's error.
+            Err(discs) => match granular3d::driver::load_simulation(&path) {
+                Ok((scene, sim)) => (Dim::Spheres(scene), Dim::Spheres(sim)),
+                Err(_) => return Err(discs.py()),
+            },
+        };
         Ok(Simulation { sim, scene: Scene { inner, path } })
     }
 
     fn __len__(&self) -> usize {
-        self.sim.view().len()
+        each!(&self.sim, s => s.view().len())
     }
 
     fn __repr__(&self) -> String {
-        let v = self.sim.view();
-        format!("<granular.Simulation {} discs at t = {}, {} events>", v.len(), v.time(), v.counters().events())
+        let what = if self.dimensions() == 3 { "spheres" } else { "discs" };
+        let events = each!(&self.sim, s => s.view().counters().events());
+        format!("<granular.Simulation {} {what} at t = {}, {events} events>", self.__len__(), self.time())
     }
 }
 
@@ -394,32 +525,48 @@ struct PythonProgress {
     interrupt: Option<PyErr>,
 }
 
-impl Progress for PythonProgress {
-    fn interrupted(&mut self) -> Option<i32> {
-        if self.interrupt.is_none()
-            && let Err(e) = Python::attach(|py| py.check_signals())
-        {
-            self.interrupt = Some(e);
+/// Both libraries' progress trait (the same trait, one per library).
+macro_rules! progress_of {
+    ($lib:ident) => {
+        impl $lib::driver::Progress for PythonProgress {
+            fn interrupted(&mut self) -> Option<i32> {
+                if self.interrupt.is_none()
+                    && let Err(e) = Python::attach(|py| py.check_signals())
+                {
+                    self.interrupt = Some(e);
+                }
+                self.interrupt.as_ref().map(|_| SIGINT)
+            }
         }
-        self.interrupt.as_ref().map(|_| SIGINT)
-    }
+    };
+}
+
+progress_of!(granular);
+progress_of!(granular3d);
+
+/// How a run in either library ended, converted while the GIL is released: its summary as JSON (None when it
+/// stopped at `stop_at`), or its error and whether that was an interruption.
+type Ended = Result<Option<serde_json::Value>, (bool, PyErr)>;
+
+/// A driver's result (`$lib`'s `Outcome` or `RunError`) as [`Ended`].
+macro_rules! ended {
+    ($lib:ident, $result:expr) => {
+        match $result {
+            Ok(o) => Ok(o.summary.map(|s| serde_json::to_value(&s).expect("summaries serialise"))),
+            Err(e) => Err((matches!(e, $lib::driver::RunError::Interrupted { .. }), e.py())),
+        }
+    };
 }
 
 /// Hand a run to the driver with the GIL released; Ctrl-C ends it as the command line's SIGINT does (samples and a
 /// checkpoint written, `resume` continues), then raises KeyboardInterrupt.
-fn drive(
-    py: Python<'_>,
-    f: impl FnOnce(&mut PythonProgress) -> Result<driver::Outcome, RunError> + Send,
-) -> PyResult<Bound<'_, PyAny>> {
+fn drive(py: Python<'_>, f: impl FnOnce(&mut PythonProgress) -> Ended + Send) -> PyResult<Bound<'_, PyAny>> {
     let mut progress = PythonProgress::default();
-    let outcome = py.detach(|| f(&mut progress));
-    match outcome {
-        Ok(o) => match o.summary {
-            Some(s) => to_python(py, &s),
-            None => Ok(py.None().into_bound(py)),
-        },
-        Err(e @ RunError::Interrupted { .. }) => Err(progress.interrupt.take().unwrap_or_else(|| run_error(e))),
-        Err(e) => Err(run_error(e)),
+    match py.detach(|| f(&mut progress)) {
+        Ok(Some(summary)) => to_python(py, &summary),
+        Ok(None) => Ok(py.None().into_bound(py)),
+        Err((true, e)) => Err(progress.interrupt.take().unwrap_or(e)),
+        Err((false, e)) => Err(e),
     }
 }
 
@@ -436,15 +583,31 @@ fn run<'py>(
     stop_at: Option<f64>,
     audit_every: Option<u64>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let (inner, path) = (&scene.inner, &scene.path);
-    let checkpointing = Checkpointing { every: checkpoint_every, stop_at, audit_every, ..Checkpointing::default() };
-    drive(py, |progress| driver::Run { scene: inner, out: &out, scene_path: path, checkpointing }.start(progress))
+    let (out, path) = (&out, &scene.path);
+    match &scene.inner {
+        Dim::Discs(scene) => drive(py, |progress| {
+            let checkpointing =
+                driver::Checkpointing { every: checkpoint_every, stop_at, audit_every, ..Default::default() };
+            ended!(granular, driver::Run { scene, out, scene_path: path, checkpointing }.start(progress))
+        }),
+        Dim::Spheres(scene) => drive(py, |progress| {
+            use granular3d::driver::{Checkpointing, Run};
+            let checkpointing = Checkpointing { every: checkpoint_every, stop_at, audit_every, ..Default::default() };
+            ended!(granular3d, Run { scene, out, scene_path: path, checkpointing }.start(progress))
+        }),
+    }
 }
 
-/// `granular resume DIR`: continue the interrupted run in `dir` to its end; returns the summary as a dict.
+/// `granular resume DIR`: continue the interrupted run in `dir` (of discs or of spheres, as its config.toml says)
+/// to its end; returns the summary as a dict.
 #[pyfunction]
 fn resume(py: Python<'_>, dir: PathBuf) -> PyResult<Bound<'_, PyAny>> {
-    drive(py, |progress| driver::resume(&dir, progress))
+    let spheres = granular::config::Scene::dimensions_of(&dir.join("config.toml"), &[]).is_ok_and(|d| d == 3);
+    if spheres {
+        drive(py, |progress| ended!(granular3d, granular3d::driver::resume(&dir, progress)))
+    } else {
+        drive(py, |progress| ended!(granular, driver::resume(&dir, progress)))
+    }
 }
 
 /// `granular compare-bases SCENE`: the scene's bed on each base model (`bases`, default all) at the equivalent
@@ -531,31 +694,42 @@ fn read_samples_columns(py: Python<'_>, dir: PathBuf) -> PyResult<Vec<(String, B
         .collect()
 }
 
+/// One dict per frame of a trajectory read by either library's `gsd::read_discs`.
+macro_rules! frames_as_dicts {
+    ($py:expr, $frames:expr) => {
+        $frames
+            .into_iter()
+            .map(|f| {
+                let d = PyDict::new($py);
+                d.set_item("time", f.time)?;
+                d.set_item("positions", table($py, f.pos)?)?;
+                d.set_item("velocities", table($py, f.vel)?)?;
+                d.set_item("radii", PyArray1::from_vec($py, f.radius))?;
+                d.set_item("masses", PyArray1::from_vec($py, f.mass))?;
+                if !f.omega.is_empty() {
+                    d.set_item("angular_velocities", SpinRow::array($py, f.omega)?)?;
+                }
+                Ok(d)
+            })
+            .collect()
+    };
+}
+
 /// A GSD trajectory (a `.gsd` file, or a run folder's `snapshots/trajectory.gsd`) read by the library: one dict per
-/// frame with `time`, `positions` and `velocities` ((N, 2) arrays, the scene's coordinates), `radii`, `masses` and,
-/// for rough discs, `angular_velocities`.
+/// frame with `time`, `positions` and `velocities` ((N, 2) arrays for discs, (N, 3) for spheres, the scene's
+/// coordinates), `radii`, `masses` and, for rough particles, `angular_velocities` ((N,) for discs, (N, 3) for
+/// spheres).
 #[pyfunction]
-fn read_trajectory(py: Python<'_>, path: PathBuf) -> PyResult<Vec<Bound<'_, pyo3::types::PyDict>>> {
+fn read_trajectory(py: Python<'_>, path: PathBuf) -> PyResult<Vec<Bound<'_, PyDict>>> {
     let file = if path.is_dir() { path.join("snapshots").join(granular::driver::TRAJECTORY) } else { path };
-    let frames = granular::output::gsd::read_discs(&file)
-        .map_err(|e| ConfigError::new_err(format!("{}: not a readable 2D GSD trajectory ({e})", file.display())))?;
-    let pairs =
-        |py, v: &[[f64; 2]]| PyArray1::from_vec(py, v.iter().flatten().copied().collect()).reshape([v.len(), 2]);
-    frames
-        .iter()
-        .map(|f| {
-            let d = pyo3::types::PyDict::new(py);
-            d.set_item("time", f.time)?;
-            d.set_item("positions", pairs(py, &f.pos)?)?;
-            d.set_item("velocities", pairs(py, &f.vel)?)?;
-            d.set_item("radii", PyArray1::from_vec(py, f.radius.clone()))?;
-            d.set_item("masses", PyArray1::from_vec(py, f.mass.clone()))?;
-            if !f.omega.is_empty() {
-                d.set_item("angular_velocities", PyArray1::from_vec(py, f.omega.clone()))?;
-            }
-            Ok(d)
-        })
-        .collect()
+    match granular::output::gsd::read_discs(&file) {
+        Ok(frames) => frames_as_dicts!(py, frames),
+        // Not one of discs: of spheres, or the disc library's reason.
+        Err(discs) => match granular3d::output::gsd::read_discs(&file) {
+            Ok(frames) => frames_as_dicts!(py, frames),
+            Err(_) => Err(ConfigError::new_err(format!("{}: not a readable GSD trajectory ({discs})", file.display()))),
+        },
+    }
 }
 
 /// `granular sweep SWEEP [--out OUT]` then `granular collect OUT`: the sweep's runs (finished ones skipped,

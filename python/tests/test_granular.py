@@ -19,14 +19,14 @@ Cli = Callable[..., "subprocess.CompletedProcess[str]"]
 EXAMPLES = ["equilibrium.toml", "vibrated_bed.toml", "cooling.toml", "thermal_walls.toml", "hopper.toml"]
 
 
-def read_xyz(path: Union[str, pathlib.Path]) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-    """Positions and velocities of an extended-XYZ snapshot, parsed exactly (the file holds 17 significant
-    digits, so every double comes back bit for bit)."""
+def read_xyz(path: Union[str, pathlib.Path], dims: int = 2) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Positions and velocities of an extended-XYZ snapshot (`dims` = 3: spheres), parsed exactly (the file holds
+    17 significant digits, so every double comes back bit for bit)."""
     lines = pathlib.Path(path).read_text().splitlines()
     n = int(lines[0])
     rows = [line.split() for line in lines[2 : 2 + n]]
-    pos = np.array([[float(r[1]), float(r[2])] for r in rows])
-    vel = np.array([[float(r[4]), float(r[5])] for r in rows])
+    pos = np.array([[float(x) for x in r[1 : 1 + dims]] for r in rows])
+    vel = np.array([[float(x) for x in r[4 : 4 + dims]] for r in rows])
     return pos, vel
 
 
@@ -453,3 +453,81 @@ def test_phase_diagram_is_the_command_lines_table(cli: Cli, tmp_path: pathlib.Pa
     assert list(table["phase"]) == list(csv["phase"])
     with pytest.raises(granular.ConfigError, match="--reading"):
         granular.phase_diagram(tmp_path, quick=True, reading="peak")
+
+
+# --- spheres ---------------------------------------------------------------------------------------------------
+
+
+def test_spheres_are_n_by_3_arrays_equal_to_the_cli_snapshots(root: pathlib.Path, cli: Cli, tmp_path: pathlib.Path) -> None:
+    """A scene with a three-component domain.size builds spheres: (N, 3) positions and velocities, bit for bit
+    the command line's snapshots, and the snapshot Python writes is the command line's, byte for byte."""
+    path = root / "examples" / "hard_spheres.toml"
+    sets = {"run.time": 4.0, "run.snapshot_every": 2.0, "run.equilibrate": 0.0}
+    cli("run", path, "--out", tmp_path / "cli", *[a for k, v in sets.items() for a in ("--set", f"{k}={v}")])
+    scene = granular.Scene.from_file(path, set=sets)
+    assert scene.dimensions == 3 and scene.disc_count == 4000 and "spheres" in repr(scene)
+    sim = scene.build()
+    assert sim.dimensions == 3 and sim.positions.shape == (4000, 3) and sim.velocities.shape == (4000, 3)
+    for k in range(3):
+        if k > 0:
+            assert sim.run(until=2.0 * k) == "time"
+        snap = tmp_path / "cli" / "snapshots" / f"snap_{k:06d}.xyz"
+        pos, vel = read_xyz(snap, dims=3)
+        assert np.array_equal(sim.positions, pos) and np.array_equal(sim.velocities, vel), f"t = {2.0 * k}"
+        sim.snapshot(tmp_path / f"mine_{k}.xyz")
+        assert (tmp_path / f"mine_{k}.xyz").read_text() == snap.read_text()
+    # Elastic spheres keep their energy: ½ Σ m v² from the arrays is the library's, and 3N/2 T with T = 1.
+    energy = 0.5 * np.sum(sim.masses[:, None] * sim.velocities**2)
+    assert np.isclose(energy, sim.kinetic_energy(), rtol=1e-12) and np.isclose(energy, 1.5 * 4000, rtol=1e-9)
+
+
+def test_spheres_checkpoint_resume_run_and_trajectory(root: pathlib.Path, tmp_path: pathlib.Path) -> None:
+    """Spheres through every path a run takes from Python: checkpoint and resume bit for bit, a driver run stopped
+    and resumed to the uninterrupted one, and its GSD trajectory read back as (N, 3) arrays."""
+    scene = granular.Scene.from_file(root / "examples" / "hard_spheres.toml", set={"run.time": 2.0})
+    straight = scene.build()
+    straight.run(until=2.0)
+    halves = scene.build()
+    halves.run(until=1.0)
+    halves.checkpoint(tmp_path / "sim.bin")
+    resumed = granular.Simulation.resume(tmp_path / "sim.bin")
+    assert resumed.dimensions == 3 and resumed.time == 1.0 and resumed.scene.to_toml() == scene.to_toml()
+    resumed.run(until=2.0)
+    assert np.array_equal(resumed.positions, straight.positions) and resumed.counters == straight.counters
+    sets = {"run.time": 4.0, "run.equilibrate": 0.0, "run.snapshot_every": 2.0, "run.snapshot_format": ["xyz", "gsd"]}
+    scene = granular.Scene.from_file(root / "examples" / "hard_spheres.toml", set=sets)
+    assert granular.run(scene, out=tmp_path / "cut", stop_at=2.0, checkpoint_every=1.0) is None
+    finished = granular.resume(tmp_path / "cut")
+    whole = granular.run(scene, out=tmp_path / "whole")
+    assert finished["events"] == whole["events"] and finished["compressibility"] == whole["compressibility"]
+    frames = granular.read_trajectory(tmp_path / "whole")
+    assert len(frames) == 3 and frames[2]["time"] == 4.0
+    pos, vel = read_xyz(tmp_path / "whole" / "snapshots" / "snap_000002.xyz", dims=3)
+    assert frames[2]["positions"].shape == (4000, 3)
+    assert np.max(np.abs(frames[2]["positions"] - pos)) < 1e-6 * 8.4
+    assert np.max(np.abs(frames[2]["velocities"] - vel) / np.maximum(1.0, np.abs(vel))) < 1e-6
+
+
+def test_rough_spheres_spin_about_three_axes(tmp_path: pathlib.Path) -> None:
+    """Rough spheres' angular velocities are (N, 3) vectors, and the energy the library reports counts rotation:
+    ½ Σ m v² + ½ Σ I ω² from the arrays (elastic, perfectly rough: conserved)."""
+    text = (
+        "[domain]\nsize = [8.0, 8.0, 8.0]\nperiodic = [\"x\", \"y\", \"z\"]\n"
+        "[[particles]]\ncount = 100\nrotational_temperature = 1.0\n"
+        "[collision]\ntype = \"rough\"\nrestitution = 1.0\ntangential_restitution = 1.0\n"
+        "[run]\ntime = 2.0\nsnapshot_every = 2.0\nsnapshot_format = [\"gsd\"]\n"
+    )
+    sim = granular.Scene.from_toml(text).build()
+    assert sim.is_rough and sim.angular_velocities.shape == (100, 3) and np.any(sim.angular_velocities != 0)
+    def total(s: granular.Simulation) -> float:
+        return float(
+            0.5 * np.sum(s.masses[:, None] * s.velocities**2)
+            + 0.5 * np.sum(s.moments_of_inertia[:, None] * s.angular_velocities**2)
+        )
+    before = total(sim)
+    sim.run(until=5.0)
+    assert sim.counters["pair"] > 100 and np.isclose(total(sim), before, rtol=1e-12)
+    assert np.isclose(total(sim), sim.kinetic_energy(), rtol=1e-12)
+    granular.run(granular.Scene.from_toml(text), out=tmp_path)
+    spins = granular.read_trajectory(tmp_path)[0]["angular_velocities"]
+    assert spins.shape == (100, 3) and np.any(spins != 0)

@@ -23,8 +23,12 @@ impl Scene {
     pub fn dimensions_of(path: &Path, overrides: &[String]) -> Result<usize, ConfigError> {
         let text =
             std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
-        let origin = path.display().to_string();
-        let mut table: toml::Table = from_text(&text, &origin)?;
+        Scene::dimensions_of_text(&text, &path.display().to_string(), overrides)
+    }
+
+    /// [`Scene::dimensions_of`] for scene text (`origin` names it in errors).
+    pub fn dimensions_of_text(text: &str, origin: &str, overrides: &[String]) -> Result<usize, ConfigError> {
+        let mut table: toml::Table = from_text(text, origin)?;
         for item in overrides {
             apply_override(&mut table, item)?;
         }

@@ -360,18 +360,19 @@ pub struct Discs {
     pub time: f64,
     /// Positions: the stored ones plus the box centre (`log/granular/origin` + L/2; a file without an origin is
     /// centred on 0).
-    pub pos: Vec<[f64; 2]>,
+    pub pos: Vec<Vector>,
     /// Velocities.
-    pub vel: Vec<[f64; 2]>,
+    pub vel: Vec<Vector>,
     /// Radii (half the diameters; default diameter 1).
     pub radius: Vec<f64>,
     /// Masses (default 1).
     pub mass: Vec<f64>,
-    /// Angular velocities ω = P_z/(2 I_zz) for discs with a moment of inertia (empty when the file has none).
-    pub omega: Vec<f64>,
+    /// Angular velocities ω = P_z/(2 I_zz) for discs with a moment of inertia (spheres: ω_a = P_a/(2 I_aa), the
+    /// identity orientation's quaternion; empty when the file has none).
+    pub omega: Vec<Spin>,
 }
 
-/// Every frame of a 2D GSD trajectory as discs (a chunk missing from a frame is frame 0's, as the `hoomd` schema
+/// Every frame of a GSD trajectory of this library's dimension (2D: discs, 3D: spheres) as discs (a chunk missing from a frame is frame 0's, as the `hoomd` schema
 /// says, or its default).
 pub fn read_discs(path: &Path) -> std::io::Result<Vec<Discs>> {
     let frames = read(path)?;
@@ -384,28 +385,37 @@ pub fn read_discs(path: &Path) -> std::io::Result<Vec<Discs>> {
                 let own = f.iter().find(|c| c.name == name);
                 own.or_else(|| first.iter().find(|c| c.name == name)).map(Chunk::values)
             };
-            if get("configuration/dimensions").is_none_or(|d| d[0] != 2.0) {
-                return Err(invalid("not a 2D trajectory (configuration/dimensions is not 2)".into()));
+            if get("configuration/dimensions").is_none_or(|d| d[0] != DIM as f64) {
+                return Err(invalid(format!("not a {DIM}D trajectory (configuration/dimensions is not {DIM})")));
             }
             let n = get("particles/N").map_or(0, |v| v[0] as usize);
             let l = get("configuration/box").ok_or_else(|| invalid("no configuration/box".into()))?;
-            let origin = get("log/granular/origin").unwrap_or(vec![-0.5 * l[0], -0.5 * l[1]]);
-            let centre = [origin[0] + 0.5 * l[0], origin[1] + 0.5 * l[1]];
+            let origin = get("log/granular/origin").unwrap_or((0..DIM).map(|a| -0.5 * l[a]).collect());
+            let centre: Vector = std::array::from_fn(|a| origin[a] + 0.5 * l[a]);
             let rows = |name: &str, m: usize| get(name).filter(|v| v.len() == n * m);
-            let pairs = |v: Option<Vec<f64>>, shift: [f64; 2]| -> Vec<[f64; 2]> {
-                v.map_or(vec![[0.0; 2]; n], |v| v.chunks(3).map(|r| [r[0] + shift[0], r[1] + shift[1]]).collect())
+            let vectors = |v: Option<Vec<f64>>, shift: Vector| -> Vec<Vector> {
+                v.map_or(vec![ZERO; n], |v| v.chunks(3).map(|r| std::array::from_fn(|a| r[a] + shift[a])).collect())
             };
             let moment = rows("particles/moment_inertia", 3);
+            // ω about axis a (2D: z only) from the quaternion angmom's component 1 + a and I_aa.
+            let spin = |p: &[f64], i: &[f64], a: usize| if i[a] > 0.0 { p[1 + a] / (2.0 * i[a]) } else { 0.0 };
             let omega = match (rows("particles/angmom", 4), moment) {
-                (Some(p), Some(i)) => {
-                    (0..n).map(|k| if i[3 * k + 2] > 0.0 { p[4 * k + 3] / (2.0 * i[3 * k + 2]) } else { 0.0 }).collect()
-                }
+                (Some(p), Some(i)) => (0..n)
+                    .map(|k| {
+                        let (p, i) = (&p[4 * k..4 * k + 4], &i[3 * k..3 * k + 3]);
+                        #[cfg(not(feature = "dim3"))]
+                        let w = spin(p, i, 2);
+                        #[cfg(feature = "dim3")]
+                        let w = std::array::from_fn(|a| spin(p, i, a));
+                        w
+                    })
+                    .collect(),
                 _ => vec![],
             };
             Ok(Discs {
                 time: get("log/time").or_else(|| get("configuration/step")).map_or(0.0, |t| t[0]),
-                pos: pairs(rows("particles/position", 3), centre),
-                vel: pairs(rows("particles/velocity", 3), [0.0; 2]),
+                pos: vectors(rows("particles/position", 3), centre),
+                vel: vectors(rows("particles/velocity", 3), ZERO),
                 radius: rows("particles/diameter", 1).map_or(vec![0.5; n], |d| d.iter().map(|d| 0.5 * d).collect()),
                 mass: rows("particles/mass", 1).unwrap_or(vec![1.0; n]),
                 omega,
