@@ -293,3 +293,102 @@ fn quick_phase_diagram_writes_its_table_maps_and_report() {
         assert!(pdf.starts_with(b"%PDF-"), "{name}.pdf");
     }
 }
+
+/// The centres (cx, cy) of the coloured circles of a picture, in drawing order (a shaded sphere's overlay, which
+/// repeats its centre, left out).
+fn centres(svg: &str) -> Vec<(f64, f64)> {
+    svg.lines()
+        .filter(|l| l.starts_with("<circle") && !l.contains("url(#shade)"))
+        .map(|l| (attribute(l, "cx"), attribute(l, "cy")))
+        .collect()
+}
+
+#[test]
+fn spheres_render_as_a_depth_sorted_shaded_projection() {
+    let out = scratch("spheres");
+    std::fs::create_dir_all(&out).unwrap();
+    // Three spheres: A nearest along y, C farthest; along z, C highest.
+    let snapshot = out.join("three.xyz");
+    std::fs::write(
+        &snapshot,
+        "3\nProperties=id:I:1:pos:R:3:velo:R:3:radius:R:1 Time=1.5\n\
+         0 2.0 1.0 2.0 1.0 0.0 0.0 0.5\n1 2.5 3.0 2.2 0.0 2.0 0.0 0.5\n2 5.0 8.0 4.0 0.0 0.0 3.0 0.5\n",
+    )
+    .unwrap();
+    let picture = |colour: &str, extra: &[&str]| {
+        let image = out.join("p.svg");
+        let args = ["render", snapshot.to_str().unwrap(), "--out", image.to_str().unwrap(), "--color", colour];
+        ok(&[&args[..], extra].concat());
+        std::fs::read_to_string(&image).unwrap()
+    };
+    // The default side view (x across, z up, seen along y): drawn C, B, A — the farthest first — each shaded.
+    let side = picture("id", &[]);
+    let c = centres(&side);
+    assert_eq!(c.len(), 3, "{side}");
+    assert!(c[0].0 > c[1].0 && c[1].0 > c[2].0, "C (x = 5), B (2.5), A (2) in that order: {c:?}");
+    assert!(c[0].1 < c[2].1, "C (z = 4) above A (z = 2): {c:?}");
+    assert_eq!(side.matches("url(#shade)").count(), 3);
+    assert!(side.contains("x from") && side.contains("z from") && side.contains("all 3 spheres"), "{side}");
+    // As a PNG (decoded): the nearest sphere, A, is lit on its upper left and dark at its lower-right rim.
+    #[cfg(feature = "pictures")]
+    {
+        let png = out.join("p.png");
+        ok(&["render", snapshot.to_str().unwrap(), "--out", png.to_str().unwrap(), "--color", "id"]);
+        let (w, _, _, bytes) = decode(&png);
+        let s = w as f64 / attribute(&side, "width");
+        let a = side.lines().filter(|l| l.starts_with("<circle") && !l.contains("url(#shade)")).nth(2).unwrap();
+        let (x, y, r) = (attribute(a, "cx") * s, attribute(a, "cy") * s, attribute(a, "r") * s);
+        let light = |dx: f64, dy: f64| {
+            let k = 4 * (((y + dy * r) as usize) * w + (x + dx * r) as usize);
+            bytes[k..k + 3].iter().map(|&b| f64::from(b)).sum::<f64>()
+        };
+        assert!(light(-0.3, -0.35) > light(0.6, 0.6) + 60.0, "{} vs {}", light(-0.3, -0.35), light(0.6, 0.6));
+    }
+    // Seen from above (x across, y up, seen along z): C (z = 4) first, A (z = 2) last; y sets the height.
+    let above = picture("id", &["--axes", "xy"]);
+    let c = centres(&above);
+    assert!(c[0].0 > c[2].0 && c[0].1 < c[2].1, "C drawn first, above A in the picture: {c:?}");
+    assert!(above.contains("sphere index"), "{above}");
+    // A slab along y keeps A and B.
+    let slab = picture("id", &["--slab", "0,4"]);
+    assert_eq!(centres(&slab).len(), 2);
+    assert!(slab.contains("2 of 3 spheres") && slab.contains("y from 0 to 4"), "{slab}");
+    // Colour by speed: the full speed. B moves along y, the axis the side view is seen along: in-plane its speed
+    // would be 0, the bottom of the ramp (rgb(68,1,84)); it is 2 of C's 3.
+    let speed = picture("speed", &[]);
+    let b = speed.lines().filter(|l| l.starts_with("<circle") && !l.contains("url(#shade)")).nth(1).unwrap();
+    assert!(!b.contains("rgb(68,1,84)") && !b.contains("rgb(253,231,37)"), "B coloured by its speed 2: {b}");
+    // A scene of spheres draws its box's walls; an example bed's snapshot draws every sphere.
+    let bed = out.join("bed");
+    run(&root("examples/vibrated_bed_3d.toml"), &bed, "4", "2");
+    let shot = bed.join("snapshots").join("snap_000002.xyz");
+    let n: usize = std::fs::read_to_string(&shot).unwrap().lines().next().unwrap().trim().parse().unwrap();
+    let image = out.join("bed.svg");
+    let scene = root("examples/vibrated_bed_3d.toml");
+    ok(&["render", shot.to_str().unwrap(), "--scene", &scene, "--out", image.to_str().unwrap()]);
+    let svg = std::fs::read_to_string(&image).unwrap();
+    assert_eq!(centres(&svg).len(), n);
+    assert!(svg.contains("<line x1"), "the walls and the base are drawn");
+    // Bad input: an axis twice, a slab or axes for discs, a scene of the other dimension.
+    let discs = out.join("discs");
+    run(&root("examples/equilibrium.toml"), &discs, "1", "1");
+    let disc_shot = discs.join("snapshots").join("snap_000001.xyz");
+    let image = out.join("bad.svg");
+    let (three, two) = (snapshot.to_str().unwrap(), disc_shot.to_str().unwrap());
+    let equilibrium = root("examples/equilibrium.toml");
+    for (args, key) in [
+        (vec![three, "--axes", "xx"], "--axes"),
+        (vec![three, "--axes", "xw"], "--axes"),
+        (vec![three, "--slab", "4,1"], "--slab"),
+        (vec![two, "--slab", "0,1"], "--slab"),
+        (vec![two, "--axes", "xz"], "--axes"),
+        (vec![three, "--scene", &equilibrium], "--scene"),
+        (vec![two, "--scene", &scene], "--scene"),
+    ] {
+        let o = granular(&[&["render"][..], &args, &["--out", image.to_str().unwrap()]].concat());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(key) && !err.contains("panicked"), "{args:?} names {key}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}

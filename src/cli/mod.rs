@@ -104,6 +104,12 @@ enum Command {
         /// A PNG's width in pixels (instead of --dpi; the height keeps the picture's aspect ratio).
         #[arg(long, value_name = "PX")]
         width: Option<u32>,
+        /// Spheres: the two axes drawn, across then up (default xz: a side view seen along y; xy: from above).
+        #[arg(long, value_name = "AB")]
+        axes: Option<String>,
+        /// Spheres: only those whose centre lies in d0 ≤ d ≤ d1 along the axis the picture is seen along.
+        #[arg(long, value_name = "d0,d1")]
+        slab: Option<String>,
         #[command(flatten)]
         figures: Figures,
     },
@@ -402,7 +408,7 @@ enum ConfigAction {
 /// `render`'s options from its flags.
 fn render_options(
     colour: &str,
-    window: Option<&str>,
+    [window, axes, slab]: [Option<&str>; 3],
     top: Option<f64>,
     fps: f64,
     pixels: u32,
@@ -415,6 +421,8 @@ fn render_options(
         fps,
         pixels,
         raster,
+        axes: axes.map(render::Axes::parse).transpose()?,
+        slab: slab.map(|s| render::Window::parse_flag("--slab", s)).transpose()?,
     })
 }
 
@@ -452,12 +460,15 @@ pub fn main() -> i32 {
         Command::Resume { dir, figures } => figures.around(&dir, || run::resume(&dir)),
         Command::Audit { file, scene } => audit::audit(&file, scene.as_deref(), &mut |l| println!("{l}")),
         Command::Reproduce { quick, out, figures } => figures.around(&out, || reproduce::reproduce(&out, quick)),
-        Command::Render { snapshot, scene, out, color, window, top, fps, pixels, width, figures } => (|| {
-            figures.only_for_folders(&out)?;
-            let options = render_options(&color, window.as_deref(), top, fps, pixels, figures.raster(width))?;
-            let draw = || render::render(&snapshot, scene.as_deref(), &out, &options, &mut |l| println!("{l}"));
-            if out.extension().is_none() { figures.around(&out, draw) } else { draw() }
-        })(),
+        Command::Render { snapshot, scene, out, color, window, top, fps, pixels, width, axes, slab, figures } => {
+            (|| {
+                figures.only_for_folders(&out)?;
+                let texts = [window.as_deref(), axes.as_deref(), slab.as_deref()];
+                let options = render_options(&color, texts, top, fps, pixels, figures.raster(width))?;
+                let draw = || render::render(&snapshot, scene.as_deref(), &out, &options, &mut |l| println!("{l}"));
+                if out.extension().is_none() { figures.around(&out, draw) } else { draw() }
+            })()
+        }
         Command::PhaseDiagram { quick, out, reading, epsilon, n_sigma, shard, spinodal, redraw, figures } => {
             phase_diagram::reading(&reading).map_err(RunError::from).and_then(|r| {
                 let print = &mut |l: &str| println!("{l}");

@@ -69,6 +69,33 @@ pub fn svg(
     range: (f64, f64),
     label: &str,
 ) -> String {
+    draw(title, view, discs, segments, (range, label), false)
+}
+
+/// [`svg`] for spheres seen along an axis: `spheres` in drawing order (the farthest first, so nearer ones cover
+/// them), each shaded as a ball lit from the upper left — its colour, then one shared radial gradient over it that
+/// lightens the lit side and darkens the rim.
+pub fn spheres_svg(
+    title: &str,
+    view: &View,
+    spheres: &[Drawn],
+    segments: &[[[f64; 2]; 2]],
+    range: (f64, f64),
+    label: &str,
+) -> String {
+    draw(title, view, spheres, segments, (range, label), true)
+}
+
+/// [`svg`] and [`spheres_svg`]: `colour` is the colour bar's range and label.
+fn draw(
+    title: &str,
+    view: &View,
+    discs: &[Drawn],
+    segments: &[[[f64; 2]; 2]],
+    colour: ((f64, f64), &str),
+    shaded: bool,
+) -> String {
+    let (range, label) = colour;
     let (s, pw, ph) = scale(view);
     let (f, width, height) = layout(pw, ph);
     let top = MARGIN + 20.0 * f;
@@ -85,6 +112,15 @@ pub fn svg(
         escape(title),
     );
     let span = if range.1 > range.0 { range.1 - range.0 } else { 1.0 };
+    if shaded {
+        out.push_str(
+            "<defs><radialGradient id=\"shade\" cx=\"0.38\" cy=\"0.34\" r=\"0.66\">\
+             <stop offset=\"0\" stop-color=\"white\" stop-opacity=\"0.6\"/>\
+             <stop offset=\"0.45\" stop-color=\"white\" stop-opacity=\"0\"/>\
+             <stop offset=\"0.75\" stop-color=\"black\" stop-opacity=\"0.1\"/>\
+             <stop offset=\"1\" stop-color=\"black\" stop-opacity=\"0.55\"/></radialGradient></defs>\n",
+        );
+    }
     let _ = writeln!(out, "<g stroke=\"none\">");
     for d in discs {
         let inside = (0..2).all(|a| d.pos[a] >= view.min[a] && d.pos[a] <= view.max[a]);
@@ -99,6 +135,10 @@ pub fn svg(
             py(d.pos[1]),
             d.radius * s
         );
+        if shaded {
+            let (x, y, r) = (px(d.pos[0]), py(d.pos[1]), d.radius * s);
+            let _ = writeln!(out, "<circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"{r:.2}\" fill=\"url(#shade)\"/>");
+        }
     }
     out.push_str("</g>\n<g stroke=\"black\" stroke-width=\"2\">\n");
     for seg in segments {
@@ -112,7 +152,14 @@ pub fn svg(
         );
     }
     out.push_str("</g>\n");
-    // Colour bar.
+    colour_bar(&mut out, (range, label), [f, top, pw, ph]);
+    out.push_str("</svg>\n");
+    out
+}
+
+/// The colour bar beside a drawn area `pw` × `ph` whose top is at `top`, its text scaled by `f`.
+fn colour_bar(out: &mut String, (range, label): ((f64, f64), &str), [f, top, pw, ph]: [f64; 4]) {
+    let span = if range.1 > range.0 { range.1 - range.0 } else { 1.0 };
     let (bx, bh) = (MARGIN + pw + 16.0 * f, ph.max(60.0));
     const STEPS: usize = 32;
     for k in 0..STEPS {
@@ -137,8 +184,6 @@ pub fn svg(
         top + bh / 2.0,
         escape(label)
     );
-    out.push_str("</svg>\n");
-    out
 }
 
 /// An animated SVG of equally sized `frames` (each a document from [`svg`]), one after the other for `seconds` each,
@@ -212,6 +257,20 @@ mod tests {
         assert!(text.contains("r=\"8.00\""), "{text}");
         let narrow = View { min: [0.0, 0.0], max: [50.0, 25.0] };
         assert_eq!(svg("t", &narrow, &discs, &[], (0.0, 9.0), "id").matches("<circle").count(), 5);
+    }
+
+    #[test]
+    fn spheres_are_shaded_in_the_order_given() {
+        let view = View { min: [0.0, 0.0], max: [10.0, 10.0] };
+        let balls =
+            [Drawn { pos: [5.0, 5.0], radius: 1.0, value: 0.0 }, Drawn { pos: [5.5, 5.0], radius: 1.0, value: 1.0 }];
+        let text = spheres_svg("t", &view, &balls, &[], (0.0, 1.0), "v");
+        assert_eq!(text.matches("fill=\"url(#shade)\"").count(), 2);
+        assert_eq!(text.matches("<radialGradient").count(), 1);
+        // The second sphere (nearer) is drawn after the first: its colour circle follows the first's shading.
+        let first_shade = text.find("url(#shade)").unwrap();
+        assert!(text[first_shade..].contains("rgb(253,231,37)"), "{text}");
+        assert!(!svg("t", &view, &balls, &[], (0.0, 1.0), "v").contains("shade"));
     }
 
     #[test]

@@ -6,6 +6,10 @@
 //! plays (each frame the SVG picture rasterised, caption included), or with `--out FILE.png` the same movie as a
 //! full-colour animated PNG (APNG). A GSD trajectory (`snapshots/trajectory.gsd`) is drawn as a folder of its
 //! frames is, or its last frame alone to an `.svg` or `.pdf`.
+//!
+//! Spheres (a snapshot or trajectory of a 3D scene) are drawn as an orthographic projection onto two axes
+//! (`--axes`, default `xz`: x across, z up, seen along y), depth-sorted (the farthest first) and shaded as balls;
+//! `--slab d0,d1` keeps only the spheres whose centre lies in that range along the axis seen along.
 
 use super::Print;
 use granular::config::Scene;
@@ -15,6 +19,10 @@ use granular::output::render::{self, Drawn, View};
 use granular::output::{gsd, movie, xyz};
 use granular::types::ConfigError;
 use std::path::{Path, PathBuf};
+
+mod spheres;
+pub use spheres::Axes;
+use spheres::{Projected, project};
 
 /// What sets a disc's colour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -41,47 +49,65 @@ impl ColourKey {
         }
     }
 
-    fn label(self) -> &'static str {
-        match self {
-            ColourKey::Speed => "speed |v|",
-            ColourKey::Vx => "horizontal velocity v_x",
-            ColourKey::Height => "height y",
-            ColourKey::Id => "disc index",
+    /// What the colour bar says: for spheres (`axes`), with the axes' names.
+    fn label(self, axes: Option<Axes>) -> String {
+        match (self, axes) {
+            (ColourKey::Speed, _) => "speed |v|".into(),
+            (ColourKey::Vx, None) => "horizontal velocity v_x".into(),
+            (ColourKey::Vx, Some(a)) => format!("horizontal velocity v_{}", Axes::name(a.across)),
+            (ColourKey::Height, None) => "height y".into(),
+            (ColourKey::Height, Some(a)) => format!("height {}", Axes::name(a.up)),
+            (ColourKey::Id, None) => "disc index".into(),
+            (ColourKey::Id, Some(_)) => "sphere index".into(),
         }
     }
 }
 
-/// One snapshot, read and checked.
+/// One snapshot, read and checked; spheres projected onto the picture's plane.
 struct Snapshot {
     frame: xyz::Frame,
     time: f64,
+    /// Spheres: the projection, each drawn sphere's index in the file and full speed, and how many the file holds.
+    spheres: Option<Projected>,
 }
 
-fn read(path: &Path) -> Result<Snapshot, RunError> {
-    let frame = xyz::read(path)
-        .map_err(|e| ConfigError::invalid("SNAPSHOT", path.display(), format!("an extended-XYZ snapshot ({e})")))?;
+fn read(path: &Path, options: &Options) -> Result<Snapshot, RunError> {
+    let bad = |e: &dyn std::fmt::Display| {
+        ConfigError::invalid("SNAPSHOT", path.display(), format!("an extended-XYZ snapshot ({e})"))
+    };
+    // A snapshot of spheres has centres off the plane z = 0, where discs' files put theirs.
+    if let Ok(f) = granular3d::output::xyz::read(path)
+        && f.pos.iter().any(|p| p[2] != 0.0)
+    {
+        let time = f.time.unwrap_or(0.0);
+        return Ok(project(f, time, options));
+    }
+    let frame = xyz::read(path).map_err(|e| bad(&e))?;
     let time = frame.time.unwrap_or(0.0);
-    Ok(Snapshot { frame, time })
+    Ok(Snapshot { frame, time, spheres: None })
 }
 
 fn radius(f: &xyz::Frame, i: usize) -> f64 {
     f.radius.as_ref().map_or(0.5, |r| r[i])
 }
 
-fn value(key: ColourKey, f: &xyz::Frame, i: usize) -> Result<f64, ConfigError> {
+fn value(key: ColourKey, s: &Snapshot, i: usize) -> Result<f64, ConfigError> {
+    let f = &s.frame;
     let velocity = || {
         f.vel.as_ref().map(|v| v[i]).ok_or_else(|| {
             ConfigError::invalid("--color", "speed or vx", "a key the snapshot has data for: it has no `velo` column")
         })
     };
-    Ok(match key {
-        ColourKey::Speed => {
+    Ok(match (key, &s.spheres) {
+        (ColourKey::Speed, Some(Projected { speed: Some(speed), .. })) => speed[i],
+        (ColourKey::Speed, _) => {
             let v = velocity()?;
             v[0].hypot(v[1])
         }
-        ColourKey::Vx => velocity()?[0],
-        ColourKey::Height => f.pos[i][1],
-        ColourKey::Id => i as f64,
+        (ColourKey::Vx, _) => velocity()?[0],
+        (ColourKey::Height, _) => f.pos[i][1],
+        (ColourKey::Id, Some(p)) => p.ids[i] as f64,
+        (ColourKey::Id, None) => i as f64,
     })
 }
 
@@ -97,7 +123,12 @@ pub struct Window {
 impl Window {
     /// The window of `--window x0,x1`.
     pub fn parse(text: &str) -> Result<Window, ConfigError> {
-        let bad = |why: &str| ConfigError::invalid("--window", text, why);
+        Window::parse_flag("--window", text)
+    }
+
+    /// An interval `x0 < x1` given to the flag `flag` (`--window`, `--slab`) as x0,x1.
+    pub fn parse_flag(flag: &str, text: &str) -> Result<Window, ConfigError> {
+        let bad = |why: &str| ConfigError::invalid(flag, text, why);
         let (a, b) = text.split_once(',').ok_or_else(|| bad("x0,x1: two numbers separated by a comma"))?;
         let (x0, x1): (f64, f64) = (
             a.trim().parse().map_err(|_| bad("x0,x1: two numbers separated by a comma"))?,
@@ -137,13 +168,26 @@ pub struct Options {
     pub pixels: u32,
     /// A PNG's resolution or width.
     pub raster: Raster,
+    /// Spheres: the axes drawn (x across, z up if none).
+    pub axes: Option<Axes>,
+    /// Spheres: only those whose centre lies in this range along the axis the picture is seen along.
+    pub slab: Option<Window>,
 }
 
 impl Default for Options {
     /// Coloured by speed, the whole box, up to the highest disc; a movie at 2 frames per second, 800 pixels wide; a
     /// PNG at 150 dpi.
     fn default() -> Options {
-        Options { colour: ColourKey::Speed, window: None, top: None, fps: 2.0, pixels: 800, raster: Raster::default() }
+        Options {
+            colour: ColourKey::Speed,
+            window: None,
+            top: None,
+            fps: 2.0,
+            pixels: 800,
+            raster: Raster::default(),
+            axes: None,
+            slab: None,
+        }
     }
 }
 
@@ -176,31 +220,49 @@ fn is_trajectory(input: &Path) -> bool {
     !input.is_dir() && input.extension().is_some_and(|x| x == "gsd")
 }
 
-/// Every frame of a GSD trajectory as a snapshot.
-fn trajectory(input: &Path) -> Result<Vec<Snapshot>, RunError> {
-    let discs = gsd::read_discs(input)
-        .map_err(|e| ConfigError::invalid("SNAPSHOT", input.display(), format!("a 2D GSD trajectory ({e})")))?;
-    if discs.is_empty() {
+/// Every frame of a GSD trajectory (of discs, or of spheres projected) as a snapshot.
+fn trajectory(input: &Path, options: &Options) -> Result<Vec<Snapshot>, RunError> {
+    let frames: Vec<Snapshot> = match gsd::read_discs(input) {
+        Ok(discs) => discs
+            .into_iter()
+            .map(|d| Snapshot {
+                time: d.time,
+                frame: xyz::Frame {
+                    pos: d.pos,
+                    vel: Some(d.vel),
+                    radius: Some(d.radius),
+                    omega: (!d.omega.is_empty()).then_some(d.omega),
+                    time: Some(d.time),
+                },
+                spheres: None,
+            })
+            .collect(),
+        Err(e) => granular3d::output::gsd::read_discs(input)
+            .map_err(|_| ConfigError::invalid("SNAPSHOT", input.display(), format!("a GSD trajectory ({e})")))?
+            .into_iter()
+            .map(|d| {
+                let frame = granular3d::output::xyz::Frame {
+                    pos: d.pos,
+                    vel: Some(d.vel),
+                    radius: Some(d.radius),
+                    omega: None,
+                    time: Some(d.time),
+                };
+                project(frame, d.time, options)
+            })
+            .collect(),
+    };
+    if frames.is_empty() {
         return Err(ConfigError::invalid("SNAPSHOT", input.display(), "a GSD trajectory with a frame").into());
     }
-    let snapshot = |d: gsd::Discs| Snapshot {
-        time: d.time,
-        frame: xyz::Frame {
-            pos: d.pos,
-            vel: Some(d.vel),
-            radius: Some(d.radius),
-            omega: (!d.omega.is_empty()).then_some(d.omega),
-            time: Some(d.time),
-        },
-    };
-    Ok(discs.into_iter().map(snapshot).collect())
+    Ok(frames)
 }
 
 /// The snapshots to draw: `input` itself, every frame of a GSD trajectory (its last alone for a still picture), or
 /// every `*.xyz` of the folder `input` in name order.
-fn snapshots(input: &Path, out: &Path) -> Result<Vec<Snapshot>, RunError> {
+fn snapshots(input: &Path, out: &Path, options: &Options) -> Result<Vec<Snapshot>, RunError> {
     if is_trajectory(input) {
-        let mut all = trajectory(input)?;
+        let mut all = trajectory(input, options)?;
         if out.extension().is_some_and(|x| x == "svg" || x == "pdf") {
             all.drain(..all.len() - 1);
         }
@@ -226,7 +288,7 @@ fn snapshots(input: &Path, out: &Path) -> Result<Vec<Snapshot>, RunError> {
         if picture::Format::of(out).is_none() {
             return Err(ConfigError::invalid("--out", out.display(), "a file ending in .svg, .png or .pdf").into());
         }
-        return Ok(vec![read(input)?]);
+        return Ok(vec![read(input, options)?]);
     }
     let mut files: Vec<PathBuf> = std::fs::read_dir(input)
         .map_err(|source| ConfigError::Io { path: input.to_path_buf(), source })?
@@ -243,24 +305,66 @@ fn snapshots(input: &Path, out: &Path) -> Result<Vec<Snapshot>, RunError> {
         )
         .into());
     }
-    files.iter().map(|p| read(p)).collect()
+    files.iter().map(|p| read(p, options)).collect()
 }
 
-/// The scene's boundaries, prepared for its domain (none without a scene).
-fn boundaries(scene: Option<&Scene>) -> Result<Vec<Box<dyn granular::boundary::Boundary>>, RunError> {
-    let Some(s) = scene else { return Ok(vec![]) };
-    let (_, mut b) = granular::scene::plugins(s);
-    let domain = s.domain_info();
-    for x in &mut b {
-        x.prepare(&domain);
+/// The scene a picture is drawn with: its box in the picture's plane and each boundary's clearance there.
+struct Backdrop {
+    /// The box's lower corner and sides, in the picture's plane.
+    origin: [f64; 2],
+    size: [f64; 2],
+    /// Each boundary's clearance of a point of the picture's plane at a time (spheres: on the plane through the
+    /// slab's middle, or the box's, along the axis seen along).
+    clearance: Vec<Box<dyn Fn([f64; 2], f64) -> f64>>,
+}
+
+/// The backdrop of the scene file `scene` (none without one), of the snapshots' dimension.
+fn backdrop(scene: Option<&Path>, options: &Options, spheres: bool) -> Result<Option<Backdrop>, RunError> {
+    let Some(path) = scene else { return Ok(None) };
+    let dimensions = Scene::dimensions_of(path, &[])?;
+    if (dimensions == 3) != spheres {
+        let what = if spheres { "a scene of spheres (three-component domain.size)" } else { "a scene of discs" };
+        return Err(ConfigError::invalid("--scene", path.display(), format!("{what}, as the snapshot is")).into());
     }
-    Ok(b)
+    if !spheres {
+        let s = Scene::load(path, &[])?;
+        let (_, mut boundaries) = granular::scene::plugins(&s);
+        let domain = s.domain_info();
+        let clearance = boundaries
+            .drain(..)
+            .map(|mut b| {
+                b.prepare(&domain);
+                Box::new(move |p: [f64; 2], t: f64| b.clearance(p, 0.0, t)) as Box<dyn Fn([f64; 2], f64) -> f64>
+            })
+            .collect();
+        return Ok(Some(Backdrop { origin: s.domain.origin, size: s.domain.size, clearance }));
+    }
+    let s = granular3d::config::Scene::load(path, &[])
+        .map_err(|e| ConfigError::invalid("--scene", path.display(), format!("a valid scene of spheres ({e})")))?;
+    let axes = options.axes.unwrap_or_default();
+    let (a, u, d) = (axes.across, axes.up, axes.depth());
+    let depth = options.slab.map_or(s.domain.origin[d] + 0.5 * s.domain.size[d], |w| 0.5 * (w.x0 + w.x1));
+    let (_, mut boundaries) = granular3d::scene::plugins(&s);
+    let domain = s.domain_info();
+    let clearance = boundaries
+        .drain(..)
+        .map(|mut b| {
+            b.prepare(&domain);
+            Box::new(move |p: [f64; 2], t: f64| {
+                let mut q = [depth; 3];
+                (q[a], q[u]) = (p[0], p[1]);
+                b.clearance(q, 0.0, t)
+            }) as Box<dyn Fn([f64; 2], f64) -> f64>
+        })
+        .collect();
+    let (o, l) = (s.domain.origin, s.domain.size);
+    Ok(Some(Backdrop { origin: [o[a], o[u]], size: [l[a], l[u]], clearance }))
 }
 
 /// The horizontal extent drawn: the scene's box, or the discs' of every snapshot.
-fn extent(scene: Option<&Scene>, snapshots: &[Snapshot]) -> (f64, f64) {
-    if let Some(s) = scene {
-        return (s.domain.origin[0], s.domain.origin[0] + s.domain.size[0]);
+fn extent(backdrop: Option<&Backdrop>, snapshots: &[Snapshot]) -> (f64, f64) {
+    if let Some(b) = backdrop {
+        return (b.origin[0], b.origin[0] + b.size[0]);
     }
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for f in snapshots.iter().map(|s| &s.frame) {
@@ -273,8 +377,12 @@ fn extent(scene: Option<&Scene>, snapshots: &[Snapshot]) -> (f64, f64) {
 }
 
 /// One colour scale and one view for every frame.
-fn scales(options: &Options, scene: Option<&Scene>, snapshots: &[Snapshot]) -> Result<((f64, f64), View), ConfigError> {
-    let (lo, hi) = extent(scene, snapshots);
+fn scales(
+    options: &Options,
+    backdrop: Option<&Backdrop>,
+    snapshots: &[Snapshot],
+) -> Result<((f64, f64), View), ConfigError> {
+    let (lo, hi) = extent(backdrop, snapshots);
     let (x0, x1) = match options.window {
         Some(w) => w.within(lo, hi)?,
         None => (lo, hi),
@@ -282,7 +390,7 @@ fn scales(options: &Options, scene: Option<&Scene>, snapshots: &[Snapshot]) -> R
     let (mut vmin, mut vmax, mut ymin, mut ymax) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
     for s in snapshots {
         for i in 0..s.frame.pos.len() {
-            let v = value(options.colour, &s.frame, i)?;
+            let v = value(options.colour, s, i)?;
             vmin = vmin.min(v);
             vmax = vmax.max(v);
             ymin = ymin.min(s.frame.pos[i][1] - radius(&s.frame, i));
@@ -295,8 +403,11 @@ fn scales(options: &Options, scene: Option<&Scene>, snapshots: &[Snapshot]) -> R
         _ if vmax > vmin => (vmin, vmax),
         _ => (vmin - 0.5, vmin + 0.5),
     };
-    if let Some(s) = scene {
-        ymin = ymin.min(s.domain.origin[1]);
+    if let Some(b) = backdrop {
+        ymin = ymin.min(b.origin[1]);
+    }
+    if !ymin.is_finite() {
+        return Err(ConfigError::invalid("--slab", format!("{:?}", options.slab), "a slab that holds a sphere"));
     }
     if let Some(t) = options.top {
         if !(t.is_finite() && t > ymin) {
@@ -324,17 +435,27 @@ fn sensible(x: f64) -> String {
 }
 
 /// The figure's caption: the time, the window drawn, how many discs of the snapshot it shows and what the colour
-/// says (σ = m = 1, and g = 1 under gravity).
-fn caption(time: f64, view: &View, drawn: usize, total: usize, key: ColourKey) -> String {
-    let shown = if drawn == total { format!("all {total} discs") } else { format!("{drawn} of {total} discs") };
+/// says (σ = m = 1, and g = 1 under gravity); for spheres the axes, the slab and "spheres".
+fn caption(s: &Snapshot, view: &View, drawn: usize, options: &Options) -> String {
+    let (names, what, total) = match &s.spheres {
+        Some(p) => ([Axes::name(p.axes.across), Axes::name(p.axes.up)], "spheres", p.total),
+        None => (['x', 'y'], "discs", s.frame.pos.len()),
+    };
+    let shown = if drawn == total { format!("all {total} {what}") } else { format!("{drawn} of {total} {what}") };
+    let slab = match (&s.spheres, options.slab) {
+        (Some(p), Some(w)) => format!(", {} from {} to {}", Axes::name(p.axes.depth()), sensible(w.x0), sensible(w.x1)),
+        _ => String::new(),
+    };
     format!(
-        "t = {}; x from {} to {}, y from {} to {} (σ); {shown}, coloured by {}",
-        sensible(time),
+        "t = {}; {} from {} to {}, {} from {} to {}{slab} (σ); {shown}, coloured by {}",
+        sensible(s.time),
+        names[0],
         sensible(view.min[0]),
         sensible(view.max[0]),
+        names[1],
         sensible(view.min[1]),
         sensible(view.max[1]),
-        key.label()
+        options.colour.label(s.spheres.as_ref().map(|p| p.axes))
     )
 }
 
@@ -347,16 +468,47 @@ fn frames_and_movie(input: &Path, out: &Path) -> (bool, bool) {
     (folder, folder && out.extension().is_some_and(|x| x == "gif" || x == "png"))
 }
 
+/// One snapshot's picture over `view` on the colour scale `range` (spheres shaded), and how many discs it shows.
+fn picture_of(
+    s: &Snapshot,
+    view: &View,
+    backdrop: Option<&Backdrop>,
+    range: (f64, f64),
+    options: &Options,
+) -> Result<(String, usize), ConfigError> {
+    let key = options.colour;
+    let discs: Vec<Drawn> = (0..s.frame.pos.len())
+        .map(|i| Ok(Drawn { pos: s.frame.pos[i], radius: radius(&s.frame, i), value: value(key, s, i)? }))
+        .collect::<Result<_, ConfigError>>()?;
+    let mut segments = vec![];
+    for clearance in backdrop.iter().flat_map(|b| &b.clearance) {
+        segments.extend(render::zero_contour(view, 400, |p| clearance(p, s.time)));
+    }
+    let drawn = discs.iter().filter(|d| (0..2).all(|a| d.pos[a] >= view.min[a] && d.pos[a] <= view.max[a])).count();
+    let title = caption(s, view, drawn, options);
+    let label = key.label(s.spheres.as_ref().map(|p| p.axes));
+    let text = if s.spheres.is_some() {
+        render::spheres_svg(&title, view, &discs, &segments, range, &label)
+    } else {
+        render::svg(&title, view, &discs, &segments, range, &label)
+    };
+    Ok((text, drawn))
+}
+
 /// Render a snapshot file to `out` (`.svg`, `.png` at `options.raster`, or `.pdf`), every `*.xyz` of a folder to
 /// `out/frame_NNNNN.svg` and `movie.svg`, or a folder to one looping movie when `out` ends in `.gif` or `.png` (an
 /// animated PNG; `options.fps`, `options.pixels`), with a progress bar on a terminal.
 pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options, print: Print) -> Result<(), RunError> {
     options.check()?;
     let (folder, one_movie) = frames_and_movie(input, out);
-    let snapshots = snapshots(input, out)?;
-    let scene = scene.map(|p| Scene::load(p, &[])).transpose()?;
-    let boundaries = boundaries(scene.as_ref())?;
-    let (range, view) = scales(options, scene.as_ref(), &snapshots)?;
+    let snapshots = snapshots(input, out, options)?;
+    let spheres = snapshots.iter().any(|s| s.spheres.is_some());
+    if !spheres && (options.axes.is_some() || options.slab.is_some()) {
+        let flag = if options.slab.is_some() { "--slab" } else { "--axes" };
+        return Err(ConfigError::invalid(flag, input.display(), "a snapshot of spheres (a 3D scene's)").into());
+    }
+    let backdrop = backdrop(scene, options, spheres)?;
+    let (range, view) = scales(options, backdrop.as_ref(), &snapshots)?;
     if folder && !one_movie {
         std::fs::create_dir_all(out).map_err(|source| RunError::Write { path: out.to_path_buf(), source })?;
     }
@@ -374,16 +526,7 @@ pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options,
     };
     for (k, s) in snapshots.iter().enumerate() {
         progress.inc(1);
-        let discs: Vec<Drawn> = (0..s.frame.pos.len())
-            .map(|i| Ok(Drawn { pos: s.frame.pos[i], radius: radius(&s.frame, i), value: value(key, &s.frame, i)? }))
-            .collect::<Result<_, ConfigError>>()?;
-        let mut segments = vec![];
-        for b in &boundaries {
-            segments.extend(render::zero_contour(&view, 400, |p| b.clearance(p, 0.0, s.time)));
-        }
-        let drawn = discs.iter().filter(|d| (0..2).all(|a| d.pos[a] >= view.min[a] && d.pos[a] <= view.max[a])).count();
-        let title = caption(s.time, &view, drawn, s.frame.pos.len(), key);
-        let text = render::svg(&title, &view, &discs, &segments, range, key.label());
+        let (text, drawn) = picture_of(s, &view, backdrop.as_ref(), range, options)?;
         if one_movie {
             let frame = picture::rgba(&text, &frame_raster).map_err(|e| {
                 ConfigError::invalid("--out", out.display(), format!("a movie whose frames can be drawn ({e})"))
@@ -399,7 +542,8 @@ pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options,
         }
         frames.push(text);
         if !folder {
-            print(&format!("{}: {drawn} discs drawn", target.display()));
+            let what = if s.spheres.is_some() { "spheres" } else { "discs" };
+            print(&format!("{}: {drawn} {what} drawn", target.display()));
         }
     }
     progress.finish_and_clear();
@@ -420,7 +564,7 @@ pub fn render(input: &Path, scene: Option<&Path>, out: &Path, options: &Options,
             sensible(t0),
             sensible(t1),
             options.fps,
-            key.label()
+            key.label(spheres.then(|| options.axes.unwrap_or_default()))
         ));
     } else if folder {
         // The frames as one looping animation, half a second each.
