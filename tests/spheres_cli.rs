@@ -158,3 +158,29 @@ fn a_grown_start_compresses_to_the_set_radius_and_refuses_bad_keys() {
         }
     }
 }
+
+#[test]
+fn a_run_of_spheres_stopped_by_sigint_resumes_to_the_uninterrupted_run() {
+    let dir = scratch("sigint");
+    let (cut, whole) = (dir.join("cut"), dir.join("whole"));
+    let args = |out: &Path| {
+        let out = out.to_str().unwrap().to_string();
+        vec!["run".to_string(), example("hard_spheres.toml"), "--out".into(), out, "--set".into(), "run.time=60".into()]
+    };
+    let mut child = Command::new(env!("CARGO_BIN_EXE_granular")).args(args(&cut)).spawn().unwrap();
+    // SIGINT a second after the run has written its config (the whole run takes about 5 s here).
+    while !cut.join("config.toml").exists() {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_secs(1));
+    let killed = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(killed.success());
+    let status = child.wait().unwrap();
+    assert!(!status.success() && cut.join("checkpoint.bin").exists(), "stopped at a checkpoint: {status:?}");
+    let o = granular(&["resume", cut.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = Command::new(env!("CARGO_BIN_EXE_granular")).args(args(&whole)).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let read = |d: &Path| std::fs::read_to_string(d.join("samples.csv")).unwrap();
+    assert_eq!(read(&cut), read(&whole), "the resumed run's samples are the uninterrupted run's");
+}

@@ -440,7 +440,8 @@ pub fn main() -> i32 {
             | Command::Sweep { list: true, .. }
             | Command::Sweep { init: true, .. }
     );
-    if long && let Err(e) = interrupt::install() {
+    // Both libraries' handlers (each has its own flags; a scene of spheres runs in granular3d's driver).
+    if long && let Err(e) = interrupt::install().and_then(|()| granular3d::driver::interrupt::install()) {
         eprintln!("error: cannot install the SIGINT/SIGTERM handlers: {e}");
         return 2;
     }

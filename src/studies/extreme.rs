@@ -6,7 +6,8 @@
 //!
 //! ```toml
 //! name = "bed at rest: inelastic floor under gravity, TC guard"
-//! expect = "complete"                                  # or "stop", with stop_with = "text of the error"
+//! expect = "complete"                                  # or "stop", with stop_with = "text of the error" (and
+//!                                                      # change_with = "what it says to change", default "t_c")
 //! check = { type = "comes_to_rest", fraction = 1e-4 }  # optional: comes_to_rest, free_volume, bounces
 //! stages = [["scenario.area_fraction=0.85"], …]        # optional: one run per stage, overrides of the scene
 //! long = ["run.time=2000.0"]                           # overrides of the scene for the long version
@@ -26,7 +27,7 @@ pub use granular::types::OVERLAP_TOLERANCE;
 pub const ENERGY_TOLERANCE: f64 = 1e-9;
 
 /// The case files, embedded so that `granular stress` runs from anywhere.
-const FILES: [(&str, &str); 14] = [
+const FILES: [(&str, &str); 24] = [
     ("collapse_unguarded", include_str!("../../scenes/stress/collapse_unguarded.toml")),
     ("collapse_guarded", include_str!("../../scenes/stress/collapse_guarded.toml")),
     ("bed_at_rest", include_str!("../../scenes/stress/bed_at_rest.toml")),
@@ -41,6 +42,16 @@ const FILES: [(&str, &str); 14] = [
     ("single_disc", include_str!("../../scenes/stress/single_disc.toml")),
     ("launched_disc", include_str!("../../scenes/stress/launched_disc.toml")),
     ("long_clock", include_str!("../../scenes/stress/long_clock.toml")),
+    ("spheres_collapse_unguarded", include_str!("../../scenes/stress/spheres_collapse_unguarded.toml")),
+    ("spheres_collapse_guarded", include_str!("../../scenes/stress/spheres_collapse_guarded.toml")),
+    ("spheres_restitution_near_zero", include_str!("../../scenes/stress/spheres_restitution_near_zero.toml")),
+    ("spheres_restitution_near_one", include_str!("../../scenes/stress/spheres_restitution_near_one.toml")),
+    ("spheres_grazing", include_str!("../../scenes/stress/spheres_grazing.toml")),
+    ("spheres_dense_pack", include_str!("../../scenes/stress/spheres_dense_pack.toml")),
+    ("spheres_random_close_packing", include_str!("../../scenes/stress/spheres_random_close_packing.toml")),
+    ("sphere_resting_unguarded", include_str!("../../scenes/stress/sphere_resting_unguarded.toml")),
+    ("sphere_resting_guarded", include_str!("../../scenes/stress/sphere_resting_guarded.toml")),
+    ("spheres_fcc_compression", include_str!("../../scenes/stress/spheres_fcc_compression.toml")),
 ];
 
 /// What a case must do.
@@ -96,6 +107,9 @@ pub struct Case {
     /// With `expect = "stop"`: text the error must contain.
     #[serde(default)]
     pub stop_with: Option<String>,
+    /// With `expect = "stop"`: text by which the error says what to change (default `t_c`, the collapse's remedy).
+    #[serde(default)]
+    pub change_with: Option<String>,
     /// A check of the end state.
     #[serde(default)]
     pub check: Option<Check>,
@@ -211,17 +225,29 @@ struct Tally {
     energy_residual: f64,
     /// (φ, Z) per stage, for the free-volume check.
     pressures: Vec<(f64, f64)>,
+    /// 2 (discs) or 3 (spheres).
+    dimensions: usize,
     detail: Vec<String>,
 }
 
 impl Case {
-    /// The scene of stage `k` (the long version's overrides after the stage's).
-    fn scene(&self, stage: &[String]) -> Result<Scene, RunError> {
+    /// The overrides of a stage: its own, then the long version's.
+    fn overrides(&self, stage: &[String]) -> Vec<String> {
         let mut set = stage.to_vec();
         if self.long_version {
             set.extend(self.long.iter().cloned());
         }
-        Ok(self.scene.scene(&format!("scenes/stress/{}.toml", self.file), &set)?)
+        set
+    }
+
+    /// The case file's name, for errors.
+    fn origin(&self) -> String {
+        format!("scenes/stress/{}.toml", self.file)
+    }
+
+    /// The scene of a stage, of discs (a scene of spheres is refused here: [`run_stage`] builds those).
+    fn scene(&self, stage: &[String]) -> Result<Scene, RunError> {
+        Ok(self.scene.scene(&self.origin(), &self.overrides(stage))?)
     }
 }
 
@@ -233,32 +259,17 @@ pub fn run_case(case: &Case, out: &Path) -> Result<Outcome, RunError> {
     let stages: Vec<Vec<String>> = if case.stages.is_empty() { vec![vec![]] } else { case.stages.clone() };
     let mut t = Tally::default();
     for (k, stage) in stages.iter().enumerate() {
-        let scene = match case.scene(stage) {
-            Ok(s) => s,
-            Err(e) => {
-                t.stopped = Some(e.to_string());
-                break;
-            }
-        };
         let dir =
             if stages.len() == 1 { out.join(&case.file) } else { out.join(&case.file).join(format!("stage_{k}")) };
-        let job = Job {
-            label: format!("{} (stage {k})", case.file),
-            scene,
-            dir: dir.clone(),
-            scene_path: PathBuf::from(format!("scenes/stress/{}.toml", case.file)),
-            marker: serde_json::json!({ "case": case.name, "stage": k, "long": case.long_version }),
-            checkpointing: Checkpointing { audit_at_samples: true, ..Checkpointing::default() },
-        };
-        match job.run() {
-            Ok(JobOutcome::Done(summary)) => judge_stage(&job, &summary, case, &mut t)?,
-            Ok(JobOutcome::Interrupted(signal)) => {
+        match run_stage(case, k, stage, dir.clone())? {
+            Ended::Done(summary, info) => judge_stage(&info, &summary, case, &mut t)?,
+            Ended::Interrupted(signal) => {
                 return Err(RunError::Interrupted {
                     signal,
                     line: "stress cases interrupted: the same command continues them".into(),
                 });
             }
-            Err(e @ (RunError::Stalled(_) | RunError::AuditFailed(_) | RunError::Config(_))) => {
+            Ended::Stopped(e) => {
                 if let Ok(samples) = Scalars::read(&dir.join("samples.csv")) {
                     let last = samples.last().copied().unwrap_or_default();
                     t.sim_time = last.time;
@@ -273,10 +284,9 @@ pub fn run_case(case: &Case, out: &Path) -> Result<Outcome, RunError> {
                         t.max_penetration = t.max_penetration.max(a.max_penetration);
                     }
                 }
-                t.stopped = Some(e.to_string());
+                t.stopped = Some(e);
                 break;
             }
-            Err(e) => return Err(e),
         }
     }
     if let Some(Check::FreeVolume { from, tolerance }) = &case.check {
@@ -285,9 +295,97 @@ pub fn run_case(case: &Case, out: &Path) -> Result<Outcome, RunError> {
     Ok(verdict(case, t, started.elapsed().as_secs_f64()))
 }
 
+/// How a stage ended.
+enum Ended {
+    /// It ran to its end: its summary (read from its folder for spheres: the same file) and what judging needs.
+    Done(Box<Summary>, Stage),
+    /// A signal stopped it.
+    Interrupted(i32),
+    /// Its scene was refused, it stalled or an audit failed: the error.
+    Stopped(String),
+}
+
+/// What judging a stage needs of its scene, whichever library ran it.
+struct Stage {
+    dir: PathBuf,
+    time: Option<f64>,
+    events: Option<u64>,
+    /// Area (volume) fraction of the particles.
+    fraction: f64,
+    dimensions: usize,
+}
+
+impl Stage {
+    /// The stage in `dir` of a scene with this run, particles `(count, radius)` and box size.
+    fn new(dir: PathBuf, (time, events): (Option<f64>, Option<u64>), particles: &[(u64, f64)], size: &[f64]) -> Stage {
+        let pi = std::f64::consts::PI;
+        let each = |r: f64| if size.len() == 3 { 4.0 / 3.0 * pi * r.powi(3) } else { pi * r * r };
+        let filled: f64 = particles.iter().map(|&(n, r)| n as f64 * each(r)).sum();
+        Stage { dir, time, events, fraction: filled / size.iter().product::<f64>(), dimensions: size.len() }
+    }
+}
+
+/// Run stage `k` of a case through the library of its scene's dimension (discs: `granular`; spheres:
+/// `granular3d`), audited at every sample, into `dir`. Errors are unwritable files.
+fn run_stage(case: &Case, k: usize, stage: &[String], dir: PathBuf) -> Result<Ended, RunError> {
+    let (origin, set) = (case.origin(), case.overrides(stage));
+    let label = format!("{} (stage {k})", case.file);
+    let marker = serde_json::json!({ "case": case.name, "stage": k, "long": case.long_version });
+    let spheres = match case.scene.dimensions(&origin, &set) {
+        Ok(d) => d == 3,
+        Err(e) => return Ok(Ended::Stopped(e.to_string())),
+    };
+    if !spheres {
+        let scene = match case.scene(stage) {
+            Ok(s) => s,
+            Err(e) => return Ok(Ended::Stopped(e.to_string())),
+        };
+        let particles: Vec<(u64, f64)> = scene.particles.iter().map(|p| (p.count, p.radius)).collect();
+        let info = Stage::new(dir.clone(), (scene.run.time, scene.run.events), &particles, &scene.domain.size);
+        let checkpointing = Checkpointing { audit_at_samples: true, ..Checkpointing::default() };
+        let job = Job { label, scene, dir, scene_path: PathBuf::from(&origin), marker, checkpointing };
+        return match job.run() {
+            Ok(JobOutcome::Done(summary)) => Ok(Ended::Done(summary, info)),
+            Ok(JobOutcome::Interrupted(signal)) => Ok(Ended::Interrupted(signal)),
+            Err(e @ (RunError::Stalled(_) | RunError::AuditFailed(_) | RunError::Config(_))) => {
+                Ok(Ended::Stopped(e.to_string()))
+            }
+            Err(e) => Err(e),
+        };
+    }
+    use granular3d::driver as d3;
+    let scene = match granular3d::config::Scene::parse(&case.scene.text(), &origin, &set) {
+        Ok(s) => s,
+        Err(e) => return Ok(Ended::Stopped(e.to_string())),
+    };
+    let particles: Vec<(u64, f64)> = scene.particles.iter().map(|p| (p.count, p.radius)).collect();
+    let info = Stage::new(dir.clone(), (scene.run.time, scene.run.events), &particles, &scene.domain.size);
+    let checkpointing = d3::Checkpointing { audit_at_samples: true, ..d3::Checkpointing::default() };
+    let job = d3::Job { label, scene, dir, scene_path: PathBuf::from(&origin), marker, checkpointing };
+    match job.run() {
+        Ok(d3::JobOutcome::Done(_)) => Ok(Ended::Done(Box::new(sphere_summary(&info.dir)?), info)),
+        Ok(d3::JobOutcome::Interrupted(signal)) => Ok(Ended::Interrupted(signal)),
+        Err(e @ (d3::RunError::Stalled(_) | d3::RunError::AuditFailed(_) | d3::RunError::Config(_))) => {
+            Ok(Ended::Stopped(e.to_string()))
+        }
+        Err(e) => Err(RunError::CheckFailed(format!("{origin}: {e}"))),
+    }
+}
+
+/// A run of spheres' summary.json as the disc library's type: the same keys, but the boundaries' impulses, which
+/// judging does not use, are vectors of three components there and are left out.
+fn sphere_summary(dir: &Path) -> Result<Summary, RunError> {
+    let path = dir.join("summary.json");
+    let bad = |e: String| RunError::CheckFailed(format!("{}: {e}", path.display()));
+    let text = std::fs::read_to_string(&path).map_err(|e| bad(e.to_string()))?;
+    let mut value: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
+    value["impulse_by_boundaries"] = serde_json::json!([]);
+    serde_json::from_value(value).map_err(|e| bad(e.to_string()))
+}
+
 /// The invariants of a stage that ran to its end, and the case's check.
-fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(), RunError> {
-    let run = &job.scene.run;
+fn judge_stage(job: &Stage, s: &Summary, case: &Case, t: &mut Tally) -> Result<(), RunError> {
+    let run = job;
     t.events += s.events.total;
     t.sim_time = s.sim_time;
     let audits = s.audits.unwrap_or_default();
@@ -304,6 +402,7 @@ fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(),
         t.failure.push(format!("time did not advance over {} sampling interval(s)", audits.stalled_intervals));
     }
     let reached = run.time.is_some_and(|end| s.sim_time >= end) || run.events.is_some_and(|n| s.events.total >= n);
+    t.dimensions = job.dimensions;
     if !reached {
         t.failure.push(format!("no events left at t = {}", s.sim_time));
     }
@@ -318,10 +417,7 @@ fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(),
             }
         }
         Some(Check::FreeVolume { .. }) => {
-            let area: f64 =
-                job.scene.particles.iter().map(|p| p.count as f64 * std::f64::consts::PI * p.radius * p.radius).sum();
-            let phi = area / (job.scene.domain.size[0] * job.scene.domain.size[1]);
-            t.pressures.push((phi, compressibility(&samples, s.particles)));
+            t.pressures.push((job.fraction, compressibility(&samples, s.particles, job.dimensions)));
         }
         Some(Check::Bounces { boundary, period, height, speed }) => {
             let until = s.sim_time;
@@ -346,18 +442,27 @@ fn judge_stage(job: &Job, s: &Summary, case: &Case, t: &mut Tally) -> Result<(),
 }
 
 /// Z over the last three quarters of the samples ([`compressibility_series`] of that one interval).
-fn compressibility(samples: &[Sample], n: usize) -> f64 {
+/// Z in `dimensions` (the disc library's series divides the virial by 2; spheres' by 3).
+fn compressibility(samples: &[Sample], n: usize, dimensions: usize) -> f64 {
     let (Some(first), Some(last)) = (samples.get((samples.len().saturating_sub(1)) / 4), samples.last()) else {
         return f64::NAN;
     };
-    compressibility_series(&[*first, *last], n).first().copied().unwrap_or(f64::NAN)
+    let z = compressibility_series(&[*first, *last], n).first().copied().unwrap_or(f64::NAN);
+    if dimensions == 2 { z } else { 1.0 + (z - 1.0) * 2.0 / dimensions as f64 }
 }
 
+/// Free-volume (cell) theory of the close-packed crystal, Z = 1/(1 − (φ/φ_cp)^{1/d}): triangular discs
+/// (φ_cp = π/(2√3)), face-centred cubic spheres (π/(3√2)).
 fn free_volume(t: &mut Tally, from: f64, tolerance: f64) {
-    let phi_cp = std::f64::consts::PI / (2.0 * 3f64.sqrt());
+    let (phi_cp, d) = if t.dimensions == 3 {
+        (std::f64::consts::PI / (3.0 * 2f64.sqrt()), 3.0)
+    } else {
+        (std::f64::consts::PI / (2.0 * 3f64.sqrt()), 2.0)
+    };
     let mut parts = vec![];
     for (k, &(phi, z)) in t.pressures.iter().enumerate() {
-        let free_volume = 1.0 / (1.0 - (phi / phi_cp).sqrt());
+        let free_volume =
+            if d == 2.0 { 1.0 / (1.0 - (phi / phi_cp).sqrt()) } else { 1.0 / (1.0 - (phi / phi_cp).cbrt()) };
         parts.push(format!("φ = {phi:.3}: Z = {z:.2} (free volume {free_volume:.2})"));
         if k > 0 && (z.is_nan() || z <= t.pressures[k - 1].1) {
             t.failure.push(format!("Z fell from {:.2} to {z:.2} at φ = {phi:.3}", t.pressures[k - 1].1));
@@ -393,7 +498,7 @@ fn verdict(case: &Case, t: Tally, wall: f64) -> Outcome {
             if !e.contains(text) {
                 failure.push(format!("stopped with \"{e}\"; expected \"{text}\""));
             }
-            if !e.contains("t_c") {
+            if !e.contains(case.change_with.as_deref().unwrap_or("t_c")) {
                 failure.push("the error does not say what to change".into());
             }
         }
@@ -430,7 +535,13 @@ mod tests {
                 assert_eq!(c.expect == Expect::Stop, c.stop_with.is_some(), "{}", c.name);
                 let stages: Vec<Vec<String>> = if c.stages.is_empty() { vec![vec![]] } else { c.stages.clone() };
                 for s in &stages {
-                    c.scene(s).unwrap_or_else(|e| panic!("{} (long {long}): {e}", c.name));
+                    let (origin, set) = (c.origin(), c.overrides(s));
+                    if c.scene.dimensions(&origin, &set).unwrap() == 3 {
+                        granular3d::config::Scene::parse(&c.scene.text(), &origin, &set)
+                            .unwrap_or_else(|e| panic!("{} (long {long}): {e}", c.name));
+                    } else {
+                        c.scene(s).unwrap_or_else(|e| panic!("{} (long {long}): {e}", c.name));
+                    }
                 }
             }
         }

@@ -208,6 +208,16 @@ impl SceneTable {
     pub fn scene(&self, origin: &str, overrides: &[String]) -> Result<Scene, ConfigError> {
         Scene::parse_table(self.0.clone(), origin, overrides)
     }
+
+    /// [`Scene::dimensions_of_text`] of these keys with `overrides`: 3 for a scene of spheres.
+    pub fn dimensions(&self, origin: &str, overrides: &[String]) -> Result<usize, ConfigError> {
+        Scene::dimensions_of_text(&self.text(), origin, overrides)
+    }
+
+    /// The keys as TOML text (for the sphere library's parser).
+    pub fn text(&self) -> String {
+        toml::to_string(&self.0).expect("a TOML table writes as TOML")
+    }
 }
 
 /// The right-hand side of a `--set` override as a file gives it (any TOML value: a sweep's grid), written back
