@@ -184,3 +184,54 @@ fn a_run_of_spheres_stopped_by_sigint_resumes_to_the_uninterrupted_run() {
     let read = |d: &Path| std::fs::read_to_string(d.join("samples.csv")).unwrap();
     assert_eq!(read(&cut), read(&whole), "the resumed run's samples are the uninterrupted run's");
 }
+
+#[test]
+fn convergence_of_a_scene_of_spheres_reports_z_against_run_time() {
+    // Criteria (before the run): the 4000 elastic spheres of examples/hard_spheres.toml (FCC at φ = 0.45, melting in
+    // the first time units), 12 time units after 2: compressibility among the observables, its standard error
+    // shrinking from the shortest prefix to the longest, and the longest prefix's Z within 1% + 3 s.e. of
+    // Hansen-Goos's 9.4044 (the virial over 3 N T t: over 2, as for discs, it would read 13.6).
+    let dir = scratch("convergence");
+    let o = granular(&[
+        "convergence",
+        &example("hard_spheres.toml"),
+        "--out",
+        dir.to_str().unwrap(),
+        "--set",
+        "run.time=14",
+        "--set",
+        "run.equilibrate=2",
+        "--set",
+        "run.sample_every=0.05",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("convergence.csv")).unwrap();
+    let z: Vec<Vec<f64>> = csv
+        .lines()
+        .filter(|l| l.starts_with("compressibility,"))
+        .map(|l| l.split(',').skip(1).map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert!(z.len() >= 2, "{csv}");
+    let (first, last) = (&z[0], &z[z.len() - 1]);
+    assert!(last[4] < first[4], "standard error {} (longest) against {} (shortest)", last[4], first[4]);
+    assert!((last[3] - 9.4044).abs() <= 0.01 * 9.4044 + 3.0 * last[4], "Z = {} ± {}", last[3], last[4]);
+}
+
+#[test]
+fn work_precision_of_spheres_compares_every_approximation_with_its_reference() {
+    let dir = scratch("work_precision");
+    let o = granular(&["work-precision", "--spheres", "--quick", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("work_precision_spheres.csv")).unwrap();
+    assert!(csv.starts_with("group,configuration,reference,temperature,temperature_stderr,height,height_stderr,"));
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 14, "{csv}");
+    for row in rows {
+        let f: Vec<&str> = row.split(',').collect();
+        let (t, h): (f64, f64) = (f[3].parse().unwrap(), f[5].parse().unwrap());
+        // The bed is fluidised (T of order (aω)² ≈ 15) and lifted well off its base.
+        assert!(t > 2.0 && t < 50.0 && h > 2.0 && h < 60.0, "T = {t}, mean height {h} in {row}");
+        assert!(f[11].parse::<f64>().unwrap() > 0.0, "cost in {row}");
+    }
+    assert!(std::fs::read_to_string(dir.join("work_precision_spheres.md")).unwrap().contains("| exact at ω = 31.3 |"));
+}

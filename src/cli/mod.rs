@@ -325,6 +325,10 @@ enum Command {
         /// Shorter runs and fewer replicas.
         #[arg(long)]
         quick: bool,
+        /// The 3D bed (examples/vibrated_bed_3d.toml) in place of the paper's box: work_precision_spheres.md and
+        /// .csv, the mean height beside the temperature.
+        #[arg(long)]
+        spheres: bool,
         /// Output folder.
         #[arg(long, default_value = "out/work_precision")]
         out: PathBuf,
@@ -485,7 +489,12 @@ pub fn main() -> i32 {
         Command::Convergence { scene, out, set, figures } => {
             figures.around(&out, || convergence::convergence(&scene, &out, &set, &mut |l| println!("{l}")))
         }
-        Command::WorkPrecision { quick, out } => work_precision::work_precision(&out, quick, &mut |l| println!("{l}")),
+        Command::WorkPrecision { quick, out, spheres: false } => {
+            work_precision::work_precision(&out, quick, &mut |l| println!("{l}"))
+        }
+        Command::WorkPrecision { quick, out, spheres: true } => {
+            work_precision::work_precision_spheres(&out, quick, &mut |l| println!("{l}"))
+        }
         Command::Sweep { sweep, out, shard, threads, list, init, only } => {
             let options = sweep::Options { shard: shard.as_deref(), threads, list, init, only: &only };
             sweep::sweep(&sweep, out, &options, &mut |l| println!("{l}"))

@@ -26,7 +26,9 @@ const MIN_SAMPLES: usize = 64;
 /// One observable: its name and its per-sample (or per-interval) series.
 type Observable = (&'static str, Vec<f64>);
 
-fn observables(samples: &[Sample], n: usize, pressure: bool) -> Vec<Observable> {
+/// The observables of a run's samples; Z (with `pressure`) with the virial divided by the `dimensions` (the disc
+/// library's series divides by 2).
+fn observables(samples: &[Sample], n: usize, pressure: bool, dimensions: usize) -> Vec<Observable> {
     let n_f = n.max(1) as f64;
     let mut out = vec![
         ("temperature", samples.iter().map(|s| s.temperature).collect()),
@@ -35,6 +37,9 @@ fn observables(samples: &[Sample], n: usize, pressure: bool) -> Vec<Observable> 
     ];
     if pressure {
         let mut z = observe::compressibility_series(samples, n);
+        if dimensions == 3 {
+            z.iter_mut().for_each(|z| *z = 1.0 + (*z - 1.0) * 2.0 / 3.0);
+        }
         z.insert(0, f64::NAN);
         out.push(("compressibility", z));
     }
@@ -42,31 +47,63 @@ fn observables(samples: &[Sample], n: usize, pressure: bool) -> Vec<Observable> 
     out
 }
 
-/// The run's samples with the wall time at each, read back from its folder.
+/// The run's samples with the wall time at each, read back from its folder, and what the report needs of its scene.
 struct Sampled {
-    scene: Scene,
     samples: Vec<Sample>,
     /// Wall seconds since the start of the run, at each sample.
     wall: Vec<f64>,
     n: usize,
+    /// The scene's `run.equilibrate`.
+    equilibrate: f64,
+    /// Whether Z from the collision virial is an observable (gravity-free, fully periodic, no boundaries).
+    pressure: bool,
+    /// 2 (discs) or 3 (spheres).
+    dimensions: usize,
 }
 
-/// Run the scene (through the driver, into `out/run`, resumable) with the scalars sampled on the scene's
-/// schedule (default: 2000 samples) and the wall clock read at every sample.
-fn record(mut scene: Scene, path: &Path, out: &Path) -> Result<Sampled, RunError> {
-    let t_end = scene.run.time.unwrap_or(f64::INFINITY);
-    scene.run.sample_every = Some(scene.run.sample_every.unwrap_or(t_end / DEFAULT_SAMPLES));
-    scene.run.observables.push(ObserverSpec::Name("wall_clock".into()));
+/// The scene's run sampled on its schedule (default: 2000 samples) with the wall clock read at every sample.
+macro_rules! sample_with_wall_clock {
+    ($run:expr, $spec:ty) => {{
+        let run = &mut $run;
+        let Some(t_end) = run.time else {
+            return Err(granular::types::ConfigError::invalid(
+                "run.time",
+                "(none)",
+                "a finite run time for `granular convergence` (it samples on a time schedule)",
+            )
+            .into());
+        };
+        run.sample_every = Some(run.sample_every.unwrap_or(t_end / DEFAULT_SAMPLES));
+        run.observables.push(<$spec>::Name("wall_clock".into()));
+    }};
+}
+
+/// Run the scene file (with `set`; discs or spheres, as its `domain.size` says) through the driver, into
+/// `out/run`, resumable, sampled with the wall clock.
+fn record(path: &Path, set: &[String], out: &Path) -> Result<Sampled, RunError> {
     let dir = out.join("run");
-    let job = Job {
-        label: "convergence".into(),
-        scene,
-        dir: dir.clone(),
-        scene_path: path.to_path_buf(),
-        marker: serde_json::json!({ "convergence": path.display().to_string() }),
-        checkpointing: Default::default(),
+    let marker = serde_json::json!({ "convergence": path.display().to_string() });
+    let (label, scene_path) = ("convergence".to_string(), path.to_path_buf());
+    let (equilibrate, pressure, n, dimensions) = if Scene::dimensions_of(path, set)? == 3 {
+        use granular3d::driver as d3;
+        let mut scene = granular3d::config::Scene::load(path, set).map_err(|e| super::from_spheres(e.into()))?;
+        sample_with_wall_clock!(scene.run, granular3d::config::ObserverSpec);
+        let pressure = scene.domain.gravity == [0.0; 3] && scene.boundary.is_empty();
+        let pressure = pressure && scene.domain.periodic_axes() == [true; 3];
+        let equilibrate = scene.run.equilibrate;
+        let job = d3::Job { label, scene, dir: dir.clone(), scene_path, marker, checkpointing: Default::default() };
+        let summary = d3::run_jobs(std::slice::from_ref(&job)).map_err(super::from_spheres)?.remove(0);
+        (equilibrate, pressure, summary.particles, 3)
+    } else {
+        let mut scene = Scene::load(path, set)?;
+        sample_with_wall_clock!(scene.run, ObserverSpec);
+        let pressure = scene.domain.gravity == [0.0, 0.0] && scene.boundary.is_empty();
+        let pressure = pressure && scene.domain.periodic_axes() == [true, true];
+        let equilibrate = scene.run.equilibrate;
+        let job = Job { label, scene, dir: dir.clone(), scene_path, marker, checkpointing: Default::default() };
+        let summary = run_jobs(std::slice::from_ref(&job))?.remove(0);
+        (equilibrate, pressure, summary.particles, 2)
     };
-    let summary = run_jobs(std::slice::from_ref(&job))?.remove(0);
     let samples = Scalars::read(&dir.join("samples.csv"))?;
     // The scalars sample the start too; the wall clock starts at 0 there.
     let mut wall = vec![0.0];
@@ -79,23 +116,13 @@ fn record(mut scene: Scene, path: &Path, out: &Path) -> Result<Sampled, RunError
             wall.len()
         )));
     }
-    Ok(Sampled { scene: job.scene, samples, wall, n: summary.particles })
+    Ok(Sampled { samples, wall, n, equilibrate, pressure, dimensions })
 }
 
 /// Run the scene and report its error against run time; `print` gets the table and the advice.
 pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Result<(), RunError> {
-    let scene = Scene::load(path, set)?;
-    if scene.run.time.is_none() {
-        return Err(granular::types::ConfigError::invalid(
-            "run.time",
-            "(none)",
-            "a finite run time for `granular convergence` (it samples on a time schedule)",
-        )
-        .into());
-    }
-    let rec = record(scene, path, out)?;
-    let scene = &rec.scene;
-    let first = rec.samples.iter().position(|s| s.time >= scene.run.equilibrate).unwrap_or(rec.samples.len());
+    let rec = record(path, set, out)?;
+    let first = rec.samples.iter().position(|s| s.time >= rec.equilibrate).unwrap_or(rec.samples.len());
     let samples = &rec.samples[first..];
     let wall0 = rec.wall.get(first).copied().unwrap_or(0.0);
     if samples.len() < 2 * MIN_SAMPLES {
@@ -106,8 +133,7 @@ pub fn convergence(path: &Path, out: &Path, set: &[String], print: Print) -> Res
         )
         .into());
     }
-    let free = scene.domain.gravity == [0.0, 0.0] && scene.boundary.is_empty();
-    let obs = observables(samples, rec.n, free && scene.domain.periodic_axes() == [true, true]);
+    let obs = observables(samples, rec.n, rec.pressure, rec.dimensions);
     // Prefix lengths: the whole production run, halved until MIN_SAMPLES remain.
     let mut lengths = vec![samples.len()];
     while lengths.last().expect("non-empty") / 2 >= MIN_SAMPLES {

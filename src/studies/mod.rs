@@ -24,6 +24,23 @@ pub mod work_precision;
 /// Where a study's report lines go (one line or block per call, without the final newline).
 pub type Print<'a> = &'a mut dyn FnMut(&str);
 
+/// The sphere library's error as the disc library's, for a study that ran spheres: the same variant where both have
+/// it (a refused key keeps its key, value and allowed values), the message otherwise.
+pub fn from_spheres(e: granular3d::driver::RunError) -> granular::driver::RunError {
+    use granular::driver::RunError as R;
+    use granular3d::driver::RunError as S;
+    match e {
+        S::Config(granular3d::types::ConfigError::Invalid { key, value, allowed }) => {
+            R::Config(granular::types::ConfigError::invalid(key, value, allowed))
+        }
+        S::Write { path, source } => R::Write { path, source },
+        S::Stalled(m) => R::Stalled(m),
+        S::AuditFailed(m) => R::AuditFailed(m),
+        S::Interrupted { signal, line } => R::Interrupted { signal, line },
+        other => R::CheckFailed(other.to_string()),
+    }
+}
+
 /// The studies' seeds, in one place: [`seed_of`] for a run named by its folder (every study but the sweep), and
 /// [`derive_seed`] for a sweep's (master seed, point, replica). Two functions on purpose: each fixes every
 /// trajectory its commands have published, and changing either would move them all.

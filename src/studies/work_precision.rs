@@ -20,6 +20,7 @@ use std::path::{Path, PathBuf};
 struct Config {
     group: &'static str,
     label: String,
+    /// The drive the base group's reference shares: the frequency ratio (discs), ω at fixed aω (spheres).
     ratio: f64,
     /// The base model's type.
     base: &'static str,
@@ -50,22 +51,29 @@ fn configs() -> Vec<Config> {
     v
 }
 
-/// `work_precision.md` (its heading and table) and `work_precision.csv`: each configuration against its group's
-/// reference (the exact base at the same frequency ratio, or the smallest t_c), in combined standard errors.
-fn tables(configs: &[Config], measured: &[Measured], replicas: usize, time: f64, equilibrate: f64) -> (String, String) {
-    let mut md = format!(
+/// The paper's box's report: its bed, and the order parameter beside the temperature.
+fn box_heading(replicas: usize, time: f64, equilibrate: f64) -> String {
+    format!(
         "# Work–precision of the approximations\n\nBed: the paper's box (Nσ = 1, ε = 0.75, W = 104), {replicas} \
          replicas per row, t = {time} (averages after {equilibrate}). Errors are standard errors over replicas; Δ is \
          the deviation from the row's reference in units of the combined standard error. Cost is wall seconds per \
          unit of simulated time on one core.\n\n"
-    );
-    let mut csv = String::from(
-        "group,configuration,reference,temperature,temperature_stderr,order,order_stderr,\
-         temperature_error,temperature_sigma,order_error,order_sigma,wall_per_time\n",
+    )
+}
+
+/// `work_precision.md` (its heading and table) and `work_precision.csv`: each configuration against its group's
+/// reference (the exact base at the same frequency ratio, or the smallest t_c), in combined standard errors;
+/// `second` names the observable beside the temperature (table heading, CSV column prefix).
+fn tables(configs: &[Config], measured: &[Measured], heading: String, second: [&str; 2]) -> (String, String) {
+    let [long, short] = second;
+    let mut md = heading;
+    let mut csv = format!(
+        "group,configuration,reference,temperature,temperature_stderr,{short},{short}_stderr,\
+         temperature_error,temperature_sigma,{short}_error,{short}_sigma,wall_per_time\n",
     );
     let _ = writeln!(
         md,
-        "| configuration | reference | T | T − T_ref (σ) | order parameter | order − ref (σ) | cost (s per unit time) |\n\
+        "| configuration | reference | T | T − T_ref (σ) | {long} | {short} − ref (σ) | cost (s per unit time) |\n\
          |---|---|---|---|---|---|---|"
     );
     for (k, cfg) in configs.iter().enumerate() {
@@ -160,7 +168,8 @@ pub fn work_precision(out: &Path, quick: bool, print: Print) -> Result<(), RunEr
             cost: rows.iter().map(|r| r.2).sum::<f64>() / rows.len() as f64,
         })
         .collect();
-    let (mut md, csv) = tables(&configs, &measured, replicas, time, equilibrate);
+    let (mut md, csv) =
+        tables(&configs, &measured, box_heading(replicas, time, equilibrate), ["order parameter", "order"]);
     md.push_str(
         "\nRoot finding: the pair, wall and shape contact times are closed forms or safeguarded Newton–bisection \
          to roundoff, and the exact base's search stops at roundoff of the clearance; none has a tolerance a user \
@@ -171,6 +180,104 @@ pub fn work_precision(out: &Path, quick: bool, print: Print) -> Result<(), RunEr
     };
     write(out.join("work_precision.md"), md.as_bytes())?;
     write(out.join("work_precision.csv"), csv.as_bytes())?;
+    print(md.trim_end());
+    Ok(())
+}
+
+/// The 3D bed of `examples/vibrated_bed_3d.toml` (200 spheres, e = 0.57, exact base at aω ≈ 3.91, ω = 31.3).
+const BED_3D: &str = include_str!("../../examples/vibrated_bed_3d.toml");
+
+/// The sphere bed's configurations: the three bases at ω = 31.3, 125.2 and 500.8 (aω fixed), and the TC guard
+/// (inner: the scene's e = 0.57) on the exact base at ω = 31.3 across t_c.
+fn sphere_configs() -> Vec<Config> {
+    let mut v = vec![];
+    for omega in [31.3, 125.2, 500.8] {
+        for (base, name) in [
+            ("vibrating_base", "exact"),
+            ("vibrating_base_small_amplitude", "small-amplitude"),
+            ("stochastic_base", "stochastic (flux)"),
+        ] {
+            v.push(Config { group: "base", label: format!("{name} at ω = {omega}"), ratio: omega, base, t_c: 0.0 });
+        }
+    }
+    for t_c in [1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
+        v.push(Config { group: "tc", label: format!("t_c = {t_c:e}"), ratio: 31.3, base: "vibrating_base", t_c });
+    }
+    v
+}
+
+/// The work–precision report for spheres: the 3D bed on each base and across t_c, the bed's temperature and the
+/// mean height of its spheres (potential energy per sphere, g = 1) against each group's reference, in
+/// `work_precision_spheres.md` and `.csv`.
+pub fn work_precision_spheres(out: &Path, quick: bool, print: Print) -> Result<(), RunError> {
+    use granular3d::driver as d3;
+    let (time, equilibrate, replicas) = if quick { (300.0, 100.0, 2) } else { (4000.0, 400.0, 8) };
+    let configs = sphere_configs();
+    let speed = 0.125 * 31.3;
+    let mut jobs = vec![];
+    for (c, cfg) in configs.iter().enumerate() {
+        for r in 0..replicas {
+            let mut set = vec![
+                format!("seed={}", 1000 + r),
+                format!("boundary.0.type={}", cfg.base),
+                format!("boundary.0.omega={}", cfg.ratio),
+                format!("boundary.0.amplitude={}", speed / cfg.ratio),
+                format!("run.time={time}"),
+                format!("run.equilibrate={equilibrate}"),
+                "run.sample_every=1.0".into(),
+                "run.snapshot_every=1e9".into(),
+            ];
+            if cfg.t_c > 0.0 {
+                set.push(format!(
+                    "collision={{ type = \"tc\", t_c = {:e}, inner = {{ type = \"constant\", restitution = 0.57 }} }}",
+                    cfg.t_c
+                ));
+            }
+            let scene = granular3d::config::Scene::parse(BED_3D, "examples/vibrated_bed_3d.toml", &set)
+                .map_err(|e| super::from_spheres(e.into()))?;
+            jobs.push((
+                c,
+                d3::Job {
+                    label: format!("{} replica {r}", cfg.label),
+                    scene,
+                    dir: out.join(format!("spheres{c:02}_replica{r}")),
+                    scene_path: PathBuf::from("examples/vibrated_bed_3d.toml"),
+                    marker: serde_json::json!({ "configuration": cfg.label, "replica": r, "spheres": true }),
+                    checkpointing: Default::default(),
+                },
+            ));
+        }
+    }
+    let (index, jobs): (Vec<usize>, Vec<d3::Job>) = jobs.into_iter().unzip();
+    let mut per: Vec<Vec<(f64, f64, f64)>> = vec![vec![]; configs.len()];
+    for ((&c, s), job) in index.iter().zip(d3::run_jobs(&jobs).map_err(super::from_spheres)?).zip(&jobs) {
+        let samples = granular::observe::Scalars::read(&job.dir.join("samples.csv"))?;
+        let kept: Vec<f64> =
+            samples.iter().filter(|x| x.time >= equilibrate).map(|x| x.potential_energy / s.particles as f64).collect();
+        let height = kept.iter().sum::<f64>() / kept.len().max(1) as f64;
+        per[c].push((s.temperature, height, s.wall_seconds / time));
+    }
+    let measured: Vec<Measured> = per
+        .iter()
+        .map(|rows| Measured {
+            temperature: independent(&rows.iter().map(|r| r.0).collect::<Vec<_>>()),
+            order: independent(&rows.iter().map(|r| r.1).collect::<Vec<_>>()),
+            cost: rows.iter().map(|r| r.2).sum::<f64>() / rows.len() as f64,
+        })
+        .collect();
+    let heading = format!(
+        "# Work–precision of the approximations, spheres\n\nBed: examples/vibrated_bed_3d.toml (200 spheres, \
+         40 × 5 base, e = 0.57, aω = {speed}), {replicas} replicas per row, t = {time} (averages after \
+         {equilibrate}); the base's ω varied at fixed aω, the TC guard on the exact base at ω = 31.3. Errors are \
+         standard errors over replicas; Δ is the deviation from the row's reference in units of the combined \
+         standard error. Cost is wall seconds per unit of simulated time on one core.\n\n"
+    );
+    let (md, csv) = tables(&configs, &measured, heading, ["mean height", "height"]);
+    let write = |p: PathBuf, bytes: &[u8]| {
+        write_atomic(&p, bytes).map_err(|source| RunError::Write { path: p.clone(), source })
+    };
+    write(out.join("work_precision_spheres.md"), md.as_bytes())?;
+    write(out.join("work_precision_spheres.csv"), csv.as_bytes())?;
     print(md.trim_end());
     Ok(())
 }
