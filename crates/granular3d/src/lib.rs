@@ -31,3 +31,12 @@ pub mod scene;
 pub mod stats;
 #[path = "../../granular/src/types/mod.rs"]
 pub mod types;
+
+/// The theory's parameter mapping of the paper's box (`theory::mapping`), which the vibrated box derives its drive
+/// from in three dimensions too; the rest of the theory is two-dimensional.
+pub mod theory {
+    pub use super::mapping;
+}
+#[path = "../../granular/src/theory/mapping.rs"]
+#[doc(hidden)]
+pub mod mapping;

@@ -76,7 +76,7 @@ pub trait CollisionRule: dyn_clone::DynClone + std::fmt::Debug + Send + Sync {
 dyn_clone::clone_trait_object!(CollisionRule);
 
 /// q = ½, the moment-of-inertia factor of a uniform disc (serde default of `inertia`); a solid sphere's 2/5.
-fn uniform_disc() -> f64 {
+pub(crate) fn uniform_disc() -> f64 {
     if crate::types::math::DIM == 2 { 0.5 } else { 0.4 }
 }
 

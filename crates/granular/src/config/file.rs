@@ -19,7 +19,8 @@ impl Scene {
 
     /// The number of dimensions a scene file is written for, before it is parsed by the library of that dimension:
     /// the length of `domain.size` after the `--set` overrides (2: discs, `granular`; 3: spheres, `granular3d`),
-    /// or a `[scenario]`'s `dimensions` (default 2). Anything else is refused naming the key.
+    /// or a `[scenario]`'s `dimensions` (default 2; 3 when it has a `depth`, the vibrated box). Anything else is
+    /// refused naming the key.
     pub fn dimensions_of(path: &Path, overrides: &[String]) -> Result<usize, ConfigError> {
         let text =
             std::fs::read_to_string(path).map_err(|source| ConfigError::Io { path: path.to_path_buf(), source })?;
@@ -33,6 +34,8 @@ impl Scene {
             apply_override(&mut table, item)?;
         }
         let (key, count, shown) = match table.get("scenario").and_then(|s| s.as_table()) {
+            // A depth makes the vibrated box one of spheres.
+            Some(scenario) if scenario.contains_key("depth") && !scenario.contains_key("dimensions") => return Ok(3),
             Some(scenario) => match scenario.get("dimensions") {
                 None => return Ok(2),
                 Some(d) => ("scenario.dimensions", d.as_integer().and_then(|d| usize::try_from(d).ok()), d.to_string()),

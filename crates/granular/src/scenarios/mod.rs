@@ -12,8 +12,6 @@ mod crystal;
 mod equilibrium;
 #[cfg(not(feature = "dim3"))]
 mod thermal_strip;
-// The paper's box maps its parameters through theory::mapping, a 2D theory; the 3D bed is not written yet.
-#[cfg(not(feature = "dim3"))]
 mod vibrated_box;
 
 #[cfg(not(feature = "dim3"))]
@@ -24,7 +22,6 @@ pub use crystal::Crystal;
 pub use equilibrium::Equilibrium;
 #[cfg(not(feature = "dim3"))]
 pub use thermal_strip::ThermalStrip;
-#[cfg(not(feature = "dim3"))]
 pub use vibrated_box::{BoxRows, Derived, RoughBox, VibratedBox, WallVelocity};
 
 use crate::collision::CollisionRule;

@@ -3,12 +3,18 @@
 //! from the paper's definitions:
 //! N_discs = Nσ W, T_ref = π Nσ / (4ν°), e = √(1 − 2√2 ε/(π Nσ)), U₀ = √(ε T_ref), ω = (g/√T_ref)/ratio,
 //! and the base's velocity amplitude aω from U₀ by one of the readings of [`WallVelocity`] (σ = m = g = 1).
+//!
+//! Spheres (`depth` D, the granular3d library): the same box with a depth — x across (side walls at 0 and W),
+//! y the depth (periodic, or walls at 0 and D with `depth_walls`), z up — and N = Nσ W D spheres, Nσ per σ² of
+//! base. The drive (U₀, ω, a, e) is derived exactly as for discs from (Nσ, ε, ν°, frequency ratio), so a bed of
+//! any depth is driven as the paper's: ν° and T_ref are the 2D mapping's parameters, not the 3D bed's base
+//! volume fraction or temperature.
 
 use crate::boundary::{Base, Boundary, Drive, VibratingBase, Wall};
 use crate::collision::{CollisionRule, Constant, Rough, Tc};
 use crate::config::{Domain, Particles, Scenario, Scene, word_or_table};
 use crate::theory::mapping::{PAPER_NU0, PAPER_WIDTH, reference_temperature};
-use crate::types::math::Vector;
+use crate::types::math::{UP, Vector, ZERO};
 use crate::types::{ConfigError, check_positive, check_range};
 use serde::{Deserialize, Serialize};
 
@@ -157,6 +163,13 @@ pub struct VibratedBox {
     /// tangential restitution and inertia, and the base and side walls get the walls' tangential restitution.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rough: Option<RoughBox>,
+    /// Spheres: the box's depth D (y; a three-dimensional bed, N = Nσ W D). Refused for discs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub depth: Option<f64>,
+    /// Spheres: elastic walls at y = 0 and y = D (the side walls' restitution) in place of a periodic depth;
+    /// needed for D < 3 (a monolayer between plates).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub depth_walls: bool,
 }
 
 /// `scenario.cell_rows`: rows given outright, or chosen from the scene.
@@ -213,14 +226,9 @@ pub struct RoughBox {
     /// Tangential restitution of impacts on the base and the side walls (absent: smooth walls).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wall_tangential_restitution: Option<f64>,
-    /// Moment-of-inertia factor q, I = q m R² (default ½, a uniform disc).
-    #[serde(default = "half")]
+    /// Moment-of-inertia factor q, I = q m R² (default ½, a uniform disc; spheres 2/5, a solid sphere).
+    #[serde(default = "crate::collision::uniform_disc")]
     pub inertia: f64,
-}
-
-/// ½: a uniform disc's inertia factor.
-fn half() -> f64 {
-    0.5
 }
 
 impl Default for VibratedBox {
@@ -239,6 +247,8 @@ impl Default for VibratedBox {
             cell_size: None,
             cell_rows: None,
             rough: None,
+            depth: None,
+            depth_walls: false,
         }
     }
 }
@@ -287,6 +297,32 @@ impl VibratedBox {
         base.as_base_mut().ok_or_else(|| ConfigError::invalid("scenario.base.type", kind, "a registered base model"))
     }
 
+    /// The base's depth in σ: 1 for discs (a line of base), D for spheres; `depth` refused for discs and required
+    /// for spheres, naming the key.
+    fn base_depth(&self) -> Result<f64, ConfigError> {
+        match (crate::types::math::DIM, self.depth) {
+            (2, None) => Ok(1.0),
+            (2, Some(d)) => Err(ConfigError::invalid(
+                "scenario.depth",
+                d,
+                "no depth for discs: a depth makes the box one of spheres (granular3d)",
+            )),
+            (_, None) => Err(ConfigError::invalid("scenario.depth", "(none)", "the box's depth D for spheres")),
+            (_, Some(d)) => {
+                check_range("scenario.depth", d, 1.0, 1e6)?;
+                if !self.depth_walls && d < 3.0 {
+                    return Err(ConfigError::invalid(
+                        "scenario.depth",
+                        d,
+                        "at least 3 for a periodic depth (a periodic axis holds 3 diameters); set \
+                         scenario.depth_walls = true for plates at y = 0 and D",
+                    ));
+                }
+                Ok(d)
+            }
+        }
+    }
+
     /// The paper's mapping (Sunthar & Kumaran, section 2; see the module documentation).
     ///
     /// ```
@@ -317,7 +353,7 @@ impl VibratedBox {
         let u0 = (self.epsilon * t_ref).sqrt();
         let omega = 1.0 / (t_ref.sqrt() * self.frequency_ratio);
         let wall_speed = reading.speed_per_u0() * u0;
-        let discs = (self.n_sigma * self.width).round();
+        let discs = (self.n_sigma * self.width * self.base_depth()?).round();
         if discs < 1.0 || discs > crate::config::MAX_DISCS as f64 {
             return Err(ConfigError::invalid(
                 "scenario.width",
@@ -350,19 +386,49 @@ impl Scenario for VibratedBox {
         let mut base = self.driven_base()?;
         // Lowest base position: the grid starts there.
         let floor = self.base_of(&mut base)?.lowest(&d.drive());
-        let layer = (self.n_sigma * std::f64::consts::PI / (4.0 * 0.25)).max(2.0);
-        let w = self.width;
+        // The layer the discs start in holds them at area (volume) fraction ¼.
+        let per_particle = if UP == 1 { std::f64::consts::PI / 4.0 } else { std::f64::consts::PI / 6.0 };
+        let (w, depth) = (self.width, self.base_depth()?);
+        // Between plates less than 2σ apart the spheres lie side by side as discs do: the layer holds them at a
+        // quarter of its area seen from the front.
+        let thin = if UP == 2 && depth < 2.0 { self.n_sigma * depth * std::f64::consts::PI } else { 0.0 };
+        let layer = (self.n_sigma * per_particle / 0.25).max(thin).max(2.0);
         let bed_temperature = d.t_ref * d.reading.temperature_per_t_ref();
-        let cell = self.cell_size.unwrap_or((DISCS_PER_BASE_CELL * bed_temperature / self.n_sigma).sqrt().max(1.0));
+        // About DISCS_PER_BASE_CELL in a cell at the base, where the density is Nσ g/T per σ (per σ² for spheres).
+        let per_cell = DISCS_PER_BASE_CELL * bed_temperature / self.n_sigma;
+        let default_cell = if UP == 1 { per_cell.sqrt() } else { per_cell.cbrt() };
+        // A periodic depth holds at least three cells.
+        let most = if UP == 2 && !self.depth_walls { depth / 3.0 } else { f64::INFINITY };
+        let cell = self.cell_size.unwrap_or(default_cell.max(1.0).min(most));
+        if cell > most {
+            return Err(ConfigError::invalid(
+                "scenario.cell_size",
+                cell,
+                format!("at most a third of the periodic depth, {most}"),
+            ));
+        }
         check_positive("scenario.cell_size", cell)?;
         let rows = self.cell_rows.map(|rows| rows.rows(cell, bed_temperature, height));
-        let walls = |point: Vector, normal: Vector| Wall {
-            point,
-            normal,
-            restitution: self.wall_restitution,
-            tangential_restitution: self.rough.and_then(|r| r.wall_tangential_restitution),
-            ..Wall::default()
+        let walls = |point: Vector, normal: Vector| -> Box<dyn Boundary> {
+            Box::new(Wall {
+                point,
+                normal,
+                restitution: self.wall_restitution,
+                tangential_restitution: self.rough.and_then(|r| r.wall_tangential_restitution),
+                ..Wall::default()
+            })
         };
+        // A point and a unit vector along x (and y, for spheres), with `up` along the vertical.
+        let at = |x: f64, y: f64, up: f64| -> Vector {
+            let mut v = ZERO;
+            v[0] = x;
+            if UP == 2 {
+                v[1] = y;
+            }
+            v[UP] = up;
+            v
+        };
+        let periodic = if UP == 2 && !self.depth_walls { vec![crate::config::Axis::Y] } else { vec![] };
         let inner: Box<dyn CollisionRule> = match &self.rough {
             Some(r) => Box::new(Rough {
                 restitution: d.restitution,
@@ -383,23 +449,27 @@ impl Scenario for VibratedBox {
             *slot = Some(w);
         }
         let y0 = d.amplitude + 0.01;
+        let mut boundary = vec![base, walls(ZERO, at(1.0, 0.0, 0.0)), walls(at(w, 0.0, 0.0), at(-1.0, 0.0, 0.0))];
+        if self.depth_walls {
+            boundary.extend([walls(ZERO, at(0.0, 1.0, 0.0)), walls(at(0.0, depth, 0.0), at(0.0, -1.0, 0.0))]);
+        }
         Ok(Scene {
             domain: Domain {
-                size: [w, height],
-                origin: [0.0, floor],
-                gravity: [0.0, -1.0],
+                size: at(w, depth, height),
+                origin: at(0.0, 0.0, floor),
+                gravity: at(0.0, 0.0, -1.0),
+                periodic,
                 cell_size: Some(cell),
                 cell_rows: rows,
-                ..Domain::default()
             },
             particles: vec![Particles {
                 count: d.discs,
-                region: Some([[0.0, y0], [w, y0 + layer]]),
+                region: Some([at(0.0, 0.0, y0), at(w, depth, y0 + layer)]),
                 temperature: d.t_ref,
                 ..Particles::default()
             }],
             collision: Box::new(Tc { t_c: self.t_c, inner }),
-            boundary: vec![base, Box::new(walls([0.0, 0.0], [1.0, 0.0])), Box::new(walls([w, 0.0], [-1.0, 0.0]))],
+            boundary,
             ..Scene::default()
         })
     }

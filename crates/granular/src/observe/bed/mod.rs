@@ -473,8 +473,19 @@ impl Observer for BoxObservable {
         self.live.as_mut().expect("the driver sets observers up before use").sample(sim);
     }
 
-    fn summarise(&self, from: f64, _sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
-        let summary = self.report(from).summary;
+    fn summarise(&self, from: f64, sim: &dyn SimView) -> Vec<(String, serde_json::Value)> {
+        #[cfg_attr(not(feature = "dim3"), allow(unused_mut))]
+        let mut summary = self.report(from).summary;
+        // Spheres: the strip near the base spans the depth, and a sphere fills π/6 of its σ³ (the report counts a
+        // disc's π/4 of σ² per unit area).
+        #[cfg(feature = "dim3")]
+        {
+            let per_volume = (1.0 / 6.0) / (1.0 / 4.0) / sim.domain().length[1];
+            summary.strip_area_fraction_dense *= per_volume;
+            summary.strip_area_fraction_dilute *= per_volume;
+        }
+        #[cfg(not(feature = "dim3"))]
+        let _ = sim;
         vec![summary.entry()]
     }
 

@@ -1,0 +1,93 @@
+//! The paper's vibrated box with a depth: the `vibrated_box` scenario's scene of spheres, its energy balance, the
+//! box observer across the depth, plates for a monolayer, and the keys it refuses.
+//!
+//! Criteria, written before the runs: `depth = D` gives N = round(Nσ W D) spheres in a [W, D, H] box, periodic in
+//! y (or between plates at y = 0 and D with `depth_walls`), the base facing +z; the energy injected by the base
+//! less the dissipated is the change of kinetic plus potential energy to 10⁻⁹ of the energy that went through; no
+//! overlap or wall penetration beyond `OVERLAP_TOLERANCE`; the box observer's order parameter is finite and its
+//! dilute strip's volume fraction lies in (0, 0.74); a periodic depth below 3 and a depth for discs are refused
+//! naming `scenario.depth`.
+
+use granular3d::config::Scene;
+use granular3d::scene::AnySimulation;
+use granular3d::types::OVERLAP_TOLERANCE;
+
+/// A run with no progress output.
+struct Quiet;
+impl granular3d::driver::Progress for Quiet {}
+
+fn bed(extra: &str, time: f64) -> String {
+    format!(
+        "seed = 4\n[scenario]\ntype = \"vibrated_box\"\nn_sigma = 1.0\nepsilon = 0.75\nwidth = 104\n{extra}\n\
+         [run]\ntime = {time}\nequilibrate = 100.0\nsample_every = 1.0\n"
+    )
+}
+
+#[test]
+fn a_vibrated_box_with_depth_is_a_bed_of_spheres_that_balances_its_energy() {
+    let text = bed("depth = 5.0", 300.0);
+    assert_eq!(granular::config::Scene::dimensions_of_text(&text, "bed", &[]).unwrap(), 3);
+    let scene = Scene::parse(&text, "bed", &[]).unwrap();
+    assert_eq!(scene.particles[0].count, 520);
+    assert_eq!((scene.domain.size[0], scene.domain.size[1]), (104.0, 5.0));
+    assert_eq!(scene.domain.periodic_axes(), [false, true, false]);
+    let mut sim = AnySimulation::build(&scene).unwrap();
+    let energy = |s: &AnySimulation| s.view().kinetic_energy() + s.view().potential_energy();
+    let e0 = energy(&sim);
+    sim.run(300.0, u64::MAX);
+    let c = sim.view().counters().clone();
+    let injected: f64 = c.boundary_energy.iter().sum();
+    let residual = injected - c.dissipated - (energy(&sim) - e0);
+    let through = injected.abs() + c.dissipated;
+    let audit = sim.audit();
+    println!(
+        "{} pair collisions, {} impacts; residual {residual:.1e} of {through:.3}; overlap {:.1e}, penetration {:.1e}",
+        c.pair, c.boundary, audit.max_overlap, audit.max_penetration
+    );
+    assert!(c.pair > 10_000, "a driven bed ({} pairs)", c.pair);
+    assert!(residual.abs() <= 1e-9 * through, "residual {residual:e} of {through}");
+    assert!(audit.max_overlap <= OVERLAP_TOLERANCE && audit.max_penetration <= OVERLAP_TOLERANCE, "{audit:?}");
+}
+
+#[test]
+fn the_box_observer_reads_a_bed_with_depth_and_plates_hold_a_monolayer() {
+    let dir = std::env::temp_dir().join(format!("granular3d-bed-{}", std::process::id()));
+    for (extra, name) in [("depth = 5.0", "periodic"), ("depth = 1.2\ndepth_walls = true", "plates")] {
+        let scene = Scene::parse(&bed(extra, 300.0), name, &[]).unwrap();
+        let out = dir.join(name);
+        let run = granular3d::driver::Run {
+            scene: &scene,
+            out: &out,
+            scene_path: std::path::Path::new(name),
+            checkpointing: Default::default(),
+        };
+        let outcome = run.start(&mut Quiet).unwrap();
+        let summary = outcome.summary.unwrap();
+        let json = serde_json::to_value(&summary).unwrap();
+        let b = &json["observables"]["box"];
+        let order = b["order_parameter"]["mean"].as_f64().unwrap();
+        let strip = b["strip_area_fraction_dilute"].as_f64().unwrap();
+        println!(
+            "{name}: order parameter {order:.3}, dilute strip volume fraction {strip:.3}, {} spheres",
+            summary.particles
+        );
+        assert!(order.is_finite(), "{name}: order parameter {order}");
+        assert!(strip > 0.0 && strip < 0.74, "{name}: strip volume fraction {strip}");
+        assert!(summary.max_overlap <= OVERLAP_TOLERANCE && summary.max_penetration <= OVERLAP_TOLERANCE, "{name}");
+        assert!(summary.energy_balance.relative_residual.abs() <= 1e-9, "{name}: {:?}", summary.energy_balance);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_depth_the_box_cannot_hold_is_refused_naming_the_key() {
+    for extra in ["depth = 2.0", "depth = 0.5\ndepth_walls = true"] {
+        let err = Scene::parse(&bed(extra, 10.0), "bad", &[]).unwrap_err().to_string();
+        assert!(err.contains("scenario.depth"), "{extra}: {err}");
+    }
+    // The disc library refuses a depth (the application sends such a scene to the sphere library).
+    let err = granular::config::Scene::parse(&bed("depth = 5.0", 10.0), "discs", &[]).unwrap_err().to_string();
+    assert!(err.contains("scenario.depth"), "{err}");
+    let err = Scene::parse(&bed("", 10.0), "no depth", &[]).unwrap_err().to_string();
+    assert!(err.contains("scenario.depth"), "{err}");
+}
