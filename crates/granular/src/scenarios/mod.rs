@@ -7,7 +7,6 @@
 #[cfg(not(feature = "dim3"))]
 mod compartments;
 mod cooling;
-#[cfg(not(feature = "dim3"))]
 mod crystal;
 mod equilibrium;
 #[cfg(not(feature = "dim3"))]
@@ -17,7 +16,6 @@ mod vibrated_box;
 #[cfg(not(feature = "dim3"))]
 pub use compartments::Compartments;
 pub use cooling::Cooling;
-#[cfg(not(feature = "dim3"))]
 pub use crystal::Crystal;
 pub use equilibrium::Equilibrium;
 #[cfg(not(feature = "dim3"))]
