@@ -308,6 +308,9 @@ fn snapshots(input: &Path, out: &Path, options: &Options) -> Result<Vec<Snapshot
     files.iter().map(|p| read(p, options)).collect()
 }
 
+/// A boundary's clearance of a point of the picture's plane at a time.
+type Clearance = Box<dyn Fn([f64; 2], f64) -> f64>;
+
 /// The scene a picture is drawn with: its box in the picture's plane and each boundary's clearance there.
 struct Backdrop {
     /// The box's lower corner and sides, in the picture's plane.
@@ -315,7 +318,7 @@ struct Backdrop {
     size: [f64; 2],
     /// Each boundary's clearance of a point of the picture's plane at a time (spheres: on the plane through the
     /// slab's middle, or the box's, along the axis seen along).
-    clearance: Vec<Box<dyn Fn([f64; 2], f64) -> f64>>,
+    clearance: Vec<Clearance>,
 }
 
 /// The backdrop of the scene file `scene` (none without one), of the snapshots' dimension.
@@ -334,7 +337,7 @@ fn backdrop(scene: Option<&Path>, options: &Options, spheres: bool) -> Result<Op
             .drain(..)
             .map(|mut b| {
                 b.prepare(&domain);
-                Box::new(move |p: [f64; 2], t: f64| b.clearance(p, 0.0, t)) as Box<dyn Fn([f64; 2], f64) -> f64>
+                Box::new(move |p: [f64; 2], t: f64| b.clearance(p, 0.0, t)) as Clearance
             })
             .collect();
         return Ok(Some(Backdrop { origin: s.domain.origin, size: s.domain.size, clearance }));
@@ -354,7 +357,7 @@ fn backdrop(scene: Option<&Path>, options: &Options, spheres: bool) -> Result<Op
                 let mut q = [depth; 3];
                 (q[a], q[u]) = (p[0], p[1]);
                 b.clearance(q, 0.0, t)
-            }) as Box<dyn Fn([f64; 2], f64) -> f64>
+            }) as Clearance
         })
         .collect();
     let (o, l) = (s.domain.origin, s.domain.size);
