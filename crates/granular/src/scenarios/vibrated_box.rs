@@ -107,6 +107,17 @@ impl<'de> Deserialize<'de> for WallVelocity {
     }
 }
 
+/// A point or vector with `x` across, `y` along the depth (spheres only) and `up` along the vertical.
+fn at(x: f64, y: f64, up: f64) -> Vector {
+    let mut v = ZERO;
+    v[0] = x;
+    if UP == 2 {
+        v[1] = y;
+    }
+    v[UP] = up;
+    v
+}
+
 /// Discs a cell at the base holds with the default cell size (between the 1.5 and 3 that measured fastest in the
 /// benchmark boxes).
 const DISCS_PER_BASE_CELL: f64 = 2.0;
@@ -323,6 +334,24 @@ impl VibratedBox {
         }
     }
 
+    /// The base, the side walls at x = 0 and W, and for spheres between plates the walls at y = 0 and D.
+    fn boundaries(&self, base: Box<dyn Boundary>, w: f64, depth: f64) -> Vec<Box<dyn Boundary>> {
+        let walls = |point: Vector, normal: Vector| -> Box<dyn Boundary> {
+            Box::new(Wall {
+                point,
+                normal,
+                restitution: self.wall_restitution,
+                tangential_restitution: self.rough.and_then(|r| r.wall_tangential_restitution),
+                ..Wall::default()
+            })
+        };
+        let mut boundary = vec![base, walls(ZERO, at(1.0, 0.0, 0.0)), walls(at(w, 0.0, 0.0), at(-1.0, 0.0, 0.0))];
+        if self.depth_walls {
+            boundary.extend([walls(ZERO, at(0.0, 1.0, 0.0)), walls(at(0.0, depth, 0.0), at(0.0, -1.0, 0.0))]);
+        }
+        boundary
+    }
+
     /// The paper's mapping (Sunthar & Kumaran, section 2; see the module documentation).
     ///
     /// ```
@@ -409,25 +438,6 @@ impl Scenario for VibratedBox {
         }
         check_positive("scenario.cell_size", cell)?;
         let rows = self.cell_rows.map(|rows| rows.rows(cell, bed_temperature, height));
-        let walls = |point: Vector, normal: Vector| -> Box<dyn Boundary> {
-            Box::new(Wall {
-                point,
-                normal,
-                restitution: self.wall_restitution,
-                tangential_restitution: self.rough.and_then(|r| r.wall_tangential_restitution),
-                ..Wall::default()
-            })
-        };
-        // A point and a unit vector along x (and y, for spheres), with `up` along the vertical.
-        let at = |x: f64, y: f64, up: f64| -> Vector {
-            let mut v = ZERO;
-            v[0] = x;
-            if UP == 2 {
-                v[1] = y;
-            }
-            v[UP] = up;
-            v
-        };
         let periodic = if UP == 2 && !self.depth_walls { vec![crate::config::Axis::Y] } else { vec![] };
         let inner: Box<dyn CollisionRule> = match &self.rough {
             Some(r) => Box::new(Rough {
@@ -449,10 +459,7 @@ impl Scenario for VibratedBox {
             *slot = Some(w);
         }
         let y0 = d.amplitude + 0.01;
-        let mut boundary = vec![base, walls(ZERO, at(1.0, 0.0, 0.0)), walls(at(w, 0.0, 0.0), at(-1.0, 0.0, 0.0))];
-        if self.depth_walls {
-            boundary.extend([walls(ZERO, at(0.0, 1.0, 0.0)), walls(at(0.0, depth, 0.0), at(0.0, -1.0, 0.0))]);
-        }
+        let boundary = self.boundaries(base, w, depth);
         Ok(Scene {
             domain: Domain {
                 size: at(w, depth, height),
