@@ -206,6 +206,15 @@ fn sphere_configs() -> Vec<Config> {
     v
 }
 
+/// The registered base `kind` facing +z (its default), driven at amplitude `a` and frequency `omega`.
+fn sphere_base(kind: &str, a: f64, omega: f64) -> Result<Box<dyn granular3d::boundary::Boundary>, RunError> {
+    let mut base =
+        granular3d::boundary::base_named("work-precision base", kind).map_err(|e| super::from_spheres(e.into()))?;
+    let drive = granular3d::boundary::Drive { amplitude: a, omega, temperature: (a * omega).powi(2) };
+    base.as_base_mut().expect("base_named gives a base").take_drive(&drive);
+    Ok(base)
+}
+
 /// The work–precision report for spheres: the 3D bed on each base and across t_c, the bed's temperature and the
 /// mean height of its spheres (potential energy per sphere, g = 1) against each group's reference, in
 /// `work_precision_spheres.md` and `.csv`.
@@ -214,27 +223,24 @@ pub fn work_precision_spheres(out: &Path, quick: bool, print: Print) -> Result<(
     let (time, equilibrate, replicas) = if quick { (300.0, 100.0, 2) } else { (4000.0, 400.0, 8) };
     let configs = sphere_configs();
     let speed = 0.125 * 31.3;
+    let bed = granular3d::config::Scene::parse(BED_3D, "examples/vibrated_bed_3d.toml", &[])
+        .map_err(|e| super::from_spheres(e.into()))?;
     let mut jobs = vec![];
     for (c, cfg) in configs.iter().enumerate() {
         for r in 0..replicas {
-            let mut set = vec![
-                format!("seed={}", 1000 + r),
-                format!("boundary.0.type={}", cfg.base),
-                format!("boundary.0.omega={}", cfg.ratio),
-                format!("boundary.0.amplitude={}", speed / cfg.ratio),
-                format!("run.time={time}"),
-                format!("run.equilibrate={equilibrate}"),
-                "run.sample_every=1.0".into(),
-                "run.snapshot_every=1e9".into(),
-            ];
+            let mut scene = bed.clone();
+            scene.seed = 1000 + r as u64;
+            scene.run = granular3d::config::Run {
+                time: Some(time),
+                equilibrate,
+                sample_every: Some(1.0),
+                ..granular3d::config::Run::default()
+            };
+            scene.boundary[0] = sphere_base(cfg.base, speed / cfg.ratio, cfg.ratio)?;
             if cfg.t_c > 0.0 {
-                set.push(format!(
-                    "collision={{ type = \"tc\", t_c = {:e}, inner = {{ type = \"constant\", restitution = 0.57 }} }}",
-                    cfg.t_c
-                ));
+                let inner = Box::new(granular3d::collision::Constant { restitution: 0.57 });
+                scene.collision = Box::new(granular3d::collision::Tc { t_c: cfg.t_c, inner });
             }
-            let scene = granular3d::config::Scene::parse(BED_3D, "examples/vibrated_bed_3d.toml", &set)
-                .map_err(|e| super::from_spheres(e.into()))?;
             jobs.push((
                 c,
                 d3::Job {
