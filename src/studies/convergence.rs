@@ -26,8 +26,7 @@ const MIN_SAMPLES: usize = 64;
 /// One observable: its name and its per-sample (or per-interval) series.
 type Observable = (&'static str, Vec<f64>);
 
-/// The observables of a run's samples; Z (with `pressure`) with the virial divided by the `dimensions` (the disc
-/// library's series divides by 2).
+/// The observables of a run's samples (of discs or spheres: `dimensions`); Z with `pressure`.
 fn observables(samples: &[Sample], n: usize, pressure: bool, dimensions: usize) -> Vec<Observable> {
     let n_f = n.max(1) as f64;
     let mut out = vec![
@@ -36,10 +35,7 @@ fn observables(samples: &[Sample], n: usize, pressure: bool, dimensions: usize) 
         ("sonine_a2", samples.iter().map(|s| s.sonine_a2).collect()),
     ];
     if pressure {
-        let mut z = observe::compressibility_series(samples, n);
-        if dimensions == 3 {
-            z.iter_mut().for_each(|z| *z = 1.0 + (*z - 1.0) * 2.0 / 3.0);
-        }
+        let mut z = observe::compressibility_series_in(samples, n, dimensions);
         z.insert(0, f64::NAN);
         out.push(("compressibility", z));
     }

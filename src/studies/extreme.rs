@@ -17,7 +17,7 @@
 
 use granular::config::{Scene, SceneTable, from_text};
 use granular::driver::{Checkpointing, Job, JobOutcome, RunError, Summary};
-use granular::observe::{Sample, Scalars, compressibility_series};
+use granular::observe::{Sample, Scalars, compressibility_series_in};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -384,8 +384,7 @@ fn sphere_summary(dir: &Path) -> Result<Summary, RunError> {
 }
 
 /// The invariants of a stage that ran to its end, and the case's check.
-fn judge_stage(job: &Stage, s: &Summary, case: &Case, t: &mut Tally) -> Result<(), RunError> {
-    let run = job;
+fn judge_stage(stage: &Stage, s: &Summary, case: &Case, t: &mut Tally) -> Result<(), RunError> {
     t.events += s.events.total;
     t.sim_time = s.sim_time;
     let audits = s.audits.unwrap_or_default();
@@ -401,12 +400,12 @@ fn judge_stage(job: &Stage, s: &Summary, case: &Case, t: &mut Tally) -> Result<(
     if audits.stalled_intervals > 0 {
         t.failure.push(format!("time did not advance over {} sampling interval(s)", audits.stalled_intervals));
     }
-    let reached = run.time.is_some_and(|end| s.sim_time >= end) || run.events.is_some_and(|n| s.events.total >= n);
-    t.dimensions = job.dimensions;
+    let reached = stage.time.is_some_and(|end| s.sim_time >= end) || stage.events.is_some_and(|n| s.events.total >= n);
+    t.dimensions = stage.dimensions;
     if !reached {
         t.failure.push(format!("no events left at t = {}", s.sim_time));
     }
-    let samples = Scalars::read(&job.dir.join("samples.csv"))?;
+    let samples = Scalars::read(&stage.dir.join("samples.csv"))?;
     t.detail.push(format!("{} pair, {} boundary, {} cell events", s.events.pair, s.events.boundary, s.events.cell));
     match &case.check {
         Some(Check::ComesToRest { fraction }) => {
@@ -417,7 +416,7 @@ fn judge_stage(job: &Stage, s: &Summary, case: &Case, t: &mut Tally) -> Result<(
             }
         }
         Some(Check::FreeVolume { .. }) => {
-            t.pressures.push((job.fraction, compressibility(&samples, s.particles, job.dimensions)));
+            t.pressures.push((stage.fraction, compressibility(&samples, s.particles, stage.dimensions)));
         }
         Some(Check::Bounces { boundary, period, height, speed }) => {
             let until = s.sim_time;
@@ -441,14 +440,13 @@ fn judge_stage(job: &Stage, s: &Summary, case: &Case, t: &mut Tally) -> Result<(
     Ok(())
 }
 
-/// Z over the last three quarters of the samples ([`compressibility_series`] of that one interval).
-/// Z in `dimensions` (the disc library's series divides the virial by 2; spheres' by 3).
+/// Z over the last three quarters of the samples ([`compressibility_series_in`] of that one interval).
+/// Z in `dimensions` (2: discs, 3: spheres).
 fn compressibility(samples: &[Sample], n: usize, dimensions: usize) -> f64 {
     let (Some(first), Some(last)) = (samples.get((samples.len().saturating_sub(1)) / 4), samples.last()) else {
         return f64::NAN;
     };
-    let z = compressibility_series(&[*first, *last], n).first().copied().unwrap_or(f64::NAN);
-    if dimensions == 2 { z } else { 1.0 + (z - 1.0) * 2.0 / dimensions as f64 }
+    compressibility_series_in(&[*first, *last], n, dimensions).first().copied().unwrap_or(f64::NAN)
 }
 
 /// Free-volume (cell) theory of the close-packed crystal, Z = 1/(1 − (φ/φ_cp)^{1/d}): triangular discs

@@ -29,9 +29,21 @@ struct Config {
 
 struct Measured {
     temperature: Estimate,
-    order: Estimate,
+    /// The observable beside the temperature: the order parameter (the paper's box), the mean height (spheres).
+    second: Estimate,
     /// Wall seconds per unit of simulated time, mean over replicas.
     cost: f64,
+}
+
+/// Each configuration's replicas (temperature, second observable, wall seconds per unit time) as estimates.
+fn measure(per: &[Vec<(f64, f64, f64)>]) -> Vec<Measured> {
+    per.iter()
+        .map(|rows| Measured {
+            temperature: independent(&rows.iter().map(|r| r.0).collect::<Vec<_>>()),
+            second: independent(&rows.iter().map(|r| r.1).collect::<Vec<_>>()),
+            cost: rows.iter().map(|r| r.2).sum::<f64>() / rows.len() as f64,
+        })
+        .collect()
 }
 
 fn configs() -> Vec<Config> {
@@ -91,7 +103,7 @@ fn tables(configs: &[Config], measured: &[Measured], heading: String, second: [&
             (d, d / a.stderr.hypot(b.stderr))
         };
         let (dt, st) = dev(&m.temperature, &r.temperature);
-        let (dor, so) = dev(&m.order, &r.order);
+        let (dor, so) = dev(&m.second, &r.second);
         let same = k == reference;
         let _ = writeln!(
             md,
@@ -101,8 +113,8 @@ fn tables(configs: &[Config], measured: &[Measured], heading: String, second: [&
             m.temperature.mean,
             m.temperature.stderr,
             if same { "—".into() } else { format!("{dt:+.3} ({st:+.1})") },
-            m.order.mean,
-            m.order.stderr,
+            m.second.mean,
+            m.second.stderr,
             if same { "—".into() } else { format!("{dor:+.3} ({so:+.1})") },
             m.cost
         );
@@ -114,8 +126,8 @@ fn tables(configs: &[Config], measured: &[Measured], heading: String, second: [&
             configs[reference].label,
             m.temperature.mean,
             m.temperature.stderr,
-            m.order.mean,
-            m.order.stderr,
+            m.second.mean,
+            m.second.stderr,
             dt,
             st,
             dor,
@@ -160,14 +172,7 @@ pub fn work_precision(out: &Path, quick: bool, print: Print) -> Result<(), RunEr
         let order = s.box_results().map_or(f64::NAN, |b| b.order_parameter.mean);
         per[c].push((s.temperature, order, s.wall_seconds / time));
     }
-    let measured: Vec<Measured> = per
-        .iter()
-        .map(|rows| Measured {
-            temperature: independent(&rows.iter().map(|r| r.0).collect::<Vec<_>>()),
-            order: independent(&rows.iter().map(|r| r.1).collect::<Vec<_>>()),
-            cost: rows.iter().map(|r| r.2).sum::<f64>() / rows.len() as f64,
-        })
-        .collect();
+    let measured = measure(&per);
     let (mut md, csv) =
         tables(&configs, &measured, box_heading(replicas, time, equilibrate), ["order parameter", "order"]);
     md.push_str(
@@ -263,14 +268,7 @@ pub fn work_precision_spheres(out: &Path, quick: bool, print: Print) -> Result<(
         let height = kept.iter().sum::<f64>() / kept.len().max(1) as f64;
         per[c].push((s.temperature, height, s.wall_seconds / time));
     }
-    let measured: Vec<Measured> = per
-        .iter()
-        .map(|rows| Measured {
-            temperature: independent(&rows.iter().map(|r| r.0).collect::<Vec<_>>()),
-            order: independent(&rows.iter().map(|r| r.1).collect::<Vec<_>>()),
-            cost: rows.iter().map(|r| r.2).sum::<f64>() / rows.len() as f64,
-        })
-        .collect();
+    let measured = measure(&per);
     let heading = format!(
         "# Work–precision of the approximations, spheres\n\nBed: examples/vibrated_bed_3d.toml (200 spheres, \
          40 × 5 base, e = 0.57, aω = {speed}), {replicas} replicas per row, t = {time} (averages after \

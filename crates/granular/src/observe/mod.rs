@@ -157,12 +157,17 @@ pub fn sample(sim: &dyn SimView) -> Sample {
 /// Compressibility factor Z = PA/(NT) from the collision virial between consecutive samples,
 /// Z = 1 + Σ rᵢⱼ·Δpᵢ / (d N T Δt) (d = 2 for discs, 3 for spheres), one value per interval.
 pub fn compressibility_series(samples: &[Sample], n: usize) -> Vec<f64> {
+    compressibility_series_in(samples, n, DIM)
+}
+
+/// [`compressibility_series`] in `dimensions` (a study that reads a run of the other library's samples.csv).
+pub fn compressibility_series_in(samples: &[Sample], n: usize, dimensions: usize) -> Vec<f64> {
     samples
         .windows(2)
         .filter(|w| w[1].time > w[0].time)
         .map(|w| {
             let t = 0.5 * (w[0].temperature + w[1].temperature);
-            1.0 + (w[1].virial - w[0].virial) / (DIM as f64 * n as f64 * t * (w[1].time - w[0].time))
+            1.0 + (w[1].virial - w[0].virial) / (dimensions as f64 * n as f64 * t * (w[1].time - w[0].time))
         })
         .collect()
 }
