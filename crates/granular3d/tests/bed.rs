@@ -91,3 +91,34 @@ fn a_depth_the_box_cannot_hold_is_refused_naming_the_key() {
     let err = Scene::parse(&bed("", 10.0), "no depth", &[]).unwrap_err().to_string();
     assert!(err.contains("scenario.depth"), "{err}");
 }
+
+#[test]
+fn the_box_observers_pair_distribution_takes_the_nearest_image_across_a_periodic_depth() {
+    // Criterion (before the run): 200 spheres crowded into the left quarter of a W = 40, D = 3 bed (a dense region
+    // there), in pairs 0.3 apart across the periodic boundary in y (y = 0.15 and 2.85), the rest of the strip
+    // empty of close pairs. With the period set, the dense g(r) has pairs in the bin at r = 0.3 (r < σ: only the
+    // nearest image puts them there); without it, none (they sit at 2.7).
+    use granular3d::observe::bed::BoxObserver;
+    let states: Vec<([f64; 3], [f64; 3])> = (0..200)
+        .map(|k| {
+            let (pair, side) = (k / 2, k % 2);
+            let x = 0.5 + 1.9 * (pair % 5) as f64;
+            let z = 0.6 + 1.9 * ((pair / 5) % 2) as f64;
+            let y = if side == 0 { 0.15 } else { 2.85 };
+            ([x + 0.01 * (pair / 10) as f64, y, z], [1.0, 0.0, 0.0])
+        })
+        .collect();
+    let near_bin = |period: Option<f64>| {
+        let mut obs = BoxObserver::new(40.0, 200, 0.0, vec![]).with_periodic_depth(period);
+        for k in 0..4 {
+            obs.record(k as f64, &states, 0);
+        }
+        let table = obs.report(0.0).pair;
+        let b = table.r.iter().position(|&r| (r - 0.3).abs() < 0.03).expect("a bin near 0.3");
+        table.g_dense[b]
+    };
+    let (wrapped, plain) = (near_bin(Some(3.0)), near_bin(None));
+    println!("dense g at r = 0.3: nearest image {wrapped}, plain difference {plain}");
+    assert!(wrapped.is_finite() && wrapped > 0.0, "{wrapped}");
+    assert!(plain.is_nan() || plain == 0.0, "{plain}");
+}

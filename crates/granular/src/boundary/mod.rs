@@ -8,15 +8,17 @@ use crate::types::{DiscState, DomainInfo, Hit};
 
 mod bases;
 mod drive;
-// parry2d's shapes; the 3D shapes (parry3d's half-space, cuboid, ball, cylinder, mesh) are not written yet.
-#[cfg(not(feature = "dim3"))]
+// parry's shapes (the half-space is `wall`).
 mod shapes;
 mod wall;
 
 pub use bases::{SawtoothBase, StochasticBase, ThermalBase, VibratingBase, VibratingBaseSmallAmplitude, Weighting};
 pub use drive::{Base, Drive, advance_phase, base_named, check_given, deserialize_base, fill, is_unset, unset};
+pub use shapes::{BallWall, CuboidWall, Rotation, Side};
+#[cfg(feature = "dim3")]
+pub use shapes::{CapsuleWall, CylinderWall, MeshWall};
 #[cfg(not(feature = "dim3"))]
-pub use shapes::{BallWall, CompoundWall, CuboidWall, Part, PolylineWall, SegmentWall, Side};
+pub use shapes::{CompoundWall, Part, PolylineWall, SegmentWall};
 pub use wall::{SideKey, Wall};
 
 use crate::types::{ConfigError, SimRng};

@@ -125,8 +125,11 @@ impl Scene {
     }
 
     fn from_table(table: toml::Table, header: String, origin: &str) -> Result<Scene, ConfigError> {
-        let mut scene: Scene = Scene::deserialize(toml::Value::Table(table))
-            .map_err(|e| ConfigError::Parse { path: origin.into(), message: e.to_string() })?;
+        let boundaries = table.get("boundary").cloned();
+        let mut scene: Scene = Scene::deserialize(toml::Value::Table(table)).map_err(|e| ConfigError::Parse {
+            path: origin.into(),
+            message: locate_in_boundaries(boundaries.as_ref(), e.to_string()),
+        })?;
         scene.header = header;
         scene.validate()?;
         Ok(scene)
@@ -140,6 +143,34 @@ impl Scene {
     /// The resolved scene as TOML (a valid input), after the scenario's derived values as comments.
     pub fn to_toml(&self) -> String {
         format!("{}{}", self.header, toml::to_string(self).expect("a scene always serialises"))
+    }
+}
+
+/// A boundary's error as its key: a boundary's fields are read through its registered type, which loses the path, so
+/// the entry that fails alone is found again, and within it the one numeric array of the length the message names
+/// (a vector of the wrong dimension) — `boundary[k].key: message`, or `boundary[k]: message`.
+fn locate_in_boundaries(boundaries: Option<&toml::Value>, message: String) -> String {
+    let Some(entries) = boundaries.and_then(toml::Value::as_array) else { return message };
+    let Some((k, entry)) = entries
+        .iter()
+        .enumerate()
+        .find(|(_, entry)| Box::<dyn crate::boundary::Boundary>::deserialize((*entry).clone()).is_err())
+    else {
+        return message;
+    };
+    let length = message.split("invalid length ").nth(1).and_then(|rest| rest.split(',').next()?.parse::<usize>().ok());
+    let keys: Vec<&String> = entry.as_table().map_or(vec![], |t| {
+        t.iter()
+            .filter(|(_, v)| {
+                v.as_array()
+                    .is_some_and(|a| Some(a.len()) == length && a.iter().all(|x| x.is_float() || x.is_integer()))
+            })
+            .map(|(key, _)| key)
+            .collect()
+    });
+    match keys.as_slice() {
+        [key] => format!("boundary[{k}].{key}: {message}"),
+        _ => format!("boundary[{k}]: {message}"),
     }
 }
 

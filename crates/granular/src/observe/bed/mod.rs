@@ -82,6 +82,9 @@ pub struct BoxObserver {
     /// The strip at the previous g(r) sample, sorted by x: the uncorrelated reference.
     gr_previous: Vec<Vector>,
     wall_hits: Vec<(f64, u64)>,
+    /// Spheres: the period of a periodic depth (y), across which g(r) takes the nearest image; `None` for discs
+    /// and between plates. Not saved: set up from the domain before a checkpoint's state is loaded.
+    depth_period: Option<f64>,
 }
 
 /// One sample's scalars: its row of `series.csv` and the fraction of columns that are dense.
@@ -148,6 +151,7 @@ impl From<SavedObserver> for BoxObserver {
             blocks: s.blocks,
             gr_previous: s.gr_previous,
             wall_hits: s.wall_hits,
+            depth_period: None,
         }
     }
 }
@@ -289,7 +293,25 @@ impl BoxObserver {
             blocks: vec![],
             gr_previous: vec![],
             wall_hits: vec![],
+            depth_period: None,
         }
+    }
+
+    /// g(r) of spheres across a periodic depth of `period`: pairs at their nearest image in y.
+    pub fn with_periodic_depth(mut self, period: Option<f64>) -> Self {
+        self.depth_period = period;
+        self
+    }
+
+    /// The pair's separation: along a periodic depth the nearest image (spheres), else the plain difference.
+    fn separation(&self, p: Vector, q: Vector) -> f64 {
+        let mut d = sub(q, p);
+        if let Some(period) = self.depth_period {
+            for c in &mut d[1..UP] {
+                *c -= period * (*c / period).round();
+            }
+        }
+        norm(d)
     }
 
     fn bin_of(&self, x: f64) -> usize {
@@ -415,7 +437,7 @@ impl BoxObserver {
                         if q[0] - p[0] >= GR_MAX {
                             break;
                         }
-                        let r = norm(sub(*q, *p));
+                        let r = self.separation(*p, *q);
                         if r < GR_MAX {
                             self.blocks[block_index].gr_counts[k][(r / dr) as usize] += 1.0 / pairs;
                         }
@@ -428,7 +450,7 @@ impl BoxObserver {
                         if q[0] - p[0] >= GR_MAX {
                             break;
                         }
-                        let r = norm(sub(*q, *p));
+                        let r = self.separation(*p, *q);
                         if r < GR_MAX {
                             self.blocks[block_index].gr_norm[k][(r / dr) as usize] += 1.0 / cross;
                         }
@@ -465,7 +487,9 @@ impl BoxObservable {
 impl Observer for BoxObservable {
     fn setup(&mut self, sim: &dyn SimView) {
         let side = super::side_walls(sim.boundaries()).concat();
-        self.live = Some(BoxObserver::new(sim.domain().length[0], sim.len(), 0.0, side));
+        let domain = sim.domain();
+        let depth = (DIM == 3 && domain.periodic[1]).then(|| domain.length[1]);
+        self.live = Some(BoxObserver::new(domain.length[0], sim.len(), 0.0, side).with_periodic_depth(depth));
     }
 
     fn sample(&mut self, sim: &dyn SimView) {
@@ -508,7 +532,8 @@ impl Observer for BoxObservable {
     fn load_state(&mut self, state: &[u8]) -> Result<(), ReadError> {
         let (live, rest): (Option<BoxObserver>, &[u8]) =
             postcard::take_from_bytes(state).map_err(|e| ReadError::State(e.to_string()))?;
-        self.live = live;
+        let depth = self.live.as_ref().and_then(|o| o.depth_period);
+        self.live = live.map(|o| o.with_periodic_depth(depth));
         if !rest.is_empty() {
             let components: Vec<Vec<f64>> = load_postcard(rest)?;
             for (block, sums) in self.live.iter_mut().flat_map(|o| o.blocks.iter_mut()).zip(components) {
