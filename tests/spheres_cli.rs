@@ -235,3 +235,49 @@ fn work_precision_of_spheres_compares_every_approximation_with_its_reference() {
     }
     assert!(std::fs::read_to_string(dir.join("work_precision_spheres.md")).unwrap().contains("| exact at ω = 31.3 |"));
 }
+
+#[test]
+fn the_depth_study_writes_a_row_per_depth_resumes_and_refuses_bad_flags() {
+    // Criteria (before the run): on the paper's point in W = 26 (--quick times), one depth D = 1.2: depth.csv has
+    // the study's columns and one row, plates (below 3σ), round(Nσ W D) = 31 spheres, a finite temperature and
+    // dense fractions in [0, 1]; a second identical command reads its runs back and writes the same file; a depth
+    // below 1, one replica, and a scene that already has a depth exit 2 naming the flag or key.
+    let dir = scratch("depth");
+    let paper = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/paper.toml").display().to_string();
+    let out = dir.join("depth");
+    let args = ["depth", &paper, "--quick", "--depths", "1.2", "--width", "26", "--out", out.to_str().unwrap()];
+    let o = granular(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("depth.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(lines[0].starts_with("depth,plates,particles,temperature,"), "{csv}");
+    assert_eq!(lines.len(), 2, "{csv}");
+    let row: Vec<&str> = lines[1].split(',').collect();
+    assert_eq!((row[0], row[1], row[2]), ("1.2", "true", "31"), "{csv}");
+    let value = |k: usize| row[k].parse::<f64>().unwrap();
+    assert!(value(3).is_finite() && value(3) > 0.0, "{csv}");
+    assert!((0.0..=1.0).contains(&value(5)) && (0.0..=1.0).contains(&value(7)), "{csv}");
+    assert!(out.join("depth.svg").exists() && out.join("depth.md").exists());
+    let again = granular(&args);
+    assert!(again.status.success());
+    assert_eq!(std::fs::read_to_string(out.join("depth.csv")).unwrap(), csv, "the runs are read back");
+    let deep = dir.join("deep.toml");
+    std::fs::write(
+        &deep,
+        "[scenario]\ntype = \"vibrated_box\"\nn_sigma = 1.0\nepsilon = 0.75\nwidth = 52\ndepth = 5.0\n[run]\ntime = 1.0\n",
+    )
+    .unwrap();
+    let bad_out = dir.join("bad");
+    for (flags, key) in [
+        (vec!["depth", &paper, "--depths", "0.5"], "--depths"),
+        (vec!["depth", &paper, "--replicas", "1"], "--replicas"),
+        (vec!["depth", deep.to_str().unwrap()], "scenario.depth"),
+    ] {
+        let mut flags = flags.clone();
+        flags.extend(["--out", bad_out.to_str().unwrap()]);
+        let o = granular(&flags);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flags:?}: {err}");
+        assert!(err.contains(key), "{flags:?} names {key}: {err}");
+    }
+}

@@ -1,5 +1,6 @@
 //! The `granular` command line.
 
+mod depth;
 mod figures;
 mod run;
 mod stress;
@@ -268,6 +269,10 @@ enum Command {
         #[command(flatten)]
         figures: Figures,
     },
+    /// The paper's bed with a depth D (spheres; plates below 3σ, periodic from it): at each D the separation
+    /// verdict at width W against the uniform bed and d ln P / d ln N at the scene's Nσ; depth.csv, .svg and .md.
+    /// Resumable like `reproduce`.
+    Depth(depth::DepthArgs),
     /// Run one scene with each base model (independent replicas in parallel) and tabulate temperature, order
     /// parameter, energy injected per boundary impact, events/s and wall time, with error bars.
     CompareBases {
@@ -551,6 +556,7 @@ pub fn main() -> i32 {
                 hysteresis::hysteresis(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
             })
         }),
+        Command::Depth(args) => args.run(),
         Command::WidthThreshold { scene, quick, epsilon, widths, replicas, out, set, figures } => {
             figures.around(&out, || {
                 lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {

@@ -145,7 +145,7 @@ fn jobs(reference: &VibratedBox, plan: &Plan, out: &Path, prefix: &str) -> Resul
 }
 
 /// The curve from its runs' summaries (in the order [`jobs`] lists them), with the log-slope at every point.
-fn curve(summaries: &[Summary], reference: &VibratedBox, plan: &Plan) -> Result<LateralEos, RunError> {
+pub(super) fn curve(summaries: &[Summary], reference: &VibratedBox, plan: &Plan) -> Result<LateralEos, RunError> {
     let mut points = vec![];
     for (k, &n) in plan.n_sigma.iter().rev().enumerate() {
         let runs = &summaries[k * plan.replicas..(k + 1) * plan.replicas];

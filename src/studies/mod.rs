@@ -8,6 +8,7 @@ pub mod bench;
 pub mod compare;
 pub mod compare_rough;
 pub mod convergence;
+pub mod depth;
 pub mod extreme;
 pub mod heated_strip;
 pub mod hysteresis;

@@ -151,7 +151,7 @@ fn jobs(reference: &VibratedBox, plan: &Plan, out: &Path) -> Result<Vec<Job>, Ru
 
 /// One point from its runs; the Ornstein–Zernike fit is redone from each run's `structure_factor.csv`, so a
 /// continued study applies the current fit to runs written before it.
-fn point(epsilon: f64, width: f64, runs: &[Summary], dirs: &[PathBuf]) -> Result<Point, RunError> {
+pub(super) fn point(epsilon: f64, width: f64, runs: &[Summary], dirs: &[PathBuf]) -> Result<Point, RunError> {
     let mut boxes: Vec<BoxSummary> = runs
         .iter()
         .map(|s| s.box_results())

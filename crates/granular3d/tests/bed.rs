@@ -6,7 +6,9 @@
 //! less the dissipated is the change of kinetic plus potential energy to 10⁻⁹ of the energy that went through; no
 //! overlap or wall penetration beyond `OVERLAP_TOLERANCE`; the box observer's order parameter is finite and its
 //! dilute strip's volume fraction lies in (0, 0.74); a periodic depth below 3 and a depth for discs are refused
-//! naming `scenario.depth`.
+//! naming `scenario.depth`. Changed later, when the start layer of a bed 3σ deep or more was made taller (random
+//! placement jammed at W = 156, D = 5): a 200-unit run of the uniform bed need not have a dilute column (the new
+//! start's had none), so the strip criterion applies to each region the observer found, at least one over the two beds.
 
 use granular3d::config::Scene;
 use granular3d::scene::AnySimulation;
@@ -52,6 +54,7 @@ fn a_vibrated_box_with_depth_is_a_bed_of_spheres_that_balances_its_energy() {
 #[test]
 fn the_box_observer_reads_a_bed_with_depth_and_plates_hold_a_monolayer() {
     let dir = std::env::temp_dir().join(format!("granular3d-bed-{}", std::process::id()));
+    let mut found = 0;
     for (extra, name) in [("depth = 5.0", "periodic"), ("depth = 1.2\ndepth_walls = true", "plates")] {
         let scene = Scene::parse(&bed(extra, 300.0), name, &[]).unwrap();
         let out = dir.join(name);
@@ -66,16 +69,22 @@ fn the_box_observer_reads_a_bed_with_depth_and_plates_hold_a_monolayer() {
         let json = serde_json::to_value(&summary).unwrap();
         let b = &json["observables"]["box"];
         let order = b["order_parameter"]["mean"].as_f64().unwrap();
-        let strip = b["strip_area_fraction_dilute"].as_f64().unwrap();
+        // The strips of the regions found (null where the observer found no column of that region).
+        let strips: Vec<f64> =
+            ["dense", "dilute"].iter().filter_map(|r| b[format!("strip_area_fraction_{r}")].as_f64()).collect();
         println!(
-            "{name}: order parameter {order:.3}, dilute strip volume fraction {strip:.3}, {} spheres",
+            "{name}: order parameter {order:.3}, strip volume fractions {strips:.3?} (dense, dilute found), {} spheres",
             summary.particles
         );
         assert!(order.is_finite(), "{name}: order parameter {order}");
-        assert!(strip > 0.0 && strip < 0.74, "{name}: strip volume fraction {strip}");
+        found += strips.len();
+        for strip in strips {
+            assert!(strip > 0.0 && strip < 0.74, "{name}: strip volume fraction {strip}");
+        }
         assert!(summary.max_overlap <= OVERLAP_TOLERANCE && summary.max_penetration <= OVERLAP_TOLERANCE, "{name}");
         assert!(summary.energy_balance.relative_residual.abs() <= 1e-9, "{name}: {:?}", summary.energy_balance);
     }
+    assert!(found > 0, "the observer found a dense or a dilute region in one of the beds");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -121,4 +130,95 @@ fn the_box_observers_pair_distribution_takes_the_nearest_image_across_a_periodic
     println!("dense g at r = 0.3: nearest image {wrapped}, plain difference {plain}");
     assert!(wrapped.is_finite() && wrapped > 0.0, "{wrapped}");
     assert!(plain.is_nan() || plain == 0.0, "{plain}");
+}
+
+/// Per block of 200 time units (10 blocks after 200 of equilibration, a sample every unit): the bed's horizontal
+/// and vertical temperatures m⟨v_x²⟩, m⟨v_up²⟩ and its height profile (the fraction of the particles per 1σ of
+/// height, 0 to 24σ above the base's mean plane).
+fn bed_blocks(view: &mut dyn FnMut(f64) -> Vec<(f64, f64, f64, f64)>) -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
+    let (mut tx, mut tz, mut profile) = (vec![], vec![], vec![]);
+    for block in 0..10 {
+        let (mut sx, mut sz, mut count, mut bins) = (0.0, 0.0, 0.0, vec![0.0; 24]);
+        for k in 1..=200 {
+            let states = view(200.0 + 200.0 * block as f64 + k as f64);
+            for &(vx, vz, z, m) in &states {
+                sx += m * vx * vx;
+                sz += m * vz * vz;
+                if (0.0..24.0).contains(&z) {
+                    bins[z as usize] += 1.0 / states.len() as f64;
+                }
+            }
+            count += states.len() as f64;
+        }
+        tx.push(sx / count);
+        tz.push(sz / count);
+        profile.push(bins.iter().map(|b| b / 200.0).collect());
+    }
+    (tx, tz, profile)
+}
+
+#[test]
+fn a_monolayer_between_plates_one_diameter_apart_is_the_disc_bed() {
+    // Criterion (before the run): the D → 1σ limit. Spheres between plates at D = 1 placed on the middle plane with
+    // no velocity across it stay there (every contact normal lies in the plane), so the bed of spheres is the disc
+    // bed: at the paper's point (Nσ = 1, ε = 0.75) in W = 52, the same N; m⟨v_x²⟩ and m⟨v_z²⟩ of the spheres equal
+    // the discs' m⟨v_x²⟩, m⟨v_y²⟩ within 3 combined standard errors (10 blocks each), and the height profile per
+    // 1σ bin wherever the discs hold more than 1% of the bed within 4 (up to 20 bins tested: 3σ each would fail
+    // one in twenty honest runs); every sphere's y stays ½ and v_y 0 exactly.
+    let scenario = "[scenario]\ntype = \"vibrated_box\"\nn_sigma = 1.0\nepsilon = 0.75\nwidth = 52\n";
+    let run = "[run]\ntime = 1.0\n";
+    let discs = granular::config::Scene::parse(&format!("seed = 21\n{scenario}{run}"), "discs", &[]).unwrap();
+    let mut disc_sim = granular::scene::AnySimulation::build(&discs).unwrap();
+    let (dx, dz, dp) = bed_blocks(&mut |t| {
+        disc_sim.run(t, u64::MAX);
+        let v = disc_sim.view();
+        (0..v.len()).map(|i| v.state_of(i)).map(|s| (s.vel[0], s.vel[1], s.pos[1], s.mass)).collect()
+    });
+    let spheres =
+        Scene::parse(&format!("seed = 22\n{scenario}depth = 1.0\ndepth_walls = true\n{run}"), "plates", &[]).unwrap();
+    let placed = AnySimulation::build(&spheres).unwrap();
+    let v = placed.view();
+    let on_plane: Vec<granular3d::types::DiscInit> = (0..v.len())
+        .map(|i| {
+            let s = v.state_of(i);
+            granular3d::types::DiscInit {
+                pos: [s.pos[0], 0.5, s.pos[2]],
+                vel: [s.vel[0], 0.0, s.vel[2]],
+                radius: s.radius,
+                mass: s.mass,
+            }
+        })
+        .collect();
+    assert_eq!(on_plane.len(), disc_sim.view().len(), "the same N");
+    let mut sphere_sim = AnySimulation::build_with(&spheres, &on_plane).unwrap();
+    let mut off_plane = 0usize;
+    let (sx, sz, sp) = bed_blocks(&mut |t| {
+        sphere_sim.run(t, u64::MAX);
+        let v = sphere_sim.view();
+        let states: Vec<_> = (0..v.len()).map(|i| v.state_of(i)).collect();
+        off_plane += states.iter().filter(|s| s.pos[1] != 0.5 || s.vel[1] != 0.0).count();
+        states.iter().map(|s| (s.vel[0], s.vel[2], s.pos[2], s.mass)).collect()
+    });
+    use granular3d::stats::{Estimate, independent};
+    let differ = |a: &[f64], b: &[f64]| {
+        let (Estimate { mean: ma, stderr: ea, .. }, Estimate { mean: mb, stderr: eb, .. }) =
+            (independent(a), independent(b));
+        (ma, mb, (ma - mb).abs() / ea.hypot(eb))
+    };
+    for (name, a, b) in [("horizontal", &sx, &dx), ("vertical", &sz, &dz)] {
+        let (ms, md, z) = differ(a, b);
+        println!("{name} temperature: spheres {ms:.3}, discs {md:.3} ({z:.2} combined s.e.)");
+        assert!(z <= 3.0, "{name}: {ms} vs {md}, {z} s.e.");
+    }
+    let mut worst = 0.0f64;
+    for bin in 0..24 {
+        let column = |p: &[Vec<f64>]| p.iter().map(|b| b[bin]).collect::<Vec<f64>>();
+        let (ms, md, z) = differ(&column(&sp), &column(&dp));
+        if md > 0.01 {
+            worst = worst.max(z);
+            assert!(z <= 4.0, "height {bin}σ: spheres {ms}, discs {md} ({z} s.e.)");
+        }
+    }
+    println!("height profile: largest difference {worst:.2} combined s.e.; {off_plane} states off the plane");
+    assert_eq!(off_plane, 0);
 }

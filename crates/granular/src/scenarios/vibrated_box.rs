@@ -294,6 +294,23 @@ impl Derived {
 }
 
 impl VibratedBox {
+    /// Height of the layer the particles start in, above the base: it holds discs at area fraction ¼. Between
+    /// plates less than 3σ apart (a periodic depth is at least 3σ) the spheres' centres have less than 2σ of the
+    /// depth to themselves, and the layer holds them at a quarter of its area seen from the front, as it holds
+    /// discs. A deeper bed: a quarter of the room the centres have (the depth, less a diameter between plates, by
+    /// the layer less a diameter), which random placement fills well below its jamming near 0.385.
+    fn start_layer(&self, depth: f64) -> f64 {
+        let per_particle = if UP == 1 { std::f64::consts::PI / 4.0 } else { std::f64::consts::PI / 6.0 };
+        let thin = if UP == 2 && depth < 3.0 { self.n_sigma * depth * std::f64::consts::PI } else { 0.0 };
+        if UP == 2 && depth >= 3.0 {
+            let room = if self.depth_walls { depth - 1.0 } else { depth };
+            self.n_sigma * depth * per_particle / (0.25 * room) + 1.0
+        } else {
+            (self.n_sigma * per_particle / 0.25).max(thin)
+        }
+        .max(2.0)
+    }
+
     /// The base with every key it takes from this point's drive filled in (keys the user gave are kept).
     pub fn driven_base(&self) -> Result<Box<dyn Boundary>, ConfigError> {
         let mut base = self.base.clone();
@@ -415,13 +432,8 @@ impl Scenario for VibratedBox {
         let mut base = self.driven_base()?;
         // Lowest base position: the grid starts there.
         let floor = self.base_of(&mut base)?.lowest(&d.drive());
-        // The layer the discs start in holds them at area (volume) fraction ¼.
-        let per_particle = if UP == 1 { std::f64::consts::PI / 4.0 } else { std::f64::consts::PI / 6.0 };
         let (w, depth) = (self.width, self.base_depth()?);
-        // Between plates less than 2σ apart the spheres lie side by side as discs do: the layer holds them at a
-        // quarter of its area seen from the front.
-        let thin = if UP == 2 && depth < 2.0 { self.n_sigma * depth * std::f64::consts::PI } else { 0.0 };
-        let layer = (self.n_sigma * per_particle / 0.25).max(thin).max(2.0);
+        let layer = self.start_layer(depth);
         let bed_temperature = d.t_ref * d.reading.temperature_per_t_ref();
         // About DISCS_PER_BASE_CELL in a cell at the base, where the density is Nσ g/T per σ (per σ² for spheres).
         let per_cell = DISCS_PER_BASE_CELL * bed_temperature / self.n_sigma;

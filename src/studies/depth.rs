@@ -1,0 +1,293 @@
+//! `granular depth`: does the paper's separation survive a third dimension? The `vibrated_box` scene's point as a
+//! bed of spheres of depth D (between plates below D = 3σ, where a periodic depth cannot be; periodic from 3σ, or
+//! plates at every depth with `--plates`), at each D of the plan: the separation verdict at width W against the
+//! uniform bed at the same W and D, and the lateral slope d ln P / d ln N at the scene's Nσ in a narrow box.
+//!
+//! **The criteria** are the disc studies', unchanged (fixed before any run of them): a bed *separates* when the
+//! dense fraction of columns exceeds 0.05 and the uniform bed's (ε = 0.1, same W and D) by more than three combined
+//! standard errors ([`width::Point::separates`]); it is *laterally unstable* where d ln P / d ln N < 0 by more than
+//! two standard errors ([`lateral_eos`]'s curve, at the scene's e and drive, N = Nσ × the plan's factors).
+//! The drive is the 2D mapping's for every D (`vibrated_box`'s `depth`: N = Nσ W D spheres, the same U₀, ω, a, e),
+//! so D is the only thing that changes along a row.
+
+use super::{Print, box_run, from_spheres, lateral_eos, seed_of, width};
+use granular::config::{ObserverSpec, Run};
+use granular::driver::{RunError, Summary, write};
+use granular::output::svg::{self, Scale, Series};
+use granular::scenarios::VibratedBox;
+use granular::stats::{Estimate, across};
+use granular3d::driver as d3;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Below this depth the bed is held between plates (a periodic axis must be three diameters long).
+pub const PERIODIC_FROM: f64 = 3.0;
+
+/// The runs: which depths, how wide, how many replicas, how long.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// Depths D (σ), ascending.
+    pub depths: Vec<f64>,
+    /// Plates at every depth (default: plates below [`PERIODIC_FROM`], periodic from it).
+    pub plates: bool,
+    /// The separation runs' width W and the uniform bed's ε.
+    pub width: f64,
+    /// ε of the uniform bed run beside every depth.
+    pub baseline: f64,
+    /// Independent replicas per run.
+    pub replicas: usize,
+    /// The separation runs' length, equilibration and sampling interval.
+    pub time: (f64, f64, f64),
+    /// The lateral equation of state's plan (its width, N factors, times and replicas).
+    pub lateral: lateral_eos::Plan,
+}
+
+impl Plan {
+    /// The full plan (D = 1.2, 2, 5, 20; W = 624; 2 replicas of 2 × 10⁴ after 5000; the lateral slope from five N
+    /// in W = 52) or the `--quick` one (W = 156, 3000 after 1000, three N of 2000): `depths`, `width` and
+    /// `replicas` replace the defaults when given.
+    pub fn new(quick: bool, own: f64, depths: Vec<f64>, width: Option<f64>, replicas: Option<usize>) -> Plan {
+        let mut depths = if depths.is_empty() { vec![1.2, 2.0, 5.0, 20.0] } else { depths };
+        depths.sort_by(f64::total_cmp);
+        depths.dedup();
+        let factors: &[f64] = if quick { &[0.71, 1.0, 1.41] } else { &[0.5, 0.71, 1.0, 1.41, 2.0] };
+        let mut lateral = lateral_eos::Plan::new(quick, own, factors.iter().map(|f| f * own).collect(), replicas, None);
+        lateral.time = if quick { (2000.0, 500.0, 2.0) } else { (10_000.0, 2000.0, 2.0) };
+        Plan {
+            depths,
+            plates: false,
+            width: width.unwrap_or(if quick { 156.0 } else { 624.0 }),
+            baseline: 0.1,
+            replicas: replicas.unwrap_or(2),
+            time: if quick { (3000.0, 1000.0, 2.0) } else { (20_000.0, 5000.0, 2.0) },
+            lateral,
+        }
+    }
+
+    /// Whether depth `d` is held between plates.
+    pub fn plates_at(&self, d: f64) -> bool {
+        self.plates || d < PERIODIC_FROM
+    }
+}
+
+/// One depth's row.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// D (σ).
+    pub depth: f64,
+    /// Between plates (else periodic).
+    pub plates: bool,
+    /// Spheres in the separation box.
+    pub particles: usize,
+    /// The scene's point at this depth.
+    pub point: width::Point,
+    /// The uniform bed (ε = baseline) at the same W and D.
+    pub uniform: width::Point,
+    /// The bed's temperature (the mean over its three axes), across replicas.
+    pub temperature: Estimate,
+    /// The verdict of the criterion.
+    pub separates: bool,
+    /// d ln P / d ln N at the scene's Nσ.
+    pub log_slope: Option<Estimate>,
+}
+
+/// A value of the disc library's type as the sphere library's (the same serde shape: one source).
+fn in_spheres<T: serde::Serialize, U: serde::de::DeserializeOwned>(value: &T) -> Result<U, RunError> {
+    let json = serde_json::to_value(value).map_err(|e| RunError::CheckFailed(e.to_string()))?;
+    serde_json::from_value(json).map_err(|e| RunError::CheckFailed(e.to_string()))
+}
+
+/// A sphere run's summary as the disc library's (the boundaries' three-component impulses left out; no study
+/// reads them).
+fn in_discs(summary: &d3::Summary) -> Result<Summary, RunError> {
+    let mut json = serde_json::to_value(summary).map_err(|e| RunError::CheckFailed(e.to_string()))?;
+    json["impulse_by_boundaries"] = serde_json::json!([]);
+    serde_json::from_value(json).map_err(|e| RunError::CheckFailed(e.to_string()))
+}
+
+/// The scenario with depth `d` (plates or periodic per the plan).
+fn with_depth(scenario: &VibratedBox, d: f64, plan: &Plan) -> VibratedBox {
+    VibratedBox { depth: Some(d), depth_walls: plan.plates_at(d), ..scenario.clone() }
+}
+
+/// The job of `scenario` (a bed of spheres) with `run`, in `out/name`, seeded by its name. The base's plane is the
+/// box's floor, which the scenario of spheres places itself (z = 0, facing +z): the disc base's is left out.
+fn job(scenario: &VibratedBox, run: &Run, out: &Path, name: &str) -> Result<d3::Job, RunError> {
+    let mut json = serde_json::to_value(scenario).map_err(|e| RunError::CheckFailed(e.to_string()))?;
+    if let Some(base) = json.get_mut("base").and_then(serde_json::Value::as_object_mut) {
+        base.remove("point");
+        base.remove("normal");
+    }
+    let scenario: granular3d::scenarios::VibratedBox = in_spheres(&json)?;
+    let run: granular3d::config::Run = in_spheres(run)?;
+    let scene = granular3d::config::Scene::from_scenario(seed_of(name), &scenario, run, name)
+        .map_err(|e| from_spheres(e.into()))?;
+    Ok(d3::Job {
+        scene,
+        scene_path: PathBuf::from(name),
+        marker: serde_json::json!({ "run": name }),
+        dir: out.join(name),
+        label: name.to_string(),
+        checkpointing: Default::default(),
+    })
+}
+
+/// Every run of one depth: the point's and the uniform bed's replicas at W, then the lateral curve's.
+fn jobs_at(reference: &VibratedBox, d: f64, plan: &Plan, out: &Path) -> Result<Vec<d3::Job>, RunError> {
+    let (time, equilibrate, every) = plan.time;
+    let separation = box_run(time, equilibrate, every);
+    let mut jobs = vec![];
+    for (kind, e) in [("point", reference.epsilon), ("uniform", plan.baseline)] {
+        let scenario =
+            VibratedBox { epsilon: e, width: plan.width, height: None, cell_size: None, ..reference.clone() };
+        for k in 0..plan.replicas {
+            jobs.push(job(&with_depth(&scenario, d, plan), &separation, out, &format!("d_{d}/{kind}/r{k}"))?);
+        }
+    }
+    let (time, equilibrate, every) = plan.lateral.time;
+    let lateral = Run {
+        time: Some(time),
+        equilibrate,
+        sample_every: Some(every),
+        observables: vec![ObserverSpec::Name("lateral_pressure".into())],
+        ..Run::default()
+    };
+    for &n in plan.lateral.n_sigma.iter().rev() {
+        let scenario = lateral_eos::at_fixed_drive(reference, n, plan.lateral.width)?;
+        for k in 0..plan.lateral.replicas {
+            jobs.push(job(&with_depth(&scenario, d, plan), &lateral, out, &format!("d_{d}/lateral/n_{n}/r{k}"))?);
+        }
+    }
+    Ok(jobs)
+}
+
+/// One depth's row from its runs (in the order [`jobs_at`] lists them).
+fn row(reference: &VibratedBox, d: f64, plan: &Plan, jobs: &[d3::Job], runs: &[d3::Summary]) -> Result<Row, RunError> {
+    let summaries: Vec<Summary> = runs.iter().map(in_discs).collect::<Result<_, _>>()?;
+    let dirs: Vec<PathBuf> = jobs.iter().map(|j| j.dir.clone()).collect();
+    let r = plan.replicas;
+    let point = width::point(reference.epsilon, plan.width, &summaries[..r], &dirs[..r])?;
+    let uniform = width::point(plan.baseline, plan.width, &summaries[r..2 * r], &dirs[r..2 * r])?;
+    let curve = lateral_eos::curve(&summaries[2 * r..], reference, &plan.lateral)?;
+    Ok(Row {
+        depth: d,
+        plates: plan.plates_at(d),
+        particles: runs[0].particles,
+        separates: point.separates(&uniform),
+        point,
+        uniform,
+        temperature: across(runs[..r].iter().map(|s| s.temperature)),
+        log_slope: curve.slope,
+    })
+}
+
+/// Run (or continue: finished runs are read back) every depth of the plan and write `depth.csv`, `depth.svg` and
+/// `depth.md` to `out`.
+pub fn depth(reference: &VibratedBox, plan: &Plan, out: &Path, print: Print) -> Result<Vec<Row>, RunError> {
+    let mut rows = vec![];
+    for &d in &plan.depths {
+        let jobs = jobs_at(reference, d, plan, out)?;
+        print(&format!("D = {d} ({}): {} runs", if plan.plates_at(d) { "plates" } else { "periodic" }, jobs.len()));
+        let runs = d3::run_jobs(&jobs).map_err(from_spheres)?;
+        let row = row(reference, d, plan, &jobs, &runs)?;
+        print(&describe(&row));
+        rows.push(row);
+    }
+    write_files(&rows, plan, out)?;
+    print(&format!("wrote {}/depth.csv, depth.svg, depth.md", out.display()));
+    Ok(rows)
+}
+
+fn pm(e: &Estimate) -> String {
+    format!("{:.4} ± {:.4}", e.mean, e.stderr)
+}
+
+fn describe(r: &Row) -> String {
+    format!(
+        "  D = {}: {} spheres, T = {}, dense fraction {} (uniform {}): {}; d ln P/d ln N = {}",
+        r.depth,
+        r.particles,
+        pm(&r.temperature),
+        pm(&r.point.dense_fraction),
+        pm(&r.uniform.dense_fraction),
+        if r.separates { "separates" } else { "does not separate" },
+        r.log_slope.map_or("—".into(), |s| pm(&s)),
+    )
+}
+
+/// The columns of `depth.csv`, in order.
+pub const COLUMNS: &str = "depth,plates,particles,temperature,temperature_stderr,dense_fraction,dense_fraction_stderr,\
+uniform_dense_fraction,uniform_dense_fraction_stderr,order_parameter,order_parameter_stderr,separates,log_slope,\
+log_slope_stderr";
+
+fn csv(rows: &[Row]) -> String {
+    let mut s = format!("{COLUMNS}\n");
+    for r in rows {
+        let slope = r.log_slope.unwrap_or(Estimate { mean: f64::NAN, stderr: f64::NAN, ..Default::default() });
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            r.depth,
+            r.plates,
+            r.particles,
+            r.temperature.mean,
+            r.temperature.stderr,
+            r.point.dense_fraction.mean,
+            r.point.dense_fraction.stderr,
+            r.uniform.dense_fraction.mean,
+            r.uniform.dense_fraction.stderr,
+            r.point.order.mean,
+            r.point.order.stderr,
+            r.separates,
+            slope.mean,
+            slope.stderr
+        );
+    }
+    s
+}
+
+fn write_files(rows: &[Row], plan: &Plan, out: &Path) -> Result<(), RunError> {
+    write(&out.join("depth.csv"), csv(rows).as_bytes())?;
+    let with_slope: Vec<&Row> = rows.iter().filter(|r| r.log_slope.is_some()).collect();
+    let d: Vec<f64> = with_slope.iter().map(|r| r.depth).collect();
+    let s: Vec<f64> = with_slope.iter().map(|r| r.log_slope.map_or(f64::NAN, |e| e.mean)).collect();
+    let se: Vec<f64> = with_slope.iter().map(|r| r.log_slope.map_or(f64::NAN, |e| e.stderr)).collect();
+    let zero = vec![0.0; d.len()];
+    let plot = svg::line_plot(
+        "Lateral slope of the bed against its depth",
+        "depth D (σ)",
+        "d ln P / d ln N at the scene's Nσ",
+        &[Series::with_err("d ln P / d ln N", &d, &s, &se), Series::new("0 (below: laterally unstable)", &d, &zero)],
+        Scale::Log,
+        Scale::Linear,
+    );
+    write(&out.join("depth.svg"), plot.as_bytes())?;
+    let (time, equilibrate, every) = plan.time;
+    let mut md = format!(
+        "# The bed with a depth\n\nW = {}, {} replicas of {time} time units (averages after {equilibrate}, samples \
+         every {every}); the uniform bed at ε = {}; the lateral slope from N = {} in W = {}. Plates below D = {}{}.\n\n\
+         | D | walls | spheres | T | dense fraction | uniform | separates | d ln P / d ln N |\n|---|---|---|---|---|---|---|---|\n",
+        plan.width,
+        plan.replicas,
+        plan.baseline,
+        plan.lateral.n_sigma.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
+        plan.lateral.width,
+        PERIODIC_FROM,
+        if plan.plates { " (plates at every depth: --plates)" } else { ", periodic from it" },
+    );
+    for r in rows {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {} | {} |",
+            r.depth,
+            if r.plates { "plates" } else { "periodic" },
+            r.particles,
+            pm(&r.temperature),
+            pm(&r.point.dense_fraction),
+            pm(&r.uniform.dense_fraction),
+            if r.separates { "yes" } else { "no" },
+            r.log_slope.map_or("—".into(), |s| pm(&s)),
+        );
+    }
+    write(&out.join("depth.md"), md.as_bytes())
+}
