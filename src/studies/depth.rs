@@ -11,7 +11,7 @@
 //! so D is the only thing that changes along a row.
 
 use super::{Print, box_run, from_spheres, lateral_eos, seed_of, width};
-use granular::config::{ObserverSpec, Run};
+use granular::config::Run;
 use granular::driver::{RunError, Summary, write};
 use granular::output::svg::{self, Scale, Series};
 use granular::scenarios::VibratedBox;
@@ -144,14 +144,7 @@ fn jobs_at(reference: &VibratedBox, d: f64, plan: &Plan, out: &Path) -> Result<V
             jobs.push(job(&with_depth(&scenario, d, plan), &separation, out, &format!("d_{d}/{kind}/r{k}"))?);
         }
     }
-    let (time, equilibrate, every) = plan.lateral.time;
-    let lateral = Run {
-        time: Some(time),
-        equilibrate,
-        sample_every: Some(every),
-        observables: vec![ObserverSpec::Name("lateral_pressure".into())],
-        ..Run::default()
-    };
+    let lateral = lateral_eos::lateral_run(plan.lateral.time);
     for &n in plan.lateral.n_sigma.iter().rev() {
         let scenario = lateral_eos::at_fixed_drive(reference, n, plan.lateral.width)?;
         for k in 0..plan.lateral.replicas {

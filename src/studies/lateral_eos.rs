@@ -114,23 +114,27 @@ pub fn at_fixed_drive(reference: &VibratedBox, n_sigma: f64, width: f64) -> Resu
     })
 }
 
+/// A curve's run: `time` (length, equilibration, sampling interval) with the `lateral_pressure` observer.
+pub(super) fn lateral_run((time, equilibrate, every): (f64, f64, f64)) -> Run {
+    Run {
+        time: Some(time),
+        equilibrate,
+        sample_every: Some(every),
+        observables: vec![ObserverSpec::Name("lateral_pressure".into())],
+        ..Run::default()
+    }
+}
+
 /// The runs of one curve: every N of the plan (largest first, so the longest runs start first), each replica
 /// in `out/<prefix>n_<N>/r<k>`, seeded by that relative name.
 fn jobs(reference: &VibratedBox, plan: &Plan, out: &Path, prefix: &str) -> Result<Vec<Job>, RunError> {
-    let (time, equilibrate, every) = plan.time;
     let mut jobs = vec![];
     for &n in plan.n_sigma.iter().rev() {
         let scenario = at_fixed_drive(reference, n, plan.width)?;
         for k in 0..plan.replicas {
             let name = format!("{prefix}n_{n}/r{k}");
             let dir = out.join(&name);
-            let run = Run {
-                time: Some(time),
-                equilibrate,
-                sample_every: Some(every),
-                observables: vec![ObserverSpec::Name("lateral_pressure".into())],
-                ..Run::default()
-            };
+            let run = lateral_run(plan.time);
             jobs.push(Job {
                 scene: Scene::from_scenario(seed_of(&name), &scenario, run, &name)?,
                 scene_path: PathBuf::from(&name),
