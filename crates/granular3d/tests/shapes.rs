@@ -82,6 +82,45 @@ fn hand_worked_contacts() {
 }
 
 #[test]
+fn shapes_built_in_rust_are_the_scene_files_shapes() {
+    // Criterion (before the run): each typed constructor gives the wall its scene-file table gives, contact for
+    // contact (the same flights as `hand_worked_contacts`, bit for bit).
+    use granular3d::boundary::{BallWall, CapsuleWall, CuboidWall, CylinderWall, MeshWall, Side};
+    let built: Vec<(Box<dyn Boundary>, &str)> = vec![
+        (
+            Box::new(CuboidWall::new([5.0, 5.0, 2.0], [2.0, 2.0, 1.0], [0.0; 3], Side::Outside, 1.0)),
+            "type = \"cuboid\"\ncenter = [5.0, 5.0, 2.0]\nhalf_extents = [2.0, 2.0, 1.0]\nside = \"outside\"",
+        ),
+        (
+            Box::new(CapsuleWall::new([3.0, 5.0, 2.0], [7.0, 5.0, 2.0], 0.5, 1.0)),
+            "type = \"capsule\"\na = [3.0, 5.0, 2.0]\nb = [7.0, 5.0, 2.0]\nradius = 0.5",
+        ),
+        (
+            Box::new(BallWall::new([5.0, 5.0, 5.0], 4.0, Side::Inside, 1.0)),
+            "type = \"ball\"\ncenter = [5.0, 5.0, 5.0]\nradius = 4.0",
+        ),
+        (
+            Box::new(CylinderWall::new([5.0, 5.0, 0.0], [5.0, 5.0, 10.0], 3.0, 1.0)),
+            "type = \"cylinder\"\na = [5.0, 5.0, 0.0]\nb = [5.0, 5.0, 10.0]\nradius = 3.0",
+        ),
+        (
+            Box::new(MeshWall::new(vec![[3.0, 3.0, 2.0], [7.0, 3.0, 2.0], [5.0, 7.0, 2.5]], vec![[0, 1, 2]], 1.0)),
+            "type = \"mesh\"\nvertices = [[3.0, 3.0, 2.0], [7.0, 3.0, 2.0], [5.0, 7.0, 2.5]]\ntriangles = [[0, 1, 2]]",
+        ),
+    ];
+    for (mut typed, text) in built {
+        typed.validate("boundary[0]", &DomainInfo::default()).unwrap();
+        typed.prepare(&DomainInfo::default());
+        let read = wall(text);
+        for (pos, vel) in [([5.0, 5.0, 6.0], [0.0; 3]), ([7.6, 5.0, 6.0], [0.0; 3]), ([5.0, 5.0, 5.0], [0.6, 0.8, 0.0])]
+        {
+            assert_eq!(contact(&*typed, pos, vel, G).to_bits(), contact(&*read, pos, vel, G).to_bits(), "{text}");
+        }
+        assert_eq!(typed.label(), read.label());
+    }
+}
+
+#[test]
 fn a_flight_that_grazes_the_tube_beyond_the_end_meets_the_body_later() {
     // The capsule's axis along x at (y, z) = (5, 7); the sphere's transverse flight is the parabola
     // z − 7 = 1.2 − ½(t − t₀)², y − 5 = −1.2 + t/√6, which meets the circle of radius 1 (ρ + R) four times; x falls

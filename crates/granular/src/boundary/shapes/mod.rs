@@ -290,5 +290,29 @@ shape_wall!(BallWall, "ball", "A circle (spheres: a sphere) of `radius` about `c
     check_positive(&format!("{key}.radius"), b.radius)
 });
 
+/// The shapes of both dimensions built in Rust (the geometry is made by `prepare`), smooth; set
+/// `tangential_restitution` for a rough wall.
+impl CuboidWall {
+    /// A box (`Side::Inside`) or obstacle of `half_extents` about `center`, turned by `rotation`.
+    pub fn new(center: Vector, half_extents: Vector, rotation: Rotation, side: Side, restitution: f64) -> Self {
+        CuboidWall {
+            center,
+            half_extents,
+            rotation,
+            side,
+            restitution,
+            tangential_restitution: None,
+            geometry: Geometry::default(),
+        }
+    }
+}
+
+impl BallWall {
+    /// A round container (`Side::Inside`) or obstacle of `radius` about `center`.
+    pub fn new(center: Vector, radius: f64, side: Side, restitution: f64) -> Self {
+        BallWall { center, radius, side, restitution, tangential_restitution: None, geometry: Geometry::default() }
+    }
+}
+
 #[cfg(all(test, not(feature = "dim3")))]
 mod tests;

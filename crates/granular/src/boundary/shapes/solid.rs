@@ -135,3 +135,26 @@ shape_wall!(MeshWall, "mesh", "A surface of triangles (two-sided): `vertices` an
     }
     Ok(())
 });
+
+/// The sphere-only walls built in Rust (the geometry is made by `prepare`), smooth; set `tangential_restitution`
+/// for a rough wall.
+impl CapsuleWall {
+    /// An obstacle within `radius` of the segment `a`–`b`, restitution `restitution`.
+    pub fn new(a: Vector, b: Vector, radius: f64, restitution: f64) -> Self {
+        CapsuleWall { a, b, radius, restitution, tangential_restitution: None, geometry: Default::default() }
+    }
+}
+
+impl CylinderWall {
+    /// A closed cylindrical container with end caps centred at `a` and `b`, restitution `restitution`.
+    pub fn new(a: Vector, b: Vector, radius: f64, restitution: f64) -> Self {
+        CylinderWall { a, b, radius, restitution, tangential_restitution: None, geometry: Default::default() }
+    }
+}
+
+impl MeshWall {
+    /// A two-sided surface of `triangles` (indices into `vertices`), restitution `restitution`.
+    pub fn new(vertices: Vec<Vector>, triangles: Vec<[u32; 3]>, restitution: f64) -> Self {
+        MeshWall { vertices, triangles, restitution, tangential_restitution: None, geometry: Default::default() }
+    }
+}
