@@ -13,7 +13,8 @@
 //!   none. Shapes: a rotated cuboid obstacle and container, a ball both ways, a capsule, a cylinder container, and
 //!   a cube as a triangle mesh written by hand (its own diagonals, not parry's) against parry's cuboid.
 //! - A flight that meets a capsule's tube first beyond the end (not a contact) and the tube again over the body: the
-//!   later entry is the contact (the second descending root).
+//!   later entry is the contact (the second descending root); so is it at 41 speeds along the axis, each against
+//!   parry's capsule scanned along the flight (added after a review found the later-root search fragile).
 //! - Dynamics: 120 elastic spheres under gravity in a closed cylinder with a capsule post and a mesh ramp, for 10⁵
 //!   collisions: kinetic + potential energy conserved to 10⁻¹⁰ relative, no wall penetration beyond 10⁻⁹; perfectly
 //!   rough elastic spheres (β = β_w = 1, 40 of them) in a rotated cuboid with a ball obstacle: translational + rotational energy to 10⁻¹⁰.
@@ -146,6 +147,16 @@ fn a_flight_that_grazes_the_tube_beyond_the_end_meets_the_body_later() {
     let t = contact(&*capsule, pos, [vx, vy, t0], G);
     println!("first entry {t1:.6} (x = 8.5, off the body), second {t2:.6}; predicted {t:.6}");
     assert!((t - t2).abs() < 1e-9, "{t} vs {t2}");
+    // The same flight at 41 speeds along the axis, 0.8 to 1.2: the first entry beyond the end for some, over the body
+    // for others; each against parry's capsule scanned along the flight.
+    let shape = Capsule::new(Point::new(3.0, 5.0, 7.0), Point::new(7.0, 5.0, 7.0), 0.5);
+    let clear = |p: [f64; 3]| parry_clearance(&shape, &Isometry::identity(), false, p);
+    for k in 0..=40 {
+        let vx = -0.8 - 0.01 * k as f64;
+        let pos = [8.5 - vx * t1, pos[1], pos[2]];
+        let (t, expected) = (contact(&*capsule, pos, [vx, vy, t0], G), scanned(&clear, pos, [vx, vy, t0], 6.0));
+        assert!((t - expected).abs() <= 1e-8 || (t > 6.0 && expected.is_infinite()), "vx = {vx}: {t} vs {expected}");
+    }
 }
 
 /// Clearance of a sphere centre from a shape per parry3d: outside an obstacle, the distance to the solid; inside a

@@ -14,8 +14,6 @@ use super::parry::query::PointQuery;
 #[cfg(not(feature = "dim3"))]
 use super::parry::shape::Segment;
 use crate::boundary::wall::dot;
-#[cfg(feature = "dim3")]
-use crate::kernels::eval;
 use crate::kernels::{earliest_descending_root, outward_crossing};
 use crate::types::DiscState;
 use crate::types::math::{DIM, Vector, norm, sub};
@@ -317,7 +315,7 @@ fn later_root(h: &[f64; 5], horizon: f64, valid: impl Fn(f64) -> bool) -> f64 {
         // Out of the tube again (h rises through 0), then the next entry.
         let below = shifted(h, t).map(|c| -c);
         let up = t + earliest_descending_root(&below, horizon - t).delay();
-        if !up.is_finite() || eval(h, up) < 0.0 {
+        if !up.is_finite() {
             return f64::INFINITY;
         }
         t = up + earliest_descending_root(&shifted(h, up), horizon - up).delay();
