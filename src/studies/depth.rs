@@ -92,17 +92,12 @@ pub struct Row {
 }
 
 /// A value of the disc library's type as the sphere library's (the same serde shape: one source).
-fn in_spheres<T: serde::Serialize, U: serde::de::DeserializeOwned>(value: &T) -> Result<U, RunError> {
-    let json = serde_json::to_value(value).map_err(|e| RunError::CheckFailed(e.to_string()))?;
-    serde_json::from_value(json).map_err(|e| RunError::CheckFailed(e.to_string()))
+fn in_spheres<T: serde::de::DeserializeOwned>(value: serde_json::Value) -> Result<T, RunError> {
+    serde_json::from_value(value).map_err(|e| RunError::CheckFailed(e.to_string()))
 }
 
-/// A sphere run's summary as the disc library's (the boundaries' three-component impulses left out; no study
-/// reads them).
-fn in_discs(summary: &d3::Summary) -> Result<Summary, RunError> {
-    let mut json = serde_json::to_value(summary).map_err(|e| RunError::CheckFailed(e.to_string()))?;
-    json["impulse_by_boundaries"] = serde_json::json!([]);
-    serde_json::from_value(json).map_err(|e| RunError::CheckFailed(e.to_string()))
+fn as_value(value: &impl serde::Serialize) -> Result<serde_json::Value, RunError> {
+    serde_json::to_value(value).map_err(|e| RunError::CheckFailed(e.to_string()))
 }
 
 /// The scenario with depth `d` (plates or periodic per the plan).
@@ -113,13 +108,13 @@ fn with_depth(scenario: &VibratedBox, d: f64, plan: &Plan) -> VibratedBox {
 /// The job of `scenario` (a bed of spheres) with `run`, in `out/name`, seeded by its name. The base's plane is the
 /// box's floor, which the scenario of spheres places itself (z = 0, facing +z): the disc base's is left out.
 fn job(scenario: &VibratedBox, run: &Run, out: &Path, name: &str) -> Result<d3::Job, RunError> {
-    let mut json = serde_json::to_value(scenario).map_err(|e| RunError::CheckFailed(e.to_string()))?;
+    let mut json = as_value(scenario)?;
     if let Some(base) = json.get_mut("base").and_then(serde_json::Value::as_object_mut) {
         base.remove("point");
         base.remove("normal");
     }
-    let scenario: granular3d::scenarios::VibratedBox = in_spheres(&json)?;
-    let run: granular3d::config::Run = in_spheres(run)?;
+    let scenario: granular3d::scenarios::VibratedBox = in_spheres(json)?;
+    let run: granular3d::config::Run = in_spheres(as_value(run)?)?;
     let scene = granular3d::config::Scene::from_scenario(seed_of(name), &scenario, run, name)
         .map_err(|e| from_spheres(e.into()))?;
     Ok(d3::Job {
@@ -156,7 +151,10 @@ fn jobs_at(reference: &VibratedBox, d: f64, plan: &Plan, out: &Path) -> Result<V
 
 /// One depth's row from its runs (in the order [`jobs_at`] lists them).
 fn row(reference: &VibratedBox, d: f64, plan: &Plan, jobs: &[d3::Job], runs: &[d3::Summary]) -> Result<Row, RunError> {
-    let summaries: Vec<Summary> = runs.iter().map(in_discs).collect::<Result<_, _>>()?;
+    let summaries: Vec<Summary> = runs
+        .iter()
+        .map(|s| super::disc_summary(as_value(s)?).map_err(|e| RunError::CheckFailed(e.to_string())))
+        .collect::<Result<_, _>>()?;
     let dirs: Vec<PathBuf> = jobs.iter().map(|j| j.dir.clone()).collect();
     let r = plan.replicas;
     let point = width::point(reference.epsilon, plan.width, &summaries[..r], &dirs[..r])?;

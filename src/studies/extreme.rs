@@ -372,15 +372,13 @@ fn run_stage(case: &Case, k: usize, stage: &[String], dir: PathBuf) -> Result<En
     }
 }
 
-/// A run of spheres' summary.json as the disc library's type: the same keys, but the boundaries' impulses, which
-/// judging does not use, are vectors of three components there and are left out.
+/// A run of spheres' summary.json as the disc library's type ([`super::disc_summary`]).
 fn sphere_summary(dir: &Path) -> Result<Summary, RunError> {
     let path = dir.join("summary.json");
     let bad = |e: String| RunError::CheckFailed(format!("{}: {e}", path.display()));
     let text = std::fs::read_to_string(&path).map_err(|e| bad(e.to_string()))?;
-    let mut value: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
-    value["impulse_by_boundaries"] = serde_json::json!([]);
-    serde_json::from_value(value).map_err(|e| bad(e.to_string()))
+    let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
+    super::disc_summary(value).map_err(|e| bad(e.to_string()))
 }
 
 /// The invariants of a stage that ran to its end, and the case's check.

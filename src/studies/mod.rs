@@ -42,6 +42,13 @@ pub fn from_spheres(e: granular3d::driver::RunError) -> granular::driver::RunErr
     }
 }
 
+/// A run of spheres' summary (its summary.json as a value) as the disc library's type: the same keys, but the
+/// boundaries' impulses — three components there, and read by no study — are left out.
+pub fn disc_summary(mut summary: serde_json::Value) -> Result<granular::driver::Summary, serde_json::Error> {
+    summary["impulse_by_boundaries"] = serde_json::json!([]);
+    serde_json::from_value(summary)
+}
+
 /// The studies' seeds, in one place: [`seed_of`] for a run named by its folder (every study but the sweep), and
 /// [`derive_seed`] for a sweep's (master seed, point, replica). Two functions on purpose: each fixes every
 /// trajectory its commands have published, and changing either would move them all.
