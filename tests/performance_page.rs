@@ -114,3 +114,63 @@ fn the_spheres_table_quotes_the_bench_output() {
     let sentence = format!("{dense} per collision at φ = 0.45 and {dilute} at φ = 0.3");
     assert!(page.contains(&sentence), "docs/performance.md lacks the instruction counts: {sentence}");
 }
+
+/// One row of the head-to-head table in 3D from a line of bench/peers/smallenburg.sh's output (its columns named in
+/// its header line).
+fn peers_row(header: &[&str], line: &str) -> String {
+    let cols: HashMap<&str, &str> = header.iter().copied().zip(line.split('\t')).collect();
+    let f = |k: &str| cols[k].parse::<f64>().unwrap_or_else(|_| panic!("column {k}: {}", cols[k]));
+    let rate = |c: &str| if f(c).is_nan() { "—".to_string() } else { format!("{:.3}", f(c) / 1e6) };
+    let pressure = |c: &str| {
+        let key = format!("p_{c}");
+        if f(&key).is_nan() { "—".to_string() } else { format!("{:.3} ± {:.3}", f(&key), f(&format!("{key}_se"))) }
+    };
+    let ratio = |c: &str| {
+        if f(c).is_nan() {
+            "—".to_string()
+        } else {
+            format!("{:.2} ({:.2}–{:.2})", f(c), f(&format!("{c}_min")), f(&format!("{c}_max")))
+        }
+    };
+    format!(
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {}; {}; {}; {}; {} | {} |",
+        cols["phi"],
+        cols["N"],
+        rate("single"),
+        rate("cell"),
+        rate("dynamo"),
+        rate("cells"),
+        rate("lists"),
+        ratio("ratio_single"),
+        ratio("ratio_dynamo"),
+        pressure("single"),
+        pressure("cell"),
+        pressure("dynamo"),
+        pressure("cells"),
+        pressure("lists"),
+        cols["pressures"]
+    )
+}
+
+#[test]
+fn the_head_to_head_table_in_3d_quotes_the_script_output() {
+    let page = read("docs/performance.md");
+    let mut states = 0;
+    for file in ["docs/performance/peers_3d.tsv"] {
+        let text = read(file);
+        let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+        let header: Vec<&str> = lines.next().expect("a header line").split('\t').collect();
+        for line in lines {
+            let row = peers_row(&header, line);
+            assert!(page.contains(&row), "docs/performance.md lacks the row {row} ({file})");
+            states += 1;
+        }
+    }
+    assert!(states >= 6, "φ = 0.3, 0.45, 0.5 at N = 4000 and 32 000: {states} states");
+    let counts = read("docs/performance/peers_3d_instructions.tsv");
+    let quoted: Vec<&str> = counts.lines().filter_map(|l| l.strip_prefix("# instruction")).collect();
+    assert_eq!(quoted.len(), 2, "the counts and the profile");
+    for line in quoted {
+        assert!(page.contains(&format!("instruction{line}")), "docs/performance.md lacks: instruction{line}");
+    }
+}

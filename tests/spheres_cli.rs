@@ -281,3 +281,37 @@ fn the_depth_study_writes_a_row_per_depth_resumes_and_refuses_bad_flags() {
         assert!(err.contains(key), "{flags:?} names {key}: {err}");
     }
 }
+
+/// `granular bench --scene` (the head-to-head scripts' timing of one state): exactly the collisions asked, a
+/// pressure with its error from the blocks, the same for spheres with neighbour lists (Z within 4 combined
+/// standard errors of the cells' run: the same state, independent trajectories), and bad values refused by name.
+#[test]
+fn bench_times_one_scene_state() {
+    let dir = scratch("bench");
+    let scene = example("hard_spheres.toml");
+    let run = |extra: &[&str], json: &Path| {
+        let mut args = vec!["bench", "--scene", &scene];
+        let json = json.display().to_string();
+        args.extend_from_slice(&["--warmup-time", "2", "--collisions", "60000", "--json", &json]);
+        args.extend_from_slice(extra);
+        let o = granular(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        assert_eq!(m["collisions_timed"], 60_000);
+        assert_eq!(m["particles"], 4000);
+        assert!((m["temperature"].as_f64().unwrap() - 1.0).abs() < 1e-9, "elastic: T stays 1");
+        (m["compressibility"].as_f64().unwrap(), m["compressibility_stderr"].as_f64().unwrap())
+    };
+    let (z, e) = run(&[], &dir.join("cells.json"));
+    let (zl, el) = run(&["--set", "domain.neighbour_shell=0.3"], &dir.join("lists.json"));
+    eprintln!("Z = {z:.4} ± {e:.4} (cells), {zl:.4} ± {el:.4} (lists)");
+    assert!(e > 0.0 && (z - zl).abs() < 4.0 * e.hypot(el), "cells {z} ± {e}, lists {zl} ± {el}");
+    let bad = granular(&["bench", "--scene", &example("hard_spheres.toml"), "--warmup-time=-1"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--warmup-time"));
+    let bad = granular(&["bench", "--scene", &example("hard_spheres.toml"), "--set", "domain.neighbour_shell=-1"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("domain.neighbour_shell"));
+    let bad = granular(&["bench", "--quick", "--scene", &example("hard_spheres.toml")]);
+    assert_eq!(bad.status.code(), Some(2), "--scene times one state: not with --quick");
+}

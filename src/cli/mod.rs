@@ -396,6 +396,22 @@ enum Command {
         /// `bench/instructions.sh` counts fewer.
         #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
         events: Option<u64>,
+        /// Time this scene's state instead of the fixed workloads (discs or spheres): `--warmup-time` time units,
+        /// then `--collisions` pair collisions, with the pressure over the timed part (`bench/peers/`).
+        #[arg(long, conflicts_with_all = ["quick", "filter", "events"])]
+        scene: Option<PathBuf>,
+        /// With `--scene`: override a scene key (KEY=VALUE), as `granular run --set`.
+        #[arg(long, requires = "scene")]
+        set: Vec<String>,
+        /// With `--scene`: simulated time run before the timing starts.
+        #[arg(long, default_value_t = 20.0, requires = "scene")]
+        warmup_time: f64,
+        /// With `--scene`: pair collisions timed.
+        #[arg(long, default_value_t = 10_000_000, requires = "scene", value_parser = clap::value_parser!(u64).range(1..))]
+        collisions: u64,
+        /// With `--scene`: blocks the timed collisions are split into (the pressure's error from their spread).
+        #[arg(long, default_value_t = 10, requires = "scene", value_parser = clap::value_parser!(u64).range(2..1000))]
+        blocks: u64,
     },
     /// Scene-file utilities.
     Config {
@@ -506,7 +522,12 @@ pub fn main() -> i32 {
         }
         Command::Collect { dir } => sweep::collect(&dir).map(|_| ()),
         Command::Stress { quick, filter, json, out } => stress::stress(quick, filter.as_deref(), json.as_deref(), &out),
-        Command::Bench { json, quick, filter, events } => {
+        Command::Bench { json, scene: Some(scene), set, warmup_time, collisions, blocks, .. } => {
+            let options =
+                bench::StateOptions { scene: &scene, set: &set, warmup_time, collisions, blocks: blocks as usize };
+            bench::bench_state(&options, json.as_deref(), &mut |l| println!("{l}"))
+        }
+        Command::Bench { json, quick, filter, events, scene: None, .. } => {
             bench::bench(json.as_deref(), quick, filter.as_deref(), events, &mut |l| println!("{l}"))
         }
         Command::CompareBases { scene, bases, replicas, out, set } => {

@@ -82,6 +82,74 @@ macro_rules! timed_job {
             }
         }
 
+        impl $lib::scene::WithSimulation for StateTimed {
+            type Output = StateMeasurement;
+            fn run<F: $lib::engine::FreeFlight>(self, mut sim: $lib::engine::Simulation<F>) -> StateMeasurement {
+                sim.run(self.warmup_time, u64::MAX);
+                let (c0, t0) = (sim.counters().clone(), sim.time());
+                let n = sim.len();
+                let kinetic = |sim: &$lib::engine::Simulation<F>| {
+                    (0..n)
+                        .map(|i| {
+                            let s = sim.state_of(i);
+                            s.mass * s.vel.iter().map(|v| v * v).sum::<f64>()
+                        })
+                        .sum::<f64>()
+                };
+                let dims = sim.domain().length.len() as f64;
+                let volume: f64 = sim.domain().length.iter().product();
+                let mut z = Vec::with_capacity(self.blocks);
+                let mut wall = 0.0;
+                for b in 0..self.blocks {
+                    let target = c0.pair + self.collisions * (b as u64 + 1) / self.blocks as u64;
+                    let (virial, time) = (sim.counters().virial, sim.time());
+                    let start = Instant::now();
+                    while sim.counters().pair < target {
+                        let left = target - sim.counters().pair;
+                        measured_events(&mut sim, left);
+                    }
+                    wall += start.elapsed().as_secs_f64();
+                    // Z = PV/(NT) = 1 + Σ r·Δp / (d N T Δt), T from the kinetic energy (constant when elastic).
+                    let temperature = kinetic(&sim) / (dims * n as f64);
+                    let dt = sim.time() - time;
+                    z.push(1.0 + (sim.counters().virial - virial) / (dims * n as f64 * temperature * dt));
+                }
+                let wall = wall.max(1e-9);
+                let c = sim.counters();
+                let pairs = (c.pair - c0.pair) as f64;
+                let boundary = (c.boundary - c0.boundary) as f64;
+                let events = (c.events() - c0.events()) as f64;
+                let temperature = kinetic(&sim) / (dims * n as f64);
+                let (mean, stderr) = mean_stderr(&z);
+                let density = n as f64 / volume;
+                StateMeasurement {
+                    timing: Measurement {
+                        workload: self.name,
+                        particles: n,
+                        collisions_per_second: pairs / wall,
+                        events_per_second: events / wall,
+                        pair_and_boundary_per_second: (pairs + boundary) / wall,
+                        sim_time_per_second: (sim.time() - t0) / wall,
+                        cell_crossings_per_collision: (c.cell - c0.cell) as f64 / pairs,
+                        ns_per_event: 1e9 * wall / events,
+                        bytes_per_particle: sim.bytes_per_disc(),
+                        events_timed: events as u64,
+                        wall_seconds: wall,
+                        threads: 1,
+                    },
+                    collisions_timed: pairs as u64,
+                    stale_per_collision: (c.stale - c0.stale) as f64 / pairs,
+                    sim_time_timed: sim.time() - t0,
+                    temperature,
+                    compressibility: mean,
+                    compressibility_stderr: stderr,
+                    reduced_pressure: density * temperature * mean,
+                    reduced_pressure_stderr: density * temperature * stderr,
+                    blocks: self.blocks,
+                }
+            }
+        }
+
         impl<F: $lib::engine::FreeFlight> Events for $lib::engine::Simulation<F> {
             #[inline(always)]
             fn run_events(&mut self, events: u64) {
@@ -89,6 +157,49 @@ macro_rules! timed_job {
             }
         }
     };
+}
+
+/// `granular bench --scene`: one scene's state, run for a simulated warm-up time and then timed over a fixed
+/// number of pair collisions in blocks, with the pressure over each block (two codes timed on one state must agree
+/// on it, or they did not time the same state).
+#[derive(Clone, Debug, Serialize)]
+pub struct StateMeasurement {
+    /// The timing, as the fixed workloads report it.
+    #[serde(flatten)]
+    pub timing: Measurement,
+    /// Pair collisions in the timed part (exactly the number asked).
+    pub collisions_timed: u64,
+    /// Stale predictions popped (a partner collided since) per pair collision in the timed part.
+    pub stale_per_collision: f64,
+    /// Simulated time of the timed part.
+    pub sim_time_timed: f64,
+    /// Kinetic temperature Σ m v² / (d N) at the end.
+    pub temperature: f64,
+    /// Z = PV/(NT) from the collision virial, the mean over the blocks.
+    pub compressibility: f64,
+    /// Standard error of `compressibility` from the spread of the blocks.
+    pub compressibility_stderr: f64,
+    /// P σᵈ / (k_B T) × T = ρ T Z with σ = 1 (the reduced pressure P* = βPσ³ when T = 1).
+    pub reduced_pressure: f64,
+    /// Standard error of `reduced_pressure`.
+    pub reduced_pressure_stderr: f64,
+    /// Blocks the timed collisions were split into.
+    pub blocks: usize,
+}
+
+/// Warm up for `warmup_time` time units, then time `collisions` pair collisions in `blocks` blocks.
+struct StateTimed {
+    name: String,
+    warmup_time: f64,
+    collisions: u64,
+    blocks: usize,
+}
+
+fn mean_stderr(x: &[f64]) -> (f64, f64) {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+    (mean, (var / n).sqrt())
 }
 
 /// What the timed part runs: `events` more events of either library's engine.
@@ -285,6 +396,61 @@ pub fn bench(
     }
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&results).expect("measurements serialise");
+        write_atomic(path, text.as_bytes()).map_err(|source| RunError::Write { path: path.to_path_buf(), source })?;
+    }
+    Ok(())
+}
+
+/// What `granular bench --scene` times.
+pub struct StateOptions<'a> {
+    /// The scene file (discs or spheres, by its domain).
+    pub scene: &'a Path,
+    /// `--set` overrides.
+    pub set: &'a [String],
+    /// Simulated time run before the timing starts.
+    pub warmup_time: f64,
+    /// Pair collisions timed.
+    pub collisions: u64,
+    /// Blocks the timed collisions are split into for the pressure's error.
+    pub blocks: usize,
+}
+
+/// Time one scene's state (`granular bench --scene`): print the row, the pressure with its error, and write JSON.
+pub fn bench_state(options: &StateOptions, json: Option<&Path>, print: Print) -> Result<(), RunError> {
+    if !(options.warmup_time.is_finite() && options.warmup_time >= 0.0) {
+        return Err(ConfigError::invalid("--warmup-time", options.warmup_time, "a finite simulated time ≥ 0").into());
+    }
+    let name = options.scene.display().to_string();
+    let job =
+        StateTimed { name, warmup_time: options.warmup_time, collisions: options.collisions, blocks: options.blocks };
+    let m = if granular::config::Scene::dimensions_of(options.scene, options.set)? == 3 {
+        let scene =
+            granular3d::config::Scene::load(options.scene, options.set).map_err(|e| super::from_spheres(e.into()))?;
+        granular3d::scene::build_and(&scene, job).map_err(|e| super::from_spheres(e.into()))?
+    } else {
+        build_and(&Scene::load(options.scene, options.set)?, job)?
+    };
+    print(&format!(
+        "{:<52} {:>9} {:>12} {:>12} {:>12} {:>12} {:>8} {:>10} {:>8}",
+        "workload", "N", "coll/s", "events/s", "pair+bnd/s", "simtime/s", "B/disc", "cross/coll", "ns/event"
+    ));
+    print(&row(&m.timing));
+    print(&format!(
+        "{} collisions ({:.3} stale events per collision) in {:.6} time units and {:.3} s; T = {:.12}; \
+         Z = {:.5} ± {:.5}; P* = {:.5} ± {:.5} ({} blocks)",
+        m.collisions_timed,
+        m.stale_per_collision,
+        m.sim_time_timed,
+        m.timing.wall_seconds,
+        m.temperature,
+        m.compressibility,
+        m.compressibility_stderr,
+        m.reduced_pressure,
+        m.reduced_pressure_stderr,
+        m.blocks
+    ));
+    if let Some(path) = json {
+        let text = serde_json::to_string_pretty(&m).expect("a measurement serialises");
         write_atomic(path, text.as_bytes()).map_err(|source| RunError::Write { path: path.to_path_buf(), source })?;
     }
     Ok(())

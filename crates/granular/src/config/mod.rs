@@ -94,6 +94,12 @@ pub struct Domain {
     /// floor then tests few neighbours while a disc aloft crosses few rows. Needs a non-periodic y.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cell_rows: Option<crate::types::CellRows>,
+    /// Neighbour lists with shell events instead of cell crossings: the half-width δ of each disc's square (a
+    /// sphere's: cubic) shell, in length units; absent: cells. A prediction then tests the listed neighbours
+    /// instead of the 3ᵈ cells around a disc, which pays for dense spheres; the cells widen to a diameter + 2δ.
+    /// Not with `cell_rows`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub neighbour_shell: Option<f64>,
 }
 
 impl Domain {
@@ -325,6 +331,16 @@ impl Scene {
         if let Some(c) = d.cell_size {
             check_positive("domain.cell_size", c)?;
         }
+        if let Some(shell) = d.neighbour_shell {
+            check_positive("domain.neighbour_shell", shell)?;
+            if d.cell_rows.is_some() {
+                return Err(ConfigError::invalid(
+                    "domain.neighbour_shell",
+                    shell,
+                    "either neighbour lists or graded cell rows (domain.cell_rows), not both",
+                ));
+            }
+        }
         if let Some(rows) = d.cell_rows {
             check_positive("domain.cell_rows.base", rows.base)?;
             check_range("domain.cell_rows.growth", rows.growth, 1.0, 10.0)?;
@@ -390,7 +406,8 @@ impl Scene {
         }
         // The cell grid is allocated from the domain: refuse absurd sizes before any allocation.
         let diameter = self.particles.iter().map(|p| 2.0 * p.radius).fold(0.0, f64::max);
-        let width = diameter.max(d.cell_size.unwrap_or(0.0));
+        let listed = d.neighbour_shell.map_or(diameter, |s| crate::types::listed_cell_width(s, diameter));
+        let width = listed.max(d.cell_size.unwrap_or(0.0));
         // Graded rows are no thinner than their base (at least a diameter): at most that many more rows.
         let row = d.cell_rows.map_or(width, |r| r.base.max(diameter).min(width));
         let cells: f64 = (0..DIM).map(|a| (d.size[a] / if a == UP { row } else { width }).floor().max(1.0)).product();
@@ -494,6 +511,7 @@ impl Scene {
             gravity: self.domain.gravity,
             cell_size: self.domain.cell_size.unwrap_or(0.0),
             cell_rows: self.domain.cell_rows,
+            neighbour_shell: self.domain.neighbour_shell.unwrap_or(0.0),
         }
     }
 

@@ -5,7 +5,7 @@ use super::run_loop::{DriverState, Loop};
 use super::*;
 
 /// Bumped whenever the checkpoint layout changes.
-const CHECKPOINT_VERSION: u32 = 4;
+const CHECKPOINT_VERSION: u32 = 5;
 /// The checkpoint's file name in a run's folder.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 

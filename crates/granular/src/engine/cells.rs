@@ -274,6 +274,12 @@ impl CellGrid {
         self.cell_of[i] = cell;
     }
 
+    /// Move disc `i` into `cell`, wherever it was.
+    pub fn relocate<M: Member>(&mut self, discs: &mut [M], i: usize, cell: Cell) {
+        self.remove(discs, i);
+        self.insert(discs, i, cell);
+    }
+
     fn remove<M: Member>(&mut self, discs: &mut [M], i: usize) {
         let f = self.flat(self.cell_of[i]);
         let after = discs[i].link();

@@ -17,6 +17,12 @@ impl<F: FreeFlight> Simulation<F> {
         }
         self.core.now = t;
         if self.core.event_time[i] > t {
+            if self.core.lists.is_some() {
+                self.touch(i);
+                self.leave_shell(i);
+                self.core.counters.cell += 1;
+                return Some(self.after_event(EventKind::Cell));
+            }
             let dir = self.core.crossing[i];
             let (axis, up) = ((dir >> 1) as usize, dir & 1 == 1);
             self.touch(i);
@@ -58,6 +64,28 @@ impl<F: FreeFlight> Simulation<F> {
             Next::None => unreachable!("a finite event time always has an event"),
         };
         Some(self.after_event(kind))
+    }
+
+    /// Disc `i` (its stored state at the current time) has left its shell: a new shell and list where it is
+    /// (brought into the primary box along periodic axes), then a prediction from scratch.
+    #[inline(never)]
+    fn leave_shell(&mut self, i: usize) {
+        let Some(lists) = self.core.lists.as_mut() else { return };
+        let dom = &self.core.domain;
+        let d = &mut self.core.discs;
+        for a in 0..DIM {
+            if dom.periodic[a] {
+                let (lo, l) = (dom.origin[a], dom.length[a]);
+                if d[i].pos[a] < lo {
+                    d[i].pos[a] += l;
+                } else if d[i].pos[a] >= lo + l {
+                    d[i].pos[a] -= l;
+                }
+            }
+        }
+        lists.recentre(i, d[i].pos);
+        lists.rebuild(&mut self.core.grid, d, |d| d.radius, i);
+        self.predict(i);
     }
 
     #[inline(always)]

@@ -28,6 +28,14 @@ impl FreeFlight for Ballistic {
     fn gravity(&self) -> Vector {
         ZERO
     }
+
+    /// r + v t, v: the trait's parabola with g = 0 gives the same numbers (v + 0·t is v, bar a zero's sign), but a
+    /// compiler may not drop the zero terms (0·t is not a constant in floating point), and they cost six operations
+    /// per disc in three dimensions on every neighbour test.
+    #[inline(always)]
+    fn advance(&self, pos: Vector, vel: Vector, dt: f64) -> (Vector, Vector) {
+        (std::array::from_fn(|a| pos[a] + dt * vel[a]), vel)
+    }
 }
 
 /// Parabolic flight under a uniform acceleration `g`.

@@ -9,6 +9,7 @@ use crate::types::{BuildError, DiscInit, DiscState, DomainInfo, RestoreError, Si
 mod cells;
 mod events;
 mod flight;
+mod lists;
 mod predict;
 mod queue;
 mod spin;
@@ -17,13 +18,14 @@ mod watch;
 
 pub use cells::{Around, Cell, CellGrid, Member, NIL, Stencil};
 pub use flight::{Ballistic, FreeFlight, Gravity};
+pub use lists::NeighbourLists;
 pub use queue::EventQueue;
 pub use view::SimView;
 pub use watch::Collapse;
 
 use crate::boundary::Boundary;
 use crate::collision::CollisionRule;
-use crate::types::math::{Spin, Vector, ZERO};
+use crate::types::math::{DIM, Spin, Vector, ZERO};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 
@@ -170,6 +172,9 @@ struct Core {
     /// the collision rule is smooth, so a smooth scene neither stores nor reads it.
     spin: Vec<Spin>,
     grid: CellGrid,
+    /// Neighbour lists and shells, when the domain asks for them (the grid then holds discs by shell centre and
+    /// a disc's crossing is its shell exit).
+    lists: Option<NeighbourLists>,
     queue: EventQueue,
     /// Each disc's earliest pair or boundary event and its local time (∞ for none).
     next: Vec<Next>,
@@ -285,27 +290,31 @@ impl<F: FreeFlight> Simulation<F> {
             });
             mass.push(disc.mass);
         }
-        for (a, axis) in ['x', 'y'].into_iter().enumerate() {
-            if domain.periodic[a] && domain.length[a] < 3.0 * max_diameter.max(domain.cell_size) {
-                return Err(BuildError::PeriodicTooSmall {
-                    axis,
-                    need: 3.0 * max_diameter.max(domain.cell_size),
-                    got: domain.length[a],
-                });
+        let shell = domain.neighbour_shell;
+        if !(shell >= 0.0 && shell.is_finite()) || (shell > 0.0 && domain.cell_rows.is_some()) {
+            return Err(BuildError::BadShell { shell });
+        }
+        if shell > 0.0 && n > NeighbourLists::MAX_DISCS {
+            return Err(BuildError::BadShell { shell });
+        }
+        let listed = if shell > 0.0 { NeighbourLists::cell_width(shell, max_diameter) } else { max_diameter };
+        let width = listed.max(domain.cell_size).max(1e-300);
+        for (a, axis) in ['x', 'y', 'z'].into_iter().take(DIM).enumerate() {
+            if domain.periodic[a] && domain.length[a] < 3.0 * width {
+                return Err(BuildError::PeriodicTooSmall { axis, need: 3.0 * width, got: domain.length[a] });
             }
         }
         let inertia = spin::rough_inertia(rule.as_ref(), &boundaries)?;
         for b in &mut boundaries {
             b.prepare(&domain);
         }
-        let width = max_diameter.max(domain.cell_size).max(1e-300);
         let mut grid = CellGrid::new(domain.origin, domain.length, domain.periodic, width, n);
         if let Some(rows) = domain.cell_rows {
             grid = grid.graded(rows.base, rows.growth, rows.cap, max_diameter);
         }
         for i in 0..n {
             // Periodic axes: bring every disc into the primary box.
-            for a in 0..2 {
+            for a in 0..DIM {
                 if domain.periodic[a] {
                     d[i].pos[a] = domain.origin[a] + (d[i].pos[a] - domain.origin[a]).rem_euclid(domain.length[a]);
                 }
@@ -313,6 +322,12 @@ impl<F: FreeFlight> Simulation<F> {
             let cell = grid.locate(d[i].pos);
             grid.insert(&mut d, i, cell);
         }
+        let lists = (shell > 0.0).then(|| {
+            let round = domain.gravity.iter().all(|&g| g == 0.0);
+            let mut lists = NeighbourLists::new(shell, round, d.iter().map(|d| d.pos).collect(), domain.length);
+            lists.build_all(&grid, &d, |d| d.radius);
+            lists
+        });
         let boundary_count = boundaries.len();
         let core = Core {
             domain,
@@ -321,6 +336,7 @@ impl<F: FreeFlight> Simulation<F> {
             last_boundary: vec![f64::NEG_INFINITY; n],
             spin: if inertia.is_some() { vec![Spin::default(); n] } else { vec![] },
             grid,
+            lists,
             queue: EventQueue::new(n),
             next: vec![Next::None; n],
             event_time: vec![f64::INFINITY; n],
@@ -397,7 +413,14 @@ impl<F: FreeFlight> Simulation<F> {
     #[inline]
     pub fn state_of(&self, i: usize) -> DiscState {
         let d = &self.core.discs[i];
-        let (pos, vel) = self.flight.advance(d.pos, d.vel, self.core.now - d.t);
+        let (mut pos, vel) = self.flight.advance(d.pos, d.vel, self.core.now - d.t);
+        if self.core.lists.is_some() {
+            // A listed disc enters the primary box at its shell exit, up to a shell's width later than a crossing.
+            let dom = &self.core.domain;
+            for a in (0..DIM).filter(|&a| dom.periodic[a]) {
+                pos[a] = dom.origin[a] + (pos[a] - dom.origin[a]).rem_euclid(dom.length[a]);
+            }
+        }
         DiscState::smooth(pos, vel, d.radius, self.core.mass[i])
     }
 
@@ -410,7 +433,8 @@ impl<F: FreeFlight> Simulation<F> {
         let events = self.core.next.capacity() * std::mem::size_of::<Next>()
             + self.core.event_time.capacity() * 8
             + self.core.crossing.capacity();
-        let total = records + events + self.core.queue.bytes() + self.core.grid.bytes();
+        let lists = self.core.lists.as_ref().map_or(0, NeighbourLists::bytes);
+        let total = records + events + self.core.queue.bytes() + self.core.grid.bytes() + lists;
         total as f64 / n as f64
     }
 

@@ -1,14 +1,18 @@
-//! Prediction: a disc's earliest cell crossing, boundary contact and pair contact, and putting it in the queue.
+//! Prediction: a disc's earliest cell crossing (its shell exit with neighbour lists), boundary contact and pair
+//! contact, and putting it in the queue.
 
-use super::{Around, FreeFlight, NO_CROSSING, Next, Simulation, outward_crossing};
-use crate::kernels::pair_contact_time;
+use super::{Around, FreeFlight, NO_CROSSING, NeighbourLists, Next, Simulation, outward_crossing};
+use crate::kernels::{pair_contact_time, pair_contact_time_near};
 use crate::types::Hit;
-use crate::types::math::{Vector, sub};
+use crate::types::math::{Vector, dot, sub};
 
 impl<F: FreeFlight> Simulation<F> {
     /// Disc `i`'s next cell crossing: time from now and encoded direction.
     #[inline(always)]
     pub(super) fn next_crossing(&self, i: usize) -> (f64, u8) {
+        if let Some(lists) = &self.core.lists {
+            return self.shell_crossing(i, lists);
+        }
         let g = self.flight.gravity();
         let d = &self.core.discs[i];
         let cell = self.core.grid.cell_of(i);
@@ -32,6 +36,23 @@ impl<F: FreeFlight> Simulation<F> {
             }
         }
         (best, dir)
+    }
+
+    /// Disc `i`'s shell exit with neighbour lists: time from now (the direction is unused).
+    #[inline(never)]
+    fn shell_crossing(&self, i: usize, lists: &NeighbourLists) -> (f64, u8) {
+        let d = &self.core.discs[i];
+        let (c, shell) = (lists.centre(i), lists.shell());
+        if lists.round() {
+            return (shell_exit(d.pos, d.vel, c, shell), 0);
+        }
+        let g = self.flight.gravity();
+        let mut best = f64::INFINITY;
+        for (axis, &ga) in g.iter().enumerate() {
+            best = best.min(outward_crossing(d.pos[axis] - (c[axis] - shell), d.vel[axis], ga));
+            best = best.min(outward_crossing(c[axis] + shell - d.pos[axis], -d.vel[axis], -ga));
+        }
+        (best, 0)
     }
 
     /// Earliest contact of disc `i` before `best` (time from now) with the boundaries `which` (indices), looking
@@ -87,6 +108,25 @@ impl<F: FreeFlight> Simulation<F> {
         });
     }
 
+    /// Earliest contact of disc `i` before `best` (time from now) with its listed neighbours.
+    #[inline(always)]
+    pub(super) fn scan_neighbours(&self, i: usize, lists: &NeighbourLists, best: &mut f64, next: &mut Next) {
+        let d = &self.core.discs;
+        let (pi, vi, ri) = (d[i].pos, d[i].vel, d[i].radius);
+        let (flight, now) = (self.flight, self.core.now);
+        for (j, shift) in lists.of(i) {
+            let dj = &d[j];
+            let (pj, vj) = flight.advance(dj.pos, dj.vel, now - dj.t);
+            let r: Vector = std::array::from_fn(|a| pi[a] - pj[a] - shift[a]);
+            let v = sub(vi, vj);
+            let t = pair_contact_time_near(r, v, ri + dj.radius);
+            if t < *best {
+                *best = t;
+                *next = Next::Pair { partner: j as u32, stamp: dj.collisions };
+            }
+        }
+    }
+
     /// Put disc `i`'s earliest event into the queue.
     #[inline(always)]
     pub(super) fn schedule(&mut self, i: usize, crossing: f64, dir: u8) {
@@ -108,7 +148,10 @@ impl<F: FreeFlight> Simulation<F> {
         let mut next = Next::None;
         // Pairs first: the boundaries then search only up to the earliest pair contact, which spares the exact
         // base's root search whenever a collision comes first.
-        self.scan_pairs(i, self.core.grid.around(self.core.grid.cell_of(i)), &mut best, &mut next);
+        match &self.core.lists {
+            Some(lists) => self.scan_neighbours(i, lists, &mut best, &mut next),
+            None => self.scan_pairs(i, self.core.grid.around(self.core.grid.cell_of(i)), &mut best, &mut next),
+        }
         self.scan_boundaries(i, 0..self.boundaries.len(), crossing, &mut best, &mut next);
         self.core.next[i] = next;
         self.core.event_time[i] = self.core.now + best;
@@ -134,4 +177,18 @@ impl<F: FreeFlight> Simulation<F> {
         }
         self.schedule(i, crossing, dir);
     }
+}
+
+/// Time from now at which a disc at `pos` moving at `vel` in straight flight leaves the ball of radius `shell`
+/// about `centre` (∞ at rest): the positive root of |pos − centre + vel t|² = shell².
+#[inline(always)]
+fn shell_exit(pos: Vector, vel: Vector, centre: Vector, shell: f64) -> f64 {
+    let d: Vector = std::array::from_fn(|a| pos[a] - centre[a]);
+    let (a, b, c) = (dot(vel, vel), dot(d, vel), dot(d, d) - shell * shell);
+    if a == 0.0 {
+        return f64::INFINITY;
+    }
+    // c ≤ 0 inside; a roundoff outside (c > 0) leaves at once if moving out, else at the far side.
+    let root = (b * b - a * c).max(0.0).sqrt();
+    if b > 0.0 { (-c / (b + root)).max(0.0) } else { (root - b) / a }
 }

@@ -38,6 +38,33 @@ pub fn pair_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
     c / (disc.sqrt() - b)
 }
 
+/// [`pair_contact_time`] for a pair known to be near, |r| within a few contact distances (a neighbour list's
+/// partner): the discriminant as b² − v²c, which cancels only by a relative ε r²/s² of v²s², a few ulps here, for
+/// about ten fewer operations in three dimensions than Lagrange's identity.
+///
+/// ```
+/// use granular::kernels::{pair_contact_time, pair_contact_time_near};
+///
+/// let (r, v) = ([-1.5, 0.3], [2.0, -0.1]);
+/// assert!((pair_contact_time_near(r, v, 1.0) - pair_contact_time(r, v, 1.0)).abs() < 1e-15);
+/// ```
+#[inline(always)]
+pub fn pair_contact_time_near(r: Vector, v: Vector, s: f64) -> f64 {
+    let b = dot(r, v);
+    if b >= 0.0 {
+        return f64::INFINITY;
+    }
+    let c = dot(r, r) - s * s;
+    if c <= 0.0 {
+        return 0.0;
+    }
+    let disc = b * b - dot(v, v) * c;
+    if disc < 0.0 {
+        return f64::INFINITY;
+    }
+    c / (disc.sqrt() - b)
+}
+
 /// Outcome of a resolved pair collision.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PairImpulse {

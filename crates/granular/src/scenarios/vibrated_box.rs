@@ -480,6 +480,7 @@ impl Scenario for VibratedBox {
                 periodic,
                 cell_size: Some(cell),
                 cell_rows: rows,
+                neighbour_shell: None,
             },
             particles: vec![Particles {
                 count: d.discs,

@@ -135,9 +135,19 @@ pub enum BuildError {
         what: &'static str,
     },
     #[error(
-        "the domain is too small along {axis}: a periodic axis needs at least 3 largest diameters ({need}), got {got}"
+        "domain.neighbour_shell = {shell}: a finite number > 0 (absent: cells), not with graded cell rows, for at \
+         most 134 217 727 discs"
     )]
-    /// A periodic axis shorter than three largest diameters (the cell stencil would see a disc twice).
+    /// A negative or non-finite neighbour-list shell, or one beside graded rows.
+    BadShell {
+        /// The value given.
+        shell: f64,
+    },
+    #[error(
+        "the domain is too small along {axis}: a periodic axis needs at least 3 cell widths ({need}: the largest \
+         diameter, widened by domain.cell_size or the neighbour shell), got {got}"
+    )]
+    /// A periodic axis shorter than three cells (the cell stencil would see a disc twice).
     PeriodicTooSmall {
         /// `x` or `y`.
         axis: char,

@@ -171,6 +171,16 @@ impl DiscState {
     }
 }
 
+/// Neighbour lists are built for shells this much (relative) wider than the shells whose exits are events, so that
+/// a disc found a roundoff beyond its shell at its exit event is still covered.
+pub const LIST_MARGIN: f64 = 1e-6;
+
+/// Smallest cell width for which the stencil of a shell centre's cell holds every possible neighbour, with neighbour
+/// lists of shell half-width `shell` for discs of largest diameter `max_diameter`.
+pub fn listed_cell_width(shell: f64, max_diameter: f64) -> f64 {
+    max_diameter + 2.0 * shell * (1.0 + LIST_MARGIN)
+}
+
 /// Geometry of the domain, for boundaries that check where they sit. `Default` is an empty domain at the origin
 /// with no gravity, cells of one diameter and uniform rows: give `length` (and what else differs) beside it.
 #[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
@@ -187,6 +197,8 @@ pub struct DomainInfo {
     pub cell_size: f64,
     /// Graded rows of the cell grid along a non-periodic y (`None`: uniform rows).
     pub cell_rows: Option<CellRows>,
+    /// Half-width of the neighbour-list shells; 0 for cell-crossing events instead of lists.
+    pub neighbour_shell: f64,
 }
 
 /// Rows of the cell grid that grow with height: the lowest `base` high, each next `growth` times the one below,
