@@ -144,8 +144,8 @@ pub enum BuildError {
         shell: f64,
     },
     #[error(
-        "the domain is too small along {axis}: a periodic axis needs at least 3 cell widths ({need}: the largest \
-         diameter, widened by domain.cell_size or the neighbour shell), got {got}"
+        "the domain is too small along {axis}: a periodic axis needs at least 3 largest diameters, or 3 cell widths \
+         where domain.cell_size or domain.neighbour_shell widens the cells ({need}), got {got}"
     )]
     /// A periodic axis shorter than three cells (the cell stencil would see a disc twice).
     PeriodicTooSmall {
