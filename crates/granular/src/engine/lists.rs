@@ -35,8 +35,6 @@ pub struct NeighbourLists {
     members: Vec<Vec<u32>>,
     /// Image shift of each code: the partner is seen at its position plus this.
     shifts: Vec<Vector>,
-    /// Shell exits so far (list rebuilds).
-    pub(super) rebuilds: u64,
 }
 
 impl NeighbourLists {
@@ -46,12 +44,7 @@ impl NeighbourLists {
         let shifts = (0..CODES)
             .map(|code| std::array::from_fn(|a| (((code / 3usize.pow(a as u32)) % 3) as f64 - 1.0) * length[a]))
             .collect();
-        NeighbourLists { shell, round, centre: centres, members: vec![Vec::new(); n], shifts, rebuilds: 0 }
-    }
-
-    /// Smallest cell width for which the stencil of a shell centre's cell holds every possible neighbour.
-    pub fn cell_width(shell: f64, max_diameter: f64) -> f64 {
-        crate::types::listed_cell_width(shell, max_diameter)
+        NeighbourLists { shell, round, centre: centres, members: vec![Vec::new(); n], shifts }
     }
 
     /// Largest partner index an entry can hold.
@@ -87,7 +80,6 @@ impl NeighbourLists {
     /// lists, move to the centre's cell, and enter the lists of the discs of the stencil whose shells can touch
     /// the new one.
     pub fn rebuild<M: Member>(&mut self, grid: &mut CellGrid, discs: &mut [M], radius: impl Fn(&M) -> f64, i: usize) {
-        self.rebuilds += 1;
         let mut list = std::mem::take(&mut self.members[i]);
         for &e in &list {
             let theirs = &mut self.members[(e >> CODE_BITS) as usize];
@@ -157,11 +149,6 @@ impl NeighbourLists {
             + self.members.capacity() * std::mem::size_of::<Vec<u32>>()
             + self.members.iter().map(|m| m.capacity() * 4).sum::<usize>()
             + self.shifts.capacity() * std::mem::size_of::<Vector>()
-    }
-
-    /// Mean number of neighbours per disc.
-    pub fn mean_neighbours(&self) -> f64 {
-        self.members.iter().map(Vec::len).sum::<usize>() as f64 / self.members.len().max(1) as f64
     }
 }
 

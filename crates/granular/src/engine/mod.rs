@@ -297,7 +297,7 @@ impl<F: FreeFlight> Simulation<F> {
         if shell > 0.0 && n > NeighbourLists::MAX_DISCS {
             return Err(BuildError::BadShell { shell });
         }
-        let listed = if shell > 0.0 { NeighbourLists::cell_width(shell, max_diameter) } else { max_diameter };
+        let listed = if shell > 0.0 { crate::types::listed_cell_width(shell, max_diameter) } else { max_diameter };
         let width = listed.max(domain.cell_size).max(1e-300);
         for (a, axis) in ['x', 'y', 'z'].into_iter().take(DIM).enumerate() {
             if domain.periodic[a] && domain.length[a] < 3.0 * width {
