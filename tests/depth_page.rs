@@ -25,6 +25,13 @@ fn table_rows(text: &str) -> Vec<&str> {
     text.lines().filter(|l| l.starts_with("| ") && l[2..].starts_with(|c: char| c.is_ascii_digit())).collect()
 }
 
+/// The page from `heading` to the next `## ` heading.
+fn section<'a>(page: &'a str, heading: &str) -> &'a str {
+    let start = page.find(heading).unwrap_or_else(|| panic!("the page has {heading:?}"));
+    let rest = &page[start + heading.len()..];
+    &rest[..rest.find("\n## ").unwrap_or(rest.len())]
+}
+
 fn pm(row: &HashMap<String, String>, key: &str) -> String {
     format!("{:.4} ± {:.4}", num(&row[key]), num(&row[&format!("{key}_stderr")]))
 }
@@ -32,7 +39,7 @@ fn pm(row: &HashMap<String, String>, key: &str) -> String {
 #[test]
 fn the_page_tables_are_the_generated_ones_and_those_are_their_csv() {
     let page = read("docs/depth.md");
-    let page_rows = table_rows(&page);
+    let page_rows = table_rows(section(&page, "## Separation and lateral slope per depth"));
     let mut at = 0;
     for dir in ["docs/depth", "docs/depth/w624"] {
         let generated = read(&format!("{dir}/depth.md"));
@@ -100,4 +107,302 @@ fn what_the_page_says_the_runs_show_holds_in_their_files() {
     let t_discs = format!("{:.2}", num(&one["temperature"]));
     let t_deep = format!("{:.2}", num(&narrow[3]["temperature"]));
     assert!(page.contains(&format!("{t_deep} against {t_discs}")), "T {t_deep} against {t_discs}");
+}
+
+/// The exponents' table of "Against experiments" is the generated one (docs/depth/scaling/scaling.md), which is
+/// exponents.csv; each verdict is the criterion (two combined standard errors) recomputed here; and each sentence
+/// of "what the runs show" holds in the files.
+#[test]
+fn the_scaling_section_quotes_its_files_and_its_sentences_hold_in_them() {
+    let page = read("docs/depth.md");
+    let text = section(&page, "## Against experiments: the bed's rise and energy against the drive");
+    let generated = read("docs/depth/scaling/scaling.md");
+    let exponents = csv("docs/depth/scaling/exponents.csv");
+    let table: Vec<&str> = generated.lines().skip_while(|l| !l.starts_with("| dim | exponent")).skip(2).collect();
+    assert_eq!(table.len(), exponents.len(), "a table line per exponent");
+    for (line, x) in table.iter().zip(&exponents) {
+        assert!(text.contains(line), "the page quotes {line}");
+        let value = |k: &str| num(&x[k]);
+        let published = if x["agrees"] == "NA" {
+            "—".to_string()
+        } else {
+            format!("{} ± {}", x["published"], x["published_error"])
+        };
+        assert!(line.contains(&format!("| {:.3} ± {:.3} |", value("value"), value("stderr"))), "{line}");
+        assert!(line.contains(&format!("| {published} |")), "{line}");
+        if x["agrees"] != "NA" {
+            let agrees =
+                (value("value") - value("published")).abs() <= 2.0 * value("stderr").hypot(value("published_error"));
+            assert_eq!(x["agrees"], agrees.to_string(), "{line}");
+            assert!(line.ends_with(if agrees { "| agrees |" } else { "| differs |" }), "{line}");
+        }
+    }
+    assert_eq!(read("docs/depth/scaling/plan.txt").trim(), "full", "the page says the full plan ran");
+    let find = |dim: &str, name: &str, at: &str| {
+        exponents
+            .iter()
+            .find(|x| x["dim"] == dim && x["name"] == name && (at.is_empty() || x["layers"] == at || x["speed"] == at))
+            .unwrap_or_else(|| panic!("{dim} {name} {at}"))
+            .clone()
+    };
+    let quoted = |x: &HashMap<String, String>| format!("{:.3} ± {:.3}", num(&x["value"]), num(&x["stderr"]));
+    // No single power law: χ²/dof over 100 in both dimensions, quoted.
+    for dim in ["2", "3"] {
+        let chi2 = num(&find(dim, "alpha", "")["chi2_per_dof"]);
+        assert!(chi2 > 100.0, "dim {dim}: χ²/dof {chi2}");
+        assert!(text.contains(&format!("{chi2:.2}")), "the page quotes χ²/dof {chi2:.2}");
+        // The local α falls as the bed deepens, each step by more than two combined standard errors.
+        let local: Vec<(f64, f64)> = exponents
+            .iter()
+            .filter(|x| x["dim"] == dim && x["name"] == "alpha_local")
+            .map(|x| (num(&x["value"]), num(&x["stderr"])))
+            .collect();
+        assert_eq!(local.len(), 3);
+        for w in local.windows(2) {
+            assert!(w[0].0 - w[1].0 > 2.0 * w[0].1.hypot(w[1].1), "dim {dim}: local α falls: {local:?}");
+        }
+        for x in exponents.iter().filter(|x| x["dim"] == dim && x["name"] == "alpha_local") {
+            assert!(text.contains(&quoted(x)), "the page quotes the local α {}", quoted(x));
+        }
+    }
+    // The spheres' local β grows with the drive, end to end.
+    let (b2, b675) = (find("3", "beta_local", "2"), find("3", "beta_local", "6.75"));
+    assert!(num(&b675["value"]) - num(&b2["value"]) > 2.0 * num(&b2["stderr"]).hypot(num(&b675["stderr"])));
+    // The verdicts the bullets state.
+    for (dim, name, at, verdict) in [
+        ("3", "alpha", "", "true"),
+        ("3", "beta", "", "false"),
+        ("3", "beta_local", "2", "true"),
+        ("2", "alpha", "", "true"),
+        ("2", "delta_dilute", "1.5", "true"),
+        ("3", "delta_dilute", "1.5", "true"),
+        ("2", "delta_dense", "6", "true"),
+        ("3", "delta_dense", "6", "false"),
+    ] {
+        let x = find(dim, name, at);
+        assert_eq!(x["agrees"], verdict, "{dim} {name} {at}");
+        assert!(text.contains(&quoted(&x)), "the page quotes {dim} {name} {at}: {}", quoted(&x));
+    }
+    // With z_rest 10% taller the global exponents move by at most the quoted shift, and no verdict changes.
+    let mut most: f64 = 0.0;
+    for dim in ["2", "3"] {
+        for name in ["alpha", "beta"] {
+            let (a, b) = (find(dim, name, ""), find(dim, &format!("{name}_taller_rest"), ""));
+            most = most.max((num(&a["value"]) - num(&b["value"])).abs());
+            assert_eq!(a["agrees"], b["agrees"], "dim {dim} {name}: the verdict stays");
+        }
+    }
+    assert!(text.contains(&format!("by at most {most:.3}")), "the page quotes the shift {most:.3}");
+}
+
+/// A markdown table's body lines (after its header and rule) starting at the line that begins with `header`.
+fn table_after<'a>(text: &'a str, header: &str) -> Vec<&'a str> {
+    text.lines().skip_while(|l| !l.starts_with(header)).skip(2).take_while(|l| l.starts_with('|')).collect()
+}
+
+/// "The monolayer against the disc bed" quotes docs/depth/monolayer/, whose table is its CSV with the criterion
+/// (two combined standard errors) recomputed here, and its sentences hold in the CSV.
+#[test]
+fn the_monolayer_section_quotes_its_files_and_its_sentences_hold_in_them() {
+    let page = read("docs/depth.md");
+    let text = section(&page, "## The monolayer against the disc bed");
+    let generated = read("docs/depth/monolayer/monolayer.md");
+    let rows = csv("docs/depth/monolayer/monolayer.csv");
+    let lines = table_after(&generated, "| observable");
+    let shown = |r: &HashMap<String, String>, k: &str| {
+        let v = num(&r[k]);
+        if v.is_finite() { pm(r, k) } else { "—".into() }
+    };
+    let mut matched = vec![];
+    for (line, r) in lines.iter().zip(&rows) {
+        assert!(text.contains(line), "the page quotes {line}");
+        let d = num(&r["difference_in_stderr"]);
+        let recomputed =
+            (num(&r["discs"]) - num(&r["spheres"])).abs() / num(&r["discs_stderr"]).hypot(num(&r["spheres_stderr"]));
+        let verdict = if d.is_finite() {
+            assert!((d - recomputed).abs() < 1e-9, "{line}");
+            assert_eq!(r["matches"], (d <= 2.0).to_string(), "{line}");
+            if d <= 2.0 { "yes" } else { "no" }
+        } else {
+            "—"
+        };
+        let want = format!(
+            "| {} | {} | {} | {} | {verdict} |",
+            r["observable"].replace('|', "\\|"),
+            shown(r, "discs"),
+            shown(r, "spheres"),
+            if d.is_finite() { format!("{d:.1}") } else { "—".into() }
+        );
+        assert_eq!(*line, want);
+        matched.push((r["observable"].clone(), r["matches"].clone()));
+    }
+    assert_eq!(lines.len(), 10, "every observable has its line");
+    // Every in-plane observable matches but the uniform bed's false-alarm level; both beds separate; the profile.
+    for (name, m) in &matched {
+        let want = match name.as_str() {
+            "uniform bed's dense fraction" => "false",
+            "T_y (across the gap)" => "NA",
+            _ => "true",
+        };
+        assert_eq!(m, want, "{name}");
+    }
+    let get = |k: &str| rows.iter().find(|r| r["observable"] == k).unwrap().clone();
+    assert_eq!((get("separates")["discs"].as_str(), get("separates")["spheres"].as_str()), ("true", "true"));
+    let worst = num(&get("profile_worst_bin")["difference_in_stderr"]);
+    assert!(text.contains(&format!("to {worst:.1} combined standard errors")), "the profile's {worst:.1}");
+    let uniform = get("uniform bed's dense fraction");
+    assert!(text.contains(&format!("{:.1} combined\n  standard errors apart", num(&uniform["difference_in_stderr"]))));
+    let (gap, x) = (get("T_y (across the gap)"), get("T_x (horizontal)"));
+    assert!(
+        num(&gap["spheres"]) - num(&x["spheres"]) > 2.0 * num(&gap["spheres_stderr"]).hypot(num(&x["spheres_stderr"]))
+    );
+    for r in [&gap, &get("dense fraction")] {
+        assert!(text.contains(&pm(r, "spheres")), "the page quotes {}", pm(r, "spheres"));
+    }
+}
+
+/// "A driven quasi-2D layer against equilibrium discs" quotes docs/depth/quasi2d/, whose table is its CSV with the
+/// criterion recomputed, and its sentences hold in the CSV.
+#[test]
+fn the_quasi2d_section_quotes_its_files_and_its_sentences_hold_in_them() {
+    let page = read("docs/depth.md");
+    let text = section(&page, "## A driven quasi-2D layer against equilibrium discs (Reis, Ingale & Shattuck)");
+    let generated = read("docs/depth/quasi2d/quasi2d.md");
+    let rows = csv("docs/depth/quasi2d/quasi2d.csv");
+    let lines = table_after(&generated, "| φ |");
+    assert_eq!(lines.len(), rows.len());
+    let two =
+        |r: &HashMap<String, String>, k: &str| format!("{:.4} ± {:.4}", num(&r[k]), num(&r[&format!("{k}_stderr")]));
+    let mut close = vec![];
+    for (line, r) in lines.iter().zip(&rows) {
+        assert!(text.contains(line), "the page quotes {line}");
+        let diff = |a: &str, b: &str| {
+            (num(&r[a]) - num(&r[b])).abs() / num(&r[&format!("{a}_stderr")]).hypot(num(&r[&format!("{b}_stderr")]))
+        };
+        let (dp, dq) = (diff("layer_peak", "disc_peak"), diff("layer_bond_order", "disc_bond_order"));
+        let same = dp <= 2.0 && dq <= 2.0;
+        assert_eq!(r["same_structure"], same.to_string(), "{line}");
+        let want = format!(
+            "| {} | {} | {} | {} | {dp:.1} | {} | {} | {dq:.1} | {} | {} |",
+            r["fraction"],
+            r["particles"],
+            two(r, "layer_peak"),
+            two(r, "disc_peak"),
+            two(r, "layer_bond_order"),
+            two(r, "disc_bond_order"),
+            if same { "yes" } else { "no" },
+            two(r, "layer_close")
+        );
+        assert_eq!(*line, want);
+        // Not the same at any φ; the layer's peak lower at every one.
+        assert!(!same && num(&r["layer_peak"]) < num(&r["disc_peak"]), "{line}");
+        close.push(num(&r["layer_close"]));
+    }
+    assert!(close.windows(2).all(|w| w[1] > w[0]), "grains closer than σ in projection grow with φ: {close:?}");
+    for r in &rows {
+        let ratio = num(&r["layer_bond_order"]) / num(&r["disc_bond_order"]);
+        let fraction = num(&r["fraction"]);
+        if fraction <= 0.55 {
+            assert!((1.0 - ratio).abs() < 0.014, "φ = {fraction}: within 1.4% ({ratio})");
+        }
+    }
+    let (first, last) = (&rows[0], &rows[rows.len() - 1]);
+    for quoted in
+        [two(first, "layer_peak"), two(last, "disc_peak"), two(last, "layer_bond_order"), two(last, "layer_close")]
+    {
+        assert!(text.contains(&quoted), "the page quotes {quoted}");
+    }
+    assert_eq!(read("docs/depth/quasi2d/plan.txt").trim(), "full");
+}
+
+/// ε_s by the disc spinodal's rule, recomputed: the first downward zero crossing of the slope against ε (linear
+/// interpolation), and the range of the crossings of slope ± one standard error (each falling back to the middle).
+fn first_crossing(eps: &[f64], slope: &[f64]) -> Option<f64> {
+    (1..eps.len())
+        .find(|&k| slope[k - 1] > 0.0 && slope[k] <= 0.0)
+        .map(|k| eps[k - 1] + (eps[k] - eps[k - 1]) * slope[k - 1] / (slope[k - 1] - slope[k]))
+}
+
+/// "The spinodal and a row of the phase diagram per depth" quotes docs/depth/spinodal/, spinodal_quick/ and
+/// phase/; ε_s and the verdicts are the rules recomputed from the CSV; the sentences hold in them.
+#[test]
+fn the_spinodal_and_phase_section_quotes_its_files_and_its_sentences_hold_in_them() {
+    let page = read("docs/depth.md");
+    let text = section(&page, "## The spinodal and a row of the phase diagram per depth");
+    let mut eps_s = HashMap::new();
+    for dir in ["spinodal", "spinodal_quick"] {
+        let generated = read(&format!("docs/depth/{dir}/spinodal.md"));
+        let lines = table_after(&generated, "| D |");
+        let slopes = csv(&format!("docs/depth/{dir}/spinodal.csv"));
+        let line = csv(&format!("docs/depth/{dir}/spinodal_line.csv"));
+        assert_eq!(lines.len(), line.len(), "{dir}: a table line per depth");
+        for (l, row) in lines.iter().zip(&line) {
+            assert!(text.contains(l), "the page quotes {l}");
+            let at: Vec<&HashMap<String, String>> = slopes.iter().filter(|s| s["depth"] == row["depth"]).collect();
+            let eps: Vec<f64> = at.iter().map(|s| num(&s["epsilon"])).collect();
+            let value = |shift: f64| -> Vec<f64> {
+                at.iter().map(|s| num(&s["log_slope"]) + shift * num(&s["log_slope_stderr"])).collect()
+            };
+            let mid = first_crossing(&eps, &value(0.0)).expect("a crossing");
+            let (a, b) =
+                (first_crossing(&eps, &value(-1.0)).unwrap_or(mid), first_crossing(&eps, &value(1.0)).unwrap_or(mid));
+            for (got, want) in [("epsilon_s", mid), ("epsilon_s_low", a.min(b)), ("epsilon_s_high", a.max(b))] {
+                assert!((num(&row[got]) - want).abs() < 1e-9, "{dir} D = {}: {got}", row["depth"]);
+            }
+            let cells: Vec<String> = at.iter().map(|s| pm(s, "log_slope")).collect();
+            assert!(l.contains(&cells.join(" | ")), "{l}");
+            assert!(l.ends_with(&format!("{mid:.3} ({:.3}–{:.3}) |", a.min(b), a.max(b))), "{l}");
+            eps_s.insert(format!("{dir} {}", row["depth"]), (mid, a.min(b), a.max(b)));
+        }
+    }
+    assert_eq!(read("docs/depth/spinodal/plan.txt").trim(), "full");
+    assert_eq!(read("docs/depth/spinodal_quick/plan.txt").trim(), "quick");
+    // The discs' ε_s at Nσ = 1, and the sentences.
+    let discs = csv("docs/separation/spinodal_amplitude/spinodal_line.csv");
+    let one = discs.iter().find(|r| r["n_sigma"] == "1").unwrap();
+    let (lo, hi) = (num(&one["epsilon_s_low"]), num(&one["epsilon_s_high"]));
+    assert!(text.contains(&format!("{:.3} ({lo:.3}–{hi:.3})", num(&one["epsilon_s"]))));
+    for d in ["1.2", "5"] {
+        let (_, a, b) = eps_s[&format!("spinodal {d}")];
+        assert!(a <= hi && b >= lo, "D = {d}: its range overlaps the discs'");
+    }
+    assert!(eps_s["spinodal 2"].1 > hi, "D = 2: a range above the discs'");
+    for d in ["1.2", "2", "5", "20"] {
+        let m = eps_s[&format!("spinodal_quick {d}")].0;
+        assert!((0.435..0.525).contains(&m), "quick D = {d}: {m}");
+    }
+    let full = csv("docs/depth/spinodal/spinodal.csv");
+    for d in ["1.2", "5"] {
+        let r = full.iter().find(|r| r["depth"] == d && r["epsilon"] == "0.6").unwrap();
+        assert!(num(&r["log_slope"]) + 2.0 * num(&r["log_slope_stderr"]) < 0.0, "D = {d} at 0.6");
+        assert!(text.contains(&pm(r, "log_slope").replace('-', "−")), "the page quotes D = {d}'s slope at 0.6");
+    }
+    // The phase row: the table is the CSV with the disc criterion recomputed.
+    let generated = read("docs/depth/phase/phase.md");
+    let phase = csv("docs/depth/phase/phase.csv");
+    let lines = table_after(&generated, "| D |");
+    for l in &lines {
+        assert!(text.contains(l), "the page quotes {l}");
+    }
+    for r in &phase {
+        let (f, u) = (num(&r["dense_fraction"]), num(&r["uniform_dense_fraction"]));
+        let separates =
+            f >= 0.05 && f - u > 3.0 * num(&r["dense_fraction_stderr"]).hypot(num(&r["uniform_dense_fraction_stderr"]));
+        assert_eq!(r["separates"], separates.to_string(), "D = {}, ε = {}", r["depth"], r["epsilon"]);
+        let line = lines.iter().find(|l| l.starts_with(&format!("| {} |", r["depth"]))).unwrap();
+        assert!(line.contains(&format!("{} {}", pm(r, "dense_fraction"), if separates { "yes" } else { "no" })));
+        // From 2σ deep it separates exactly at ε ≥ 0.75; the monolayer nowhere.
+        let want = num(&r["depth"]) >= 2.0 && num(&r["epsilon"]) >= 0.75;
+        assert_eq!(separates, want, "D = {}, ε = {}", r["depth"], r["epsilon"]);
+    }
+    let discs_w = csv("docs/separation/width_threshold/width_threshold.csv");
+    let quoted: Vec<String> = ["0.5", "0.6", "0.75", "1"]
+        .iter()
+        .map(|e| {
+            let r = discs_w.iter().find(|r| r["epsilon"] == *e && r["width"] == "156").unwrap();
+            assert_eq!(r["separates"], "false", "discs at W = 156, ε = {e}");
+            format!("{:.4}", num(&r["dense_fraction"]))
+        })
+        .collect();
+    assert!(text.contains(&quoted.join(", ")), "the page quotes the discs' {quoted:?}");
 }

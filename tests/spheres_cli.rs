@@ -315,3 +315,126 @@ fn bench_times_one_scene_state() {
     let bad = granular(&["bench", "--quick", "--scene", &example("hard_spheres.toml")]);
     assert_eq!(bad.status.code(), Some(2), "--scene times one state: not with --quick");
 }
+
+/// `granular scaling`: discs and spheres on the same plan, the exponents beside the published ones.
+#[test]
+fn the_scaling_study_writes_both_beds_resumes_and_refuses_bad_flags() {
+    // Criteria (before the run): --quick, N_ℓ = 1 and 2, v₀ = 2 and 3, both dimensions: scaling.csv has the study's
+    // columns and 8 rows, 60 N_ℓ discs (W = 60) and 100 N_ℓ spheres (a 10 × 10 base); at every dimension and N_ℓ
+    // the bed rises with the drive (Δz at v₀ = 3 above v₀ = 2 by more than 3 combined standard errors: the
+    // dilute balance doubles it); exponents.csv holds α and β over all points per dimension, the verdict column
+    // being the criterion recomputed here; a second identical command reads its runs back and writes the same
+    // files; bad flags exit 2 naming the flag.
+    let dir = scratch("scaling");
+    let out = dir.join("scaling");
+    let args = ["scaling", "--quick", "--layers", "1,2", "--speeds", "2,3", "--out", out.to_str().unwrap()];
+    let o = granular(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("scaling.csv")).unwrap();
+    let rows: Vec<Vec<f64>> =
+        csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect()).collect();
+    assert!(csv.starts_with("dim,layers,speed,gamma,particles,z_cm,z_cm_stderr,rise,rise_stderr,"), "{csv}");
+    assert_eq!(rows.len(), 8, "{csv}");
+    for r in &rows {
+        let per_layer = if r[0] == 2.0 { 60.0 } else { 100.0 };
+        assert_eq!(r[4], per_layer * r[1], "{csv}");
+    }
+    for pair in rows.chunks(2) {
+        let (slow, fast) = (&pair[0], &pair[1]);
+        assert_eq!((slow[2], fast[2]), (2.0, 3.0), "{csv}");
+        assert!(fast[7] - slow[7] > 3.0 * slow[8].hypot(fast[8]), "the bed rises with the drive: {csv}");
+    }
+    let exponents = std::fs::read_to_string(out.join("exponents.csv")).unwrap();
+    let mut global = 0;
+    for line in exponents.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let num = |k: usize| f[k].parse::<f64>().unwrap();
+        if f[9] != "NA" {
+            let agrees = (num(4) - num(7)).abs() <= 2.0 * num(5).hypot(num(8));
+            assert_eq!(f[9], agrees.to_string(), "{line}");
+        }
+        global += usize::from(f[1] == "alpha" || f[1] == "beta");
+    }
+    assert_eq!(global, 4, "{exponents}");
+    let again = granular(&args);
+    assert!(again.status.success());
+    assert_eq!(std::fs::read_to_string(out.join("scaling.csv")).unwrap(), csv, "the runs are read back");
+    let bad_out = dir.join("bad");
+    for (flag, value) in
+        [("--dims", "4"), ("--speeds", "0"), ("--layers", "-1"), ("--restitution", "1"), ("--replicas", "1")]
+    {
+        let o = granular(&["scaling", &format!("{flag}={value}"), "--out", bad_out.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flag}={value}: {err}");
+        assert!(err.contains(flag), "{flag} named: {err}");
+    }
+}
+
+/// `granular depth --monolayer`, `--spinodal` and `granular quasi2d` on small plans.
+#[test]
+fn the_monolayer_spinodal_and_quasi2d_studies_write_their_files_and_refuse_bad_flags() {
+    // Criteria (before the runs): the monolayer in W = 26 (--quick) holds 26 discs and 26 spheres, its CSV has the
+    // study's columns, ten observables and the verdict rows, each "matches" the two-standard-error criterion
+    // recomputed here; the spinodal at D = 1.2 between ε = 0.3 and 0.75 has a slope that falls with ε by more
+    // than two combined standard errors and an ε_s between them; the equilibrium discs of the quasi-2D study at
+    // φ = 0.4 have a first-bin g within 5% of Henderson's g(σ) = (1 − 7φ/16)/(1 − φ)² = 2.292 (his formula good to
+    // about 1% there, the 0.02σ bin's average below contact by about 2%, the quick run's error about 1.5%); bad
+    // flags exit 2 naming the flag.
+    let dir = scratch("more-depth");
+    let paper = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/paper.toml").display().to_string();
+    let out = |n: &str| dir.join(n).display().to_string();
+    let ok = |args: &[&str]| {
+        let o = granular(args);
+        assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    };
+    let rows = |path: PathBuf| -> Vec<Vec<String>> {
+        let text = std::fs::read_to_string(&path).unwrap();
+        text.lines().skip(1).map(|l| l.split(',').map(str::to_string).collect()).collect()
+    };
+    ok(&["depth", &paper, "--monolayer", "--quick", "--width", "26", "--out", &out("mono")]);
+    let md = std::fs::read_to_string(dir.join("mono/monolayer.md")).unwrap();
+    assert!(md.contains("26 discs and 26 spheres"), "{md}");
+    let csv = std::fs::read_to_string(dir.join("mono/monolayer.csv")).unwrap();
+    assert!(csv.starts_with("observable,discs,discs_stderr,spheres,spheres_stderr,difference_in_stderr,matches\n"));
+    let mono = rows(dir.join("mono/monolayer.csv"));
+    assert_eq!(mono.len(), 12, "{csv}");
+    for r in &mono[..10] {
+        let v: Vec<f64> = r[1..6].iter().map(|x| x.parse().unwrap()).collect();
+        if v[4].is_finite() {
+            assert!(((v[0] - v[2]).abs() / v[1].hypot(v[3]) - v[4]).abs() < 1e-9, "{r:?}");
+            assert_eq!(r[6], (v[4] <= 2.0).to_string(), "{r:?}");
+        }
+    }
+    assert_eq!((mono[10][0].as_str(), mono[11][0].as_str()), ("separates", "profile_worst_bin"));
+    ok(&["depth", &paper, "--quick", "--depths", "1.2", "--spinodal", "0.3,0.75", "--out", &out("sp")]);
+    let sp = rows(dir.join("sp/spinodal.csv"));
+    let slope = |k: usize| (sp[k][3].parse::<f64>().unwrap(), sp[k][4].parse::<f64>().unwrap());
+    assert_eq!(sp.len(), 2);
+    let ((low, low_se), (high, high_se)) = (slope(0), slope(1));
+    assert!(low - high > 2.0 * low_se.hypot(high_se), "the slope falls with ε: {sp:?}");
+    let line = rows(dir.join("sp/spinodal_line.csv"));
+    let eps_s: f64 = line[0][2].parse().unwrap();
+    assert!(eps_s > 0.3 && eps_s < 0.75, "{line:?}");
+    ok(&["quasi2d", "--quick", "--fractions", "0.4", "--out", &out("q2d")]);
+    let q = rows(dir.join("q2d/quasi2d.csv"));
+    let disc_peak: f64 = q[0][4].parse().unwrap();
+    let henderson = (1.0 - 7.0 * 0.4 / 16.0) / (0.6f64 * 0.6);
+    assert!((disc_peak / henderson - 1.0).abs() < 0.05, "discs' first bin {disc_peak} against {henderson}");
+    let bad = out("bad");
+    for (args, flag) in [
+        (vec!["depth", &paper, "--monolayer", "--gap", "0.5"], "--gap"),
+        (vec!["depth", &paper, "--spinodal", "0.3"], "--spinodal"),
+        (vec!["depth", &paper, "--spinodal=0.3,-1"], "--spinodal"),
+        (vec!["depth", &paper, "--phase", "0.5", "--monolayer"], "--monolayer"),
+        (vec!["depth", &paper, "--phase", "9"], "--phase"),
+        (vec!["quasi2d", "--fractions", "0.8"], "--fractions"),
+        (vec!["quasi2d", "--replicas", "1"], "--replicas"),
+    ] {
+        let mut args = args.clone();
+        args.extend(["--out", &bad]);
+        let o = granular(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?} names {flag}: {err}");
+    }
+}

@@ -27,3 +27,5 @@ for f in depth.csv depth.md depth.svg; do
     cp "$work-w624/$f" docs/depth/w624/
 done
 echo "${quick[*]:-full}" > docs/depth/plan.txt
+# The scaling laws against the experiments, the monolayer, the quasi-2D layer and the spinodal per depth.
+docs/depth/studies.sh "${quick[@]}" "$work-studies"

@@ -1,7 +1,7 @@
 //! `granular depth`: the paper's bed with a third dimension (the study is `studies::depth`).
 
 use super::figures::Figures;
-use crate::studies::{depth, lateral_eos};
+use crate::studies::{depth, lateral_eos, monolayer};
 use granular::driver::RunError;
 use granular::types::{ConfigError, check_positive};
 use std::path::PathBuf;
@@ -26,6 +26,22 @@ pub struct DepthArgs {
     /// W = 156, 3000 time units, the slope from three N of 2000 (a look, not a verdict).
     #[arg(long)]
     quick: bool,
+    /// Comma-separated ε: instead of the separation rows, the lateral slope at each ε and each depth and the
+    /// spinodal ε_s(D) where it turns negative (spinodal.csv, spinodal_line.csv, .md, .svg).
+    #[arg(long, value_delimiter = ',')]
+    spinodal: Vec<f64>,
+    /// Comma-separated ε: instead of the separation rows, the separation verdict at each ε and each depth at the
+    /// width (phase.csv, phase.md: the phase diagram's row per depth).
+    #[arg(long, value_delimiter = ',')]
+    phase: Vec<f64>,
+    /// Instead of the separation rows: the disc bed against a monolayer of spheres between plates `--gap` apart at
+    /// the same drive and grains per unit width, observable by observable (monolayer.csv, .md, .svg; W = 624 or
+    /// --width; 4 replicas of 2 × 10⁴, or 2 of 3000 with --quick).
+    #[arg(long)]
+    monolayer: bool,
+    /// The monolayer's plate gap in σ, at least 1 (default 1.2).
+    #[arg(long)]
+    gap: Option<f64>,
     /// Output folder.
     #[arg(long, default_value = "out/depth")]
     out: PathBuf,
@@ -39,7 +55,21 @@ pub struct DepthArgs {
 impl DepthArgs {
     /// Check the flags, run (or continue) the study, and draw its figures in the chosen formats.
     pub fn run(self) -> Result<(), RunError> {
-        let DepthArgs { scene, depths, width, replicas, plates, quick, out, set, figures } = self;
+        let DepthArgs {
+            scene,
+            depths,
+            width,
+            replicas,
+            plates,
+            quick,
+            spinodal,
+            phase,
+            monolayer,
+            gap,
+            out,
+            set,
+            figures,
+        } = self;
         figures.around(&out, || {
             let reference = lateral_eos::scenario_of(&scene, &set)?;
             if reference.depth.is_some() {
@@ -62,9 +92,45 @@ impl DepthArgs {
                     ConfigError::invalid("--replicas", r, "2 or more (the error bars are across replicas)").into()
                 );
             }
+            if let Some(g) = gap.filter(|g| !(*g >= 1.0 && g.is_finite())) {
+                return Err(ConfigError::invalid("--gap", g, "at least 1 (σ): a sphere fits between plates").into());
+            }
+            let modes =
+                [(!phase.is_empty(), "--phase"), (!spinodal.is_empty(), "--spinodal"), (monolayer, "--monolayer")];
+            let chosen: Vec<&str> = modes.iter().filter(|m| m.0).map(|m| m.1).collect();
+            if chosen.len() > 1 {
+                let allowed = "one of --phase, --spinodal and --monolayer at a time";
+                return Err(ConfigError::invalid(chosen[1], chosen.join(" with "), allowed).into());
+            }
+            if monolayer {
+                let mut plan = monolayer::Plan::new(quick, width, replicas);
+                plan.gap = gap.unwrap_or(plan.gap);
+                return monolayer::monolayer(&reference, &plan, &out, &mut |l| println!("{l}")).map(|_| ());
+            }
             let mut plan = depth::Plan::new(quick, reference.n_sigma, depths, width, replicas);
             plan.plates = plates;
-            depth::depth(&reference, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
+            let print = &mut |l: &str| println!("{l}");
+            if !phase.is_empty() {
+                return depth::phase(
+                    &reference,
+                    &plan,
+                    &depth::epsilon_scan(&reference, "--phase", phase, 1)?,
+                    &out,
+                    print,
+                )
+                .map(|_| ());
+            }
+            if spinodal.is_empty() {
+                return depth::depth(&reference, &plan, &out, print).map(|_| ());
+            }
+            depth::spinodal(
+                &reference,
+                &plan,
+                &depth::epsilon_scan(&reference, "--spinodal", spinodal, 2)?,
+                &out,
+                print,
+            )
+            .map(|_| ())
         })
     }
 }

@@ -2,7 +2,9 @@
 
 mod depth;
 mod figures;
+mod quasi2d;
 mod run;
+mod scaling;
 mod stress;
 mod theory;
 
@@ -273,6 +275,14 @@ enum Command {
     /// verdict at width W against the uniform bed and d ln P / d ln N at the scene's Nσ; depth.csv, .svg and .md.
     /// Resumable like `reproduce`.
     Depth(depth::DepthArgs),
+    /// A vibrated bed's centre-of-mass rise and energy against the base's velocity amplitude v₀ and the layers N_ℓ,
+    /// as discs and as spheres, with the exponents beside Yang & Candela's (α, β) and McNamara & Luding's (δ);
+    /// scaling.csv, exponents.csv, scaling.svg and .md. Resumable like `reproduce`.
+    Scaling(scaling::ScalingArgs),
+    /// A driven quasi-2D layer (spheres between plates vibrating together) against equilibrium hard discs at the
+    /// same area fraction: g(r)'s first peak and the bond order ⟨|ψ₆|⟩ (Reis, Ingale & Shattuck); quasi2d.csv,
+    /// quasi2d_gr.csv, .md, .svg. Resumable like `reproduce`.
+    Quasi2d(quasi2d::Quasi2dArgs),
     /// Run one scene with each base model (independent replicas in parallel) and tabulate temperature, order
     /// parameter, energy injected per boundary impact, events/s and wall time, with error bars.
     CompareBases {
@@ -578,6 +588,8 @@ pub fn main() -> i32 {
             })
         }),
         Command::Depth(args) => args.run(),
+        Command::Scaling(args) => args.run(),
+        Command::Quasi2d(args) => args.run(),
         Command::WidthThreshold { scene, quick, epsilon, widths, replicas, out, set, figures } => {
             figures.around(&out, || {
                 lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {

@@ -16,6 +16,7 @@ use granular::driver::{RunError, Summary, write};
 use granular::output::svg::{self, Scale, Series};
 use granular::scenarios::VibratedBox;
 use granular::stats::{Estimate, across};
+use granular::types::{ConfigError, check_positive};
 use granular3d::driver as d3;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -92,11 +93,11 @@ pub struct Row {
 }
 
 /// A value of the disc library's type as the sphere library's (the same serde shape: one source).
-fn in_spheres<T: serde::de::DeserializeOwned>(value: serde_json::Value) -> Result<T, RunError> {
+pub(super) fn in_spheres<T: serde::de::DeserializeOwned>(value: serde_json::Value) -> Result<T, RunError> {
     serde_json::from_value(value).map_err(|e| RunError::CheckFailed(e.to_string()))
 }
 
-fn as_value(value: &impl serde::Serialize) -> Result<serde_json::Value, RunError> {
+pub(super) fn as_value(value: &impl serde::Serialize) -> Result<serde_json::Value, RunError> {
     serde_json::to_value(value).map_err(|e| RunError::CheckFailed(e.to_string()))
 }
 
@@ -107,7 +108,7 @@ fn with_depth(scenario: &VibratedBox, d: f64, plan: &Plan) -> VibratedBox {
 
 /// The job of `scenario` (a bed of spheres) with `run`, in `out/name`, seeded by its name. The base's plane is the
 /// box's floor, which the scenario of spheres places itself (z = 0, facing +z): the disc base's is left out.
-fn job(scenario: &VibratedBox, run: &Run, out: &Path, name: &str) -> Result<d3::Job, RunError> {
+pub(super) fn job(scenario: &VibratedBox, run: &Run, out: &Path, name: &str) -> Result<d3::Job, RunError> {
     let mut json = as_value(scenario)?;
     if let Some(base) = json.get_mut("base").and_then(serde_json::Value::as_object_mut) {
         base.remove("point");
@@ -139,22 +140,37 @@ fn jobs_at(reference: &VibratedBox, d: f64, plan: &Plan, out: &Path) -> Result<V
             jobs.push(job(&with_depth(&scenario, d, plan), &separation, out, &format!("d_{d}/{kind}/r{k}"))?);
         }
     }
+    jobs.extend(lateral_jobs(reference, d, plan, out, "lateral")?);
+    Ok(jobs)
+}
+
+/// The lateral curve's runs at depth `d` on `reference`'s point, in `out/d_<d>/<folder>/n_<N>/r<k>`.
+fn lateral_jobs(
+    reference: &VibratedBox,
+    d: f64,
+    plan: &Plan,
+    out: &Path,
+    folder: &str,
+) -> Result<Vec<d3::Job>, RunError> {
     let lateral = lateral_eos::lateral_run(plan.lateral.time);
+    let mut jobs = vec![];
     for &n in plan.lateral.n_sigma.iter().rev() {
         let scenario = lateral_eos::at_fixed_drive(reference, n, plan.lateral.width)?;
         for k in 0..plan.lateral.replicas {
-            jobs.push(job(&with_depth(&scenario, d, plan), &lateral, out, &format!("d_{d}/lateral/n_{n}/r{k}"))?);
+            jobs.push(job(&with_depth(&scenario, d, plan), &lateral, out, &format!("d_{d}/{folder}/n_{n}/r{k}"))?);
         }
     }
     Ok(jobs)
 }
 
+/// Runs of spheres' summaries as the disc library's.
+pub(super) fn disc_summaries(runs: &[d3::Summary]) -> Result<Vec<Summary>, RunError> {
+    runs.iter().map(|s| super::disc_summary(as_value(s)?).map_err(|e| RunError::CheckFailed(e.to_string()))).collect()
+}
+
 /// One depth's row from its runs (in the order [`jobs_at`] lists them).
 fn row(reference: &VibratedBox, d: f64, plan: &Plan, jobs: &[d3::Job], runs: &[d3::Summary]) -> Result<Row, RunError> {
-    let summaries: Vec<Summary> = runs
-        .iter()
-        .map(|s| super::disc_summary(as_value(s)?).map_err(|e| RunError::CheckFailed(e.to_string())))
-        .collect::<Result<_, _>>()?;
+    let summaries = disc_summaries(runs)?;
     let dirs: Vec<PathBuf> = jobs.iter().map(|j| j.dir.clone()).collect();
     let r = plan.replicas;
     let point = width::point(reference.epsilon, plan.width, &summaries[..r], &dirs[..r])?;
@@ -281,4 +297,241 @@ fn write_files(rows: &[Row], plan: &Plan, out: &Path) -> Result<(), RunError> {
         );
     }
     write(&out.join("depth.md"), md.as_bytes())
+}
+
+/// One depth's spinodal: the lateral slope at each ε of the scan and ε_s where it turns negative.
+#[derive(Clone, Debug)]
+pub struct SpinodalRow {
+    /// D (σ).
+    pub depth: f64,
+    /// Between plates (else periodic).
+    pub plates: bool,
+    /// d ln P / d ln N at each ε of the scan (None where the curve gave no slope).
+    pub slopes: Vec<Option<Estimate>>,
+    /// ε_s and the range where slope ± one standard error crosses zero (None: no sign change in the scan).
+    pub epsilon_s: Option<(f64, f64, f64)>,
+}
+
+/// ε_s(D): at each depth of the plan, the lateral curve (the plan's N, width and times) at each ε of `epsilon`
+/// on the scene's Nσ and drive reading, and the ε where d ln P / d ln N first turns negative, by the disc
+/// spinodal's rule ([`lateral_eos`]'s, unchanged: linear interpolation, the range where slope ± one standard error
+/// crosses). The scene's own ε shares the depth study's runs. Writes `spinodal.csv`, `spinodal_line.csv`,
+/// `spinodal.md` and `spinodal.svg` to `out`.
+pub fn spinodal(
+    reference: &VibratedBox,
+    plan: &Plan,
+    epsilon: &[f64],
+    out: &Path,
+    print: Print,
+) -> Result<Vec<SpinodalRow>, RunError> {
+    let mut rows = vec![];
+    let mut csv = String::from("depth,plates,epsilon,log_slope,log_slope_stderr\n");
+    for &d in &plan.depths {
+        let mut jobs = vec![];
+        let mut cases = vec![];
+        for &eps in epsilon {
+            let point = VibratedBox { epsilon: eps, ..reference.clone() };
+            if point.derive().is_err() {
+                continue;
+            }
+            let folder = if eps == reference.epsilon { "lateral".to_string() } else { format!("lateral_eps_{eps}") };
+            jobs.extend(lateral_jobs(&point, d, plan, out, &folder)?);
+            cases.push((eps, point));
+        }
+        print(&format!("D = {d}: the lateral slope at ε = {epsilon:?}, {} runs", jobs.len()));
+        let runs = disc_summaries(&d3::run_jobs(&jobs).map_err(from_spheres)?)?;
+        let per = plan.lateral.n_sigma.len() * plan.lateral.replicas;
+        let mut slopes = vec![None; epsilon.len()];
+        for (k, (eps, point)) in cases.iter().enumerate() {
+            let slope = lateral_eos::curve(&runs[k * per..(k + 1) * per], point, &plan.lateral)?.slope;
+            let (m, se) = slope.map_or((f64::NAN, f64::NAN), |e| (e.mean, e.stderr));
+            let _ = writeln!(csv, "{d},{},{eps},{m},{se}", plan.plates_at(d));
+            slopes[epsilon.iter().position(|e| e == eps).unwrap_or(0)] = slope;
+        }
+        let row = SpinodalRow {
+            depth: d,
+            plates: plan.plates_at(d),
+            epsilon_s: lateral_eos::epsilon_s(epsilon, &slopes),
+            slopes,
+        };
+        print(&format!("  D = {d}: ε_s = {}", epsilon_s_text(&row)));
+        rows.push(row);
+    }
+    write(&out.join("spinodal.csv"), csv.as_bytes())?;
+    write_spinodal(&rows, plan, epsilon, out)?;
+    print(&format!("wrote {}/spinodal.csv, spinodal_line.csv, spinodal.md, spinodal.svg", out.display()));
+    Ok(rows)
+}
+
+fn epsilon_s_text(r: &SpinodalRow) -> String {
+    r.epsilon_s.map_or("— (no sign change in the scan)".into(), |(m, lo, hi)| format!("{m:.3} ({lo:.3}–{hi:.3})"))
+}
+
+fn write_spinodal(rows: &[SpinodalRow], plan: &Plan, epsilon: &[f64], out: &Path) -> Result<(), RunError> {
+    let mut line = String::from("depth,plates,epsilon_s,epsilon_s_low,epsilon_s_high\n");
+    let mut md = format!(
+        "# The lateral spinodal against the depth\n\nd ln P / d ln N from N = {} in W = {}, {} replicas of {} time \
+         units (averages after {}); ε_s where it first turns negative as ε grows (the range: slope ± one standard \
+         error).\n\n| D | walls | {} | ε_s |\n|---|---|{}---|\n",
+        plan.lateral.n_sigma.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", "),
+        plan.lateral.width,
+        plan.lateral.replicas,
+        plan.lateral.time.0,
+        plan.lateral.time.1,
+        epsilon.iter().map(|e| format!("ε = {e}")).collect::<Vec<_>>().join(" | "),
+        "---|".repeat(epsilon.len()),
+    );
+    let mut series = vec![];
+    for r in rows {
+        let (m, lo, hi) = r.epsilon_s.unwrap_or((f64::NAN, f64::NAN, f64::NAN));
+        let _ = writeln!(line, "{},{},{m},{lo},{hi}", r.depth, r.plates);
+        let cells: Vec<String> = r.slopes.iter().map(|s| s.map_or("—".into(), |s| pm(&s))).collect();
+        let walls = if r.plates { "plates" } else { "periodic" };
+        let _ = writeln!(md, "| {} | {walls} | {} | {} |", r.depth, cells.join(" | "), epsilon_s_text(r));
+        let (x, y): (Vec<f64>, Vec<Estimate>) =
+            epsilon.iter().zip(&r.slopes).filter_map(|(e, s)| s.map(|s| (*e, s))).unzip();
+        series.push((format!("D = {}", r.depth), x, y));
+    }
+    write(&out.join("spinodal_line.csv"), line.as_bytes())?;
+    write(&out.join("spinodal.md"), md.as_bytes())?;
+    let data: Vec<(String, Vec<f64>, [Vec<f64>; 2])> = series
+        .into_iter()
+        .map(|(n, x, y)| (n, x, [y.iter().map(|e| e.mean).collect(), y.iter().map(|e| e.stderr).collect()]))
+        .collect();
+    let plot: Vec<Series> = data.iter().map(|(n, x, [y, e])| Series::with_err(n, x, y, e)).collect();
+    let svg = svg::line_plot(
+        "Lateral slope against ε at each depth",
+        "ε",
+        "d ln P / d ln N",
+        &plot,
+        Scale::Linear,
+        Scale::Linear,
+    );
+    write(&out.join("spinodal.svg"), svg.as_bytes())
+}
+
+/// One depth's row of the phase diagram: the separation verdict at each ε of the scan against the uniform bed.
+#[derive(Clone, Debug)]
+pub struct PhaseRow {
+    /// D (σ).
+    pub depth: f64,
+    /// Between plates (else periodic).
+    pub plates: bool,
+    /// The uniform bed (ε = the plan's baseline) at the same W and D.
+    pub uniform: width::Point,
+    /// The point at each ε of the scan.
+    pub points: Vec<width::Point>,
+}
+
+/// The phase diagram's row per depth: at each depth of the plan and each ε of `epsilon`, the separation runs at
+/// the plan's W (the scene's own ε and the uniform bed share the depth study's runs) and the disc studies'
+/// verdict, unchanged ([`width::Point::separates`]). Writes `phase.csv` and `phase.md` to `out`.
+pub fn phase(
+    reference: &VibratedBox,
+    plan: &Plan,
+    epsilon: &[f64],
+    out: &Path,
+    print: Print,
+) -> Result<Vec<PhaseRow>, RunError> {
+    let (time, equilibrate, every) = plan.time;
+    let separation = box_run(time, equilibrate, every);
+    let r = plan.replicas;
+    let mut rows = vec![];
+    for &d in &plan.depths {
+        let mut jobs = vec![];
+        let cases = std::iter::once((plan.baseline, "uniform".to_string())).chain(
+            epsilon
+                .iter()
+                .map(|&e| (e, if e == reference.epsilon { "point".to_string() } else { format!("point_eps_{e}") })),
+        );
+        for (e, folder) in cases {
+            let scenario =
+                VibratedBox { epsilon: e, width: plan.width, height: None, cell_size: None, ..reference.clone() };
+            for k in 0..r {
+                jobs.push(job(&with_depth(&scenario, d, plan), &separation, out, &format!("d_{d}/{folder}/r{k}"))?);
+            }
+        }
+        print(&format!("D = {d}: the separation runs at ε = {epsilon:?}, W = {}: {} runs", plan.width, jobs.len()));
+        let runs = disc_summaries(&d3::run_jobs(&jobs).map_err(from_spheres)?)?;
+        let dirs: Vec<PathBuf> = jobs.iter().map(|j| j.dir.clone()).collect();
+        let uniform = width::point(plan.baseline, plan.width, &runs[..r], &dirs[..r])?;
+        let points = epsilon
+            .iter()
+            .enumerate()
+            .map(|(i, &e)| {
+                width::point(e, plan.width, &runs[(i + 1) * r..(i + 2) * r], &dirs[(i + 1) * r..(i + 2) * r])
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let row = PhaseRow { depth: d, plates: plan.plates_at(d), uniform, points };
+        let verdicts: Vec<String> = row
+            .points
+            .iter()
+            .map(|p| format!("ε = {}: {}", p.epsilon, if p.separates(&row.uniform) { "yes" } else { "no" }))
+            .collect();
+        print(&format!("  D = {d}: separates at {}", verdicts.join(", ")));
+        rows.push(row);
+    }
+    write_phase(&rows, plan, epsilon, out)?;
+    print(&format!("wrote {}/phase.csv, phase.md", out.display()));
+    Ok(rows)
+}
+
+fn write_phase(rows: &[PhaseRow], plan: &Plan, epsilon: &[f64], out: &Path) -> Result<(), RunError> {
+    let mut csv = String::from(
+        "depth,plates,epsilon,dense_fraction,dense_fraction_stderr,uniform_dense_fraction,\
+         uniform_dense_fraction_stderr,separates\n",
+    );
+    let (time, equilibrate, _) = plan.time;
+    let mut md = format!(
+        "# The separation verdict against ε and the depth\n\nW = {}, {} replicas of {time} time units (averages \
+         after {equilibrate}); per cell the dense fraction and the verdict against the uniform bed (ε = {}).\n\n\
+         | D | walls | uniform | {} |\n|---|---|---|{}\n",
+        plan.width,
+        plan.replicas,
+        plan.baseline,
+        epsilon.iter().map(|e| format!("ε = {e}")).collect::<Vec<_>>().join(" | "),
+        "---|".repeat(epsilon.len()),
+    );
+    for row in rows {
+        let mut cells = vec![];
+        for p in &row.points {
+            let s = p.separates(&row.uniform);
+            let (u, f) = (&row.uniform.dense_fraction, &p.dense_fraction);
+            let _ = writeln!(
+                csv,
+                "{},{},{},{},{},{},{},{s}",
+                row.depth, row.plates, p.epsilon, f.mean, f.stderr, u.mean, u.stderr
+            );
+            cells.push(format!("{} {}", pm(f), if s { "yes" } else { "no" }));
+        }
+        let walls = if row.plates { "plates" } else { "periodic" };
+        let _ =
+            writeln!(md, "| {} | {walls} | {} | {} |", row.depth, pm(&row.uniform.dense_fraction), cells.join(" | "));
+    }
+    write(&out.join("phase.csv"), csv.as_bytes())?;
+    write(&out.join("phase.md"), md.as_bytes())
+}
+
+/// A scan's ε: each a point the scene's mapping can drive (refused naming `flag` otherwise), sorted, at least
+/// `least` of them.
+pub fn epsilon_scan(
+    reference: &VibratedBox,
+    flag: &str,
+    mut epsilon: Vec<f64>,
+    least: usize,
+) -> Result<Vec<f64>, RunError> {
+    for e in &epsilon {
+        check_positive(flag, *e)?;
+        let mut point = reference.clone();
+        point.epsilon = *e;
+        if let Err(ConfigError::Invalid { allowed, .. }) = point.derive() {
+            return Err(ConfigError::invalid(flag, e, allowed).into());
+        }
+    }
+    epsilon.sort_by(f64::total_cmp);
+    epsilon.dedup();
+    if epsilon.len() < least {
+        return Err(ConfigError::invalid(flag, epsilon.len(), format!("at least {least} values of ε")).into());
+    }
+    Ok(epsilon)
 }

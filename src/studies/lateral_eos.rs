@@ -429,16 +429,22 @@ pub fn spinodal(
 /// ε_s at one Nσ from the slopes at each ε: where the slope first crosses zero going down, and the range where
 /// slope ± one standard error does.
 fn spinodal_point(n_sigma: f64, epsilon: &[f64], slopes: Vec<Option<Estimate>>) -> SpinodalPoint {
-    let (x, y): (Vec<f64>, Vec<Estimate>) = epsilon.iter().zip(&slopes).filter_map(|(e, s)| s.map(|s| (*e, s))).unzip();
+    let epsilon_s = epsilon_s(epsilon, &slopes);
+    SpinodalPoint { n_sigma, slopes, epsilon_s }
+}
+
+/// ε_s from the slopes at each ε (None where a point has none): where the slope first crosses zero going down,
+/// and the range where slope ± one standard error does.
+pub(super) fn epsilon_s(epsilon: &[f64], slopes: &[Option<Estimate>]) -> Option<(f64, f64, f64)> {
+    let (x, y): (Vec<f64>, Vec<Estimate>) = epsilon.iter().zip(slopes).filter_map(|(e, s)| s.map(|s| (*e, s))).unzip();
     let at = |shift: f64| {
         let v: Vec<f64> = y.iter().map(|s| s.mean + shift * s.stderr).collect();
         level_crossing(&x, &v, 0.0, false)
     };
-    let epsilon_s = at(0.0).map(|mid| {
+    at(0.0).map(|mid| {
         let (a, b) = (at(-1.0).unwrap_or(mid), at(1.0).unwrap_or(mid));
         (mid, a.min(b), a.max(b))
-    });
-    SpinodalPoint { n_sigma, slopes, epsilon_s }
+    })
 }
 
 fn describe_point(p: &SpinodalPoint, epsilon: &[f64]) -> String {

@@ -222,3 +222,25 @@ fn a_monolayer_between_plates_one_diameter_apart_is_the_disc_bed() {
     println!("height profile: largest difference {worst:.2} combined s.e.; {off_plane} states off the plane");
     assert_eq!(off_plane, 0);
 }
+
+#[test]
+fn the_box_observers_vertical_temperature_of_spheres_is_their_z_component() {
+    // Exact: every sphere moves with v = (1, 2, 3), so per height bin T_xx = 1 and the vertical T_yy = v_z² = 9
+    // (the disc formula 2|v|²/d − v_x² would give 2·14/3 − 1 = 8.33 for spheres), and the profile's T = 14/3.
+    use granular3d::observe::bed::BoxObserver;
+    let states: Vec<([f64; 3], [f64; 3])> =
+        (0..100).map(|k| ([0.2 + 0.39 * k as f64, 0.5, 0.6 + 0.1 * (k % 5) as f64], [1.0, 2.0, 3.0])).collect();
+    let mut obs = BoxObserver::new(40.0, states.len(), 0.0, vec![]);
+    for k in 0..400 {
+        obs.record(k as f64, &states, 0);
+    }
+    let report = obs.report(0.0);
+    let c = report.components.expect("the components table");
+    let filled: Vec<usize> = (0..c.height.len()).filter(|&k| report.profiles.density[k] > 0.0).collect();
+    assert!(!filled.is_empty());
+    for k in filled {
+        assert!((c.temperature_xx[k] - 1.0).abs() < 1e-12, "bin {k}: {}", c.temperature_xx[k]);
+        assert!((c.temperature_yy[k] - 9.0).abs() < 1e-12, "bin {k}: {}", c.temperature_yy[k]);
+        assert!((report.profiles.temperature[k] - 14.0 / 3.0).abs() < 1e-12, "bin {k}");
+    }
+}

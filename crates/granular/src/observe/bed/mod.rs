@@ -197,8 +197,10 @@ struct Histograms {
     gr_norm: [Vec<f64>; 2],
     height_count: Vec<f64>,
     height_v2: Vec<f64>,
-    /// Σ v_x² per height bin. Not in the positional record (checkpoints append it after the observer, so earlier
-    /// ones still load); empty in a block resumed from such an earlier checkpoint, which is then left out.
+    /// Σ v_x² per height bin, and for spheres after it Σ v_z² (the vertical component; for discs the vertical one
+    /// is 2 Σ|v|²/2 − Σ v_x², exact to rounding). Not in the positional record (checkpoints append it after the
+    /// observer, so earlier ones still load); empty in a block resumed from such an earlier checkpoint, which is
+    /// then left out (a sphere's block from a checkpoint that has only the first half leaves its T_yy out).
     #[serde(skip)]
     height_vx2: Vec<f64>,
     /// Rough discs: Σ I ω² per height bin (empty for smooth discs).
@@ -221,7 +223,7 @@ impl Histograms {
             gr_norm: [vec![0.0; GR_BINS], vec![0.0; GR_BINS]],
             height_count: vec![0.0; HEIGHT_BINS],
             height_v2: vec![0.0; HEIGHT_BINS],
-            height_vx2: vec![0.0; HEIGHT_BINS],
+            height_vx2: vec![0.0; HEIGHT_BINS * (DIM - 1)],
             height_spin: vec![],
             flux: [vec![], vec![]],
             strip_count: [0.0; 2],
@@ -400,6 +402,11 @@ impl BoxObserver {
                 block.height_v2[b as usize] += dot(*v, *v) / DIM as f64;
                 if let Some(e) = block.height_vx2.get_mut(b as usize) {
                     *e += v[0] * v[0];
+                }
+                if DIM == 3
+                    && let Some(e) = block.height_vx2.get_mut(HEIGHT_BINS + b as usize)
+                {
+                    *e += v[UP] * v[UP];
                 }
             }
         }

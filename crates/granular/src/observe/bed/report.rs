@@ -296,10 +296,13 @@ impl Curves {
                 // A block without Σ v_x² (resumed from an earlier checkpoint) gives NaN, which over_blocks skips.
                 curves(&|b: &Histograms| {
                     (0..HEIGHT_BINS)
-                        .map(|k| match b.height_vx2.get(k) {
-                            Some(&xx) if b.height_count[k] > 0.0 => {
-                                (if yy { 2.0 * b.height_v2[k] - xx } else { xx }) / b.height_count[k]
+                        .map(|k| match (b.height_vx2.get(k), b.height_vx2.get(HEIGHT_BINS + k)) {
+                            (Some(&xx), _) if b.height_count[k] > 0.0 && !yy => xx / b.height_count[k],
+                            // Discs: the vertical component from the total (the published path, kept to the bit).
+                            (Some(&xx), _) if b.height_count[k] > 0.0 && DIM == 2 => {
+                                (2.0 * b.height_v2[k] - xx) / b.height_count[k]
                             }
+                            (_, Some(&zz)) if b.height_count[k] > 0.0 => zz / b.height_count[k],
                             _ => f64::NAN,
                         })
                         .collect()

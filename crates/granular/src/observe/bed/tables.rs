@@ -145,8 +145,9 @@ csv_table! {
 
 csv_table! {
     /// The kinetic temperature's components against height, T_xx = ⟨v_x²⟩ and T_yy = ⟨v_y²⟩ (the temperature of
-    /// `profiles.csv` is their mean), each with its standard error over blocks of 200 samples. A run resumed from
-    /// a checkpoint written before this table existed leaves the block it resumed in out.
+    /// `profiles.csv` is their mean; for spheres T_yy is the vertical ⟨v_z²⟩ and the mean has the depth's too),
+    /// each with its standard error over blocks of 200 samples. A run resumed from a checkpoint written before
+    /// this table existed leaves the block it resumed in out.
     ComponentProfileTable = "temperature_components.csv" {
         /// Bin centres, height above the base's mean plane.
         height,
@@ -154,7 +155,7 @@ csv_table! {
         temperature_xx,
         /// Its standard error.
         temperature_xx_stderr,
-        /// ⟨v_y²⟩.
+        /// ⟨v_y²⟩ for discs; for spheres the vertical ⟨v_z²⟩ (the column keeps its name: the vertical component).
         temperature_yy,
         /// Its standard error.
         temperature_yy_stderr,

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Regenerates docs/depth/{scaling,monolayer,quasi2d,spinodal,spinodal_quick,phase}/ from the current code (docs/depth.md
+# quotes their numbers, tests/depth_page.rs checks them):
+#   scaling         `granular scaling`: the bed's rise and energy against v₀ and N_ℓ, beside Yang & Candela and
+#                   McNamara & Luding (about 8 minutes on 2 cores);
+#   monolayer       `granular depth --monolayer`: the disc bed against spheres between plates 1.2σ apart (15 min);
+#   quasi2d         `granular quasi2d`: a driven quasi-2D layer against equilibrium hard discs (1 min);
+#   spinodal        `granular depth --spinodal`: the lateral slope along ε at D = 1.2, 2, 5σ, the full curve plan
+#                   (about an hour);
+#   spinodal_quick  the same at D = 1.2, 2, 5, 20σ on the --quick curves (4 minutes);
+#   phase           `granular depth --phase`: the separation verdict at ε = 0.5 … 1 and every depth, W = 156,
+#                   --quick runs (8 minutes).
+# Resumable (the run folders stay in WORK_DIR). With --quick every study runs its --quick plan.
+#
+#   docs/depth/studies.sh [--quick] [WORK_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+quick=()
+if [ "${1:-}" = --quick ]; then
+    quick=(--quick)
+    shift
+fi
+work=${1:-out/depth-studies}
+cargo build --release --quiet
+mkdir -p "$work"
+# study NAME FILES -- ARGS: run `granular ARGS --out WORK/NAME`, then copy FILES to docs/depth/NAME/.
+study() {
+    local name=$1 files=()
+    shift
+    while [ "$1" != -- ]; do
+        files+=("$1")
+        shift
+    done
+    shift
+    ./target/release/granular "$@" --out "$work/$name" | grep -v '^\[' | tee "$work/$name.txt"
+    mkdir -p "docs/depth/$name"
+    for f in "${files[@]}"; do
+        cp "$work/$name/$f" "docs/depth/$name/"
+    done
+    echo "${quick[*]:-full}" > "docs/depth/$name/plan.txt"
+}
+study scaling scaling.csv exponents.csv scaling.md scaling.svg -- scaling "${quick[@]}"
+study monolayer monolayer.csv monolayer_profile.csv monolayer.md monolayer.svg -- \
+    depth scenes/paper.toml --monolayer "${quick[@]}"
+study quasi2d quasi2d.csv quasi2d_gr.csv quasi2d.md quasi2d.svg -- quasi2d "${quick[@]}"
+spinodal=(spinodal.csv spinodal_line.csv spinodal.md spinodal.svg)
+study spinodal "${spinodal[@]}" -- depth scenes/paper.toml --depths 1.2,2,5 --spinodal 0.4,0.45,0.5,0.6 "${quick[@]}"
+study spinodal_quick "${spinodal[@]}" -- depth scenes/paper.toml --quick --spinodal 0.2,0.3,0.4,0.5,0.75
+echo quick > docs/depth/spinodal_quick/plan.txt
+study phase phase.csv phase.md -- depth scenes/paper.toml --quick --depths 1.2,2,5,20 --phase 0.5,0.6,0.75,1.0
+echo quick > docs/depth/phase/plan.txt
