@@ -184,7 +184,7 @@ fn side(
     let r = plan.replicas;
     let point = width::point(reference.epsilon, plan.width, &runs[..r], &dirs[..r])?;
     let uniform = width::point(plan.baseline, plan.width, &runs[r..], &dirs[r..])?;
-    let mut per = vec![];
+    let (mut per, mut heights) = (vec![], vec![]);
     for (s, dir) in runs[..r].iter().zip(&dirs[..r]) {
         let b = s.box_results().ok_or_else(|| RunError::CheckFailed(format!("{}: no box entry", dir.display())))?;
         let report = BoxReport::read(dir, &b)?;
@@ -208,10 +208,10 @@ fn side(
         let fractions: Vec<f64> = n.iter().map(|v| v / total).collect();
         let order = bond_order(dir, dim, plan.width, s.particles, plan.time.1)?;
         per.push(([x, up, gap], height, fractions, [b.g_contact_dense, b.g_contact_dilute], order));
+        heights = report.profiles.height;
     }
     let spread = |f: &dyn Fn(usize) -> f64| across((0..per.len()).map(f));
     let bins = per[0].2.len();
-    let heights = granular::observe::bed::ProfileTable::read(&dirs[0])?.height;
     Ok(Side {
         particles: runs[0].particles,
         temperatures: [0, 1, 2].map(|c| spread(&|k| per[k].0[c])),
@@ -264,9 +264,10 @@ pub(super) fn frames(dir: &Path, dim: usize, from: f64, second: usize) -> Result
 pub fn frame_bond_order(plane: &[[f64; 2]], width: f64, n: usize) -> f64 {
     let observer = BoxObserver::new(width, n, 0.0, vec![]);
     let smooth = BoxObserver::smoothed(&observer.scaled_columns(plane.iter().map(|p| p[0])));
-    let column = |x: f64| ((x / width * smooth.len() as f64).floor().max(0.0) as usize).min(smooth.len() - 1);
     let (mut sum, mut grains) = (0.0, 0usize);
-    for (i, p) in plane.iter().enumerate().filter(|(_, p)| p[1] < STRIP && smooth[column(p[0])] > DENSE_THRESHOLD) {
+    for (i, p) in
+        plane.iter().enumerate().filter(|(_, p)| p[1] < STRIP && smooth[observer.bin_of(p[0])] > DENSE_THRESHOLD)
+    {
         let (mut re, mut im, mut count) = (0.0, 0.0, 0);
         for (j, q) in plane.iter().enumerate() {
             let (dx, dy) = (q[0] - p[0], q[1] - p[1]);

@@ -26,6 +26,7 @@ use super::{Print, depth, from_spheres, seed_of};
 use granular::driver::{Job, RunError, run_jobs, write};
 use granular::output::svg::{self, Scale, Series};
 use granular::stats::{Estimate, independent};
+use granular::types::minimum_image;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -187,10 +188,10 @@ pub fn frame(plane: &[[f64; 2]], sides: [f64; 2]) -> (Vec<f64>, f64) {
     let bins = (R_MAX / BIN).round() as usize;
     let mut counts = vec![0.0; bins];
     let mut phasor = vec![(0.0, 0.0, 0usize); plane.len()];
-    let image = |d: f64, side: f64| d - side * (d / side).round();
     for i in 0..plane.len() {
         for j in i + 1..plane.len() {
-            let (dx, dy) = (image(plane[j][0] - plane[i][0], sides[0]), image(plane[j][1] - plane[i][1], sides[1]));
+            let dx = minimum_image(plane[j][0] - plane[i][0], sides[0], true);
+            let dy = minimum_image(plane[j][1] - plane[i][1], sides[1], true);
             let r = dx.hypot(dy);
             if r < R_MAX {
                 counts[((r / BIN) as usize).min(bins - 1)] += 1.0;

@@ -316,7 +316,8 @@ impl BoxObserver {
         norm(d)
     }
 
-    fn bin_of(&self, x: f64) -> usize {
+    /// The column bin of a grain at `x` (clamped to the box).
+    pub fn bin_of(&self, x: f64) -> usize {
         ((x / self.width * self.bins as f64).floor().max(0.0) as usize).min(self.bins - 1)
     }
 
