@@ -183,6 +183,67 @@ fn the_scaling_section_quotes_its_files_and_its_sentences_hold_in_them() {
         assert_eq!(x["agrees"], verdict, "{dim} {name} {at}");
         assert!(text.contains(&quoted(&x)), "the page quotes {dim} {name} {at}: {}", quoted(&x));
     }
+    // δ's factors: the dilute beds within 12% of the dilute theory's p = 1, q = ½; the dense input the same in
+    // both dimensions to 1%, the dense loss differing by more than two combined standard errors, and the
+    // logarithms quoted.
+    for dim in ["2", "3"] {
+        let (p, q) = (num(&find(dim, "input_dilute", "1.5")["value"]), num(&find(dim, "loss_dilute", "1.5")["value"]));
+        assert!((p - 1.0).abs() < 0.12 && (q / 0.5 - 1.0).abs() < 0.12, "dim {dim}: p = {p}, q = {q}");
+        for name in ["input_dilute", "loss_dilute", "input_dense", "loss_dense"] {
+            let at = if name.ends_with("dilute") { "1.5" } else { "6" };
+            assert!(text.contains(&quoted(&find(dim, name, at))), "the page quotes {dim} {name}");
+        }
+    }
+    let v = |dim: &str, name: &str| num(&find(dim, name, "6")["value"]);
+    let se = |dim: &str, name: &str| num(&find(dim, name, "6")["stderr"]);
+    assert!((v("2", "input_dense") / v("3", "input_dense") - 1.0).abs() < 0.01);
+    assert!(
+        (v("3", "loss_dense") - v("2", "loss_dense")).abs() > 2.0 * se("2", "loss_dense").hypot(se("3", "loss_dense"))
+    );
+    for (ratio, label) in [
+        ((v("2", "delta_dense") / v("3", "delta_dense")).ln(), "ln(δ₂/δ₃) = "),
+        ((v("3", "loss_dense") / v("2", "loss_dense")).ln(), "ln(q₃/q₂) = "),
+        ((v("2", "input_dense") / v("3", "input_dense")).ln(), "ln(p₂/p₃) = "),
+    ] {
+        assert!(text.contains(&format!("{label}{ratio:.3}")), "the page quotes {label}{ratio:.3}");
+    }
+    let transient = csv("docs/depth/scaling/scaling.csv").iter().map(|r| num(&r["transient"])).fold(0.0, f64::max);
+    assert!(transient <= 0.017 && text.contains("at most 1.7% of what is injected"), "{transient}");
+    // The restitution table: each row the e-runs' exponents; the dense δ rises with e, p rises, q falls, and
+    // β's values lie within 1.5 combined standard errors of one another.
+    assert!(text.contains("  | e | β, every point | local β at v₀ = 2 | δ dense | p dense | q dense |"));
+    let mut seen = vec![];
+    for (e, dir) in [("0.8", "scaling_e0.8"), ("0.9", "scaling"), ("0.95", "scaling_e0.95")] {
+        let ex = csv(&format!("docs/depth/{dir}/exponents.csv"));
+        let get = |name: &str, at: &str| {
+            ex.iter()
+                .find(|x| x["dim"] == "3" && x["name"] == name && (at.is_empty() || x["speed"] == at))
+                .unwrap()
+                .clone()
+        };
+        let cells = [
+            get("beta", ""),
+            get("beta_local", "2"),
+            get("delta_dense", ""),
+            get("input_dense", ""),
+            get("loss_dense", ""),
+        ];
+        let want = format!("  | {e} | {} |", cells.iter().map(&quoted).collect::<Vec<_>>().join(" | "));
+        assert!(text.contains(&format!("\n{want}\n")), "the page has {want}");
+        assert_eq!(cells[1]["agrees"], "true", "e = {e}: the local β at v₀ = 2 agrees");
+        if dir != "scaling" {
+            assert_eq!(read(&format!("docs/depth/{dir}/plan.txt")).trim(), "full");
+        }
+        seen.push(cells.map(|x| (num(&x["value"]), num(&x["stderr"]))));
+    }
+    for w in seen.windows(2) {
+        assert!(w[1][2].0 > w[0][2].0 && w[1][3].0 > w[0][3].0 && w[1][4].0 < w[0][4].0, "{seen:?}");
+    }
+    for a in &seen {
+        for b in &seen {
+            assert!((a[0].0 - b[0].0).abs() <= 1.55 * a[0].1.hypot(b[0].1), "β: {seen:?}");
+        }
+    }
     // With z_rest 10% taller the global exponents move by at most the quoted shift, and no verdict changes.
     let mut most: f64 = 0.0;
     for dim in ["2", "3"] {
@@ -391,8 +452,9 @@ fn the_spinodal_and_phase_section_quotes_its_files_and_its_sentences_hold_in_the
         assert_eq!(r["separates"], separates.to_string(), "D = {}, ε = {}", r["depth"], r["epsilon"]);
         let line = lines.iter().find(|l| l.starts_with(&format!("| {} |", r["depth"]))).unwrap();
         assert!(line.contains(&format!("{} {}", pm(r, "dense_fraction"), if separates { "yes" } else { "no" })));
-        // From 2σ deep it separates exactly at ε ≥ 0.75; the monolayer nowhere.
-        let want = num(&r["depth"]) >= 2.0 && num(&r["epsilon"]) >= 0.75;
+        // 2σ deep it separates exactly at ε ≥ 0.7, deeper at ε ≥ 0.75; the monolayer nowhere.
+        let (d, e) = (num(&r["depth"]), num(&r["epsilon"]));
+        let want = (d == 2.0 && e >= 0.7) || (d >= 5.0 && e >= 0.75);
         assert_eq!(separates, want, "D = {}, ε = {}", r["depth"], r["epsilon"]);
     }
     let discs_w = csv("docs/separation/width_threshold/width_threshold.csv");
@@ -405,4 +467,113 @@ fn the_spinodal_and_phase_section_quotes_its_files_and_its_sentences_hold_in_the
         })
         .collect();
     assert!(text.contains(&quoted.join(", ")), "the page quotes the discs' {quoted:?}");
+}
+
+/// "The granular Leidenfrost state" quotes docs/depth/leidenfrost/: its two tables are the generated ones, every
+/// state is the criterion recomputed from the CSV (the replicas' majority; the theory's numbers by the rule), the
+/// boundaries are the states' first crossings, and the sentences' numbers are in the files.
+#[test]
+fn the_leidenfrost_section_quotes_its_files_and_its_states_are_the_criterion() {
+    let page = read("docs/depth.md");
+    let text = section(&page, "## The granular Leidenfrost state (Eshuis et al.)");
+    let generated = read("docs/depth/leidenfrost/leidenfrost.md");
+    let rows = csv("docs/depth/leidenfrost/leidenfrost.csv");
+    assert_eq!(read("docs/depth/leidenfrost/plan.txt").trim(), "full", "the page says the full plan ran");
+    let letter = |s: &str| match s {
+        "dense" => "D",
+        "leidenfrost" => "L",
+        "gas" => "G",
+        "mixed" => "M",
+        _ => "–",
+    };
+    let words = ["dense", "leidenfrost", "gas"];
+    for r in &rows {
+        let counts = [num(&r["dense"]), num(&r["leidenfrost"]), num(&r["gas"])];
+        let total: f64 = counts.iter().sum();
+        let majority = counts.iter().position(|&c| 2.0 * c > total).map_or("mixed", |k| words[k]);
+        assert_eq!(r["state"], majority, "F = {}, S = {}", r["layers"], r["strength"]);
+        let (m, under) = (num(&r["theory_phi_max"]), num(&r["theory_phi_under"]));
+        let theory = if m.is_nan() {
+            "unsolved"
+        } else if m < 0.5 {
+            "gas"
+        } else if under <= 0.5 * m {
+            "leidenfrost"
+        } else {
+            "dense"
+        };
+        assert_eq!(r["theory_state"], theory, "F = {}, S = {}", r["layers"], r["strength"]);
+    }
+    // The theory against the engine: the counts and the numbers the bullets quote.
+    let solved: Vec<&HashMap<String, String>> = rows.iter().filter(|r| r["theory_state"] != "unsolved").collect();
+    let agree = solved.iter().filter(|r| r["theory_state"] == r["state"]).count();
+    let counts = format!("{agree} of the {} points it solves", solved.len());
+    assert!(text.contains(&counts), "the page says {counts}");
+    assert!(text.contains(&format!("({} points, –)", rows.len() - solved.len())));
+    let at = |f: &str, s: &str| rows.iter().find(|r| r["layers"] == f && r["strength"] == s).unwrap();
+    for (f, s) in [("24", "49"), ("12", "25")] {
+        let r = at(f, s);
+        assert_eq!(r["state"], "leidenfrost");
+        for k in ["phi_max", "z_max"] {
+            assert!(text.contains(&pm(r, k)), "F = {f}, S = {s}: the page quotes {}", pm(r, k));
+        }
+        assert!(text.contains(&format!("{:.4}", num(&r["phi_under"]))));
+    }
+    let r = at("4", "1");
+    assert!(text.contains(&format!("theory φ_max {:.4}", num(&r["theory_phi_max"]))));
+    assert!(text.contains(&format!("engine {:.4})", num(&r["phi_max"]))));
+    let r = at("12", "49");
+    assert!(text.contains(&format!(
+        "φ_under {:.4} against the theory's {:.4}",
+        num(&r["phi_under"]),
+        num(&r["theory_phi_under"])
+    )));
+    let wrong: Vec<&&HashMap<String, String>> = solved.iter().filter(|r| r["theory_state"] != r["state"]).collect();
+    let rise: Vec<f64> =
+        wrong.iter().filter(|r| r["state"] == "gas").map(|r| num(&r["theory_z_max"]) - num(&r["z_max"])).collect();
+    let (lo, hi) = (rise.iter().copied().fold(f64::MAX, f64::min), rise.iter().copied().fold(0.0, f64::max));
+    assert!(text.contains(&format!("{lo:.1}–{hi:.1}σ higher")), "the page quotes {lo:.1}–{hi:.1}σ");
+    // The grid: one line per F, its cells engine/theory letters in S's order.
+    let grid = table_after(&generated, "| F \\ S |");
+    let strengths: Vec<String> = {
+        let mut s: Vec<String> = rows.iter().map(|r| r["strength"].clone()).collect();
+        s.sort_by(|a, b| num(a).total_cmp(&num(b)));
+        s.dedup();
+        s
+    };
+    for line in &grid {
+        assert!(text.contains(line), "the page quotes {line}");
+        let f = line.trim_start_matches("| ").split(' ').next().unwrap();
+        let cells: Vec<String> = strengths
+            .iter()
+            .map(|s| {
+                let r = rows.iter().find(|r| r["layers"] == f && &r["strength"] == s).unwrap();
+                format!("{}/{}", letter(&r["state"]), letter(&r["theory_state"]))
+            })
+            .collect();
+        assert_eq!(*line, format!("| {f} | {} |", cells.join(" | ")));
+    }
+    // The boundaries: the first Leidenfrost S and the first gas S after it, bracketed by the S below.
+    let bounds = csv("docs/depth/leidenfrost/leidenfrost_boundary.csv");
+    let lines = table_after(&generated, "| F | Leidenfrost from");
+    assert_eq!(lines.len(), bounds.len());
+    for (line, b) in lines.iter().zip(&bounds) {
+        assert!(text.contains(line), "the page quotes {line}");
+        for (key, state) in [("", "state"), ("theory_", "theory_state")] {
+            let at: Vec<&HashMap<String, String>> = rows.iter().filter(|r| r["layers"] == b["layers"]).collect();
+            let first = |target: &str, from: usize| (from..at.len()).find(|&k| at[k][state] == target);
+            let onset = first("leidenfrost", 0);
+            let gas = first("gas", onset.unwrap_or(0));
+            for (name, k) in [("leidenfrost", onset), ("gas", gas)] {
+                let (lo, hi) = (num(&b[&format!("{key}{name}_low")]), num(&b[&format!("{key}{name}_high")]));
+                match k {
+                    Some(k) => {
+                        assert_eq!(hi, num(&at[k]["strength"]), "F = {} {key}{name}", b["layers"]);
+                        assert!(if k == 0 { lo.is_nan() } else { lo == num(&at[k - 1]["strength"]) });
+                    }
+                    None => assert!(lo.is_nan() && hi.is_nan(), "F = {} {key}{name}", b["layers"]),
+                }
+            }
+        }
+    }
 }

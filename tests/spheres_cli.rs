@@ -323,8 +323,8 @@ fn the_scaling_study_writes_both_beds_resumes_and_refuses_bad_flags() {
     // columns and 8 rows, 60 N_ℓ discs (W = 60) and 100 N_ℓ spheres (a 10 × 10 base); at every dimension and N_ℓ
     // the bed rises with the drive (Δz at v₀ = 3 above v₀ = 2 by more than 3 combined standard errors: the
     // dilute balance doubles it); exponents.csv holds α and β over all points per dimension, the verdict column
-    // being the criterion recomputed here; a second identical command reads its runs back and writes the same
-    // files; bad flags exit 2 naming the flag.
+    // being the criterion recomputed here, and δ = p/q exactly (two speeds); a second identical command reads its
+    // runs back and writes the same files; bad flags exit 2 naming the flag.
     let dir = scratch("scaling");
     let out = dir.join("scaling");
     let args = ["scaling", "--quick", "--layers", "1,2", "--speeds", "2,3", "--out", out.to_str().unwrap()];
@@ -356,6 +356,26 @@ fn the_scaling_study_writes_both_beds_resumes_and_refuses_bad_flags() {
         global += usize::from(f[1] == "alpha" || f[1] == "beta");
     }
     assert_eq!(global, 4, "{exponents}");
+    // δ's factors: through two speeds each slope is exact, so δ = p/q (P ∝ v₀^p, P ∝ E^q) to rounding.
+    let value = |dim: &str, name: &str| {
+        exponents
+            .lines()
+            .map(|l| l.split(',').collect::<Vec<_>>())
+            .find(|f| f[0] == dim && f[1] == name)
+            .unwrap_or_else(|| panic!("{dim} {name}: {exponents}"))[4]
+            .parse::<f64>()
+            .unwrap()
+    };
+    for dim in ["2", "3"] {
+        for end in ["dilute", "dense"] {
+            let (d, p, q) = (
+                value(dim, &format!("delta_{end}")),
+                value(dim, &format!("input_{end}")),
+                value(dim, &format!("loss_{end}")),
+            );
+            assert!((d * q / p - 1.0).abs() < 1e-9, "dim {dim} {end}: δ = {d}, p = {p}, q = {q}");
+        }
+    }
     let again = granular(&args);
     assert!(again.status.success());
     assert_eq!(std::fs::read_to_string(out.join("scaling.csv")).unwrap(), csv, "the runs are read back");
@@ -436,5 +456,90 @@ fn the_monolayer_spinodal_and_quasi2d_studies_write_their_files_and_refuse_bad_f
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(flag), "{args:?} names {flag}: {err}");
+    }
+}
+
+/// `granular leidenfrost`: a small (S, F) grid of disc beds classified by the study's criterion.
+#[test]
+fn the_leidenfrost_study_classifies_keeps_every_disc_resumes_and_refuses_bad_flags() {
+    // Criteria (before the run): F = 4, 16 × S = 4, 36 in W = 30, 2 replicas of the --quick length:
+    // leidenfrost.csv has the study's columns and 4 rows of F·W discs; each row's replica counts add up to 2 and its
+    // state is the majority's; at S = 4 the profile holds the bed (Σ n Δz = F to 2%: the observer's 80σ keep
+    // every disc of a bed a few σ tall) and so does the theory's where it is solved (to 5%: the midpoint rule on
+    // 0.5σ bins), while at S = 36 the gas reaches above 80σ and the sum is below F (found when this test first
+    // ran: it had asked for F at every S, and a 36-times hotter gas is not held by 80σ); the deep bed driven
+    // gently (F = 16, S = 4) rests on the base (dense) and the shallow bed driven hard (F = 4, S = 36) is a gas;
+    // a second identical command reads its runs back and writes the same file; bad flags exit 2 naming the flag.
+    let dir = scratch("leidenfrost");
+    let out = dir.join("leidenfrost");
+    let args = [
+        "leidenfrost",
+        "--quick",
+        "--layers",
+        "4,16",
+        "--strengths",
+        "4,36",
+        "--width",
+        "30",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let o = granular(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("leidenfrost.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(
+        header[..10],
+        ["layers", "strength", "speed", "amplitude", "gamma", "particles", "dense", "leidenfrost", "gas", "state"]
+    );
+    let rows: Vec<Vec<&str>> = csv.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 4, "{csv}");
+    let num = |s: &str| s.parse::<f64>().unwrap();
+    for r in &rows {
+        assert_eq!(num(r[5]), 30.0 * num(r[0]), "{csv}");
+        let counts = [num(r[6]), num(r[7]), num(r[8])];
+        assert_eq!(counts.iter().sum::<f64>(), 2.0, "{csv}");
+        let words = ["dense", "leidenfrost", "gas"];
+        let majority = counts.iter().position(|&c| c == 2.0).map_or("mixed", |k| words[k]);
+        assert_eq!(r[9], majority, "{csv}");
+    }
+    let state = |f: &str, s: &str| rows.iter().find(|r| r[0] == f && r[1] == s).unwrap()[9];
+    assert_eq!(state("16", "4"), "dense", "{csv}");
+    assert_eq!(state("4", "36"), "gas", "{csv}");
+    let profiles = std::fs::read_to_string(out.join("leidenfrost_profiles.csv")).unwrap();
+    assert!(profiles.starts_with("layers,strength,height,phi,phi_stderr,theory_phi\n"));
+    let mut mass: std::collections::BTreeMap<(String, String), (f64, f64, f64)> = Default::default();
+    for line in profiles.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let m = mass.entry((f[0].into(), f[1].into())).or_insert((num(f[0]), 0.0, 0.0));
+        let per_phi = 4.0 / std::f64::consts::PI * 0.5;
+        m.1 += num(f[3]) * per_phi;
+        m.2 += num(f[5]) * per_phi;
+    }
+    assert_eq!(mass.len(), 4);
+    for ((f, s), (layers, engine, theory)) in &mass {
+        if s == "4" {
+            assert!((engine / layers - 1.0).abs() < 0.02, "F = {f}, S = {s}: the profile holds {engine} layers");
+            assert!(theory.is_nan() || (theory / layers - 1.0).abs() < 0.05, "F = {f}, S = {s}: theory {theory}");
+        } else {
+            assert!(*engine < *layers, "F = {f}, S = {s}: {engine} layers below 80σ");
+        }
+    }
+    let again = granular(&args);
+    assert!(again.status.success());
+    assert_eq!(std::fs::read_to_string(out.join("leidenfrost.csv")).unwrap(), csv, "the runs are read back");
+    let bad_out = dir.join("bad");
+    for (flag, value) in [
+        ("--layers", "0"),
+        ("--strengths", "-1"),
+        ("--omega", "0"),
+        ("--restitution", "1"),
+        ("--width", "-5"),
+        ("--replicas", "1"),
+    ] {
+        let o = granular(&["leidenfrost", &format!("{flag}={value}"), "--out", bad_out.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flag}={value}: {err}");
+        assert!(err.contains(flag), "{flag} named: {err}");
     }
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates docs/depth/{scaling,monolayer,quasi2d,spinodal,spinodal_quick,phase}/ from the current code (docs/depth.md
-# quotes their numbers, tests/depth_page.rs checks them):
+# Regenerates docs/depth/{scaling,monolayer,quasi2d,spinodal,spinodal_quick,phase,scaling_e0.8,scaling_e0.95,
+# leidenfrost}/ from the current code (docs/depth.md quotes their numbers, tests/depth_page.rs checks them):
 #   scaling         `granular scaling`: the bed's rise and energy against v₀ and N_ℓ, beside Yang & Candela and
 #                   McNamara & Luding (about 8 minutes on 2 cores);
 #   monolayer       `granular depth --monolayer`: the disc bed against spheres between plates 1.2σ apart (15 min);
@@ -9,7 +9,10 @@
 #                   (about an hour);
 #   spinodal_quick  the same at D = 1.2, 2, 5, 20σ on the --quick curves (4 minutes);
 #   phase           `granular depth --phase`: the separation verdict at ε = 0.5 … 1 and every depth, W = 156,
-#                   --quick runs (8 minutes).
+#                   --quick runs (8 minutes);
+#   scaling_e0.8, scaling_e0.95   `granular scaling --dims 3` at e = 0.8 and 0.95: whether the spheres' β follows
+#                   the dissipation (5 minutes each);
+#   leidenfrost     `granular leidenfrost`: the Leidenfrost state's boundaries in the (S, F) plane (25 minutes).
 # Resumable (the run folders stay in WORK_DIR). With --quick every study runs its --quick plan.
 #
 #   docs/depth/studies.sh [--quick] [WORK_DIR]
@@ -47,5 +50,10 @@ spinodal=(spinodal.csv spinodal_line.csv spinodal.md spinodal.svg)
 study spinodal "${spinodal[@]}" -- depth scenes/paper.toml --depths 1.2,2,5 --spinodal 0.4,0.45,0.5,0.6 "${quick[@]}"
 study spinodal_quick "${spinodal[@]}" -- depth scenes/paper.toml --quick --spinodal 0.2,0.3,0.4,0.5,0.75
 echo quick > docs/depth/spinodal_quick/plan.txt
-study phase phase.csv phase.md -- depth scenes/paper.toml --quick --depths 1.2,2,5,20 --phase 0.5,0.6,0.75,1.0
+study phase phase.csv phase.md -- depth scenes/paper.toml --quick --depths 1.2,2,5,20 --phase 0.5,0.6,0.65,0.7,0.75,1.0
 echo quick > docs/depth/phase/plan.txt
+for e in 0.8 0.95; do
+    study "scaling_e$e" scaling.csv exponents.csv scaling.md -- scaling --dims 3 --restitution "$e" "${quick[@]}"
+done
+study leidenfrost leidenfrost.csv leidenfrost_boundary.csv leidenfrost_profiles.csv leidenfrost.md leidenfrost.svg -- \
+    leidenfrost "${quick[@]}"

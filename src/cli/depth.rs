@@ -87,11 +87,7 @@ impl DepthArgs {
             if let Some(w) = width {
                 check_positive("--width", w)?;
             }
-            if let Some(r) = replicas.filter(|&r| r < 2) {
-                return Err(
-                    ConfigError::invalid("--replicas", r, "2 or more (the error bars are across replicas)").into()
-                );
-            }
+            super::check_replicas(replicas)?;
             if let Some(g) = gap.filter(|g| !(*g >= 1.0 && g.is_finite())) {
                 return Err(ConfigError::invalid("--gap", g, "at least 1 (σ): a sphere fits between plates").into());
             }

@@ -2,6 +2,7 @@
 
 mod depth;
 mod figures;
+mod leidenfrost;
 mod quasi2d;
 mod run;
 mod scaling;
@@ -283,6 +284,10 @@ enum Command {
     /// same area fraction: g(r)'s first peak and the bond order ⟨|ψ₆|⟩ (Reis, Ingale & Shattuck); quasi2d.csv,
     /// quasi2d_gr.csv, .md, .svg. Resumable like `reproduce`.
     Quasi2d(quasi2d::Quasi2dArgs),
+    /// The granular Leidenfrost state (a dense layer floating on a dilute gas) in the plane of the drive
+    /// S = (aω)²/(gσ) and the layers F, in the engine and in the hydrodynamic column, beside Eshuis et al. (2005);
+    /// leidenfrost.csv, leidenfrost_boundary.csv, leidenfrost_profiles.csv, .md, .svg. Resumable like `reproduce`.
+    Leidenfrost(leidenfrost::LeidenfrostArgs),
     /// Run one scene with each base model (independent replicas in parallel) and tabulate temperature, order
     /// parameter, energy injected per boundary impact, events/s and wall time, with error bars.
     CompareBases {
@@ -590,6 +595,7 @@ pub fn main() -> i32 {
         Command::Depth(args) => args.run(),
         Command::Scaling(args) => args.run(),
         Command::Quasi2d(args) => args.run(),
+        Command::Leidenfrost(args) => args.run(),
         Command::WidthThreshold { scene, quick, epsilon, widths, replicas, out, set, figures } => {
             figures.around(&out, || {
                 lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
@@ -628,15 +634,33 @@ pub fn main() -> i32 {
 
 /// `lateral-eos`'s own values: positive Nσ, at least two replicas (an error across replicas), a positive width.
 fn check_lateral(n_sigma: &[f64], replicas: Option<usize>, width: Option<f64>) -> Result<(), RunError> {
-    use granular::types::{ConfigError, check_positive};
+    use granular::types::check_positive;
     for n in n_sigma {
         check_positive("--n-sigma", *n)?;
     }
-    if let Some(r) = replicas.filter(|&r| r < 2) {
-        return Err(ConfigError::invalid("--replicas", r, "2 or more (the error bars are across replicas)").into());
-    }
+    check_replicas(replicas)?;
     if let Some(w) = width {
         check_positive("--width", w)?;
     }
     Ok(())
+}
+
+/// `--replicas`, where given: at least 2 (the error bars are across replicas).
+fn check_replicas(replicas: Option<usize>) -> Result<(), granular::types::ConfigError> {
+    match replicas.filter(|&r| r < 2) {
+        Some(r) => Err(granular::types::ConfigError::invalid(
+            "--replicas",
+            r,
+            "2 or more (the error bars are across replicas)",
+        )),
+        None => Ok(()),
+    }
+}
+
+/// `--restitution`, where given: strictly between 0 and 1.
+fn check_restitution(restitution: Option<f64>) -> Result<(), granular::types::ConfigError> {
+    match restitution.filter(|e| !(*e > 0.0 && *e < 1.0)) {
+        Some(e) => Err(granular::types::ConfigError::invalid("--restitution", e, "between 0 and 1, both excluded")),
+        None => Ok(()),
+    }
 }

@@ -34,11 +34,7 @@ impl Quasi2dArgs {
             if let Some(f) = fractions.iter().find(|f| !(**f > 0.0 && **f <= 0.75)) {
                 return Err(ConfigError::invalid("--fractions", f, "area fractions in (0, 0.75]").into());
             }
-            if let Some(r) = replicas.filter(|&r| r < 2) {
-                return Err(
-                    ConfigError::invalid("--replicas", r, "2 or more (the error bars are across replicas)").into()
-                );
-            }
+            super::check_replicas(replicas)?;
             let plan = quasi2d::Plan::new(quick, fractions, replicas);
             quasi2d::quasi2d(&plan, &out, &mut |l| println!("{l}")).map(|_| ())
         })

@@ -51,11 +51,7 @@ impl ScalingArgs {
             for v in &speeds {
                 check_positive("--speeds", *v)?;
             }
-            if let Some(r) = replicas.filter(|&r| r < 2) {
-                return Err(
-                    ConfigError::invalid("--replicas", r, "2 or more (the error bars are across replicas)").into()
-                );
-            }
+            super::check_replicas(replicas)?;
             let mut plan = scaling::Plan::new(quick, dims, layers, speeds, replicas);
             if plan.speeds.len() < 2 {
                 return Err(ConfigError::invalid("--speeds", plan.speeds.len(), "at least 2 values (a slope)").into());
@@ -64,10 +60,8 @@ impl ScalingArgs {
                 check_positive("--omega", w)?;
                 plan.omega = w;
             }
+            super::check_restitution(restitution)?;
             if let Some(e) = restitution {
-                if !(e > 0.0 && e < 1.0) {
-                    return Err(ConfigError::invalid("--restitution", e, "between 0 and 1, both excluded").into());
-                }
                 plan.restitution = e;
             }
             scaling::scaling(&plan, &out, &mut |l| println!("{l}")).map(|_| ())

@@ -13,6 +13,7 @@ pub mod extreme;
 pub mod heated_strip;
 pub mod hysteresis;
 pub mod lateral_eos;
+pub mod leidenfrost;
 pub mod monolayer;
 pub mod phase_diagram;
 pub mod quasi2d;
@@ -50,6 +51,16 @@ pub fn from_spheres(e: granular3d::driver::RunError) -> granular::driver::RunErr
 pub fn disc_summary(mut summary: serde_json::Value) -> Result<granular::driver::Summary, serde_json::Error> {
     summary["impulse_by_boundaries"] = serde_json::json!([]);
     serde_json::from_value(summary)
+}
+
+/// A plan's list of values ascending without repeats, or `default` where none was given.
+pub fn sorted_or(mut values: Vec<f64>, default: &[f64]) -> Vec<f64> {
+    if values.is_empty() {
+        values = default.to_vec();
+    }
+    values.sort_by(f64::total_cmp);
+    values.dedup();
+    values
 }
 
 /// The studies' seeds, in one place: [`seed_of`] for a run named by its folder (every study but the sweep), and

@@ -28,6 +28,15 @@
 //! the same 0.1. In two dimensions α is set beside the 1.3–1.5 Yang & Candela cite (1.4 ± 0.1) and β beside
 //! nothing (no published value found).
 //!
+//! **δ's two factors** (their criterion written after the first runs' δ verdicts, before P was measured): in a
+//! steady state the power P the base injects is the power the collisions dissipate, a function of the bed's state,
+//! so along v₀ at one N_ℓ δ = p/q with P ∝ v₀^p (`input_dilute`, `input_dense`) and P ∝ E^q (`loss_dilute`,
+//! `loss_dense`), each the weighted log–log slope at the fewest or the most layers. The dilute theory (a
+//! Maxwellian layer at the base of density n₀ = N_ℓ g/T: P_in ∝ n₀ √T v₀², P_loss ∝ (1 − e²) n₀² T^{3/2} · T/g)
+//! gives p = 1, q = ½ and δ = 2. A factor departs from that theory, or from the other dimension's, when the two
+//! differ by more than two combined standard errors; the dense δ's difference between discs and spheres is
+//! carried by the factor that departs between the dimensions.
+//!
 //! **The setups**: Yang & Candela's grains (mustard seeds), Γ ≫ 1 and N counted in grains are from their abstract;
 //! their frequency, Γ range, container and the seeds' restitution were not found here (their group's later paper,
 //! Huan et al., Phys. Rev. E 69, 041302 (2004), drove mustard seeds at 50 Hz, Γ = 15 and 18, N_ℓ ≤ 4 layers, which
@@ -40,7 +49,7 @@ use granular::driver::{Job, RunError, run_jobs, write};
 use granular::observe::{Sample, Scalars};
 use granular::output::svg::{self, Scale, Series};
 use granular::scenarios::VibratedBox;
-use granular::stats::{Estimate, block_average, pooled, weighted_line};
+use granular::stats::{Estimate, across, block_average, pooled, power_law, weighted_line};
 use std::f64::consts::{PI, SQRT_2};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -85,14 +94,7 @@ impl Plan {
     /// (averages after 500), or with `quick` 2 replicas of 1000 (after 250). Given lists and values replace the
     /// defaults.
     pub fn new(quick: bool, dims: Vec<usize>, layers: Vec<f64>, speeds: Vec<f64>, replicas: Option<usize>) -> Plan {
-        let sorted = |mut v: Vec<f64>, default: &[f64]| {
-            if v.is_empty() {
-                v = default.to_vec();
-            }
-            v.sort_by(f64::total_cmp);
-            v.dedup();
-            v
-        };
+        let sorted = super::sorted_or;
         let mut dims = if dims.is_empty() { vec![2, 3] } else { dims };
         dims.sort();
         dims.dedup();
@@ -119,13 +121,24 @@ pub fn layer_height(dim: usize) -> f64 {
 /// `width` (and a periodic `depth` for spheres): ε = π Nσ (1 − e²)/(2√2), T_ref = v₀²/ε, ν° = π Nσ/(4 T_ref),
 /// (g/√T_ref)/ω = 1/(ω √T_ref) (the module documentation of `vibrated_box`, inverted).
 pub fn bed(plan: &Plan, layers: f64, speed: f64, width: f64, depth: Option<f64>) -> VibratedBox {
-    let epsilon = PI * layers * (1.0 - plan.restitution.powi(2)) / (2.0 * SQRT_2);
+    driven_bed((plan.restitution, plan.omega), layers, speed, width, depth)
+}
+
+/// [`bed`] at a given (restitution e, radian frequency ω) rather than a plan's.
+pub fn driven_bed(
+    (restitution, omega): (f64, f64),
+    layers: f64,
+    speed: f64,
+    width: f64,
+    depth: Option<f64>,
+) -> VibratedBox {
+    let epsilon = PI * layers * (1.0 - restitution.powi(2)) / (2.0 * SQRT_2);
     let t_ref = speed * speed / epsilon;
     VibratedBox {
         n_sigma: layers,
         epsilon,
         nu0: PI * layers / (4.0 * t_ref),
-        frequency_ratio: 1.0 / (plan.omega * t_ref.sqrt()),
+        frequency_ratio: 1.0 / (omega * t_ref.sqrt()),
         width,
         depth,
         ..VibratedBox::default()
@@ -153,6 +166,12 @@ pub struct Point {
     pub kinetic: Estimate,
     /// E = K + Δz per grain.
     pub energy: Estimate,
+    /// The power the base injects per grain, P (the energy balance's injected energy over the whole run,
+    /// equilibration included, per grain and time unit).
+    pub power: Estimate,
+    /// The largest |E_final − E_initial| / injected over the replicas: how far the whole run's P is from the
+    /// steady state's.
+    pub transient: f64,
 }
 
 impl Point {
@@ -168,7 +187,8 @@ pub struct Exponent {
     /// 2 or 3.
     pub dim: usize,
     /// "alpha", "beta" (over every point), "alpha_taller_rest", "beta_taller_rest" (the same with z_rest × 1.1),
-    /// "alpha_local" (at one N_ℓ), "beta_local" (at one v₀), "delta_dilute", "delta_dense".
+    /// "alpha_local" (at one N_ℓ), "beta_local" (at one v₀), "delta_dilute", "delta_dense", and δ's factors
+    /// "input_dilute", "loss_dilute", "input_dense", "loss_dense".
     pub name: &'static str,
     /// The layers it is measured at (local α, δ) or NaN.
     pub layers: f64,
@@ -237,8 +257,12 @@ fn run_dimension(plan: &Plan, dim: usize, out: &Path) -> Result<Vec<PathBuf>, Ru
     Ok(names.iter().map(|(_, _, name)| out.join(name)).collect())
 }
 
-/// One replica's block-averaged z_cm, K and E from its samples.csv.
-fn replica(dir: &Path, equilibrate: f64, rest: f64) -> Result<(usize, [Estimate; 3]), RunError> {
+/// One replica's grains, block-averaged [z_cm, K, E], and (P, transient).
+type Replica = (usize, [Estimate; 3], (f64, f64));
+
+/// One replica: grains, block-averaged z_cm, K and E from its samples.csv, and (P, transient) from its energy
+/// balance.
+fn replica(dir: &Path, equilibrate: f64, rest: f64) -> Result<Replica, RunError> {
     let samples: Vec<Sample> = Scalars::read(&dir.join("samples.csv"))
         .map_err(|e| RunError::CheckFailed(format!("{}: {e}", dir.display())))?
         .into_iter()
@@ -256,7 +280,18 @@ fn replica(dir: &Path, equilibrate: f64, rest: f64) -> Result<(usize, [Estimate;
     let z: Vec<f64> = samples.iter().map(|s| s.potential_energy / n as f64).collect();
     let k: Vec<f64> = samples.iter().map(|s| s.kinetic_energy / n as f64).collect();
     let e: Vec<f64> = z.iter().zip(&k).map(|(z, k)| k + z - rest).collect();
-    Ok((n, [block_average(&z), block_average(&k), block_average(&e)]))
+    let balance = &summary["energy_balance"];
+    let injected: f64 = balance["injected_by_boundaries"]
+        .as_array()
+        .map_or(f64::NAN, |v| v.iter().map(|x| x.as_f64().unwrap_or(f64::NAN)).sum());
+    let time = summary["sim_time"].as_f64().unwrap_or(f64::NAN);
+    let change =
+        (balance["final"].as_f64().unwrap_or(f64::NAN) - balance["initial"].as_f64().unwrap_or(f64::NAN)).abs();
+    Ok((
+        n,
+        [block_average(&z), block_average(&k), block_average(&e)],
+        (injected / (n as f64 * time), change / injected),
+    ))
 }
 
 /// The points of one dimension from its run folders (in [`run_dimension`]'s order).
@@ -282,41 +317,12 @@ fn points(plan: &Plan, dim: usize, dirs: &[PathBuf]) -> Result<Vec<Point>, RunEr
                 z_cm,
                 kinetic: pool(1),
                 energy: pool(2),
+                power: across(got.iter().map(|g| g.2.0)),
+                transient: got.iter().map(|g| g.2.1).fold(0.0, f64::max),
             });
         }
     }
     Ok(out)
-}
-
-/// ln y = c + a ln x₁ + b ln x₂, weighted by y's relative errors: (a, se a), (b, se b), χ²/dof (errors scaled up by
-/// √(χ²/dof) when it exceeds 1). Points with y ≤ 0 are left out.
-pub fn power_law(x1: &[f64], x2: &[f64], y: &[Estimate]) -> ((f64, f64), (f64, f64), f64) {
-    /// One point in logs with its weight.
-    struct Row {
-        x1: f64,
-        x2: f64,
-        y: f64,
-        w: f64,
-    }
-    let rows: Vec<Row> = (0..y.len())
-        .filter(|&i| y[i].mean > 0.0 && y[i].stderr > 0.0)
-        .map(|i| Row { x1: x1[i].ln(), x2: x2[i].ln(), y: y[i].mean.ln(), w: (y[i].mean / y[i].stderr).powi(2) })
-        .collect();
-    let s = |f: &dyn Fn(&Row) -> f64| rows.iter().map(|r| r.w * f(r)).sum::<f64>();
-    let sw = s(&|_| 1.0);
-    let (m1, m2, my) = (s(&|r| r.x1) / sw, s(&|r| r.x2) / sw, s(&|r| r.y) / sw);
-    let s11 = s(&|r| (r.x1 - m1).powi(2));
-    let s22 = s(&|r| (r.x2 - m2).powi(2));
-    let s12 = s(&|r| (r.x1 - m1) * (r.x2 - m2));
-    let s1y = s(&|r| (r.x1 - m1) * (r.y - my));
-    let s2y = s(&|r| (r.x2 - m2) * (r.y - my));
-    let det = s11 * s22 - s12 * s12;
-    let a = (s22 * s1y - s12 * s2y) / det;
-    let b = (s11 * s2y - s12 * s1y) / det;
-    let chi2 = s(&|r| (r.y - my - a * (r.x1 - m1) - b * (r.x2 - m2)).powi(2));
-    let dof = (rows.len() as f64 - 3.0).max(1.0);
-    let scale = (chi2 / dof).max(1.0);
-    ((a, (scale * s22 / det).sqrt()), (b, (scale * s11 / det).sqrt()), chi2 / dof)
 }
 
 /// The exponents of one dimension's points: α and β over all, α at each N_ℓ and β at each v₀ (whether one power
@@ -386,6 +392,14 @@ pub fn exponents(plan: &Plan, points: &[Point]) -> Vec<Exponent> {
         let at: Vec<&Point> = points.iter().filter(|p| p.layers == layers).collect();
         if let Some(fit) = slope(&at, &|p| p.speed, &|p| p.energy) {
             out.push(of(name, (layers, f64::NAN), fit, Some((published, APPROXIMATE))));
+        }
+        // δ's two factors: P ∝ v₀^p (the input) and P ∝ E^q (the loss), δ = p/q.
+        let (input, loss) = if k == 0 { ("input_dilute", "loss_dilute") } else { ("input_dense", "loss_dense") };
+        if let Some(fit) = slope(&at, &|p| p.speed, &|p| p.power) {
+            out.push(of(input, (layers, f64::NAN), fit, None));
+        }
+        if let Some(fit) = slope(&at, &|p| p.energy.mean, &|p| p.power) {
+            out.push(of(loss, (layers, f64::NAN), fit, None));
         }
     }
     out
@@ -460,7 +474,7 @@ pub fn verdict(x: &Exponent) -> &'static str {
 
 /// The columns of `scaling.csv`, in order.
 pub const COLUMNS: &str = "dim,layers,speed,gamma,particles,z_cm,z_cm_stderr,rise,rise_stderr,kinetic,kinetic_stderr,\
-energy,energy_stderr";
+energy,energy_stderr,power,power_stderr,transient";
 /// The columns of `exponents.csv`, in order.
 pub const EXPONENT_COLUMNS: &str = "dim,name,layers,speed,value,stderr,chi2_per_dof,published,published_error,agrees";
 
@@ -469,7 +483,7 @@ fn write_files(plan: &Plan, points: &[Point], fits: &[Exponent], out: &Path) -> 
     for p in points {
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             p.dim,
             p.layers,
             p.speed,
@@ -482,7 +496,10 @@ fn write_files(plan: &Plan, points: &[Point], fits: &[Exponent], out: &Path) -> 
             p.kinetic.mean,
             p.kinetic.stderr,
             p.energy.mean,
-            p.energy.stderr
+            p.energy.stderr,
+            p.power.mean,
+            p.power.stderr,
+            p.transient
         );
     }
     write(&out.join("scaling.csv"), csv.as_bytes())?;
@@ -529,13 +546,13 @@ fn markdown(plan: &Plan, points: &[Point], fits: &[Exponent]) -> String {
     let mut md = format!(
         "# A vibrated bed's rise and energy against v₀ and N_ℓ\n\nω = {}, e = {}, discs in W = {}, spheres on a {} × {} \
          base (periodic depth); {} replicas of {time} time units (averages after {equilibrate}, samples every {every}).\n\n\
-         | dim | N_ℓ | v₀ | Γ | grains | Δz | K | E |\n|---|---|---|---|---|---|---|---|\n",
+         | dim | N_ℓ | v₀ | Γ | grains | Δz | K | E | P |\n|---|---|---|---|---|---|---|---|---|\n",
         plan.omega, plan.restitution, plan.widths.0, plan.widths.1, plan.widths.1, plan.replicas
     );
     for p in points {
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {:.2} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {:.2} | {} | {} | {} | {} | {} |",
             p.dim,
             p.layers,
             p.speed,
@@ -543,7 +560,8 @@ fn markdown(plan: &Plan, points: &[Point], fits: &[Exponent]) -> String {
             p.particles,
             pm(&p.rise),
             pm(&p.kinetic),
-            pm(&p.energy)
+            pm(&p.energy),
+            pm(&p.power)
         );
     }
     md.push_str(
@@ -571,26 +589,6 @@ fn markdown(plan: &Plan, points: &[Point], fits: &[Exponent]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn exact(v: f64) -> Estimate {
-        Estimate { mean: v, stderr: 0.01 * v, tau_int: f64::NAN, samples: 10 }
-    }
-
-    #[test]
-    fn the_power_law_fit_recovers_exact_exponents() {
-        // y = 2 v^1.3 / N^0.7 on a grid: the fit returns the exponents to rounding and χ² = 0.
-        let (mut v, mut n, mut y) = (vec![], vec![], vec![]);
-        for &a in &[2.0, 3.0, 4.5] {
-            for &b in &[1.5, 3.0, 6.0] {
-                v.push(a);
-                n.push(b);
-                y.push(exact(2.0 * f64::powf(a, 1.3) / f64::powf(b, 0.7)));
-            }
-        }
-        let ((alpha, _), (minus_beta, _), chi2) = power_law(&v, &n, &y);
-        assert!((alpha - 1.3).abs() < 1e-12 && (minus_beta + 0.7).abs() < 1e-12, "{alpha} {minus_beta}");
-        assert!(chi2 < 1e-20);
-    }
 
     #[test]
     fn the_bed_maps_to_the_plans_drive_exactly() {

@@ -43,7 +43,7 @@ pub fn column_of(s: &VibratedBox) -> Result<Column, ConfigError> {
 }
 
 /// Height of a disc's centre above the base at contact: the continuum's z = 0 in the simulation's heights.
-const CONTACT: f64 = 0.5;
+pub const CONTACT: f64 = 0.5;
 
 /// How long the comparison runs are and how wide their box is.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -259,12 +259,61 @@ pub fn decay_rate(t: &[f64], a: &[Estimate], start: f64) -> Option<(Estimate, f6
     ))
 }
 
+/// ln y = c + a ln x₁ + b ln x₂, weighted by y's relative errors: (a, se a), (b, se b), χ²/dof (errors scaled up by
+/// √(χ²/dof) when it exceeds 1). Points with y ≤ 0 are left out.
+pub fn power_law(x1: &[f64], x2: &[f64], y: &[Estimate]) -> ((f64, f64), (f64, f64), f64) {
+    /// One point in logs with its weight.
+    struct Row {
+        x1: f64,
+        x2: f64,
+        y: f64,
+        w: f64,
+    }
+    let rows: Vec<Row> = (0..y.len())
+        .filter(|&i| y[i].mean > 0.0 && y[i].stderr > 0.0)
+        .map(|i| Row { x1: x1[i].ln(), x2: x2[i].ln(), y: y[i].mean.ln(), w: (y[i].mean / y[i].stderr).powi(2) })
+        .collect();
+    let s = |f: &dyn Fn(&Row) -> f64| rows.iter().map(|r| r.w * f(r)).sum::<f64>();
+    let sw = s(&|_| 1.0);
+    let (m1, m2, my) = (s(&|r| r.x1) / sw, s(&|r| r.x2) / sw, s(&|r| r.y) / sw);
+    let s11 = s(&|r| (r.x1 - m1).powi(2));
+    let s22 = s(&|r| (r.x2 - m2).powi(2));
+    let s12 = s(&|r| (r.x1 - m1) * (r.x2 - m2));
+    let s1y = s(&|r| (r.x1 - m1) * (r.y - my));
+    let s2y = s(&|r| (r.x2 - m2) * (r.y - my));
+    let det = s11 * s22 - s12 * s12;
+    let a = (s22 * s1y - s12 * s2y) / det;
+    let b = (s11 * s2y - s12 * s1y) / det;
+    let chi2 = s(&|r| (r.y - my - a * (r.x1 - m1) - b * (r.x2 - m2)).powi(2));
+    let dof = (rows.len() as f64 - 3.0).max(1.0);
+    let scale = (chi2 / dof).max(1.0);
+    ((a, (scale * s22 / det).sqrt()), (b, (scale * s11 / det).sqrt()), chi2 / dof)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
     use crate::types::SimRng;
     use rand::{RngExt, SeedableRng};
     use rand_distr::Distribution;
+
+    #[test]
+    fn the_power_law_fit_recovers_exact_exponents() {
+        // y = 2 v^1.3 / N^0.7 on a grid: the fit returns the exponents to rounding and χ² = 0.
+        let (mut v, mut n, mut y) = (vec![], vec![], vec![]);
+        for &a in &[2.0, 3.0, 4.5] {
+            for &b in &[1.5, 3.0, 6.0] {
+                v.push(a);
+                n.push(b);
+                let m = 2.0 * f64::powf(a, 1.3) / f64::powf(b, 0.7);
+                y.push(Estimate { mean: m, stderr: 0.01 * m, tau_int: f64::NAN, samples: 10 });
+            }
+        }
+        let ((alpha, _), (minus_beta, _), chi2) = power_law(&v, &n, &y);
+        assert!((alpha - 1.3).abs() < 1e-12 && (minus_beta + 0.7).abs() < 1e-12, "{alpha} {minus_beta}");
+        assert!(chi2 < 1e-20);
+    }
 
     /// The pooled error is the larger of the two: replicas that agree closely but carry large block errors keep
     /// the block error (√(0.1² · 4)/4 = 0.05 against a spread of 0.0065), and replicas that scatter widely keep

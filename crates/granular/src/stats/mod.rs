@@ -9,7 +9,7 @@ pub mod structure;
 
 pub use fit::{
     Line, across, binomial_two_sided, combine, constant_fit, crossing, decay_rate, exponential_fit, level_crossing,
-    local_log_slope, mean, pooled, slope, weighted_line, weighted_slope,
+    local_log_slope, mean, pooled, power_law, slope, weighted_line, weighted_slope,
 };
 use serde::{Deserialize, Deserializer, Serialize};
 
