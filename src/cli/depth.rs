@@ -87,7 +87,7 @@ impl DepthArgs {
             if let Some(w) = width {
                 check_positive("--width", w)?;
             }
-            super::check_replicas(replicas)?;
+            super::checks::check_replicas(replicas)?;
             if let Some(g) = gap.filter(|g| !(*g >= 1.0 && g.is_finite())) {
                 return Err(ConfigError::invalid("--gap", g, "at least 1 (σ): a sphere fits between plates").into());
             }

@@ -49,13 +49,13 @@ impl LeidenfrostArgs {
             for s in &strengths {
                 check_positive("--strengths", *s)?;
             }
-            super::check_replicas(replicas)?;
+            super::checks::check_replicas(replicas)?;
             let mut plan = leidenfrost::Plan::new(quick, layers, strengths, replicas);
             if let Some(w) = omega {
                 check_positive("--omega", w)?;
                 plan.omega = w;
             }
-            super::check_restitution(restitution)?;
+            super::checks::check_restitution(restitution)?;
             if let Some(e) = restitution {
                 plan.restitution = e;
             }

@@ -1,5 +1,6 @@
 //! The `granular` command line.
 
+mod checks;
 mod depth;
 mod figures;
 mod leidenfrost;
@@ -574,7 +575,7 @@ pub fn main() -> i32 {
             figures,
         } => figures.around(&out, || {
             lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|reference| {
-                check_lateral(&n_sigma, replicas, width)?;
+                checks::check_lateral(&n_sigma, replicas, width)?;
                 let print = &mut |l: &str| println!("{l}");
                 if spinodal {
                     let plan = lateral_eos::SpinodalPlan::new(quick, n_sigma, epsilon, replicas, width);
@@ -587,7 +588,7 @@ pub fn main() -> i32 {
         }),
         Command::Hysteresis { scene, quick, replicas, out, set, figures } => figures.around(&out, || {
             lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
-                check_lateral(&[], replicas, None)?;
+                checks::check_lateral(&[], replicas, None)?;
                 let plan = hysteresis::Plan::new(quick, replicas);
                 hysteresis::hysteresis(&base, &plan, &out, &mut |l| println!("{l}")).map(|_| ())
             })
@@ -599,7 +600,7 @@ pub fn main() -> i32 {
         Command::WidthThreshold { scene, quick, epsilon, widths, replicas, out, set, figures } => {
             figures.around(&out, || {
                 lateral_eos::scenario_of(&scene, &set).map_err(RunError::from).and_then(|base| {
-                    check_lateral(&[], replicas, None)?;
+                    checks::check_lateral(&[], replicas, None)?;
                     for w in &widths {
                         granular::types::check_positive("--widths", *w)?;
                     }
@@ -630,37 +631,4 @@ pub fn main() -> i32 {
         },
     };
     granular::driver::runner::exit_code(result)
-}
-
-/// `lateral-eos`'s own values: positive Nσ, at least two replicas (an error across replicas), a positive width.
-fn check_lateral(n_sigma: &[f64], replicas: Option<usize>, width: Option<f64>) -> Result<(), RunError> {
-    use granular::types::check_positive;
-    for n in n_sigma {
-        check_positive("--n-sigma", *n)?;
-    }
-    check_replicas(replicas)?;
-    if let Some(w) = width {
-        check_positive("--width", w)?;
-    }
-    Ok(())
-}
-
-/// `--replicas`, where given: at least 2 (the error bars are across replicas).
-fn check_replicas(replicas: Option<usize>) -> Result<(), granular::types::ConfigError> {
-    match replicas.filter(|&r| r < 2) {
-        Some(r) => Err(granular::types::ConfigError::invalid(
-            "--replicas",
-            r,
-            "2 or more (the error bars are across replicas)",
-        )),
-        None => Ok(()),
-    }
-}
-
-/// `--restitution`, where given: strictly between 0 and 1.
-fn check_restitution(restitution: Option<f64>) -> Result<(), granular::types::ConfigError> {
-    match restitution.filter(|e| !(*e > 0.0 && *e < 1.0)) {
-        Some(e) => Err(granular::types::ConfigError::invalid("--restitution", e, "between 0 and 1, both excluded")),
-        None => Ok(()),
-    }
 }

@@ -34,7 +34,7 @@ impl Quasi2dArgs {
             if let Some(f) = fractions.iter().find(|f| !(**f > 0.0 && **f <= 0.75)) {
                 return Err(ConfigError::invalid("--fractions", f, "area fractions in (0, 0.75]").into());
             }
-            super::check_replicas(replicas)?;
+            super::checks::check_replicas(replicas)?;
             let plan = quasi2d::Plan::new(quick, fractions, replicas);
             quasi2d::quasi2d(&plan, &out, &mut |l| println!("{l}")).map(|_| ())
         })

@@ -51,7 +51,7 @@ impl ScalingArgs {
             for v in &speeds {
                 check_positive("--speeds", *v)?;
             }
-            super::check_replicas(replicas)?;
+            super::checks::check_replicas(replicas)?;
             let mut plan = scaling::Plan::new(quick, dims, layers, speeds, replicas);
             if plan.speeds.len() < 2 {
                 return Err(ConfigError::invalid("--speeds", plan.speeds.len(), "at least 2 values (a slope)").into());
@@ -60,7 +60,7 @@ impl ScalingArgs {
                 check_positive("--omega", w)?;
                 plan.omega = w;
             }
-            super::check_restitution(restitution)?;
+            super::checks::check_restitution(restitution)?;
             if let Some(e) = restitution {
                 plan.restitution = e;
             }
