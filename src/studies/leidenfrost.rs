@@ -198,8 +198,17 @@ pub struct Point {
     pub shape: [Estimate; 3],
     /// The replicas' mean profile: (height, φ, its standard error across replicas).
     pub profile: Vec<(f64, Estimate)>,
-    /// The theory's shape and state (none if unsolved) and its φ at the profile's heights.
-    pub theory: (Option<Shape>, State, Vec<f64>),
+    /// The theory's shape (none where the column has no solution).
+    pub theory: Option<Shape>,
+    /// The theory's φ at the profile's heights (NaN where unsolved).
+    pub theory_profile: Vec<f64>,
+}
+
+impl Point {
+    /// The theory's state: its shape's, or unsolved.
+    pub fn theory_state(&self) -> State {
+        self.theory.map_or(State::Unsolved, |t| t.state())
+    }
 }
 
 fn name_of(layers: f64, strength: f64, k: usize) -> String {
@@ -247,7 +256,7 @@ pub fn leidenfrost(plan: &Plan, out: &Path, print: Print) -> Result<Vec<Point>, 
             pm(&p.shape[0]),
             pm(&p.shape[1]),
             pm(&p.shape[2]),
-            p.theory.1.word()
+            p.theory_state().word()
         ));
         points.push(p);
     }
@@ -292,14 +301,13 @@ fn point(plan: &Plan, layers: f64, strength: f64, runs: &[Summary], dirs: &[Path
     let spread = |f: &dyn Fn(&Shape) -> f64| across(shapes.iter().map(f));
     let profile = (0..heights.len()).map(|b| (heights[b], across(profiles.iter().map(|p| p[b])))).collect();
     let column = theory::column_of(&plan.bed(layers, strength)).map(|c| solve(&c).ok())?;
-    let theory = match column {
+    let (theory, theory_profile) = match column {
         Some(c) => {
             let z: Vec<f64> = c.z.iter().map(|z| z + theory::CONTACT).collect();
-            let shape = Shape::of(&z, &c.phi);
             let at = heights.iter().map(|&h| c.at(h - theory::CONTACT).map_or(0.0, |(n, _)| PI / 4.0 * n)).collect();
-            (Some(shape), shape.state(), at)
+            (Some(Shape::of(&z, &c.phi)), at)
         }
-        None => (None, State::Unsolved, vec![f64::NAN; heights.len()]),
+        None => (None, vec![f64::NAN; heights.len()]),
     };
     Ok(Point {
         layers,
@@ -310,6 +318,7 @@ fn point(plan: &Plan, layers: f64, strength: f64, runs: &[Summary], dirs: &[Path
         shape: [spread(&|s| s.phi_max), spread(&|s| s.z_max), spread(&|s| s.phi_under)],
         profile,
         theory,
+        theory_profile,
     })
 }
 
@@ -371,7 +380,7 @@ pub fn boundaries(plan: &Plan, points: &[Point]) -> Vec<Boundary> {
             Boundary {
                 layers: f,
                 engine: of(row.iter().map(|p| p.state).collect()),
-                theory: of(row.iter().map(|p| p.theory.1).collect()),
+                theory: of(row.iter().map(|p| p.theory_state()).collect()),
             }
         })
         .collect()
@@ -392,7 +401,7 @@ fn write_files(plan: &Plan, points: &[Point], bounds: &[Boundary], out: &Path) -
     let mut csv = format!("{COLUMNS}\n");
     for p in points {
         let v = p.strength.sqrt();
-        let t = p.theory.0.unwrap_or(Shape::UNKNOWN);
+        let t = p.theory.unwrap_or(Shape::UNKNOWN);
         let _ = writeln!(
             csv,
             "{},{},{v},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
@@ -411,7 +420,7 @@ fn write_files(plan: &Plan, points: &[Point], bounds: &[Boundary], out: &Path) -
             p.shape[1].stderr,
             p.shape[2].mean,
             p.shape[2].stderr,
-            p.theory.1.word(),
+            p.theory_state().word(),
             t.phi_max,
             t.z_max,
             t.phi_under
@@ -427,7 +436,7 @@ fn write_files(plan: &Plan, points: &[Point], bounds: &[Boundary], out: &Path) -
     write(&out.join("leidenfrost_boundary.csv"), b.as_bytes())?;
     let mut prof = String::from("layers,strength,height,phi,phi_stderr,theory_phi\n");
     for p in points {
-        for ((h, e), t) in p.profile.iter().zip(&p.theory.2) {
+        for ((h, e), t) in p.profile.iter().zip(&p.theory_profile) {
             let _ = writeln!(prof, "{},{},{h},{},{},{t}", p.layers, p.strength, e.mean, e.stderr);
         }
     }
@@ -444,7 +453,7 @@ fn plot(plan: &Plan, points: &[Point]) -> String {
     for &f in &plan.layers {
         let row: Vec<&Point> = points.iter().filter(|p| p.layers == f).collect();
         values.push(row.iter().map(|p| p.counts[1] as f64 / plan.replicas as f64).collect());
-        marks.push(row.iter().map(|p| format!("{}/{}", p.state.letter(), p.theory.1.letter())).collect());
+        marks.push(row.iter().map(|p| format!("{}/{}", p.state.letter(), p.theory_state().letter())).collect());
     }
     svg::category_grid(
         "Engine / theory states (D dense, L Leidenfrost, G gas, M mixed)",
@@ -471,7 +480,7 @@ fn markdown(plan: &Plan, points: &[Point], bounds: &[Boundary]) -> String {
         plan.restitution, plan.width, plan.omega, plan.replicas
     );
     for p in points {
-        let t = p.theory.0.unwrap_or(Shape::UNKNOWN);
+        let t = p.theory.unwrap_or(Shape::UNKNOWN);
         let _ = writeln!(
             md,
             "| {} | {} | {:.1} | {} | {}/{}/{} | {} | {} | {} | {} | {} | {:.3} | {:.2} | {:.3} |",
@@ -486,7 +495,7 @@ fn markdown(plan: &Plan, points: &[Point], bounds: &[Boundary]) -> String {
             pm(&p.shape[0]),
             pm(&p.shape[1]),
             pm(&p.shape[2]),
-            p.theory.1.word(),
+            p.theory_state().word(),
             t.phi_max,
             t.z_max,
             t.phi_under
@@ -502,7 +511,7 @@ fn markdown(plan: &Plan, points: &[Point], bounds: &[Boundary]) -> String {
         let row: Vec<String> = points
             .iter()
             .filter(|p| p.layers == f)
-            .map(|p| format!("{}/{}", p.state.letter(), p.theory.1.letter()))
+            .map(|p| format!("{}/{}", p.state.letter(), p.theory_state().letter()))
             .collect();
         let _ = write!(md, "\n| {f} | {} |", row.join(" | "));
     }
@@ -554,7 +563,8 @@ mod tests {
                 state,
                 shape: [Estimate::default(); 3],
                 profile: vec![],
-                theory: (None, State::Unsolved, vec![]),
+                theory: None,
+                theory_profile: vec![],
             })
             .collect();
         let b = &boundaries(&plan, &points)[0];

@@ -268,25 +268,24 @@ fn replica(dir: &Path, equilibrate: f64, rest: f64) -> Result<Replica, RunError>
         .into_iter()
         .filter(|s| s.time >= equilibrate)
         .collect();
-    let summary: serde_json::Value = serde_json::from_slice(
+    let value: serde_json::Value = serde_json::from_slice(
         &std::fs::read(dir.join("summary.json"))
             .map_err(|e| RunError::CheckFailed(format!("{}: {e}", dir.display())))?,
     )
     .map_err(|e| RunError::CheckFailed(e.to_string()))?;
-    let n = summary["particles"].as_u64().unwrap_or(0) as usize;
+    // A run of spheres' summary read as the disc library's type (both write the same keys).
+    let summary = super::disc_summary(value).map_err(|e| RunError::CheckFailed(format!("{}: {e}", dir.display())))?;
+    let n = summary.particles;
     if n == 0 || samples.len() < 2 {
         return Err(RunError::CheckFailed(format!("{}: no samples after t = {equilibrate}", dir.display())));
     }
     let z: Vec<f64> = samples.iter().map(|s| s.potential_energy / n as f64).collect();
     let k: Vec<f64> = samples.iter().map(|s| s.kinetic_energy / n as f64).collect();
     let e: Vec<f64> = z.iter().zip(&k).map(|(z, k)| k + z - rest).collect();
-    let balance = &summary["energy_balance"];
-    let injected: f64 = balance["injected_by_boundaries"]
-        .as_array()
-        .map_or(f64::NAN, |v| v.iter().map(|x| x.as_f64().unwrap_or(f64::NAN)).sum());
-    let time = summary["sim_time"].as_f64().unwrap_or(f64::NAN);
-    let change =
-        (balance["final"].as_f64().unwrap_or(f64::NAN) - balance["initial"].as_f64().unwrap_or(f64::NAN)).abs();
+    let balance = &summary.energy_balance;
+    let injected: f64 = balance.injected_by_boundaries.iter().sum();
+    let change = (balance.final_energy - balance.initial).abs();
+    let time = summary.sim_time;
     Ok((
         n,
         [block_average(&z), block_average(&k), block_average(&e)],
