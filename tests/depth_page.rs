@@ -41,7 +41,7 @@ fn the_page_tables_are_the_generated_ones_and_those_are_their_csv() {
     let page = read("docs/depth.md");
     let page_rows = table_rows(section(&page, "## Separation and lateral slope per depth"));
     let mut at = 0;
-    for dir in ["docs/depth", "docs/depth/w624"] {
+    for dir in ["docs/depth", "docs/depth/w624", "docs/depth/full"] {
         let generated = read(&format!("{dir}/depth.md"));
         let rows = csv(&format!("{dir}/depth.csv"));
         let lines = table_rows(&generated);
@@ -66,6 +66,50 @@ fn the_page_tables_are_the_generated_ones_and_those_are_their_csv() {
     }
     assert_eq!(at, page_rows.len(), "every table row of the page is a generated one");
     assert_eq!(read("docs/depth/plan.txt").trim(), "--quick", "the page says its runs are --quick ones");
+    assert_eq!(
+        read("docs/depth/full/plan.txt").trim(),
+        "full --depths 1.2,2,5",
+        "the page names the full plan's depths"
+    );
+}
+
+/// The full plan's sentences: its verdicts, its slopes against the discs' and its dense fractions against the quick
+/// runs', each figure recomputed from the files.
+#[test]
+fn what_the_page_says_of_the_full_plan_holds_in_its_files() {
+    let full = csv("docs/depth/full/depth.csv");
+    let quick = csv("docs/depth/w624/depth.csv");
+    let page = read("docs/depth.md");
+    let discs_w = csv("docs/separation/width_threshold/width_threshold.csv");
+    let d624 = discs_w.iter().find(|r| r["epsilon"] == "0.75" && r["width"] == "624").unwrap();
+    let eos = csv("docs/separation/amplitude/lateral_eos.csv");
+    let one = eos.iter().find(|r| r["n_sigma"] == "1").unwrap();
+    let z = |a: f64, sa: f64, b: f64, sb: f64| (a - b).abs() / sa.hypot(sb);
+    let (mut weakest, mut gap, mut agree) = (f64::INFINITY, 0.0f64, 0.0f64);
+    for r in &full {
+        let d = &r["depth"];
+        assert_eq!(r["separates"], "true", "full plan, D = {d}");
+        assert!(num(&r["dense_fraction"]) > num(&d624["dense_fraction"]), "full plan, D = {d}");
+        let (slope, se) = (num(&r["log_slope"]), num(&r["log_slope_stderr"]));
+        assert!(slope + 2.0 * se < 0.0, "full plan, D = {d}");
+        weakest = weakest.min(-slope / se);
+        let q = quick.iter().find(|q| q["depth"] == *d).unwrap();
+        gap = gap.max(z(
+            num(&r["dense_fraction"]),
+            num(&r["dense_fraction_stderr"]),
+            num(&q["dense_fraction"]),
+            num(&q["dense_fraction_stderr"]),
+        ));
+        let against = z(slope, se, num(&one["log_slope"]), num(&one["log_slope_stderr"]));
+        if num(d) < 5.0 {
+            agree = agree.max(against);
+        } else {
+            assert!(page.contains(&format!("is steeper by {against:.1} of them")), "D = {d}: {against}");
+        }
+    }
+    assert!(page.contains(&format!("at D = 2 is the weakest, {weakest:.1} of them")), "weakest {weakest}");
+    assert!(page.contains(&format!("within {:.1} combined\n  standard errors", (gap * 10.0).ceil() / 10.0)), "{gap}");
+    assert!(page.contains(&format!("within {:.1} combined\n  standard errors; the 5σ", (agree * 10.0).ceil() / 10.0)));
 }
 
 #[test]

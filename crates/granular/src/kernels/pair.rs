@@ -23,19 +23,7 @@ use crate::types::math::{DIM, Spin, Vector, cross_squared, dot, sub};
 /// ```
 #[inline(always)]
 pub fn pair_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
-    let b = dot(r, v);
-    if b >= 0.0 {
-        return f64::INFINITY;
-    }
-    let c = dot(r, r) - s * s;
-    if c <= 0.0 {
-        return 0.0;
-    }
-    let disc = dot(v, v) * s * s - cross_squared(r, v);
-    if disc < 0.0 {
-        return f64::INFINITY;
-    }
-    c / (disc.sqrt() - b)
+    contact_time::<false>(r, v, s)
 }
 
 /// [`pair_contact_time`] for a pair known to be near, |r| within a few contact distances (a neighbour list's
@@ -50,6 +38,12 @@ pub fn pair_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
 /// ```
 #[inline(always)]
 pub fn pair_contact_time_near(r: Vector, v: Vector, s: f64) -> f64 {
+    contact_time::<true>(r, v, s)
+}
+
+/// The two contact times above: the discriminant by Lagrange's identity or, `NEAR`, as b² − v²c.
+#[inline(always)]
+fn contact_time<const NEAR: bool>(r: Vector, v: Vector, s: f64) -> f64 {
     let b = dot(r, v);
     if b >= 0.0 {
         return f64::INFINITY;
@@ -58,7 +52,7 @@ pub fn pair_contact_time_near(r: Vector, v: Vector, s: f64) -> f64 {
     if c <= 0.0 {
         return 0.0;
     }
-    let disc = b * b - dot(v, v) * c;
+    let disc = if NEAR { b * b - dot(v, v) * c } else { dot(v, v) * s * s - cross_squared(r, v) };
     if disc < 0.0 {
         return f64::INFINITY;
     }
