@@ -85,14 +85,16 @@ fn what_the_page_says_of_the_full_plan_holds_in_its_files() {
     let eos = csv("docs/separation/amplitude/lateral_eos.csv");
     let one = eos.iter().find(|r| r["n_sigma"] == "1").unwrap();
     let z = |a: f64, sa: f64, b: f64, sb: f64| (a - b).abs() / sa.hypot(sb);
-    let (mut weakest, mut gap, mut agree) = (f64::INFINITY, 0.0f64, 0.0f64);
+    let (mut weakest, mut gap, mut agree) = ((f64::INFINITY, String::new()), 0.0f64, 0.0f64);
     for r in &full {
         let d = &r["depth"];
         assert_eq!(r["separates"], "true", "full plan, D = {d}");
         assert!(num(&r["dense_fraction"]) > num(&d624["dense_fraction"]), "full plan, D = {d}");
         let (slope, se) = (num(&r["log_slope"]), num(&r["log_slope_stderr"]));
         assert!(slope + 2.0 * se < 0.0, "full plan, D = {d}");
-        weakest = weakest.min(-slope / se);
+        if -slope / se < weakest.0 {
+            weakest = (-slope / se, d.clone());
+        }
         let q = quick.iter().find(|q| q["depth"] == *d).unwrap();
         gap = gap.max(z(
             num(&r["dense_fraction"]),
@@ -107,7 +109,8 @@ fn what_the_page_says_of_the_full_plan_holds_in_its_files() {
             assert!(page.contains(&format!("is steeper by {against:.1} of them")), "D = {d}: {against}");
         }
     }
-    assert!(page.contains(&format!("at D = 2 is the weakest, {weakest:.1} of them")), "weakest {weakest}");
+    let (weakest, at) = weakest;
+    assert!(page.contains(&format!("at D = {at} is the weakest, {weakest:.1} of them")), "weakest {weakest} at {at}");
     assert!(page.contains(&format!("within {:.1} combined\n  standard errors", (gap * 10.0).ceil() / 10.0)), "{gap}");
     assert!(page.contains(&format!("within {:.1} combined\n  standard errors; the 5σ", (agree * 10.0).ceil() / 10.0)));
 }
