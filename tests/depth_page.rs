@@ -66,11 +66,7 @@ fn the_page_tables_are_the_generated_ones_and_those_are_their_csv() {
     }
     assert_eq!(at, page_rows.len(), "every table row of the page is a generated one");
     assert_eq!(read("docs/depth/plan.txt").trim(), "--quick", "the page says its runs are --quick ones");
-    assert_eq!(
-        read("docs/depth/full/plan.txt").trim(),
-        "full --depths 1.2,2,5",
-        "the page names the full plan's depths"
-    );
+    assert_eq!(read("docs/depth/full/plan.txt").trim(), "full", "the page says the full plan ran at every depth");
 }
 
 /// The full plan's sentences: its verdicts, its slopes against the discs' and its dense fractions against the quick
@@ -85,7 +81,9 @@ fn what_the_page_says_of_the_full_plan_holds_in_its_files() {
     let eos = csv("docs/separation/amplitude/lateral_eos.csv");
     let one = eos.iter().find(|r| r["n_sigma"] == "1").unwrap();
     let z = |a: f64, sa: f64, b: f64, sb: f64| (a - b).abs() / sa.hypot(sb);
+    let regions = csv("docs/depth/full/regions.csv");
     let (mut weakest, mut gap, mut agree) = ((f64::INFINITY, String::new()), 0.0f64, 0.0f64);
+    let mut shallow_first = vec![];
     for r in &full {
         let d = &r["depth"];
         assert_eq!(r["separates"], "true", "full plan, D = {d}");
@@ -96,12 +94,31 @@ fn what_the_page_says_of_the_full_plan_holds_in_its_files() {
             weakest = (-slope / se, d.clone());
         }
         let q = quick.iter().find(|q| q["depth"] == *d).unwrap();
-        gap = gap.max(z(
-            num(&r["dense_fraction"]),
-            num(&r["dense_fraction_stderr"]),
-            num(&q["dense_fraction"]),
-            num(&q["dense_fraction_stderr"]),
-        ));
+        let (df, dse) = (num(&r["dense_fraction"]), num(&r["dense_fraction_stderr"]));
+        let (qf, qse) = (num(&q["dense_fraction"]), num(&q["dense_fraction_stderr"]));
+        let quarters: Vec<_> = regions.iter().filter(|g| g["depth"] == *d).collect();
+        assert_eq!(quarters.len(), 4, "D = {d}: regions.csv has the runs' four quarters");
+        let first = &quarters[0];
+        let (n0, se0) = (num(&first["dense_regions"]), num(&first["dense_regions_stderr"]));
+        let differs = z(df, dse, qf, qse);
+        if differs <= 3.0 {
+            gap = gap.max(differs);
+            shallow_first.push(n0);
+        } else {
+            // Where the quick and full plans differ the page gives the gap and the measured reason: the runs'
+            // first quarter holds more than one dense region, and the last two hold one.
+            let quoted = format!(
+                "{df:.3} ±\n  {dse:.3}, is {differs:.1} combined standard errors above the quick runs' {qf:.3} ± {qse:.3}"
+            );
+            assert!(page.contains(&quoted), "D = {d}: {quoted}");
+            assert!(n0 - 2.0 * se0 > 1.0, "D = {d}: the first quarter holds more than one region: {n0} ± {se0}");
+            assert!(page.contains(&format!("holds {n0:.2} ± {se0:.2} dense regions")), "D = {d}: {n0}");
+            for g in &quarters[2..] {
+                let (n, se) = (num(&g["dense_regions"]), num(&g["dense_regions_stderr"]));
+                assert!(format!("{n:.2} ± {se:.2}") == "1.00 ± 0.00", "D = {d}, from t = {}: {n} ± {se}", g["from"]);
+            }
+            assert!(page.contains("from t = 10⁴ it holds one (1.00 ± 0.00)"));
+        }
         let against = z(slope, se, num(&one["log_slope"]), num(&one["log_slope_stderr"]));
         if num(d) < 5.0 {
             agree = agree.max(against);
@@ -109,9 +126,11 @@ fn what_the_page_says_of_the_full_plan_holds_in_its_files() {
             assert!(page.contains(&format!("is steeper by {against:.1} of them")), "D = {d}: {against}");
         }
     }
+    let (lo, hi) = shallow_first.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &n| (l.min(n), h.max(n)));
+    assert!(page.contains(&format!("hold {lo:.2}–{hi:.2} regions over the first quarter")), "{lo}–{hi}");
     let (weakest, at) = weakest;
     assert!(page.contains(&format!("at D = {at} is the weakest, {weakest:.1} of them")), "weakest {weakest} at {at}");
-    assert!(page.contains(&format!("within {:.1} combined\n  standard errors", (gap * 10.0).ceil() / 10.0)), "{gap}");
+    assert!(page.contains(&format!("within {:.1} combined\n  standard errors (", (gap * 10.0).ceil() / 10.0)), "{gap}");
     assert!(page.contains(&format!("within {:.1} combined\n  standard errors; the 5σ", (agree * 10.0).ceil() / 10.0)));
 }
 

@@ -90,6 +90,48 @@ fn the_lammps_table_quotes_the_comparison_file() {
     }
 }
 
+/// The bed of spheres against LAMMPS: the table quotes the script's 3D file, the sentences its ratio, its gap in
+/// standard errors and its share of cell crossings.
+#[test]
+fn the_lammps_spheres_table_quotes_the_3d_comparison_file() {
+    let page = read("docs/performance.md");
+    let run: serde_json::Value = serde_json::from_str(&read("bench/out/lammps_comparison_3d.json")).unwrap();
+    assert_eq!(run["dimensions"].as_u64(), Some(3), "a run of spheres");
+    let f = |code: &str, key: &str| run[code][key].as_f64().unwrap_or_else(|| panic!("{code}.{key}"));
+    let rows = [
+        format!(
+            "| granular, spheres | {:.2} | {:.0} | {:.3} ± {:.3} |",
+            f("granular", "cpu_seconds"),
+            f("granular", "sim_time_per_cpu_second"),
+            f("granular", "temperature"),
+            f("granular", "temperature_stderr")
+        ),
+        format!(
+            "| LAMMPS, spheres | {:.2} | {:.3} | {:.3} ± {:.3} |",
+            f("lammps", "cpu_seconds"),
+            f("lammps", "sim_time_per_cpu_second"),
+            f("lammps", "temperature"),
+            f("lammps", "temperature_stderr")
+        ),
+        format!("granular is {:.0}× faster on this bed of spheres", run["speed_ratio"].as_f64().unwrap()),
+        format!(
+            "The temperatures differ by {:.3}, {:.1} combined standard errors",
+            run["temperature_difference"].as_f64().unwrap(),
+            run["temperature_difference_sigma"].as_f64().unwrap().abs()
+        )
+        .replace('-', "−"),
+    ];
+    for row in rows {
+        assert!(page.contains(&row), "docs/performance.md lacks {row}");
+    }
+    let events = &run["granular"]["events"];
+    let n = |k: &str| events[k].as_f64().unwrap();
+    let crossings = format!("{:.0} cell crossings per pair collision", n("cell") / n("pair"));
+    assert!(page.contains(&crossings), "docs/performance.md lacks {crossings}");
+    let sim_l = run["simulated_time"].as_f64().unwrap();
+    assert!(page.contains(&format!("steps for {sim_l} time units")), "LAMMPS's {sim_l} time units");
+}
+
 #[test]
 fn the_spheres_table_quotes_the_bench_output() {
     let rows: Vec<serde_json::Value> = serde_json::from_str(&read("docs/performance/spheres.json")).unwrap();

@@ -29,7 +29,7 @@ depth() {
     done
     ./target/release/granular depth scenes/paper.toml "${quick[@]}" "${args[@]}" --out "$2" | grep -v '^\[' | tee "$2.txt"
     mkdir -p "$3"
-    for f in depth.csv depth.md depth.svg; do
+    for f in depth.csv regions.csv depth.md depth.svg; do
         cp "$2/$f" "$3/"
     done
     echo "${quick[*]:-full}" > "$3/plan.txt"

@@ -274,8 +274,8 @@ enum Command {
         figures: Figures,
     },
     /// The paper's bed with a depth D (spheres; plates below 3σ, periodic from it): at each D the separation
-    /// verdict at width W against the uniform bed and d ln P / d ln N at the scene's Nσ; depth.csv, .svg and .md.
-    /// Resumable like `reproduce`.
+    /// verdict at width W against the uniform bed and d ln P / d ln N at the scene's Nσ; depth.csv, .svg and .md,
+    /// and regions.csv (the dense regions quarter by quarter of the runs). Resumable like `reproduce`.
     Depth(depth::DepthArgs),
     /// A vibrated bed's centre-of-mass rise and energy against the base's velocity amplitude v₀ and the layers N_ℓ,
     /// as discs and as spheres, with the exponents beside Yang & Candela's (α, β) and McNamara & Luding's (δ);

@@ -13,6 +13,7 @@
 use super::{Print, box_run, from_spheres, lateral_eos, seed_of, width};
 use granular::config::Run;
 use granular::driver::{RunError, Summary, write};
+use granular::observe::bed::{BoxReport, SeriesRow};
 use granular::output::svg::{self, Scale, Series};
 use granular::scenarios::VibratedBox;
 use granular::stats::{Estimate, across};
@@ -90,6 +91,26 @@ pub struct Row {
     pub separates: bool,
     /// d ln P / d ln N at the scene's Nσ.
     pub log_slope: Option<Estimate>,
+    /// The separation runs' course, quarter by quarter (`regions.csv`).
+    pub stages: Vec<Stage>,
+}
+
+/// Quarters of the separation runs in `regions.csv`.
+pub const STAGES: usize = 4;
+
+/// One stretch of the separation runs (the samples with `from` < t ≤ `to`), across replicas: how many dense
+/// regions the bed holds and its order parameter, so that the file says whether the bed has coarsened to one region
+/// within the averaging window.
+#[derive(Clone, Copy, Debug)]
+pub struct Stage {
+    /// Start of the stretch (time).
+    pub from: f64,
+    /// Its end.
+    pub to: f64,
+    /// The region detector's number of dense regions, its mean over the stretch.
+    pub regions: Estimate,
+    /// The order parameter's mean over the stretch.
+    pub order: Estimate,
 }
 
 /// A value of the disc library's type as the sphere library's (the same serde shape: one source).
@@ -185,7 +206,34 @@ fn row(reference: &VibratedBox, d: f64, plan: &Plan, jobs: &[d3::Job], runs: &[d
         uniform,
         temperature: across(runs[..r].iter().map(|s| s.temperature)),
         log_slope: curve.slope,
+        stages: stages(&summaries[..r], &dirs[..r], plan.time.0)?,
     })
+}
+
+/// The runs' course in [`STAGES`] equal stretches of `time`, from each run's `series.csv`.
+fn stages(runs: &[Summary], dirs: &[PathBuf], time: f64) -> Result<Vec<Stage>, RunError> {
+    let mut series = vec![];
+    for (s, dir) in runs.iter().zip(dirs) {
+        let b = s.box_results().ok_or_else(|| RunError::CheckFailed(format!("{}: no box entry", dir.display())))?;
+        series.push(BoxReport::read(dir, &b)?.series);
+    }
+    Ok(stages_of(&series, time))
+}
+
+/// [`STAGES`] equal stretches of `time` over each run's series (NaN entries skipped), across the runs.
+fn stages_of(series: &[Vec<SeriesRow>], time: f64) -> Vec<Stage> {
+    let stage = |k: usize| {
+        let (from, to) = (time * k as f64 / STAGES as f64, time * (k + 1) as f64 / STAGES as f64);
+        let mean = |f: fn(&SeriesRow) -> f64| {
+            across(series.iter().map(|rows| {
+                let v: Vec<f64> =
+                    rows.iter().filter(|r| r.time > from && r.time <= to).map(f).filter(|x| x.is_finite()).collect();
+                v.iter().sum::<f64>() / v.len() as f64
+            }))
+        };
+        Stage { from, to, regions: mean(|r| r.dense_regions), order: mean(|r| r.order_parameter) }
+    };
+    (0..STAGES).map(stage).collect()
 }
 
 /// Run (or continue: finished runs are read back) every depth of the plan and write `depth.csv`, `depth.svg` and
@@ -201,7 +249,7 @@ pub fn depth(reference: &VibratedBox, plan: &Plan, out: &Path, print: Print) -> 
         rows.push(row);
     }
     write_files(&rows, plan, out)?;
-    print(&format!("wrote {}/depth.csv, depth.svg, depth.md", out.display()));
+    print(&format!("wrote {}/depth.csv, regions.csv, depth.svg, depth.md", out.display()));
     Ok(rows)
 }
 
@@ -253,8 +301,24 @@ fn csv(rows: &[Row]) -> String {
     s
 }
 
+/// The columns of `regions.csv`, in order: a row per depth and stretch of the separation runs.
+pub const REGION_COLUMNS: &str =
+    "depth,from,to,dense_regions,dense_regions_stderr,order_parameter,order_parameter_stderr";
+
+fn regions_csv(rows: &[Row]) -> String {
+    let mut s = format!("{REGION_COLUMNS}\n");
+    for r in rows {
+        for g in &r.stages {
+            let (n, o) = (g.regions, g.order);
+            let _ = writeln!(s, "{},{},{},{},{},{},{}", r.depth, g.from, g.to, n.mean, n.stderr, o.mean, o.stderr);
+        }
+    }
+    s
+}
+
 fn write_files(rows: &[Row], plan: &Plan, out: &Path) -> Result<(), RunError> {
     write(&out.join("depth.csv"), csv(rows).as_bytes())?;
+    write(&out.join("regions.csv"), regions_csv(rows).as_bytes())?;
     let with_slope: Vec<&Row> = rows.iter().filter(|r| r.log_slope.is_some()).collect();
     let d: Vec<f64> = with_slope.iter().map(|r| r.depth).collect();
     let s: Vec<f64> = with_slope.iter().map(|r| r.log_slope.map_or(f64::NAN, |e| e.mean)).collect();
@@ -534,4 +598,46 @@ pub fn epsilon_scan(
         return Err(ConfigError::invalid(flag, epsilon.len(), format!("at least {least} values of ε")).into());
     }
     Ok(epsilon)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(time: f64, regions: f64, order: f64) -> SeriesRow {
+        let nan = f64::NAN;
+        SeriesRow {
+            time,
+            order_parameter: order,
+            dense_regions: regions,
+            region_width: nan,
+            dense_level: nan,
+            dilute_level: nan,
+            interface: nan,
+            first_mode: nan,
+            horizontal_temperature: nan,
+        }
+    }
+
+    #[test]
+    fn the_stages_are_quarters_of_the_run_averaged_per_run_then_across_runs() {
+        // Two runs sampled at t = 0, 1, …, 8: the first holds two regions until t = 2, the second three until
+        // t = 4 (a NaN order parameter at t = 3 is skipped), both one after.
+        let run = |until: f64, n: f64| -> Vec<SeriesRow> {
+            (0..=8)
+                .map(|t| t as f64)
+                .map(|t| sample(t, if t <= until { n } else { 1.0 }, if t == 3.0 { f64::NAN } else { t }))
+                .collect()
+        };
+        let stages = stages_of(&[run(2.0, 2.0), run(4.0, 3.0)], 8.0);
+        let bounds: Vec<(f64, f64)> = stages.iter().map(|g| (g.from, g.to)).collect();
+        assert_eq!(bounds, [(0.0, 2.0), (2.0, 4.0), (4.0, 6.0), (6.0, 8.0)]);
+        // (0, 2]: t = 1, 2: run 1 holds 2, run 2 holds 3; the mean across runs is 2.5, its standard error 0.5.
+        assert_eq!((stages[0].regions.mean, stages[0].regions.stderr), (2.5, 0.5));
+        // (2, 4]: run 1 holds 1, run 2 holds 3.
+        assert_eq!(stages[1].regions.mean, 2.0);
+        assert_eq!((stages[2].regions.mean, stages[3].regions.mean), (1.0, 1.0));
+        // The order parameter over (2, 4] is t = 4 alone in both runs (t = 3 is NaN); over (0, 2] the mean of 1, 2.
+        assert_eq!((stages[0].order.mean, stages[1].order.mean), (1.5, 4.0));
+    }
 }
