@@ -442,6 +442,68 @@ fn the_quasi2d_section_quotes_its_files_and_its_sentences_hold_in_them() {
     assert_eq!(read("docs/depth/quasi2d/plan.txt").trim(), "full");
 }
 
+/// The quasi-2D cell at narrower gaps: the page's table is the generated ones with h in front, and the criterion
+/// written before the runs (as h narrows, the overlap in projection and the first peak's difference both fall at
+/// every φ) and the verdicts it quotes are recomputed from the three gaps' files.
+#[test]
+fn the_quasi2d_gaps_quote_their_files_and_the_criterion_holds_in_them() {
+    let page = read("docs/depth.md");
+    let text = section(&page, "## A driven quasi-2D layer against equilibrium discs (Reis, Ingale & Shattuck)");
+    let gaps =
+        [("1.6", "docs/depth/quasi2d"), ("1.4", "docs/depth/quasi2d_gap1.4"), ("1.2", "docs/depth/quasi2d_gap1.2")];
+    let runs: Vec<Vec<HashMap<String, String>>> = gaps.iter().map(|(_, d)| csv(&format!("{d}/quasi2d.csv"))).collect();
+    for ((h, dir), rows) in gaps.iter().zip(&runs).skip(1) {
+        assert_eq!(read(&format!("{dir}/plan.txt")).trim(), "full");
+        let generated = read(&format!("{dir}/quasi2d.md"));
+        assert!(generated.contains(&format!("plates {h}σ apart")), "{dir} ran at h = {h}");
+        let lines = table_after(&generated, "| φ |");
+        assert_eq!(lines.len(), rows.len());
+        for line in lines {
+            assert!(text.contains(&format!("| {h} {line}")), "the page quotes h = {h}: {line}");
+        }
+    }
+    let at = |g: usize, k: usize, key: &str| num(&runs[g][k][key]);
+    for k in 0..runs[0].len() {
+        assert!(runs.iter().all(|r| r[k]["fraction"] == runs[0][k]["fraction"]), "the same φ at every gap");
+        for g in 1..gaps.len() {
+            assert!(at(g, k, "layer_close") < at(g - 1, k, "layer_close"), "(1) at φ = {}", runs[0][k]["fraction"]);
+            assert!(
+                at(g, k, "peak_difference") < at(g - 1, k, "peak_difference"),
+                "(2) φ = {}",
+                runs[0][k]["fraction"]
+            );
+        }
+    }
+    let last = runs[0].len() - 1;
+    let fmt = |g: usize, key: &str, digits: usize| format!("{:.*}", digits, at(g, last, key));
+    let quoted = format!(
+        "falls from {} (h = 1.6) to {}\n  (1.4) to {} (1.2) at φ = {}, and the first peak's difference from {} to {} to {} standard errors",
+        fmt(0, "layer_close", 2),
+        fmt(1, "layer_close", 2),
+        fmt(2, "layer_close", 3),
+        runs[0][last]["fraction"],
+        fmt(0, "peak_difference", 1),
+        fmt(1, "peak_difference", 1),
+        fmt(2, "peak_difference", 1)
+    );
+    assert!(text.contains(&quoted), "{quoted}");
+    let same = |g: usize| -> Vec<String> {
+        runs[g].iter().filter(|r| r["same_structure"] == "true").map(|r| r["fraction"].clone()).collect()
+    };
+    assert_eq!(same(2), ["0.4", "0.55"], "the page: at h = 1.2 the same at φ = 0.4 and 0.55");
+    assert!(text.contains("At h = 1.2σ the layer's structure is that of equilibrium discs at φ = 0.4 and 0.55"));
+    assert_eq!(same(1), ["0.4"], "the page: at h = 1.4 at φ = 0.4 only");
+    assert!(text.contains("At h = 1.4σ it is at φ = 0.4 only"));
+    let r = &runs[2][last];
+    assert!(text.contains(&format!("the peaks agree ({:.1})", num(&r["peak_difference"]))));
+    assert!(text.contains(&format!(
+        "discs order more (⟨|ψ₆|⟩ {:.4} against\n  {:.4}, {:.1} standard errors)",
+        num(&r["disc_bond_order"]),
+        num(&r["layer_bond_order"]),
+        num(&r["bond_order_difference"])
+    )));
+}
+
 /// ε_s by the disc spinodal's rule, recomputed: the first downward zero crossing of the slope against ε (linear
 /// interpolation), and the range of the crossings of slope ± one standard error (each falling back to the middle).
 fn first_crossing(eps: &[f64], slope: &[f64]) -> Option<f64> {

@@ -449,6 +449,8 @@ fn the_monolayer_spinodal_and_quasi2d_studies_write_their_files_and_refuse_bad_f
         (vec!["depth", &paper, "--phase", "9"], "--phase"),
         (vec!["quasi2d", "--fractions", "0.8"], "--fractions"),
         (vec!["quasi2d", "--replicas", "1"], "--replicas"),
+        (vec!["quasi2d", "--gap", "1"], "--gap"),
+        (vec!["quasi2d", "--gap", "2.5"], "--gap"),
     ] {
         let mut args = args.clone();
         args.extend(["--out", &bad]);

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Regenerates docs/depth/{scaling,monolayer,quasi2d,spinodal,spinodal_quick,phase,scaling_e0.8,scaling_e0.95,
-# leidenfrost}/ from the current code (docs/depth.md quotes their numbers, tests/depth_page.rs checks them):
+# Regenerates docs/depth/{scaling,monolayer,quasi2d,quasi2d_gap1.4,quasi2d_gap1.2,spinodal,spinodal_quick,phase,
+# scaling_e0.8,scaling_e0.95,leidenfrost}/ from the current code (docs/depth.md quotes their numbers, tests/depth_page.rs checks them):
 #   scaling         `granular scaling`: the bed's rise and energy against v₀ and N_ℓ, beside Yang & Candela and
 #                   McNamara & Luding (about 8 minutes on 2 cores);
 #   monolayer       `granular depth --monolayer`: the disc bed against spheres between plates 1.2σ apart (15 min);
 #   quasi2d         `granular quasi2d`: a driven quasi-2D layer against equilibrium hard discs (1 min);
+#   quasi2d_gap1.4, quasi2d_gap1.2   the same with the plates 1.4σ and 1.2σ apart (2 minutes each);
 #   spinodal        `granular depth --spinodal`: the lateral slope along ε at D = 1.2, 2, 5σ, the full curve plan
 #                   (about an hour);
 #   spinodal_quick  the same at D = 1.2, 2, 5, 20σ on the --quick curves (4 minutes);
@@ -46,6 +47,9 @@ study scaling scaling.csv exponents.csv scaling.md scaling.svg -- scaling "${qui
 study monolayer monolayer.csv monolayer_profile.csv monolayer.md monolayer.svg -- \
     depth scenes/paper.toml --monolayer "${quick[@]}"
 study quasi2d quasi2d.csv quasi2d_gr.csv quasi2d.md quasi2d.svg -- quasi2d "${quick[@]}"
+for h in 1.4 1.2; do
+    study "quasi2d_gap$h" quasi2d.csv quasi2d_gr.csv quasi2d.md quasi2d.svg -- quasi2d --gap "$h" "${quick[@]}"
+done
 spinodal=(spinodal.csv spinodal_line.csv spinodal.md spinodal.svg)
 study spinodal "${spinodal[@]}" -- depth scenes/paper.toml --depths 1.2,2,5 --spinodal 0.4,0.45,0.5,0.6 "${quick[@]}"
 study spinodal_quick "${spinodal[@]}" -- depth scenes/paper.toml --quick --spinodal 0.2,0.3,0.4,0.5,0.75
