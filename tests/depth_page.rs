@@ -41,7 +41,7 @@ fn the_page_tables_are_the_generated_ones_and_those_are_their_csv() {
     let page = read("docs/depth.md");
     let page_rows = table_rows(section(&page, "## Separation and lateral slope per depth"));
     let mut at = 0;
-    for dir in ["docs/depth", "docs/depth/w624", "docs/depth/full"] {
+    for dir in ["docs/depth", "docs/depth/w624", "docs/depth/full", "docs/depth/full/w2496"] {
         let generated = read(&format!("{dir}/depth.md"));
         let rows = csv(&format!("{dir}/depth.csv"));
         let lines = table_rows(&generated);
@@ -67,6 +67,7 @@ fn the_page_tables_are_the_generated_ones_and_those_are_their_csv() {
     assert_eq!(at, page_rows.len(), "every table row of the page is a generated one");
     assert_eq!(read("docs/depth/plan.txt").trim(), "--quick", "the page says its runs are --quick ones");
     assert_eq!(read("docs/depth/full/plan.txt").trim(), "full", "the page says the full plan ran at every depth");
+    assert_eq!(read("docs/depth/full/w2496/plan.txt").trim(), "full --depths 1.2", "W = 2496 at D = 1.2 only so far");
 }
 
 /// The full plan's sentences: its verdicts, its slopes against the discs' and its dense fractions against the quick
@@ -125,6 +126,26 @@ fn what_the_page_says_of_the_full_plan_holds_in_its_files() {
         } else {
             assert!(page.contains(&format!("is steeper by {against:.1} of them")), "D = {d}: {against}");
         }
+    }
+    // W = 2496: the monolayer separates, above its W = 624 fraction, after its dense regions merge.
+    let wide = csv("docs/depth/full/w2496/depth.csv");
+    let narrow = full.iter().find(|r| r["depth"] == "1.2").unwrap();
+    let w = &wide[0];
+    assert_eq!((w["depth"].as_str(), w["separates"].as_str()), ("1.2", "true"));
+    assert!(num(&w["dense_fraction"]) > num(&narrow["dense_fraction"]), "W = 2496 above W = 624");
+    let quoted = format!(
+        "Its dense fraction, {:.4} ± {:.4}, is above the {:.4} ± {:.4} at W = 624",
+        num(&w["dense_fraction"]),
+        num(&w["dense_fraction_stderr"]),
+        num(&narrow["dense_fraction"]),
+        num(&narrow["dense_fraction_stderr"])
+    );
+    assert!(page.contains(&quoted), "{quoted}");
+    let quarters = csv("docs/depth/full/w2496/regions.csv");
+    let (n0, se0) = (num(&quarters[0]["dense_regions"]), num(&quarters[0]["dense_regions_stderr"]));
+    assert!(page.contains(&format!("hold {n0:.2} ± {se0:.2} dense regions ([regions.csv]")), "{n0} ± {se0}");
+    for g in &quarters[2..] {
+        assert_eq!(format!("{:.0}", num(&g["dense_regions"])), "1", "one region from t = {}", g["from"]);
     }
     let (lo, hi) = shallow_first.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &n| (l.min(n), h.max(n)));
     assert!(page.contains(&format!("hold {lo:.2}–{hi:.2} regions over the first quarter")), "{lo}–{hi}");

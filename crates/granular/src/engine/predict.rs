@@ -2,7 +2,7 @@
 //! contact, and putting it in the queue.
 
 use super::{Around, FreeFlight, NO_CROSSING, NeighbourLists, Next, Simulation, outward_crossing};
-use crate::kernels::{pair_contact_time, pair_contact_time_near};
+use crate::kernels::{pair_contact_time_before, pair_contact_time_near_before};
 use crate::types::Hit;
 use crate::types::math::{Vector, dot, sub};
 
@@ -99,7 +99,7 @@ impl<F: FreeFlight> Simulation<F> {
                 let (pj, vj) = flight.advance(dj.pos, dj.vel, now - dj.t);
                 let r: Vector = std::array::from_fn(|a| pi[a] - pj[a] - shift[a]);
                 let v = sub(vi, vj);
-                let t = pair_contact_time(r, v, ri + dj.radius);
+                let t = pair_contact_time_before(r, v, ri + dj.radius, *best);
                 if t < *best {
                     *best = t;
                     *next = Next::Pair { partner: j as u32, stamp: dj.collisions };
@@ -108,20 +108,26 @@ impl<F: FreeFlight> Simulation<F> {
         });
     }
 
-    /// Earliest contact of disc `i` before `best` (time from now) with its listed neighbours.
+    /// Earliest contact of disc `i` before `best` (time from now) with its listed neighbours; contacts after the
+    /// shell exit `exit` are passed over before their root, since leaving the shell predicts the disc afresh.
     #[inline(always)]
-    pub(super) fn scan_neighbours(&self, i: usize, lists: &NeighbourLists, best: &mut f64, next: &mut Next) {
+    pub(super) fn scan_neighbours(&self, i: usize, lists: &NeighbourLists, exit: f64, best: &mut f64, next: &mut Next) {
         let d = &self.core.discs;
         let (pi, vi, ri) = (d[i].pos, d[i].vel, d[i].radius);
         let (flight, now) = (self.flight, self.core.now);
+        // The horizon: the earlier of the shell exit and the earliest contact so far.
+        let mut horizon = if exit < *best { exit } else { *best };
         for (j, shift) in lists.of(i) {
             let dj = &d[j];
             let (pj, vj) = flight.advance(dj.pos, dj.vel, now - dj.t);
             let r: Vector = std::array::from_fn(|a| pi[a] - pj[a] - shift[a]);
             let v = sub(vi, vj);
-            let t = pair_contact_time_near(r, v, ri + dj.radius);
+            let t = pair_contact_time_near_before(r, v, ri + dj.radius, horizon);
             if t < *best {
                 *best = t;
+                if t < horizon {
+                    horizon = t;
+                }
                 *next = Next::Pair { partner: j as u32, stamp: dj.collisions };
             }
         }
@@ -149,7 +155,7 @@ impl<F: FreeFlight> Simulation<F> {
         // Pairs first: the boundaries then search only up to the earliest pair contact, which spares the exact
         // base's root search whenever a collision comes first.
         match &self.core.lists {
-            Some(lists) => self.scan_neighbours(i, lists, &mut best, &mut next),
+            Some(lists) => self.scan_neighbours(i, lists, crossing, &mut best, &mut next),
             None => self.scan_pairs(i, self.core.grid.around(self.core.grid.cell_of(i)), &mut best, &mut next),
         }
         self.scan_boundaries(i, 0..self.boundaries.len(), crossing, &mut best, &mut next);

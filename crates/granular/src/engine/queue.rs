@@ -16,15 +16,22 @@ const IN_OVERFLOW: u32 = u32::MAX - 2;
 /// Events per bucket the width aims at.
 pub(crate) const EVENTS_PER_BUCKET: f64 = 2.0;
 
+/// One entry's links, together so that an update touches one record (and one bounds check) for them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Link {
+    /// List neighbours; for an entry in the heap, `prev` holds its heap position.
+    next: u32,
+    prev: u32,
+    /// Bucket index (relative to `base`), or `IDLE`, `IN_HEAP`, `IN_OVERFLOW`.
+    place: u32,
+}
+
 /// Calendar queue over `len` entries; an entry at +∞ is idle (in no list).
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[serde(from = "SavedQueue", into = "SavedQueue")]
 pub struct EventQueue {
     time: Vec<f64>,
-    /// List neighbours; for an entry in the heap, `prev` holds its heap position.
-    next: Vec<u32>,
-    prev: Vec<u32>,
-    /// Bucket index (relative to `base`), or `IDLE`, `IN_HEAP`, `IN_OVERFLOW`.
-    place: Vec<u32>,
+    links: Vec<Link>,
     heads: Vec<u32>,
     overflow: u32,
     heap: Vec<u32>,
@@ -55,9 +62,7 @@ impl EventQueue {
         let n = len.max(1);
         EventQueue {
             time: vec![f64::INFINITY; n],
-            next: vec![NIL; n],
-            prev: vec![NIL; n],
-            place: vec![IDLE; n],
+            links: vec![Link { next: NIL, prev: NIL, place: IDLE }; n],
             heads: vec![NIL; n.max(16)],
             overflow: NIL,
             heap: Vec::with_capacity(16),
@@ -92,12 +97,12 @@ impl EventQueue {
     /// Set entry `i` to time `t`.
     #[inline]
     pub fn update(&mut self, i: usize, t: f64) {
-        let place = self.place[i];
+        let place = self.links[i].place;
         if place == IN_HEAP && t < f64::INFINITY && self.bucket(t) <= self.current {
             // Stays in the heap: re-key in place.
             let old = self.time[i];
             self.time[i] = t;
-            let pos = self.prev[i] as usize;
+            let pos = self.links[i].prev as usize;
             if t < old {
                 self.sift_up(pos)
             } else {
@@ -113,21 +118,21 @@ impl EventQueue {
     fn insert(&mut self, i: usize) {
         let t = self.time[i];
         if t == f64::INFINITY {
-            self.place[i] = IDLE;
+            self.links[i].place = IDLE;
             return;
         }
         let b = self.bucket(t);
         if b <= self.current {
-            self.place[i] = IN_HEAP;
-            self.prev[i] = self.heap.len() as u32;
+            self.links[i].place = IN_HEAP;
+            self.links[i].prev = self.heap.len() as u32;
             self.heap.push(i as u32);
             self.sift_up(self.heap.len() - 1);
         } else if b - self.base < self.heads.len() as u64 {
             let k = (b - self.base) as usize;
-            self.place[i] = k as u32;
+            self.links[i].place = k as u32;
             self.push_front(i, k);
         } else {
-            self.place[i] = IN_OVERFLOW;
+            self.links[i].place = IN_OVERFLOW;
             let head = self.overflow;
             self.link_before(i, head);
             self.overflow = i as u32;
@@ -143,34 +148,34 @@ impl EventQueue {
 
     #[inline(always)]
     fn link_before(&mut self, i: usize, head: u32) {
-        self.next[i] = head;
-        self.prev[i] = NIL;
+        self.links[i].next = head;
+        self.links[i].prev = NIL;
         if head != NIL {
-            self.prev[head as usize] = i as u32;
+            self.links[head as usize].prev = i as u32;
         }
     }
 
     fn remove(&mut self, i: usize) {
-        match self.place[i] {
+        match self.links[i].place {
             IDLE => {}
             IN_HEAP => {
-                let pos = self.prev[i] as usize;
+                let pos = self.links[i].prev as usize;
                 let last = self.heap.pop().expect("entry is in the heap");
                 if pos < self.heap.len() {
                     self.heap[pos] = last;
-                    self.prev[last as usize] = pos as u32;
+                    self.links[last as usize].prev = pos as u32;
                     self.sift_up(pos);
-                    let pos = self.prev[last as usize] as usize;
+                    let pos = self.links[last as usize].prev as usize;
                     self.sift_down(pos);
                 }
             }
             place => {
-                let (p, n) = (self.prev[i], self.next[i]);
+                let (p, n) = (self.links[i].prev, self.links[i].next);
                 if n != NIL {
-                    self.prev[n as usize] = p;
+                    self.links[n as usize].prev = p;
                 }
                 if p != NIL {
-                    self.next[p as usize] = n;
+                    self.links[p as usize].next = n;
                 } else if place == IN_OVERFLOW {
                     self.overflow = n;
                 } else {
@@ -178,7 +183,7 @@ impl EventQueue {
                 }
             }
         }
-        self.place[i] = IDLE;
+        self.links[i].place = IDLE;
     }
 
     fn sift_up(&mut self, mut pos: usize) {
@@ -190,11 +195,11 @@ impl EventQueue {
                 break;
             }
             self.heap[pos] = p;
-            self.prev[p as usize] = pos as u32;
+            self.links[p as usize].prev = pos as u32;
             pos = parent;
         }
         self.heap[pos] = item;
-        self.prev[item as usize] = pos as u32;
+        self.links[item as usize].prev = pos as u32;
     }
 
     fn sift_down(&mut self, mut pos: usize) {
@@ -212,11 +217,11 @@ impl EventQueue {
                 break;
             }
             self.heap[pos] = c;
-            self.prev[c as usize] = pos as u32;
+            self.links[c as usize].prev = pos as u32;
             pos = child;
         }
         self.heap[pos] = item;
-        self.prev[item as usize] = pos as u32;
+        self.links[item as usize].prev = pos as u32;
     }
 
     /// Entry with the earliest time (lowest index among ties); any entry, at +∞, if all are idle.
@@ -250,15 +255,15 @@ impl EventQueue {
                 let mut j = self.overflow;
                 while j != NIL {
                     earliest = earliest.min(self.bucket(self.time[j as usize]));
-                    j = self.next[j as usize];
+                    j = self.links[j as usize].next;
                 }
                 self.base = earliest.max(self.current);
                 self.current = self.base;
                 let mut j = self.overflow;
                 self.overflow = NIL;
                 while j != NIL {
-                    let after = self.next[j as usize];
-                    self.place[j as usize] = IDLE;
+                    let after = self.links[j as usize].next;
+                    self.links[j as usize].place = IDLE;
                     self.insert(j as usize);
                     j = after;
                 }
@@ -274,9 +279,9 @@ impl EventQueue {
             }
             self.heads[k] = NIL;
             while j != NIL {
-                let after = self.next[j as usize];
-                self.place[j as usize] = IN_HEAP;
-                self.prev[j as usize] = self.heap.len() as u32;
+                let after = self.links[j as usize].next;
+                self.links[j as usize].place = IN_HEAP;
+                self.links[j as usize].prev = self.heap.len() as u32;
                 self.heap.push(j);
                 self.sift_up(self.heap.len() - 1);
                 j = after;
@@ -310,7 +315,7 @@ impl EventQueue {
         self.base = 0;
         self.current = 0;
         for i in 0..self.time.len() {
-            self.place[i] = IDLE;
+            self.links[i].place = IDLE;
             self.insert(i);
         }
     }
@@ -340,8 +345,70 @@ impl EventQueue {
     /// Bytes held (for memory accounting).
     pub fn bytes(&self) -> usize {
         self.time.capacity() * 8
-            + (self.next.capacity() + self.prev.capacity() + self.place.capacity() + self.heads.capacity()) * 4
+            + self.links.capacity() * std::mem::size_of::<Link>()
+            + self.heads.capacity() * 4
             + self.heap.capacity() * 4
+    }
+}
+
+/// The queue as checkpoints hold it: the links as three arrays, the layout of every earlier version (postcard is
+/// positional), so a checkpoint written before the links were one record resumes.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct SavedQueue {
+    time: Vec<f64>,
+    next: Vec<u32>,
+    prev: Vec<u32>,
+    place: Vec<u32>,
+    heads: Vec<u32>,
+    overflow: u32,
+    heap: Vec<u32>,
+    origin: f64,
+    width: f64,
+    inv_width: f64,
+    base: u64,
+    current: u64,
+}
+
+impl From<SavedQueue> for EventQueue {
+    fn from(s: SavedQueue) -> EventQueue {
+        let links = (0..s.time.len())
+            .map(|i| Link {
+                next: s.next.get(i).copied().unwrap_or(NIL),
+                prev: s.prev.get(i).copied().unwrap_or(NIL),
+                place: s.place.get(i).copied().unwrap_or(IDLE),
+            })
+            .collect();
+        EventQueue {
+            time: s.time,
+            links,
+            heads: s.heads,
+            overflow: s.overflow,
+            heap: s.heap,
+            origin: s.origin,
+            width: s.width,
+            inv_width: s.inv_width,
+            base: s.base,
+            current: s.current,
+        }
+    }
+}
+
+impl From<EventQueue> for SavedQueue {
+    fn from(q: EventQueue) -> SavedQueue {
+        SavedQueue {
+            next: q.links.iter().map(|l| l.next).collect(),
+            prev: q.links.iter().map(|l| l.prev).collect(),
+            place: q.links.iter().map(|l| l.place).collect(),
+            time: q.time,
+            heads: q.heads,
+            overflow: q.overflow,
+            heap: q.heap,
+            origin: q.origin,
+            width: q.width,
+            inv_width: q.inv_width,
+            base: q.base,
+            current: q.current,
+        }
     }
 }
 

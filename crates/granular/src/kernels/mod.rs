@@ -10,7 +10,7 @@ mod roots;
 
 pub use crossing::outward_crossing;
 pub use pair::{
-    PairImpulse, RoughContact, impact_geometry, pair_contact_time, pair_contact_time_near, resolve_pair,
-    resolve_pair_at, rough_pair,
+    PairImpulse, RoughContact, impact_geometry, pair_contact_time, pair_contact_time_before, pair_contact_time_near,
+    pair_contact_time_near_before, resolve_pair, resolve_pair_at, rough_pair,
 };
 pub use roots::{SinusoidContact, earliest_descending_root, eval};

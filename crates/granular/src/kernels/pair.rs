@@ -23,7 +23,24 @@ use crate::types::math::{DIM, Spin, Vector, cross_squared, dot, sub};
 /// ```
 #[inline(always)]
 pub fn pair_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
-    contact_time::<false>(r, v, s)
+    contact_time::<false>(r, v, s, f64::INFINITY)
+}
+
+/// [`pair_contact_time`] when only a contact before `horizon` matters (a prediction's earliest event so far): the
+/// same time whenever it is earlier than `horizon`, and ∞ without the square root for a pair that cannot touch by
+/// then. Over [0, h] the gap obeys |r + vt|² − s² ≥ c + 2bt ≥ c + 2bh (b = r·v < 0), so c + 2bh > 0 rules a contact
+/// out (Smallenburg, Eur. Phys. J. E 45, 22 (2022)).
+///
+/// ```
+/// use granular::kernels::{pair_contact_time, pair_contact_time_before};
+///
+/// // Contact at t = 1: found before a horizon of 2, passed over (∞) before one of 0.5.
+/// assert_eq!(pair_contact_time_before([-3.0, 0.0], [2.0, 0.0], 1.0, 2.0), 1.0);
+/// assert_eq!(pair_contact_time_before([-3.0, 0.0], [2.0, 0.0], 1.0, 0.5), f64::INFINITY);
+/// ```
+#[inline(always)]
+pub fn pair_contact_time_before(r: Vector, v: Vector, s: f64, horizon: f64) -> f64 {
+    contact_time::<false>(r, v, s, horizon)
 }
 
 /// [`pair_contact_time`] for a pair known to be near, |r| within a few contact distances (a neighbour list's
@@ -38,12 +55,19 @@ pub fn pair_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
 /// ```
 #[inline(always)]
 pub fn pair_contact_time_near(r: Vector, v: Vector, s: f64) -> f64 {
-    contact_time::<true>(r, v, s)
+    contact_time::<true>(r, v, s, f64::INFINITY)
 }
 
-/// The two contact times above: the discriminant by Lagrange's identity or, `NEAR`, as b² − v²c.
+/// [`pair_contact_time_near`] before a horizon, as [`pair_contact_time_before`].
 #[inline(always)]
-fn contact_time<const NEAR: bool>(r: Vector, v: Vector, s: f64) -> f64 {
+pub fn pair_contact_time_near_before(r: Vector, v: Vector, s: f64, horizon: f64) -> f64 {
+    contact_time::<true>(r, v, s, horizon)
+}
+
+/// The contact times above: the discriminant by Lagrange's identity or, `NEAR`, as b² − v²c; ∞ without the root
+/// where c + 2bh > 0 rules out a contact before the horizon h (never for h = ∞: 2bh = −∞).
+#[inline(always)]
+fn contact_time<const NEAR: bool>(r: Vector, v: Vector, s: f64, horizon: f64) -> f64 {
     let b = dot(r, v);
     if b >= 0.0 {
         return f64::INFINITY;
@@ -51,6 +75,9 @@ fn contact_time<const NEAR: bool>(r: Vector, v: Vector, s: f64) -> f64 {
     let c = dot(r, r) - s * s;
     if c <= 0.0 {
         return 0.0;
+    }
+    if c + 2.0 * b * horizon > 0.0 {
+        return f64::INFINITY;
     }
     let disc = if NEAR { b * b - dot(v, v) * c } else { dot(v, v) * s * s - cross_squared(r, v) };
     if disc < 0.0 {
@@ -281,6 +308,36 @@ mod tests {
     fn overlapping_pairs_collide_now_only_when_approaching() {
         assert_eq!(pair_contact_time([0.999, 0.0], [-1.0, 0.1], 1.0), 0.0);
         assert_eq!(pair_contact_time([0.999, 0.0], [1.0, 0.1], 1.0), f64::INFINITY);
+    }
+
+    /// The horizon only passes over pairs that would not have come first: for every pair, the time before a
+    /// horizon is the plain time when that is earlier, and else either the plain time or ∞.
+    #[test]
+    fn a_horizon_passes_over_only_contacts_after_it() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = move |lo: f64, hi: f64| {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            lo + (hi - lo) * (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut passed_over = 0;
+        for _ in 0..100_000 {
+            let r = [uniform(-3.0, 3.0), uniform(-3.0, 3.0)];
+            let v = [uniform(-2.0, 2.0), uniform(-2.0, 2.0)];
+            let h = uniform(0.0, 2.0);
+            for (plain, before) in [
+                (pair_contact_time(r, v, 1.0), pair_contact_time_before(r, v, 1.0, h)),
+                (pair_contact_time_near(r, v, 1.0), pair_contact_time_near_before(r, v, 1.0, h)),
+            ] {
+                if plain < h {
+                    assert_eq!(before, plain, "r = {r:?}, v = {v:?}, h = {h}");
+                } else {
+                    assert!(before == plain || before == f64::INFINITY, "r = {r:?}, v = {v:?}, h = {h}");
+                    passed_over += usize::from(before != plain);
+                }
+            }
+        }
+        // The test is not empty: many approaching pairs are passed over before the root.
+        assert!(passed_over > 1000, "{passed_over}");
     }
 
     #[test]
