@@ -28,9 +28,9 @@ struct Link {
 
 /// Calendar queue over `len` entries; an entry at +∞ is idle (in no list).
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
-#[serde(from = "SavedQueue", into = "SavedQueue")]
 pub struct EventQueue {
     time: Vec<f64>,
+    #[serde(with = "three_arrays")]
     links: Vec<Link>,
     heads: Vec<u32>,
     overflow: u32,
@@ -351,64 +351,24 @@ impl EventQueue {
     }
 }
 
-/// The queue as checkpoints hold it: the links as three arrays, the layout of every earlier version (postcard is
-/// positional), so a checkpoint written before the links were one record resumes.
-#[derive(serde::Serialize, serde::Deserialize)]
-struct SavedQueue {
-    time: Vec<f64>,
-    next: Vec<u32>,
-    prev: Vec<u32>,
-    place: Vec<u32>,
-    heads: Vec<u32>,
-    overflow: u32,
-    heap: Vec<u32>,
-    origin: f64,
-    width: f64,
-    inv_width: f64,
-    base: u64,
-    current: u64,
-}
+/// The links as checkpoints hold them: three arrays (next, previous, place), the layout of every earlier version
+/// (postcard writes a tuple as its fields in order), so a checkpoint written before the links were one record
+/// resumes.
+mod three_arrays {
+    use super::Link;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-impl From<SavedQueue> for EventQueue {
-    fn from(s: SavedQueue) -> EventQueue {
-        let links = (0..s.time.len())
-            .map(|i| Link {
-                next: s.next.get(i).copied().unwrap_or(NIL),
-                prev: s.prev.get(i).copied().unwrap_or(NIL),
-                place: s.place.get(i).copied().unwrap_or(IDLE),
-            })
-            .collect();
-        EventQueue {
-            time: s.time,
-            links,
-            heads: s.heads,
-            overflow: s.overflow,
-            heap: s.heap,
-            origin: s.origin,
-            width: s.width,
-            inv_width: s.inv_width,
-            base: s.base,
-            current: s.current,
-        }
+    pub fn serialize<S: Serializer>(links: &[Link], s: S) -> Result<S::Ok, S::Error> {
+        let field = |f: fn(&Link) -> u32| links.iter().map(f).collect::<Vec<u32>>();
+        (field(|l| l.next), field(|l| l.prev), field(|l| l.place)).serialize(s)
     }
-}
 
-impl From<EventQueue> for SavedQueue {
-    fn from(q: EventQueue) -> SavedQueue {
-        SavedQueue {
-            next: q.links.iter().map(|l| l.next).collect(),
-            prev: q.links.iter().map(|l| l.prev).collect(),
-            place: q.links.iter().map(|l| l.place).collect(),
-            time: q.time,
-            heads: q.heads,
-            overflow: q.overflow,
-            heap: q.heap,
-            origin: q.origin,
-            width: q.width,
-            inv_width: q.inv_width,
-            base: q.base,
-            current: q.current,
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Link>, D::Error> {
+        let (next, prev, place) = <(Vec<u32>, Vec<u32>, Vec<u32>)>::deserialize(d)?;
+        if next.len() != prev.len() || next.len() != place.len() {
+            return Err(serde::de::Error::custom("the queue's link arrays differ in length"));
         }
+        Ok(next.into_iter().zip(prev).zip(place).map(|((next, prev), place)| Link { next, prev, place }).collect())
     }
 }
 
@@ -470,6 +430,41 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The layout of the queue before its links were one record: a checkpoint holds it byte for byte.
+    #[derive(serde::Serialize, serde::Deserialize)]
+    struct ThreeArrays {
+        time: Vec<f64>,
+        next: Vec<u32>,
+        prev: Vec<u32>,
+        place: Vec<u32>,
+        heads: Vec<u32>,
+        overflow: u32,
+        heap: Vec<u32>,
+        origin: f64,
+        width: f64,
+        inv_width: f64,
+        base: u64,
+        current: u64,
+    }
+
+    #[test]
+    fn a_checkpoint_keeps_the_three_array_layout_of_earlier_versions() {
+        let mut q = EventQueue::new(6);
+        for (i, t) in [0.5, 3.0, f64::INFINITY, 0.7, 40.0, 0.6].into_iter().enumerate() {
+            q.update(i, t);
+        }
+        q.rebuild(0.25);
+        let _ = q.min();
+        let bytes = postcard::to_stdvec(&q).unwrap();
+        let old: ThreeArrays = postcard::from_bytes(&bytes).unwrap();
+        assert_eq!(old.next, q.links.iter().map(|l| l.next).collect::<Vec<_>>());
+        assert_eq!(old.place, q.links.iter().map(|l| l.place).collect::<Vec<_>>());
+        assert_eq!(postcard::to_stdvec(&old).unwrap(), bytes, "the same bytes either way");
+        let back: EventQueue = postcard::from_bytes(&bytes).unwrap();
+        assert_eq!(back.links, q.links);
+        assert_eq!((back.heap.clone(), back.time.clone()), (q.heap.clone(), q.time.clone()));
     }
 
     #[test]
