@@ -432,22 +432,9 @@ mod tests {
         }
     }
 
-    /// The layout of the queue before its links were one record: a checkpoint holds it byte for byte.
-    #[derive(serde::Serialize, serde::Deserialize)]
-    struct ThreeArrays {
-        time: Vec<f64>,
-        next: Vec<u32>,
-        prev: Vec<u32>,
-        place: Vec<u32>,
-        heads: Vec<u32>,
-        overflow: u32,
-        heap: Vec<u32>,
-        origin: f64,
-        width: f64,
-        inv_width: f64,
-        base: u64,
-        current: u64,
-    }
+    /// The layout of the queue before its links were one record, field by field (time, next, prev, place, heads,
+    /// overflow, heap, origin, width, inv_width, base, current): a checkpoint holds it byte for byte.
+    type ThreeArrays = (Vec<f64>, Vec<u32>, Vec<u32>, Vec<u32>, Vec<u32>, u32, Vec<u32>, f64, f64, f64, u64, u64);
 
     #[test]
     fn a_checkpoint_keeps_the_three_array_layout_of_earlier_versions() {
@@ -459,8 +446,9 @@ mod tests {
         let _ = q.min();
         let bytes = postcard::to_stdvec(&q).unwrap();
         let old: ThreeArrays = postcard::from_bytes(&bytes).unwrap();
-        assert_eq!(old.next, q.links.iter().map(|l| l.next).collect::<Vec<_>>());
-        assert_eq!(old.place, q.links.iter().map(|l| l.place).collect::<Vec<_>>());
+        assert_eq!(old.1, q.links.iter().map(|l| l.next).collect::<Vec<_>>());
+        assert_eq!(old.3, q.links.iter().map(|l| l.place).collect::<Vec<_>>());
+        assert_eq!((old.6.clone(), old.11), (q.heap.clone(), q.current));
         assert_eq!(postcard::to_stdvec(&old).unwrap(), bytes, "the same bytes either way");
         let back: EventQueue = postcard::from_bytes(&bytes).unwrap();
         assert_eq!(back.links, q.links);
