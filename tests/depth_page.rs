@@ -147,6 +147,19 @@ fn what_the_page_says_of_the_full_plan_holds_in_its_files() {
     for g in &quarters[2..] {
         assert_eq!(format!("{:.0}", num(&g["dense_regions"])), "1", "one region from t = {}", g["from"]);
     }
+    // The quick runs' own record: two dense regions at 20σ over their second half, about one at every other depth.
+    let quick_regions = csv("docs/depth/w624/regions.csv");
+    let (mut shallow_lo, mut shallow_hi) = (f64::INFINITY, 0.0f64);
+    for g in quick_regions.iter().filter(|g| num(&g["from"]) >= 1500.0) {
+        let (n, se) = (num(&g["dense_regions"]), num(&g["dense_regions_stderr"]));
+        if g["depth"] == "20" {
+            assert!(page.contains(&format!("the 20σ bed holds {n:.2} ± {se:.2} dense regions, the shallower")), "{n}");
+            assert!(n - 2.0 * se > 1.0, "20σ holds more than one region at t ≥ {}", g["from"]);
+        } else {
+            (shallow_lo, shallow_hi) = (shallow_lo.min(n), shallow_hi.max(n));
+        }
+    }
+    assert!(page.contains(&format!("the shallower beds {shallow_lo:.2}–{shallow_hi:.2}")), "{shallow_lo}–{shallow_hi}");
     let (lo, hi) = shallow_first.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &n| (l.min(n), h.max(n)));
     assert!(page.contains(&format!("hold {lo:.2}–{hi:.2} regions over the first quarter")), "{lo}–{hi}");
     let (weakest, at) = weakest;
