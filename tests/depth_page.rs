@@ -67,7 +67,11 @@ fn the_page_tables_are_the_generated_ones_and_those_are_their_csv() {
     assert_eq!(at, page_rows.len(), "every table row of the page is a generated one");
     assert_eq!(read("docs/depth/plan.txt").trim(), "--quick", "the page says its runs are --quick ones");
     assert_eq!(read("docs/depth/full/plan.txt").trim(), "full", "the page says the full plan ran at every depth");
-    assert_eq!(read("docs/depth/full/w2496/plan.txt").trim(), "full --depths 1.2", "W = 2496 at D = 1.2 only so far");
+    assert_eq!(
+        read("docs/depth/full/w2496/plan.txt").trim(),
+        "full --depths 1.2,2",
+        "W = 2496 at D = 1.2 and 2 so far"
+    );
 }
 
 /// The full plan's sentences: its verdicts, its slopes against the discs' and its dense fractions against the quick
@@ -127,26 +131,46 @@ fn what_the_page_says_of_the_full_plan_holds_in_its_files() {
             assert!(page.contains(&format!("is steeper by {against:.1} of them")), "D = {d}: {against}");
         }
     }
-    // W = 2496: the monolayer separates, above its W = 624 fraction, after its dense regions merge.
+    // W = 2496: the monolayer and the 2σ bed separate, each above its W = 624 fraction; the monolayer's dense
+    // regions merge into one by t = 10⁴, the 2σ bed's stay two to the runs' end.
     let wide = csv("docs/depth/full/w2496/depth.csv");
-    let narrow = full.iter().find(|r| r["depth"] == "1.2").unwrap();
-    let w = &wide[0];
-    assert_eq!((w["depth"].as_str(), w["separates"].as_str()), ("1.2", "true"));
-    assert!(num(&w["dense_fraction"]) > num(&narrow["dense_fraction"]), "W = 2496 above W = 624");
-    let quoted = format!(
-        "Its dense fraction, {:.4} ± {:.4}, is above the {:.4} ± {:.4} at W = 624",
-        num(&w["dense_fraction"]),
-        num(&w["dense_fraction_stderr"]),
-        num(&narrow["dense_fraction"]),
-        num(&narrow["dense_fraction_stderr"])
-    );
-    assert!(page.contains(&quoted), "{quoted}");
+    assert_eq!(wide.iter().map(|w| w["depth"].as_str()).collect::<Vec<_>>(), ["1.2", "2"], "the plan's depths");
     let quarters = csv("docs/depth/full/w2496/regions.csv");
-    let (n0, se0) = (num(&quarters[0]["dense_regions"]), num(&quarters[0]["dense_regions_stderr"]));
-    assert!(page.contains(&format!("hold {n0:.2} ± {se0:.2} dense regions ([regions.csv]")), "{n0} ± {se0}");
-    for g in &quarters[2..] {
-        assert_eq!(format!("{:.0}", num(&g["dense_regions"])), "1", "one region from t = {}", g["from"]);
+    let flat = page.split_whitespace().collect::<Vec<_>>().join(" ");
+    let regions = |d: &str| -> Vec<String> {
+        let rows = quarters.iter().filter(|g| g["depth"] == d);
+        rows.map(|g| format!("{:.2} ± {:.2}", num(&g["dense_regions"]), num(&g["dense_regions_stderr"]))).collect()
+    };
+    let mut first = Vec::new();
+    for (w, name, late) in [(&wide[0], "monolayer", 1.0), (&wide[1], "2σ bed", 2.0)] {
+        let narrow = full.iter().find(|r| r["depth"] == w["depth"]).unwrap();
+        assert_eq!(w["separates"], "true", "D = {} separates at W = 2496", w["depth"]);
+        assert!(
+            num(&w["dense_fraction"]) > num(&narrow["dense_fraction"]),
+            "D = {}: W = 2496 above W = 624",
+            w["depth"]
+        );
+        let quoted = format!(
+            "{name}'s dense fraction, {:.4} ± {:.4}, is above the {:.4} ± {:.4} at W = 624",
+            num(&w["dense_fraction"]),
+            num(&w["dense_fraction_stderr"]),
+            num(&narrow["dense_fraction"]),
+            num(&narrow["dense_fraction_stderr"])
+        );
+        assert!(flat.contains(&quoted), "{quoted}");
+        let held = regions(&w["depth"]);
+        assert_eq!(held.len(), 4, "D = {}: four quarters", w["depth"]);
+        for late_quarter in &held[2..] {
+            let n: f64 = late_quarter.split(' ').next().unwrap().parse().unwrap();
+            assert!((n - late).abs() < 0.05, "D = {}: {late} regions from t = 10⁴, not {late_quarter}", w["depth"]);
+        }
+        first.push(held[0].clone());
+        let count = if late == 1.0 { "the monolayer holds one" } else { "the 2σ bed two" };
+        assert!(flat.contains(&format!("{count} ({} and {})", held[2], held[3])), "{held:?}");
     }
+    let quoted =
+        format!("monolayer's runs hold {} dense regions and the 2σ bed's {} ([regions.csv]", first[0], first[1]);
+    assert!(flat.contains(&quoted), "{quoted}");
     // The quick runs' own record: two dense regions at 20σ over their second half, about one at every other depth.
     let quick_regions = csv("docs/depth/w624/regions.csv");
     let (mut shallow_lo, mut shallow_hi) = (f64::INFINITY, 0.0f64);
@@ -424,6 +448,27 @@ fn the_monolayer_section_quotes_its_files_and_its_sentences_hold_in_them() {
 
 /// "A driven quasi-2D layer against equilibrium discs" quotes docs/depth/quasi2d/, whose table is its CSV with the
 /// criterion recomputed, and its sentences hold in the CSV.
+/// A quasi-2D row's first-peak and bond-order differences between layer and discs in combined standard errors,
+/// recomputed from its values, and the study's verdict from them (the same structure: both within 2), which must be
+/// the file's `same_structure`.
+fn differences(r: &HashMap<String, String>) -> (f64, f64, bool) {
+    let diff = |a: &str, b: &str| {
+        (num(&r[a]) - num(&r[b])).abs() / num(&r[&format!("{a}_stderr")]).hypot(num(&r[&format!("{b}_stderr")]))
+    };
+    let (dp, dq) = (diff("layer_peak", "disc_peak"), diff("layer_bond_order", "disc_bond_order"));
+    let same = dp <= 2.0 && dq <= 2.0;
+    assert_eq!(r["same_structure"], same.to_string(), "φ = {}: the file's verdict is the criterion's", r["fraction"]);
+    for (key, want) in [("peak_difference", dp), ("bond_order_difference", dq)] {
+        assert!(
+            (num(&r[key]) - want).abs() < 1e-9 * want.max(1.0),
+            "φ = {}: {key} {} against {want}",
+            r["fraction"],
+            r[key]
+        );
+    }
+    (dp, dq, same)
+}
+
 #[test]
 fn the_quasi2d_section_quotes_its_files_and_its_sentences_hold_in_them() {
     let page = read("docs/depth.md");
@@ -437,12 +482,7 @@ fn the_quasi2d_section_quotes_its_files_and_its_sentences_hold_in_them() {
     let mut close = vec![];
     for (line, r) in lines.iter().zip(&rows) {
         assert!(text.contains(line), "the page quotes {line}");
-        let diff = |a: &str, b: &str| {
-            (num(&r[a]) - num(&r[b])).abs() / num(&r[&format!("{a}_stderr")]).hypot(num(&r[&format!("{b}_stderr")]))
-        };
-        let (dp, dq) = (diff("layer_peak", "disc_peak"), diff("layer_bond_order", "disc_bond_order"));
-        let same = dp <= 2.0 && dq <= 2.0;
-        assert_eq!(r["same_structure"], same.to_string(), "{line}");
+        let (dp, dq, same) = differences(r);
         let want = format!(
             "| {} | {} | {} | {} | {dp:.1} | {} | {} | {dq:.1} | {} | {} |",
             r["fraction"],
@@ -496,16 +536,14 @@ fn the_quasi2d_gaps_quote_their_files_and_the_criterion_holds_in_them() {
             assert!(text.contains(&format!("| {h} {line}")), "the page quotes h = {h}: {line}");
         }
     }
+    let recomputed: Vec<Vec<(f64, f64, bool)>> =
+        runs.iter().map(|rows| rows.iter().map(differences).collect()).collect();
     let at = |g: usize, k: usize, key: &str| num(&runs[g][k][key]);
     for k in 0..runs[0].len() {
         assert!(runs.iter().all(|r| r[k]["fraction"] == runs[0][k]["fraction"]), "the same φ at every gap");
         for g in 1..gaps.len() {
             assert!(at(g, k, "layer_close") < at(g - 1, k, "layer_close"), "(1) at φ = {}", runs[0][k]["fraction"]);
-            assert!(
-                at(g, k, "peak_difference") < at(g - 1, k, "peak_difference"),
-                "(2) φ = {}",
-                runs[0][k]["fraction"]
-            );
+            assert!(recomputed[g][k].0 < recomputed[g - 1][k].0, "(2) φ = {}", runs[0][k]["fraction"]);
         }
     }
     let last = runs[0].len() - 1;
@@ -522,7 +560,8 @@ fn the_quasi2d_gaps_quote_their_files_and_the_criterion_holds_in_them() {
     );
     assert!(text.contains(&quoted), "{quoted}");
     let same = |g: usize| -> Vec<String> {
-        runs[g].iter().filter(|r| r["same_structure"] == "true").map(|r| r["fraction"].clone()).collect()
+        let verdicts = runs[g].iter().zip(&recomputed[g]);
+        verdicts.filter(|(_, d)| d.2).map(|(r, _)| r["fraction"].clone()).collect()
     };
     assert_eq!(same(2), ["0.4", "0.55"], "the page: at h = 1.2 the same at φ = 0.4 and 0.55");
     assert!(text.contains("At h = 1.2σ the layer's structure is that of equilibrium discs at φ = 0.4 and 0.55"));

@@ -13,7 +13,7 @@
 use super::{Print, box_run, from_spheres, lateral_eos, seed_of, width};
 use granular::config::Run;
 use granular::driver::{RunError, Summary, write};
-use granular::observe::bed::{BoxReport, SeriesRow};
+use granular::observe::bed::SeriesRow;
 use granular::output::svg::{self, Scale, Series};
 use granular::scenarios::VibratedBox;
 use granular::stats::{Estimate, across};
@@ -194,7 +194,7 @@ fn row(reference: &VibratedBox, d: f64, plan: &Plan, jobs: &[d3::Job], runs: &[d
     let summaries = disc_summaries(runs)?;
     let dirs: Vec<PathBuf> = jobs.iter().map(|j| j.dir.clone()).collect();
     let r = plan.replicas;
-    let point = width::point(reference.epsilon, plan.width, &summaries[..r], &dirs[..r])?;
+    let (point, series) = width::point_and_series(reference.epsilon, plan.width, &summaries[..r], &dirs[..r])?;
     let uniform = width::point(plan.baseline, plan.width, &summaries[r..2 * r], &dirs[r..2 * r])?;
     let curve = lateral_eos::curve(&summaries[2 * r..], reference, &plan.lateral)?;
     Ok(Row {
@@ -206,18 +206,8 @@ fn row(reference: &VibratedBox, d: f64, plan: &Plan, jobs: &[d3::Job], runs: &[d
         uniform,
         temperature: across(runs[..r].iter().map(|s| s.temperature)),
         log_slope: curve.slope,
-        stages: stages(&summaries[..r], &dirs[..r], plan.time.0)?,
+        stages: stages_of(&series, plan.time.0),
     })
-}
-
-/// The runs' course in [`STAGES`] equal stretches of `time`, from each run's `series.csv`.
-fn stages(runs: &[Summary], dirs: &[PathBuf], time: f64) -> Result<Vec<Stage>, RunError> {
-    let mut series = vec![];
-    for (s, dir) in runs.iter().zip(dirs) {
-        let b = s.box_results().ok_or_else(|| RunError::CheckFailed(format!("{}: no box entry", dir.display())))?;
-        series.push(BoxReport::read(dir, &b)?.series);
-    }
-    Ok(stages_of(&series, time))
 }
 
 /// [`STAGES`] equal stretches of `time` over each run's series (NaN entries skipped), across the runs.

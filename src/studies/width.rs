@@ -22,7 +22,7 @@
 use super::{Print, box_run, seed_of};
 use granular::config::Scene;
 use granular::driver::{Job, RunError, Summary, run_jobs, write};
-use granular::observe::bed::{BoxReport, BoxSummary, STRUCTURE_Q_FIT};
+use granular::observe::bed::{BoxReport, BoxSummary, STRUCTURE_Q_FIT, SeriesRow};
 use granular::output::svg::{self, Scale, Series};
 use granular::scenarios::VibratedBox;
 use granular::stats::structure::ornstein_zernike;
@@ -152,6 +152,17 @@ fn jobs(reference: &VibratedBox, plan: &Plan, out: &Path) -> Result<Vec<Job>, Ru
 /// One point from its runs; the Ornstein–Zernike fit is redone from each run's `structure_factor.csv`, so a
 /// continued study applies the current fit to runs written before it.
 pub(super) fn point(epsilon: f64, width: f64, runs: &[Summary], dirs: &[PathBuf]) -> Result<Point, RunError> {
+    point_and_series(epsilon, width, runs, dirs).map(|(point, _)| point)
+}
+
+/// [`point`], and each run's `series.csv` rows, read in the same pass over the runs' reports.
+pub(super) fn point_and_series(
+    epsilon: f64,
+    width: f64,
+    runs: &[Summary],
+    dirs: &[PathBuf],
+) -> Result<(Point, Vec<Vec<SeriesRow>>), RunError> {
+    let mut series = Vec::with_capacity(runs.len());
     let mut boxes: Vec<BoxSummary> = runs
         .iter()
         .map(|s| s.box_results())
@@ -160,9 +171,10 @@ pub(super) fn point(epsilon: f64, width: f64, runs: &[Summary], dirs: &[PathBuf]
     for (b, dir) in boxes.iter_mut().zip(dirs) {
         let report = BoxReport::read(dir, b)?;
         b.ornstein_zernike = ornstein_zernike(&report.structure_factor, STRUCTURE_Q_FIT);
+        series.push(report.series);
     }
     let of = |f: &dyn Fn(&BoxSummary) -> Option<f64>| across(boxes.iter().filter_map(f).filter(|x| x.is_finite()));
-    Ok(Point {
+    let point = Point {
         epsilon,
         width,
         dense_fraction: of(&|b| Some(b.dense_fraction.mean)),
@@ -171,7 +183,8 @@ pub(super) fn point(epsilon: f64, width: f64, runs: &[Summary], dirs: &[PathBuf]
         structure_low: of(&|b| b.structure_factor_low.map(|s| s.mean)),
         correlation_length: of(&|b| b.ornstein_zernike.map(|o| o.xi.mean)),
         s0: of(&|b| b.ornstein_zernike.map(|o| o.s0.mean)),
-    })
+    };
+    Ok((point, series))
 }
 
 /// The smallest `x` from which every larger one passes (None when the largest does not).

@@ -34,9 +34,10 @@ pub fn pair_contact_time(r: Vector, v: Vector, s: f64) -> f64 {
 /// ```
 /// use granular::kernels::{pair_contact_time, pair_contact_time_before};
 ///
-/// // Contact at t = 1: found before a horizon of 2, passed over (∞) before one of 0.5.
-/// assert_eq!(pair_contact_time_before([-3.0, 0.0], [2.0, 0.0], 1.0, 2.0), 1.0);
-/// assert_eq!(pair_contact_time_before([-3.0, 0.0], [2.0, 0.0], 1.0, 0.5), f64::INFINITY);
+/// // Contact at t = 1: found before a horizon of 2 (the plain time), passed over (∞) before one of 0.5.
+/// let (r, v) = ([-3.0, 0.0], [2.0, 0.0]);
+/// assert_eq!(pair_contact_time_before(r, v, 1.0, 2.0), pair_contact_time(r, v, 1.0));
+/// assert_eq!(pair_contact_time_before(r, v, 1.0, 0.5), f64::INFINITY);
 /// ```
 #[inline(always)]
 pub fn pair_contact_time_before(r: Vector, v: Vector, s: f64, horizon: f64) -> f64 {
