@@ -83,8 +83,10 @@ impl EventQueue {
     /// Absolute bucket number of time `t`: monotonic in `t`, so earlier times never sit in later buckets.
     #[inline(always)]
     fn bucket(&self, t: f64) -> u64 {
-        // The cast saturates (0 below, u64::MAX above), which keeps the order.
-        ((t - self.origin) * self.inv_width) as u64
+        // Through i64, whose saturating cast x86-64 does in one instruction and two fix-ups, where u64's takes
+        // about fourteen: 0 below (and for NaN), i64::MAX from 2⁶³ buckets on. Still monotonic, so the order holds;
+        // a bucket that far out is in the overflow either way.
+        (((t - self.origin) * self.inv_width) as i64).max(0) as u64
     }
 
     /// Whether entry a comes before b: earlier, or as early with the lower index (a fixed order for ties).
