@@ -197,18 +197,54 @@ fn peers_row(header: &[&str], line: &str) -> String {
 #[test]
 fn the_head_to_head_table_in_3d_quotes_the_script_output() {
     let page = read("docs/performance.md");
-    let mut states = 0;
-    for file in ["docs/performance/peers_3d.tsv"] {
+    // The first full run (with DynamO) and the rerun with a later build (without it), each a table of the page.
+    let files = [
+        ("docs/performance/peers_3d.tsv", 6),
+        ("docs/performance/peers_3d_rerun.tsv", 6),
+        ("docs/performance/peers_3d_million.tsv", 1),
+    ];
+    for (file, least) in files {
         let text = read(file);
         let mut lines = text.lines().filter(|l| !l.starts_with('#'));
         let header: Vec<&str> = lines.next().expect("a header line").split('\t').collect();
+        let mut states = 0;
         for line in lines {
             let row = peers_row(&header, line);
             assert!(page.contains(&row), "docs/performance.md lacks the row {row} ({file})");
             states += 1;
         }
+        assert!(states >= least, "{file}: {states} states, fewer than {least}");
     }
-    assert!(states >= 6, "φ = 0.3, 0.45, 0.5 at N = 4000 and 32 000: {states} states");
+    // The page: every pressure of the rerun is the first run's (same seeds, same trajectories) at three decimals.
+    let table = |file: &str| -> Vec<HashMap<String, String>> {
+        let text = read(file);
+        let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+        let header: Vec<String> = lines.next().unwrap().split('\t').map(String::from).collect();
+        lines.map(|l| header.iter().cloned().zip(l.split('\t').map(String::from)).collect()).collect()
+    };
+    let (first, rerun) = (table("docs/performance/peers_3d.tsv"), table("docs/performance/peers_3d_rerun.tsv"));
+    for row in &rerun {
+        let old =
+            first.iter().find(|r| r["phi"] == row["phi"] && r["N"] == row["N"]).expect("the state in the first run");
+        for code in ["p_single", "p_cell", "p_cells", "p_lists"] {
+            let three = |r: &HashMap<String, String>| format!("{:.3}", r[code].parse::<f64>().unwrap());
+            assert_eq!(three(row), three(old), "φ = {}, N = {}: {code}", row["phi"], row["N"]);
+        }
+    }
+    assert!(page.contains("**Every pressure is the first run's to the last digit**"));
+    // N = 10⁶ against N = 4000 at φ = 0.45: the cost per collision of each, as the page quotes it.
+    let million = &table("docs/performance/peers_3d_million.tsv")[0];
+    let small = rerun.iter().find(|r| r["phi"] == "0.45" && r["N"] == "4000").unwrap();
+    let times = |code: &str| small[code].parse::<f64>().unwrap() / million[code].parse::<f64>().unwrap();
+    let quoted = format!(
+        "the cells {:.1} times (0.145 against 0.484 × 10⁶ collisions/s) and the lists {:.1} times (0.182 against 0.869), where the peer's Single pays {:.1} times",
+        times("cells"),
+        times("lists"),
+        times("single")
+    );
+    let flat = page.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(flat.contains(&quoted), "{quoted}");
+    assert!(times("cells").min(times("lists")) > 2.0, "the page: more than the 2× asked");
     let counts = read("docs/performance/peers_3d_instructions.tsv");
     let quoted: Vec<&str> = counts.lines().filter_map(|l| l.strip_prefix("# instruction")).collect();
     assert_eq!(quoted.len(), 2, "the counts and the profile");

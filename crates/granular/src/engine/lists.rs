@@ -32,9 +32,90 @@ pub struct NeighbourLists {
     round: bool,
     centre: Vec<Vector>,
     /// Per disc: entries `partner << CODE_BITS | image code`.
-    members: Vec<Vec<u32>>,
+    members: Flat,
     /// Image shift of each code: the partner is seen at its position plus this.
     shifts: Vec<Vector>,
+}
+
+/// Every disc's list in one array, `stride` slots per disc (doubled when a list outgrows it), so that a prediction
+/// walks one contiguous stretch and a rebuild touches no allocator. Stored in checkpoints as one sequence per disc,
+/// the layout of the lists' earlier form (a vector each), so old checkpoints resume.
+#[derive(Clone, Debug, Default)]
+struct Flat {
+    stride: usize,
+    len: Vec<u32>,
+    slots: Vec<u32>,
+}
+
+impl Flat {
+    fn new(n: usize) -> Self {
+        const FIRST_STRIDE: usize = 16;
+        Flat { stride: FIRST_STRIDE, len: vec![0; n], slots: vec![0; n * FIRST_STRIDE] }
+    }
+
+    #[inline(always)]
+    fn of(&self, i: usize) -> &[u32] {
+        let at = i * self.stride;
+        &self.slots[at..at + self.len[i] as usize]
+    }
+
+    #[inline(always)]
+    fn push(&mut self, i: usize, e: u32) {
+        let k = self.len[i] as usize;
+        if k == self.stride {
+            self.grow();
+        }
+        self.slots[i * self.stride + k] = e;
+        self.len[i] += 1;
+    }
+
+    /// Remove list `i`'s first entry that `hit` picks, moving its last entry into the gap.
+    #[inline(always)]
+    fn swap_remove_first(&mut self, i: usize, hit: impl Fn(u32) -> bool) {
+        if let Some(k) = self.of(i).iter().position(|&x| hit(x)) {
+            let (at, last) = (i * self.stride, self.len[i] as usize - 1);
+            self.slots[at + k] = self.slots[at + last];
+            self.len[i] -= 1;
+        }
+    }
+
+    fn clear(&mut self, i: usize) {
+        self.len[i] = 0;
+    }
+
+    /// Twice the stride, every list copied to its new place.
+    #[cold]
+    fn grow(&mut self) {
+        let stride = 2 * self.stride;
+        let mut slots = vec![0; self.len.len() * stride];
+        for (i, &n) in self.len.iter().enumerate() {
+            slots[i * stride..i * stride + n as usize].copy_from_slice(self.of(i));
+        }
+        (self.stride, self.slots) = (stride, slots);
+    }
+
+    fn bytes(&self) -> usize {
+        (self.len.capacity() + self.slots.capacity()) * 4
+    }
+}
+
+impl Serialize for Flat {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq((0..self.len.len()).map(|i| self.of(i)))
+    }
+}
+
+impl<'de> Deserialize<'de> for Flat {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let lists = Vec::<Vec<u32>>::deserialize(d)?;
+        let mut flat = Flat::new(lists.len());
+        for (i, list) in lists.iter().enumerate() {
+            for &e in list {
+                flat.push(i, e);
+            }
+        }
+        Ok(flat)
+    }
 }
 
 impl NeighbourLists {
@@ -44,7 +125,7 @@ impl NeighbourLists {
         let shifts = (0..CODES)
             .map(|code| std::array::from_fn(|a| (((code / 3usize.pow(a as u32)) % 3) as f64 - 1.0) * length[a]))
             .collect();
-        NeighbourLists { shell, round, centre: centres, members: vec![Vec::new(); n], shifts }
+        NeighbourLists { shell, round, centre: centres, members: Flat::new(n), shifts }
     }
 
     /// Largest partner index an entry can hold.
@@ -71,7 +152,8 @@ impl NeighbourLists {
     /// Disc `i`'s neighbours as (index, image shift): the partner is seen at its position plus the shift.
     #[inline(always)]
     pub fn of(&self, i: usize) -> impl Iterator<Item = (usize, &Vector)> {
-        self.members[i]
+        self.members
+            .of(i)
             .iter()
             .map(|&e| ((e >> CODE_BITS) as usize, &self.shifts[(e & ((1 << CODE_BITS) - 1)) as usize]))
     }
@@ -80,14 +162,11 @@ impl NeighbourLists {
     /// lists, move to the centre's cell, and enter the lists of the discs of the stencil whose shells can touch
     /// the new one.
     pub fn rebuild<M: Member>(&mut self, grid: &mut CellGrid, discs: &mut [M], radius: impl Fn(&M) -> f64, i: usize) {
-        let mut list = std::mem::take(&mut self.members[i]);
-        for &e in &list {
-            let theirs = &mut self.members[(e >> CODE_BITS) as usize];
-            if let Some(k) = theirs.iter().position(|&x| (x >> CODE_BITS) as usize == i) {
-                theirs.swap_remove(k);
-            }
+        for k in 0..self.members.of(i).len() {
+            let partner = (self.members.of(i)[k] >> CODE_BITS) as usize;
+            self.members.swap_remove_first(partner, |x| (x >> CODE_BITS) as usize == i);
         }
-        list.clear();
+        self.members.clear(i);
         let centre = self.centre[i];
         let cell = grid.locate(centre);
         if cell != grid.cell_of(i) {
@@ -101,12 +180,11 @@ impl NeighbourLists {
                 let r: Vector = std::array::from_fn(|a| centre[a] - cj[a] - shift[a]);
                 if j != i && can_touch(r, reach, ri + radius(dj), round) {
                     let code = code_of(shift);
-                    list.push(entry(j, code));
-                    members[j].push(entry(i, CODES - 1 - code));
+                    members.push(i, entry(j, code));
+                    members.push(j, entry(i, CODES - 1 - code));
                 }
             });
         });
-        self.members[i] = list;
     }
 
     /// Set disc `i`'s shell centre (before [`NeighbourLists::rebuild`]).
@@ -117,9 +195,7 @@ impl NeighbourLists {
 
     /// Build every list from scratch (discs already in the grid by their shell centres).
     pub fn build_all<M: Member>(&mut self, grid: &CellGrid, discs: &[M], radius: impl Fn(&M) -> f64) {
-        for m in &mut self.members {
-            m.clear();
-        }
+        self.members = Flat::new(discs.len());
         let (reach, round) = (self.reach(), self.round);
         let (centres, members) = (&self.centre, &mut self.members);
         for i in 0..discs.len() {
@@ -130,8 +206,8 @@ impl NeighbourLists {
                     let r: Vector = std::array::from_fn(|a| ci[a] - cj[a] - shift[a]);
                     if j > i && can_touch(r, reach, ri + radius(dj), round) {
                         let code = code_of(shift);
-                        members[i].push(entry(j, code));
-                        members[j].push(entry(i, CODES - 1 - code));
+                        members.push(i, entry(j, code));
+                        members.push(j, entry(i, CODES - 1 - code));
                     }
                 });
             });
@@ -146,8 +222,7 @@ impl NeighbourLists {
     /// Heap bytes held.
     pub fn bytes(&self) -> usize {
         self.centre.capacity() * std::mem::size_of::<Vector>()
-            + self.members.capacity() * std::mem::size_of::<Vec<u32>>()
-            + self.members.iter().map(|m| m.capacity() * 4).sum::<usize>()
+            + self.members.bytes()
             + self.shifts.capacity() * std::mem::size_of::<Vector>()
     }
 }
@@ -184,4 +259,44 @@ fn can_touch(r: Vector, reach: f64, contact: f64, round: bool) -> bool {
     }
     let gap: f64 = r.iter().map(|x| (x.abs() - reach).max(0.0).powi(2)).sum();
     gap <= contact * contact
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Flat;
+
+    /// The flat lists as a vector each would hold them, through growth and removals, and stored byte for byte as
+    /// the vectors were (so checkpoints written before the flat layout resume).
+    #[test]
+    fn flat_lists_are_a_vector_each_in_behaviour_and_in_checkpoints() {
+        let n = 7;
+        let (mut flat, mut vecs) = (Flat::new(n), vec![Vec::<u32>::new(); n]);
+        let mut state = 12345u64;
+        for step in 0..5000u32 {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let i = (state >> 33) as usize % n;
+            match (state >> 40) % 5 {
+                0 if !vecs[i].is_empty() => {
+                    let x = vecs[i][(state >> 45) as usize % vecs[i].len()];
+                    flat.swap_remove_first(i, |e| e == x);
+                    let k = vecs[i].iter().position(|&e| e == x).unwrap();
+                    vecs[i].swap_remove(k);
+                }
+                1 if step % 97 == 0 => {
+                    flat.clear(i);
+                    vecs[i].clear();
+                }
+                _ => {
+                    flat.push(i, step % 50);
+                    vecs[i].push(step % 50);
+                }
+            }
+            assert_eq!(flat.of(i), vecs[i].as_slice(), "step {step}");
+        }
+        assert!(flat.stride > 16, "the lists outgrew the first stride ({})", flat.stride);
+        let bytes = postcard::to_allocvec(&flat).unwrap();
+        assert_eq!(bytes, postcard::to_allocvec(&vecs).unwrap(), "the checkpoint layout of a vector per list");
+        let back: Flat = postcard::from_bytes(&bytes).unwrap();
+        assert!((0..n).all(|i| back.of(i) == vecs[i].as_slice()), "read back");
+    }
 }
